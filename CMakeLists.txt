@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(eyehand VERSION 0.1.0 LANGUAGES CXX C)
+
+# eyehand: a Bullet simulator and learning platform for hand-eye coordination.
+# Each top-level folder is one library with one job; see README.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the rig plugins are shared libraries
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# --- third-party libraries (all Debian 12 packages, see tools/deps.txt) ---
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Bullet REQUIRED)  # module mode: absolute include dirs and libraries
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+find_package(mujoco CONFIG)  # peer for the benchmarks only
+if(NOT mujoco_FOUND)
+  message(STATUS "MuJoCo not found: benchmarks run without the peer comparison")
+endif()
+
+# Bullet's module gives plain variables; wrap them as one imported target.
+add_library(eyehand_bullet INTERFACE)
+target_include_directories(eyehand_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(eyehand_bullet INTERFACE ${BULLET_LIBRARIES})
+target_compile_definitions(eyehand_bullet INTERFACE ${BULLET_DEFINITIONS})
+add_library(eyehand::bullet ALIAS eyehand_bullet)
+
+# Warnings for our own code only.
+add_library(eyehand_warnings INTERFACE)
+target_compile_options(eyehand_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+add_library(eyehand::warnings ALIAS eyehand_warnings)
+
+# Where the built program finds the shipped assets by default.
+set(EYEHAND_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(EYEHAND_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
+
+# --- libraries, dependencies pointing one way: tools -> protocols -> (learner, vision, rig) ---
+add_subdirectory(learner)   # Eigen only
+add_subdirectory(vision)    # OpenCV + Eigen
+add_subdirectory(sim)       # Bullet, urdfdom, assimp, EGL
+add_subdirectory(rig)       # backend interface, plugin loader, backends (sim is one of them)
+add_subdirectory(tools)     # protocols library and the eyehand program
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# eyehand::learner — see README.md

@@ -1,0 +1,1 @@
+# eyehand::rig — see README.md

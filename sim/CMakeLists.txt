@@ -1,0 +1,1 @@
+# eyehand::sim — see README.md

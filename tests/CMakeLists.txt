@@ -1,0 +1,29 @@
+# Tests mirror the source tree: tests/<library>/<file>_test.cc.
+include(GoogleTest)
+set(EYEHAND_TEST_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+
+# eyehand_add_test(name SOURCES ... LIBS ...): one GoogleTest binary, discovered by ctest.
+function(eyehand_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock eyehand::warnings)
+  target_compile_definitions(${name} PRIVATE
+    EYEHAND_TEST_FIXTURES="${EYEHAND_TEST_FIXTURES}"
+    EYEHAND_ASSETS_DIR="${EYEHAND_ASSETS_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+# eyehand_add_benchmark(name SOURCES ... LIBS ...): a Google Benchmark program in build/bin.
+function(eyehand_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark eyehand::warnings)
+  target_compile_definitions(${name} PRIVATE EYEHAND_ASSETS_DIR="${EYEHAND_ASSETS_DIR}")
+endfunction()
+
+foreach(sub learner vision sim rig protocols bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

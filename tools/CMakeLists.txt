@@ -1,0 +1,2 @@
+add_subdirectory(protocols)
+add_subdirectory(eyehand)

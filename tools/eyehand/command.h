@@ -1,0 +1,35 @@
+// The eyehand program's subcommands register themselves here, one file each
+// (cmd_<name>.cc), so adding a command never touches main.cc.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace eyehand::cli {
+
+// A subcommand: `setup` adds its options to the CLI11 subcommand and returns the
+// function that runs it (exit code). Options live in the closure's captures.
+struct Command {
+  std::string name;
+  std::string description;
+  std::function<std::function<int()>(CLI::App&)> setup;
+};
+
+std::vector<Command>& command_registry();
+
+struct CommandRegistrar {
+  explicit CommandRegistrar(Command command) { command_registry().push_back(std::move(command)); }
+};
+
+// Default rig description, shipped in assets/.
+std::string default_rig_path();
+
+}  // namespace eyehand::cli
+
+#define EYEHAND_CONCAT_INNER(a, b) a##b
+#define EYEHAND_CONCAT(a, b) EYEHAND_CONCAT_INNER(a, b)
+#define EYEHAND_REGISTER_COMMAND(...) \
+  static ::eyehand::cli::CommandRegistrar EYEHAND_CONCAT(eyehand_command_, __LINE__){::eyehand::cli::Command{__VA_ARGS__}}

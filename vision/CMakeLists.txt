@@ -1,0 +1,1 @@
+# eyehand::vision — see README.md
