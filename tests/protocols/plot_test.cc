@@ -1,0 +1,54 @@
+#include "tools/protocols/plot.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace eyehand::protocols {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Plot, WritesAPngWithTheRequestedSize) {
+  const fs::path out = fs::temp_directory_path() / "eyehand_plot_test" / "figure.png";
+  fs::remove_all(out.parent_path());
+  Figure figure;
+  figure.title = "test";
+  figure.width_px = 320;
+  figure.height_px = 200;
+  Panel panel;
+  panel.series.push_back({"line", {0, 1, 2}, {0, 1, 4}});
+  panel.series.push_back(histogram_series("hist", {0.1, 0.2, 0.25, 0.9}, 4, 0, 1));
+  figure.panels.push_back(panel);
+  save_png(figure, out);
+  std::ifstream in(out, std::ios::binary);
+  unsigned char header[24] = {};
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  ASSERT_TRUE(in);
+  EXPECT_EQ(header[1], 'P');
+  EXPECT_EQ(header[2], 'N');
+  EXPECT_EQ(header[3], 'G');
+  const int width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
+  const int height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
+  EXPECT_EQ(width, 320);
+  EXPECT_EQ(height, 200);
+  fs::remove_all(out.parent_path());
+}
+
+TEST(Plot, HistogramCountsEveryValueInRange) {
+  const Series s = histogram_series("h", {0.0, 0.49, 0.5, 1.0, 2.0}, 2, 0.0, 1.0);
+  ASSERT_EQ(s.y.size(), 2u);
+  EXPECT_EQ(s.y[0], 2);
+  EXPECT_EQ(s.y[1], 2);  // 1.0 falls in the last bin; 2.0 is outside
+}
+
+TEST(Plot, MismatchedSeriesIsAnError) {
+  Figure figure;
+  Panel panel;
+  panel.series.push_back({"bad", {0, 1}, {0}});
+  figure.panels.push_back(panel);
+  EXPECT_THROW(save_png(figure, fs::temp_directory_path() / "never.png"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace eyehand::protocols

@@ -1,0 +1,27 @@
+// Error measures used by the papers' evaluations. Rows are samples, columns outputs.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace eyehand::protocols {
+
+// Root-mean-square error per column. Throws std::invalid_argument on a shape mismatch
+// or no rows.
+Eigen::VectorXd rmse(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& actual);
+
+// The first paper's wrong-direction ratio per column: the fraction of ALL samples whose
+// actual change exceeds `threshold` in magnitude while the predicted change has the
+// opposite sign (a zero prediction is not a wrong direction).
+Eigen::VectorXd wrong_direction_ratio(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& actual,
+                                      double threshold);
+
+struct MeanVar {
+  double mean = 0.0;
+  double var = 0.0;  // population variance (divides by n), as the papers' tables
+};
+MeanVar mean_var(const Eigen::VectorXd& values);
+
+// Row-wise Euclidean distances between two point sets (rows are points).
+Eigen::VectorXd row_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
+}  // namespace eyehand::protocols
