@@ -1,0 +1,234 @@
+#include "vision/led_detector.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace eyehand::vision {
+namespace {
+
+void require(bool ok, const std::string& field, double value, const char* what) {
+  if (!ok) throw std::invalid_argument(field + " = " + std::to_string(value) + ": " + what);
+}
+
+void check_image(const cv::Mat& image) {
+  if (image.empty() || image.type() != CV_8UC3) {
+    throw std::invalid_argument("LedDetector: image must be a non-empty CV_8UC3 (BGR) cv::Mat, got type " +
+                                std::to_string(image.type()) + " size " + std::to_string(image.cols) + "x" +
+                                std::to_string(image.rows));
+  }
+}
+
+// One qualifying region, in image coordinates.
+struct Region {
+  Eigen::Vector2d centroid;
+  double area_px = 0.0;
+  cv::Rect box;
+};
+
+// Blurs image(roi) (reading real neighbours outside the window, so the result equals the
+// full-frame blur there), thresholds it with `rule` and returns the chosen region: the one
+// nearest `prefer` if given, else the largest.
+std::optional<Region> find_region(const cv::Mat& image, const cv::Rect& roi, const LedColorRule& rule,
+                                  const LedDetectorConfig& config, const std::optional<Eigen::Vector2d>& prefer) {
+  // Blur a window grown by the kernel radius, clamped to the image, so that inside `roi`
+  // the result is the full-frame blur's (the image border is reflected in both cases).
+  const int pad = config.blur_kernel_px / 2;
+  const cv::Rect padded = cv::Rect(roi.x - pad, roi.y - pad, roi.width + 2 * pad, roi.height + 2 * pad) &
+                          cv::Rect(0, 0, image.cols, image.rows);
+  cv::Mat blurred;
+  if (config.blur_kernel_px > 1) {
+    cv::GaussianBlur(image(padded), blurred, cv::Size(config.blur_kernel_px, config.blur_kernel_px), 0.0, 0.0,
+                     cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
+  } else {
+    blurred = image(padded);
+  }
+  blurred = blurred(roi - padded.tl());
+  const int dominant = rule.channel;
+  const int other_a = (dominant + 1) % 3;
+  const int other_b = (dominant + 2) % 3;
+  const float min_excess = static_cast<float>(rule.min_excess);
+
+  // Membership and weight use the chromatic excess only, which over a grey background is
+  // linear in the LED's coverage of the pixel whatever the grey level: the rim then
+  // weighs the same on a bright and a dark background and the centroid stays unbiased.
+  cv::Mat weights(roi.size(), CV_32F);
+  cv::Mat mask(roi.size(), CV_8U);
+  for (int r = 0; r < roi.height; ++r) {
+    const uchar* px = blurred.ptr<uchar>(r);
+    float* w = weights.ptr<float>(r);
+    uchar* m = mask.ptr<uchar>(r);
+    for (int c = 0; c < roi.width; ++c, px += 3) {
+      const float weight = static_cast<float>(px[dominant]) - std::max(px[other_a], px[other_b]) - min_excess;
+      w[c] = weight;
+      m[c] = weight > 0.0f ? 255 : 0;
+    }
+  }
+
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  // Candidates by preference: nearest to `prefer`, or largest.
+  std::vector<std::pair<double, int>> candidates;
+  for (int k = 1; k < count; ++k) {
+    const double area = stats.at<int>(k, cv::CC_STAT_AREA);
+    if (area < config.min_area_px || area > config.max_area_px) continue;
+    double score = area;
+    if (prefer) {
+      const double dx = centroids.at<double>(k, 0) + roi.x - prefer->x();
+      const double dy = centroids.at<double>(k, 1) + roi.y - prefer->y();
+      score = -(dx * dx + dy * dy);
+    }
+    candidates.emplace_back(-score, k);
+  }
+  std::sort(candidates.begin(), candidates.end());
+
+  const uchar min_value = cv::saturate_cast<uchar>(std::ceil(rule.min_value));
+  for (const auto& [unused, k] : candidates) {
+    const cv::Rect box(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                       stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    double sum_w = 0.0, sum_wx = 0.0, sum_wy = 0.0;
+    uchar peak = 0;
+    for (int r = box.y; r < box.y + box.height; ++r) {
+      const int* lab = labels.ptr<int>(r);
+      const float* w = weights.ptr<float>(r);
+      const uchar* px = blurred.ptr<uchar>(r);
+      for (int c = box.x; c < box.x + box.width; ++c) {
+        if (lab[c] != k) continue;
+        peak = std::max(peak, px[3 * c + dominant]);
+        sum_w += w[c];
+        sum_wx += w[c] * c;
+        sum_wy += w[c] * r;
+      }
+    }
+    if (peak < min_value) continue;  // coloured but not bright: a lit object, not an LED
+    assert(sum_w > 0.0);
+    Region region;
+    region.centroid = {sum_wx / sum_w + roi.x, sum_wy / sum_w + roi.y};
+    region.area_px = stats.at<int>(k, cv::CC_STAT_AREA);
+    region.box = box + roi.tl();
+    return region;
+  }
+  return std::nullopt;
+}
+
+// True when the region touches an edge of the window that is not an edge of the image:
+// part of it may lie outside the window.
+bool cut_by_window(const cv::Rect& box, const cv::Rect& roi, const cv::Size& image) {
+  return (box.x == roi.x && roi.x > 0) || (box.y == roi.y && roi.y > 0) ||
+         (box.br().x == roi.br().x && roi.br().x < image.width) ||
+         (box.br().y == roi.br().y && roi.br().y < image.height);
+}
+
+LedObservation to_observation(const Region& region, bool local) {
+  LedObservation observation;
+  observation.seen = true;
+  observation.pixel = region.centroid;
+  observation.area_px = region.area_px;
+  observation.local_search_used = local;
+  return observation;
+}
+
+}  // namespace
+
+const char* to_string(Led led) { return led == Led::kRed ? "red" : "blue"; }
+
+void LedColorRule::validate(const char* name) const {
+  const std::string prefix = std::string("LedDetectorConfig.") + name + ".";
+  require(channel >= 0 && channel <= 2, prefix + "channel", channel, "must be 0 (B), 1 (G) or 2 (R)");
+  require(std::isfinite(min_value) && min_value >= 0.0 && min_value <= 255.0, prefix + "min_value", min_value,
+          "must be in [0, 255]");
+  require(std::isfinite(min_excess) && min_excess >= 1.0 && min_excess <= 255.0, prefix + "min_excess",
+          min_excess, "must be in [1, 255]");
+}
+
+void LedDetectorConfig::validate() const {
+  red.validate("red");
+  blue.validate("blue");
+  require(red.channel != blue.channel, "LedDetectorConfig.blue.channel", blue.channel,
+          "must differ from red.channel, or the LEDs cannot be told apart");
+  require(blur_kernel_px >= 1 && blur_kernel_px % 2 == 1 && blur_kernel_px <= 31, "LedDetectorConfig.blur_kernel_px",
+          blur_kernel_px, "must be odd, in [1, 31]");
+  require(std::isfinite(min_area_px) && min_area_px >= 1.0, "LedDetectorConfig.min_area_px", min_area_px,
+          "must be at least 1 px");
+  require(std::isfinite(max_area_px) && max_area_px >= min_area_px, "LedDetectorConfig.max_area_px", max_area_px,
+          "must be at least min_area_px");
+  require(search_half_size_px >= 2, "LedDetectorConfig.search_half_size_px", search_half_size_px,
+          "must be at least 2 px");
+}
+
+LedDetector::LedDetector(const LedDetectorConfig& config) : config_(config) { config_.validate(); }
+
+LedObservation LedDetector::detect(const cv::Mat& image, Led led,
+                                   const std::optional<Eigen::Vector2d>& previous) const {
+  if (previous && previous->allFinite()) {
+    LedObservation local = detect_local(image, led, *previous);
+    if (local.seen) return local;
+  }
+  return detect_full(image, led);
+}
+
+LedObservation LedDetector::detect_local(const cv::Mat& image, Led led, const Eigen::Vector2d& around) const {
+  check_image(image);
+  if (!around.allFinite()) return {};
+  const cv::Rect frame(0, 0, image.cols, image.rows);
+  const int h = config_.search_half_size_px;
+  // Clamp before converting so that far-off positions cannot overflow int.
+  const double u = std::clamp(std::round(around.x()), -2.0 * h, image.cols + 2.0 * h);
+  const double v = std::clamp(std::round(around.y()), -2.0 * h, image.rows + 2.0 * h);
+  cv::Rect roi = cv::Rect(static_cast<int>(u) - h, static_cast<int>(v) - h, 2 * h + 1, 2 * h + 1) & frame;
+  if (roi.empty()) return {};
+  const LedColorRule& rule = config_.rule(led);
+  std::optional<Region> region = find_region(image, roi, rule, config_, around);
+  // A region cut by the window: grow the window around it (twice), then give up locally.
+  for (int attempt = 0; region && cut_by_window(region->box, roi, image.size()); ++attempt) {
+    if (attempt == 2) return detect_full(image, led);
+    const cv::Rect grown(region->box.x - h, region->box.y - h, region->box.width + 2 * h,
+                         region->box.height + 2 * h);
+    roi = grown & frame;
+    region = find_region(image, roi, rule, config_, region->centroid);
+  }
+  if (!region) return {};
+  return to_observation(*region, true);
+}
+
+LedObservation LedDetector::detect_full(const cv::Mat& image, Led led) const {
+  check_image(image);
+  const std::optional<Region> region =
+      find_region(image, cv::Rect(0, 0, image.cols, image.rows), config_.rule(led), config_, std::nullopt);
+  if (!region) return {};
+  return to_observation(*region, false);
+}
+
+LedTracker::LedTracker(const LedDetectorConfig& config) : detector_(config) {}
+
+LedObservation LedTracker::update(const cv::Mat& image, Eye eye, Led led) {
+  std::optional<Eigen::Vector2d>& last = last_[static_cast<int>(eye)][static_cast<int>(led)];
+  const LedObservation observation = detector_.detect(image, led, last);
+  last = observation.seen ? std::optional<Eigen::Vector2d>(observation.pixel) : std::nullopt;
+  return observation;
+}
+
+StereoLedObservation LedTracker::update(const cv::Mat& left, const cv::Mat& right, Led led) {
+  StereoLedObservation observation;
+  observation.left = update(left, Eye::kLeft, led);
+  observation.right = update(right, Eye::kRight, led);
+  return observation;
+}
+
+std::optional<Eigen::Vector2d> LedTracker::last_position(Eye eye, Led led) const {
+  return last_[static_cast<int>(eye)][static_cast<int>(led)];
+}
+
+void LedTracker::reset() {
+  for (auto& eye : last_) eye.fill(std::nullopt);
+}
+
+void LedTracker::forget(Eye eye, Led led) { last_[static_cast<int>(eye)][static_cast<int>(led)].reset(); }
+
+}  // namespace eyehand::vision

@@ -1,0 +1,97 @@
+#include "vision/stereo_geometry.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace eyehand::vision {
+namespace {
+
+void require(bool ok, const char* field, double value, const char* what) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("StereoCamera.") + field + " = " + std::to_string(value) +
+                                ": " + what);
+  }
+}
+
+}  // namespace
+
+void StereoCamera::validate() const {
+  require(std::isfinite(f_px) && f_px > 0.0, "f_px", f_px, "must be a positive finite focal length in px");
+  require(std::isfinite(cx), "cx", cx, "must be finite");
+  require(std::isfinite(cy), "cy", cy, "must be finite");
+  require(std::isfinite(baseline_m) && baseline_m > 0.0, "baseline_m", baseline_m,
+          "must be a positive finite baseline in m");
+}
+
+StereoCamera StereoCamera::from_field_of_view(int width_px, int height_px, double hfov_rad,
+                                              double baseline_m) {
+  if (width_px <= 0 || height_px <= 0) {
+    throw std::invalid_argument("StereoCamera: image size " + std::to_string(width_px) + "x" +
+                                std::to_string(height_px) + " must be positive");
+  }
+  if (!(hfov_rad > 0.0 && hfov_rad < std::numbers::pi)) {
+    throw std::invalid_argument("StereoCamera: hfov_rad = " + std::to_string(hfov_rad) +
+                                " must be in (0, pi)");
+  }
+  StereoCamera camera;
+  camera.f_px = 0.5 * width_px / std::tan(0.5 * hfov_rad);
+  camera.cx = 0.5 * (width_px - 1);
+  camera.cy = 0.5 * (height_px - 1);
+  camera.baseline_m = baseline_m;
+  camera.validate();
+  return camera;
+}
+
+Eigen::Vector2d StereoCamera::to_centered(const Eigen::Vector2d& pixel) const {
+  return {pixel.x() - cx, pixel.y() - cy};
+}
+
+Eigen::Vector2d StereoCamera::to_pixel(const Eigen::Vector2d& centered) const {
+  return {centered.x() + cx, centered.y() + cy};
+}
+
+const char* to_string(TriangulationStatus status) {
+  switch (status) {
+    case TriangulationStatus::kOk: return "ok";
+    case TriangulationStatus::kNonPositiveDisparity: return "non-positive disparity";
+    case TriangulationStatus::kNonFinite: return "non-finite input";
+  }
+  return "unknown";
+}
+
+Eigen::Vector2d cyclopean_position(const StereoCamera& camera, const Eigen::Vector2d& left_px,
+                                   const Eigen::Vector2d& right_px) {
+  return 0.5 * (camera.to_centered(left_px) + camera.to_centered(right_px));
+}
+
+double vergence_from_depth(double z_m, double baseline_m) {
+  if (!(z_m > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return 2.0 * std::atan(baseline_m / (2.0 * z_m));
+}
+
+StereoPoint triangulate(const StereoCamera& camera, const Eigen::Vector2d& left_px,
+                        const Eigen::Vector2d& right_px) {
+  StereoPoint point;
+  if (!left_px.allFinite() || !right_px.allFinite()) {
+    point.status = TriangulationStatus::kNonFinite;
+    return point;
+  }
+  const Eigen::Vector2d left = camera.to_centered(left_px);
+  const Eigen::Vector2d right = camera.to_centered(right_px);
+  point.cyclopean_px = 0.5 * (left + right);
+  point.disparity_px = left.x() - right.x();
+  if (!(point.disparity_px > 0.0)) {
+    point.status = TriangulationStatus::kNonPositiveDisparity;
+    return point;
+  }
+  const double b_over_d = camera.baseline_m / point.disparity_px;
+  point.position_m = {0.5 * (left.x() + right.x()) * b_over_d, 0.5 * (left.y() + right.y()) * b_over_d,
+                      camera.f_px * b_over_d};
+  point.vergence_rad = vergence_from_depth(point.position_m.z(), camera.baseline_m);
+  point.status = TriangulationStatus::kOk;
+  return point;
+}
+
+}  // namespace eyehand::vision

@@ -1,0 +1,73 @@
+// Parallel stereo geometry (Bumblebee2-like): image-centre-relative positions, the
+// paper's triangulation in the cyclopean camera frame, and the derived vergence.
+//
+// Pixel convention: the centre of the top-left pixel is (0, 0), u right, v down.
+// Centre-relative coordinates: x = u - cx, y = v - cy. Cyclopean camera frame: origin
+// midway between the two optical centres, x right, y down, z forward (metres).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <limits>
+
+namespace eyehand::vision {
+
+// Intrinsics shared by both (rectified, parallel) cameras and their baseline.
+struct StereoCamera {
+  double f_px = 686.2;      // focal length (px): 640 px over a 50 deg horizontal field
+  double cx = 319.5;        // principal point (px), default (w - 1) / 2 for w = 640
+  double cy = 239.5;        // principal point (px), default (h - 1) / 2 for h = 480
+  double baseline_m = 0.12; // distance between the optical centres (m)
+
+  // Throws std::invalid_argument naming the field when f_px or baseline_m is not a
+  // positive finite number, or cx / cy is not finite.
+  void validate() const;
+
+  // Camera for a w x h image with the given horizontal field of view (rad), principal
+  // point at the image centre. Throws std::invalid_argument on non-positive sizes or a
+  // field of view outside (0, pi).
+  static StereoCamera from_field_of_view(int width_px, int height_px, double hfov_rad,
+                                         double baseline_m = 0.12);
+
+  // Pixel (u, v) -> centre-relative (x, y), both in px.
+  Eigen::Vector2d to_centered(const Eigen::Vector2d& pixel) const;
+  // Centre-relative (x, y) -> pixel (u, v), both in px.
+  Eigen::Vector2d to_pixel(const Eigen::Vector2d& centered) const;
+};
+
+enum class TriangulationStatus {
+  kOk,
+  kNonPositiveDisparity,  // d = x_left - x_right <= 0: at or beyond infinity, or mismatched
+  kNonFinite,             // a NaN or infinite input
+};
+
+const char* to_string(TriangulationStatus status);
+
+// One stereo measurement. Only `cyclopean_px` and `disparity_px` are meaningful when
+// the status is not kOk; position and vergence are then NaN.
+struct StereoPoint {
+  TriangulationStatus status = TriangulationStatus::kNonFinite;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double disparity_px = 0.0;                          // x_left - x_right (px)
+  double vergence_rad = std::numeric_limits<double>::quiet_NaN();  // 2 atan(B / (2 Zc))
+  Eigen::Vector2d cyclopean_px = Eigen::Vector2d::Zero();  // mean centre-relative position (px)
+  bool valid() const { return status == TriangulationStatus::kOk; }
+};
+
+// Triangulates from the two pixel positions (u, v) of the same point with the paper's
+// formulas: Zc = f B / d, Xc = (xl + xr) B / (2 d), Yc = (yl + yr) B / (2 d). Never
+// divides by a non-positive disparity: that is reported in the status. Does not throw
+// (call camera.validate() once when the camera is configured).
+StereoPoint triangulate(const StereoCamera& camera, const Eigen::Vector2d& left_px,
+                        const Eigen::Vector2d& right_px);
+
+// Mean of the two centre-relative image positions (px): zero when the point is on the
+// cyclopean axis, which is what fixation drives to zero.
+Eigen::Vector2d cyclopean_position(const StereoCamera& camera, const Eigen::Vector2d& left_px,
+                                   const Eigen::Vector2d& right_px);
+
+// Angle between the two lines of sight at a point at depth z_m on the cyclopean axis:
+// 2 atan(B / (2 z)) (rad). NaN unless z_m > 0.
+double vergence_from_depth(double z_m, double baseline_m);
+
+}  // namespace eyehand::vision
