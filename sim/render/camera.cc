@@ -1,0 +1,86 @@
+#include "sim/render/camera.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace eyehand::render {
+namespace {
+
+[[noreturn]] void reject(const std::string& field, double value, const std::string& rule) {
+  std::ostringstream msg;
+  msg << "PinholeCamera." << field << " = " << value << ": " << rule;
+  throw std::invalid_argument(msg.str());
+}
+
+}  // namespace
+
+void PinholeCamera::validate() const {
+  if (width <= 0) reject("width", width, "must be positive (pixels)");
+  if (height <= 0) reject("height", height, "must be positive (pixels)");
+  if (!std::isfinite(fx) || fx <= 0) reject("fx", fx, "must be positive and finite (pixels)");
+  if (!std::isfinite(fy) || fy <= 0) reject("fy", fy, "must be positive and finite (pixels)");
+  // Principal point inside the image: within the outer edges of the edge pixels.
+  if (!std::isfinite(cx) || cx < -0.5 || cx > width - 0.5) {
+    reject("cx", cx, "must be inside the image [-0.5, width - 0.5] (pixels)");
+  }
+  if (!std::isfinite(cy) || cy < -0.5 || cy > height - 0.5) {
+    reject("cy", cy, "must be inside the image [-0.5, height - 0.5] (pixels)");
+  }
+  if (!std::isfinite(near_m) || near_m <= 0) reject("near_m", near_m, "must be positive (m)");
+  if (!std::isfinite(far_m) || far_m <= near_m) {
+    reject("far_m", far_m, "must be finite and greater than near_m = " + std::to_string(near_m));
+  }
+}
+
+PinholeCamera PinholeCamera::from_hfov(int width, int height, double hfov_rad) {
+  if (!(hfov_rad > 0 && hfov_rad < M_PI)) reject("hfov", hfov_rad, "must be in (0, pi) (rad)");
+  PinholeCamera cam;
+  cam.width = width;
+  cam.height = height;
+  cam.fx = cam.fy = 0.5 * width / std::tan(0.5 * hfov_rad);
+  cam.cx = 0.5 * (width - 1);
+  cam.cy = 0.5 * (height - 1);
+  cam.validate();
+  return cam;
+}
+
+Eigen::Matrix3d PinholeCamera::intrinsic_matrix() const {
+  Eigen::Matrix3d k;
+  k << fx, 0, cx, 0, fy, cy, 0, 0, 1;
+  return k;
+}
+
+std::optional<Eigen::Vector2d> project(const PinholeCamera& camera,
+                                       const Eigen::Isometry3d& world_T_optical,
+                                       const Eigen::Vector3d& p_world) {
+  const Eigen::Vector3d p = world_T_optical.inverse() * p_world;
+  if (p.z() <= 0) return std::nullopt;
+  return Eigen::Vector2d(camera.fx * p.x() / p.z() + camera.cx,
+                         camera.fy * p.y() / p.z() + camera.cy);
+}
+
+Eigen::Matrix4d gl_projection(const PinholeCamera& c) {
+  // x_ndc = 2 (u + 0.5) / W - 1 with u = fx X/Z + cx, and the same for y with v; so
+  // clip = (2 fx/W X + (2 (cx + 0.5)/W - 1) Z, ..., A Z + B, Z).
+  const double w = c.width, h = c.height, n = c.near_m, f = c.far_m;
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  p(0, 0) = 2.0 * c.fx / w;
+  p(0, 2) = 2.0 * (c.cx + 0.5) / w - 1.0;
+  p(1, 1) = 2.0 * c.fy / h;
+  p(1, 2) = 2.0 * (c.cy + 0.5) / h - 1.0;
+  p(2, 2) = (f + n) / (f - n);
+  p(2, 3) = -2.0 * f * n / (f - n);
+  p(3, 2) = 1.0;
+  return p;
+}
+
+double linearize_depth(const PinholeCamera& c, double d) {
+  if (d >= 1.0) return std::numeric_limits<double>::infinity();
+  const double n = c.near_m, f = c.far_m;
+  const double z_ndc = 2.0 * d - 1.0;
+  return 2.0 * f * n / ((f + n) - z_ndc * (f - n));
+}
+
+}  // namespace eyehand::render

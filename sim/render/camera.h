@@ -1,0 +1,54 @@
+// Pinhole camera model shared by the renderer, the tests and anything that needs to
+// know where a world point lands in an image.
+//
+// Pixel convention: the centre of the top-left pixel is (0, 0), u to the right, v down,
+// so the image centre is ((width - 1) / 2, (height - 1) / 2). Camera poses are
+// world_T_optical with the optical-frame convention: z forward, x right, y down.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <optional>
+
+namespace eyehand::render {
+
+struct PinholeCamera {
+  int width = 640;   // pixels
+  int height = 480;  // pixels
+  double fx = 0.0, fy = 0.0;  // focal lengths (pixels)
+  double cx = 0.0, cy = 0.0;  // principal point (pixels, convention above)
+  double near_m = 0.05;       // clip planes along the optical axis (m)
+  double far_m = 10.0;
+
+  // Throws std::invalid_argument naming the field and its value: non-positive size,
+  // non-positive or non-finite focal length, principal point outside the image,
+  // not 0 < near_m < far_m.
+  void validate() const;
+
+  // A camera with square pixels, the given horizontal field of view (radians, in
+  // (0, pi)) and the principal point at the image centre. Throws std::invalid_argument.
+  static PinholeCamera from_hfov(int width, int height, double hfov_rad);
+
+  Eigen::Matrix3d intrinsic_matrix() const;  // K: [fx 0 cx; 0 fy cy; 0 0 1]
+};
+
+// Where world point `p_world` lands: u = fx X/Z + cx, v = fy Y/Z + cy, with (X, Y, Z)
+// the point in the optical frame. std::nullopt when Z <= 0 (behind the camera).
+// The result may be outside the image. Pure maths, no OpenGL.
+std::optional<Eigen::Vector2d> project(const PinholeCamera& camera,
+                                       const Eigen::Isometry3d& world_T_optical,
+                                       const Eigen::Vector3d& p_world);
+
+// OpenGL projection matrix for points in the optical frame (clip w = Z), such that
+// rasterising into a framebuffer of camera.width x camera.height agrees with
+// project(): window x = u + 0.5 and window y = v + 0.5, i.e. framebuffer row j is image
+// row v = j and glReadPixels returns the top image row first. This mirrors the image,
+// so front faces wind clockwise in window space. Depth maps near_m..far_m to -1..1.
+Eigen::Matrix4d gl_projection(const PinholeCamera& camera);
+
+// Metres along the optical axis from a [0, 1] depth-buffer value written with
+// gl_projection(camera); +infinity for 1 (nothing drawn).
+double linearize_depth(const PinholeCamera& camera, double depth_buffer_value);
+
+}  // namespace eyehand::render

@@ -1,0 +1,259 @@
+#include "sim/render/renderer.h"
+
+#include "sim/render/egl_context.h"
+#include "sim/render/framebuffer.h"
+#include "sim/render/gl.h"
+#include "sim/render/gpu_mesh.h"
+#include "sim/render/scene_geometry.h"
+#include "sim/render/sensor_noise.h"
+#include "sim/render/shader_program.h"
+#include "sim/render/tessellate.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <limits>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+namespace eyehand::render {
+namespace {
+
+struct Marker {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  Eigen::Vector4d rgba = Eigen::Vector4d::Ones();
+  bool emissive = false;
+};
+
+// One object's transforms for the current frame, shared by both eyes.
+struct ObjectPose {
+  Eigen::Matrix4f world_T_model;
+  Eigen::Matrix3f normal_matrix;
+};
+
+ObjectPose make_pose(const Eigen::Affine3d& world_T_model) {
+  ObjectPose pose;
+  pose.world_T_model = world_T_model.matrix().cast<float>();
+  pose.normal_matrix = world_T_model.linear().inverse().transpose().cast<float>();
+  return pose;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderOptions options;
+  int link_count = 0;
+  std::shared_ptr<EglContext> context;
+  std::optional<ShaderProgram> program;
+  std::optional<GpuMesh> mesh;
+  std::vector<DrawItem> items;
+  MeshRange ground_range, unit_sphere_range;
+  std::map<std::string, Marker> markers;
+  std::optional<Framebuffer> framebuffer;
+  SensorNoise noise;
+  cv::Mat bgra;  // read-back scratch
+  std::vector<ObjectPose> item_poses;
+
+  Impl(const sim::RobotModel& model, const RenderOptions& opts)
+      : options(opts), link_count(static_cast<int>(model.links.size())),
+        noise(opts.noise_stddev, opts.noise_seed) {
+    options.validate();
+    context = EglContext::shared();
+    context->make_current();
+    program.emplace();
+    GpuMeshBuilder builder;
+    items = build_scene_geometry(model, builder);
+    ground_range = builder.add(tessellate_plane(options.ground_half_extent_m));
+    CpuMesh sphere = tessellate_sphere(1.0);
+    sphere.set_color(Eigen::Vector4d::Ones());
+    unit_sphere_range = builder.add(sphere);
+    mesh.emplace(builder);
+    self_test();
+  }
+
+  ~Impl() {
+    // GL objects are deleted by their handles; their context must be current.
+    context->make_current();
+    framebuffer.reset();
+    mesh.reset();
+    program.reset();
+  }
+
+  // A pipeline that silently draws nothing must not pass for a dark scene: clear a
+  // small target to a known colour and read it back once.
+  void self_test() {
+    Framebuffer fb(4, 4, 0);
+    fb.bind_for_drawing();
+    glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    cv::Mat px;
+    fb.read_bgra(0, 0, 4, 4, px);
+    const cv::Vec4b p = px.at<cv::Vec4b>(2, 2);
+    if (std::abs(p[0] - 153) > 1 || std::abs(p[1] - 102) > 1 || std::abs(p[2] - 51) > 1) {
+      throw std::runtime_error("OpenGL (" + context->gl_renderer() +
+                               ") read back a wrong colour from a cleared framebuffer");
+    }
+  }
+
+  void check_inputs(const PinholeCamera& camera, const std::vector<Eigen::Isometry3d>& links) const {
+    camera.validate();
+    if (static_cast<int>(links.size()) != link_count) {
+      throw std::invalid_argument("world_T_links has " + std::to_string(links.size()) +
+                                  " poses; the model has " + std::to_string(link_count) + " links");
+    }
+  }
+
+  void prepare_target(int width, int height) {
+    context->make_current();
+    if (!framebuffer || framebuffer->width() != width || framebuffer->height() != height) {
+      framebuffer.reset();
+      framebuffer.emplace(width, height, options.msaa_samples);
+    }
+    framebuffer->bind_for_drawing();
+    glClearColor(static_cast<float>(options.background_rgb.x()),
+                 static_cast<float>(options.background_rgb.y()),
+                 static_cast<float>(options.background_rgb.z()), 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
+    // gl_projection mirrors the image vertically, so outward faces wind clockwise.
+    glFrontFace(GL_CW);
+    glCullFace(GL_BACK);
+    program->use();
+    program->set_light(-options.light_direction.normalized().cast<float>(),
+                       static_cast<float>(options.ambient), static_cast<float>(options.diffuse),
+                       static_cast<float>(options.specular));
+    program->set_ground(options.ground_rgb_a.cast<float>(), options.ground_rgb_b.cast<float>(),
+                        static_cast<float>(options.ground_tile_m));
+    mesh->bind();
+  }
+
+  void compute_item_poses(const std::vector<Eigen::Isometry3d>& links) {
+    item_poses.resize(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const DrawItem& item = items[i];
+      Eigen::Affine3d t = Eigen::Affine3d(links[item.link] * item.link_T_geometry);
+      t.scale(item.scale);
+      item_poses[i] = make_pose(t);
+    }
+  }
+
+  void draw_view(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical, int x0) {
+    glViewport(x0, 0, camera.width, camera.height);
+    const Eigen::Matrix4d view_proj = gl_projection(camera) * world_T_optical.inverse().matrix();
+    program->set_view(view_proj.cast<float>(), world_T_optical.translation().cast<float>());
+    const Eigen::Vector4f white(1, 1, 1, 1);
+    bool culling = false;
+    auto set_culling = [&culling](bool on) {
+      if (on == culling) return;
+      culling = on;
+      if (on) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+    };
+    glDisable(GL_CULL_FACE);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      set_culling(items[i].closed);
+      program->set_object(item_poses[i].world_T_model, item_poses[i].normal_matrix, white,
+                          items[i].mode);
+      GpuMesh::draw(items[i].range);
+    }
+    set_culling(true);
+    for (const auto& [name, m] : markers) {
+      Eigen::Affine3d t = Eigen::Translation3d(m.position) * Eigen::Scaling(m.radius);
+      const ObjectPose pose = make_pose(t);
+      program->set_object(pose.world_T_model, pose.normal_matrix, m.rgba.cast<float>(),
+                          m.emissive ? ShadeMode::kEmissive : ShadeMode::kLit);
+      GpuMesh::draw(unit_sphere_range);
+    }
+    if (options.ground) {
+      set_culling(false);
+      const ObjectPose pose =
+          make_pose(Eigen::Affine3d(Eigen::Translation3d(0, 0, options.ground_height_m)));
+      program->set_object(pose.world_T_model, pose.normal_matrix, white, ShadeMode::kGround);
+      GpuMesh::draw(ground_range);
+    }
+  }
+
+  cv::Mat read_color(int x0, int width, int height) {
+    cv::Mat bgr;
+    cv::cvtColor(bgra(cv::Rect(x0, 0, width, height)), bgr, cv::COLOR_BGRA2BGR);
+    noise.apply(bgr);
+    return bgr;
+  }
+};
+
+Renderer::Renderer(const sim::RobotModel& model, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>(model, options)) {}
+
+Renderer::~Renderer() = default;
+
+cv::Mat Renderer::render_color(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical,
+                               const std::vector<Eigen::Isometry3d>& world_T_links) {
+  Impl& s = *impl_;
+  s.check_inputs(camera, world_T_links);
+  s.prepare_target(camera.width, camera.height);
+  s.compute_item_poses(world_T_links);
+  s.draw_view(camera, world_T_optical, 0);
+  s.framebuffer->read_bgra(0, 0, camera.width, camera.height, s.bgra);
+  return s.read_color(0, camera.width, camera.height);
+}
+
+cv::Mat Renderer::render_depth(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical,
+                               const std::vector<Eigen::Isometry3d>& world_T_links) {
+  Impl& s = *impl_;
+  s.check_inputs(camera, world_T_links);
+  s.prepare_target(camera.width, camera.height);
+  s.compute_item_poses(world_T_links);
+  s.draw_view(camera, world_T_optical, 0);
+  cv::Mat depth;
+  s.framebuffer->read_depth(0, 0, camera.width, camera.height, depth);
+  for (int r = 0; r < depth.rows; ++r) {
+    float* row = depth.ptr<float>(r);
+    for (int c = 0; c < depth.cols; ++c) {
+      row[c] = static_cast<float>(linearize_depth(camera, row[c]));
+    }
+  }
+  return depth;
+}
+
+StereoImages Renderer::render_stereo(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_left,
+                                     const Eigen::Isometry3d& world_T_right,
+                                     const std::vector<Eigen::Isometry3d>& world_T_links) {
+  Impl& s = *impl_;
+  s.check_inputs(camera, world_T_links);
+  // Both eyes side by side in one framebuffer: one clear, one read-back.
+  s.prepare_target(2 * camera.width, camera.height);
+  s.compute_item_poses(world_T_links);
+  s.draw_view(camera, world_T_left, 0);
+  s.draw_view(camera, world_T_right, camera.width);
+  s.framebuffer->read_bgra(0, 0, 2 * camera.width, camera.height, s.bgra);
+  StereoImages out;
+  out.left = s.read_color(0, camera.width, camera.height);
+  out.right = s.read_color(camera.width, camera.width, camera.height);
+  return out;
+}
+
+void Renderer::set_marker(const std::string& name, const Eigen::Vector3d& position_world,
+                          double radius_m, const Eigen::Vector4d& rgba, bool emissive) {
+  if (!(radius_m > 0 && std::isfinite(radius_m))) {
+    throw std::invalid_argument("marker '" + name + "': radius_m = " + std::to_string(radius_m) +
+                                " must be positive");
+  }
+  if (!position_world.allFinite()) {
+    throw std::invalid_argument("marker '" + name + "': position_world must be finite");
+  }
+  if (!((rgba.array() >= 0).all() && (rgba.array() <= 1).all())) {
+    throw std::invalid_argument("marker '" + name + "': rgba channels must be in [0, 1]");
+  }
+  impl_->markers[name] = Marker{position_world, radius_m, rgba, emissive};
+}
+
+void Renderer::remove_marker(const std::string& name) { impl_->markers.erase(name); }
+
+const RenderOptions& Renderer::options() const { return impl_->options; }
+const EglContext& Renderer::context() const { return *impl_->context; }
+int Renderer::link_count() const { return impl_->link_count; }
+
+}  // namespace eyehand::render

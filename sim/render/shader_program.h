@@ -1,0 +1,35 @@
+// The renderer's one shader program: world-space Lambert + Blinn-Phong from one
+// directional light plus ambient; unlit emissive colour; a procedural checker ground.
+#pragma once
+
+#include "sim/render/gl_handle.h"
+
+#include <Eigen/Core>
+
+namespace eyehand::render {
+
+enum class ShadeMode : int { kLit = 0, kEmissive = 1, kGround = 2 };
+
+class ShaderProgram {
+ public:
+  // Compiles and links; throws std::runtime_error with the GLSL log on failure.
+  // Requires a current OpenGL 3.3 core context.
+  ShaderProgram();
+
+  void use() const { glUseProgram(program_.get()); }
+  void set_view(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& eye_world) const;
+  void set_light(const Eigen::Vector3f& to_light_world, float ambient, float diffuse,
+                 float specular) const;
+  void set_ground(const Eigen::Vector3f& color_a, const Eigen::Vector3f& color_b,
+                  float tile_m) const;
+  void set_object(const Eigen::Matrix4f& world_T_model, const Eigen::Matrix3f& normal_matrix,
+                  const Eigen::Vector4f& tint, ShadeMode mode) const;
+
+ private:
+  GlProgram program_;
+  GLint u_view_proj_, u_eye_, u_model_, u_normal_, u_tint_, u_mode_;
+  GLint u_light_dir_, u_ambient_, u_diffuse_, u_specular_;
+  GLint u_ground_a_, u_ground_b_, u_tile_;
+};
+
+}  // namespace eyehand::render

@@ -1,0 +1,16 @@
+# Tests and benchmark of eyehand::render (real headless EGL rendering through Mesa).
+if(NOT TARGET eyehand_render)
+  return()
+endif()
+
+eyehand_add_test(render_camera_test SOURCES camera_test.cc LIBS eyehand::render LABELS render)
+eyehand_add_test(render_renderer_test SOURCES renderer_test.cc LIBS eyehand::render LABELS render)
+eyehand_add_test(render_led_centroid_test SOURCES led_centroid_test.cc LIBS eyehand::render LABELS render)
+
+# The determinism test runs render_hash twice to compare images across processes.
+add_executable(render_hash render_hash.cc)
+target_link_libraries(render_hash PRIVATE eyehand::render eyehand::warnings)
+set_target_properties(render_hash PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+eyehand_add_test(render_determinism_test SOURCES determinism_test.cc LIBS eyehand::render LABELS render)
+target_compile_definitions(render_determinism_test PRIVATE RENDER_HASH_EXE="$<TARGET_FILE:render_hash>")
+add_dependencies(render_determinism_test render_hash)

@@ -1,0 +1,124 @@
+// PinholeCamera validation and projection; the GL projection matrix checked against
+// project() as pure maths (the rendered agreement is in led_centroid_test.cc).
+#include "sim/render/camera.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+namespace eyehand::render {
+namespace {
+
+PinholeCamera good_camera() {
+  PinholeCamera c;
+  c.fx = 690.0;
+  c.fy = 684.0;
+  c.cx = 317.3;
+  c.cy = 242.8;
+  return c;
+}
+
+void expect_rejected(const PinholeCamera& c, const std::string& field) {
+  try {
+    c.validate();
+    FAIL() << "expected " << field << " to be rejected";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("PinholeCamera." + field), std::string::npos) << e.what();
+  }
+}
+
+TEST(PinholeCamera, AcceptsAValidCamera) { EXPECT_NO_THROW(good_camera().validate()); }
+
+TEST(PinholeCamera, RejectsEachInvalidFieldByName) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  auto c = good_camera(); c.width = 0; expect_rejected(c, "width");
+  c = good_camera(); c.height = -480; expect_rejected(c, "height");
+  c = good_camera(); c.fx = 0; expect_rejected(c, "fx");
+  c = good_camera(); c.fx = inf; expect_rejected(c, "fx");
+  c = good_camera(); c.fy = nan; expect_rejected(c, "fy");
+  c = good_camera(); c.fy = -5; expect_rejected(c, "fy");
+  c = good_camera(); c.cx = 700; expect_rejected(c, "cx");
+  c = good_camera(); c.cx = -1; expect_rejected(c, "cx");
+  c = good_camera(); c.cy = 480; expect_rejected(c, "cy");
+  c = good_camera(); c.near_m = 0; expect_rejected(c, "near_m");
+  c = good_camera(); c.far_m = 0.01; expect_rejected(c, "far_m");
+  c = good_camera(); c.far_m = inf; expect_rejected(c, "far_m");
+}
+
+TEST(PinholeCamera, MessageCarriesTheValue) {
+  auto c = good_camera();
+  c.fy = -12.5;
+  try {
+    c.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("-12.5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PinholeCamera, FromHfovPutsThePrincipalPointAtTheImageCentre) {
+  const auto c = PinholeCamera::from_hfov(640, 480, 50.0 * M_PI / 180.0);
+  EXPECT_DOUBLE_EQ(c.cx, 319.5);
+  EXPECT_DOUBLE_EQ(c.cy, 239.5);
+  EXPECT_NEAR(c.fx, 320.0 / std::tan(25.0 * M_PI / 180.0), 1e-9);
+  EXPECT_THROW(PinholeCamera::from_hfov(640, 480, 0.0), std::invalid_argument);
+}
+
+TEST(Project, FollowsTheOpticalConvention) {
+  const auto c = good_camera();
+  Eigen::Isometry3d world_T_optical = Eigen::Isometry3d::Identity();
+  world_T_optical.translation() = Eigen::Vector3d(1, 2, 3);
+  // On the optical axis: the principal point.
+  auto p = project(c, world_T_optical, Eigen::Vector3d(1, 2, 5));
+  ASSERT_TRUE(p);
+  EXPECT_DOUBLE_EQ(p->x(), c.cx);
+  EXPECT_DOUBLE_EQ(p->y(), c.cy);
+  // x right, y down.
+  p = project(c, world_T_optical, Eigen::Vector3d(1.1, 2.2, 5));
+  ASSERT_TRUE(p);
+  EXPECT_DOUBLE_EQ(p->x(), c.fx * 0.1 / 2 + c.cx);
+  EXPECT_DOUBLE_EQ(p->y(), c.fy * 0.2 / 2 + c.cy);
+  // Behind the camera.
+  EXPECT_FALSE(project(c, world_T_optical, Eigen::Vector3d(1, 2, 2)));
+}
+
+// The GL matrix sends a point at pixel (u, v) to window coordinates (u + 0.5, v + 0.5)
+// and maps near/far to depth -1/+1.
+TEST(GlProjection, AgreesWithProjectUnderThePixelConvention) {
+  const auto c = good_camera();
+  const Eigen::Matrix4d p = gl_projection(c);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> xy(-0.5, 0.5), depth(0.1, 5.0);
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d pt(xy(rng), xy(rng), depth(rng));
+    const auto uv = project(c, Eigen::Isometry3d::Identity(), pt);
+    ASSERT_TRUE(uv);
+    const Eigen::Vector4d clip = p * pt.homogeneous();
+    const double wx = (clip.x() / clip.w() + 1.0) * 0.5 * c.width;
+    const double wy = (clip.y() / clip.w() + 1.0) * 0.5 * c.height;
+    EXPECT_NEAR(wx, uv->x() + 0.5, 1e-9);
+    EXPECT_NEAR(wy, uv->y() + 0.5, 1e-9);
+  }
+  const Eigen::Vector4d near_clip = p * Eigen::Vector4d(0, 0, c.near_m, 1);
+  const Eigen::Vector4d far_clip = p * Eigen::Vector4d(0, 0, c.far_m, 1);
+  EXPECT_NEAR(near_clip.z() / near_clip.w(), -1.0, 1e-12);
+  EXPECT_NEAR(far_clip.z() / far_clip.w(), 1.0, 1e-12);
+}
+
+TEST(LinearizeDepth, InvertsTheProjection) {
+  const auto c = good_camera();
+  const Eigen::Matrix4d p = gl_projection(c);
+  for (double z : {0.05, 0.3, 1.0, 2.5, 9.9}) {
+    const Eigen::Vector4d clip = p * Eigen::Vector4d(0, 0, z, 1);
+    const double d = 0.5 * (clip.z() / clip.w() + 1.0);
+    EXPECT_NEAR(linearize_depth(c, d), z, 1e-9 * z);
+  }
+  EXPECT_TRUE(std::isinf(linearize_depth(c, 1.0)));
+}
+
+}  // namespace
+}  // namespace eyehand::render

@@ -1,0 +1,284 @@
+// Renderer behaviour with hand-built models: plausible images, depth against analytic
+// planes, stereo against single renders, inputs rejected with clear messages, noise.
+#include "sim/render/renderer.h"
+
+#include "sim/render/egl_context.h"
+#include "sim/render/render_info.h"
+#include "tests/sim/render/test_scenes.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include <cmath>
+#include <string>
+
+namespace eyehand::render {
+namespace {
+
+using testing::look_at;
+
+PinholeCamera eye_camera() { return PinholeCamera::from_hfov(640, 480, 50.0 * M_PI / 180.0); }
+
+std::vector<Eigen::Isometry3d> table_links() {
+  Eigen::Isometry3d led = Eigen::Isometry3d::Identity();
+  led.translation() = Eigen::Vector3d(0.1, 0.0, 0.85);
+  return {Eigen::Isometry3d::Identity(), led};
+}
+
+TEST(RenderOptions, DefaultsAreValid) { EXPECT_NO_THROW(RenderOptions{}.validate()); }
+
+TEST(RenderOptions, RejectsBadFieldsByName) {
+  auto expect_field = [](const RenderOptions& o, const std::string& field) {
+    try {
+      o.validate();
+      FAIL() << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("RenderOptions." + field), std::string::npos) << e.what();
+    }
+  };
+  RenderOptions o;
+  o.background_rgb.x() = 1.5;
+  expect_field(o, "background_rgb");
+  o = {};
+  o.light_direction.setZero();
+  expect_field(o, "light_direction");
+  o = {};
+  o.noise_stddev = -1;
+  expect_field(o, "noise_stddev");
+  o = {};
+  o.msaa_samples = 3;
+  expect_field(o, "msaa_samples");
+  o = {};
+  o.ground_tile_m = 0;
+  expect_field(o, "ground_tile_m");
+}
+
+TEST(Renderer, ReportsTheHeadlessContext) {
+  const auto info = render_info();
+  EXPECT_FALSE(info.at("gl_renderer").get<std::string>().empty());
+  EXPECT_FALSE(info.at("gl_version").get<std::string>().empty());
+  EXPECT_FALSE(info.at("egl_platform").get<std::string>().empty());
+}
+
+// Sky above, checkered ground below: not black, not flat.
+TEST(Renderer, EmptySceneIsPlausibleAndNotBlack) {
+  Renderer r(testing::model_with_links({sim::Link{}}));
+  const auto cam = eye_camera();
+  const std::vector<Eigen::Isometry3d> links{Eigen::Isometry3d::Identity()};
+  // Looking at the horizon: half sky, half ground.
+  const cv::Mat horizon = r.render_color(cam, look_at({0, 0, 1.4}, {3, 0, 0.9}), links);
+  // Looking straight down-ish at the ground only.
+  const cv::Mat ground = r.render_color(cam, look_at({0, 0, 1.4}, {0.5, 0.1, 0}), links);
+  for (const cv::Mat* img : {&horizon, &ground}) {
+    ASSERT_EQ(img->type(), CV_8UC3);
+    ASSERT_EQ(img->cols, 640);
+    ASSERT_EQ(img->rows, 480);
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(*img, mean, stddev);
+    const double brightness = (mean[0] + mean[1] + mean[2]) / 3.0;
+    EXPECT_GT(brightness, 60.0);
+    EXPECT_LT(brightness, 240.0);
+    EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 15.0);
+  }
+  // The top of the horizon view is sky: the background colour, which is bluish (B > R).
+  const cv::Vec3b sky = horizon.at<cv::Vec3b>(5, 320);
+  EXPECT_GT(sky[0], sky[2]);
+  // The bottom is ground: greyish, darker than the sky.
+  const cv::Vec3b floor = horizon.at<cv::Vec3b>(470, 320);
+  EXPECT_LT(floor[0] + floor[1] + floor[2], sky[0] + sky[1] + sky[2]);
+}
+
+TEST(Renderer, DepthOfAWallFacingTheCameraIsItsDistance) {
+  const double distance = 1.2345;
+  sim::Link wall;
+  // Its front face at x = distance.
+  wall.visuals.push_back(testing::box_visual({0.05, 6, 6}, {distance + 0.025, 0, 0}, {0.5, 0.5, 0.5, 1}));
+  RenderOptions options;
+  options.ground = false;
+  Renderer r(testing::model_with_links({wall}), options);
+  const auto cam = eye_camera();
+  const cv::Mat depth = r.render_depth(cam, look_at({0, 0, 0}, {1, 0, 0}), {Eigen::Isometry3d::Identity()});
+  ASSERT_EQ(depth.type(), CV_32FC1);
+  double worst = 0;
+  for (int v = 0; v < depth.rows; ++v) {
+    for (int u = 0; u < depth.cols; ++u) worst = std::max(worst, std::abs(depth.at<float>(v, u) - distance));
+  }
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Renderer, DepthOfTheGroundMatchesRayIntersection) {
+  Renderer r(testing::model_with_links({sim::Link{}}));
+  const auto cam = eye_camera();
+  const Eigen::Isometry3d world_T_optical = look_at({0, 0, 1.3}, {1.5, 0.4, 0});
+  const cv::Mat depth = r.render_depth(cam, world_T_optical, {Eigen::Isometry3d::Identity()});
+  const Eigen::Matrix3d k_inv = cam.intrinsic_matrix().inverse();
+  int checked = 0;
+  double worst = 0;
+  for (int v = 0; v < depth.rows; v += 7) {
+    for (int u = 0; u < depth.cols; u += 7) {
+      const Eigen::Vector3d ray_opt = k_inv * Eigen::Vector3d(u, v, 1);  // z = 1
+      const Eigen::Vector3d ray_world = world_T_optical.linear() * ray_opt;
+      if (ray_world.z() > -1e-3) continue;
+      const double z_along_axis = -world_T_optical.translation().z() / ray_world.z();
+      if (z_along_axis > 4.0) continue;  // stay well inside the ground square
+      worst = std::max(worst, std::abs(depth.at<float>(v, u) - z_along_axis));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Renderer, DepthIsInfiniteWhereNothingIsDrawn) {
+  RenderOptions options;
+  options.ground = false;
+  Renderer r(testing::model_with_links({sim::Link{}}), options);
+  const cv::Mat depth = r.render_depth(eye_camera(), look_at({0, 0, 1}, {1, 0, 1}), {Eigen::Isometry3d::Identity()});
+  EXPECT_TRUE(std::isinf(depth.at<float>(240, 320)));
+}
+
+TEST(Renderer, StereoPairEqualsTwoSingleRenders) {
+  Renderer r(testing::table_scene());
+  const auto cam = eye_camera();
+  const Eigen::Isometry3d left = look_at({0.9, -0.9, 1.4}, {0.0, 0.0, 0.8});
+  const Eigen::Isometry3d right = left * Eigen::Translation3d(0.12, 0, 0);
+  const auto links = table_links();
+  const StereoImages pair = r.render_stereo(cam, left, right, links);
+  const cv::Mat l = r.render_color(cam, left, links);
+  const cv::Mat rr = r.render_color(cam, right, links);
+  // The left eye is drawn exactly as alone. The right eye sits one image width to the
+  // right in the shared framebuffer: coverage is the same (integer offset), but shading
+  // interpolation may round differently by one level here and there.
+  EXPECT_EQ(cv::norm(pair.left, l, cv::NORM_INF), 0.0);
+  EXPECT_LE(cv::norm(pair.right, rr, cv::NORM_INF), 2.0);
+  cv::Mat differs;
+  cv::compare(pair.right, rr, differs, cv::CMP_NE);
+  EXPECT_LT(cv::countNonZero(differs.reshape(1)), 0.01 * differs.total() * 3);
+  EXPECT_GT(cv::norm(pair.left, pair.right, cv::NORM_L1), 0.0);
+}
+
+TEST(Renderer, RejectsInvalidIntrinsicsWithTheFieldName) {
+  Renderer r(testing::table_scene());
+  auto cam = eye_camera();
+  cam.fx = -600;
+  try {
+    r.render_color(cam, look_at({1, 1, 1}, {0, 0, 0.8}), table_links());
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fx"), std::string::npos) << e.what();
+  }
+  cam = eye_camera();
+  cam.cy = 1000;
+  EXPECT_THROW(r.render_stereo(cam, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), table_links()),
+               std::invalid_argument);
+}
+
+TEST(Renderer, RejectsAWrongNumberOfLinkPoses) {
+  Renderer r(testing::table_scene());
+  try {
+    r.render_color(eye_camera(), Eigen::Isometry3d::Identity(), {Eigen::Isometry3d::Identity()});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("2 links"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Renderer, RejectsAMeshVisualThatWasNotLoaded) {
+  sim::Link link;
+  link.name = "elbow";
+  sim::Visual v;
+  v.geometry.kind = sim::Geometry::Kind::kMesh;
+  v.geometry.mesh_file = "elbow.stl";
+  link.visuals.push_back(v);
+  try {
+    Renderer r(testing::model_with_links({link}));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("elbow"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Renderer, MarkersAppearAndDisappear) {
+  RenderOptions options;
+  options.ground = false;
+  Renderer r(testing::model_with_links({sim::Link{}}), options);
+  const auto cam = eye_camera();
+  const Eigen::Isometry3d pose = look_at({0, 0, 0}, {1, 0, 0});
+  const std::vector<Eigen::Isometry3d> links{Eigen::Isometry3d::Identity()};
+  r.set_marker("target", {1.0, 0, 0}, 0.02, {0, 0, 1, 1}, true);
+  cv::Mat img = r.render_color(cam, pose, links);
+  EXPECT_EQ(img.at<cv::Vec3b>(240, 320), cv::Vec3b(255, 0, 0));  // BGR: pure blue
+  r.remove_marker("target");
+  img = r.render_color(cam, pose, links);
+  EXPECT_NE(img.at<cv::Vec3b>(240, 320), cv::Vec3b(255, 0, 0));
+  EXPECT_THROW(r.set_marker("bad", {1, 0, 0}, 0.0, {0, 0, 1, 1}, true), std::invalid_argument);
+  EXPECT_THROW(r.set_marker("bad", {1, 0, 0}, 0.01, {0, 0, 2, 1}, true), std::invalid_argument);
+}
+
+TEST(Renderer, ColoursComeOutInBgrOrder) {
+  RenderOptions options;
+  options.ground = false;
+  sim::Link led;
+  led.visuals.push_back(testing::sphere_visual(0.05, {1, 0, 0, 1}, "led_red"));
+  Renderer r(testing::model_with_links({led}), options);
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() = Eigen::Vector3d(1, 0, 0);
+  const cv::Mat img = r.render_color(eye_camera(), look_at({0, 0, 0}, {1, 0, 0}), {at});
+  EXPECT_EQ(img.at<cv::Vec3b>(240, 320), cv::Vec3b(0, 0, 255));
+}
+
+TEST(Renderer, TwoRenderersInOneProcessDrawTheSame) {
+  Renderer a(testing::table_scene());
+  Renderer b(testing::table_scene());
+  const auto cam = eye_camera();
+  const Eigen::Isometry3d pose = look_at({0.9, -0.9, 1.4}, {0.0, 0.0, 0.8});
+  const cv::Mat ia = a.render_color(cam, pose, table_links());
+  const cv::Mat ib = b.render_color(cam, pose, table_links());
+  EXPECT_EQ(cv::norm(ia, ib, cv::NORM_INF), 0.0);
+}
+
+TEST(Renderer, NoiseIsSeededAndHasTheRequestedSpread) {
+  RenderOptions options;
+  options.noise_stddev = 4.0;
+  options.noise_seed = 42;
+  Renderer clean(testing::table_scene());
+  Renderer noisy_a(testing::table_scene(), options);
+  Renderer noisy_b(testing::table_scene(), options);
+  options.noise_seed = 43;
+  Renderer noisy_c(testing::table_scene(), options);
+  const auto cam = eye_camera();
+  const Eigen::Isometry3d pose = look_at({0.9, -0.9, 1.4}, {0.0, 0.0, 0.8});
+  const cv::Mat base = clean.render_color(cam, pose, table_links());
+  const cv::Mat a = noisy_a.render_color(cam, pose, table_links());
+  const cv::Mat b = noisy_b.render_color(cam, pose, table_links());
+  const cv::Mat c = noisy_c.render_color(cam, pose, table_links());
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);
+  // Compare on mid-grey pixels only, where clamping at 0/255 does not bias the spread.
+  double sum = 0, sum_sq = 0;
+  long n = 0;
+  for (int v = 0; v < base.rows; ++v) {
+    for (int u = 0; u < base.cols; ++u) {
+      for (int ch = 0; ch < 3; ++ch) {
+        const int x = base.at<cv::Vec3b>(v, u)[ch];
+        if (x < 30 || x > 225) continue;
+        const double d = a.at<cv::Vec3b>(v, u)[ch] - x;
+        sum += d;
+        sum_sq += d * d;
+        ++n;
+      }
+    }
+  }
+  ASSERT_GT(n, 100000);
+  const double mean = sum / n;
+  // Rounding adds 1/12 to the variance.
+  const double stddev = std::sqrt(sum_sq / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 0.05);
+  EXPECT_NEAR(stddev, std::sqrt(16.0 + 1.0 / 12.0), 0.1);
+  // A second frame from the same renderer has new noise.
+  const cv::Mat a2 = noisy_a.render_color(cam, pose, table_links());
+  EXPECT_GT(cv::norm(a, a2, cv::NORM_L1), 0.0);
+}
+
+}  // namespace
+}  // namespace eyehand::render
