@@ -23,7 +23,8 @@ DIMENSIONS = {
     "table_top": (1.2, 0.8, 0.04),      # x, y, z; top surface at z = 0.75
     "table_height": 0.75,
     "table_leg": (0.05, 0.05, 0.71),    # legs inset 0.05 from the corners
-    "pedestal": (0.09, 0.15),           # radius, height
+    "pedestal": (0.16, 0.20, 0.70),     # column x, y, z on the table top
+    "arm_mount_height": 0.60,           # arm base axis above the table top, on the column's +x face
     "arm_base": (0.07, 0.10),           # radius, height (link z 0 .. 0.10)
     # arm links: (radius, length); each link's frame is at its proximal joint
     "arm_link_1": (0.065, 0.20),
@@ -36,7 +37,7 @@ DIMENSIONS = {
     "gripper_palm": (0.08, 0.14, 0.06),   # box x, y, z; link z 0 .. 0.06
     "finger": (0.03, 0.015, 0.08),        # box x, y (outward), z (along the hand)
     "finger_gap": 0.015,                  # inner face offset from the palm centre at q = 0
-    "head_post": (0.03, 1.30),            # radius, height (floor to the PTU base)
+    "head_post": (0.03, 1.42),            # radius, height (floor to the PTU base)
     "head_foot": (0.30, 0.30, 0.02),
     "ptu_base": (0.08, 0.08, 0.06),
     "ptu_pan": (0.07, 0.07, 0.025),       # turret block on the pan bearing
@@ -188,10 +189,14 @@ def table():
 
 
 def pedestal():
+    """A column standing on the table; the arm base is bolted to a round plate on its
+    +x face, so that the arm's base axis is horizontal, like a shoulder."""
     m = Mesh()
-    r, h = DIMENSIONS["pedestal"]
-    add_cylinder(m.part("pedestal_grey"), r, 0.0, h)
-    add_cylinder(m.part("metal_dark"), r + 0.02, 0.0, 0.015)  # mounting flange
+    px, py, pz = DIMENSIONS["pedestal"]
+    h = DIMENSIONS["arm_mount_height"]
+    add_rounded_box(m.part("pedestal_grey"), (0.0, 0.0, pz / 2), (px, py, pz), 0.015)
+    add_box(m.part("metal_dark"), (0.0, 0.0, 0.01), (px + 0.08, py + 0.08, 0.02))  # foot plate
+    add_cylinder(m.part("metal_dark"), 0.085, px / 2, px / 2 + 0.012, axis="x", offset=(0.0, 0.0, h))
     return m
 
 

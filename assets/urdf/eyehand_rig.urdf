@@ -54,9 +54,9 @@
   </joint>
   <link name="pedestal">
     <inertial>
-      <origin xyz="0 0 0.075" rpy="0 0 0"/>
-      <mass value="8"/>
-      <inertia ixx="0.0312" ixy="0" ixz="0" iyy="0.0312" iyz="0" izz="0.0324"/>
+      <origin xyz="0 0 0.35" rpy="0 0 0"/>
+      <mass value="12"/>
+      <inertia ixx="0.53" ixy="0" ixz="0" iyy="0.5156" iyz="0" izz="0.0656"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -64,8 +64,8 @@
       <material name="pedestal_grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.075" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.09" length="0.15"/></geometry>
+      <origin xyz="0 0 0.35" rpy="0 0 0"/>
+      <geometry><box size="0.16 0.2 0.7"/></geometry>
     </collision>
   </link>
   <joint name="pedestal_joint" type="fixed">
@@ -92,7 +92,7 @@
   <joint name="arm_base_joint" type="fixed">
     <parent link="pedestal"/>
     <child link="arm_base_link"/>
-    <origin xyz="0 0 0.15" rpy="0 0 0"/>
+    <origin xyz="0.092 0 0.6" rpy="0 1.5708 0"/>
   </joint>
   <link name="arm_link_1">
     <inertial>
@@ -346,13 +346,13 @@
   <joint name="hand_led_joint" type="fixed">
     <parent link="gripper_palm"/>
     <child link="hand_led"/>
-    <origin xyz="0 0 0.126" rpy="0 0 0"/>
+    <origin xyz="0 0 0.14" rpy="0 0 0"/>
   </joint>
   <link name="head_post">
     <inertial>
-      <origin xyz="0 0 0.65" rpy="0 0 0"/>
+      <origin xyz="0 0 0.71" rpy="0 0 0"/>
       <mass value="6"/>
-      <inertia ixx="0.84875" ixy="0" ixz="0" iyy="0.84875" iyz="0" izz="0.0075"/>
+      <inertia ixx="1.01195" ixy="0" ixz="0" iyy="1.01195" iyz="0" izz="0.0075"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -364,14 +364,14 @@
       <geometry><box size="0.3 0.3 0.02"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.65" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.03" length="1.3"/></geometry>
+      <origin xyz="0 0 0.71" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.03" length="1.42"/></geometry>
     </collision>
   </link>
   <joint name="head_post_joint" type="fixed">
     <parent link="world"/>
     <child link="head_post"/>
-    <origin xyz="0.75 -0.75 0" rpy="0 0 2.35619"/>
+    <origin xyz="1 1 0" rpy="0 0 -2.26893"/>
   </joint>
   <link name="ptu_base_link">
     <inertial>
@@ -392,7 +392,7 @@
   <joint name="ptu_base_joint" type="fixed">
     <parent link="head_post"/>
     <child link="ptu_base_link"/>
-    <origin xyz="0 0 1.3" rpy="0 0 0"/>
+    <origin xyz="0 0 1.42" rpy="0 0 0"/>
   </joint>
   <link name="head_pan_link">
     <inertial>
