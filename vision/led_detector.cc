@@ -35,21 +35,29 @@ struct Region {
 // Blurs image(roi) (reading real neighbours outside the window, so the result equals the
 // full-frame blur there), thresholds it with `rule` and returns the chosen region: the one
 // nearest `prefer` if given, else the largest.
+// Working images, kept per thread so that a tick allocates nothing once warmed up (fresh
+// full-frame buffers every call cost more in page faults than the filtering itself).
+struct Scratch {
+  cv::Mat blurred, mask, labels, stats, centroids;
+};
+
 std::optional<Region> find_region(const cv::Mat& image, const cv::Rect& roi, const LedColorRule& rule,
                                   const LedDetectorConfig& config, const std::optional<Eigen::Vector2d>& prefer) {
+  thread_local Scratch scratch;
   // Blur a window grown by the kernel radius, clamped to the image, so that inside `roi`
   // the result is the full-frame blur's (the image border is reflected in both cases).
   const int pad = config.blur_kernel_px / 2;
   const cv::Rect padded = cv::Rect(roi.x - pad, roi.y - pad, roi.width + 2 * pad, roi.height + 2 * pad) &
                           cv::Rect(0, 0, image.cols, image.rows);
-  cv::Mat blurred;
+  cv::Mat blurred_padded;
   if (config.blur_kernel_px > 1) {
-    cv::GaussianBlur(image(padded), blurred, cv::Size(config.blur_kernel_px, config.blur_kernel_px), 0.0, 0.0,
-                     cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
+    cv::GaussianBlur(image(padded), scratch.blurred, cv::Size(config.blur_kernel_px, config.blur_kernel_px), 0.0,
+                     0.0, cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
+    blurred_padded = scratch.blurred;
   } else {
-    blurred = image(padded);
+    blurred_padded = image(padded);
   }
-  blurred = blurred(roi - padded.tl());
+  const cv::Mat blurred = blurred_padded(roi - padded.tl());
   const int dominant = rule.channel;
   const int other_a = (dominant + 1) % 3;
   const int other_b = (dominant + 2) % 3;
@@ -58,20 +66,20 @@ std::optional<Region> find_region(const cv::Mat& image, const cv::Rect& roi, con
   // Membership and weight use the chromatic excess only, which over a grey background is
   // linear in the LED's coverage of the pixel whatever the grey level: the rim then
   // weighs the same on a bright and a dark background and the centroid stays unbiased.
-  cv::Mat weights(roi.size(), CV_32F);
-  cv::Mat mask(roi.size(), CV_8U);
+  const auto weight_of = [&](const uchar* px) {
+    return static_cast<float>(px[dominant]) - static_cast<float>(std::max(px[other_a], px[other_b])) - min_excess;
+  };
+  cv::Mat& mask = scratch.mask;
+  mask.create(roi.size(), CV_8U);
   for (int r = 0; r < roi.height; ++r) {
     const uchar* px = blurred.ptr<uchar>(r);
-    float* w = weights.ptr<float>(r);
     uchar* m = mask.ptr<uchar>(r);
-    for (int c = 0; c < roi.width; ++c, px += 3) {
-      const float weight = static_cast<float>(px[dominant]) - std::max(px[other_a], px[other_b]) - min_excess;
-      w[c] = weight;
-      m[c] = weight > 0.0f ? 255 : 0;
-    }
+    for (int c = 0; c < roi.width; ++c, px += 3) m[c] = weight_of(px) > 0.0f ? 255 : 0;
   }
 
-  cv::Mat labels, stats, centroids;
+  cv::Mat& labels = scratch.labels;
+  cv::Mat& stats = scratch.stats;
+  cv::Mat& centroids = scratch.centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   // Candidates by preference: nearest to `prefer`, or largest.
   std::vector<std::pair<double, int>> candidates;
@@ -96,14 +104,15 @@ std::optional<Region> find_region(const cv::Mat& image, const cv::Rect& roi, con
     uchar peak = 0;
     for (int r = box.y; r < box.y + box.height; ++r) {
       const int* lab = labels.ptr<int>(r);
-      const float* w = weights.ptr<float>(r);
-      const uchar* px = blurred.ptr<uchar>(r);
+      const uchar* row = blurred.ptr<uchar>(r);
       for (int c = box.x; c < box.x + box.width; ++c) {
         if (lab[c] != k) continue;
-        peak = std::max(peak, px[3 * c + dominant]);
-        sum_w += w[c];
-        sum_wx += w[c] * c;
-        sum_wy += w[c] * r;
+        const uchar* px = row + 3 * c;
+        const double w = weight_of(px);
+        peak = std::max(peak, px[dominant]);
+        sum_w += w;
+        sum_wx += w * c;
+        sum_wy += w * r;
       }
     }
     if (peak < min_value) continue;  // coloured but not bright: a lit object, not an LED

@@ -8,5 +8,6 @@ endforeach()
 file(GLOB EYEHAND_VISION_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 foreach(src ${EYEHAND_VISION_BENCHES})
   get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "_bench$" "" name ${name})  # vision_bench.cc -> bench_vision
   eyehand_add_benchmark(bench_${name} SOURCES ${src} LIBS eyehand::vision)
 endforeach()
