@@ -92,13 +92,13 @@
   <joint name="arm_base_joint" type="fixed">
     <parent link="pedestal"/>
     <child link="arm_base_link"/>
-    <origin xyz="0.092 0 0.6" rpy="0 1.5708 0"/>
+    <origin xyz="0.092 0 0.6" rpy="0 1.57079633 0"/>
   </joint>
   <link name="arm_link_1">
     <inertial>
       <origin xyz="0 0 0.1" rpy="0 0 0"/>
       <mass value="3.8"/>
-      <inertia ixx="0.0166804" ixy="0" ixz="0" iyy="0.0166804" iyz="0" izz="0.0080275"/>
+      <inertia ixx="0.0166804167" ixy="0" ixz="0" iyy="0.0166804167" iyz="0" izz="0.0080275"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -115,7 +115,7 @@
     <child link="arm_link_1"/>
     <origin xyz="0 0 0.1" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.96706" upper="2.96706" effort="150" velocity="1.5"/>
+    <limit lower="-2.96705973" upper="2.96705973" effort="150" velocity="1.5"/>
     <dynamics damping="2" friction="0"/>
   </joint>
   <link name="arm_link_2">
@@ -139,14 +139,14 @@
     <child link="arm_link_2"/>
     <origin xyz="0 0 0.2" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.00713" upper="2.00713" effort="150" velocity="1.5"/>
+    <limit lower="-2.00712864" upper="2.00712864" effort="150" velocity="1.5"/>
     <dynamics damping="2" friction="0"/>
   </joint>
   <link name="arm_link_3">
     <inertial>
       <origin xyz="0 0 0.11" rpy="0 0 0"/>
       <mass value="2.6"/>
-      <inertia ixx="0.0128267" ixy="0" ixz="0" iyy="0.0128267" iyz="0" izz="0.00468"/>
+      <inertia ixx="0.0128266667" ixy="0" ixz="0" iyy="0.0128266667" iyz="0" izz="0.00468"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -163,7 +163,7 @@
     <child link="arm_link_3"/>
     <origin xyz="0 0 0.12" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.96706" upper="2.96706" effort="80" velocity="1.5"/>
+    <limit lower="-2.96705973" upper="2.96705973" effort="80" velocity="1.5"/>
     <dynamics damping="1" friction="0"/>
   </joint>
   <link name="arm_link_4">
@@ -187,14 +187,14 @@
     <child link="arm_link_4"/>
     <origin xyz="0 0 0.22" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.00713" upper="2.00713" effort="80" velocity="1.5"/>
+    <limit lower="-2.00712864" upper="2.00712864" effort="80" velocity="1.5"/>
     <dynamics damping="1" friction="0"/>
   </joint>
   <link name="arm_link_5">
     <inertial>
       <origin xyz="0 0 0.1" rpy="0 0 0"/>
       <mass value="1.6"/>
-      <inertia ixx="0.00633333" ixy="0" ixz="0" iyy="0.00633333" iyz="0" izz="0.002"/>
+      <inertia ixx="0.00633333333" ixy="0" ixz="0" iyy="0.00633333333" iyz="0" izz="0.002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -211,7 +211,7 @@
     <child link="arm_link_5"/>
     <origin xyz="0 0 0.12" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.96706" upper="2.96706" effort="40" velocity="2"/>
+    <limit lower="-2.96705973" upper="2.96705973" effort="40" velocity="2"/>
     <dynamics damping="0.5" friction="0"/>
   </joint>
   <link name="arm_link_6">
@@ -235,7 +235,7 @@
     <child link="arm_link_6"/>
     <origin xyz="0 0 0.2" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.00713" upper="2.00713" effort="40" velocity="2"/>
+    <limit lower="-2.00712864" upper="2.00712864" effort="40" velocity="2"/>
     <dynamics damping="0.5" friction="0"/>
   </joint>
   <link name="arm_link_7">
@@ -259,14 +259,14 @@
     <child link="arm_link_7"/>
     <origin xyz="0 0 0.1" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.96706" upper="2.96706" effort="20" velocity="2"/>
+    <limit lower="-2.96705973" upper="2.96705973" effort="20" velocity="2"/>
     <dynamics damping="0.3" friction="0"/>
   </joint>
   <link name="gripper_palm">
     <inertial>
       <origin xyz="0 0 0.03" rpy="0 0 0"/>
       <mass value="0.8"/>
-      <inertia ixx="0.00154667" ixy="0" ixz="0" iyy="0.000666667" iyz="0" izz="0.00173333"/>
+      <inertia ixx="0.00154666667" ixy="0" ixz="0" iyy="0.000666666667" iyz="0" izz="0.00173333333"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -326,7 +326,7 @@
   <joint name="gripper_finger_right_joint" type="prismatic">
     <parent link="gripper_palm"/>
     <child link="gripper_finger_right"/>
-    <origin xyz="0 -0.015 0.06" rpy="0 0 3.14159"/>
+    <origin xyz="0 -0.015 0.06" rpy="0 0 3.14159265"/>
     <axis xyz="0 1 0"/>
     <limit lower="0" upper="0.04" effort="40" velocity="0.1"/>
     <dynamics damping="5" friction="0"/>
@@ -371,13 +371,13 @@
   <joint name="head_post_joint" type="fixed">
     <parent link="world"/>
     <child link="head_post"/>
-    <origin xyz="1 1 0" rpy="0 0 -2.26893"/>
+    <origin xyz="1 1 0" rpy="0 0 -2.26892803"/>
   </joint>
   <link name="ptu_base_link">
     <inertial>
       <origin xyz="0 0 0.03" rpy="0 0 0"/>
       <mass value="1.3"/>
-      <inertia ixx="0.00108333" ixy="0" ixz="0" iyy="0.00108333" iyz="0" izz="0.00138667"/>
+      <inertia ixx="0.00108333333" ixy="0" ixz="0" iyy="0.00108333333" iyz="0" izz="0.00138666667"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -415,14 +415,14 @@
     <child link="head_pan_link"/>
     <origin xyz="0 0 0.06" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.96706" upper="2.96706" effort="8" velocity="2"/>
+    <limit lower="-2.96705973" upper="2.96705973" effort="8" velocity="2"/>
     <dynamics damping="0.5" friction="0"/>
   </joint>
   <link name="head_tilt_link">
     <inertial>
-      <origin xyz="-0.0375 0 0" rpy="0 0 0"/>
-      <mass value="0.8"/>
-      <inertia ixx="0.00265793" ixy="0" ixz="0" iyy="0.000591267" iyz="0" izz="0.00259587"/>
+      <origin xyz="-0.04 0 0" rpy="0 0 0"/>
+      <mass value="1"/>
+      <inertia ixx="0.00354166667" ixy="0" ixz="0" iyy="0.00106666667" iyz="0" izz="0.00354166667"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -430,8 +430,8 @@
       <material name="camera_body"/>
     </visual>
     <collision>
-      <origin xyz="-0.0375 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.047 0.157 0.036"/></geometry>
+      <origin xyz="-0.04 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.19 0.08"/></geometry>
     </collision>
   </link>
   <joint name="head_tilt_joint" type="revolute">
@@ -439,25 +439,25 @@
     <child link="head_tilt_link"/>
     <origin xyz="0 0 0.07" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-1.0472" upper="1.0472" effort="6" velocity="2"/>
+    <limit lower="-1.04719755" upper="1.04719755" effort="6" velocity="2"/>
     <dynamics damping="0.3" friction="0"/>
   </joint>
   <link name="camera_optical_frame"/>
   <joint name="camera_optical_joint" type="fixed">
     <parent link="head_tilt_link"/>
     <child link="camera_optical_frame"/>
-    <origin xyz="0 0 0" rpy="-1.5708 0 -1.5708"/>
+    <origin xyz="0 0 0" rpy="-1.57079633 0 -1.57079633"/>
   </joint>
   <link name="camera_left_optical_frame"/>
   <joint name="camera_left_optical_joint" type="fixed">
     <parent link="head_tilt_link"/>
     <child link="camera_left_optical_frame"/>
-    <origin xyz="0 0.06 0" rpy="-1.5708 0 -1.5708"/>
+    <origin xyz="0 0.06 0" rpy="-1.57079633 0 -1.57079633"/>
   </joint>
   <link name="camera_right_optical_frame"/>
   <joint name="camera_right_optical_joint" type="fixed">
     <parent link="head_tilt_link"/>
     <child link="camera_right_optical_frame"/>
-    <origin xyz="0 -0.06 0" rpy="-1.5708 0 -1.5708"/>
+    <origin xyz="0 -0.06 0" rpy="-1.57079633 0 -1.57079633"/>
   </joint>
 </robot>
