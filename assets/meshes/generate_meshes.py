@@ -37,11 +37,11 @@ DIMENSIONS = {
     "gripper_palm": (0.08, 0.14, 0.06),   # box x, y, z; link z 0 .. 0.06
     "finger": (0.03, 0.015, 0.08),        # box x, y (outward), z (along the hand)
     "finger_gap": 0.015,                  # inner face offset from the palm centre at q = 0
-    "head_post": (0.03, 1.42),            # radius, height (floor to the PTU base)
+    "head_post": (0.03, 1.37),            # radius, height (floor to the PTU base)
     "head_foot": (0.30, 0.30, 0.02),
     "ptu_base": (0.08, 0.08, 0.06),
     "ptu_pan": (0.07, 0.07, 0.025),       # turret block on the pan bearing
-    "tilt_axis_above_pan_joint": 0.07,
+    "tilt_axis_above_pan_joint": 0.12,   # high enough that the tilting camera clears the turret
     "camera_bar": (0.047, 0.157, 0.036),  # Bumblebee2-like: depth, width, height
     "camera_baseline": 0.12,
     "lens": (0.011, 0.012),               # radius, protrusion

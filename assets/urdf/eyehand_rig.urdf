@@ -350,9 +350,9 @@
   </joint>
   <link name="head_post">
     <inertial>
-      <origin xyz="0 0 0.71" rpy="0 0 0"/>
+      <origin xyz="0 0 0.685" rpy="0 0 0"/>
       <mass value="6"/>
-      <inertia ixx="1.01195" ixy="0" ixz="0" iyy="1.01195" iyz="0" izz="0.0075"/>
+      <inertia ixx="0.9422" ixy="0" ixz="0" iyy="0.9422" iyz="0" izz="0.0075"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -364,8 +364,8 @@
       <geometry><box size="0.3 0.3 0.02"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.71" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.03" length="1.42"/></geometry>
+      <origin xyz="0 0 0.685" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.03" length="1.37"/></geometry>
     </collision>
   </link>
   <joint name="head_post_joint" type="fixed">
@@ -392,13 +392,13 @@
   <joint name="ptu_base_joint" type="fixed">
     <parent link="head_post"/>
     <child link="ptu_base_link"/>
-    <origin xyz="0 0 1.42" rpy="0 0 0"/>
+    <origin xyz="0 0 1.37" rpy="0 0 0"/>
   </joint>
   <link name="head_pan_link">
     <inertial>
-      <origin xyz="-0.01 0 0.041" rpy="0 0 0"/>
+      <origin xyz="-0.01 0 0.066" rpy="0 0 0"/>
       <mass value="0.6"/>
-      <inertia ixx="0.00227665" ixy="0" ixz="0" iyy="0.0005812" iyz="0" izz="0.00218545"/>
+      <inertia ixx="0.00281165" ixy="0" ixz="0" iyy="0.0011162" iyz="0" izz="0.00218545"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -437,7 +437,7 @@
   <joint name="head_tilt_joint" type="revolute">
     <parent link="head_pan_link"/>
     <child link="head_tilt_link"/>
-    <origin xyz="0 0 0.07" rpy="0 0 0"/>
+    <origin xyz="0 0 0.12" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.04719755" upper="1.04719755" effort="6" velocity="2"/>
     <dynamics damping="0.3" friction="0"/>
