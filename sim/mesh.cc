@@ -1,0 +1,152 @@
+// Mesh files through assimp, flattened into one triangle list per file.
+//
+// Vertex coordinates are taken as the file writes them: a COLLADA file's up_axis is
+// ignored (as URDF tools do), its <unit> scale is applied.
+#include "sim/mesh.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace eyehand::sim {
+namespace fs = std::filesystem;
+
+namespace {
+
+Eigen::Matrix4f to_eigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4f out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out(r, c) = m[r][c];
+  return out;
+}
+
+struct Flattener {
+  const aiScene& scene;
+  TriangleMesh& out;
+
+  void node(const aiNode& n, const Eigen::Matrix4f& parent) {
+    const Eigen::Matrix4f world = parent * to_eigen(n.mTransformation);
+    const Eigen::Matrix3f normal_matrix = world.topLeftCorner<3, 3>().inverse().transpose();
+    for (unsigned k = 0; k < n.mNumMeshes; ++k) mesh(*scene.mMeshes[n.mMeshes[k]], world, normal_matrix);
+    for (unsigned k = 0; k < n.mNumChildren; ++k) node(*n.mChildren[k], world);
+  }
+
+  void mesh(const aiMesh& m, const Eigen::Matrix4f& world, const Eigen::Matrix3f& normal_matrix) {
+    if (!(m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) return;
+    Eigen::Vector4f diffuse(0.7f, 0.7f, 0.7f, 1.0f);
+    bool colored = false;
+    if (m.mMaterialIndex < scene.mNumMaterials) {
+      const aiMaterial& mat = *scene.mMaterials[m.mMaterialIndex];
+      aiColor4D c;
+      if (mat.GetName() != aiString(AI_DEFAULT_MATERIAL_NAME) &&
+          mat.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
+        diffuse = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+        float opacity = 1.0f;
+        if (mat.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS) diffuse[3] = c.a * opacity;
+        colored = true;
+      }
+    }
+    const bool vertex_colors = m.HasVertexColors(0);
+    out.has_file_colors = out.has_file_colors || colored || vertex_colors;
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    for (unsigned v = 0; v < m.mNumVertices; ++v) {
+      const aiVector3D& p = m.mVertices[v];
+      out.positions.push_back((world * Eigen::Vector4f(p.x, p.y, p.z, 1.0f)).head<3>());
+      // Zero normals (some STL writers leave them so) are rebuilt from the faces below.
+      Eigen::Vector3f n = Eigen::Vector3f::Zero();
+      if (m.HasNormals()) {
+        n = (normal_matrix * Eigen::Vector3f(m.mNormals[v].x, m.mNormals[v].y, m.mNormals[v].z));
+        if (n.norm() > 1e-12f) n.normalize(); else n.setZero();
+      }
+      out.normals.push_back(n);
+      if (vertex_colors) {
+        const aiColor4D& c = m.mColors[0][v];
+        out.colors.emplace_back(c.r, c.g, c.b, c.a);
+      } else {
+        out.colors.push_back(diffuse);
+      }
+    }
+    // A mirroring node transform flips the winding; keep triangles front-facing.
+    const bool mirrored = world.topLeftCorner<3, 3>().determinant() < 0;
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      const aiFace& face = m.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      out.indices.push_back(base + face.mIndices[0]);
+      out.indices.push_back(base + face.mIndices[mirrored ? 2 : 1]);
+      out.indices.push_back(base + face.mIndices[mirrored ? 1 : 2]);
+    }
+    repair_normals(base);
+  }
+
+  // Area-weighted face normals for the vertices (from `first` on) that have none.
+  void repair_normals(std::uint32_t first) {
+    std::vector<Eigen::Vector3f> sum(out.positions.size() - first, Eigen::Vector3f::Zero());
+    bool any_missing = false;
+    for (std::size_t v = first; v < out.normals.size(); ++v) any_missing |= out.normals[v].isZero();
+    if (!any_missing) return;
+    for (std::size_t t = 0; t + 2 < out.indices.size(); t += 3) {
+      const std::uint32_t a = out.indices[t], b = out.indices[t + 1], c = out.indices[t + 2];
+      if (a < first) continue;
+      const Eigen::Vector3f face = (out.positions[b] - out.positions[a]).cross(out.positions[c] - out.positions[a]);
+      for (std::uint32_t v : {a, b, c}) sum[v - first] += face;
+    }
+    for (std::size_t v = first; v < out.normals.size(); ++v) {
+      if (!out.normals[v].isZero()) continue;
+      const Eigen::Vector3f n = sum[v - first];
+      out.normals[v] = n.norm() > 0 ? n.normalized() : Eigen::Vector3f::UnitZ();
+    }
+  }
+};
+
+std::shared_ptr<const TriangleMesh> read_mesh(const fs::path& file) {
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(
+      file.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
+                         aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+    throw std::runtime_error(file.string() + ": cannot parse the mesh: " + importer.GetErrorString());
+  }
+  auto mesh = std::make_shared<TriangleMesh>();
+  Flattener{*scene, *mesh}.node(*scene->mRootNode, Eigen::Matrix4f::Identity());
+  if (mesh->indices.empty()) throw std::runtime_error(file.string() + ": the mesh holds no triangles");
+  return mesh;
+}
+
+}  // namespace
+
+std::shared_ptr<const TriangleMesh> load_mesh(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw std::runtime_error(file.string() + ": mesh file does not exist");
+  const fs::path key = fs::canonical(file, ec);
+  const auto stamp = fs::last_write_time(file, ec);
+
+  // Cache within the process: a rig loads the same mesh for visual and collision, and
+  // several models of one rig are built (kinematics, physics, renderer).
+  struct Entry {
+    fs::file_time_type stamp;
+    std::shared_ptr<const TriangleMesh> mesh;
+  };
+  static std::mutex mutex;
+  static std::map<fs::path, Entry> cache;
+  {
+    std::lock_guard lock(mutex);
+    auto it = cache.find(key);
+    if (it != cache.end() && it->second.stamp == stamp) return it->second.mesh;
+  }
+  auto mesh = read_mesh(file);
+  std::lock_guard lock(mutex);
+  cache[key] = Entry{stamp, mesh};
+  return mesh;
+}
+
+}  // namespace eyehand::sim
