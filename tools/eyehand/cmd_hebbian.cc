@@ -1,0 +1,211 @@
+// The first paper's experiments: eyehand train / evaluate / reach / reproduce.
+#include "learner/hebbian_io.h"
+#include "rig/load.h"
+#include "tools/eyehand/command.h"
+#include "tools/protocols/hebbian_experiment.h"
+#include "tools/protocols/hebbian_report.h"
+#include "tools/protocols/progress.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+namespace eyehand::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using protocols::HebbianExperimentConfig;
+constexpr double kDeg = 180.0 / M_PI;
+
+struct CommonOptions {
+  std::string rig = default_rig_path();
+  std::string out;
+  bool quick = false;
+  std::optional<std::uint64_t> seed;
+};
+
+void add_common(CLI::App& app, CommonOptions& o, const std::string& out_help) {
+  app.add_option("--rig", o.rig, "rig description (YAML), URDF or recording folder")->capture_default_str();
+  app.add_option("--out", o.out, out_help)->required();
+  app.add_flag("--quick", o.quick, "smaller runs: minutes instead of the paper's sizes");
+  app.add_option("--seed", o.seed, "replaces the rig's seed and seeds the protocols");
+}
+
+HebbianExperimentConfig experiment_config(const CommonOptions& o) {
+  HebbianExperimentConfig config = o.quick ? HebbianExperimentConfig::quick() : HebbianExperimentConfig::full();
+  if (o.seed) {
+    config.stage1.seed = *o.seed;
+    config.stage2.seed = *o.seed + 1;
+    config.reach.seed = *o.seed + 2;
+    config.network.seed = *o.seed + 3;
+    config.sweep_options.seed = *o.seed + 4;
+  }
+  return config;
+}
+
+std::unique_ptr<rig::Rig> open_active_rig(const CommonOptions& o) {
+  auto rig = o.seed ? rig::open_rig(o.rig, *o.seed) : rig::open_rig(o.rig);
+  rig->activate();
+  return rig;
+}
+
+protocols::Progress bar(std::optional<protocols::ProgressBar>& holder, const std::string& label, long total) {
+  holder.emplace(label, total);
+  return [&holder](long done, long) { holder->update(done); };
+}
+
+void print_pair(const std::string& label, const Eigen::VectorXd& v, double scale, const char* unit) {
+  std::printf("%-44s %8.3f %8.3f %s\n", label.c_str(), v[0] * scale, v[1] * scale, unit);
+}
+
+int run_train(const CommonOptions& o) {
+  const HebbianExperimentConfig config = experiment_config(o);
+  auto rig = open_active_rig(o);
+  protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  std::optional<protocols::ProgressBar> b1, b2;
+  const auto s1 = protocols::collect_stage1_training(loop, config.stage1,
+                                                     bar(b1, "stage 1: training data", config.stage1.training_samples));
+  b1->finish();
+  const auto s2 = protocols::collect_stage2(
+      loop, config.stage2, bar(b2, "stage 2: training data", long(config.stage2.origins) * config.stage2.samples_per_origin));
+  b2->finish();
+  const fs::path out(o.out);
+  for (int stage = 1; stage <= 2; ++stage) {
+    const auto& samples = stage == 1 ? s1 : s2;
+    const auto range = stage == 1 ? protocols::stage1_motor_range(config) : protocols::stage2_motor_range(config);
+    const fs::path dir = out / ("stage" + std::to_string(stage));
+    fs::create_directories(dir);
+    protocols::write_samples_csv(dir / "train_raw.csv", samples);
+    for (auto allocation : {learner::Allocation::histogram_equalised, learner::Allocation::uniform}) {
+      const auto result = protocols::train_allocation(samples, config.network, allocation, config.sweep,
+                                                      config.sweep_options, range);
+      const std::string tag = allocation == learner::Allocation::uniform ? "uniform" : "he";
+      learner::save_hebbian(*result.network, (dir / ("network_" + tag + ".ehn")).string());
+      learner::write_training_samples_csv((dir / ("training_samples_" + tag + ".csv")).string(),
+                                          result.network->shape(), samples.sensory, samples.motor);
+    }
+    std::printf("stage %d: %d training samples, networks in %s\n", stage, samples.size(), dir.c_str());
+  }
+  return 0;
+}
+
+learner::HebbianNetwork load_network(const fs::path& dir, int stage, const std::string& tag) {
+  return learner::load_hebbian((dir / ("stage" + std::to_string(stage)) / ("network_" + tag + ".ehn")).string());
+}
+
+int run_evaluate(const CommonOptions& o, const std::string& networks) {
+  const HebbianExperimentConfig config = experiment_config(o);
+  // Load first: a corrupt network file fails before any robot time is spent.
+  protocols::AllocationResult results[2][2];
+  const char* tags[] = {"he", "uniform"};
+  for (int stage = 0; stage < 2; ++stage)
+    for (int a = 0; a < 2; ++a) results[stage][a].network.emplace(load_network(networks, stage + 1, tags[a]));
+  auto rig = open_active_rig(o);
+  protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  std::optional<protocols::ProgressBar> b1, b2;
+  const auto test1 = protocols::collect_stage1_test(loop, config.stage1, bar(b1, "stage 1: test poses", config.stage1.test_poses));
+  b1->finish();
+  const auto test_protocol = protocols::stage2_test_protocol(config);
+  const auto test2 = protocols::collect_stage2(
+      loop, test_protocol, bar(b2, "stage 2: test data", long(test_protocol.origins) * test_protocol.samples_per_origin));
+  b2->finish();
+  nlohmann::json metrics;
+  for (int stage = 0; stage < 2; ++stage) {
+    for (int a = 0; a < 2; ++a) {
+      auto& r = results[stage][a];
+      protocols::evaluate_allocation(r, stage == 0 ? test1 : test2, protocols::kWrongDirectionThresholdRad);
+      const std::string key = "stage" + std::to_string(stage + 1);
+      metrics[key][tags[a]]["rmse_deg"] = {r.rmse[0] * kDeg, r.rmse[1] * kDeg};
+      print_pair(key + " " + tags[a] + " RMSE", r.rmse, kDeg, "deg");
+      if (stage == 1) {
+        metrics[key][tags[a]]["wrong_direction"] = {r.wrong_direction[0], r.wrong_direction[1]};
+        print_pair(key + " " + tags[a] + " wrong direction", r.wrong_direction, 100.0, "%");
+      }
+    }
+  }
+  protocols::write_file_atomically(fs::path(o.out) / "evaluation.json", metrics.dump(2) + "\n");
+  return 0;
+}
+
+int run_reach(const CommonOptions& o, const std::string& networks, int tests) {
+  HebbianExperimentConfig config = experiment_config(o);
+  if (tests > 0) config.reach.tests = tests;
+  const auto stage1 = load_network(networks, 1, "he");
+  const auto stage2 = load_network(networks, 2, "he");
+  auto rig = open_active_rig(o);
+  protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  std::optional<protocols::ProgressBar> b;
+  const auto trials = protocols::run_reaching(loop, stage1, stage2, config.reach, bar(b, "reaching", config.reach.tests));
+  b->finish();
+  int successes = 0;
+  Eigen::Vector2d joint_sq = Eigen::Vector2d::Zero();
+  for (const auto& t : trials) {
+    successes += t.success;
+    joint_sq += (t.final_joints - t.target_joints).cwiseAbs2();
+  }
+  const Eigen::VectorXd joint_rms = (joint_sq / std::max<std::size_t>(1, trials.size())).cwiseSqrt();
+  std::printf("reaching: %d of %zu tests within %.0f px\n", successes, trials.size(), config.reach.success_px);
+  print_pair("final joint error RMS", joint_rms, kDeg, "deg");
+  nlohmann::json metrics;
+  metrics["reach"]["tests"] = trials.size();
+  metrics["reach"]["success_rate"] = trials.empty() ? 0.0 : double(successes) / trials.size();
+  metrics["reach"]["joint_error_deg"] = {joint_rms[0] * kDeg, joint_rms[1] * kDeg};
+  protocols::write_file_atomically(fs::path(o.out) / "reach.json", metrics.dump(2) + "\n");
+  return 0;
+}
+
+int run_reproduce(const CommonOptions& o) {
+  const HebbianExperimentConfig config = experiment_config(o);
+  auto rig = open_active_rig(o);
+  const auto result = protocols::run_hebbian_experiment(*rig, config, o.out, o.rig);
+  const auto& m = result.metrics;
+  std::printf("stage 1 RMSE (deg): HE %.3f / %.3f, uniform %.3f / %.3f\n", m["stage1"]["he"]["rmse_deg"][0].get<double>(),
+              m["stage1"]["he"]["rmse_deg"][1].get<double>(), m["stage1"]["uniform"]["rmse_deg"][0].get<double>(),
+              m["stage1"]["uniform"]["rmse_deg"][1].get<double>());
+  std::printf("stage 2 RMSE (deg): HE %.3f / %.3f, uniform %.3f / %.3f\n", m["stage2"]["he"]["rmse_deg"][0].get<double>(),
+              m["stage2"]["he"]["rmse_deg"][1].get<double>(), m["stage2"]["uniform"]["rmse_deg"][0].get<double>(),
+              m["stage2"]["uniform"]["rmse_deg"][1].get<double>());
+  std::printf("reaching: %.1f %% success over %d tests; %.2fx real time\n",
+              100.0 * m["reach"]["success_rate"].get<double>(), m["reach"]["tests"].get<int>(),
+              m["timing"]["realtime_factor"].get<double>());
+  std::printf("report: %s\n", (fs::path(o.out) / "report.md").c_str());
+  return 0;
+}
+
+EYEHAND_REGISTER_COMMAND("train", "collect stage-1 and stage-2 training data on a rig and train the networks",
+                         [](CLI::App& app) -> std::function<int()> {
+                           auto o = std::make_shared<CommonOptions>();
+                           add_common(app, *o, "folder for the networks and their training samples");
+                           return [o] { return run_train(*o); };
+                         });
+
+EYEHAND_REGISTER_COMMAND("evaluate", "evaluate trained networks on fresh test data from a rig",
+                         [](CLI::App& app) -> std::function<int()> {
+                           auto o = std::make_shared<CommonOptions>();
+                           auto networks = std::make_shared<std::string>();
+                           add_common(app, *o, "folder for evaluation.json");
+                           app.add_option("--networks", *networks, "folder written by eyehand train")->required()->check(CLI::ExistingDirectory);
+                           return [o, networks] { return run_evaluate(*o, *networks); };
+                         });
+
+EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random blue targets (simulated rigs)",
+                         [](CLI::App& app) -> std::function<int()> {
+                           auto o = std::make_shared<CommonOptions>();
+                           auto networks = std::make_shared<std::string>();
+                           auto tests = std::make_shared<int>(0);
+                           add_common(app, *o, "folder for reach.json");
+                           app.add_option("--networks", *networks, "folder written by eyehand train")->required()->check(CLI::ExistingDirectory);
+                           app.add_option("--tests", *tests, "number of targets (default: 100, quick: 10)")->check(CLI::PositiveNumber);
+                           return [o, networks, tests] { return run_reach(*o, *networks, *tests); };
+                         });
+
+EYEHAND_REGISTER_COMMAND("reproduce", "run the first paper's experiments end to end and write a report",
+                         [](CLI::App& app) -> std::function<int()> {
+                           auto o = std::make_shared<CommonOptions>();
+                           add_common(app, *o, "folder for report.md, metrics.json, figures and data");
+                           return [o] { return run_reproduce(*o); };
+                         });
+
+}  // namespace
+}  // namespace eyehand::cli

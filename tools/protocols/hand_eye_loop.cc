@@ -1,0 +1,116 @@
+#include "tools/protocols/hand_eye_loop.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace eyehand::protocols {
+
+void ExperimentJoints::validate() const {
+  if (joint0.empty() || joint1.empty() || joint0 == joint1)
+    throw std::invalid_argument("experiment joints: joint0 and joint1 must be two different arm joints");
+  if (pan_joint.empty() || tilt_joint.empty() || pan_joint == tilt_joint)
+    throw std::invalid_argument("experiment joints: pan_joint and tilt_joint must differ");
+  for (double q : home)
+    if (!std::isfinite(q)) throw std::invalid_argument("experiment joints: home has a non-finite angle");
+}
+
+void HandEyeConfig::validate() const {
+  joints.validate();
+  detector.validate();
+  fixation.validate();
+}
+
+HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
+    : rig_(rig), config_(config), tracker_(config.detector), fixation_(config.fixation) {
+  config_.validate();
+  const rig::JointGroupSpec& arm = rig_.arm().spec();
+  const rig::JointGroupSpec& head = rig_.head().spec();
+  joint0_ = arm.index(config_.joints.joint0);
+  joint1_ = arm.index(config_.joints.joint1);
+  pan_ = head.index(config_.joints.pan_joint);
+  tilt_ = head.index(config_.joints.tilt_joint);
+  if (!config_.joints.home.empty() && config_.joints.home.size() != arm.size())
+    throw std::invalid_argument("experiment joints: home has " + std::to_string(config_.joints.home.size()) +
+                                " angles, the arm has " + std::to_string(arm.size()) + " joints");
+  arm_command_ = config_.joints.home.empty() ? std::vector<double>(arm.size(), 0.0) : config_.joints.home;
+  arm_lower_ = {arm.joints[joint0_].lower, arm.joints[joint1_].lower};
+  arm_upper_ = {arm.joints[joint0_].upper, arm.joints[joint1_].upper};
+
+  const rig::StereoSpec& spec = rig_.stereo().spec();
+  geometry_.f_px = spec.fx;
+  geometry_.cx = spec.cx;
+  geometry_.cy = spec.cy;
+  geometry_.baseline_m = spec.baseline;
+  geometry_.validate();
+
+  // Start from where the joints are: nothing jumps.
+  const auto& arm_now = rig_.arm().last_command();
+  const auto& head_now = rig_.head().last_command();
+  if (arm_now.size() == arm.size()) arm_target_ = {arm_now[joint0_], arm_now[joint1_]};
+  if (head_now.size() == head.size()) head_target_ = {head_now[pan_], head_now[tilt_]};
+}
+
+void HandEyeLoop::command_arm(const Eigen::Vector2d& q) { arm_target_ = q; }
+
+void HandEyeLoop::command_head(const Eigen::Vector2d& pan_tilt) { head_target_ = pan_tilt; }
+
+TickView HandEyeLoop::tick() {
+  TickView view;
+  arm_command_[joint0_] = arm_target_[0];
+  arm_command_[joint1_] = arm_target_[1];
+  std::vector<double> head_command = rig_.head().last_command();
+  head_command[pan_] = head_target_[0];
+  head_command[tilt_] = head_target_[1];
+  if (rig::Status s = rig_.arm().write(rig::JointCommand::position(arm_command_)); !s) view.status = s;
+  if (rig::Status s = rig_.head().write(rig::JointCommand::position(head_command)); !s) view.status = s;
+  if (rig::Status s = rig_.step(); !s) {
+    view.status = s;
+    return view;
+  }
+  ++ticks_;
+  rig::Status observed = rig_.observe(observation_);
+  if (!observed && view.status) view.status = observed;
+  const auto& arm_state = observation_.joint_state("arm");
+  const auto& head_state = observation_.joint_state("head");
+  view.stamp_s = observation_.frame.stamp.seconds();
+  if (arm_state.position.size() > std::max(joint0_, joint1_))
+    view.arm = {arm_state.position[joint0_], arm_state.position[joint1_]};
+  if (head_state.position.size() > std::max(pan_, tilt_))
+    view.head = {head_state.position[pan_], head_state.position[tilt_]};
+  if (!observation_.has_frame) return view;
+
+  view.red = tracker_.update(observation_.frame.left, observation_.frame.right, vision::Led::kRed);
+  view.blue = tracker_.update(observation_.frame.left, observation_.frame.right, vision::Led::kBlue);
+  if (view.red.seen_by_both())
+    view.red_point = vision::triangulate(geometry_, view.red.left.pixel, view.red.right.pixel);
+  if (view.blue.seen_by_both())
+    view.blue_point = vision::triangulate(geometry_, view.blue.left.pixel, view.blue.right.pixel);
+
+  if (follow_) {
+    const vision::StereoPoint& target = *follow_ == vision::Led::kRed ? view.red_point : view.blue_point;
+    view.fixation = fixation_.correction(target);
+    if (view.fixation.valid) {
+      const Eigen::Vector2d raw = vision::FixationController::line_of_sight_correction(target.position_m);
+      view.fixating_posture = {view.head[0] + config_.fixation.pan_sign * raw[0],
+                               view.head[1] + config_.fixation.tilt_sign * raw[1],
+                               vision::vergence_from_depth(target.position_m.norm(), geometry_.baseline_m)};
+      // From the measured posture, as the paper's PTU update: a lagging head is not
+      // pushed further by corrections it has not carried out yet.
+      head_target_ = view.head + Eigen::Vector2d(view.fixation.d_pan_rad, view.fixation.d_tilt_rad);
+    }
+  }
+  return view;
+}
+
+TickView HandEyeLoop::settle(int max_ticks, int hold) {
+  TickView view;
+  int fixated_in_a_row = 0;
+  for (int t = 0; t < max_ticks; ++t) {
+    view = tick();
+    fixated_in_a_row = view.fixation.fixated ? fixated_in_a_row + 1 : 0;
+    if (fixated_in_a_row >= hold) break;
+  }
+  return view;
+}
+
+}  // namespace eyehand::protocols

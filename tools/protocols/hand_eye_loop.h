@@ -1,0 +1,102 @@
+// One control tick of the hand-eye experiments, against the rig interface only: write the
+// arm and head commands, step, observe, find both LEDs in both eyes, triangulate them, and
+// compute the fixation correction for the LED the head follows. Every protocol (stage 1,
+// stage 2, reaching) is a sequence of these ticks, so they run unchanged on the simulator,
+// a recording or hardware.
+#pragma once
+
+#include "rig/rig.h"
+#include "vision/fixation.h"
+#include "vision/led_detector.h"
+#include "vision/stereo_geometry.h"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace eyehand::protocols {
+
+// Which arm joints the experiments move (the paper's "joint 0, shoulder" and "joint 1,
+// elbow") and where the others are held. Defaults are our rig's (assets/README.md).
+struct ExperimentJoints {
+  std::string joint0 = "arm_joint_2";
+  std::string joint1 = "arm_joint_4";
+  // Arm posture (rad) for every arm joint in the arm group's order; empty: all zero but
+  // the experiment joints. The experiment joints' entries are overwritten each tick.
+  std::vector<double> home;
+  std::string pan_joint = "head_pan_joint";
+  std::string tilt_joint = "head_tilt_joint";
+  void validate() const;
+};
+
+struct HandEyeConfig {
+  ExperimentJoints joints;
+  vision::LedDetectorConfig detector;
+  vision::FixationConfig fixation{.gain = 0.8, .max_step_rad = 0.15, .tolerance_px = 2.0,
+                                  .tick_s = 0.040, .pan_sign = +1.0, .tilt_sign = +1.0};
+  void validate() const;
+};
+
+// What one tick measured. Angles in rad, pixels as (u, v) with (0,0) the centre of the
+// top-left pixel.
+struct TickView {
+  rig::Status status;           // the rig's step/observe status (a dropped frame, a fault)
+  double stamp_s = 0.0;         // frame time (s)
+  Eigen::Vector2d arm{0, 0};    // measured experiment joints (joint0, joint1)
+  Eigen::Vector2d head{0, 0};   // measured pan, tilt
+  vision::StereoLedObservation red, blue;  // detections (not seen is explicit)
+  vision::StereoPoint red_point, blue_point;  // triangulated (invalid when not seen by both)
+  vision::FixationCommand fixation;  // correction for the followed LED (invalid when none)
+  // The head posture that fixates the followed LED now: measured pan/tilt plus the full
+  // (gain 1, unsaturated) correction, and the vergence at the LED's range. Removes the
+  // one-tick lag of following a moving LED. Valid when `fixation.valid`.
+  Eigen::Vector3d fixating_posture{0, 0, 0};  // (pan, tilt, vergence) rad
+};
+
+class HandEyeLoop {
+ public:
+  // The rig must be active and have "arm" and "head" joint groups and a stereo camera.
+  // Throws std::invalid_argument when a configured joint is not in its group.
+  HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config);
+
+  // Arm targets for the two experiment joints (rad); the others hold `home`.
+  void command_arm(const Eigen::Vector2d& q);
+  // Head targets (pan, tilt), rad, used when no LED is followed.
+  void command_head(const Eigen::Vector2d& pan_tilt);
+  // Which LED the head keeps fixated; none holds the head still.
+  void follow(std::optional<vision::Led> led) { follow_ = led; }
+
+  // One tick: write, step, observe, detect, triangulate, fixate. A device problem is the
+  // returned view's status; the next tick carries on.
+  TickView tick();
+  // Ticks until the followed LED is fixated for `hold` consecutive ticks or `max_ticks`
+  // pass; returns the last view (check view.fixation.fixated).
+  TickView settle(int max_ticks, int hold = 3);
+
+  const Eigen::Vector2d& arm_command() const { return arm_target_; }
+  const Eigen::Vector2d& head_command() const { return head_target_; }
+  rig::Rig& rig() { return rig_; }
+  const vision::StereoCamera& stereo_geometry() const { return geometry_; }
+  long ticks() const { return ticks_; }
+  // Arm joint limits of the experiment joints (rad).
+  Eigen::Vector2d arm_lower() const { return arm_lower_; }
+  Eigen::Vector2d arm_upper() const { return arm_upper_; }
+
+ private:
+  rig::Rig& rig_;
+  HandEyeConfig config_;
+  vision::LedTracker tracker_;
+  vision::FixationController fixation_;
+  vision::StereoCamera geometry_;
+  std::size_t joint0_, joint1_, pan_, tilt_;
+  std::vector<double> arm_command_;
+  Eigen::Vector2d arm_target_{0, 0}, head_target_{0, 0};
+  Eigen::Vector2d arm_lower_, arm_upper_;
+  std::optional<vision::Led> follow_;
+  rig::Observation observation_;
+  long ticks_ = 0;
+};
+
+}  // namespace eyehand::protocols

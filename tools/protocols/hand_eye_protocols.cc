@@ -1,0 +1,221 @@
+#include "tools/protocols/hand_eye_protocols.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+namespace eyehand::protocols {
+namespace {
+
+constexpr double kArrivedRad = 0.003;  // ~0.17 deg: the arm is at its target
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+void report(const Progress& progress, long done, long total) {
+  if (progress) progress(done, total);
+}
+
+// Ticks until the arm is at `q` and (when following) the LED is fixated, for `hold`
+// consecutive ticks, or `max_ticks` pass.
+TickView settle_at(HandEyeLoop& loop, const Eigen::Vector2d& q, int max_ticks, bool need_fixation, int hold = 3) {
+  loop.command_arm(q);
+  TickView view;
+  int good = 0;
+  for (int t = 0; t < max_ticks; ++t) {
+    view = loop.tick();
+    const bool arrived = (view.arm - q).cwiseAbs().maxCoeff() < kArrivedRad;
+    const bool fixated = !need_fixation || view.fixation.fixated;
+    good = arrived && fixated ? good + 1 : 0;
+    if (good >= hold) break;
+  }
+  return view;
+}
+
+Eigen::Vector2d clamp_to(const Eigen::Vector2d& q, const Eigen::Vector2d& lower, const Eigen::Vector2d& upper) {
+  return q.cwiseMax(lower).cwiseMin(upper);
+}
+
+}  // namespace
+
+void Stage1Protocol::validate() const {
+  require(training_samples > 0, "stage1: training_samples must be positive");
+  require(test_poses > 0, "stage1: test_poses must be positive");
+  require(settle_ticks > 0 && warmup_ticks >= 0, "stage1: settle_ticks must be positive, warmup_ticks non-negative");
+  require(max_fixation_error_px > 0, "stage1: max_fixation_error_px must be positive");
+  motion.validate();
+}
+
+void Stage2Protocol::validate() const {
+  require(origins > 0, "stage2: origins must be positive");
+  require(samples_per_origin > 0, "stage2: samples_per_origin must be positive");
+  require(settle_ticks > 0, "stage2: settle_ticks must be positive");
+  require((lower.array() < upper.array()).all(), "stage2: lower must be below upper");
+  motion.validate();
+}
+
+void ReachProtocol::validate() const {
+  require(tests > 0, "reach: tests must be positive");
+  require(place_ticks > 0 && start_ticks > 0 && stage1_ticks > 0, "reach: tick budgets must be positive");
+  require(stage2_max_steps >= 0 && ticks_per_step > 0, "reach: stage-2 budgets must be positive");
+  require(success_px > 0, "reach: success_px must be positive");
+  require(margin >= 0 && ((upper - lower).array() > 2 * margin).all(), "reach: margin leaves no range");
+}
+
+Eigen::Vector3d pixel_differences(const Eigen::Vector2d& target_left, const Eigen::Vector2d& target_right,
+                                  const Eigen::Vector2d& hand_left, const Eigen::Vector2d& hand_right) {
+  const Eigen::Vector2d left = target_left - hand_left;
+  const Eigen::Vector2d right = target_right - hand_right;
+  return {0.5 * (left.y() + right.y()), left.x(), right.x()};
+}
+
+SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress) {
+  protocol.validate();
+  SampleSet samples;
+  samples.sensory_names = {"pan_rad", "tilt_rad", "vergence_rad"};
+  samples.motor_names = {"joint0_rad", "joint1_rad"};
+  samples.reserve(protocol.training_samples);
+
+  Stage1Motion motion(protocol.motion, protocol.motion.lower, protocol.seed);
+  loop.follow(vision::Led::kRed);
+  settle_at(loop, motion.current(), std::max(protocol.warmup_ticks, 1), true);
+  const long max_ticks = 3L * protocol.training_samples;
+  for (long t = 0; t < max_ticks && samples.size() < protocol.training_samples; ++t) {
+    loop.command_arm(motion.next());
+    const TickView view = loop.tick();
+    if (view.status && view.fixation.valid && view.fixation.error_px <= protocol.max_fixation_error_px)
+      samples.add(view.fixating_posture, view.arm, view.stamp_s);
+    report(progress, samples.size(), protocol.training_samples);
+  }
+  samples.shrink();
+  return samples;
+}
+
+SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress) {
+  protocol.validate();
+  SampleSet samples;
+  samples.sensory_names = {"pan_rad", "tilt_rad", "vergence_rad"};
+  samples.motor_names = {"joint0_rad", "joint1_rad"};
+  samples.reserve(protocol.test_poses);
+  std::mt19937_64 rng(protocol.seed ^ 0x5eed5eed5eedULL);
+  loop.follow(vision::Led::kRed);
+  for (int k = 0; k < protocol.test_poses; ++k) {
+    const Eigen::Vector2d q = uniform_in_box(protocol.motion.lower, protocol.motion.upper, rng);
+    const TickView view = settle_at(loop, q, protocol.settle_ticks, true);
+    if (view.status && view.fixation.valid) samples.add(view.fixating_posture, view.arm, view.stamp_s, k);
+    report(progress, k + 1, protocol.test_poses);
+  }
+  samples.shrink();
+  return samples;
+}
+
+SampleSet collect_stage2(HandEyeLoop& loop, const Stage2Protocol& protocol, const Progress& progress) {
+  protocol.validate();
+  SampleSet samples;
+  samples.sensory_names = {"dy_px", "dx_left_px", "dx_right_px"};
+  samples.motor_names = {"djoint0_rad", "djoint1_rad"};
+  samples.reserve(protocol.origins * protocol.samples_per_origin);
+  std::mt19937_64 rng(protocol.seed);
+  const long total = static_cast<long>(protocol.origins) * protocol.samples_per_origin;
+  for (int o = 0; o < protocol.origins; ++o) {
+    const Eigen::Vector2d q0 = uniform_in_box(protocol.lower, protocol.upper, rng);
+    loop.follow(vision::Led::kRed);
+    const TickView origin = settle_at(loop, q0, protocol.settle_ticks, true);
+    loop.follow(std::nullopt);  // the head stays still from here on
+    if (!origin.red.seen_by_both()) continue;
+    Stage2Motion motion(protocol.motion, origin.arm, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
+    int collected = 0;
+    for (int t = 0; t < 3 * protocol.samples_per_origin && collected < protocol.samples_per_origin; ++t) {
+      loop.command_arm(motion.next());
+      const TickView view = loop.tick();
+      if (!view.status || !view.red.seen_by_both()) continue;
+      // "target" = where the hand is now, "hand" = where it was at the origin: the joint
+      // change that took it there is what stage 2 must output for that difference.
+      samples.add(pixel_differences(view.red.left.pixel, view.red.right.pixel, origin.red.left.pixel,
+                                    origin.red.right.pixel),
+                  view.arm - origin.arm, view.stamp_s, o);
+      ++collected;
+      report(progress, samples.size(), total);
+    }
+  }
+  samples.shrink();
+  return samples;
+}
+
+std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNetwork& stage1,
+                                     const learner::HebbianNetwork& stage2, const ReachProtocol& protocol,
+                                     const Progress& progress) {
+  protocol.validate();
+  rig::TargetPlacer* placer = loop.rig().target_placer();
+  rig::GroundTruth* truth = loop.rig().ground_truth();
+  if (!placer || !truth)
+    throw std::runtime_error("reaching needs a rig that can place the target and knows where the hand is "
+                             "(a simulated rig); this rig has no target placer or ground truth");
+  const Eigen::Vector2d lower = protocol.lower.array() + protocol.margin;
+  const Eigen::Vector2d upper = protocol.upper.array() - protocol.margin;
+  const Eigen::Vector2d joint_lower = loop.arm_lower(), joint_upper = loop.arm_upper();
+  std::mt19937_64 rng(protocol.seed);
+  std::vector<ReachTrial> trials;
+  for (int k = 0; k < protocol.tests; ++k) {
+    ReachTrial trial;
+    // Put the target where the hand LED is at a known joint pair.
+    (void)placer->hide();
+    loop.follow(vision::Led::kRed);
+    const Eigen::Vector2d wanted = uniform_in_box(lower, upper, rng);
+    const TickView placed = settle_at(loop, wanted, protocol.place_ticks, false);
+    Eigen::Vector3d led_world;
+    if (!truth->link_position("hand_led", led_world) || !placer->place(led_world)) {
+      trials.push_back(trial);
+      continue;
+    }
+    trial.target_joints = placed.arm;
+
+    // Start from both joints at their minimum bounds; the head finds and fixates the target.
+    loop.follow(vision::Led::kBlue);
+    const TickView fixated = settle_at(loop, protocol.lower, protocol.start_ticks, true);
+    trial.target_fixated = fixated.fixation.fixated;
+    if (!fixated.fixation.valid || !fixated.blue.seen_by_both()) {
+      trials.push_back(trial);
+      report(progress, k + 1, protocol.tests);
+      continue;
+    }
+    // Stage 1: head posture -> joints. Then the head stays still.
+    trial.stage1_joints = clamp_to(stage1.predict(fixated.fixating_posture), joint_lower, joint_upper);
+    loop.follow(std::nullopt);
+    const Eigen::Vector2d target_left = fixated.blue.left.pixel, target_right = fixated.blue.right.pixel;
+    TickView view = settle_at(loop, trial.stage1_joints, protocol.stage1_ticks, false);
+
+    // Stage 2: pixel differences -> joint changes, until they stop shrinking; the best
+    // posture seen is kept.
+    Eigen::Vector2d command = trial.stage1_joints, best_command = command;
+    double best_norm = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d best_pixels = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    for (int step = 0; step <= protocol.stage2_max_steps; ++step) {
+      if (!view.red.seen_by_both()) break;
+      trial.hand_seen = true;
+      const Eigen::Vector3d d = pixel_differences(target_left, target_right, view.red.left.pixel, view.red.right.pixel);
+      trial.pixel_history.push_back(d);
+      if (d.norm() >= best_norm) break;
+      best_norm = d.norm();
+      best_pixels = d;
+      best_command = command;
+      if (step == protocol.stage2_max_steps) break;
+      command = clamp_to(command + stage2.predict(d), joint_lower, joint_upper);
+      trial.stage2_steps = step + 1;
+      view = settle_at(loop, command, protocol.ticks_per_step, false, 1);
+    }
+    if (command != best_command) view = settle_at(loop, best_command, protocol.ticks_per_step, false, 1);
+    trial.final_joints = view.arm;
+    trial.final_pixels = best_pixels;
+    trial.success = trial.hand_seen && best_pixels.allFinite() &&
+                    best_pixels.cwiseAbs().maxCoeff() <= protocol.success_px;
+    trials.push_back(trial);
+    report(progress, k + 1, protocol.tests);
+  }
+  (void)placer->hide();
+  return trials;
+}
+
+}  // namespace eyehand::protocols

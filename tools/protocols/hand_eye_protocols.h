@@ -1,0 +1,91 @@
+// The first paper's procedures (section V, SPEC section 4) as sample collections on a
+// HandEyeLoop, and the merged closed-loop reaching. Training the networks on the samples
+// is the learner's job (learner/hebbian_network.h).
+#pragma once
+
+#include "learner/hebbian_network.h"
+#include "tools/protocols/hand_eye_loop.h"
+#include "tools/protocols/hebbian_samples.h"
+#include "tools/protocols/trajectories.h"
+
+#include <cstdint>
+#include <functional>
+
+namespace eyehand::protocols {
+
+// Called with (done, total) as a protocol advances; may be empty.
+using Progress = std::function<void(long done, long total)>;
+
+struct Stage1Protocol {
+  int training_samples = 7000;  // one weight update per sample (paper: about 7,000)
+  int test_poses = 200;         // static poses for the evaluation
+  int settle_ticks = 100;       // per test pose: ticks allowed to reach it and fixate
+  int warmup_ticks = 75;        // fixating the hand before training starts
+  double max_fixation_error_px = 25.0;  // training samples further off are skipped
+  Stage1MotionConfig motion;
+  std::uint64_t seed = 1;
+  void validate() const;
+};
+
+// Stage-1 training: the hand LED followed by the head while the arm runs the stage-1
+// motion; sensory = fixating posture (pan, tilt, vergence), motor = joints (rad).
+SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {});
+// Stage-1 evaluation: random static poses in the motion's range, each fixated.
+SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {});
+
+struct Stage2Protocol {
+  int origins = 45;             // paper: 45 origins
+  int samples_per_origin = 100; // paper: 100 updates per origin
+  int settle_ticks = 100;       // reaching an origin and fixating the hand there
+  Stage2MotionConfig motion;
+  Eigen::Vector2d lower{-40.0 * M_PI / 180.0, 45.0 * M_PI / 180.0};  // origin range (rad)
+  Eigen::Vector2d upper{30.0 * M_PI / 180.0, 95.0 * M_PI / 180.0};
+  std::uint64_t seed = 2;
+  void validate() const;
+};
+
+// Stage-2 samples: at each random origin the head fixates the hand and then stays still;
+// the arm wanders within +-6 deg. Sensory = (dy, dx_left, dx_right) px of the hand from
+// its origin image position (dy: mean of both eyes), motor = joint change from the origin
+// (rad). `group` holds the origin index.
+SampleSet collect_stage2(HandEyeLoop& loop, const Stage2Protocol& protocol, const Progress& progress = {});
+
+struct ReachProtocol {
+  int tests = 100;
+  int place_ticks = 60;          // driving the hand to the target pose to place the target
+  int start_ticks = 75;          // back to the start pose while the head finds the target
+  int stage1_ticks = 60;         // moving to stage 1's posture until the hand is seen
+  int stage2_max_steps = 25;     // stage-2 corrections at most
+  int ticks_per_step = 8;        // ticks the arm gets to carry out one correction
+  double success_px = 10.0;      // all final pixel differences within this
+  Eigen::Vector2d lower{-40.0 * M_PI / 180.0, 45.0 * M_PI / 180.0};  // target joint range (rad)
+  Eigen::Vector2d upper{30.0 * M_PI / 180.0, 95.0 * M_PI / 180.0};
+  double margin = 3.0 * M_PI / 180.0;  // targets drawn this far inside the range
+  std::uint64_t seed = 3;
+  void validate() const;
+};
+
+struct ReachTrial {
+  Eigen::Vector2d target_joints{0, 0};   // where the target was placed (rad), the truth
+  Eigen::Vector2d stage1_joints{0, 0};   // stage 1's answer (rad)
+  Eigen::Vector2d final_joints{0, 0};    // measured at the end (rad)
+  Eigen::Vector3d final_pixels{0, 0, 0}; // target - hand (dy, dx_left, dx_right) px at the end
+  std::vector<Eigen::Vector3d> pixel_history;  // per stage-2 step
+  bool target_fixated = false;
+  bool hand_seen = false;
+  bool success = false;
+  int stage2_steps = 0;
+};
+
+// Merged closed loop (needs a rig with a TargetPlacer and GroundTruth, i.e. simulation):
+// the target is put where the hand LED is at a random joint pair; each test starts with
+// both joints at their lower bounds.
+std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNetwork& stage1,
+                                     const learner::HebbianNetwork& stage2, const ReachProtocol& protocol,
+                                     const Progress& progress = {});
+
+// Target-minus-hand pixel differences (dy, dx_left, dx_right) from the two eyes' positions.
+Eigen::Vector3d pixel_differences(const Eigen::Vector2d& target_left, const Eigen::Vector2d& target_right,
+                                  const Eigen::Vector2d& hand_left, const Eigen::Vector2d& hand_right);
+
+}  // namespace eyehand::protocols

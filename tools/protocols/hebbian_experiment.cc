@@ -1,0 +1,217 @@
+#include "tools/protocols/hebbian_experiment.h"
+
+#include "tools/protocols/hebbian_report.h"
+#include "tools/protocols/metrics.h"
+#include "tools/protocols/progress.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace eyehand::protocols {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+Progress bar_for(ProgressBar* bar) {
+  if (!bar) return {};
+  return [bar](long done, long) { bar->update(done); };
+}
+
+// Runs `collect` under a progress bar labelled `label` when progress is on.
+template <typename F>
+SampleSet with_progress(bool on, const std::string& label, long total, F&& collect) {
+  std::optional<ProgressBar> bar;
+  if (on) bar.emplace(label, total);
+  SampleSet samples = collect(bar_for(bar ? &*bar : nullptr));
+  if (bar) bar->finish();
+  return samples;
+}
+
+long peak_rss_kb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;  // kB on Linux
+}
+
+std::vector<double> in_degrees(const Eigen::VectorXd& v) {
+  std::vector<double> out(v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) out[i] = v[i] * kDeg;
+  return out;
+}
+
+std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperimentConfig& config) {
+  nlohmann::json m;
+  m["stage1"]["he"]["rmse_deg"] = in_degrees(r.stage1.he.rmse);
+  m["stage1"]["uniform"]["rmse_deg"] = in_degrees(r.stage1.uniform.rmse);
+  m["stage1"]["train_samples"] = r.stage1.train.size();
+  m["stage1"]["test_samples"] = r.stage1.test.size();
+  m["stage2"]["he"]["rmse_deg"] = in_degrees(r.stage2.he.rmse);
+  m["stage2"]["he"]["wrong_direction"] = as_vector(r.stage2.he.wrong_direction);
+  m["stage2"]["uniform"]["rmse_deg"] = in_degrees(r.stage2.uniform.rmse);
+  m["stage2"]["uniform"]["wrong_direction"] = as_vector(r.stage2.uniform.wrong_direction);
+  m["stage2"]["train_samples"] = r.stage2.train.size();
+  m["stage2"]["test_samples"] = r.stage2.test.size();
+  for (const auto* stage : {&r.stage1, &r.stage2}) {
+    const char* key = stage == &r.stage1 ? "stage1" : "stage2";
+    for (const auto* alloc : {&stage->he, &stage->uniform}) {
+      const learner::HebbianConfig& c = alloc->network->shape().config;
+      m[key][alloc == &stage->he ? "he" : "uniform"]["params"] = {
+          {"sigma", c.sigma}, {"eta", c.eta}, {"training_weight", c.training_weight}, {"neurons_per_dim", c.neurons_per_dim}};
+    }
+  }
+  const int tests = static_cast<int>(r.reach.size());
+  int successes = 0;
+  Eigen::Vector3d pixel_sq = Eigen::Vector3d::Zero();
+  Eigen::Vector2d joint_sq = Eigen::Vector2d::Zero();
+  int measured = 0;
+  for (const ReachTrial& t : r.reach) {
+    successes += t.success ? 1 : 0;
+    const Eigen::Vector2d joint_error = t.final_joints - t.target_joints;
+    joint_sq += joint_error.cwiseAbs2();
+    if (t.final_pixels.allFinite()) {
+      pixel_sq += t.final_pixels.cwiseAbs2();
+      ++measured;
+    }
+  }
+  m["reach"]["tests"] = tests;
+  m["reach"]["success_rate"] = tests ? static_cast<double>(successes) / tests : 0.0;
+  m["reach"]["hand_seen_tests"] = measured;
+  if (measured > 0) {
+    const Eigen::Vector3d rms = (pixel_sq / measured).cwiseSqrt();
+    m["reach"]["final_pixel_error_px"] = {{"dy", rms[0]}, {"dx_left", rms[1]}, {"dx_right", rms[2]}};
+  }
+  if (tests > 0) m["reach"]["joint_error_deg"] = in_degrees((joint_sq / tests).cwiseSqrt());
+  m["timing"]["wall_s"] = r.wall_s;
+  m["timing"]["control_ticks"] = r.control_ticks;
+  m["timing"]["tick_s"] = config.hand_eye.fixation.tick_s;
+  m["timing"]["realtime_factor"] =
+      r.wall_s > 0 ? r.control_ticks * config.hand_eye.fixation.tick_s / r.wall_s : 0.0;
+  m["memory"]["peak_rss_mb"] = r.peak_rss_kb / 1024.0;
+  return m;
+}
+
+}  // namespace
+
+HebbianExperimentConfig HebbianExperimentConfig::full() {
+  HebbianExperimentConfig c;
+  c.hand_eye.joints.home = {0.0, 0.0, M_PI / 2, 0.0, M_PI / 2, -M_PI / 6, 0.0};
+  return c;
+}
+
+HebbianExperimentConfig HebbianExperimentConfig::quick() {
+  HebbianExperimentConfig c = full();
+  c.stage1.training_samples = 2000;
+  c.stage1.test_poses = 40;
+  c.stage2.origins = 15;
+  c.stage2.samples_per_origin = 100;
+  c.reach.tests = 10;
+  c.sweep_options.grid.sigma = {0.035, 0.05, 0.075};
+  c.sweep_options.grid.eta = {0.01, 0.1};
+  c.sweep_options.grid.training_weight = {10.0};
+  return c;
+}
+
+void HebbianExperimentConfig::validate() const {
+  hand_eye.validate();
+  stage1.validate();
+  stage2.validate();
+  reach.validate();
+  network.validate();
+  sweep_options.validate();
+}
+
+AllocationResult train_allocation(const SampleSet& train, learner::HebbianConfig config,
+                                  learner::Allocation allocation, bool sweep,
+                                  const learner::SweepOptions& sweep_options,
+                                  const learner::LinearScaler& motor_range) {
+  AllocationResult result;
+  config.sensory_allocation = allocation;
+  if (sweep) {
+    result.sweep = learner::sweep_hebbian(config, train.sensory, train.motor, sweep_options, motor_range);
+    config = result.sweep.best_config;
+  }
+  result.network.emplace(learner::fit_hebbian(config, train.sensory, train.motor, motor_range));
+  return result;
+}
+
+void evaluate_allocation(AllocationResult& result, const SampleSet& test, double threshold) {
+  result.predicted = result.network->predict_rows(test.sensory);
+  result.rmse = rmse(result.predicted, test.motor);
+  result.wrong_direction = wrong_direction_ratio(result.predicted, test.motor, threshold);
+}
+
+learner::LinearScaler stage1_motor_range(const HebbianExperimentConfig& config) {
+  return learner::LinearScaler::from_range(config.stage1.motion.lower, config.stage1.motion.upper);
+}
+
+learner::LinearScaler stage2_motor_range(const HebbianExperimentConfig& config) {
+  const double offset = config.stage2.motion.max_offset;
+  return learner::LinearScaler::from_range(Eigen::Vector2d::Constant(-offset), Eigen::Vector2d::Constant(offset));
+}
+
+Stage2Protocol stage2_test_protocol(const HebbianExperimentConfig& config) {
+  Stage2Protocol test = config.stage2;
+  test.origins = std::max(3, config.stage2.origins / 4);
+  test.seed = config.stage2.seed + 7919;
+  return test;
+}
+
+void fit_and_evaluate(StageResult& stage, const learner::HebbianConfig& base, bool sweep,
+                      const learner::SweepOptions& sweep_options, const learner::LinearScaler& motor_range,
+                      double wrong_direction_threshold) {
+  stage.he = train_allocation(stage.train, base, learner::Allocation::histogram_equalised, sweep, sweep_options,
+                              motor_range);
+  stage.uniform = train_allocation(stage.train, base, learner::Allocation::uniform, sweep, sweep_options, motor_range);
+  evaluate_allocation(stage.he, stage.test, wrong_direction_threshold);
+  evaluate_allocation(stage.uniform, stage.test, wrong_direction_threshold);
+}
+
+HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExperimentConfig& config,
+                                               const std::filesystem::path& out, const std::string& rig_label) {
+  config.validate();
+  const auto start = std::chrono::steady_clock::now();
+  HebbianExperimentResult result;
+  HandEyeLoop loop(rig, config.hand_eye);
+  const bool bars = config.progress;
+  const double wrong_threshold = kWrongDirectionThresholdRad;
+
+  // Stage 1.
+  result.stage1.train = with_progress(bars, "stage 1: training data", config.stage1.training_samples,
+                                      [&](const Progress& p) { return collect_stage1_training(loop, config.stage1, p); });
+  result.stage1.test = with_progress(bars, "stage 1: test poses", config.stage1.test_poses,
+                                     [&](const Progress& p) { return collect_stage1_test(loop, config.stage1, p); });
+  fit_and_evaluate(result.stage1, config.network, config.sweep, config.sweep_options, stage1_motor_range(config),
+                   wrong_threshold);
+
+  // Stage 2: training origins, then other origins for the test.
+  const long stage2_total = static_cast<long>(config.stage2.origins) * config.stage2.samples_per_origin;
+  result.stage2.train = with_progress(bars, "stage 2: training data", stage2_total,
+                                      [&](const Progress& p) { return collect_stage2(loop, config.stage2, p); });
+  const Stage2Protocol test_protocol = stage2_test_protocol(config);
+  result.stage2.test = with_progress(bars, "stage 2: test data",
+                                     static_cast<long>(test_protocol.origins) * test_protocol.samples_per_origin,
+                                     [&](const Progress& p) { return collect_stage2(loop, test_protocol, p); });
+  fit_and_evaluate(result.stage2, config.network, config.sweep, config.sweep_options, stage2_motor_range(config),
+                   wrong_threshold);
+
+  // Merged closed loop with the histogram-equalised networks.
+  {
+    std::optional<ProgressBar> bar;
+    if (bars) bar.emplace("reaching", config.reach.tests);
+    result.reach = run_reaching(loop, *result.stage1.he.network, *result.stage2.he.network, config.reach,
+                                bar_for(bar ? &*bar : nullptr));
+  }
+
+  result.control_ticks = loop.ticks();
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.peak_rss_kb = peak_rss_kb();
+  result.metrics = metrics_of(result, config);
+  write_hebbian_outputs(result, config, out, rig_label);
+  return result;
+}
+
+}  // namespace eyehand::protocols

@@ -1,0 +1,87 @@
+// The first paper's experiments end to end on one rig: stage-1 and stage-2 data collection,
+// the hyper-parameter sweep on training data, histogram-equalised and uniform networks
+// trained on the same samples, their evaluation, and merged closed-loop reaching.
+#pragma once
+
+#include "learner/hebbian_network.h"
+#include "learner/hebbian_sweep.h"
+#include "tools/protocols/hand_eye_protocols.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+
+namespace eyehand::protocols {
+
+struct HebbianExperimentConfig {
+  HandEyeConfig hand_eye;
+  Stage1Protocol stage1;
+  Stage2Protocol stage2;
+  ReachProtocol reach;
+  learner::HebbianConfig network;  // base for both stages; sigma/eta/C from the sweep when on
+  bool sweep = true;
+  learner::SweepOptions sweep_options;
+  bool progress = true;  // progress bars (drawn only on a terminal)
+
+  // The paper's sizes: 7,000 stage-1 updates, 45 x 100 stage-2 updates, 100 reaching tests.
+  static HebbianExperimentConfig full();
+  // A few minutes: for the demo and for checks.
+  static HebbianExperimentConfig quick();
+  void validate() const;
+};
+
+// One stage's outcome for one neuron allocation.
+struct AllocationResult {
+  std::optional<learner::HebbianNetwork> network;
+  learner::SweepResult sweep;
+  Eigen::MatrixXd predicted;        // on the test samples, raw units
+  Eigen::VectorXd rmse;             // per joint, rad
+  Eigen::VectorXd wrong_direction;  // per joint, fraction (stage 2)
+};
+
+struct StageResult {
+  SampleSet train, test;
+  AllocationResult he, uniform;
+};
+
+struct HebbianExperimentResult {
+  StageResult stage1, stage2;
+  std::vector<ReachTrial> reach;
+  long control_ticks = 0;
+  double wall_s = 0.0;
+  long peak_rss_kb = 0;
+  nlohmann::json metrics;  // what metrics.json holds
+};
+
+// Motor scalers: stage 1 maps the joint range of its motion, stage 2 the +-max_offset range.
+learner::LinearScaler stage1_motor_range(const HebbianExperimentConfig& config);
+learner::LinearScaler stage2_motor_range(const HebbianExperimentConfig& config);
+// Stage 2 is tested at other origins than it was trained at: a quarter as many (at least 3).
+Stage2Protocol stage2_test_protocol(const HebbianExperimentConfig& config);
+
+// Runs everything on an active rig and writes, under `out`: the samples (CSV, raw and
+// normalised), the trained networks, figures/*.png, metrics.json and report.md.
+HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExperimentConfig& config,
+                                               const std::filesystem::path& out,
+                                               const std::string& rig_label);
+
+// Trains one network on a stage's training samples with the given sensory allocation,
+// sweeping sigma, eta and C on the training samples first when `sweep` is on.
+AllocationResult train_allocation(const SampleSet& train, learner::HebbianConfig config,
+                                  learner::Allocation allocation, bool sweep,
+                                  const learner::SweepOptions& sweep_options,
+                                  const learner::LinearScaler& motor_range);
+// Fills `result`'s predictions, RMSE and wrong-direction ratio on `test`.
+void evaluate_allocation(AllocationResult& result, const SampleSet& test, double wrong_direction_threshold);
+
+// The first paper's wrong-direction threshold: an actual change above 0.5 deg.
+inline constexpr double kWrongDirectionThresholdRad = 0.5 * M_PI / 180.0;
+
+// Trains the HE and uniform networks of one stage on its samples and evaluates them on the
+// stage's test samples (sweep first when asked). `motor_range` fixes the motor scaler.
+void fit_and_evaluate(StageResult& stage, const learner::HebbianConfig& base, bool sweep,
+                      const learner::SweepOptions& sweep_options, const learner::LinearScaler& motor_range,
+                      double wrong_direction_threshold);
+
+}  // namespace eyehand::protocols

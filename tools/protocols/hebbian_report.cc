@@ -1,0 +1,291 @@
+#include "tools/protocols/hebbian_report.h"
+
+#include "learner/hebbian_io.h"
+#include "learner/neuron_allocation.h"
+#include "tools/protocols/plot.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace eyehand::protocols {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 180.0 / M_PI;
+
+std::vector<double> column(const Eigen::MatrixXd& m, int c, double scale = 1.0) {
+  std::vector<double> v(m.rows());
+  for (Eigen::Index r = 0; r < m.rows(); ++r) v[r] = m(r, c) * scale;
+  return v;
+}
+
+std::vector<double> iota(std::size_t n, double step = 1.0) {
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<double>(i) * step;
+  return v;
+}
+
+void write_stage_files(const StageResult& stage, const fs::path& dir) {
+  fs::create_directories(dir);
+  learner::save_hebbian(*stage.he.network, (dir / "network_he.ehn").string());
+  learner::save_hebbian(*stage.uniform.network, (dir / "network_uniform.ehn").string());
+  learner::write_training_samples_csv((dir / "training_samples_he.csv").string(), stage.he.network->shape(),
+                                      stage.train.sensory, stage.train.motor);
+  learner::write_training_samples_csv((dir / "training_samples_uniform.csv").string(),
+                                      stage.uniform.network->shape(), stage.train.sensory, stage.train.motor);
+  write_samples_csv(dir / "train_raw.csv", stage.train);
+  write_samples_csv(dir / "test_raw.csv", stage.test);
+  std::ostringstream predictions;
+  predictions.precision(10);
+  predictions << "actual0,actual1,he0,he1,uniform0,uniform1\n";
+  for (int r = 0; r < stage.test.size(); ++r)
+    predictions << stage.test.motor(r, 0) << ',' << stage.test.motor(r, 1) << ',' << stage.he.predicted(r, 0) << ','
+                << stage.he.predicted(r, 1) << ',' << stage.uniform.predicted(r, 0) << ','
+                << stage.uniform.predicted(r, 1) << '\n';
+  write_file_atomically(dir / "test_predictions.csv", predictions.str());
+  std::ostringstream sweep;
+  sweep << "allocation,sigma,eta,training_weight,rmse0,rmse1,score\n";
+  for (const auto* alloc : {&stage.he, &stage.uniform})
+    for (const auto& row : alloc->sweep.rows)
+      sweep << (alloc == &stage.he ? "he" : "uniform") << ',' << row.sigma << ',' << row.eta << ','
+            << row.training_weight << ',' << row.rmse_raw.at(0) << ',' << row.rmse_raw.at(1) << ',' << row.score
+            << '\n';
+  write_file_atomically(dir / "sweep.csv", sweep.str());
+}
+
+void trajectory_figure(const HebbianExperimentResult& r, const fs::path& png) {
+  Figure f;
+  f.title = "Training trajectories (paper Fig. 5 and 6)";
+  f.columns = 2;
+  f.width_px = 1100;
+  f.height_px = 700;
+  const auto& s1 = r.stage1.train;
+  std::vector<double> t1 = iota(s1.size(), 0.04);
+  Panel p0{"stage 1: joint 0", "time (s)", "joint 0 (deg)", {{"joint 0", t1, column(s1.motor, 0, kDeg)}}};
+  Panel p1{"stage 1: joint 1", "time (s)", "joint 1 (deg)", {{"joint 1", t1, column(s1.motor, 1, kDeg)}}};
+  Panel p2{"stage 1: joint space covered", "joint 0 (deg)", "joint 1 (deg)",
+           {{"samples", column(s1.motor, 0, kDeg), column(s1.motor, 1, kDeg), "points"}}};
+  const auto& s2 = r.stage2.train;
+  Panel p3{"stage 2: joint changes from the origin", "change of joint 0 (deg)", "change of joint 1 (deg)",
+           {{"samples", column(s2.motor, 0, kDeg), column(s2.motor, 1, kDeg), "points"}}};
+  p3.equal_axes = true;
+  f.panels = {p0, p1, p2, p3};
+  save_png(f, png);
+}
+
+// Data histogram with the equalised centres; samples per neuron for both allocations.
+void histogram_figure(const StageResult& stage, const std::string& title, const fs::path& png) {
+  Figure f;
+  f.title = title;
+  f.columns = 3;
+  f.width_px = 1300;
+  f.height_px = 750;
+  const auto& he_shape = stage.he.network->shape();
+  const auto& uni_shape = stage.uniform.network->shape();
+  const Eigen::MatrixXd normalised = he_shape.sensory_scaler.transform_rows(stage.train.sensory);
+  const int n = he_shape.config.neurons_per_dim;
+  std::vector<Panel> after;
+  for (int d = 0; d < 3; ++d) {
+    const std::vector<double> values = column(normalised, d);
+    Panel before{stage.train.sensory_names[d] + ": training samples (normalised)", "normalised value", "samples",
+                 {histogram_series("samples", values, 10 * n, 0.0, 1.0)}};
+    const auto& centres = he_shape.sensory.centres(d);
+    double peak = 0;
+    for (double y : before.series[0].y) peak = std::max(peak, y);
+    before.series.push_back({"equalised centres", centres, std::vector<double>(centres.size(), peak), "impulses", "red"});
+    f.panels.push_back(before);
+    // Samples per neuron: each sample counted at its nearest centre.
+    Panel counts{stage.train.sensory_names[d] + ": samples per neuron", "neuron", "samples", {}};
+    for (const auto* shape : {&uni_shape, &he_shape}) {
+      const auto& c = shape->sensory.centres(d);
+      std::vector<double> count(c.size(), 0.0);
+      for (double v : values) {
+        std::size_t best = 0;
+        for (std::size_t j = 1; j < c.size(); ++j)
+          if (std::abs(c[j] - v) < std::abs(c[best] - v)) best = j;
+        count[best] += 1;
+      }
+      counts.series.push_back({shape == &he_shape ? "histogram equalised" : "uniform", iota(c.size()), count,
+                               "linespoints"});
+    }
+    after.push_back(counts);
+  }
+  f.panels.insert(f.panels.end(), after.begin(), after.end());
+  save_png(f, png);
+}
+
+void actual_vs_generated_figure(const StageResult& stage, const std::string& title, double unit_scale,
+                                const std::string& unit, const fs::path& png) {
+  Figure f;
+  f.title = title;
+  f.columns = 2;
+  f.width_px = 1000;
+  f.height_px = 950;
+  for (const auto* alloc : {&stage.he, &stage.uniform}) {
+    for (int j = 0; j < 2; ++j) {
+      Panel p{std::string(alloc == &stage.he ? "histogram equalised" : "uniform") + ", joint " + std::to_string(j),
+              "actual " + unit, "generated " + unit,
+              {{"test samples", column(stage.test.motor, j, unit_scale), column(alloc->predicted, j, unit_scale),
+                "points"}}};
+      p.diagonal = true;
+      p.equal_axes = true;
+      f.panels.push_back(p);
+    }
+  }
+  save_png(f, png);
+}
+
+void reach_figure(const std::vector<ReachTrial>& trials, const fs::path& png) {
+  Figure f;
+  f.title = "Merged reaching: target - hand pixel differences during stage 2";
+  f.columns = 2;
+  f.width_px = 1100;
+  f.height_px = 450;
+  Panel norms{"all tests: |(dy, dx_left, dx_right)|", "stage-2 step", "pixels", {}};
+  Panel first{"first test with the hand in view", "stage-2 step", "pixels", {}};
+  bool first_done = false;
+  for (const ReachTrial& t : trials) {
+    if (t.pixel_history.empty()) continue;
+    std::vector<double> norm;
+    for (const auto& d : t.pixel_history) norm.push_back(d.norm());
+    norms.series.push_back({"", iota(norm.size()), norm, "lines"});
+    if (!first_done) {
+      const char* names[] = {"dy", "dx_left", "dx_right"};
+      for (int c = 0; c < 3; ++c) {
+        std::vector<double> v;
+        for (const auto& d : t.pixel_history) v.push_back(d[c]);
+        first.series.push_back({names[c], iota(v.size()), v, "linespoints"});
+      }
+      first_done = true;
+    }
+  }
+  for (auto& s : norms.series) s.title = "";
+  f.panels = {norms, first};
+  save_png(f, png);
+}
+
+std::string fmt(double v, int precision = 3) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(precision) << v;
+  return o.str();
+}
+
+std::string pair(const nlohmann::json& j, double scale = 1.0, int precision = 3) {
+  return fmt(j.at(0).get<double>() * scale, precision) + " / " + fmt(j.at(1).get<double>() * scale, precision);
+}
+
+std::string report_text(const HebbianExperimentResult& r, const HebbianExperimentConfig& config,
+                        const std::string& rig_label) {
+  const nlohmann::json& m = r.metrics;
+  std::ostringstream o;
+  o << "# The two-stage Hebbian hand-eye experiments, reproduced in simulation\n\n";
+  o << "Rig: `" << rig_label << "`. Every number below comes from this run's `metrics.json`. Errors are RMSE in "
+       "degrees per joint (joint 0 / joint 1), as SPEC section 4 reads the paper's \"mean square error\".\n\n";
+  o << "## Our numbers beside the paper's\n\n";
+  o << "| experiment | ours | paper (real robot) |\n|---|---|---|\n";
+  o << "| stage 1, histogram equalisation, RMSE (deg) | " << pair(m["stage1"]["he"]["rmse_deg"]) << " | 2.8903 / 2.8301 |\n";
+  o << "| stage 1, uniform neurons, RMSE (deg) | " << pair(m["stage1"]["uniform"]["rmse_deg"]) << " | 4.1514 / 3.4948 |\n";
+  o << "| stage 2, histogram equalisation, RMSE (deg) | " << pair(m["stage2"]["he"]["rmse_deg"]) << " | 0.85109 / 1.1784 |\n";
+  o << "| stage 2, histogram equalisation, wrong direction (%) | " << pair(m["stage2"]["he"]["wrong_direction"], 100, 2)
+    << " | 1.0774 / 1.5391 |\n";
+  o << "| stage 2, uniform neurons, RMSE (deg) | " << pair(m["stage2"]["uniform"]["rmse_deg"]) << " | 0.98199 / 1.4055 |\n";
+  o << "| stage 2, uniform neurons, wrong direction (%) | " << pair(m["stage2"]["uniform"]["wrong_direction"], 100, 2)
+    << " | 2.5726 / 4.7933 |\n";
+  if (m["reach"].contains("joint_error_deg"))
+    o << "| merged reaching, final joint error RMS (deg) | " << pair(m["reach"]["joint_error_deg"]) << " | 0.98394 / 0.9408 |\n";
+  if (m["reach"].contains("final_pixel_error_px")) {
+    const auto& p = m["reach"]["final_pixel_error_px"];
+    o << "| merged reaching, final pixel differences RMS dy / dx_left / dx_right (px) | " << fmt(p["dy"].get<double>(), 2)
+      << " / " << fmt(p["dx_left"].get<double>(), 2) << " / " << fmt(p["dx_right"].get<double>(), 2)
+      << " | 1.26 / 5.33 (first test); 2.01 / 10.85 / 10.85 (second) |\n";
+  }
+  o << "| merged reaching, success (all differences within " << config.reach.success_px << " px) | "
+    << fmt(100.0 * m["reach"]["success_rate"].get<double>(), 1) << " % of " << m["reach"]["tests"] << " | "
+    << "\"within 10 pixels\" (2 tests shown) |\n\n";
+
+  o << "Samples: stage 1 " << m["stage1"]["train_samples"] << " training updates, " << m["stage1"]["test_samples"]
+    << " test poses; stage 2 " << m["stage2"]["train_samples"] << " training updates, " << m["stage2"]["test_samples"]
+    << " test samples.\n\n";
+  o << "Network parameters (sigma in normalised units, chosen by " << (config.sweep ? "the sweep below" : "hand")
+    << "; N = " << config.network.neurons_per_dim << " neurons per dimension):\n\n";
+  o << "| network | sigma | eta | C |\n|---|---|---|---|\n";
+  for (const char* stage : {"stage1", "stage2"})
+    for (const char* alloc : {"he", "uniform"}) {
+      const auto& p = m[stage][alloc]["params"];
+      o << "| " << stage << " " << alloc << " | " << p["sigma"] << " | " << p["eta"] << " | " << p["training_weight"] << " |\n";
+    }
+  o << "\n## Figures\n\n";
+  o << "![training trajectories](figures/trajectories.png)\n\n";
+  o << "![stage 1 histograms](figures/stage1_histograms.png)\n\n";
+  o << "![stage 2 histograms](figures/stage2_histograms.png)\n\n";
+  o << "![stage 1 actual against generated](figures/stage1_actual_vs_generated.png)\n\n";
+  o << "![stage 2 actual against generated](figures/stage2_actual_vs_generated.png)\n\n";
+  o << "![reaching pixel differences](figures/reach_pixels.png)\n\n";
+  o << "## The sweep (training data only)\n\n";
+  o << "sigma, eta and C are not given by the paper. Each was chosen per stage and allocation by "
+    << config.sweep_options.folds << "-fold cross-validation over blocks of " << config.sweep_options.block_length
+    << " consecutive training samples, never touching the test samples. Full tables: `stage1/sweep.csv`, "
+       "`stage2/sweep.csv`. The five best rows for stage 1 with histogram equalisation:\n\n";
+  if (r.stage1.he.sweep.rows.size() > 0) {
+    std::vector<learner::SweepRow> rows = r.stage1.he.sweep.rows;
+    std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.score < b.score; });
+    o << "| sigma | eta | C | validation RMSE (deg) | score |\n|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < std::min<std::size_t>(5, rows.size()); ++i)
+      o << "| " << rows[i].sigma << " | " << rows[i].eta << " | " << rows[i].training_weight << " | "
+        << fmt(rows[i].rmse_raw[0] * kDeg) << " / " << fmt(rows[i].rmse_raw[1] * kDeg) << " | " << fmt(rows[i].score, 4)
+        << " |\n";
+  }
+  o << "\n## Timing and memory\n\n";
+  o << "- " << m["timing"]["control_ticks"] << " control ticks of " << config.hand_eye.fixation.tick_s * 1000
+    << " ms in " << fmt(m["timing"]["wall_s"].get<double>(), 1) << " s wall time: **"
+    << fmt(m["timing"]["realtime_factor"].get<double>(), 2) << "x** the robot's real time, rendering (640x480 stereo) "
+       "and vision in the loop every tick.\n";
+  o << "- Peak resident memory: " << fmt(m["memory"]["peak_rss_mb"].get<double>(), 1) << " MB.\n\n";
+  o << "## What differs from the paper, and why\n\n";
+  o << "- Simulation is easier than the real robot: the camera is an ideal pinhole with no lens distortion, the LEDs are "
+       "perfect emissive spheres with no blur or blooming, joint encoders are exact, and the target sits exactly where the "
+       "hand was at a known joint pair, so the joint error is exact rather than estimated.\n";
+  o << "- The sensory signal of stage 1 is the posture that fixates the LED at that tick: the measured pan and tilt plus "
+       "the remaining fixation correction, and the vergence at the LED's range. The paper reads the head while it "
+       "tracks; with the head a tick behind a moving hand, the raw reading lags by up to a few tenths of a degree.\n";
+  o << "- The paper does not give sigma, eta or C; they come from the sweep above. Joint 1's random speed is redrawn "
+       "once a second in [1, 8] deg/s, joint 0 moves at 5 deg/s (the paper gives neither).\n";
+  o << "- Stage 2 stops when a correction no longer shrinks the pixel differences and keeps the best posture seen; "
+       "the target's image position is taken when the head has fixated it (the head then stays still).\n";
+  return o.str();
+}
+
+}  // namespace
+
+void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianExperimentConfig& config,
+                           const fs::path& out, const std::string& rig_label) {
+  fs::create_directories(out / "figures");
+  write_stage_files(result.stage1, out / "stage1");
+  write_stage_files(result.stage2, out / "stage2");
+  std::ostringstream trials;
+  trials.precision(10);
+  trials << "target0,target1,stage1_0,stage1_1,final0,final1,dy,dx_left,dx_right,stage2_steps,target_fixated,hand_seen,success\n";
+  for (const ReachTrial& t : result.reach)
+    trials << t.target_joints[0] << ',' << t.target_joints[1] << ',' << t.stage1_joints[0] << ',' << t.stage1_joints[1]
+           << ',' << t.final_joints[0] << ',' << t.final_joints[1] << ',' << t.final_pixels[0] << ','
+           << t.final_pixels[1] << ',' << t.final_pixels[2] << ',' << t.stage2_steps << ',' << t.target_fixated << ','
+           << t.hand_seen << ',' << t.success << '\n';
+  write_file_atomically(out / "reach" / "trials.csv", trials.str());
+
+  trajectory_figure(result, out / "figures" / "trajectories.png");
+  histogram_figure(result.stage1, "Stage 1 sensory signals: histograms and neurons (paper Fig. 3)",
+                   out / "figures" / "stage1_histograms.png");
+  histogram_figure(result.stage2, "Stage 2 sensory signals: histograms and neurons (paper Fig. 4)",
+                   out / "figures" / "stage2_histograms.png");
+  actual_vs_generated_figure(result.stage1, "Stage 1: actual against generated joints (paper Fig. 7)", kDeg, "(deg)",
+                             out / "figures" / "stage1_actual_vs_generated.png");
+  actual_vs_generated_figure(result.stage2, "Stage 2: actual against generated joint changes (paper Fig. 9)", kDeg,
+                             "(deg)", out / "figures" / "stage2_actual_vs_generated.png");
+  reach_figure(result.reach, out / "figures" / "reach_pixels.png");
+
+  write_file_atomically(out / "metrics.json", result.metrics.dump(2) + "\n");
+  write_file_atomically(out / "report.md", report_text(result, config, rig_label));
+}
+
+}  // namespace eyehand::protocols

@@ -1,0 +1,37 @@
+// Samples collected by the first paper's protocols: what the networks learn from and are
+// tested on. Raw units: rad for joints and head angles, px for image differences.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace eyehand::protocols {
+
+struct SampleSet {
+  std::vector<std::string> sensory_names;  // e.g. pan, tilt, vergence
+  std::vector<std::string> motor_names;    // e.g. joint0, joint1
+  Eigen::MatrixXd sensory;                 // rows = samples
+  Eigen::MatrixXd motor;                   // rows = samples
+  std::vector<double> stamp_s;             // frame time of each sample
+  std::vector<int> group;                  // stage 2: the origin a sample belongs to; else 0
+
+  int size() const { return static_cast<int>(sensory.rows()); }
+  void reserve(int n);
+  void add(const Eigen::Vector3d& s, const Eigen::Vector2d& m, double stamp, int group_index = 0);
+  void shrink();  // drops the unused reserved rows
+};
+
+// Writes the samples as CSV (one row a sample: stamp, group, raw sensory, raw motor, and
+// when `sensory01`/`motor01` are given, the normalised values too), via a temporary file
+// and a rename. Throws std::runtime_error naming the file on an I/O error.
+void write_samples_csv(const std::filesystem::path& file, const SampleSet& samples,
+                       const Eigen::MatrixXd* sensory01 = nullptr, const Eigen::MatrixXd* motor01 = nullptr);
+
+// Writes `text` to `file` through a temporary file and a rename, so that a reader never
+// sees half a file. Throws std::runtime_error naming the file.
+void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace eyehand::protocols
