@@ -1,1 +1,46 @@
-# eyehand::rig — see README.md
+# eyehand::rig — the one interface every protocol drives: capability interfaces
+# (joint groups, stereo camera, simulated clock, target placer, ground truth), the
+# rig and its YAML description, the plugin loader, and the built-in backends
+# (mock, replay, record, and sim when the simulator targets exist).
+
+# The part a plugin needs too: interfaces, statuses, lifecycle, YAML parameters.
+# Static and position-independent, so an out-of-process plugin links its own copy.
+add_library(eyehand_rig_api STATIC
+  status.cc stamp.cc seed.cc lifecycle.cc joint_group.cc params.cc backend.cc observation.cc)
+add_library(eyehand::rig_api ALIAS eyehand_rig_api)
+target_include_directories(eyehand_rig_api PUBLIC ${EYEHAND_SOURCE_DIR})
+target_link_libraries(eyehand_rig_api PUBLIC yaml-cpp opencv_core Eigen3::Eigen PRIVATE eyehand::warnings)
+set_target_properties(eyehand_rig_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The mock backend, linked into eyehand_rig and into the mock plugin.
+add_library(eyehand_rig_mock STATIC
+  backends/mock/mock_backend.cc backends/mock/mock_joint_group.cc
+  backends/mock/mock_stereo_camera.cc backends/mock/mock_world.cc)
+target_link_libraries(eyehand_rig_mock PUBLIC eyehand_rig_api opencv_imgproc PRIVATE eyehand::warnings)
+set_target_properties(eyehand_rig_mock PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(eyehand_rig
+  rig.cc rig_config.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc
+  backends/replay/replay_backend.cc)
+add_library(eyehand::rig ALIAS eyehand_rig)
+target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})
+target_link_libraries(eyehand_rig
+  PUBLIC eyehand_rig_api eyehand_rig_mock
+  PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
+target_compile_definitions(eyehand_rig PRIVATE EYEHAND_RIG_VERSION="${PROJECT_VERSION}")
+
+# The sim backend needs the physics world and the renderer; it is built once both exist.
+if(TARGET eyehand_sim AND TARGET eyehand_render AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/physics_world.h
+   AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/render/renderer.h
+   AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/backends/sim/sim_backend.cc)
+  target_sources(eyehand_rig PRIVATE backends/sim/sim_backend.cc backends/sim/sim_components.cc)
+  target_link_libraries(eyehand_rig PRIVATE eyehand_sim eyehand_render)
+  target_compile_definitions(eyehand_rig PUBLIC EYEHAND_RIG_HAVE_SIM=1)
+  set(EYEHAND_RIG_HAVE_SIM ON PARENT_SCOPE)
+else()
+  target_compile_definitions(eyehand_rig PUBLIC EYEHAND_RIG_HAVE_SIM=0)
+  set(EYEHAND_RIG_HAVE_SIM OFF PARENT_SCOPE)
+  message(STATUS "eyehand_rig: sim backend not built (eyehand_sim / eyehand_render not there yet)")
+endif()
+
+add_subdirectory(plugins/mock_plugin)

@@ -1,0 +1,70 @@
+#include "rig/backend_registry.h"
+
+#include "rig/backends/mock/mock_backend.h"
+#include "rig/backends/replay/replay_backend.h"
+#if EYEHAND_RIG_HAVE_SIM
+#include "rig/backends/sim/sim_backend.h"
+#endif
+
+#include <stdexcept>
+
+namespace eyehand::rig {
+
+std::vector<BackendEntry> BackendRegistry::builtins() {
+  std::vector<BackendEntry> out;
+  out.push_back({"mock", "first-order joint dynamics, synthetic stereo frames, injected faults", "built-in",
+                 [](const BackendContext& c) { return make_mock_backend(c); }, nullptr});
+  out.push_back({"replay", "plays a recording back (same observations, stamps and sequence numbers)", "built-in",
+                 [](const BackendContext& c) { return make_replay_backend(c); }, nullptr});
+#if EYEHAND_RIG_HAVE_SIM
+  out.push_back({"sim", "Bullet physics and the EGL renderer in lockstep", "built-in",
+                 [](const BackendContext& c) { return make_sim_backend(c); }, nullptr});
+#endif
+  return out;
+}
+
+BackendRegistry::BackendRegistry() : entries_(builtins()) {}
+
+BackendRegistry::BackendRegistry(const std::vector<std::filesystem::path>& search_path) : entries_(builtins()) {
+  reports_ = scan_plugins(search_path);
+  for (auto& r : reports_) {
+    if (!r.loaded) continue;
+    if (const BackendEntry* e = find(r.name)) {
+      r.loaded = false;
+      r.error = "plugin '" + r.file.string() + "' names backend '" + r.name + "', already provided by " + e->origin;
+      r.library.reset();
+      continue;
+    }
+    entries_.push_back({r.name, r.description, r.file.string(), nullptr, r.library});
+  }
+}
+
+const BackendEntry* BackendRegistry::find(const std::string& name) const {
+  for (const auto& e : entries_) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+std::string BackendRegistry::known_names() const {
+  std::string s;
+  for (const auto& e : entries_) s += (s.empty() ? "" : ", ") + e.name;
+  std::string failed;
+  for (const auto& r : reports_) {
+    if (!r.loaded) failed += "\n  not loaded: " + r.error;
+  }
+  return s + failed;
+}
+
+std::shared_ptr<Backend> BackendRegistry::create(const std::string& name, const BackendContext& context) const {
+  const BackendEntry* e = find(name);
+  if (!e) throw std::out_of_range("unknown backend '" + name + "'");
+  if (e->factory) return std::shared_ptr<Backend>(e->factory(context));
+  std::shared_ptr<PluginLibrary> lib = e->library;
+  Backend* raw = lib->descriptor().create(context);
+  if (!raw) throw std::runtime_error("plugin '" + lib->file().string() + "' returned no backend for '" + name + "'");
+  // The deleter holds the library: the backend's code stays mapped until it is gone.
+  return std::shared_ptr<Backend>(raw, [lib](Backend* b) { delete b; });
+}
+
+}  // namespace eyehand::rig

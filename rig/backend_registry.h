@@ -1,0 +1,52 @@
+// The backends a rig can use: the built-in ones (sim when the simulator is built,
+// mock, replay) and the plugins found on the search path.
+#pragma once
+
+#include "rig/backend.h"
+#include "rig/plugin_loader.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace eyehand::rig {
+
+using BackendFactory = std::function<std::unique_ptr<Backend>(const BackendContext&)>;
+
+struct BackendEntry {
+  std::string name;
+  std::string description;
+  std::string origin;  // "built-in" or the plugin file
+  BackendFactory factory;                  // built-in
+  std::shared_ptr<PluginLibrary> library;  // plugin
+};
+
+class BackendRegistry {
+ public:
+  // Built-ins only.
+  BackendRegistry();
+  // Built-ins, then every plugin loadable from `search_path` (see plugin_search_path).
+  // A plugin whose name is already taken is reported as not loaded.
+  explicit BackendRegistry(const std::vector<std::filesystem::path>& search_path);
+
+  const std::vector<BackendEntry>& entries() const { return entries_; }
+  const std::vector<PluginReport>& plugin_reports() const { return reports_; }
+  const BackendEntry* find(const std::string& name) const;
+  // "mock, replay, sim; plugins: ..." for error messages.
+  std::string known_names() const;
+
+  // Creates a backend. The returned pointer keeps its plugin library loaded.
+  // Throws ConfigError / std::runtime_error from the backend; std::out_of_range for an
+  // unknown name.
+  std::shared_ptr<Backend> create(const std::string& name, const BackendContext& context) const;
+
+  // The built-in backends (name, description, factory).
+  static std::vector<BackendEntry> builtins();
+
+ private:
+  std::vector<BackendEntry> entries_;
+  std::vector<PluginReport> reports_;
+};
+
+}  // namespace eyehand::rig

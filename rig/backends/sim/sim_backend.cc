@@ -1,0 +1,221 @@
+#include "rig/backends/sim/sim_backend.h"
+
+#include "rig/backends/sim/sim_components.h"
+#include "rig/seed.h"
+
+#include "sim/render/render_info.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace eyehand::rig {
+
+namespace {
+
+using simb::SimShared;
+
+constexpr double kDeg = M_PI / 180.0;
+
+// The experiment's home posture (assets/README.md): shoulder and elbow mid-range,
+// the other joints where the experiments hold them, the gripper half open.
+std::vector<std::pair<std::string, double>> home_posture() {
+  return {{"arm_joint_2", -5 * kDeg}, {"arm_joint_3", 90 * kDeg},     {"arm_joint_4", 70 * kDeg},
+          {"arm_joint_5", 90 * kDeg}, {"arm_joint_6", -30 * kDeg},    {"gripper_finger_left_joint", 0.02},
+          {"gripper_finger_right_joint", 0.02}, {"head_tilt_joint", -20 * kDeg}};
+}
+
+Eigen::Vector3d read_rgb(const Params& p, const std::string& key, const Eigen::Vector3d& fallback) {
+  if (!p.has(key)) {
+    p.accept(key);
+    return fallback;
+  }
+  const auto v = p.require<std::vector<double>>(key);
+  if (v.size() != 3) p.fail(key, "expected [r, g, b] in [0, 1]");
+  return {v[0], v[1], v[2]};
+}
+
+class SimTargetPlacer final : public TargetPlacer {
+ public:
+  explicit SimTargetPlacer(SimShared& s) : s_(s) {}
+  Status place(const Eigen::Vector3d& p) override {
+    if (!p.allFinite()) return {StatusCode::kInvalidArgument, "target position is not finite"};
+    s_.target = p;
+    if (s_.renderer) s_.renderer->set_marker("target", p, s_.target_radius, s_.target_rgba, true);
+    return Status::ok();
+  }
+  Status hide() override {
+    s_.target.reset();
+    if (s_.renderer) s_.renderer->remove_marker("target");
+    return Status::ok();
+  }
+  std::optional<Eigen::Vector3d> position() const override { return s_.target; }
+
+ private:
+  SimShared& s_;
+};
+
+class SimGroundTruth final : public GroundTruth {
+ public:
+  explicit SimGroundTruth(SimShared& s) : s_(s) {}
+  Status link_pose(const std::string& link, Eigen::Isometry3d& world_T_link) const override {
+    if (!s_.model.has_link(link)) return {StatusCode::kInvalidArgument, "the URDF has no link '" + link + "'"};
+    world_T_link = s_.link_poses()[s_.model.link_index(link)];
+    return Status::ok();
+  }
+  std::vector<std::string> link_names() const override {
+    std::vector<std::string> out;
+    for (const auto& l : s_.model.links) out.push_back(l.name);
+    return out;
+  }
+
+ private:
+  SimShared& s_;
+};
+
+class SimBackend final : public Backend, public SimClock {
+ public:
+  explicit SimBackend(const BackendContext& ctx) : tick_seconds_(ctx.tick_seconds), targets_(s_), truth_(s_) {
+    const Params& p = ctx.params;
+    const std::filesystem::path urdf = p.require_path("urdf");
+
+    sim::PhysicsOptions physics;
+    const Params ph = p.section("physics");
+    const bool has_step = ph.has("time_step"), has_substeps = ph.has("substeps");
+    physics.substeps_per_tick = ph.get<int>("substeps", physics.substeps_per_tick);
+    if (physics.substeps_per_tick < 1) ph.fail("substeps", "must be >= 1");
+    physics.time_step = ph.get<double>("time_step", tick_seconds_ / physics.substeps_per_tick);
+    if (has_step && !has_substeps) {
+      physics.substeps_per_tick = static_cast<int>(std::lround(tick_seconds_ / physics.time_step));
+    }
+    if (std::abs(physics.time_step * physics.substeps_per_tick - tick_seconds_) > 1e-9) {
+      ph.fail(has_step ? "time_step" : "substeps",
+              "time_step * substeps = " + std::to_string(physics.time_step * physics.substeps_per_tick) +
+                  " s must equal the rig tick " + std::to_string(tick_seconds_) + " s");
+    }
+    physics.gravity = ph.get<double>("gravity", physics.gravity);
+    physics.control_frequency_hz = ph.get<double>("control_frequency_hz", physics.control_frequency_hz);
+    physics.control_damping_ratio = ph.get<double>("control_damping_ratio", physics.control_damping_ratio);
+    physics.gravity_compensation = ph.get<bool>("gravity_compensation", physics.gravity_compensation);
+    physics.solver_iterations = ph.get<int>("solver_iterations", physics.solver_iterations);
+    physics.self_collision = ph.get<bool>("self_collision", physics.self_collision);
+    ph.finish();
+    try {
+      physics.validate();
+    } catch (const std::invalid_argument& e) {
+      ph.fail("", e.what());
+    }
+
+    const Params r = p.section("render");
+    render::RenderOptions& ro = s_.render_options;
+    ro.noise_stddev = r.get<double>("noise_stddev", ro.noise_stddev);
+    ro.msaa_samples = r.get<int>("msaa_samples", ro.msaa_samples);
+    ro.ground = r.get<bool>("ground", ro.ground);
+    ro.background_rgb = read_rgb(r, "background_rgb", ro.background_rgb);
+    ro.noise_seed = derive_seed(ctx.seed, "render noise");
+    r.finish();
+    try {
+      ro.validate();
+    } catch (const std::invalid_argument& e) {
+      r.fail("", e.what());
+    }
+
+    const Params t = p.section("target");
+    s_.target_radius = t.get<double>("radius", s_.target_radius);
+    if (!(s_.target_radius > 0)) t.fail("radius", "must be > 0 m");
+    if (t.has("rgba")) {
+      const auto v = t.require<std::vector<double>>("rgba");
+      if (v.size() != 4) t.fail("rgba", "expected [r, g, b, a] in [0, 1]");
+      s_.target_rgba = {v[0], v[1], v[2], v[3]};
+    }
+    t.finish();
+
+    std::vector<std::pair<std::string, double>> initial = home_posture();
+    const Params init = p.section("initial");
+    if (init.node().IsMap()) {
+      for (auto it = init.node().begin(); it != init.node().end(); ++it) {
+        const std::string joint = it->first.as<std::string>();
+        initial.emplace_back(joint, init.require<double>(joint));
+      }
+    }
+    p.finish();
+
+    try {
+      s_.model = sim::load_urdf(urdf);
+    } catch (const std::exception& e) {
+      p.fail("urdf", e.what());
+    }
+    s_.world = std::make_unique<sim::PhysicsWorld>(s_.model, physics);
+    s_.movable = s_.model.movable_joints();
+    s_.tick_ns = seconds_to_ns(tick_seconds_);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<int>(s_.movable.size()));
+    for (const auto& [joint, value] : initial) {
+      if (!s_.model.has_joint(joint)) {
+        if (init.has(joint)) init.fail(joint, "the URDF has no joint '" + joint + "'");
+        continue;  // a home joint this URDF does not have
+      }
+      for (std::size_t i = 0; i < s_.movable.size(); ++i) {
+        if (s_.movable[i] == s_.model.joint_index(joint)) q[static_cast<int>(i)] = value;
+      }
+    }
+    s_.world->set_joint_positions(q);
+    s_.targets = s_.world->position_targets();
+    s_.invalidate();
+    physics_ = physics;
+  }
+
+  std::unique_ptr<JointGroup> make_joint_group(const ComponentContext& ctx) override {
+    return std::make_unique<simb::SimJointGroup>(ctx, s_);
+  }
+  std::unique_ptr<StereoCamera> make_stereo_camera(const ComponentContext& ctx) override {
+    return std::make_unique<simb::SimStereoCamera>(ctx, s_);
+  }
+
+  Status step() override {
+    try {
+      s_.world->set_position_targets(s_.targets);
+      s_.world->step_tick();
+    } catch (const std::exception& e) {
+      return {StatusCode::kDeviceError, std::string("physics: ") + e.what()};
+    }
+    ++s_.ticks;
+    return Status::ok();
+  }
+  std::int64_t now_ns() const override { return s_.now_ns(); }
+  double tick_seconds() const override { return tick_seconds_; }
+
+  SimClock* clock() override { return this; }
+  TargetPlacer* target_placer() override { return &targets_; }
+  GroundTruth* ground_truth() override { return &truth_; }
+
+  std::string info_json() const override {
+    nlohmann::json j;
+    j["urdf"] = s_.model.source_file.string();
+    j["physics_time_step"] = physics_.time_step;
+    j["physics_substeps"] = physics_.substeps_per_tick;
+    if (s_.renderer) {
+      try {
+        j["render"] = render::render_info();
+      } catch (const std::exception& e) {
+        j["render"] = {{"error", e.what()}};
+      }
+      j["render_noise_stddev"] = s_.render_options.noise_stddev;
+    }
+    return j.dump();
+  }
+
+ private:
+  double tick_seconds_;
+  SimShared s_;
+  SimTargetPlacer targets_;
+  SimGroundTruth truth_;
+  sim::PhysicsOptions physics_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_sim_backend(const BackendContext& context) {
+  return std::make_unique<SimBackend>(context);
+}
+
+}  // namespace eyehand::rig

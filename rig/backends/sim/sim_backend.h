@@ -1,0 +1,33 @@
+// The sim backend: the Bullet physics world (sim/physics_world.h) and the EGL
+// renderer (sim/render/renderer.h) in lockstep. One step() is one control tick of
+// physics; a frame is rendered only when the camera is read, at most once per tick,
+// from the physics link poses of that tick. Provides the simulated clock, the target
+// placer (the blue LED as an emissive marker) and ground truth (physics link poses).
+//
+//   backends:
+//     sim:
+//       urdf: ../urdf/eyehand_rig.urdf      # required
+//       physics: {substeps: 10, time_step: 0.004, control_frequency_hz: 6,
+//                 control_damping_ratio: 1, gravity_compensation: true, gravity: -9.81,
+//                 solver_iterations: 10, self_collision: true}   # time_step*substeps = tick
+//       render: {noise_stddev: 0, msaa_samples: 0, ground: true}
+//       target: {radius: 0.012, rgba: [0.1, 0.2, 1, 1]}
+//       initial: {arm_joint_2: -0.1, ...}   # rad / m; defaults to the experiment home
+//   components:
+//     arm: {backend: sim, joints: [...]}    # joints default to our rig's groups
+//     stereo: {backend: sim, left_frame: camera_left_optical_frame,
+//              right_frame: camera_right_optical_frame, width: 640, height: 480,
+//              fx: 686.2, fy: 686.2, cx: 319.5, cy: 239.5, near: 0.05, far: 10}
+#pragma once
+
+#include "rig/backend.h"
+
+#include <memory>
+
+namespace eyehand::rig {
+
+// Loads the URDF and builds the physics world. Throws ConfigError for a bad section
+// (naming file, line, key), std::runtime_error for a URDF the simulator cannot take.
+std::unique_ptr<Backend> make_sim_backend(const BackendContext& context);
+
+}  // namespace eyehand::rig

@@ -1,0 +1,48 @@
+// What the sim backend's components share: the model, the physics world, the
+// renderer (made when a camera asks for one), the tick counter and per-tick caches.
+#pragma once
+
+#include "rig/status.h"
+
+#include "sim/physics_world.h"
+#include "sim/render/renderer.h"
+#include "sim/robot_model.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace eyehand::rig::simb {
+
+struct SimShared {
+  sim::RobotModel model;                   // declared first: the world refers to it
+  std::unique_ptr<sim::PhysicsWorld> world;
+  std::unique_ptr<render::Renderer> renderer;
+  render::RenderOptions render_options;
+  std::vector<int> movable;                // model joint index of each entry of q
+  Eigen::VectorXd targets;                 // position targets over `movable`
+  std::uint64_t ticks = 0;
+  std::int64_t tick_ns = 40'000'000;
+
+  double target_radius = 0.012;
+  Eigen::Vector4d target_rgba{0.1, 0.2, 1.0, 1.0};
+  std::optional<Eigen::Vector3d> target;
+
+  std::int64_t now_ns() const { return static_cast<std::int64_t>(ticks) * tick_ns; }
+  // Joint state and link poses of the current tick (computed once per tick).
+  const sim::JointState& joint_state();
+  const std::vector<Eigen::Isometry3d>& link_poses();
+  void invalidate() { state_tick_ = poses_tick_ = ~0ull; }
+  render::Renderer& renderer_or_make();
+
+ private:
+  sim::JointState state_;
+  std::vector<Eigen::Isometry3d> poses_;
+  std::uint64_t state_tick_ = ~0ull, poses_tick_ = ~0ull;
+};
+
+}  // namespace eyehand::rig::simb

@@ -1,0 +1,89 @@
+// A joint group: a set of joints commanded together (the arm, the head's pan and
+// tilt, the gripper), as YARP's encoders + position control or a ros2_control
+// hardware interface. Read gives time-stamped state; write gives position targets.
+#pragma once
+
+#include "rig/lifecycle.h"
+#include "rig/stamp.h"
+#include "rig/status.h"
+
+#include <string>
+#include <vector>
+
+namespace eyehand::rig {
+
+enum class JointKind { kRevolute, kPrismatic };  // revolute in rad, prismatic in m
+enum class ControlMode { kPosition };            // position targets (rad or m)
+
+const char* control_mode_name(ControlMode mode);
+
+struct JointSpec {
+  std::string name;
+  JointKind kind = JointKind::kRevolute;
+  double lower = 0.0, upper = 0.0;  // position limits, rad or m
+  double max_velocity = 0.0;        // rad/s or m/s, 0 when unknown
+  double max_effort = 0.0;          // N m or N, 0 when unknown
+};
+
+struct JointGroupSpec {
+  std::vector<JointSpec> joints;                       // the layout of every vector below
+  std::vector<ControlMode> control_modes{ControlMode::kPosition};
+  std::size_t size() const { return joints.size(); }
+  std::vector<std::string> names() const;
+  // Index of a joint by name; throws std::out_of_range naming it and the group's joints.
+  std::size_t index(const std::string& joint) const;
+};
+
+struct JointGroupState {
+  SampleStamp stamp;              // when the state was measured
+  std::vector<double> position;   // rad or m, one per joint in spec order
+  std::vector<double> velocity;   // rad/s or m/s
+  std::vector<double> effort;     // N m or N (0 when the device does not measure it)
+};
+
+struct JointCommand {
+  ControlMode mode = ControlMode::kPosition;
+  std::vector<double> values;  // position targets, rad or m, one per joint in spec order
+
+  static JointCommand position(std::vector<double> targets) { return {ControlMode::kPosition, std::move(targets)}; }
+};
+
+// Checks and forwarding live here; backends implement the protected do_*() hooks.
+class JointGroup : public Component {
+ public:
+  using Component::Component;
+
+  // Valid from configure until cleanup.
+  const JointGroupSpec& spec() const { return spec_; }
+
+  // Fills `state` (resized to the group's size). Allowed while inactive or active;
+  // kNotActive when unconfigured, kDeviceError / kStale as the device reports.
+  Status read(JointGroupState& state);
+
+  // Sends position targets. Rejected, with nothing applied, when the group is not
+  // active (kNotActive), the size differs from spec().size(), a value is NaN or
+  // infinite, or the mode is not offered (kInvalidArgument, naming the joint and the
+  // value). Targets outside a joint's limits are clamped to them: a hardware
+  // controller saturates the same way.
+  Status write(const JointCommand& command);
+
+  // The last command accepted (after clamping), rad or m; after activate it is the
+  // measured position at activation time.
+  const std::vector<double>& last_command() const { return last_command_; }
+
+ protected:
+  // The backend fills spec in do_configure (set_spec) before anything else is called.
+  void set_spec(JointGroupSpec spec) { spec_ = std::move(spec); }
+  virtual Status do_read(JointGroupState& state) = 0;
+  // Receives a checked, clamped position command of the right size.
+  virtual Status do_write(const std::vector<double>& targets) = 0;
+  // Holds the measured position: every backend starts from where the joints are.
+  // Throws std::runtime_error when the state cannot be read.
+  void do_activate() override;
+
+ private:
+  JointGroupSpec spec_;
+  std::vector<double> last_command_;
+};
+
+}  // namespace eyehand::rig

@@ -1,0 +1,29 @@
+// Opening the rig a command's --rig argument names.
+#pragma once
+
+#include "rig/rig.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace eyehand::rig {
+
+// `rig_arg` is one of
+//   - a rig description (.yaml / .yml), e.g. assets/rigs/sim.yaml;
+//   - a bare URDF (.urdf): a simulated rig with default settings around it;
+//   - a recording folder (holding manifest.json): replays it, every component.
+// Returns the rig configured (inactive): call activate() to start. `seed`, when
+// given, replaces the description's seed. Throws ConfigError naming file, line and
+// key for a bad description, std::runtime_error for a file that cannot be read or a
+// backend that cannot start.
+std::unique_ptr<Rig> open_rig(const std::string& rig_arg);
+std::unique_ptr<Rig> open_rig(const std::string& rig_arg, std::uint64_t seed);
+
+// The description open_rig would use, not yet configured.
+RigConfig rig_config_for(const std::string& rig_arg);
+
+// A rig description that replays `recording_dir` with every component it recorded.
+RigConfig replay_rig_config(const std::filesystem::path& recording_dir);
+
+}  // namespace eyehand::rig

@@ -1,0 +1,67 @@
+// Finding and loading backend plugins: shared libraries named libeyehand_*_plugin.so
+// in the folders of a search path (the rig file's plugin_path, then the
+// colon-separated EYEHAND_PLUGIN_PATH environment variable).
+#pragma once
+
+#include "rig/plugin_api.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace eyehand::rig {
+
+// A plugin that cannot be used. what() names the file, the search folder and why.
+class PluginError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// An open plugin library (RAII over dlopen/dlclose). Held through shared_ptr by every
+// backend created from it, so the code stays mapped while its objects live.
+class PluginLibrary {
+ public:
+  // Opens `file` (found in `search_dir`, "" when given directly), looks up the entry
+  // point and checks the ABI version. Throws PluginError naming the file, the folder
+  // and the dlerror() text, the missing symbol, or both ABI versions.
+  static std::shared_ptr<PluginLibrary> open(const std::filesystem::path& file,
+                                             const std::filesystem::path& search_dir = {});
+  ~PluginLibrary();
+  PluginLibrary(const PluginLibrary&) = delete;
+  PluginLibrary& operator=(const PluginLibrary&) = delete;
+
+  const std::filesystem::path& file() const { return file_; }
+  const EyehandRigPluginV1& descriptor() const { return *descriptor_; }
+
+ private:
+  PluginLibrary(void* handle, std::filesystem::path file, const EyehandRigPluginV1* descriptor)
+      : handle_(handle), file_(std::move(file)), descriptor_(descriptor) {}
+  void* handle_;
+  std::filesystem::path file_;
+  const EyehandRigPluginV1* descriptor_;
+};
+
+// What a scan found for one file.
+struct PluginReport {
+  std::filesystem::path file;
+  std::filesystem::path search_dir;
+  bool loaded = false;
+  std::string name;         // backend name, when loaded
+  std::string description;  // when loaded
+  std::string error;        // why not, when not loaded
+  std::shared_ptr<PluginLibrary> library;  // when loaded
+};
+
+// The folders searched, in order: `configured` (relative ones as given), then each
+// entry of EYEHAND_PLUGIN_PATH. Folders that do not exist are kept (the scan says so).
+std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::filesystem::path>& configured);
+// True for file names a scan considers: libeyehand_*_plugin.so (optionally .so.N).
+bool looks_like_plugin(const std::filesystem::path& file);
+// Loads every plugin file found in the folders, in folder order then name order.
+// Never throws for a bad plugin: its report says why.
+std::vector<PluginReport> scan_plugins(const std::vector<std::filesystem::path>& search_path);
+
+}  // namespace eyehand::rig

@@ -1,0 +1,327 @@
+#include "rig/recording.h"
+
+#include "rig/atomic_file.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cinttypes>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace eyehand::rig {
+
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Messages go into one CSV cell: no separators, quotes or line breaks.
+std::string cell(const std::string& text) {
+  std::string out = text;
+  for (char& c : out) {
+    if (c == ',') c = ';';
+    else if (c == '\n' || c == '\r') c = ' ';
+    else if (c == '"') c = '\'';
+  }
+  return out;
+}
+
+std::string frame_name(std::uint64_t index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%06" PRIu64 ".png", index);
+  return buf;
+}
+
+std::string stamp_cells(std::uint64_t index, std::uint64_t tick, const SampleStamp& s, const Status& st) {
+  std::ostringstream o;
+  o << index << ',' << tick << ',' << s.time_ns << ',' << clock_domain_name(s.domain) << ',' << s.sequence << ','
+    << status_code_name(st.code()) << ',' << cell(st.message());
+  return o.str();
+}
+
+ordered_json spec_json(const JointGroupSpec& spec) {
+  ordered_json joints = ordered_json::array();
+  for (const auto& j : spec.joints) {
+    joints.push_back({{"name", j.name},
+                      {"kind", j.kind == JointKind::kPrismatic ? "prismatic" : "revolute"},
+                      {"lower", j.lower},
+                      {"upper", j.upper},
+                      {"max_velocity", j.max_velocity},
+                      {"max_effort", j.max_effort}});
+  }
+  return joints;
+}
+
+JointGroupSpec spec_from_json(const nlohmann::json& joints) {
+  JointGroupSpec spec;
+  for (const auto& j : joints) {
+    JointSpec s;
+    s.name = j.at("name").get<std::string>();
+    s.kind = j.at("kind").get<std::string>() == "prismatic" ? JointKind::kPrismatic : JointKind::kRevolute;
+    s.lower = j.at("lower").get<double>();
+    s.upper = j.at("upper").get<double>();
+    s.max_velocity = j.value("max_velocity", 0.0);
+    s.max_effort = j.value("max_effort", 0.0);
+    spec.joints.push_back(std::move(s));
+  }
+  return spec;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string item;
+  std::stringstream ss(line);
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+}  // namespace
+
+Recorder::Recorder(const std::filesystem::path& dir, RecordingLayout layout, const std::string& rig_yaml)
+    : dir_(dir), layout_(std::move(layout)) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir_) && !std::filesystem::is_empty(dir_, ec)) {
+    throw std::runtime_error("recording folder '" + dir_.string() + "' exists and is not empty: choose a new one");
+  }
+  std::filesystem::create_directories(dir_ / "left", ec);
+  std::filesystem::create_directories(dir_ / "right", ec);
+  if (ec) throw std::runtime_error("cannot create recording folder '" + dir_.string() + "': " + ec.message());
+  write_file_atomic(dir_ / "rig.yaml", rig_yaml);
+  write_manifest(false);
+  csv("frames.csv", "index,tick,time_ns,domain,sequence,status,message");
+  for (const auto& [name, spec] : layout_.groups) {
+    std::string header = "index,tick,time_ns,domain,sequence,status,message";
+    for (const char* prefix : {"pos_", "vel_", "eff_"}) {
+      for (const auto& j : spec.joints) header += "," + std::string(prefix) + j.name;
+    }
+    csv("joints_" + name + ".csv", header);
+    std::string cmd_header = "tick";
+    for (const auto& j : spec.joints) cmd_header += "," + j.name;
+    csv("commands_" + name + ".csv", cmd_header);
+  }
+}
+
+Recorder::~Recorder() {
+  if (!finished_) {
+    try {
+      finish();
+    } catch (...) {
+    }
+  }
+}
+
+Recorder::Csv& Recorder::csv(const std::string& file, const std::string& header) {
+  auto it = csv_.find(file);
+  if (it != csv_.end()) return it->second;
+  Csv& c = csv_[file];
+  c.final_path = dir_ / file;
+  c.partial_path = dir_ / ("." + file + ".partial");
+  c.out.open(c.partial_path, std::ios::binary | std::ios::trunc);
+  if (!c.out) throw std::runtime_error("cannot write '" + c.partial_path.string() + "'");
+  c.out << header << '\n';
+  return c;
+}
+
+void Recorder::record(const Observation& obs) {
+  if (finished_) throw std::logic_error("recording '" + dir_.string() + "' is finished");
+  const std::uint64_t index = count_++;
+  if (!layout_.camera.empty()) {
+    const bool has_pixels = obs.has_frame && !obs.frame.left.empty();
+    if (has_pixels) {
+      std::vector<unsigned char> png;
+      for (const auto& [sub, img] : {std::pair{"left", &obs.frame.left}, std::pair{"right", &obs.frame.right}}) {
+        if (!cv::imencode(".png", *img, png)) throw std::runtime_error("cannot encode a PNG for '" + dir_.string() + "'");
+        write_file_atomic(dir_ / sub / frame_name(index), png.data(), png.size());
+      }
+      ++frames_;
+    }
+    // A frame-less row keeps its status (a dropped frame replays as a dropped frame).
+    Csv& f = csv_.at("frames.csv");
+    f.out << stamp_cells(index, obs.tick, obs.frame.stamp, has_pixels ? obs.frame_status
+                                                                        : (obs.frame_status.is_ok() ? Status(StatusCode::kNoData, "no frame recorded") : obs.frame_status))
+          << '\n';
+  }
+  for (const auto& g : obs.joints) {
+    Csv& c = csv_.at("joints_" + g.name + ".csv");
+    c.out << stamp_cells(index, obs.tick, g.state.stamp, g.status);
+    for (const auto* v : {&g.state.position, &g.state.velocity, &g.state.effort}) {
+      for (double x : *v) c.out << ',' << exact(x);
+    }
+    c.out << '\n';
+  }
+  for (auto& [name, c] : csv_) c.out.flush();
+}
+
+void Recorder::record_commands(std::uint64_t tick, const std::string& group, const std::vector<double>& command) {
+  auto it = csv_.find("commands_" + group + ".csv");
+  if (it == csv_.end() || command.empty()) return;
+  it->second.out << tick;
+  for (double x : command) it->second.out << ',' << exact(x);
+  it->second.out << '\n';
+}
+
+void Recorder::finish() {
+  if (finished_) return;
+  finished_ = true;
+  for (auto& [name, c] : csv_) {
+    c.out.close();
+    if (!c.out) throw std::runtime_error("cannot write '" + c.partial_path.string() + "'");
+    if (std::rename(c.partial_path.c_str(), c.final_path.c_str()) != 0) {
+      throw std::runtime_error("cannot rename '" + c.partial_path.string() + "' to '" + c.final_path.string() + "'");
+    }
+  }
+  write_manifest(true);
+}
+
+void Recorder::write_manifest(bool complete) {
+  ordered_json m;
+  m["format"] = kRecordingFormat;
+  m["format_version"] = kRecordingFormatVersion;
+  m["rig_name"] = layout_.rig_name;
+  m["rig_file"] = "rig.yaml";
+  m["seed"] = layout_.seed;
+  m["tick_seconds"] = layout_.tick_seconds;
+  ordered_json groups = ordered_json::array();
+  for (const auto& [name, spec] : layout_.groups) groups.push_back({{"name", name}, {"joints", spec_json(spec)}});
+  m["joint_groups"] = groups;
+  if (layout_.stereo) {
+    const StereoSpec& s = *layout_.stereo;
+    m["stereo"] = {{"name", layout_.camera}, {"width", s.width}, {"height", s.height}, {"fx", s.fx}, {"fy", s.fy},
+                   {"cx", s.cx}, {"cy", s.cy}, {"baseline", s.baseline}};
+  }
+  m["backend_info"] = ordered_json::parse(layout_.backend_info_json, nullptr, false);
+  if (m["backend_info"].is_discarded()) m["backend_info"] = ordered_json::object();
+  m["observations"] = count_;
+  m["frames"] = frames_;
+  m["complete"] = complete;  // last: a manifest that says true was written after everything else
+  write_file_atomic(dir_ / "manifest.json", m.dump(2) + "\n");
+}
+
+bool recording_is_complete(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "manifest.json");
+  if (!in) return false;
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  return !m.is_discarded() && m.is_object() && m.value("complete", false) == true;
+}
+
+RecordingReader::RecordingReader(const std::filesystem::path& dir) : dir_(dir) {
+  const std::filesystem::path manifest = dir_ / "manifest.json";
+  std::ifstream in(manifest);
+  if (!in) throw std::runtime_error("recording '" + dir_.string() + "': no manifest.json (not a recording)");
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded() || !m.is_object()) throw std::runtime_error("recording '" + manifest.string() + "': manifest is not valid JSON");
+  if (m.value("format", std::string()) != kRecordingFormat) {
+    throw std::runtime_error("recording '" + manifest.string() + "': format is not '" + kRecordingFormat + "'");
+  }
+  if (m.value("format_version", 0) != kRecordingFormatVersion) {
+    throw std::runtime_error("recording '" + manifest.string() + "': format_version " +
+                             std::to_string(m.value("format_version", 0)) + ", this program reads " +
+                             std::to_string(kRecordingFormatVersion));
+  }
+  if (m.value("complete", false) != true) {
+    throw std::runtime_error("recording '" + dir_.string() +
+                             "' is incomplete (manifest.json lacks \"complete\": true): the recording process "
+                             "stopped before finishing it; record it again");
+  }
+  try {
+    layout_.rig_name = m.value("rig_name", std::string());
+    layout_.seed = m.at("seed").get<std::uint64_t>();
+    layout_.tick_seconds = m.at("tick_seconds").get<double>();
+    for (const auto& g : m.at("joint_groups")) {
+      layout_.groups.emplace_back(g.at("name").get<std::string>(), spec_from_json(g.at("joints")));
+    }
+    if (m.contains("stereo")) {
+      const auto& s = m.at("stereo");
+      StereoSpec spec;
+      spec.width = s.at("width");
+      spec.height = s.at("height");
+      spec.fx = s.at("fx");
+      spec.fy = s.at("fy");
+      spec.cx = s.at("cx");
+      spec.cy = s.at("cy");
+      spec.baseline = s.at("baseline");
+      layout_.stereo = spec;
+      layout_.camera = s.at("name").get<std::string>();
+    }
+    if (m.contains("backend_info")) layout_.backend_info_json = m.at("backend_info").dump();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("recording '" + manifest.string() + "': " + e.what());
+  }
+
+  auto read_rows = [&](const std::string& file, std::size_t extra, auto&& on_row) {
+    const std::filesystem::path path = dir_ / file;
+    std::ifstream csv(path);
+    if (!csv) throw std::runtime_error("recording '" + dir_.string() + "': cannot read " + file);
+    std::string line;
+    std::getline(csv, line);  // header
+    int lineno = 1;
+    while (std::getline(csv, line)) {
+      ++lineno;
+      if (line.empty()) continue;
+      const auto cells = split(line);
+      if (cells.size() != 7 + extra) {
+        throw std::runtime_error(path.string() + ":" + std::to_string(lineno) + ": expected " +
+                                 std::to_string(7 + extra) + " columns, got " + std::to_string(cells.size()));
+      }
+      try {
+        RecordedSample s;
+        s.index = std::stoull(cells[0]);
+        s.tick = std::stoull(cells[1]);
+        s.stamp.time_ns = std::stoll(cells[2]);
+        s.stamp.domain = clock_domain_from_name(cells[3]);
+        s.stamp.sequence = std::stoull(cells[4]);
+        s.status = Status(status_code_from_name(cells[5]), cells[6]);
+        on_row(s, cells);
+        last_tick_ = std::max(last_tick_, s.tick);
+      } catch (const std::logic_error& e) {
+        throw std::runtime_error(path.string() + ":" + std::to_string(lineno) + ": " + e.what());
+      }
+    }
+  };
+  if (!layout_.camera.empty()) {
+    read_rows("frames.csv", 0, [&](RecordedSample& s, const auto&) { frames_.push_back(s); });
+  }
+  for (const auto& [name, spec] : layout_.groups) {
+    const std::size_t n = spec.size();
+    auto& rows = groups_[name];
+    read_rows("joints_" + name + ".csv", 3 * n, [&](RecordedSample& s, const std::vector<std::string>& cells) {
+      RecordedGroupSample g;
+      static_cast<RecordedSample&>(g) = s;
+      g.state.stamp = s.stamp;
+      g.state.position.resize(n);
+      g.state.velocity.resize(n);
+      g.state.effort.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        g.state.position[i] = std::stod(cells[7 + i]);
+        g.state.velocity[i] = std::stod(cells[7 + n + i]);
+        g.state.effort[i] = std::stod(cells[7 + 2 * n + i]);
+      }
+      rows.push_back(std::move(g));
+    });
+  }
+}
+
+const std::vector<RecordedGroupSample>& RecordingReader::group(const std::string& name) const {
+  auto it = groups_.find(name);
+  if (it == groups_.end()) throw std::out_of_range("recording '" + dir_.string() + "' has no joint group '" + name + "'");
+  return it->second;
+}
+
+void RecordingReader::load_frame(std::uint64_t index, StereoFrame& frame) const {
+  const auto left = dir_ / "left" / frame_name(index);
+  const auto right = dir_ / "right" / frame_name(index);
+  frame.left = cv::imread(left.string(), cv::IMREAD_COLOR);
+  frame.right = cv::imread(right.string(), cv::IMREAD_COLOR);
+  if (frame.left.empty()) throw std::runtime_error("recording: cannot read '" + left.string() + "'");
+  if (frame.right.empty()) throw std::runtime_error("recording: cannot read '" + right.string() + "'");
+}
+
+}  // namespace eyehand::rig

@@ -1,0 +1,121 @@
+// The recording folder format, written by Recorder and read by the replay backend.
+//
+//   DIR/manifest.json          what was recorded; "complete": true is its last entry,
+//                              written only after every other file is in place
+//   DIR/rig.yaml               the rig description that was recorded
+//   DIR/frames.csv             index,tick,time_ns,domain,sequence,status,message
+//   DIR/joints_<group>.csv     index,tick,time_ns,domain,sequence,status,message,
+//                              pos_<joint>...,vel_<joint>...,eff_<joint>...
+//   DIR/commands_<group>.csv   tick,<joint>... : the command in force at each step
+//   DIR/left/NNNNNN.png, DIR/right/NNNNNN.png   frame of observation NNNNNN (lossless)
+//
+// Every file is written under a temporary name and renamed; the CSVs grow as
+// ".<name>.partial" and are renamed at the end. Numbers are printed with 17
+// significant digits, so a replay reads back the exact doubles.
+#pragma once
+
+#include "rig/joint_group.h"
+#include "rig/observation.h"
+#include "rig/stereo_camera.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace eyehand::rig {
+
+inline constexpr const char* kRecordingFormat = "eyehand-recording";
+inline constexpr int kRecordingFormatVersion = 1;
+
+// What a recording says about the rig it came from.
+struct RecordingLayout {
+  std::string rig_name;
+  std::uint64_t seed = 1;
+  double tick_seconds = 0.040;
+  std::vector<std::pair<std::string, JointGroupSpec>> groups;  // in rig order
+  std::string camera;                   // "" when none
+  std::optional<StereoSpec> stereo;
+  std::string backend_info_json = "{}";
+};
+
+class Recorder {
+ public:
+  // Creates `dir` (it must be absent or empty) and writes an incomplete manifest.
+  // Throws std::runtime_error naming the folder.
+  Recorder(const std::filesystem::path& dir, RecordingLayout layout, const std::string& rig_yaml);
+  // Finishes when not finished yet (errors are swallowed: a destructor must not throw,
+  // and an unfinished recording is refused by replay anyway).
+  ~Recorder();
+
+  // Appends one observation. Throws std::runtime_error when a file cannot be written.
+  void record(const Observation& obs);
+  // Appends the commands in force after step `tick`.
+  void record_commands(std::uint64_t tick, const std::string& group, const std::vector<double>& command);
+  // Renames the CSVs into place, then writes the manifest with "complete": true last.
+  void finish();
+  const std::filesystem::path& dir() const { return dir_; }
+  std::uint64_t observations() const { return count_; }
+
+ private:
+  void write_manifest(bool complete);
+
+  std::filesystem::path dir_;
+  RecordingLayout layout_;
+  std::uint64_t count_ = 0;
+  std::uint64_t frames_ = 0;
+  bool finished_ = false;
+  struct Csv {
+    std::filesystem::path final_path, partial_path;
+    std::ofstream out;
+  };
+  std::map<std::string, Csv> csv_;
+  Csv& csv(const std::string& file, const std::string& header);
+};
+
+// One recorded observation (frames loaded on demand).
+struct RecordedSample {
+  std::uint64_t index = 0;
+  std::uint64_t tick = 0;
+  SampleStamp stamp;
+  Status status;
+};
+
+struct RecordedGroupSample : RecordedSample {
+  JointGroupState state;
+};
+
+// A complete recording, read into memory (frames stay on disk until asked for).
+class RecordingReader {
+ public:
+  // Throws std::runtime_error naming the folder and file: missing or incomplete
+  // manifest ("complete": true absent: the recording was interrupted), wrong format,
+  // a malformed CSV row (file and line).
+  explicit RecordingReader(const std::filesystem::path& dir);
+
+  const std::filesystem::path& dir() const { return dir_; }
+  const RecordingLayout& layout() const { return layout_; }
+  // Samples in recording order; at most one per tick.
+  const std::vector<RecordedSample>& frames() const { return frames_; }
+  const std::vector<RecordedGroupSample>& group(const std::string& name) const;
+  // Loads the images of frame sample `index`. Throws std::runtime_error naming the file.
+  void load_frame(std::uint64_t index, StereoFrame& frame) const;
+  // The largest tick recorded.
+  std::uint64_t last_tick() const { return last_tick_; }
+
+ private:
+  std::filesystem::path dir_;
+  RecordingLayout layout_;
+  std::vector<RecordedSample> frames_;
+  std::map<std::string, std::vector<RecordedGroupSample>> groups_;
+  std::uint64_t last_tick_ = 0;
+};
+
+// Reads "complete" from DIR/manifest.json: true only for a finished recording.
+bool recording_is_complete(const std::filesystem::path& dir);
+
+}  // namespace eyehand::rig

@@ -1,0 +1,268 @@
+#include "rig/rig.h"
+
+#include "rig/plugin_loader.h"
+#include "rig/recording.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace eyehand::rig {
+
+// Members are destroyed in reverse order: the component before the backend that
+// made it (and the backend before the plugin library its deleter holds).
+struct Rig::GroupSlot {
+  std::shared_ptr<Backend> backend;
+  std::unique_ptr<JointGroup> group;
+};
+struct Rig::CameraSlot {
+  std::shared_ptr<Backend> backend;
+  std::unique_ptr<StereoCamera> camera;
+};
+
+Rig::Rig(RigConfig config) : config_(std::move(config)) {
+  config_.validate();
+  record_dir_ = config_.record_dir;
+}
+
+Rig::~Rig() {
+  try {
+    cleanup();
+  } catch (...) {
+  }
+}
+
+void Rig::configure() {
+  if (state_ != LifecycleState::kUnconfigured) {
+    throw std::logic_error("rig '" + config_.name + "': configure needs state unconfigured, it is " +
+                           lifecycle_state_name(state_));
+  }
+  try {
+    registry_ = std::make_unique<BackendRegistry>(plugin_search_path(config_.plugin_path));
+    auto backend_for = [&](const ComponentConfig& c) -> std::shared_ptr<Backend> {
+      for (const auto& [name, b] : backends_) {
+        if (name == c.backend) return b;
+      }
+      if (!registry_->find(c.backend)) {
+        throw ConfigError(config_.source, c.backend_line, "components." + c.name + ".backend",
+                          "unknown backend '" + c.backend + "' (known: " + registry_->known_names() + ")");
+      }
+      BackendContext ctx;
+      ctx.backend_name = c.backend;
+      auto it = config_.backends.find(c.backend);
+      ctx.params = it != config_.backends.end()
+                       ? it->second
+                       : Params(YAML::Node(), config_.source, "backends." + c.backend, config_.base_dir);
+      ctx.rig_file = config_.source;
+      ctx.seed = derive_seed(config_.seed, "backend:" + c.backend);
+      ctx.tick_seconds = config_.tick_seconds;
+      std::shared_ptr<Backend> b = registry_->create(c.backend, ctx);
+      backends_.emplace_back(c.backend, b);
+      return b;
+    };
+    for (const auto& [name, section] : config_.backends) {
+      bool used = false;
+      for (const auto& c : config_.components) used |= c.backend == name;
+      if (!used) {
+        throw ConfigError(config_.source, section.line(), "backends." + name,
+                          "no component uses backend '" + name + "'");
+      }
+    }
+    for (const auto& c : config_.components) {
+      std::shared_ptr<Backend> b = backend_for(c);
+      ComponentContext ctx;
+      ctx.name = c.name;
+      ctx.kind = c.kind;
+      ctx.params = c.params;
+      ctx.params.accept("backend");
+      ctx.params.accept("kind");
+      ctx.seed = derive_seed(config_.seed, c.name);
+      if (c.kind == ComponentKind::kJointGroup) {
+        auto slot = std::make_unique<GroupSlot>();
+        slot->backend = b;
+        slot->group = b->make_joint_group(ctx);
+        if (!slot->group) throw std::runtime_error("backend '" + c.backend + "' made no joint group for '" + c.name + "'");
+        groups_.push_back(std::move(slot));
+      } else {
+        camera_ = std::make_unique<CameraSlot>();
+        camera_->backend = b;
+        camera_->camera = b->make_stereo_camera(ctx);
+        if (!camera_->camera) throw std::runtime_error("backend '" + c.backend + "' made no camera for '" + c.name + "'");
+      }
+    }
+    for (const auto& [name, b] : backends_) {
+      if (!clock_) clock_ = b->clock();
+      if (!target_) target_ = b->target_placer();
+      if (!ground_truth_) ground_truth_ = b->ground_truth();
+    }
+    for (auto& g : groups_) g->group->configure();
+    if (camera_) camera_->camera->configure();
+  } catch (...) {
+    release();
+    throw;
+  }
+  state_ = LifecycleState::kInactive;
+}
+
+void Rig::release() {
+  recorder_.reset();
+  for (auto& g : groups_) {
+    if (g->group) g->group->cleanup();
+  }
+  if (camera_ && camera_->camera) camera_->camera->cleanup();
+  groups_.clear();
+  camera_.reset();
+  clock_ = nullptr;
+  target_ = nullptr;
+  ground_truth_ = nullptr;
+  backends_.clear();
+  // The registry goes last: it holds the plugin libraries.
+  registry_.reset();
+}
+
+void Rig::activate() {
+  if (state_ == LifecycleState::kUnconfigured) configure();
+  if (state_ == LifecycleState::kActive) return;
+  if (camera_) camera_->camera->activate();
+  for (auto& g : groups_) g->group->activate();
+  for (auto& [name, b] : backends_) b->on_rig_activate();
+  tick_ = 0;
+  if (!record_dir_.empty() && !recorder_) {
+    RecordingLayout layout;
+    layout.rig_name = config_.name;
+    layout.seed = config_.seed;
+    layout.tick_seconds = config_.tick_seconds;
+    for (auto& g : groups_) layout.groups.emplace_back(g->group->name(), g->group->spec());
+    if (camera_) {
+      layout.camera = camera_->camera->name();
+      layout.stereo = camera_->camera->spec();
+    }
+    layout.backend_info_json = backend_info_json();
+    recorder_ = std::make_unique<Recorder>(record_dir_, std::move(layout), config_.text);
+  }
+  state_ = LifecycleState::kActive;
+}
+
+void Rig::deactivate() {
+  if (state_ != LifecycleState::kActive) return;
+  for (auto& [name, b] : backends_) b->on_rig_deactivate();
+  for (auto& g : groups_) g->group->deactivate();
+  if (camera_) camera_->camera->deactivate();
+  if (recorder_) {
+    recorder_->finish();
+    recorder_.reset();
+    record_dir_.clear();  // a second activate must not overwrite the finished recording
+  }
+  state_ = LifecycleState::kInactive;
+}
+
+void Rig::cleanup() {
+  if (state_ == LifecycleState::kUnconfigured) return;
+  if (state_ == LifecycleState::kActive) deactivate();
+  release();
+  state_ = LifecycleState::kUnconfigured;
+}
+
+std::vector<std::string> Rig::joint_group_names() const {
+  std::vector<std::string> out;
+  for (const auto& g : groups_) out.push_back(g->group->name());
+  return out;
+}
+
+bool Rig::has_joint_group(const std::string& name) const {
+  for (const auto& g : groups_) {
+    if (g->group->name() == name) return true;
+  }
+  return false;
+}
+
+JointGroup& Rig::joint_group(const std::string& name) {
+  for (auto& g : groups_) {
+    if (g->group->name() == name) return *g->group;
+  }
+  std::string known;
+  for (const auto& g : groups_) known += (known.empty() ? "" : ", ") + g->group->name();
+  throw std::out_of_range("rig '" + config_.name + "' has no joint group '" + name + "' (joint groups: " +
+                          (known.empty() ? std::string("none") : known) +
+                          (state_ == LifecycleState::kUnconfigured ? "; the rig is not configured" : "") + ")");
+}
+
+bool Rig::has_stereo() const { return camera_ != nullptr; }
+
+StereoCamera& Rig::stereo() {
+  if (!camera_) throw std::out_of_range("rig '" + config_.name + "' has no stereo camera");
+  return *camera_->camera;
+}
+
+Status Rig::write(const std::string& group, const JointCommand& command) {
+  if (!has_joint_group(group)) return {StatusCode::kInvalidArgument, "rig has no joint group '" + group + "'"};
+  return joint_group(group).write(command);
+}
+
+Status Rig::step() {
+  if (state_ != LifecycleState::kActive) {
+    return {StatusCode::kNotActive, std::string("rig is ") + lifecycle_state_name(state_) + ", not active"};
+  }
+  Status first;
+  for (auto& [name, b] : backends_) {
+    Status s = b->step();
+    if (!s && first.is_ok()) first = Status(s.code(), "backend '" + name + "': " + s.message());
+  }
+  // A backend at the end of its data does not advance: the tick count stays honest.
+  if (first.code() == StatusCode::kEndOfStream) return first;
+  ++tick_;
+  if (recorder_) {
+    for (auto& g : groups_) recorder_->record_commands(tick_, g->group->name(), g->group->last_command());
+  }
+  return first;
+}
+
+Status Rig::observe(Observation& obs) {
+  if (state_ == LifecycleState::kUnconfigured) return {StatusCode::kNotActive, "rig is not configured"};
+  obs.tick = tick_;
+  Status first;
+  obs.has_frame = false;
+  if (camera_) {
+    obs.frame_status = camera_->camera->read(obs.frame);
+    obs.has_frame = obs.frame_status.is_ok() || obs.frame_status.code() == StatusCode::kStale;
+    if (!obs.frame_status) first = obs.frame_status;
+  } else {
+    obs.frame_status = Status::ok();
+  }
+  obs.joints.resize(groups_.size());
+  const std::int64_t tolerance_ns = seconds_to_ns(config_.stale_tolerance);
+  for (std::size_t i = 0; i < groups_.size(); ++i) {
+    GroupObservation& g = obs.joints[i];
+    g.name = groups_[i]->group->name();
+    g.status = groups_[i]->group->read(g.state);
+    if (!g.status && first.is_ok()) first = g.status;
+    if (g.status && obs.has_frame && first.is_ok() &&
+        (g.state.stamp.domain != obs.frame.stamp.domain ||
+         std::llabs(g.state.stamp.time_ns - obs.frame.stamp.time_ns) > tolerance_ns)) {
+      std::ostringstream msg;
+      msg << "joint group '" << g.name << "' state at " << g.state.stamp.seconds() << " s ("
+          << clock_domain_name(g.state.stamp.domain) << ") is not at the frame's time " << obs.frame.stamp.seconds()
+          << " s (" << clock_domain_name(obs.frame.stamp.domain) << ")";
+      first = Status(StatusCode::kStale, msg.str());
+    }
+  }
+  if (recorder_) recorder_->record(obs);
+  return first;
+}
+
+void Rig::record_to(const std::filesystem::path& dir) {
+  if (state_ == LifecycleState::kActive) throw std::logic_error("rig '" + config_.name + "': record_to() must come before activate()");
+  record_dir_ = dir;
+}
+
+std::string Rig::backend_info_json() const {
+  std::string out = "{";
+  bool first = true;
+  for (const auto& [name, b] : backends_) {
+    out += (first ? "\"" : ",\"") + name + "\":" + b->info_json();
+    first = false;
+  }
+  return out + "}";
+}
+
+}  // namespace eyehand::rig

@@ -1,0 +1,114 @@
+// A rig: the named components of one rig description, driven tick by tick.
+//
+//   auto rig = eyehand::rig::open_rig("assets/rigs/sim.yaml");   // rig/load.h
+//   rig->activate();                                             // commands = measured positions
+//   Observation obs;
+//   for (;;) {
+//     rig->arm().write(JointCommand::position(q));               // targets, rad / m
+//     if (Status s = rig->step(); !s) break;                      // one 40 ms tick
+//     Status s = rig->observe(obs);                               // frame + joint states
+//     if (!s) { /* dropped frame, stale state, device error: decide */ }
+//   }
+//   rig->deactivate();
+#pragma once
+
+#include "rig/backend.h"
+#include "rig/backend_registry.h"
+#include "rig/lifecycle.h"
+#include "rig/observation.h"
+#include "rig/rig_config.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace eyehand::rig {
+
+class Recorder;
+
+class Rig {
+ public:
+  // An unconfigured rig. Throws std::invalid_argument when config.validate() does.
+  explicit Rig(RigConfig config);
+  ~Rig();
+  Rig(const Rig&) = delete;
+  Rig& operator=(const Rig&) = delete;
+
+  const RigConfig& config() const { return config_; }
+  double tick_seconds() const { return config_.tick_seconds; }
+  LifecycleState lifecycle_state() const { return state_; }
+
+  // unconfigured -> inactive: finds plugins, creates the backends and components and
+  // configures them. Throws ConfigError (file, line, key) for an unknown backend or a
+  // bad section, std::runtime_error when a device cannot be opened; on failure
+  // everything created is released and the rig stays unconfigured.
+  void configure();
+  // inactive -> active (configures first when unconfigured): every joint group holds
+  // its measured position. Starts recording when the description asks for it.
+  void activate();
+  // active -> inactive.
+  void deactivate();
+  // -> unconfigured: finishes a recording, releases every component and backend.
+  void cleanup();
+
+  // Components (valid between configure and cleanup). Throw std::out_of_range naming
+  // the missing component and the rig's components.
+  std::vector<std::string> joint_group_names() const;
+  bool has_joint_group(const std::string& name) const;
+  JointGroup& joint_group(const std::string& name);
+  JointGroup& arm() { return joint_group("arm"); }
+  JointGroup& head() { return joint_group("head"); }
+  JointGroup& gripper() { return joint_group("gripper"); }
+  bool has_stereo() const;
+  StereoCamera& stereo();
+
+  // Sim-only capabilities, nullptr on rigs without them (hardware, replay).
+  SimClock* clock() { return clock_; }
+  TargetPlacer* target_placer() { return target_; }
+  GroundTruth* ground_truth() { return ground_truth_; }
+
+  // Shorthand for joint_group(group).write(command); kInvalidArgument for an unknown group.
+  Status write(const std::string& group, const JointCommand& command);
+  // One control tick: every backend steps once (simulated: physics for one tick;
+  // hardware: waits for the next frame). kNotActive unless active.
+  Status step();
+  // The stereo frame and every joint group's state at its time. Returns the first
+  // problem: the camera's status (kNoData: no frame this tick; kStale: repeated
+  // frame), a group's status, or kStale when a group's stamp is further than
+  // stale_tolerance from the frame's. `obs` holds what could be read either way.
+  Status observe(Observation& obs);
+  // Rig::step() calls since activate.
+  std::uint64_t tick() const { return tick_; }
+
+  // Records every observation into `dir` from the next activate on (see
+  // rig/recording.h). Throws std::logic_error when already active.
+  void record_to(const std::filesystem::path& dir);
+  // True while a recording is being written.
+  bool recording() const { return recorder_ != nullptr; }
+
+  // {"backend name": {info...}} for manifests, as JSON text.
+  std::string backend_info_json() const;
+  // The registry used by the last configure (plugins and why some did not load).
+  const BackendRegistry* registry() const { return registry_.get(); }
+
+ private:
+  struct GroupSlot;
+  struct CameraSlot;
+  void release();
+
+  RigConfig config_;
+  LifecycleState state_ = LifecycleState::kUnconfigured;
+  std::filesystem::path record_dir_;
+  std::unique_ptr<BackendRegistry> registry_;
+  std::vector<std::pair<std::string, std::shared_ptr<Backend>>> backends_;
+  std::vector<std::unique_ptr<GroupSlot>> groups_;
+  std::unique_ptr<CameraSlot> camera_;
+  SimClock* clock_ = nullptr;
+  TargetPlacer* target_ = nullptr;
+  GroundTruth* ground_truth_ = nullptr;
+  std::unique_ptr<Recorder> recorder_;
+  std::uint64_t tick_ = 0;
+};
+
+}  // namespace eyehand::rig

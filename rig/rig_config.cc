@@ -1,0 +1,137 @@
+#include "rig/rig_config.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace eyehand::rig {
+
+namespace {
+
+bool default_kind(const std::string& name, ComponentKind& kind) {
+  if (name == "arm" || name == "head" || name == "gripper") {
+    kind = ComponentKind::kJointGroup;
+    return true;
+  }
+  if (name == "stereo") {
+    kind = ComponentKind::kStereoCamera;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void RigConfig::validate() const {
+  if (!(tick_seconds > 0.0 && tick_seconds <= 10.0)) {
+    throw std::invalid_argument("rig tick = " + std::to_string(tick_seconds) + " s must be in (0, 10]");
+  }
+  if (!(stale_tolerance >= 0.0)) {
+    throw std::invalid_argument("rig stale_tolerance = " + std::to_string(stale_tolerance) + " s must be >= 0");
+  }
+  int cameras = 0;
+  for (const auto& c : components) cameras += c.kind == ComponentKind::kStereoCamera;
+  if (cameras > 1) throw std::invalid_argument("a rig has at most one stereo camera, this one has " + std::to_string(cameras));
+}
+
+const ComponentConfig* RigConfig::find(const std::string& component) const {
+  for (const auto& c : components) {
+    if (c.name == component) return &c;
+  }
+  return nullptr;
+}
+
+RigConfig parse_rig_config(const std::string& yaml_text, const std::string& label,
+                           const std::filesystem::path& base_dir) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(label, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+  }
+  if (!doc.IsMap()) throw ConfigError(label, 1, "", "a rig description is a map with a 'components' key");
+
+  RigConfig cfg;
+  cfg.source = label;
+  cfg.base_dir = base_dir;
+  cfg.text = yaml_text;
+  cfg.root = Params(doc, label, "", base_dir);
+  const Params& root = cfg.root;
+  cfg.name = root.get<std::string>("name", cfg.name);
+  cfg.seed = root.get<std::uint64_t>("seed", cfg.seed);
+  cfg.tick_seconds = root.get<double>("tick", cfg.tick_seconds);
+  if (!(cfg.tick_seconds > 0.0 && cfg.tick_seconds <= 10.0)) root.fail("tick", "must be in (0, 10] s, got " + std::to_string(cfg.tick_seconds));
+  cfg.stale_tolerance = root.get<double>("stale_tolerance", cfg.tick_seconds / 2);
+  if (!(cfg.stale_tolerance >= 0.0)) root.fail("stale_tolerance", "must be >= 0 s");
+  for (const auto& p : root.get<std::vector<std::string>>("plugin_path", {})) {
+    std::filesystem::path dir(p);
+    cfg.plugin_path.push_back(dir.is_relative() ? base_dir / dir : dir);
+  }
+  if (root.has("record")) cfg.record_dir = root.require_path("record");
+
+  const Params backends = root.section("backends");
+  if (backends.node().IsMap()) {
+    for (auto it = backends.node().begin(); it != backends.node().end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      cfg.backends.emplace(name, backends.section(name));
+    }
+  }
+
+  if (!root.has("components")) root.fail("components", "missing (a map from component name to its backend section)");
+  const Params components = root.section("components");
+  if (!components.node().IsMap() || components.node().size() == 0) {
+    root.fail("components", "expected a map with at least one component");
+  }
+  for (auto it = components.node().begin(); it != components.node().end(); ++it) {
+    ComponentConfig c;
+    c.name = it->first.as<std::string>();
+    c.params = components.section(c.name);
+    if (!c.params.node().IsMap()) components.fail(c.name, "expected a map with a 'backend' key");
+    c.backend = c.params.require<std::string>("backend");
+    c.backend_line = c.params.line();
+    for (auto k = c.params.node().begin(); k != c.params.node().end(); ++k) {
+      if (k->first.Scalar() == "backend") c.backend_line = k->first.Mark().line + 1;
+    }
+    if (c.params.has("kind")) {
+      const std::string kind = c.params.require<std::string>("kind");
+      if (kind == "joint_group") c.kind = ComponentKind::kJointGroup;
+      else if (kind == "stereo_camera") c.kind = ComponentKind::kStereoCamera;
+      else c.params.fail("kind", "unknown kind '" + kind + "' (joint_group, stereo_camera)");
+    } else if (!default_kind(c.name, c.kind)) {
+      c.params.fail("kind", "missing: component '" + c.name +
+                                "' is not one of arm, head, gripper, stereo, so it needs kind: joint_group or stereo_camera");
+    }
+    cfg.components.push_back(std::move(c));
+  }
+  root.finish();
+  try {
+    cfg.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(label, components.line(), "components", e.what());
+  }
+  return cfg;
+}
+
+RigConfig load_rig_config(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(file.string(), 0, "", "cannot read the rig description");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_rig_config(text.str(), file.string(), file.parent_path());
+}
+
+RigConfig default_sim_rig_config(const std::filesystem::path& urdf) {
+  const std::string abs = std::filesystem::absolute(urdf).lexically_normal().string();
+  std::ostringstream y;
+  y << "name: sim\n"
+    << "seed: 1\n"
+    << "backends:\n  sim:\n    urdf: \"" << abs << "\"\n"
+    << "components:\n"
+    << "  arm: {backend: sim}\n"
+    << "  head: {backend: sim}\n"
+    << "  gripper: {backend: sim}\n"
+    << "  stereo: {backend: sim}\n";
+  return parse_rig_config(y.str(), urdf.string() + " (default simulated rig)", std::filesystem::absolute(urdf).parent_path());
+}
+
+}  // namespace eyehand::rig

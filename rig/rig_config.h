@@ -1,0 +1,68 @@
+// A rig description: one YAML file (schema in assets/rigs/sim.yaml and rig/PLUGINS.md).
+//
+//   name: sim                 # free text
+//   seed: 1                   # every random draw of every backend derives from it
+//   tick: 0.040               # control tick, s
+//   stale_tolerance: 0.020    # max |joint stamp - frame stamp| in one observation, s
+//   plugin_path: [dir, ...]   # searched for backend plugins before EYEHAND_PLUGIN_PATH
+//   record: DIR               # optional: record every observation into DIR
+//   backends:                 # optional per-backend shared settings
+//     sim: {urdf: ../urdf/eyehand_rig.urdf, ...}
+//   components:               # each names its backend; kind from the name or "kind:"
+//     arm:     {backend: sim, ...}
+//     head:    {backend: sim, ...}
+//     gripper: {backend: sim, ...}
+//     stereo:  {backend: sim, ...}
+#pragma once
+
+#include "rig/backend.h"
+#include "rig/params.h"
+#include "rig/seed.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace eyehand::rig {
+
+struct ComponentConfig {
+  std::string name;
+  ComponentKind kind = ComponentKind::kJointGroup;
+  std::string backend;
+  int backend_line = 0;  // where "backend:" is, for messages
+  Params params;         // the whole section; "backend" and "kind" are marked read
+};
+
+struct RigConfig {
+  std::string source;                 // file label used in messages ("" when built in code)
+  std::filesystem::path base_dir;     // relative paths resolve against it
+  std::string text;                   // the YAML text it was parsed from (recorded, hashed)
+  std::string name = "rig";
+  std::uint64_t seed = 1;
+  double tick_seconds = 0.040;        // s
+  double stale_tolerance = 0.020;     // s
+  std::vector<std::filesystem::path> plugin_path;
+  std::filesystem::path record_dir;   // empty: no recording
+  std::map<std::string, Params> backends;
+  std::vector<ComponentConfig> components;  // in file order
+  Params root;
+
+  // Throws std::invalid_argument naming the field and value.
+  void validate() const;
+  const ComponentConfig* find(const std::string& component) const;
+};
+
+// Parses a rig description. Throws ConfigError naming file, line and key for
+// malformed YAML, a missing or mistyped field, or an unknown key. Unknown backend
+// names are caught when the rig is configured (plugins are found then).
+RigConfig parse_rig_config(const std::string& yaml_text, const std::string& label,
+                           const std::filesystem::path& base_dir);
+// Reads and parses a file. Throws ConfigError (std::runtime_error) when unreadable.
+RigConfig load_rig_config(const std::filesystem::path& file);
+// The default simulated rig around a URDF: sim backend for arm, head, gripper and
+// stereo with default settings.
+RigConfig default_sim_rig_config(const std::filesystem::path& urdf);
+
+}  // namespace eyehand::rig

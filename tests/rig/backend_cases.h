@@ -1,0 +1,60 @@
+// The backends every capability suite runs against.
+#pragma once
+
+#include "tests/rig/rig_test_support.h"
+
+#include <vector>
+
+namespace eyehand::rig::testing {
+
+struct BackendCase {
+  std::string name;
+  std::function<RigConfig()> make;
+  bool follows_commands = true;  // false for replay: commands change nothing
+};
+
+inline std::ostream& operator<<(std::ostream& os, const BackendCase& c) { return os << c.name; }
+
+// A recording of a scripted mock run, made once per test process.
+inline const std::filesystem::path& mock_recording() {
+  static TempDir dir("replay_source");
+  static const std::filesystem::path rec = [] {
+    const std::filesystem::path p = dir.path() / "recording";
+    Rig rig(config_from_text(mock_rig_yaml()));
+    rig.record_to(p);
+    rig.activate();
+    run_and_hash(rig, 40);
+    rig.cleanup();
+    return p;
+  }();
+  return rec;
+}
+
+inline std::string sim_rig_yaml(int width = 160, int height = 120) {
+  const double f = 686.2 * width / 640.0;
+  return std::string("name: test-sim\nseed: 3\ntick: 0.04\nbackends:\n  sim:\n    urdf: \"") + EYEHAND_ASSETS_DIR +
+         "/urdf/eyehand_rig.urdf\"\ncomponents:\n  arm: {backend: sim}\n  head: {backend: sim}\n"
+         "  gripper: {backend: sim}\n  stereo: {backend: sim, width: " + std::to_string(width) +
+         ", height: " + std::to_string(height) + ", fx: " + std::to_string(f) + ", fy: " + std::to_string(f) +
+         ", cx: " + std::to_string((width - 1) / 2.0) + ", cy: " + std::to_string((height - 1) / 2.0) + "}\n";
+}
+
+inline std::vector<BackendCase> all_backend_cases() {
+  std::vector<BackendCase> cases;
+  cases.push_back({"mock", [] { return config_from_text(mock_rig_yaml()); }, true});
+  cases.push_back({"mock_plugin",
+                   [] {
+                     return config_from_text(mock_rig_yaml("mock_plugin", std::string("plugin_path: [\"") +
+                                                                              EYEHAND_PLUGIN_DIR + "\"]\n"));
+                   },
+                   true});
+  cases.push_back({"replay", [] { return replay_rig_config(mock_recording()); }, false});
+#if EYEHAND_RIG_HAVE_SIM
+  cases.push_back({"sim", [] { return config_from_text(sim_rig_yaml()); }, true});
+#endif
+  return cases;
+}
+
+inline std::string case_name(const ::testing::TestParamInfo<BackendCase>& info) { return info.param.name; }
+
+}  // namespace eyehand::rig::testing

@@ -1,0 +1,248 @@
+// The JointGroup, StereoCamera and lifecycle contracts, run against every backend.
+#include "tests/rig/backend_cases.h"
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace eyehand::rig::testing {
+namespace {
+
+class BackendTest : public ::testing::TestWithParam<BackendCase> {
+ protected:
+  void SetUp() override {
+    rig_ = std::make_unique<Rig>(GetParam().make());
+    rig_->configure();
+  }
+  std::unique_ptr<Rig> rig_;
+};
+
+// ---------------------------------------------------------------- JointGroup
+using JointGroupContract = BackendTest;
+
+TEST_P(JointGroupContract, SpecHasNamedJointsWithOrderedLimits) {
+  ASSERT_FALSE(rig_->joint_group_names().empty());
+  for (const auto& name : {"arm", "head", "gripper"}) {
+    ASSERT_TRUE(rig_->has_joint_group(name)) << name;
+    const JointGroupSpec& spec = rig_->joint_group(name).spec();
+    ASSERT_GT(spec.size(), 0u) << name;
+    std::set<std::string> names;
+    for (const auto& j : spec.joints) {
+      EXPECT_TRUE(names.insert(j.name).second) << "duplicate joint " << j.name;
+      EXPECT_LE(j.lower, j.upper) << j.name;
+    }
+    EXPECT_EQ(spec.index(spec.joints.back().name), spec.size() - 1);
+    EXPECT_THROW(spec.index("no_such_joint"), std::out_of_range);
+  }
+  EXPECT_EQ(rig_->arm().spec().size(), 7u);
+  EXPECT_EQ(rig_->head().spec().size(), 2u);
+}
+
+TEST_P(JointGroupContract, ReadGivesSizedStampedState) {
+  for (const auto& name : rig_->joint_group_names()) {
+    JointGroupState s;
+    ASSERT_TRUE(rig_->joint_group(name).read(s)) << name;
+    const std::size_t n = rig_->joint_group(name).spec().size();
+    EXPECT_EQ(s.position.size(), n);
+    EXPECT_EQ(s.velocity.size(), n);
+    EXPECT_EQ(s.effort.size(), n);
+    for (double x : s.position) EXPECT_TRUE(std::isfinite(x));
+  }
+}
+
+TEST_P(JointGroupContract, WriteBeforeActivateIsRefused) {
+  JointGroup& arm = rig_->arm();
+  const Status s = arm.write(JointCommand::position(std::vector<double>(arm.spec().size(), 0.0)));
+  EXPECT_EQ(s.code(), StatusCode::kNotActive) << s;
+}
+
+TEST_P(JointGroupContract, ActivateHoldsTheMeasuredPosition) {
+  rig_->activate();
+  for (const auto& name : rig_->joint_group_names()) {
+    JointGroup& g = rig_->joint_group(name);
+    JointGroupState s;
+    ASSERT_TRUE(g.read(s));
+    ASSERT_EQ(g.last_command().size(), s.position.size());
+    for (std::size_t i = 0; i < s.position.size(); ++i) {
+      EXPECT_NEAR(g.last_command()[i], s.position[i], 1e-9) << name << " joint " << i;
+    }
+  }
+  // Holding: one tick later nothing has moved (beyond what the hold controller allows).
+  if (!GetParam().follows_commands) return;
+  JointGroupState before, after;
+  ASSERT_TRUE(rig_->arm().read(before));
+  ASSERT_TRUE(rig_->step());
+  ASSERT_TRUE(rig_->arm().read(after));
+  for (std::size_t i = 0; i < before.position.size(); ++i) EXPECT_NEAR(after.position[i], before.position[i], 2e-3);
+}
+
+TEST_P(JointGroupContract, NanAndInfCommandsAreRejectedNamingTheJoint) {
+  rig_->activate();
+  JointGroup& arm = rig_->arm();
+  const std::vector<double> held = arm.last_command();
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    std::vector<double> q = held;
+    q[2] = bad;
+    const Status s = arm.write(JointCommand::position(q));
+    EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+    EXPECT_NE(s.message().find(arm.spec().joints[2].name), std::string::npos) << s;
+    EXPECT_NE(s.message().find(std::isnan(bad) ? "nan" : "inf"), std::string::npos) << s;
+    EXPECT_EQ(arm.last_command(), held) << "a rejected command must not be applied";
+  }
+}
+
+TEST_P(JointGroupContract, WrongSizeCommandIsRejected) {
+  rig_->activate();
+  JointGroup& head = rig_->head();
+  const std::vector<double> held = head.last_command();
+  const Status s = head.write(JointCommand::position({0.1, 0.2, 0.3}));
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(s.message().find("takes 2 values, got 3"), std::string::npos) << s;
+  EXPECT_EQ(head.last_command(), held);
+}
+
+TEST_P(JointGroupContract, TargetsOutsideLimitsAreClamped) {
+  rig_->activate();
+  JointGroup& head = rig_->head();
+  const auto& spec = head.spec();
+  ASSERT_TRUE(head.write(JointCommand::position({spec.joints[0].upper + 1.0, spec.joints[1].lower - 1.0})));
+  EXPECT_EQ(head.last_command()[0], spec.joints[0].upper);
+  EXPECT_EQ(head.last_command()[1], spec.joints[1].lower);
+}
+
+TEST_P(JointGroupContract, CommandedJointsMoveTowardsTheTarget) {
+  rig_->activate();
+  JointGroup& head = rig_->head();
+  JointGroupState start;
+  ASSERT_TRUE(head.read(start));
+  std::vector<double> target = start.position;
+  const auto& pan = head.spec().joints[0];
+  target[0] = std::clamp(start.position[0] + 0.2, pan.lower, pan.upper);
+  ASSERT_TRUE(head.write(JointCommand::position(target)));
+  std::uint64_t last_sequence = start.stamp.sequence;
+  for (int t = 0; t < 25; ++t) {
+    ASSERT_TRUE(rig_->step());
+    JointGroupState s;
+    ASSERT_TRUE(head.read(s));
+    EXPECT_GT(s.stamp.sequence, last_sequence) << "every tick brings a new sample";
+    last_sequence = s.stamp.sequence;
+  }
+  JointGroupState end;
+  ASSERT_TRUE(head.read(end));
+  if (GetParam().follows_commands) {
+    EXPECT_NEAR(end.position[0], target[0], 0.02) << "pan should reach its target within 1 s";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, JointGroupContract, ::testing::ValuesIn(all_backend_cases()), case_name);
+
+// -------------------------------------------------------------- StereoCamera
+using StereoCameraContract = BackendTest;
+
+TEST_P(StereoCameraContract, SpecIsValidWithBaseline) {
+  ASSERT_TRUE(rig_->has_stereo());
+  const StereoSpec& spec = rig_->stereo().spec();
+  EXPECT_NO_THROW(spec.validate());
+  EXPECT_GT(spec.baseline, 0.05);
+  EXPECT_LT(spec.baseline, 0.5);
+}
+
+TEST_P(StereoCameraContract, FramesHaveTheSpecSizeAndOneStampWithTheJoints) {
+  rig_->activate();
+  const StereoSpec& spec = rig_->stereo().spec();
+  Observation obs;
+  std::uint64_t last_sequence = 0;
+  for (int t = 0; t < 4; ++t) {
+    ASSERT_TRUE(rig_->step());
+    const Status s = rig_->observe(obs);
+    ASSERT_TRUE(s) << s;
+    ASSERT_TRUE(obs.has_frame);
+    for (const cv::Mat* m : {&obs.frame.left, &obs.frame.right}) {
+      EXPECT_EQ(m->cols, spec.width);
+      EXPECT_EQ(m->rows, spec.height);
+      EXPECT_EQ(m->type(), CV_8UC3);
+    }
+    for (const auto& g : obs.joints) {
+      EXPECT_EQ(g.state.stamp.time_ns, obs.frame.stamp.time_ns) << g.name;
+      EXPECT_EQ(g.state.stamp.domain, obs.frame.stamp.domain) << g.name;
+    }
+    if (t > 0) EXPECT_GT(obs.frame.stamp.sequence, last_sequence);
+    last_sequence = obs.frame.stamp.sequence;
+    EXPECT_EQ(obs.tick, static_cast<std::uint64_t>(t + 1));
+  }
+}
+
+TEST_P(StereoCameraContract, ImagesAreNotBlankAndEyesDiffer) {
+  rig_->activate();
+  Observation obs;
+  ASSERT_TRUE(rig_->step());
+  ASSERT_TRUE(rig_->observe(obs));
+  double lo, hi;
+  cv::minMaxLoc(obs.frame.left.reshape(1), &lo, &hi);
+  EXPECT_GT(hi, 30.0) << "not a black image";
+  EXPECT_GT(hi - lo, 10.0) << "not a flat image";
+  EXPECT_GT(cv::norm(obs.frame.left, obs.frame.right, cv::NORM_L1), 0.0) << "two eyes see from two places";
+}
+
+TEST_P(StereoCameraContract, ReadingTwiceInOneTickGivesTheSameFrame) {
+  rig_->activate();
+  ASSERT_TRUE(rig_->step());
+  StereoFrame a, b;
+  ASSERT_TRUE(rig_->stereo().read(a));
+  const cv::Mat left = a.left.clone();
+  ASSERT_TRUE(rig_->stereo().read(b));
+  EXPECT_EQ(a.stamp, b.stamp);
+  EXPECT_EQ(cv::norm(left, b.left, cv::NORM_INF), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, StereoCameraContract, ::testing::ValuesIn(all_backend_cases()), case_name);
+
+// ----------------------------------------------------------------- Lifecycle
+using LifecycleContract = BackendTest;
+
+TEST_P(LifecycleContract, FullCycleTwiceGivesTheSameObservations) {
+  std::uint64_t first = 0;
+  for (int round = 0; round < 2; ++round) {
+    if (round > 0) rig_->configure();
+    EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kInactive);
+    rig_->activate();
+    EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kActive);
+    const std::uint64_t h = run_and_hash(*rig_, 6);
+    if (round == 0) first = h;
+    else EXPECT_EQ(h, first) << "configure again must start from the same state";
+    rig_->deactivate();
+    EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kInactive);
+    rig_->cleanup();
+    EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kUnconfigured);
+    EXPECT_THROW(rig_->arm(), std::out_of_range);
+  }
+}
+
+TEST_P(LifecycleContract, InactiveRigRefusesStepsAndCommands) {
+  EXPECT_EQ(rig_->step().code(), StatusCode::kNotActive);
+  rig_->activate();
+  rig_->deactivate();
+  EXPECT_EQ(rig_->step().code(), StatusCode::kNotActive);
+  JointGroup& arm = rig_->arm();
+  EXPECT_EQ(arm.write(JointCommand::position(arm.last_command())).code(), StatusCode::kNotActive);
+  JointGroupState s;
+  EXPECT_TRUE(arm.read(s)) << "an inactive group still reports its state";
+}
+
+TEST_P(LifecycleContract, AComponentCanBeCleanedUpAndConfiguredAgain) {
+  JointGroup& head = rig_->head();
+  head.cleanup();
+  EXPECT_EQ(head.lifecycle_state(), LifecycleState::kUnconfigured);
+  JointGroupState s;
+  EXPECT_EQ(head.read(s).code(), StatusCode::kNotActive);
+  head.configure();
+  head.activate();
+  EXPECT_TRUE(head.read(s));
+  EXPECT_TRUE(head.write(JointCommand::position(s.position)));
+  EXPECT_THROW(head.configure(), std::logic_error) << "configure from active is a caller bug";
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, LifecycleContract, ::testing::ValuesIn(all_backend_cases()), case_name);
+
+}  // namespace
+}  // namespace eyehand::rig::testing

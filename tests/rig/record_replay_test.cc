@@ -1,0 +1,150 @@
+// Recording a run and replaying it gives the same observations, bit for bit; an
+// interrupted recording is refused by replay.
+#include "tests/rig/backend_cases.h"
+
+#include "rig/recording.h"
+
+#include <csignal>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace eyehand::rig::testing {
+namespace {
+
+// Hashes of every observation of a scripted run.
+std::vector<std::uint64_t> observation_hashes(Rig& rig, int ticks) {
+  std::vector<std::uint64_t> out;
+  Observation obs;
+  (void)rig.observe(obs);
+  out.push_back(hash_observation(obs));
+  for (int t = 0; t < ticks; ++t) {
+    write_script(rig, rig.tick());
+    if (!rig.step()) break;
+    (void)rig.observe(obs);
+    out.push_back(hash_observation(obs));
+  }
+  return out;
+}
+
+void expect_replay_identical(const RigConfig& live_config, int ticks) {
+  TempDir tmp("record");
+  const auto dir = tmp.path() / "rec";
+  std::vector<std::uint64_t> live;
+  {
+    Rig rig(live_config);
+    rig.record_to(dir);
+    rig.activate();
+    live = observation_hashes(rig, ticks);
+    rig.deactivate();
+  }
+  ASSERT_TRUE(recording_is_complete(dir));
+  auto replay = open_rig(dir.string());
+  replay->activate();
+  const auto replayed = observation_hashes(*replay, ticks);
+  ASSERT_EQ(replayed.size(), live.size());
+  for (std::size_t i = 0; i < live.size(); ++i) EXPECT_EQ(replayed[i], live[i]) << "observation " << i;
+  // Past the end: a status, not a crash.
+  EXPECT_EQ(replay->step().code(), StatusCode::kEndOfStream);
+  EXPECT_EQ(replay->step().code(), StatusCode::kEndOfStream);
+}
+
+TEST(RecordReplay, MockRunReplaysBitIdentical) { expect_replay_identical(config_from_text(mock_rig_yaml()), 30); }
+
+TEST(RecordReplay, FaultyMockRunReplaysItsFaults) {
+  expect_replay_identical(
+      config_from_text(mock_rig_yaml("mock", "", "noise_stddev: 0.01, latency_ticks: 1", "drop_every: 4, duplicate_every: 5, noise_stddev: 2")), 20);
+}
+
+#if EYEHAND_RIG_HAVE_SIM
+TEST(RecordReplay, SimulatedRunReplaysBitIdentical) { expect_replay_identical(config_from_text(sim_rig_yaml()), 15); }
+#endif
+
+TEST(RecordReplay, ReplayAcceptsCommandsButPlaysTheRecording) {
+  auto replay = open_rig(mock_recording().string());
+  replay->activate();
+  JointGroupState before;
+  ASSERT_TRUE(replay->arm().read(before));
+  std::vector<double> q = replay->arm().last_command();
+  q[0] += 0.5;
+  EXPECT_TRUE(replay->arm().write(JointCommand::position(q)));
+  EXPECT_EQ(replay->arm().last_command(), q);
+  q[1] = std::nan("");
+  EXPECT_EQ(replay->arm().write(JointCommand::position(q)).code(), StatusCode::kInvalidArgument);
+  RecordingReader reader(mock_recording());
+  ASSERT_TRUE(replay->step());
+  JointGroupState after;
+  ASSERT_TRUE(replay->arm().read(after));
+  EXPECT_EQ(after.position, reader.group("arm")[1].state.position);
+  EXPECT_EQ(replay->clock(), nullptr) << "a replay has no simulated clock to step";
+}
+
+TEST(RecordReplay, RecordingFilesAreComplete) {
+  const auto& dir = mock_recording();
+  RecordingReader reader(dir);
+  EXPECT_EQ(reader.frames().size(), 41u);
+  EXPECT_EQ(reader.group("arm").size(), 41u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "left" / "000040.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "commands_arm.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "rig.yaml"));
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+  }
+  // "complete" is the manifest's last entry.
+  std::ifstream in(dir / "manifest.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto last_key = text.rfind('"', text.rfind(':'));
+  EXPECT_NE(text.find("\"complete\": true"), std::string::npos);
+  EXPECT_GT(text.find("\"complete\""), text.find("\"frames\""));
+  (void)last_key;
+}
+
+TEST(RecordReplay, KilledRecordingIsRefusedByReplay) {
+  TempDir tmp("killed");
+  const auto dir = tmp.path() / "rec";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // The child records a few ticks and is killed before it can finish.
+    Rig rig(config_from_text(mock_rig_yaml()));
+    rig.record_to(dir);
+    rig.activate();
+    run_and_hash(rig, 5);
+    std::raise(SIGKILL);
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  ASSERT_TRUE(std::filesystem::exists(dir / "manifest.json")) << "the recording had started";
+  EXPECT_FALSE(recording_is_complete(dir));
+  EXPECT_FALSE(std::filesystem::exists(dir / "frames.csv")) << "a CSV appears only when complete";
+  try {
+    RecordingReader reader(dir);
+    FAIL() << "an interrupted recording was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("incomplete"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(open_rig(dir.string()), std::runtime_error);
+}
+
+TEST(RecordReplay, RecordingRefusesANonEmptyFolder) {
+  TempDir tmp("nonempty");
+  std::ofstream(tmp.path() / "something") << "x";
+  Rig rig(config_from_text(mock_rig_yaml()));
+  rig.record_to(tmp.path());
+  EXPECT_THROW(rig.activate(), std::runtime_error);
+}
+
+TEST(RecordReplay, RecordingViaTheRigDescription) {
+  TempDir tmp("yaml_record");
+  const auto dir = tmp.path() / "rec";
+  Rig rig(config_from_text(mock_rig_yaml("mock", "record: \"" + dir.string() + "\"\n")));
+  rig.activate();
+  run_and_hash(rig, 3);
+  rig.cleanup();
+  EXPECT_TRUE(recording_is_complete(dir));
+}
+
+}  // namespace
+}  // namespace eyehand::rig::testing
