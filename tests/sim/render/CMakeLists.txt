@@ -14,3 +14,10 @@ set_target_properties(render_hash PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 eyehand_add_test(render_determinism_test SOURCES determinism_test.cc LIBS eyehand::render LABELS render)
 target_compile_definitions(render_determinism_test PRIVATE RENDER_HASH_EXE="$<TARGET_FILE:render_hash>")
 add_dependencies(render_determinism_test render_hash)
+
+# With the URDF loader and kinematics present, the LED test also runs on the real rig.
+if(TARGET eyehand_sim AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/kinematics.h
+   AND EXISTS ${EYEHAND_ASSETS_DIR}/urdf/eyehand_rig.urdf)
+  target_link_libraries(render_led_centroid_test PRIVATE eyehand::sim)
+  target_compile_definitions(render_led_centroid_test PRIVATE EYEHAND_RENDER_TEST_RIG)
+endif()
