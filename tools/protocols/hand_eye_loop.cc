@@ -10,6 +10,8 @@ void ExperimentJoints::validate() const {
     throw std::invalid_argument("experiment joints: joint0 and joint1 must be two different arm joints");
   if (pan_joint.empty() || tilt_joint.empty() || pan_joint == tilt_joint)
     throw std::invalid_argument("experiment joints: pan_joint and tilt_joint must differ");
+  if (!std::isfinite(gripper_opening) || gripper_opening < 0)
+    throw std::invalid_argument("experiment joints: gripper_opening must be a non-negative length (m)");
   for (double q : home)
     if (!std::isfinite(q)) throw std::invalid_argument("experiment joints: home has a non-finite angle");
 }
@@ -63,6 +65,10 @@ TickView HandEyeLoop::tick() {
   head_command[tilt_] = head_target_[1];
   if (rig::Status s = rig_.arm().write(rig::JointCommand::position(arm_command_)); !s) view.status = s;
   if (rig::Status s = rig_.head().write(rig::JointCommand::position(head_command)); !s) view.status = s;
+  if (rig_.has_joint_group("gripper")) {
+    const std::vector<double> opening(rig_.gripper().spec().size(), config_.joints.gripper_opening);
+    if (rig::Status s = rig_.gripper().write(rig::JointCommand::position(opening)); !s) view.status = s;
+  }
   if (rig::Status s = rig_.step(); !s) {
     view.status = s;
     return view;

@@ -26,6 +26,9 @@ struct ExperimentJoints {
   // Arm posture (rad) for every arm joint in the arm group's order; empty: all zero but
   // the experiment joints. The experiment joints' entries are overwritten each tick.
   std::vector<double> home;
+  // Finger opening (m) held by the gripper group, when the rig has one: half open keeps
+  // the fingers clear of the cameras' view of the hand LED (assets/README.md).
+  double gripper_opening = 0.02;
   std::string pan_joint = "head_pan_joint";
   std::string tilt_joint = "head_tilt_joint";
   void validate() const;
@@ -78,6 +81,9 @@ class HandEyeLoop {
   const Eigen::Vector2d& arm_command() const { return arm_target_; }
   const Eigen::Vector2d& head_command() const { return head_target_; }
   rig::Rig& rig() { return rig_; }
+  // What the last tick observed (frame and joint states); the images may share the
+  // backend's buffers until the next tick: clone to keep them.
+  const rig::Observation& observation() const { return observation_; }
   const vision::StereoCamera& stereo_geometry() const { return geometry_; }
   long ticks() const { return ticks_; }
   // Arm joint limits of the experiment joints (rad).
