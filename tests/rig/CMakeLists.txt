@@ -17,6 +17,7 @@ foreach(name ${EYEHAND_RIG_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.cc)
     eyehand_add_test(rig_${name}_test SOURCES ${name}_test.cc LIBS eyehand::rig LABELS rig)
     target_include_directories(rig_${name}_test PRIVATE ${EYEHAND_SOURCE_DIR})
+    target_link_libraries(rig_${name}_test PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json)
     target_compile_definitions(rig_${name}_test PRIVATE
       EYEHAND_PLUGIN_DIR="$<TARGET_FILE_DIR:eyehand_mock_plugin>"
       EYEHAND_BAD_PLUGIN_DIR="${EYEHAND_BAD_PLUGIN_DIR}")

@@ -14,10 +14,14 @@ JointGroupSpec default_spec(const std::string& group) {
     s.joints.push_back({name, kind, lo, hi, kind == JointKind::kPrismatic ? 0.1 : 1.0, 0.0});
   };
   if (group == "arm") {
-    for (int i = 1; i <= 7; ++i) add("arm_joint_" + std::to_string(i), JointKind::kRevolute, -2.9, 2.9);
+    // The simulated rig's limits: +-170 deg on roll joints, +-115 deg on pitch joints.
+    for (int i = 1; i <= 7; ++i) {
+      const double limit = i % 2 == 1 ? 2.96705973 : 2.00712864;
+      add("arm_joint_" + std::to_string(i), JointKind::kRevolute, -limit, limit);
+    }
   } else if (group == "head") {
-    add("head_pan_joint", JointKind::kRevolute, -2.5, 2.5);
-    add("head_tilt_joint", JointKind::kRevolute, -1.0, 1.2);
+    add("head_pan_joint", JointKind::kRevolute, -2.96705973, 2.96705973);
+    add("head_tilt_joint", JointKind::kRevolute, -1.04719755, 1.04719755);
   } else if (group == "gripper") {
     add("gripper_finger_left_joint", JointKind::kPrismatic, 0.0, 0.04);
     add("gripper_finger_right_joint", JointKind::kPrismatic, 0.0, 0.04);
@@ -28,7 +32,7 @@ JointGroupSpec default_spec(const std::string& group) {
 std::vector<double> default_initial(const std::string& group, const JointGroupSpec& spec) {
   std::vector<double> q(spec.size(), 0.0);
   if (group == "arm" && q.size() >= 2) q[0] = -0.6, q[1] = 1.2;  // hand in front of the head
-  if (group == "head" && q.size() >= 2) q[1] = 0.55;  // looking down at the table
+  if (group == "head" && q.size() >= 2) q[1] = -0.55;  // looking down at the table
   for (std::size_t i = 0; i < q.size(); ++i) q[i] = std::clamp(q[i], spec.joints[i].lower, spec.joints[i].upper);
   return q;
 }

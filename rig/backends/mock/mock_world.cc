@@ -42,7 +42,7 @@ Eigen::Vector3d MockWorld::hand_position() const {
 Eigen::Isometry3d MockWorld::eye_pose(int side) const {
   const double pan = head.size() > 0 ? head[0] : 0.0;
   const double tilt = head.size() > 1 ? head[1] : 0.0;
-  const Eigen::Vector3d forward(std::cos(tilt) * std::cos(pan), std::cos(tilt) * std::sin(pan), -std::sin(tilt));
+  const Eigen::Vector3d forward(std::cos(tilt) * std::cos(pan), std::cos(tilt) * std::sin(pan), std::sin(tilt));
   const Eigen::Vector3d right(std::sin(pan), -std::cos(pan), 0.0);
   const Eigen::Vector3d down = forward.cross(right);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

@@ -28,13 +28,14 @@ struct WorldOptions {
   static WorldOptions read(const Params& p);
 };
 
-// Head angles: pan about world z (positive turns left), tilt positive looks down.
+// Head angles as on the simulated rig: positive pan turns the line of sight left
+// (about world z), positive tilt raises it.
 struct MockWorld {
   WorldOptions options;
   std::int64_t time_ns = 0;
   std::uint64_t ticks = 0;
   std::vector<double> arm{0.0, 0.0};   // latest true positions of the arm (rad)
-  std::vector<double> head{0.0, 0.5};  // pan, tilt (rad)
+  std::vector<double> head{0.0, -0.55};  // pan, tilt (rad)
   std::optional<Eigen::Vector3d> target;
 
   Eigen::Vector3d hand_position() const;

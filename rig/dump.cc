@@ -1,0 +1,209 @@
+#include "rig/dump.h"
+
+#include "rig/atomic_file.h"
+#include "rig/seed.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace eyehand::rig {
+
+void DumpOptions::validate() const {
+  if (out_dir.empty()) throw std::invalid_argument("dump: out_dir is empty");
+  if (frames < 1) throw std::invalid_argument("dump: frames = " + std::to_string(frames) + " must be >= 1");
+  if (every < 1) throw std::invalid_argument("dump: every = " + std::to_string(every) + " must be >= 1");
+}
+
+std::string rig_file_hash(const std::filesystem::path& rig_arg) {
+  std::filesystem::path file = rig_arg;
+  if (std::filesystem::is_directory(file)) file /= "manifest.json";
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "";
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const std::string s = bytes.str();
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016" PRIx64, fnv1a64(s.data(), s.size()));
+  return hex;
+}
+
+void write_scripted_motion(Rig& rig, std::uint64_t tick,
+                           const std::vector<std::pair<std::string, std::vector<double>>>& home) {
+  const double t = static_cast<double>(tick) * rig.tick_seconds();  // s
+  for (const auto& [name, q0] : home) {
+    JointGroup& g = rig.joint_group(name);
+    const auto& joints = g.spec().joints;
+    std::vector<double> q = q0;
+    if (name == "arm") {
+      // Periods 6.4, 8.9, 11.3, 13.8 s: incommensurate, so the hand covers an area.
+      for (std::size_t i = 0; i < q.size() && i < 4; ++i) {
+        const double amplitude = std::min(0.25, 0.25 * (joints[i].upper - joints[i].lower));
+        q[i] = q0[i] + amplitude * std::sin(2 * M_PI * t / (6.4 + 2.45 * static_cast<double>(i)));
+      }
+    } else if (name == "head" && q.size() >= 2) {
+      GroundTruth* truth = rig.ground_truth();
+      Eigen::Vector3d hand;
+      Eigen::Isometry3d eye;
+      JointGroupState s;
+      if (truth && truth->link_position("hand_led", hand) && truth->link_pose("camera_optical_frame", eye) && g.read(s)) {
+        // The fixation rule of the spec: turn by the angles that put the hand on the
+        // cyclopean axis (positive pan turns left, positive tilt raises the line of sight).
+        const Eigen::Vector3d c = eye.inverse() * hand;
+        if (c.z() > 0) {
+          q[0] = s.position[0] - std::atan2(c.x(), c.z());
+          q[1] = s.position[1] - std::atan2(c.y(), std::hypot(c.x(), c.z()));
+        } else {
+          q = g.last_command();
+        }
+      } else {
+        q[0] = q0[0] + 0.15 * std::sin(2 * M_PI * t / 9.0);
+        q[1] = q0[1] + 0.08 * std::sin(2 * M_PI * t / 7.0);
+      }
+    }
+    (void)g.write(JointCommand::position(q));  // clamped to limits; a fault shows in observe()
+  }
+}
+
+namespace {
+
+std::string frame_file(int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%06d.png", index);
+  return buf;
+}
+
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
+  options.validate();
+  const std::filesystem::path& out = options.out_dir;
+  std::error_code ec;
+  if (std::filesystem::exists(out) && !std::filesystem::is_empty(out, ec)) {
+    throw std::runtime_error("dump: output folder '" + out.string() + "' exists and is not empty");
+  }
+  std::filesystem::create_directories(out / "left", ec);
+  std::filesystem::create_directories(out / "right", ec);
+  if (ec) throw std::runtime_error("dump: cannot create '" + out.string() + "': " + ec.message());
+
+  if (rig.lifecycle_state() != LifecycleState::kActive) rig.activate();
+  if (!rig.has_stereo()) throw std::runtime_error("dump: rig '" + rig.config().name + "' has no stereo camera");
+
+  std::vector<std::pair<std::string, std::vector<double>>> home;
+  for (const auto& name : rig.joint_group_names()) home.emplace_back(name, rig.joint_group(name).last_command());
+
+  // Column names: joint names, prefixed by the group where two groups share one.
+  std::vector<std::string> columns;
+  std::set<std::string> seen, duplicate;
+  for (const auto& [group, q] : home) {
+    for (const auto& j : rig.joint_group(group).spec().joints) {
+      if (!seen.insert(j.name).second) duplicate.insert(j.name);
+    }
+  }
+  for (const auto& [group, q] : home) {
+    for (const auto& j : rig.joint_group(group).spec().joints) columns.push_back(duplicate.count(j.name) ? group + "." + j.name : j.name);
+  }
+
+  const std::filesystem::path csv_final = out / "frames.csv";
+  const std::filesystem::path csv_partial = out / ".frames.csv.partial";
+  std::ofstream csv(csv_partial, std::ios::binary | std::ios::trunc);
+  if (!csv) throw std::runtime_error("dump: cannot write '" + csv_partial.string() + "'");
+  csv << "frame,tick,stamp_s,time_ns,sequence,status";
+  for (const auto& c : columns) csv << ',' << c;
+  csv << '\n';
+
+  DumpSummary summary;
+  Observation obs;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < options.frames; ++i) {
+    bool ended = false;
+    for (int k = 0; i > 0 && k < options.every; ++k) {
+      write_scripted_motion(rig, rig.tick(), home);
+      const Status s = rig.step();
+      if (s.code() == StatusCode::kEndOfStream) {
+        ended = true;
+        break;
+      }
+      if (!s) summary.problems.push_back("tick " + std::to_string(rig.tick()) + ": " + s.to_string());
+    }
+    if (ended) {
+      summary.ended_early = true;
+      break;
+    }
+    const Status s = rig.observe(obs);
+    if (!s) summary.problems.push_back("tick " + std::to_string(rig.tick()) + ": " + s.to_string());
+    if (obs.has_frame) {
+      std::vector<unsigned char> png;
+      for (const auto& [sub, img] : {std::pair{"left", &obs.frame.left}, std::pair{"right", &obs.frame.right}}) {
+        if (!cv::imencode(".png", *img, png)) throw std::runtime_error("dump: cannot encode a PNG");
+        write_file_atomic(out / sub / frame_file(i), png.data(), png.size());
+      }
+      ++summary.frames_written;
+    } else {
+      ++summary.frames_missing;
+    }
+    const SampleStamp& stamp = obs.has_frame ? obs.frame.stamp : (obs.joints.empty() ? SampleStamp{} : obs.joints[0].state.stamp);
+    csv << i << ',' << obs.tick << ',' << exact(stamp.seconds()) << ',' << stamp.time_ns << ',' << stamp.sequence << ','
+        << status_code_name(s.code());
+    for (const auto& g : obs.joints) {
+      for (double q : g.state.position) csv << ',' << exact(q);
+    }
+    csv << '\n';
+    if (options.progress) options.progress(i + 1, options.frames);
+  }
+  summary.ticks = rig.tick();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  csv.close();
+  if (!csv || std::rename(csv_partial.c_str(), csv_final.c_str()) != 0) {
+    throw std::runtime_error("dump: cannot write '" + csv_final.string() + "'");
+  }
+
+  nlohmann::ordered_json m;
+  m["format"] = "eyehand-dump";
+  m["format_version"] = 1;
+  m["eyehand_version"] = options.version;
+  m["rig_name"] = rig.config().name;
+  m["rig_file"] = options.rig_arg;
+  m["rig_file_fnv1a64"] = options.rig_arg.empty() ? std::string() : rig_file_hash(options.rig_arg);
+  m["seed"] = rig.config().seed;
+  m["tick_seconds"] = rig.tick_seconds();
+  m["every"] = options.every;
+  const StereoSpec& spec = rig.stereo().spec();
+  m["image"] = {{"width", spec.width}, {"height", spec.height}, {"type", "png, 8-bit BGR"}};
+  m["intrinsics"] = {{"fx", spec.fx}, {"fy", spec.fy}, {"cx", spec.cx}, {"cy", spec.cy}};
+  m["baseline_m"] = spec.baseline;
+  nlohmann::ordered_json joints = nlohmann::ordered_json::array();
+  for (const auto& c : columns) joints.push_back(c);
+  m["joints"] = joints;
+  const auto info = nlohmann::json::parse(rig.backend_info_json(), nullptr, false);
+  m["backend_info"] = info.is_discarded() ? nlohmann::json::object() : info;
+  nlohmann::json renderer = nullptr;
+  if (info.is_object()) {
+    for (const auto& [name, b] : info.items()) {
+      if (b.is_object() && b.contains("render")) renderer = b["render"];
+    }
+  }
+  m["renderer"] = renderer;
+  m["frames"] = summary.frames_written;
+  m["frames_missing"] = summary.frames_missing;
+  m["ended_early"] = summary.ended_early;
+  m["complete"] = true;  // last: written after every image and the CSV are in place
+  write_file_atomic(out / "manifest.json", m.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace eyehand::rig
