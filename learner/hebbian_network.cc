@@ -212,10 +212,10 @@ Eigen::VectorXd HebbianWeights::row_sums() const {
 namespace {
 
 // The hot loops: 100-long contiguous vectors (one sensory neuron's weights to every motor
-// neuron). Compiled twice (AVX2+FMA and the baseline) and picked at load time, since the
+// neuron). Compiled for AVX-512, AVX2+FMA and the baseline and picked at load time, since the
 // library is built for generic x86-64.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define EYEHAND_HOT __attribute__((target_clones("arch=haswell", "default")))
+#define EYEHAND_HOT __attribute__((target_clones("arch=skylake-avx512", "arch=haswell", "default")))
 #else
 #define EYEHAND_HOT
 #endif

@@ -71,9 +71,10 @@ struct NetworkShape {
   // Builds the shape from training samples (rows = samples, raw units): the sensory scaler is
   // the per-column min-max of sensory_raw; the motor scaler is `motor_scaler` if given (e.g.
   // joint limits) or the min-max of motor_raw; centres per dimension by the configured
-  // allocation on the normalised training samples. Throws std::invalid_argument on a bad
-  // config, empty or mismatched matrices, non-finite values, or motor samples outside a given
-  // motor range.
+  // allocation on the normalised training samples. Motor samples outside a given motor range
+  // are allowed (they drive the edge neurons) unless the motor allocation is histogram-equalised,
+  // which needs them in range. Throws std::invalid_argument on a bad config, empty or mismatched
+  // matrices, non-finite values, or (histogram equalisation) normalised samples outside [0, 1].
   static NetworkShape fit(const HebbianConfig& config, const Eigen::MatrixXd& sensory_raw,
                           const Eigen::MatrixXd& motor_raw,
                           const std::optional<LinearScaler>& motor_scaler = std::nullopt);

@@ -103,22 +103,32 @@ void PopulationCode::encode(const Eigen::VectorXd& x, SparseActivity& out) const
   thread_local std::vector<std::vector<double>> kept_value;
   kept_index.resize(dims);
   kept_value.resize(dims);
-  thread_local std::vector<double> f;
+  // Only neurons within the cutoff get an exp(): log-factor - best >= log(cutoff).
+  const double log_cutoff = std::log(cutoff_);
   std::size_t count = 1;
   for (int d = 0; d < dims; ++d) {
-    factors_into(d, x[d], f);
-    const double peak = *std::max_element(f.begin(), f.end());
+    if (std::isnan(x[d])) throw std::invalid_argument("PopulationCode: input along dimension " + std::to_string(d) + " is NaN");
+    const auto& c = centres_[d];
+    const auto& s = sigmas_[d];
     auto& ki = kept_index[d];
     auto& kv = kept_value[d];
     ki.clear();
     kv.clear();
+    double best = -std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      const double z = (x[d] - c[j]) / s[j];
+      best = std::max(best, -0.5 * z * z);
+    }
     double sum = 0.0;
-    for (int j = 0; j < static_cast<int>(f.size()); ++j)
-      if (f[j] >= cutoff_ * peak) {
-        ki.push_back(j);
-        kv.push_back(f[j]);
-        sum += f[j];
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      const double z = (x[d] - c[j]) / s[j];
+      const double rel = -0.5 * z * z - best;
+      if (rel >= log_cutoff) {
+        ki.push_back(static_cast<int>(j));
+        kv.push_back(std::exp(rel));
+        sum += kv.back();
       }
+    }
     for (double& v : kv) v /= sum;
     count *= ki.size();
   }

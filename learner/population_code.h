@@ -5,9 +5,11 @@
 // With an isotropic Gaussian the D-dimensional tuning is a product of 1-D factors, so the
 // normalised activity is the outer product of the normalised 1-D activities. Almost all of it
 // is near zero, so it is kept sparse: along each dimension only neurons whose factor is at least
-// `cutoff` times the largest factor of that dimension are kept. With the default cutoff 1e-14
-// the dropped mass per dimension is below ~1e-13 of the total, so the sparse activity equals
-// the dense computation to ~1e-13 absolute (activities are <= 1) - tested.
+// `cutoff` times the largest factor of that dimension are kept. The default cutoff 1e-14 keeps
+// neurons within sqrt(2 ln 1e14) = 8.0 sigma of the input along each dimension; every dropped
+// 1-D factor is below 1e-14 of the largest, so the sparse activity equals the dense computation
+// to 1e-12 of its largest value (tested). With N = 10 and sigma = 0.035 that is ~115 of the
+// 1000 sensory neurons (~5 per dimension).
 #pragma once
 
 #include <Eigen/Core>
