@@ -1,0 +1,66 @@
+// eyehand dump: drives a rig through a scripted motion and writes its stereo frames,
+// joint states and a manifest (format in rig/DUMP_FORMAT.md). With --record, the run
+// is also recorded, so that `eyehand dump --rig <recording>` reproduces it.
+#include "tools/eyehand/command.h"
+
+#include "rig/dump.h"
+#include "rig/load.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+namespace {
+
+struct DumpArgs {
+  std::string rig;
+  std::string out;
+  std::string record;
+  int frames = 100;
+  int every = 1;
+};
+
+int run_dump_command(const DumpArgs& a) {
+  using namespace eyehand::rig;
+  auto rig = open_rig(a.rig);
+  if (!a.record.empty()) rig->record_to(a.record);
+  DumpOptions options;
+  options.out_dir = a.out;
+  options.frames = a.frames;
+  options.every = a.every;
+  options.rig_arg = a.rig;
+  options.version = EYEHAND_VERSION;
+  if (isatty(2)) {
+    options.progress = [](int done, int total) {
+      std::fprintf(stderr, "\rdump: frame %d / %d", done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  }
+  const DumpSummary s = run_dump(*rig, options);
+  rig->cleanup();  // finishes the recording
+  std::cout << "wrote " << s.frames_written << " frames to " << a.out << " (" << s.ticks << " ticks in " << s.seconds
+            << " s, " << (s.seconds > 0 ? static_cast<double>(s.ticks) / s.seconds : 0.0) << " ticks/s";
+  if (s.frames_missing) std::cout << ", " << s.frames_missing << " without a frame";
+  std::cout << ")\n";
+  if (s.ended_early) std::cout << "the rig's data ended before " << a.frames << " frames\n";
+  for (std::size_t i = 0; i < s.problems.size() && i < 10; ++i) std::cerr << "dump: " << s.problems[i] << "\n";
+  if (s.problems.size() > 10) std::cerr << "dump: ... " << s.problems.size() - 10 << " more\n";
+  if (!a.record.empty()) std::cout << "recorded to " << a.record << "\n";
+  return 0;
+}
+
+}  // namespace
+
+EYEHAND_REGISTER_COMMAND(
+    "dump", "Drive a rig through a scripted motion and write its stereo frames, joint states and a manifest",
+    [](CLI::App& app) -> std::function<int()> {
+      auto a = std::make_shared<DumpArgs>();
+      a->rig = eyehand::cli::default_rig_path();
+      app.add_option("--rig", a->rig, "Rig description (.yaml), bare URDF, or recording folder")->capture_default_str();
+      app.add_option("--out", a->out, "Output folder (created; must be empty)")->required();
+      app.add_option("--frames", a->frames, "Frames to write")->capture_default_str()->check(CLI::PositiveNumber);
+      app.add_option("--every", a->every, "Write one frame every K ticks")->capture_default_str()->check(CLI::PositiveNumber);
+      app.add_option("--record", a->record, "Also record the run into this folder (replay it with --rig FOLDER)");
+      return [a] { return run_dump_command(*a); };
+    });
