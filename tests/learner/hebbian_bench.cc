@@ -99,13 +99,17 @@ BENCHMARK(BM_Recall)->Arg(35)->Arg(75);
 BENCHMARK(BM_Encode)->Arg(35);
 BENCHMARK(BM_DenseReferenceUpdate)->Arg(35);
 
-// Prints the fast/dense ratio from the two measurements at the default sigma.
+// Prints the fast/dense ratio (wall time) from the two measurements at the default sigma.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
+    // Plain runs, or the medians when run with --benchmark_repetitions.
     for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration) continue;
-      const std::string name = r.benchmark_name();
+      std::string name = r.benchmark_name();
+      if (r.run_type == Run::RT_Aggregate) {
+        if (r.aggregate_name != "median") continue;
+        name = name.substr(0, name.size() - std::string("_median").size());
+      }
       if (name == "BM_Update/35") fast_ = r.GetAdjustedRealTime();
       if (name == "BM_DenseReferenceUpdate/35") dense_ = r.GetAdjustedRealTime();
     }
