@@ -8,7 +8,9 @@ add_library(eyehand_sim
   urdf_checks.cc
   urdf_loader.cc
   mesh.cc
-  kinematics.cc)
+  kinematics.cc
+  physics_options.cc
+  physics_world.cc)
 add_library(eyehand::sim ALIAS eyehand_sim)
 target_include_directories(eyehand_sim PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_sim

@@ -1,0 +1,40 @@
+#include "sim/physics_options.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace eyehand::sim {
+namespace {
+
+void require(bool ok, const char* field, double value, const char* rule) {
+  if (ok) return;
+  std::ostringstream m;
+  m << "PhysicsOptions." << field << " = " << value << ": " << rule;
+  throw std::invalid_argument(m.str());
+}
+
+}  // namespace
+
+void PhysicsOptions::validate() const {
+  require(std::isfinite(time_step) && time_step > 0 && time_step <= 0.05, "time_step", time_step,
+          "must be in (0, 0.05] s");
+  require(substeps_per_tick >= 1, "substeps_per_tick", substeps_per_tick, "must be at least 1");
+  require(std::isfinite(gravity), "gravity", gravity, "must be finite");
+  require(std::isfinite(control_frequency_hz) && control_frequency_hz > 0, "control_frequency_hz",
+          control_frequency_hz, "must be positive");
+  // Explicit PD is stable while w*dt stays well below 2; keep a wide margin.
+  require(2 * M_PI * control_frequency_hz * time_step < 0.5, "control_frequency_hz", control_frequency_hz,
+          "too high for time_step (need 2 pi f dt < 0.5)");
+  require(std::isfinite(control_damping_ratio) && control_damping_ratio >= 0 && control_damping_ratio <= 4,
+          "control_damping_ratio", control_damping_ratio, "must be in [0, 4]");
+  require(solver_iterations >= 1, "solver_iterations", solver_iterations, "must be at least 1");
+  require(std::isfinite(collision_margin) && collision_margin >= 0 && collision_margin < 0.05, "collision_margin",
+          collision_margin, "must be in [0, 0.05) m");
+  require(std::isfinite(min_body_mass) && min_body_mass > 0, "min_body_mass", min_body_mass, "must be positive");
+  require(std::isfinite(min_body_inertia) && min_body_inertia > 0, "min_body_inertia", min_body_inertia,
+          "must be positive");
+}
+
+}  // namespace eyehand::sim

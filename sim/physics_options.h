@@ -1,0 +1,38 @@
+// Settings of the Bullet physics world (physics_world.h).
+#pragma once
+
+namespace eyehand::sim {
+
+struct PhysicsOptions {
+  // One physics step (s). 4 ms with 10 substeps makes the 40 ms (25 Hz) control tick.
+  double time_step = 0.004;
+  int substeps_per_tick = 10;  // physics steps per control tick
+  double gravity = -9.81;      // m/s^2 along the world z axis
+
+  // Joint position control: per-joint PD gains set from each joint's inertia at q = 0
+  // (the whole subtree about the joint axis), kp = I w^2, kd = 2 zeta I w, with
+  // w = 2 pi control_frequency_hz. Scaling with the inertia keeps kd*dt/I the same
+  // small number on every joint (explicit PD is unstable beyond ~2), light distal links
+  // included. Torques are clamped to the URDF effort limit.
+  double control_frequency_hz = 10.0;
+  double control_damping_ratio = 1.0;
+  // Adds the gravity torque of the model's own masses to the PD torque (before the
+  // effort clamp), as an arm's servo controller does, so a held pose does not sag.
+  bool gravity_compensation = true;
+
+  int solver_iterations = 10;         // Bullet constraint solver iterations per step
+  bool self_collision = true;         // links of the robot collide with each other (not with their parent)
+  bool joint_limit_constraints = true;  // hard limits as btMultiBodyJointLimitConstraint
+  double collision_margin = 0.004;    // m, Bullet collision margin of every shape
+
+  // A movable body without mass (no <inertial>, or mass 0) gets this mass (kg) and this
+  // principal inertia (kg m^2); principal inertias of every body are raised to at least it.
+  double min_body_mass = 1e-3;
+  double min_body_inertia = 1e-6;
+
+  double tick() const { return time_step * substeps_per_tick; }  // s
+  // Throws std::invalid_argument naming the bad field and its value.
+  void validate() const;
+};
+
+}  // namespace eyehand::sim

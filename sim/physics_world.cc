@@ -1,0 +1,544 @@
+#include "sim/physics_world.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace eyehand::sim {
+namespace {
+
+btVector3 bt_vec(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
+
+btQuaternion bt_quat(const Eigen::Matrix3d& r) {
+  const Eigen::Quaterniond q(r);
+  return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
+}
+
+btTransform bt_transform(const Eigen::Isometry3d& t) {
+  return btTransform(bt_quat(Eigen::Matrix3d(t.linear())), bt_vec(Eigen::Vector3d(t.translation())));
+}
+
+Eigen::Isometry3d to_eigen(const btTransform& t) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  const btQuaternion q = t.getRotation();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  const btVector3& p = t.getOrigin();
+  out.translation() = Eigen::Vector3d(p.x(), p.y(), p.z());
+  return out;
+}
+
+
+// One rigid body of the multibody: a link with a movable parent joint (or the root)
+// and every link fixed to it.
+struct Body {
+  int ref_link = -1;     // model link whose frame is the body's reference frame
+  int joint = -1;        // model joint to the parent body (movable), -1 for the base
+  int parent = -1;       // parent body, -1 for the base
+  int q_index = -1;      // index of `joint` in q
+  double mass = 0.0;
+  Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d ref_T_com = Eigen::Isometry3d::Identity();  // COM + principal axes
+  Eigen::Vector3d axis_in_com = Eigen::Vector3d::Zero();        // joint axis
+  Eigen::Vector3d pivot_in_com = Eigen::Vector3d::Zero();       // joint origin
+  bool prismatic = false;
+  std::vector<int> ancestors;  // bodies from this one to the first child of the base (movable joints)
+};
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  const RobotModel& model;
+  PhysicsOptions options;
+  std::vector<int> movable;  // model joint per q entry
+  std::vector<Body> bodies;
+  std::vector<int> body_of_link;
+  std::vector<Eigen::Isometry3d> ref_T_link;
+  std::vector<int> body_of_q;  // body per q entry
+  Eigen::VectorXd lower, upper, effort, damping, velocity_limit, kp, kd, targets, applied;
+  Eigen::VectorXd reference;  // the PD's set point, moving to the target at the URDF velocity
+  Eigen::MatrixXd implicit_pd;  // M (M + dt Kd)^-1, see compute_gains()
+  long long steps = 0;
+
+  // Bullet objects, destroyed in reverse order by ~Impl.
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<btMultiBody> multibody;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  mutable btAlignedObjectArray<btQuaternion> scratch_rot;
+  mutable btAlignedObjectArray<btVector3> scratch_vec;
+
+  Impl(const RobotModel& m, const PhysicsOptions& o) : model(m), options(o) {}
+
+  ~Impl() {
+    if (!world) return;
+    for (auto& c : limits) world->removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world->removeCollisionObject(c.get());
+    if (multibody) world->removeMultiBody(multibody.get());
+  }
+
+  void build_bodies();
+  void build_multibody();
+  void build_colliders();
+  void compute_gains();
+  void refresh_transforms() const;
+  Eigen::Isometry3d world_T_com(int body) const;
+  Eigen::VectorXd gravity_torques() const;
+  void apply_control();
+};
+
+void PhysicsWorld::Impl::build_bodies() {
+  const int n_links = static_cast<int>(model.links.size());
+  body_of_link.assign(n_links, -1);
+  ref_T_link.assign(n_links, Eigen::Isometry3d::Identity());
+  if (model.root_link != 0) throw std::runtime_error("PhysicsWorld: the model's root must be link 0");
+  for (int l = 0; l < n_links; ++l) {
+    const int j = model.links[l].parent_joint;
+    if (j < 0) {
+      bodies.push_back(Body{});
+      bodies.back().ref_link = l;
+      body_of_link[l] = 0;
+      continue;
+    }
+    const Joint& joint = model.joints[j];
+    const int parent_body = body_of_link[joint.parent_link];
+    if (!joint.movable()) {
+      body_of_link[l] = parent_body;
+      ref_T_link[l] = ref_T_link[joint.parent_link] * joint.origin;
+      continue;
+    }
+    Body body;
+    body.ref_link = l;
+    body.joint = j;
+    body.parent = parent_body;
+    body.prismatic = joint.type == JointType::kPrismatic;
+    body_of_link[l] = static_cast<int>(bodies.size());
+    bodies.push_back(body);
+  }
+
+  // Mass properties of each body from its links' <inertial>s, in the reference frame.
+  std::vector<double> mass(bodies.size(), 0.0);
+  std::vector<Eigen::Vector3d> first_moment(bodies.size(), Eigen::Vector3d::Zero());
+  for (int l = 0; l < n_links; ++l) {
+    const auto& inertial = model.links[l].inertial;
+    if (!inertial || inertial->mass <= 0) continue;
+    const int b = body_of_link[l];
+    mass[b] += inertial->mass;
+    first_moment[b] += inertial->mass * (ref_T_link[l] * inertial->origin).translation();
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    Body& body = bodies[b];
+    const bool massless = mass[b] < options.min_body_mass;
+    const Eigen::Vector3d com = massless ? Eigen::Vector3d::Zero() : Eigen::Vector3d(first_moment[b] / mass[b]);
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+    if (!massless) {
+      for (int l = 0; l < n_links; ++l) {
+        const auto& inertial = model.links[l].inertial;
+        if (body_of_link[l] != static_cast<int>(b) || !inertial || inertial->mass <= 0) continue;
+        const Eigen::Isometry3d frame = ref_T_link[l] * inertial->origin;
+        const Eigen::Vector3d d = frame.translation() - com;
+        inertia += frame.linear() * inertial->inertia * frame.linear().transpose() +
+                   inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+      }
+    }
+    body.mass = massless ? options.min_body_mass : mass[b];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia);
+    Eigen::Matrix3d axes = eigen.eigenvectors();
+    if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+    body.principal_inertia = eigen.eigenvalues().cwiseMax(options.min_body_inertia);
+    body.ref_T_com.linear() = axes;
+    body.ref_T_com.translation() = com;
+  }
+
+  movable = model.movable_joints();
+  const int dof = static_cast<int>(movable.size());
+  body_of_q.assign(dof, -1);
+  lower.resize(dof);
+  upper.resize(dof);
+  effort.resize(dof);
+  damping.resize(dof);
+  velocity_limit.resize(dof);
+  for (int i = 0; i < dof; ++i) {
+    const Joint& joint = model.joints[movable[i]];
+    const int b = body_of_link[joint.child_link];
+    body_of_q[i] = b;
+    bodies[b].q_index = i;
+    lower[i] = joint.lower;
+    upper[i] = joint.upper;
+    // URDF effort 0 (typical of a continuous joint without <limit>) means no stated limit.
+    effort[i] = joint.effort > 0 ? joint.effort : std::numeric_limits<double>::infinity();
+    damping[i] = joint.damping;
+    velocity_limit[i] = joint.velocity > 0 ? joint.velocity : std::numeric_limits<double>::infinity();
+  }
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    for (int a = static_cast<int>(b); a > 0; a = bodies[a].parent) bodies[b].ancestors.push_back(a);
+  }
+}
+
+void PhysicsWorld::Impl::build_multibody() {
+  const int n = static_cast<int>(bodies.size()) - 1;
+  const Body& base = bodies[0];
+  multibody = std::make_unique<btMultiBody>(n, btScalar(base.mass), bt_vec(base.principal_inertia), true, false);
+  multibody->setBaseWorldTransform(bt_transform(base.ref_T_com));  // the root link is the world frame
+  for (int b = 1; b <= n; ++b) {
+    Body& body = bodies[b];
+    const Joint& joint = model.joints[body.joint];
+    const Body& parent = bodies[body.parent];
+    const Eigen::Isometry3d parent_ref_T_joint = ref_T_link[joint.parent_link] * joint.origin;
+    const Eigen::Isometry3d parent_com_T_joint = parent.ref_T_com.inverse() * parent_ref_T_joint;
+    const Eigen::Isometry3d com_T_joint = body.ref_T_com.inverse();  // the joint frame is the reference frame
+    body.axis_in_com = com_T_joint.linear() * joint.axis;
+    body.pivot_in_com = com_T_joint.translation();
+    const btQuaternion parent_to_this = bt_quat(Eigen::Matrix3d(com_T_joint.linear() * parent_com_T_joint.linear().transpose()));
+    const btVector3 parent_com_to_pivot = bt_vec(Eigen::Vector3d(parent_com_T_joint.translation()));
+    const btVector3 pivot_to_com = bt_vec(Eigen::Vector3d(-body.pivot_in_com));
+    const btVector3 inertia = bt_vec(body.principal_inertia);
+    if (body.prismatic) {
+      multibody->setupPrismatic(b - 1, btScalar(body.mass), inertia, body.parent - 1, parent_to_this,
+                                bt_vec(body.axis_in_com), parent_com_to_pivot, pivot_to_com, true);
+    } else {
+      multibody->setupRevolute(b - 1, btScalar(body.mass), inertia, body.parent - 1, parent_to_this,
+                               bt_vec(body.axis_in_com), parent_com_to_pivot, pivot_to_com, true);
+    }
+  }
+  multibody->finalizeMultiDof();
+  multibody->setHasSelfCollision(options.self_collision);
+  // No artificial velocity damping: the URDF's joint damping is applied explicitly.
+  multibody->setLinearDamping(0);
+  multibody->setAngularDamping(0);
+  multibody->setCanSleep(false);
+  world->addMultiBody(multibody.get());
+  if (options.joint_limit_constraints) {
+    for (int i = 0; i < static_cast<int>(movable.size()); ++i) {
+      if (!std::isfinite(lower[i]) || !std::isfinite(upper[i])) continue;
+      limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(multibody.get(), body_of_q[i] - 1,
+                                                                           btScalar(lower[i]), btScalar(upper[i])));
+      world->addMultiBodyConstraint(limits.back().get());
+    }
+  }
+}
+
+void PhysicsWorld::Impl::build_colliders() {
+  std::vector<std::unique_ptr<btCompoundShape>> compounds(bodies.size());
+  for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {
+    const int b = body_of_link[l];
+    for (std::size_t k = 0; k < model.links[l].collisions.size(); ++k) {
+      const Collision& c = model.links[l].collisions[k];
+      const Geometry& g = c.geometry;
+      std::unique_ptr<btCollisionShape> shape;
+      switch (g.kind) {
+        case Geometry::Kind::kBox: shape = std::make_unique<btBoxShape>(bt_vec(Eigen::Vector3d(g.box_size / 2))); break;
+        case Geometry::Kind::kCylinder:
+          shape = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(g.radius), btScalar(g.radius), btScalar(g.length / 2)));
+          break;
+        case Geometry::Kind::kSphere: shape = std::make_unique<btSphereShape>(btScalar(g.radius)); break;
+        case Geometry::Kind::kMesh: {
+          if (!g.mesh) {
+            throw std::runtime_error(model.source_file.string() + ": link '" + model.links[l].name + "': collision " +
+                                     std::to_string(k) + ": mesh not loaded (ModelLoadOptions::load_meshes)");
+          }
+          auto hull = std::make_unique<btConvexHullShape>();
+          for (const Eigen::Vector3f& p : g.mesh->positions) {
+            hull->addPoint(bt_vec(Eigen::Vector3d(p.cast<double>().cwiseProduct(g.mesh_scale))), false);
+          }
+          hull->recalcLocalAabb();
+          hull->optimizeConvexHull();
+          shape = std::move(hull);
+          break;
+        }
+      }
+      if (g.kind != Geometry::Kind::kSphere) shape->setMargin(btScalar(options.collision_margin));
+      if (!compounds[b]) compounds[b] = std::make_unique<btCompoundShape>(false);
+      const Eigen::Isometry3d com_T_shape = bodies[b].ref_T_com.inverse() * ref_T_link[l] * c.origin;
+      compounds[b]->addChildShape(bt_transform(com_T_shape), shape.get());
+      shapes.push_back(std::move(shape));
+    }
+  }
+  refresh_transforms();
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (!compounds[b]) continue;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), static_cast<int>(b) - 1);
+    collider->setCollisionShape(compounds[b].get());
+    collider->setWorldTransform(bt_transform(world_T_com(static_cast<int>(b))));
+    if (b == 0) {
+      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      world->addCollisionObject(collider.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+      multibody->setBaseCollider(collider.get());
+    } else {
+      world->addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+      multibody->getLink(static_cast<int>(b) - 1).m_collider = collider.get();
+    }
+    colliders.push_back(std::move(collider));
+    shapes.push_back(std::move(compounds[b]));
+  }
+}
+
+void PhysicsWorld::Impl::refresh_transforms() const {
+  multibody->forwardKinematics(scratch_rot, scratch_vec);
+}
+
+Eigen::Isometry3d PhysicsWorld::Impl::world_T_com(int body) const {
+  if (body == 0) return to_eigen(multibody->getBaseWorldTransform());
+  return to_eigen(multibody->getLink(body - 1).m_cachedWorldTransform);
+}
+
+void PhysicsWorld::Impl::compute_gains() {
+  // Joint-space mass matrix M at the current posture, from the bodies' Jacobians.
+  // Each joint's gains scale with its effective inertia 1 / (M^-1)_ii: the inertia the
+  // joint feels when it alone is torqued and the rest of the chain is free to react.
+  // Scaling by the subtree inertia M_ii instead overestimates light distal joints on a
+  // coupled chain, and the explicit damping term then chatters.
+  const int dof = static_cast<int>(movable.size());
+  Eigen::MatrixXd mass_matrix = Eigen::MatrixXd::Zero(dof, dof);
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const Eigen::Isometry3d t = world_T_com(static_cast<int>(b));
+    const Eigen::Vector3d c = t.translation();
+    const Eigen::Matrix3d i_world = t.linear() * bodies[b].principal_inertia.asDiagonal() * t.linear().transpose();
+    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(6, dof);
+    for (int a : bodies[b].ancestors) {
+      const Eigen::Isometry3d ta = world_T_com(a);
+      const Eigen::Vector3d axis = ta.linear() * bodies[a].axis_in_com;
+      if (bodies[a].prismatic) {
+        jac.col(bodies[a].q_index).head<3>() = axis;
+      } else {
+        jac.col(bodies[a].q_index).head<3>() = axis.cross(c - ta * bodies[a].pivot_in_com);
+        jac.col(bodies[a].q_index).tail<3>() = axis;
+      }
+    }
+    mass_matrix += bodies[b].mass * jac.topRows<3>().transpose() * jac.topRows<3>() +
+                   jac.bottomRows<3>().transpose() * i_world * jac.bottomRows<3>();
+  }
+  const Eigen::MatrixXd inverse = mass_matrix.ldlt().solve(Eigen::MatrixXd::Identity(dof, dof));
+  const Eigen::VectorXd inertia = inverse.diagonal().cwiseInverse();
+  const double w = 2 * M_PI * options.control_frequency_hz;
+  kp = inertia * w * w;
+  kd = inertia * 2 * options.control_damping_ratio * w;
+  // Stable PD (Tan, Liu and Turk 2011): the PD force is evaluated at the state one step
+  // ahead, with the acceleration predicted through M, which makes the damping implicit:
+  //   tau = M (M + dt D)^-1 (Kp (target - q - dt qd) - D qd),  D = Kd + URDF damping.
+  // Explicit damping on a coupled chain with light distal links oscillates at the step
+  // frequency once D dt / I_eff nears 2 (the URDF damping alone does that on a light
+  // wrist); this stays stable at any gain.
+  const double dt = options.time_step;
+  Eigen::MatrixXd damped = mass_matrix;
+  damped.diagonal() += dt * (kd + damping);
+  implicit_pd = damped.ldlt().solve(mass_matrix).transpose();
+}
+
+Eigen::VectorXd PhysicsWorld::Impl::gravity_torques() const {
+  // tau_j = -sum over bodies below joint j of J_j(com)^T m g.
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(static_cast<int>(movable.size()));
+  const Eigen::Vector3d g(0, 0, options.gravity);
+  std::vector<Eigen::Vector3d> axis(bodies.size()), pivot(bodies.size());
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const Eigen::Isometry3d t = world_T_com(static_cast<int>(b));
+    axis[b] = t.linear() * bodies[b].axis_in_com;
+    pivot[b] = t * bodies[b].pivot_in_com;
+  }
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const Eigen::Vector3d weight = bodies[b].mass * g;
+    const Eigen::Vector3d c = world_T_com(static_cast<int>(b)).translation();
+    for (int a : bodies[b].ancestors) {
+      const double lever = bodies[a].prismatic ? axis[a].dot(weight) : axis[a].cross(c - pivot[a]).dot(weight);
+      tau[bodies[a].q_index] -= lever;
+    }
+  }
+  return tau;
+}
+
+void PhysicsWorld::Impl::apply_control() {
+  refresh_transforms();
+  // Gains follow the posture: rescheduled at the start of every control tick.
+  if (steps % options.substeps_per_tick == 0) compute_gains();
+  Eigen::VectorXd gravity;
+  if (options.gravity_compensation) gravity = gravity_torques();
+  const int dof = static_cast<int>(movable.size());
+  const double dt = options.time_step;
+  Eigen::VectorXd velocity(dof), pd(dof);
+  for (int i = 0; i < dof; ++i) {
+    const int link = body_of_q[i] - 1;
+    const double q = multibody->getJointPos(link);
+    velocity[i] = multibody->getJointVel(link);
+    // The set point ramps toward the target no faster than the joint's URDF velocity.
+    const double max_move = velocity_limit[i] * dt;
+    const double move = std::clamp(targets[i] - reference[i], -max_move, max_move);
+    reference[i] += move;
+    const double reference_velocity = move / dt;
+    pd[i] = kp[i] * (reference[i] - q - dt * velocity[i]) + kd[i] * reference_velocity -
+            (kd[i] + damping[i]) * velocity[i];
+  }
+  // Motor torque = the implicit total minus the passive damping the joint gets anyway.
+  const Eigen::VectorXd tau_pd = implicit_pd * pd + damping.cwiseProduct(velocity);
+  for (int i = 0; i < dof; ++i) {
+    double tau = tau_pd[i];
+    if (options.gravity_compensation) tau += gravity[i];
+    tau = std::clamp(tau, -effort[i], effort[i]);
+    applied[i] = tau;
+    multibody->addJointTorque(body_of_q[i] - 1, btScalar(tau - damping[i] * velocity[i]));
+  }
+}
+
+PhysicsWorld::PhysicsWorld(const RobotModel& model, const PhysicsOptions& options)
+    : impl_(std::make_unique<Impl>(model, options)) {
+  options.validate();
+  Impl& s = *impl_;
+  s.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
+  s.dispatcher = std::make_unique<btCollisionDispatcher>(s.collision_config.get());
+  s.broadphase = std::make_unique<btDbvtBroadphase>();
+  s.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  s.world = std::make_unique<btMultiBodyDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(), s.solver.get(),
+                                                       s.collision_config.get());
+  s.world->setGravity(btVector3(0, 0, btScalar(options.gravity)));
+  s.world->getSolverInfo().m_numIterations = options.solver_iterations;
+  s.build_bodies();
+  s.build_multibody();
+  s.build_colliders();
+  s.refresh_transforms();
+  s.compute_gains();
+  s.targets = Eigen::VectorXd::Zero(dof()).cwiseMax(s.lower).cwiseMin(s.upper);
+  s.applied = Eigen::VectorXd::Zero(dof());
+  set_joint_positions(s.targets);
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+const RobotModel& PhysicsWorld::model() const { return impl_->model; }
+const PhysicsOptions& PhysicsWorld::options() const { return impl_->options; }
+int PhysicsWorld::dof() const { return static_cast<int>(impl_->movable.size()); }
+const Eigen::VectorXd& PhysicsWorld::position_targets() const { return impl_->targets; }
+const Eigen::VectorXd& PhysicsWorld::position_gains() const { return impl_->kp; }
+const Eigen::VectorXd& PhysicsWorld::velocity_gains() const { return impl_->kd; }
+double PhysicsWorld::time() const { return static_cast<double>(impl_->steps) * impl_->options.time_step; }
+
+namespace {
+void check_joint_vector(const Eigen::VectorXd& v, int dof, const char* what) {
+  if (v.size() != dof) {
+    throw std::invalid_argument(std::string("PhysicsWorld::") + what + ": got " + std::to_string(v.size()) +
+                                " values for " + std::to_string(dof) + " movable joints");
+  }
+  for (int i = 0; i < dof; ++i) {
+    if (!std::isfinite(v[i])) throw std::invalid_argument(std::string("PhysicsWorld::") + what + ": value " + std::to_string(i) + " is not finite");
+  }
+}
+}  // namespace
+
+void PhysicsWorld::set_position_targets(const Eigen::VectorXd& targets) {
+  check_joint_vector(targets, dof(), "set_position_targets");
+  impl_->targets = targets.cwiseMax(impl_->lower).cwiseMin(impl_->upper);
+}
+
+void PhysicsWorld::set_joint_positions(const Eigen::VectorXd& q) {
+  check_joint_vector(q, dof(), "set_joint_positions");
+  Impl& s = *impl_;
+  s.targets = q.cwiseMax(s.lower).cwiseMin(s.upper);
+  s.reference = s.targets;
+  for (int i = 0; i < dof(); ++i) {
+    s.multibody->setJointPos(s.body_of_q[i] - 1, btScalar(s.targets[i]));
+    s.multibody->setJointVel(s.body_of_q[i] - 1, 0);
+  }
+  s.multibody->clearForcesAndTorques();
+  s.refresh_transforms();
+  s.multibody->updateCollisionObjectWorldTransforms(s.scratch_rot, s.scratch_vec);
+}
+
+void PhysicsWorld::step() {
+  Impl& s = *impl_;
+  s.apply_control();
+  s.world->stepSimulation(btScalar(s.options.time_step), 0, btScalar(s.options.time_step));
+  ++s.steps;
+}
+
+void PhysicsWorld::step_tick() {
+  for (int k = 0; k < impl_->options.substeps_per_tick; ++k) step();
+}
+
+JointState PhysicsWorld::joint_state() const {
+  const Impl& s = *impl_;
+  JointState state;
+  state.stamp = time();
+  state.position.resize(dof());
+  state.velocity.resize(dof());
+  state.effort = s.applied;
+  for (int i = 0; i < dof(); ++i) {
+    state.position[i] = s.multibody->getJointPos(s.body_of_q[i] - 1);
+    state.velocity[i] = s.multibody->getJointVel(s.body_of_q[i] - 1);
+  }
+  return state;
+}
+
+std::vector<Eigen::Isometry3d> PhysicsWorld::link_poses() const {
+  const Impl& s = *impl_;
+  s.refresh_transforms();
+  std::vector<Eigen::Isometry3d> com_T_ref(s.bodies.size()), world_T_ref(s.bodies.size());
+  for (std::size_t b = 0; b < s.bodies.size(); ++b) {
+    world_T_ref[b] = s.world_T_com(static_cast<int>(b)) * s.bodies[b].ref_T_com.inverse();
+  }
+  std::vector<Eigen::Isometry3d> poses(s.model.links.size());
+  for (std::size_t l = 0; l < poses.size(); ++l) poses[l] = world_T_ref[s.body_of_link[l]] * s.ref_T_link[l];
+  return poses;
+}
+
+Eigen::Isometry3d PhysicsWorld::link_pose(int link) const {
+  if (link < 0 || link >= static_cast<int>(impl_->model.links.size())) {
+    throw std::invalid_argument("PhysicsWorld::link_pose: link index " + std::to_string(link) + " is out of range");
+  }
+  return link_poses()[link];
+}
+
+Eigen::VectorXd PhysicsWorld::gravity_torques() const {
+  impl_->refresh_transforms();
+  return impl_->gravity_torques();
+}
+
+std::vector<ContactPair> PhysicsWorld::contacts() const {
+  const Impl& s = *impl_;
+  std::map<std::pair<int, int>, double> deepest;
+  btDispatcher* dispatcher = s.world->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const auto* a = btMultiBodyLinkCollider::upcast(manifold->getBody0());
+    const auto* b = btMultiBodyLinkCollider::upcast(manifold->getBody1());
+    if (!a || !b) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const double distance = manifold->getContactPoint(p).getDistance();
+      if (distance > 0) continue;
+      int la = s.bodies[a->m_link + 1].ref_link, lb = s.bodies[b->m_link + 1].ref_link;
+      if (la > lb) std::swap(la, lb);
+      auto [it, inserted] = deepest.emplace(std::make_pair(la, lb), -distance);
+      if (!inserted) it->second = std::max(it->second, -distance);
+    }
+  }
+  std::vector<ContactPair> out;
+  for (const auto& [pair, depth] : deepest) out.push_back(ContactPair{pair.first, pair.second, depth});
+  return out;
+}
+
+double PhysicsWorld::max_penetration() const {
+  double deepest = 0;
+  for (const ContactPair& c : contacts()) deepest = std::max(deepest, c.penetration);
+  return deepest;
+}
+
+}  // namespace eyehand::sim

@@ -1,0 +1,255 @@
+// Physics in the loop: real Bullet, headless, on the test arm and (when present) the rig.
+#include "sim/kinematics.h"
+#include "sim/physics_world.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+namespace eyehand::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::vector<std::string> test_models() {
+  std::vector<std::string> files = {std::string(EYEHAND_TEST_FIXTURES) + "/sim/eyehand_test_arm/urdf/test_arm.urdf"};
+  const std::string rig = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
+  if (std::filesystem::exists(rig)) files.push_back(rig);
+  return files;
+}
+
+class PhysicsOnModel : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    model_ = load_urdf(GetParam());
+    kin_ = std::make_unique<Kinematics>(model_);
+    led_ = model_.link_index("hand_led");
+    chain_ = kin_->chain(led_);
+  }
+
+  // A random posture of the arm chain (other joints at 0) with every arm link well
+  // above the table, so that nothing touches.
+  // Every link below the second arm joint (the shoulder) stays above z = 1 m.
+  bool is_free(const Eigen::VectorXd& q) const {
+    const auto poses = kin_->link_poses(q);
+    const int shoulder = model_.joints[model_.movable_joints()[chain_[1]]].child_link;
+    bool clear = true;
+    for (int l = led_; l != shoulder; l = model_.joints[model_.links[l].parent_joint].parent_link) {
+      clear = clear && poses[l].translation().z() > 1.0;
+    }
+    return clear;
+  }
+
+  Eigen::VectorXd free_pose(std::mt19937_64& rng) const {
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      Eigen::VectorXd q = kin_->clamp(Eigen::VectorXd::Zero(kin_->dof()));
+      for (int i : chain_) q[i] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+      q = kin_->clamp(q);
+      if (is_free(q)) return q;
+    }
+    ADD_FAILURE() << "no free pose found";
+    return Eigen::VectorXd::Zero(kin_->dof());
+  }
+
+  RobotModel model_;
+  std::unique_ptr<Kinematics> kin_;
+  int led_ = -1;
+  std::vector<int> chain_;
+};
+
+TEST(PhysicsOptions, DefaultsAreValidAndMakeA40msTick) {
+  const PhysicsOptions options;
+  EXPECT_NO_THROW(options.validate());
+  EXPECT_DOUBLE_EQ(options.tick(), 0.04);
+  PhysicsOptions bad;
+  bad.time_step = -1;
+  EXPECT_THAT([&] { bad.validate(); }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("time_step = -1")));
+  bad = PhysicsOptions{};
+  bad.control_frequency_hz = 100;
+  EXPECT_THAT([&] { bad.validate(); }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("control_frequency_hz")));
+}
+
+TEST_P(PhysicsOnModel, BulletLinkPosesMatchForwardKinematics) {
+  PhysicsWorld world(model_);
+  std::mt19937_64 rng(3);
+  double worst = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::VectorXd q(kin_->dof());
+    for (int i = 0; i < kin_->dof(); ++i) {
+      const double lo = std::isfinite(kin_->lower_limits()[i]) ? kin_->lower_limits()[i] : -M_PI;
+      const double hi = std::isfinite(kin_->upper_limits()[i]) ? kin_->upper_limits()[i] : M_PI;
+      q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    world.set_joint_positions(q);
+    const auto bullet = world.link_poses();
+    const auto fk = kin_->link_poses(q);
+    worst = std::max(worst, (bullet[led_].translation() - fk[led_].translation()).norm());
+    for (std::size_t l = 0; l < fk.size(); ++l) {
+      EXPECT_LT((bullet[l].translation() - fk[l].translation()).norm(), 1e-3) << model_.links[l].name;
+      EXPECT_LT(Eigen::AngleAxisd(bullet[l].linear().transpose() * fk[l].linear()).angle(), 1e-3) << model_.links[l].name;
+    }
+  }
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST_P(PhysicsOnModel, HoldsAPoseAgainstGravityFor10Seconds) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    PhysicsWorld world(model_);
+    const Eigen::VectorXd q0 = free_pose(rng);
+    world.set_joint_positions(q0);
+    // The pose is loaded: gravity needs torque at the shoulder.
+    ASSERT_GT(world.gravity_torques().cwiseAbs().maxCoeff(), 1.0);
+    double worst = 0;
+    while (world.time() < 10.0 - 1e-9) {
+      world.step_tick();
+      const JointState s = world.joint_state();
+      for (int i : chain_) worst = std::max(worst, std::abs(s.position[i] - q0[i]));
+    }
+    EXPECT_LT(worst, 0.5 * kDeg) << "trial " << trial;
+    EXPECT_NEAR(world.time(), 10.0, 1e-9);
+  }
+}
+
+TEST_P(PhysicsOnModel, TracksAStepCommandWithin1DegreeIn1Second) {
+  std::mt19937_64 rng(9);
+  for (int trial = 0; trial < 3; ++trial) {
+    PhysicsWorld world(model_);
+    Eigen::VectorXd q0, target;
+    do {  // both postures clear of the table
+      q0 = free_pose(rng);
+      target = q0;
+      target[chain_[0]] += 0.3;
+      target[chain_[1]] -= 0.3;
+      target[chain_[3]] += 0.3;
+      target = kin_->clamp(target);
+    } while (!is_free(target));
+    world.set_joint_positions(q0);
+    world.set_position_targets(target);
+    for (int tick = 0; tick < 25; ++tick) world.step_tick();  // 1 s
+    const JointState s = world.joint_state();
+    for (int i : chain_) EXPECT_LT(std::abs(s.position[i] - target[i]), 1.0 * kDeg) << "joint " << i << " trial " << trial;
+    // ... and stays there.
+    for (int tick = 0; tick < 25; ++tick) world.step_tick();
+    const JointState later = world.joint_state();
+    for (int i : chain_) EXPECT_LT(std::abs(later.position[i] - target[i]), 1.0 * kDeg);
+  }
+}
+
+TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
+  PhysicsWorld world(model_);
+  std::mt19937_64 rng(13);
+  world.set_joint_positions(free_pose(rng));
+  Eigen::VectorXd far = kin_->upper_limits().cwiseMin(3.0);
+  world.set_position_targets(far);
+  const auto movable = model_.movable_joints();
+  for (int tick = 0; tick < 10; ++tick) {
+    world.step_tick();
+    const JointState s = world.joint_state();
+    for (int i = 0; i < world.dof(); ++i) {
+      if (model_.joints[movable[i]].effort > 0) {
+        EXPECT_LE(std::abs(s.effort[i]), model_.joints[movable[i]].effort + 1e-9);
+      }
+    }
+  }
+}
+
+TEST_P(PhysicsOnModel, RespectsJointLimits) {
+  PhysicsWorld world(model_);
+  std::mt19937_64 rng(17);
+  const Eigen::VectorXd q0 = free_pose(rng);
+  world.set_joint_positions(q0);
+  // Command the wrist-side joints beyond their limits; arm joints beyond too (targets get clamped).
+  Eigen::VectorXd beyond = q0;
+  for (int k = 2; k < static_cast<int>(chain_.size()); ++k) {
+    const int i = chain_[k];
+    if (std::isfinite(kin_->upper_limits()[i])) beyond[i] = kin_->upper_limits()[i] + 1.0;
+  }
+  world.set_position_targets(beyond);
+  EXPECT_TRUE((world.position_targets().array() <= kin_->upper_limits().array()).all());
+  double overshoot = 0;
+  for (int tick = 0; tick < 50; ++tick) {
+    world.step_tick();
+    const JointState s = world.joint_state();
+    for (int i = 0; i < world.dof(); ++i) {
+      overshoot = std::max({overshoot, s.position[i] - kin_->upper_limits()[i], kin_->lower_limits()[i] - s.position[i]});
+    }
+  }
+  EXPECT_LT(overshoot, 0.5 * kDeg);
+  // Teleporting beyond a limit clamps too.
+  Eigen::VectorXd far = Eigen::VectorXd::Constant(world.dof(), 10.0);
+  world.set_joint_positions(far);
+  const JointState s = world.joint_state();
+  for (int i = 0; i < world.dof(); ++i) EXPECT_LE(s.position[i], std::min(10.0, kin_->upper_limits()[i]) + 1e-6);
+}
+
+TEST_P(PhysicsOnModel, ArmDoesNotPassThroughTheTable) {
+  PhysicsWorld world(model_);
+  std::mt19937_64 rng(19);
+  const Eigen::VectorXd q0 = free_pose(rng);
+  world.set_joint_positions(q0);
+  // A posture whose hand is 0.3 m below the table top, in front of the arm: the table
+  // is in the way.
+  const Eigen::Vector3d base = kin_->link_pose(q0, model_.joints[model_.movable_joints()[chain_[0]]].child_link).translation();
+  const Eigen::Vector3d through(base.x() + 0.35, base.y(), 0.5);
+  IkOptions options;
+  options.max_iterations = 500;
+  const IkResult ik = kin_->solve_position_ik(q0, led_, Eigen::Vector3d::Zero(), through, chain_, options);
+  ASSERT_LT(ik.error, 0.05) << "test target not reachable kinematically";
+  world.set_position_targets(ik.q);
+  double deepest = 0;
+  bool touched = false;
+  for (int tick = 0; tick < 75; ++tick) {
+    for (int k = 0; k < world.options().substeps_per_tick; ++k) {
+      world.step();
+      deepest = std::max(deepest, world.max_penetration());
+      touched = touched || !world.contacts().empty();
+    }
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_LT(deepest, 0.01);  // Bullet contacts are soft: a few mm at impact
+  // The hand stays above the table top (0.7 m or more on both models).
+  EXPECT_GT(world.link_pose(led_).translation().z(), 0.7);
+}
+
+TEST_P(PhysicsOnModel, SameCommandsGiveBitIdenticalTrajectories) {
+  auto run = [&] {
+    PhysicsWorld world(model_);
+    std::mt19937_64 rng(23);
+    world.set_joint_positions(free_pose(rng));
+    std::vector<JointState> trajectory;
+    for (int tick = 0; tick < 100; ++tick) {
+      if (tick % 10 == 0) world.set_position_targets(free_pose(rng));
+      world.step_tick();
+      trajectory.push_back(world.joint_state());
+    }
+    return trajectory;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].stamp, b[k].stamp);
+    for (int i = 0; i < a[k].position.size(); ++i) {
+      ASSERT_EQ(a[k].position[i], b[k].position[i]) << "tick " << k;
+      ASSERT_EQ(a[k].velocity[i], b[k].velocity[i]) << "tick " << k;
+      ASSERT_EQ(a[k].effort[i], b[k].effort[i]) << "tick " << k;
+    }
+  }
+  // The run did move.
+  EXPECT_GT((a.front().position - a.back().position).norm(), 0.1);
+}
+
+TEST_P(PhysicsOnModel, RejectsWrongSizes) {
+  PhysicsWorld world(model_);
+  EXPECT_THROW(world.set_position_targets(Eigen::VectorXd::Zero(world.dof() + 1)), std::invalid_argument);
+  EXPECT_THROW(world.set_joint_positions(Eigen::VectorXd::Constant(world.dof(), NAN)), std::invalid_argument);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, PhysicsOnModel, ::testing::ValuesIn(test_models()),
+                         [](const auto& info) { return std::filesystem::path(info.param).stem().string(); });
+
+}  // namespace
+}  // namespace eyehand::sim
