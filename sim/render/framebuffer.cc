@@ -53,17 +53,19 @@ void Framebuffer::resolve() {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
 }
 
-void Framebuffer::read_bgra(int x, int y, int w, int h, cv::Mat& bgra) {
+void Framebuffer::read_rgba(int x, int y, int w, int h, cv::Mat& rgba) {
   if (samples_ > 0) {
     resolve();
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
   }
-  bgra.create(h, w, CV_8UC4);
+  rgba.create(h, w, CV_8UC4);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glPixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(bgra.step[0] / 4));
+  glPixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(rgba.step[0] / 4));
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(x, y, w, h, GL_BGRA, GL_UNSIGNED_BYTE, bgra.data);
+  // GL_RGBA matches the renderbuffer's layout: on Mesa a plain copy, several times
+  // faster than GL_BGRA or GL_BGR.
+  glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   check_gl("reading back the colour buffer");
 }

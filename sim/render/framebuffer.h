@@ -19,9 +19,9 @@ class Framebuffer {
   int samples() const { return samples_; }
   void bind_for_drawing() const;
 
-  // Reads the rectangle (x, y, w, h) of the colour buffer into `bgra` (CV_8UC4, h x w,
+  // Reads the rectangle (x, y, w, h) of the colour buffer into `rgba` (CV_8UC4, h x w,
   // reallocated if needed). Framebuffer row j lands in Mat row j.
-  void read_bgra(int x, int y, int w, int h, cv::Mat& bgra);
+  void read_rgba(int x, int y, int w, int h, cv::Mat& rgba);
   // The same for the depth buffer: CV_32FC1 with raw [0, 1] depth-buffer values.
   void read_depth(int x, int y, int w, int h, cv::Mat& depth);
 

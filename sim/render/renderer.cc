@@ -11,6 +11,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <optional>
@@ -45,15 +46,16 @@ struct Renderer::Impl {
   RenderOptions options;
   int link_count = 0;
   std::shared_ptr<EglContext> context;
-  std::optional<ShaderProgram> program;
+  std::optional<ShaderProgram> program, ground_program;
   std::optional<GpuMesh> mesh;
   std::vector<DrawItem> items;
   MeshRange ground_range, unit_sphere_range;
   std::map<std::string, Marker> markers;
   std::optional<Framebuffer> framebuffer;
   SensorNoise noise;
-  cv::Mat bgra;  // read-back scratch
+  cv::Mat rgba;  // read-back scratch
   std::vector<ObjectPose> item_poses;
+  std::vector<std::pair<float, std::size_t>> draw_order;
 
   Impl(const sim::RobotModel& model, const RenderOptions& opts)
       : options(opts), link_count(static_cast<int>(model.links.size())),
@@ -61,7 +63,8 @@ struct Renderer::Impl {
     options.validate();
     context = EglContext::shared();
     context->make_current();
-    program.emplace();
+    program.emplace(ShaderKind::kObjects);
+    ground_program.emplace(ShaderKind::kGround);
     GpuMeshBuilder builder;
     items = build_scene_geometry(model, builder);
     ground_range = builder.add(tessellate_plane(options.ground_half_extent_m));
@@ -78,6 +81,7 @@ struct Renderer::Impl {
     framebuffer.reset();
     mesh.reset();
     program.reset();
+    ground_program.reset();
   }
 
   // A pipeline that silently draws nothing must not pass for a dark scene: clear a
@@ -88,9 +92,9 @@ struct Renderer::Impl {
     glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     cv::Mat px;
-    fb.read_bgra(0, 0, 4, 4, px);
+    fb.read_rgba(0, 0, 4, 4, px);
     const cv::Vec4b p = px.at<cv::Vec4b>(2, 2);
-    if (std::abs(p[0] - 153) > 1 || std::abs(p[1] - 102) > 1 || std::abs(p[2] - 51) > 1) {
+    if (std::abs(p[0] - 51) > 1 || std::abs(p[1] - 102) > 1 || std::abs(p[2] - 153) > 1) {
       throw std::runtime_error("OpenGL (" + context->gl_renderer() +
                                ") read back a wrong colour from a cleared framebuffer");
     }
@@ -122,12 +126,15 @@ struct Renderer::Impl {
     // gl_projection mirrors the image vertically, so outward faces wind clockwise.
     glFrontFace(GL_CW);
     glCullFace(GL_BACK);
+    const Eigen::Vector3f to_light = -options.light_direction.normalized().cast<float>();
+    ground_program->use();
+    const float ground_light = static_cast<float>(options.ambient) +
+                               static_cast<float>(options.diffuse) * std::max(to_light.z(), 0.0f);
+    ground_program->set_ground(options.ground_rgb_a.cast<float>(), options.ground_rgb_b.cast<float>(),
+                               static_cast<float>(options.ground_tile_m), ground_light);
     program->use();
-    program->set_light(-options.light_direction.normalized().cast<float>(),
-                       static_cast<float>(options.ambient), static_cast<float>(options.diffuse),
-                       static_cast<float>(options.specular));
-    program->set_ground(options.ground_rgb_a.cast<float>(), options.ground_rgb_b.cast<float>(),
-                        static_cast<float>(options.ground_tile_m));
+    program->set_light(to_light, static_cast<float>(options.ambient),
+                       static_cast<float>(options.diffuse), static_cast<float>(options.specular));
     mesh->bind();
   }
 
@@ -143,8 +150,11 @@ struct Renderer::Impl {
 
   void draw_view(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical, int x0) {
     glViewport(x0, 0, camera.width, camera.height);
-    const Eigen::Matrix4d view_proj = gl_projection(camera) * world_T_optical.inverse().matrix();
-    program->set_view(view_proj.cast<float>(), world_T_optical.translation().cast<float>());
+    const Eigen::Matrix4f view_proj =
+        (gl_projection(camera) * world_T_optical.inverse().matrix()).cast<float>();
+    const Eigen::Vector3f eye = world_T_optical.translation().cast<float>();
+    program->use();
+    program->set_view(view_proj, eye);
     const Eigen::Vector4f white(1, 1, 1, 1);
     bool culling = false;
     auto set_culling = [&culling](bool on) {
@@ -153,7 +163,13 @@ struct Renderer::Impl {
       if (on) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
     };
     glDisable(GL_CULL_FACE);
+    // Near objects first, so that the depth test rejects what they hide before shading.
+    draw_order.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
+      draw_order[i] = {(item_poses[i].world_T_model.block<3, 1>(0, 3) - eye).squaredNorm(), i};
+    }
+    std::sort(draw_order.begin(), draw_order.end());
+    for (const auto& [distance_sq, i] : draw_order) {
       set_culling(items[i].closed);
       program->set_object(item_poses[i].world_T_model, item_poses[i].normal_matrix, white,
                           items[i].mode);
@@ -168,17 +184,20 @@ struct Renderer::Impl {
       GpuMesh::draw(unit_sphere_range);
     }
     if (options.ground) {
+      // Last: most of it is hidden behind the rig and is rejected by the depth test.
       set_culling(false);
+      ground_program->use();
+      ground_program->set_view(view_proj, eye);
       const ObjectPose pose =
           make_pose(Eigen::Affine3d(Eigen::Translation3d(0, 0, options.ground_height_m)));
-      program->set_object(pose.world_T_model, pose.normal_matrix, white, ShadeMode::kGround);
+      ground_program->set_object(pose.world_T_model, pose.normal_matrix, white, ShadeMode::kLit);
       GpuMesh::draw(ground_range);
     }
   }
 
   cv::Mat read_color(int x0, int width, int height) {
     cv::Mat bgr;
-    cv::cvtColor(bgra(cv::Rect(x0, 0, width, height)), bgr, cv::COLOR_BGRA2BGR);
+    cv::cvtColor(rgba(cv::Rect(x0, 0, width, height)), bgr, cv::COLOR_RGBA2BGR);
     noise.apply(bgr);
     return bgr;
   }
@@ -196,7 +215,7 @@ cv::Mat Renderer::render_color(const PinholeCamera& camera, const Eigen::Isometr
   s.prepare_target(camera.width, camera.height);
   s.compute_item_poses(world_T_links);
   s.draw_view(camera, world_T_optical, 0);
-  s.framebuffer->read_bgra(0, 0, camera.width, camera.height, s.bgra);
+  s.framebuffer->read_rgba(0, 0, camera.width, camera.height, s.rgba);
   return s.read_color(0, camera.width, camera.height);
 }
 
@@ -228,7 +247,7 @@ StereoImages Renderer::render_stereo(const PinholeCamera& camera, const Eigen::I
   s.compute_item_poses(world_T_links);
   s.draw_view(camera, world_T_left, 0);
   s.draw_view(camera, world_T_right, camera.width);
-  s.framebuffer->read_bgra(0, 0, 2 * camera.width, camera.height, s.bgra);
+  s.framebuffer->read_rgba(0, 0, 2 * camera.width, camera.height, s.rgba);
   StereoImages out;
   out.left = s.read_color(0, camera.width, camera.height);
   out.right = s.read_color(camera.width, camera.width, camera.height);

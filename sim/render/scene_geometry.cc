@@ -1,7 +1,9 @@
 #include "sim/render/scene_geometry.h"
 
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace eyehand::render {
 namespace {
@@ -37,6 +39,35 @@ CpuMesh from_triangle_mesh(const sim::TriangleMesh& tm, const Eigen::Vector4d& m
 }
 
 }  // namespace
+
+bool is_closed_outward(const CpuMesh& mesh) {
+  // Weld vertices by exact position: files split vertices along sharp edges.
+  std::map<std::tuple<float, float, float>, std::uint32_t> weld;
+  std::vector<std::uint32_t> id(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const auto& p = mesh.positions[i];
+    id[i] = weld.emplace(std::make_tuple(p.x(), p.y(), p.z()), static_cast<std::uint32_t>(weld.size()))
+                .first->second;
+  }
+  // Closed and consistently wound: every directed edge once, and its reverse once.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  double volume6 = 0.0;  // six times the signed volume
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const std::uint32_t v[3] = {id[mesh.indices[t]], id[mesh.indices[t + 1]], id[mesh.indices[t + 2]]};
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;  // degenerate
+    for (int k = 0; k < 3; ++k) {
+      if (++edges[{v[k], v[(k + 1) % 3]}] > 1) return false;
+    }
+    const Eigen::Vector3d a = mesh.positions[mesh.indices[t]].cast<double>();
+    const Eigen::Vector3d b = mesh.positions[mesh.indices[t + 1]].cast<double>();
+    const Eigen::Vector3d c = mesh.positions[mesh.indices[t + 2]].cast<double>();
+    volume6 += a.dot(b.cross(c));
+  }
+  for (const auto& [edge, count] : edges) {
+    if (edges.find({edge.second, edge.first}) == edges.end()) return false;
+  }
+  return !edges.empty() && volume6 > 0.0;
+}
 
 std::vector<DrawItem> build_scene_geometry(const sim::RobotModel& model, GpuMeshBuilder& builder) {
   std::vector<DrawItem> items;
@@ -76,7 +107,9 @@ std::vector<DrawItem> build_scene_geometry(const sim::RobotModel& model, GpuMesh
           mesh = from_triangle_mesh(*g.mesh, rgba);
           if (emissive) mesh.set_color(rgba);
           item.scale = g.mesh_scale;
-          item.closed = false;  // files' winding is not trusted
+          // Back faces are culled only where that cannot open holes; a mirroring scale
+          // turns the winding around.
+          item.closed = is_closed_outward(mesh) && g.mesh_scale.prod() > 0;
           break;
       }
       item.range = builder.add(mesh);

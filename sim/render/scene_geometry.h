@@ -20,6 +20,11 @@ struct DrawItem {
   bool closed = true;  // consistently wound closed surface: back faces may be culled
 };
 
+// True when `mesh` is a closed surface whose triangles all wind counter-clockwise seen
+// from outside (each edge shared by exactly two triangles in opposite directions, and a
+// positive enclosed volume): then back faces can be culled without opening holes.
+bool is_closed_outward(const CpuMesh& mesh);
+
 // Default colour of visuals without a material.
 inline const Eigen::Vector4d kDefaultVisualRgba{0.7, 0.7, 0.7, 1.0};
 

@@ -7,8 +7,12 @@
 namespace eyehand::render {
 namespace {
 
+// Lighting is evaluated per vertex (Gouraud) and the two kinds of surface have their own
+// programs with as few interpolated values as possible: on llvmpipe the per-fragment
+// work dominates the frame time, and per-pixel Blinn-Phong cost about three times as
+// much as this for no visible gain on the rig's finely tessellated meshes.
 // Vertex attributes: 0 position (model frame, m), 1 normal, 2 colour (RGBA8 normalised).
-constexpr const char* kVertexShader = R"(#version 330 core
+constexpr const char* kObjectVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
@@ -16,50 +20,59 @@ uniform mat4 u_view_proj;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform vec4 u_tint;
-out vec3 v_position;
-out vec3 v_normal;
-out vec4 v_color;
-void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
-  v_position = world.xyz;
-  v_normal = u_normal_matrix * a_normal;
-  v_color = a_color * u_tint;
-  gl_Position = u_view_proj * world;
-}
-)";
-
-constexpr const char* kFragmentShader = R"(#version 330 core
-in vec3 v_position;
-in vec3 v_normal;
-in vec4 v_color;
 uniform int u_mode;
 uniform vec3 u_eye;
 uniform vec3 u_light_dir;
 uniform float u_ambient;
 uniform float u_diffuse;
 uniform float u_specular;
-uniform vec3 u_ground_a;
-uniform vec3 u_ground_b;
-uniform float u_tile;
-out vec4 frag_color;
+out vec3 v_color;
 void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  gl_Position = u_view_proj * world;
+  vec3 base = a_color.rgb * u_tint.rgb;
   if (u_mode == 1) {  // emissive: the colour itself, unlit
-    frag_color = vec4(v_color.rgb, 1.0);
+    v_color = base;
     return;
   }
-  vec3 base = v_color.rgb;
-  if (u_mode == 2) {  // ground: checker tiles in world x, y
-    vec2 cell = floor(v_position.xy / u_tile);
-    base = (mod(cell.x + cell.y, 2.0) < 0.5) ? u_ground_a : u_ground_b;
-  }
-  vec3 view = normalize(u_eye - v_position);
-  vec3 n = normalize(v_normal);
+  vec3 view = normalize(u_eye - world.xyz);
+  vec3 n = normalize(u_normal_matrix * a_normal);
   if (dot(n, view) < 0.0) n = -n;  // two-sided: meshes with inconsistent winding still light
   float lambert = max(dot(n, u_light_dir), 0.0);
   vec3 half_vec = normalize(u_light_dir + view);
   float spec = (lambert > 0.0) ? pow(max(dot(n, half_vec), 0.0), 32.0) : 0.0;
-  vec3 c = base * (u_ambient + u_diffuse * lambert) + vec3(u_specular * spec);
-  frag_color = vec4(min(c, vec3(1.0)), 1.0);
+  v_color = min(base * (u_ambient + u_diffuse * lambert) + vec3(u_specular * spec), vec3(1.0));
+}
+)";
+
+constexpr const char* kObjectFragmentShader = R"(#version 330 core
+in vec3 v_color;
+out vec4 frag_color;
+void main() { frag_color = vec4(v_color, 1.0); }
+)";
+
+constexpr const char* kGroundVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_view_proj;
+uniform mat4 u_model;
+uniform float u_tile;
+out vec2 v_cell;  // world x, y in units of two tiles
+void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  gl_Position = u_view_proj * world;
+  v_cell = world.xy * (0.5 / u_tile);
+}
+)";
+
+constexpr const char* kGroundFragmentShader = R"(#version 330 core
+in vec2 v_cell;
+uniform vec3 u_ground_a;  // already multiplied by the light factor
+uniform vec3 u_ground_b;
+out vec4 frag_color;
+void main() {
+  // Which half of a two-tile period each coordinate is in; tiles alternate where they differ.
+  vec2 half_period = step(0.5, fract(v_cell));
+  frag_color = vec4(mix(u_ground_a, u_ground_b, abs(half_period.x - half_period.y)), 1.0);
 }
 )";
 
@@ -88,9 +101,12 @@ void check_gl(const char* what) {
   throw std::runtime_error(std::string("OpenGL error ") + code + " in " + what);
 }
 
-ShaderProgram::ShaderProgram() : program_(glCreateProgram()) {
-  const GlShader vs = compile(GL_VERTEX_SHADER, kVertexShader, "vertex");
-  const GlShader fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, "fragment");
+ShaderProgram::ShaderProgram(ShaderKind kind) : program_(glCreateProgram()) {
+  const bool ground = kind == ShaderKind::kGround;
+  const GlShader vs = compile(GL_VERTEX_SHADER, ground ? kGroundVertexShader : kObjectVertexShader,
+                              ground ? "ground vertex" : "object vertex");
+  const GlShader fs = compile(GL_FRAGMENT_SHADER, ground ? kGroundFragmentShader : kObjectFragmentShader,
+                              ground ? "ground fragment" : "object fragment");
   const GLuint id = program_.get();
   glAttachShader(id, vs.get());
   glAttachShader(id, fs.get());
@@ -117,7 +133,7 @@ ShaderProgram::ShaderProgram() : program_(glCreateProgram()) {
   u_specular_ = loc("u_specular");
   u_ground_a_ = loc("u_ground_a");
   u_ground_b_ = loc("u_ground_b");
-  u_tile_ = loc("u_tile");
+  u_tile_ = loc("u_tile");  // -1 where a program lacks a uniform: ignored by glUniform*
   check_gl("shader program setup");
 }
 
@@ -134,9 +150,12 @@ void ShaderProgram::set_light(const Eigen::Vector3f& to_light, float ambient, fl
   glUniform1f(u_specular_, specular);
 }
 
-void ShaderProgram::set_ground(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float tile) const {
-  glUniform3fv(u_ground_a_, 1, a.data());
-  glUniform3fv(u_ground_b_, 1, b.data());
+void ShaderProgram::set_ground(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float tile,
+                               float light_factor) const {
+  const Eigen::Vector3f lit_a = (a * light_factor).cwiseMin(1.0f);
+  const Eigen::Vector3f lit_b = (b * light_factor).cwiseMin(1.0f);
+  glUniform3fv(u_ground_a_, 1, lit_a.data());
+  glUniform3fv(u_ground_b_, 1, lit_b.data());
   glUniform1f(u_tile_, tile);
 }
 

@@ -1,5 +1,7 @@
-// The renderer's one shader program: world-space Lambert + Blinn-Phong from one
-// directional light plus ambient; unlit emissive colour; a procedural checker ground.
+// The renderer's two shader programs. Objects: Lambert + Blinn-Phong from one
+// directional light plus ambient, evaluated per vertex, or their unlit colour when
+// emissive. Ground: a checker of two colours in world x, y, lit by the same light
+// (constant over a plane, so it is a uniform).
 #pragma once
 
 #include "sim/render/gl_handle.h"
@@ -8,20 +10,23 @@
 
 namespace eyehand::render {
 
-enum class ShadeMode : int { kLit = 0, kEmissive = 1, kGround = 2 };
+enum class ShadeMode : int { kLit = 0, kEmissive = 1 };
+
+enum class ShaderKind { kObjects, kGround };
 
 class ShaderProgram {
  public:
   // Compiles and links; throws std::runtime_error with the GLSL log on failure.
   // Requires a current OpenGL 3.3 core context.
-  ShaderProgram();
+  explicit ShaderProgram(ShaderKind kind);
 
   void use() const { glUseProgram(program_.get()); }
+  // The setters act on this program, which must be in use.
   void set_view(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& eye_world) const;
   void set_light(const Eigen::Vector3f& to_light_world, float ambient, float diffuse,
                  float specular) const;
-  void set_ground(const Eigen::Vector3f& color_a, const Eigen::Vector3f& color_b,
-                  float tile_m) const;
+  void set_ground(const Eigen::Vector3f& color_a, const Eigen::Vector3f& color_b, float tile_m,
+                  float light_factor) const;
   void set_object(const Eigen::Matrix4f& world_T_model, const Eigen::Matrix3f& normal_matrix,
                   const Eigen::Vector4f& tint, ShadeMode mode) const;
 

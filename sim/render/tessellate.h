@@ -27,7 +27,7 @@ std::array<std::uint8_t, 4> to_rgba8(const Eigen::Vector4d& rgba);
 CpuMesh tessellate_box(const Eigen::Vector3d& size_m);
 CpuMesh tessellate_cylinder(double radius_m, double length_m, int slices = 48);
 // A UV sphere; vertices lie exactly on the sphere.
-CpuMesh tessellate_sphere(double radius_m, int stacks = 32, int slices = 64);
+CpuMesh tessellate_sphere(double radius_m, int stacks = 24, int slices = 48);
 // A square in the z = 0 plane, normal +z, centred at the origin.
 CpuMesh tessellate_plane(double half_extent_m);
 

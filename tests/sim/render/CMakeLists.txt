@@ -21,3 +21,15 @@ if(TARGET eyehand_sim AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/kinematics.h
   target_link_libraries(render_led_centroid_test PRIVATE eyehand::sim)
   target_compile_definitions(render_led_centroid_test PRIVATE EYEHAND_RENDER_TEST_RIG)
 endif()
+
+# Stereo render + read-back frames per second, ours and (when installed) MuJoCo's.
+eyehand_add_benchmark(bench_render SOURCES render_bench.cc LIBS eyehand::render opencv_imgcodecs)
+if(TARGET eyehand_sim AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/kinematics.h
+   AND EXISTS ${EYEHAND_ASSETS_DIR}/urdf/eyehand_rig.urdf)
+  target_link_libraries(bench_render PRIVATE eyehand::sim)
+  target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_RIG)
+  if(TARGET mujoco::mujoco)
+    target_link_libraries(bench_render PRIVATE mujoco::mujoco)
+    target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_MUJOCO)
+  endif()
+endif()
