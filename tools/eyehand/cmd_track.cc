@@ -1,0 +1,93 @@
+// eyehand track: the head following the moving hand (stage-1 training motion), with
+// stereo frames showing the detections, the error series as CSV and a plot.
+#include "rig/load.h"
+#include "tools/eyehand/command.h"
+#include "tools/protocols/progress.h"
+#include "tools/protocols/tracking.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace eyehand::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrackOptions {
+  std::string rig = default_rig_path();
+  std::string out;
+  int ticks = 750;
+  int every = 5;
+  std::optional<std::uint64_t> seed;
+};
+
+std::string frame_name(long tick) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06ld.png", tick);
+  return name;
+}
+
+int run_track(const TrackOptions& o) {
+  if (o.ticks <= 0) throw std::invalid_argument("--ticks must be positive, got " + std::to_string(o.ticks));
+  if (o.every <= 0) throw std::invalid_argument("--every must be positive, got " + std::to_string(o.every));
+  protocols::TrackingConfig config;
+  config.ticks = o.ticks;
+  if (o.seed) config.seed = *o.seed;
+  config.validate();
+
+  const fs::path out(o.out);
+  const fs::path frames = out / "frames";
+  fs::create_directories(frames);
+
+  auto rig = o.seed ? rig::open_rig(o.rig, *o.seed) : rig::open_rig(o.rig);
+  rig->activate();
+  protocols::HandEyeLoop loop(*rig, protocols::experiment_hand_eye_config());
+
+  long written = 0;
+  auto save_frame = [&](const protocols::TrackingSample& sample, const protocols::TickView& view,
+                        const rig::Observation& observation) {
+    if (sample.tick % o.every != 0 || !observation.has_frame) return;
+    const cv::Mat pair = protocols::stereo_overlay(observation.frame, view, loop.stereo_geometry());
+    const fs::path file = frames / frame_name(sample.tick);
+    if (!cv::imwrite(file.string(), pair)) throw std::runtime_error("cannot write " + file.string());
+    ++written;
+  };
+  protocols::ProgressBar bar("tracking", o.ticks);
+  const protocols::TrackingRun run =
+      protocols::run_tracking(loop, config, save_frame, [&bar](long done, long) { bar.update(done); });
+  bar.finish();
+  rig->deactivate();
+
+  protocols::write_tracking_csv(run, out / "tracking.csv");
+  protocols::save_tracking_plot(run, out / "tracking_error.png");
+
+  const protocols::TrackingSummary& s = run.summary;
+  std::printf("warm-up: %d ticks, hand %s\n", s.warmup_ticks, s.warmup_fixated ? "fixated" : "NOT fixated");
+  std::printf("tracking: %ld ticks, hand lost in %ld\n", s.ticks, s.lost_ticks);
+  std::printf("cyclopean error: RMS %.3f px, max %.3f px\n", s.rms_error_px, s.max_error_px);
+  std::printf("wrote %ld frames to %s, %s, %s\n", written, frames.c_str(), (out / "tracking.csv").c_str(),
+              (out / "tracking_error.png").c_str());
+  return 0;
+}
+
+}  // namespace
+
+EYEHAND_REGISTER_COMMAND(
+    "track", "the head following the moving hand: stereo frames with detections, error CSV and plot",
+    [](CLI::App& app) -> std::function<int()> {
+      auto o = std::make_shared<TrackOptions>();
+      app.add_option("--rig", o->rig, "rig description (YAML), URDF or recording folder")->capture_default_str();
+      app.add_option("--out", o->out, "output folder (frames/, tracking.csv, tracking_error.png)")->required();
+      app.add_option("--ticks", o->ticks, "ticks of the stage-1 motion to follow (25 per second)")
+          ->capture_default_str();
+      app.add_option("--every", o->every, "write every K-th tick's stereo frame")->capture_default_str();
+      app.add_option("--seed", o->seed, "replaces the rig's seed and seeds the motion");
+      return [o] { return run_track(*o); };
+    });
+
+}  // namespace eyehand::cli
