@@ -1,0 +1,170 @@
+// Simulated steps per second of the rig under joint position control: eyehand's Bullet
+// world and MuJoCo 2.2.2 on the same URDF, same time step, same PD gains, in one
+// process; prints both medians and the ratio (ours / MuJoCo).
+//
+// MuJoCo side: the URDF with <mujoco><compiler discardvisual="true" .../></mujoco>
+// injected (physics needs no visuals, and MuJoCo cannot read COLLADA). Its PD: the
+// stiffness term and gravity/bias compensation as qfrc_applied (clamped to the URDF
+// effort), the damping term plus the URDF damping as dof_damping, which MuJoCo's Euler
+// integrator treats implicitly: the counterpart of our implicit (stable) PD.
+// No armature is added on either side.
+#include "sim/physics_world.h"
+#include "sim/robot_model.h"
+
+#include <benchmark/benchmark.h>
+
+#ifdef EYEHAND_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace {
+namespace fs = std::filesystem;
+using eyehand::sim::PhysicsWorld;
+
+const std::string kRig = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
+
+struct Setup {
+  eyehand::sim::RobotModel model = eyehand::sim::load_urdf(kRig);
+  eyehand::sim::PhysicsOptions options;
+};
+Setup& setup() {
+  static Setup s;
+  return s;
+}
+
+// Targets: slow sinusoids inside the limits, changed once per 40 ms tick.
+Eigen::VectorXd targets_at(const eyehand::sim::RobotModel& model, double t) {
+  const auto movable = model.movable_joints();
+  Eigen::VectorXd q(static_cast<int>(movable.size()));
+  for (std::size_t i = 0; i < movable.size(); ++i) {
+    const auto& j = model.joints[movable[i]];
+    const double lo = std::isfinite(j.lower) ? j.lower : -1.0, hi = std::isfinite(j.upper) ? j.upper : 1.0;
+    q[i] = 0.5 * (lo + hi) + 0.3 * 0.5 * (hi - lo) * std::sin(0.5 * t + static_cast<double>(i));
+  }
+  return q;
+}
+
+void BM_EyehandBullet(benchmark::State& state) {
+  PhysicsWorld world(setup().model, setup().options);
+  const int substeps = setup().options.substeps_per_tick;
+  long long k = 0;
+  for (auto _ : state) {
+    if (k++ % substeps == 0) world.set_position_targets(targets_at(setup().model, world.time()));
+    world.step();
+  }
+  benchmark::DoNotOptimize(world.joint_state().position.data());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EyehandBullet)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
+#ifdef EYEHAND_HAVE_MUJOCO
+std::string mujoco_urdf_copy() {
+  std::ifstream in(kRig);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string xml = buffer.str();
+  const auto robot = xml.find("<robot");
+  const auto close = xml.find('>', robot);
+  const std::string mesh_dir = fs::path(kRig).parent_path().string() + "/../meshes";
+  xml.insert(close + 1, "\n<mujoco><compiler meshdir=\"" + mesh_dir +
+                            "\" balanceinertia=\"true\" discardvisual=\"true\"/></mujoco>\n");
+  const fs::path out = fs::temp_directory_path() / ("eyehand_bench_" + std::to_string(getpid()) + ".urdf");
+  std::ofstream(out) << xml;
+  return out.string();
+}
+
+void BM_MuJoCo(benchmark::State& state) {
+  const std::string file = mujoco_urdf_copy();
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof error);
+  fs::remove(file);
+  if (!m) {
+    state.SkipWithError(("MuJoCo cannot load the rig: " + std::string(error)).c_str());
+    return;
+  }
+  mjData* d = mj_makeData(m);
+  const auto& model = setup().model;
+  const auto movable = model.movable_joints();
+  PhysicsWorld gains_source(model, setup().options);  // the same gains as ours
+  const Eigen::VectorXd kp = gains_source.position_gains(), kd = gains_source.velocity_gains();
+  m->opt.timestep = setup().options.time_step;
+  std::vector<int> qadr, dadr;
+  for (std::size_t i = 0; i < movable.size(); ++i) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, model.joints[movable[i]].name.c_str());
+    if (id < 0) {
+      state.SkipWithError(("MuJoCo model lacks joint " + model.joints[movable[i]].name).c_str());
+      mj_deleteData(d);
+      mj_deleteModel(m);
+      return;
+    }
+    qadr.push_back(m->jnt_qposadr[id]);
+    dadr.push_back(m->jnt_dofadr[id]);
+    m->dof_damping[dadr.back()] = kd[static_cast<int>(i)] + model.joints[movable[i]].damping;
+  }
+  const int substeps = setup().options.substeps_per_tick;
+  Eigen::VectorXd target = targets_at(model, 0.0);
+  long long k = 0;
+  for (auto _ : state) {
+    if (k++ % substeps == 0) target = targets_at(model, d->time);
+    for (std::size_t i = 0; i < movable.size(); ++i) {
+      const double effort = model.joints[movable[i]].effort > 0 ? model.joints[movable[i]].effort : 1e30;
+      const double tau = kp[static_cast<int>(i)] * (target[static_cast<int>(i)] - d->qpos[qadr[i]]) + d->qfrc_bias[dadr[i]];
+      d->qfrc_applied[dadr[i]] = std::clamp(tau, -effort, effort);
+    }
+    mj_step(m, d);
+  }
+  benchmark::DoNotOptimize(d->qpos[0]);
+  state.SetItemsProcessed(state.iterations());
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+BENCHMARK(BM_MuJoCo)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+#endif
+
+// Collects the median items/s of every benchmark for the ratio line.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
+      if (!median && !single) continue;
+      auto it = run.counters.find("items_per_second");
+      if (it != run.counters.end()) rates[run.run_name.function_name] = it->second.value;
+    }
+  }
+  std::map<std::string, double> rates;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> args(argv, argv + argc);
+  bool has_repetitions = false;
+  for (int i = 1; i < argc; ++i) has_repetitions |= std::string(argv[i]).rfind("--benchmark_repetitions", 0) == 0;
+  std::string repetitions = "--benchmark_repetitions=5";
+  if (!has_repetitions) args.push_back(repetitions.data());
+  int count = static_cast<int>(args.size());
+  benchmark::Initialize(&count, args.data());
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto ours = reporter.rates.find("BM_EyehandBullet"), peer = reporter.rates.find("BM_MuJoCo");
+  if (ours != reporter.rates.end()) std::printf("\neyehand (Bullet): %.0f steps/s (median)\n", ours->second);
+  if (peer != reporter.rates.end()) std::printf("MuJoCo 2.2.2:     %.0f steps/s (median)\n", peer->second);
+  if (ours != reporter.rates.end() && peer != reporter.rates.end()) {
+    std::printf("ratio ours / MuJoCo: %.2fx\n", ours->second / peer->second);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,113 @@
+// eyehand info --rig FILE [--json]: what a rig's URDF holds (links, joints, masses, cameras).
+#include "sim/robot_model.h"
+#include "tools/eyehand/command.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace eyehand::cli {
+namespace {
+
+// The one place a rig argument becomes a model; a rig YAML loader will take over here.
+sim::RobotModel load_rig_model(const std::string& rig) { return sim::load_urdf(rig); }
+
+const char* type_name(sim::JointType t) {
+  switch (t) {
+    case sim::JointType::kFixed: return "fixed";
+    case sim::JointType::kRevolute: return "revolute";
+    case sim::JointType::kContinuous: return "continuous";
+    case sim::JointType::kPrismatic: return "prismatic";
+  }
+  return "?";
+}
+
+bool is_camera_frame(const std::string& name) {
+  const std::string suffix = "_optical_frame";
+  return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+nlohmann::json limit_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+int run_info(const std::string& rig, bool json) {
+  const sim::RobotModel model = load_rig_model(rig);
+  double total_mass = 0;
+  for (const auto& l : model.links) total_mass += l.inertial ? l.inertial->mass : 0.0;
+
+  if (json) {
+    nlohmann::json out;
+    out["name"] = model.name;
+    out["source"] = model.source_file.string();
+    out["root_link"] = model.links[model.root_link].name;
+    out["total_mass_kg"] = total_mass;
+    for (const auto& l : model.links) {
+      out["links"].push_back({{"name", l.name},
+                              {"mass_kg", l.inertial ? l.inertial->mass : 0.0},
+                              {"visuals", l.visuals.size()},
+                              {"collisions", l.collisions.size()}});
+      if (is_camera_frame(l.name)) out["cameras"].push_back(l.name);
+    }
+    for (const auto& j : model.joints) {
+      const bool prismatic = j.type == sim::JointType::kPrismatic;
+      out["joints"].push_back({{"name", j.name},
+                               {"type", type_name(j.type)},
+                               {"parent", model.links[j.parent_link].name},
+                               {"child", model.links[j.child_link].name},
+                               {"lower", j.movable() ? limit_json(j.lower) : nullptr},
+                               {"upper", j.movable() ? limit_json(j.upper) : nullptr},
+                               {"units", prismatic ? "m" : "rad"},
+                               {"effort", j.effort},
+                               {"velocity", j.velocity},
+                               {"damping", j.damping}});
+    }
+    if (!out.contains("cameras")) out["cameras"] = nlohmann::json::array();
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+
+  std::printf("robot %s (%s)\n", model.name.c_str(), model.source_file.string().c_str());
+  std::printf("\n%-32s %10s %8s %10s\n", "link", "mass (kg)", "visuals", "collisions");
+  for (const auto& l : model.links) {
+    std::printf("%-32s %10.3f %8zu %10zu\n", l.name.c_str(), l.inertial ? l.inertial->mass : 0.0, l.visuals.size(),
+                l.collisions.size());
+  }
+  std::printf("total mass %.3f kg\n", total_mass);
+  std::printf("\n%-32s %-10s %-24s %18s %10s %10s\n", "joint", "type", "child", "limits", "effort", "velocity");
+  for (const auto& j : model.joints) {
+    char limits[64] = "";
+    if (j.type == sim::JointType::kRevolute) {
+      std::snprintf(limits, sizeof limits, "[%.1f, %.1f] deg", j.lower * 180 / M_PI, j.upper * 180 / M_PI);
+    } else if (j.type == sim::JointType::kPrismatic) {
+      std::snprintf(limits, sizeof limits, "[%.1f, %.1f] mm", j.lower * 1e3, j.upper * 1e3);
+    } else if (j.type == sim::JointType::kContinuous) {
+      std::snprintf(limits, sizeof limits, "unlimited");
+    }
+    std::printf("%-32s %-10s %-24s %18s %10.1f %10.2f\n", j.name.c_str(), type_name(j.type),
+                model.links[j.child_link].name.c_str(), limits, j.effort, j.velocity);
+  }
+  std::printf("\ncameras:");
+  bool any = false;
+  for (const auto& l : model.links) {
+    if (is_camera_frame(l.name)) {
+      std::printf(" %s", l.name.c_str());
+      any = true;
+    }
+  }
+  std::printf("%s\n", any ? "" : " none");
+  return 0;
+}
+
+}  // namespace
+
+EYEHAND_REGISTER_COMMAND("info", "list a rig's links, joints, limits, masses and cameras",
+                         [](CLI::App& app) -> std::function<int()> {
+                           auto rig = std::make_shared<std::string>();
+                           auto json = std::make_shared<bool>(false);
+                           app.add_option("--rig", *rig, "rig URDF file")->required();
+                           app.add_flag("--json", *json, "print JSON instead of tables");
+                           return [rig, json] { return run_info(*rig, *json); };
+                         });
+
+}  // namespace eyehand::cli

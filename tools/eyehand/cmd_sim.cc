@@ -1,0 +1,112 @@
+// eyehand sim --rig FILE --seconds S --out DIR [--seed N]: a scripted smooth joint
+// trajectory on the simulated rig, written as time-stamped joint states.
+#include "sim/physics_world.h"
+#include "sim/robot_model.h"
+#include "tools/eyehand/command.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+namespace eyehand::cli {
+namespace {
+namespace fs = std::filesystem;
+
+// The one place a rig argument becomes a model; a rig YAML loader will take over here.
+sim::RobotModel load_rig_model(const std::string& rig) { return sim::load_urdf(rig); }
+
+struct Sinusoid {
+  double centre, amplitude, frequency_hz, phase;
+};
+
+// One sinusoid per movable joint inside its limits (continuous joints: +-1 rad),
+// amplitude and frequency drawn from the seed.
+std::vector<Sinusoid> script(const sim::RobotModel& model, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Sinusoid> out;
+  for (int j : model.movable_joints()) {
+    const auto& joint = model.joints[j];
+    double lo = std::isfinite(joint.lower) ? joint.lower : -1.0;
+    double hi = std::isfinite(joint.upper) ? joint.upper : 1.0;
+    const double centre = 0.5 * (lo + hi);
+    const double half = 0.5 * (hi - lo);
+    out.push_back({centre, half * (0.2 + 0.4 * unit(rng)), 0.1 + 0.3 * unit(rng), 2 * M_PI * unit(rng)});
+  }
+  return out;
+}
+
+int run_sim(const std::string& rig, double seconds, const std::string& out_dir, std::uint64_t seed) {
+  if (!(seconds > 0) || !std::isfinite(seconds)) throw std::invalid_argument("--seconds " + std::to_string(seconds) + ": must be positive");
+  const sim::RobotModel model = load_rig_model(rig);
+  sim::PhysicsWorld world(model);
+  const auto waves = script(model, seed);
+  const auto movable = model.movable_joints();
+
+  fs::create_directories(out_dir);
+  const fs::path final_path = fs::path(out_dir) / "joint_states.csv";
+  const fs::path temp_path = fs::path(out_dir) / "joint_states.csv.partial";
+  std::ofstream csv(temp_path);
+  if (!csv) throw std::runtime_error(temp_path.string() + ": cannot write");
+  csv << "stamp";
+  for (const char* what : {"position", "velocity", "effort"}) {
+    for (int j : movable) csv << "," << model.joints[j].name << "." << what;
+  }
+  csv << "\n";
+
+  auto targets_at = [&](double t) {
+    Eigen::VectorXd q(static_cast<int>(waves.size()));
+    for (std::size_t i = 0; i < waves.size(); ++i) {
+      // Start at the centre and blend in over the first second so the motion is smooth.
+      const double ramp = std::min(1.0, t);
+      q[i] = waves[i].centre + ramp * waves[i].amplitude * std::sin(2 * M_PI * waves[i].frequency_hz * t + waves[i].phase);
+    }
+    return q;
+  };
+  world.set_joint_positions(targets_at(0.0));
+  const int ticks = static_cast<int>(std::ceil(seconds / world.options().tick() - 1e-9));
+  const bool progress = isatty(2);
+  char line[64];
+  for (int k = 0; k < ticks; ++k) {
+    world.set_position_targets(targets_at(world.time()));
+    world.step_tick();
+    const sim::JointState s = world.joint_state();
+    std::snprintf(line, sizeof line, "%.3f", s.stamp);
+    csv << line;
+    for (const Eigen::VectorXd* v : {&s.position, &s.velocity, &s.effort}) {
+      for (int i = 0; i < v->size(); ++i) {
+        std::snprintf(line, sizeof line, ",%.9g", (*v)[i]);
+        csv << line;
+      }
+    }
+    csv << "\n";
+    if (progress && (k % 25 == 0 || k + 1 == ticks)) std::fprintf(stderr, "\rsim %.1f / %.1f s", s.stamp, seconds);
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  csv.close();
+  if (!csv) throw std::runtime_error(temp_path.string() + ": write failed");
+  fs::rename(temp_path, final_path);
+  return 0;
+}
+
+}  // namespace
+
+EYEHAND_REGISTER_COMMAND("sim", "run a scripted joint trajectory on the simulated rig, write joint states as CSV",
+                         [](CLI::App& app) -> std::function<int()> {
+                           auto rig = std::make_shared<std::string>();
+                           auto seconds = std::make_shared<double>(5.0);
+                           auto out = std::make_shared<std::string>();
+                           auto seed = std::make_shared<std::uint64_t>(1);
+                           app.add_option("--rig", *rig, "rig URDF file")->required();
+                           app.add_option("--seconds", *seconds, "simulated seconds")->required();
+                           app.add_option("--out", *out, "output folder")->required();
+                           app.add_option("--seed", *seed, "seed of the scripted trajectory");
+                           return [=] { return run_sim(*rig, *seconds, *out, *seed); };
+                         });
+
+}  // namespace eyehand::cli
