@@ -71,13 +71,13 @@ std::filesystem::path Params::get_path(const std::string& key, const std::filesy
   }
   std::filesystem::path p = require<std::string>(key);
   if (p.empty()) fail(key, "expected a path, got an empty string");
-  return p.is_relative() ? base_dir_ / p : p;
+  return (p.is_relative() ? base_dir_ / p : p).lexically_normal();
 }
 
 std::filesystem::path Params::require_path(const std::string& key) const {
   std::filesystem::path p = require<std::string>(key);
   if (p.empty()) fail(key, "expected a path, got an empty string");
-  return p.is_relative() ? base_dir_ / p : p;
+  return (p.is_relative() ? base_dir_ / p : p).lexically_normal();
 }
 
 Params Params::section(const std::string& key) const {

@@ -67,6 +67,12 @@ std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::fil
       if (!item.empty()) out.emplace_back(item);
     }
   }
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec && exe.has_parent_path()) {
+    const std::filesystem::path beside = (exe.parent_path().parent_path() / "lib").lexically_normal();
+    if (std::find(out.begin(), out.end(), beside) == out.end()) out.push_back(beside);
+  }
   return out;
 }
 

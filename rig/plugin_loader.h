@@ -56,7 +56,9 @@ struct PluginReport {
 };
 
 // The folders searched, in order: `configured` (relative ones as given), then each
-// entry of EYEHAND_PLUGIN_PATH. Folders that do not exist are kept (the scan says so).
+// entry of EYEHAND_PLUGIN_PATH, then the lib folder beside the running program
+// (<dir of the executable>/../lib, where the build puts the in-tree plugins).
+// Folders that do not exist are kept (the scan says so).
 std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::filesystem::path>& configured);
 // True for file names a scan considers: libeyehand_*_plugin.so (optionally .so.N).
 bool looks_like_plugin(const std::filesystem::path& file);

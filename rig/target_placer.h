@@ -13,7 +13,8 @@ namespace eyehand::rig {
 class TargetPlacer {
  public:
   virtual ~TargetPlacer() = default;
-  // Shows the target at `world_position` (m, world frame) from the next rendered frame on.
+  // Shows the target at `world_position` (m, world frame) in every frame read from now on
+  // (a frame of this tick already read is drawn again).
   // kInvalidArgument for a non-finite position.
   virtual Status place(const Eigen::Vector3d& world_position) = 0;
   // Removes the target from the scene.

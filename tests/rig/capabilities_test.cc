@@ -195,6 +195,33 @@ TEST_P(StereoCameraContract, ReadingTwiceInOneTickGivesTheSameFrame) {
   EXPECT_EQ(cv::norm(left, b.left, cv::NORM_INF), 0.0);
 }
 
+TEST_P(StereoCameraContract, PlacedTargetAppearsInTheSameTicksFrame) {
+  rig_->activate();
+  TargetPlacer* target = rig_->target_placer();
+  GroundTruth* truth = rig_->ground_truth();
+  if (!target || !truth) GTEST_SKIP() << "no target placer on this backend (replay, hardware)";
+  ASSERT_TRUE(rig_->step());
+  StereoFrame before;
+  ASSERT_TRUE(rig_->stereo().read(before));
+  const cv::Mat left = before.left.clone();
+  // Put the target 0.5 m in front of the left eye, on its optical axis.
+  Eigen::Isometry3d eye;
+  ASSERT_TRUE(truth->link_pose(truth->left_camera_frame(), eye));
+  ASSERT_TRUE(target->place(eye * Eigen::Vector3d(0, 0, 0.5)));
+  EXPECT_TRUE(target->position().has_value());
+  StereoFrame after;
+  ASSERT_TRUE(rig_->stereo().read(after));
+  EXPECT_EQ(after.stamp, before.stamp) << "the same instant";
+  const StereoSpec& spec = rig_->stereo().spec();
+  const cv::Vec3b centre = after.left.at<cv::Vec3b>(static_cast<int>(spec.cy), static_cast<int>(spec.cx));
+  EXPECT_GT(centre[0], 150) << "blue at the image centre";
+  EXPECT_LT(centre[2], 120);
+  EXPECT_GT(cv::norm(left, after.left, cv::NORM_L1), 0.0);
+  ASSERT_TRUE(target->hide());
+  EXPECT_FALSE(target->position().has_value());
+  EXPECT_EQ(target->place(Eigen::Vector3d(std::nan(""), 0, 0)).code(), StatusCode::kInvalidArgument);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, StereoCameraContract, ::testing::ValuesIn(all_backend_cases()), case_name);
 
 // ----------------------------------------------------------------- Lifecycle

@@ -142,5 +142,38 @@ TEST(RigConfig, TickIsPartOfTheRigSpec) {
   EXPECT_THROW(config_from_text("tick: -1\ncomponents:\n  arm: {backend: mock}\n"), ConfigError);
 }
 
+#if EYEHAND_RIG_HAVE_SIM
+TEST(RigConfig, BareUrdfIsASimulatedRigWithDefaults) {
+  auto rig = open_rig(std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf");
+  EXPECT_EQ(rig->tick_seconds(), 0.040);
+  EXPECT_EQ(rig->arm().spec().size(), 7u);
+  EXPECT_EQ(rig->head().spec().names(), (std::vector<std::string>{"head_pan_joint", "head_tilt_joint"}));
+  EXPECT_EQ(rig->stereo().spec().width, 640);
+  EXPECT_DOUBLE_EQ(rig->stereo().spec().fx, 686.2);
+  EXPECT_NEAR(rig->stereo().spec().baseline, 0.12, 1e-6);
+  ASSERT_NE(rig->clock(), nullptr);
+  ASSERT_NE(rig->target_placer(), nullptr);
+  ASSERT_NE(rig->ground_truth(), nullptr);
+}
+
+TEST(RigConfig, SimSectionErrorsNameTheKey) {
+  const std::string urdf = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
+  auto error_of = [&](const std::string& backend_lines, const std::string& arm_lines = "") {
+    try {
+      Rig rig(config_from_text("backends:\n  sim:\n    urdf: \"" + urdf + "\"\n" + backend_lines +
+                               "components:\n  arm:\n    backend: sim\n" + arm_lines));
+      rig.configure();
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error_of("    physics: {time_step: 0.003, substeps: 10}\n"), "backends.sim.physics.time_step");
+  EXPECT_EQ(error_of("    render: {noise_stdev: 1}\n"), "backends.sim.render.noise_stdev");
+  EXPECT_EQ(error_of("    initial: {no_joint: 1}\n"), "backends.sim.initial.no_joint");
+  EXPECT_EQ(error_of("", "    joints: [arm_joint_1, hand_led_joint]\n"), "components.arm.joints");
+}
+#endif
+
 }  // namespace
 }  // namespace eyehand::rig::testing

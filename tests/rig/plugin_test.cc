@@ -74,21 +74,36 @@ TEST(PluginLoader, ScanReportsEveryBrokenPluginWithoutThrowing) {
   }
 }
 
-TEST(PluginLoader, SearchPathIsConfigThenEnvironment) {
+TEST(PluginLoader, SearchPathIsConfigThenEnvironmentThenBesideTheProgram) {
   setenv("EYEHAND_PLUGIN_PATH", "/a:/b", 1);
   const auto path = plugin_search_path({"/c"});
   unsetenv("EYEHAND_PLUGIN_PATH");
-  ASSERT_EQ(path.size(), 3u);
+  ASSERT_EQ(path.size(), 4u);
   EXPECT_EQ(path[0], "/c");
   EXPECT_EQ(path[1], "/a");
   EXPECT_EQ(path[2], "/b");
+  EXPECT_EQ(path[3].filename(), "lib");
 }
 
-TEST(PluginLoader, EnvironmentVariableFindsThePlugin) {
-  setenv("EYEHAND_PLUGIN_PATH", kGood.c_str(), 1);
+TEST(PluginLoader, EnvironmentVariableComesBeforeTheProgramsFolder) {
+  // A copy of the plugin in a folder named by the variable wins; the one beside the
+  // program is then reported as a duplicate.
+  TempDir tmp("env_plugin");
+  std::filesystem::copy_file(kGood / "libeyehand_mock_plugin.so", tmp.path() / "libeyehand_mock_plugin.so");
+  setenv("EYEHAND_PLUGIN_PATH", tmp.path().c_str(), 1);
   Rig rig(config_from_text(mock_rig_yaml("mock_plugin")));
   EXPECT_NO_THROW(rig.configure());
   unsetenv("EYEHAND_PLUGIN_PATH");
+  ASSERT_NE(rig.registry(), nullptr);
+  const BackendEntry* e = rig.registry()->find("mock_plugin");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(std::filesystem::path(e->origin).parent_path(), tmp.path());
+  bool duplicate_reported = false;
+  for (const auto& r : rig.registry()->plugin_reports()) {
+    duplicate_reported |= !r.loaded && r.error.find("already provided by") != std::string::npos;
+  }
+  EXPECT_TRUE(duplicate_reported);
+  rig.cleanup();
 }
 
 TEST(PluginLoader, NamingPatternSelectsPluginFiles) {

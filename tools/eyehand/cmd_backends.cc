@@ -25,7 +25,8 @@ int run_backends(const std::string& rig_arg, const std::vector<std::string>& ext
   for (const auto& e : registry.entries()) {
     if (e.origin == "built-in") std::cout << "  " << e.name << "  " << e.description << "\n";
   }
-  std::cout << "plugin search path (rig plugin_path, then EYEHAND_PLUGIN_PATH):\n";
+  std::cout << "plugin search path (--plugin-path and the rig's plugin_path, then EYEHAND_PLUGIN_PATH, then the\n"
+               "lib folder beside this program):\n";
   if (search_path.empty()) std::cout << "  (empty)\n";
   for (const auto& dir : search_path) {
     std::error_code ec;

@@ -32,11 +32,20 @@ MockStereoCamera::MockStereoCamera(const ComponentContext& ctx, const MockWorld&
 
 void MockStereoCamera::do_configure() {
   set_spec(spec_);
+  // A floor-like vertical gradient: dark enough for saturated LEDs to stand out.
+  background_.create(spec_.height, spec_.width, CV_8UC3);
+  for (int y = 0; y < spec_.height; ++y) {
+    const auto shade = static_cast<unsigned char>(60 + (70 * y) / std::max(1, spec_.height - 1));
+    background_.row(y).setTo(cv::Scalar(shade, shade + 5, shade + 10));
+  }
   have_last_ = false;
   last_tick_ = ~0ull;
 }
 
-void MockStereoCamera::do_cleanup() { last_ = StereoFrame{}; }
+void MockStereoCamera::do_cleanup() {
+  last_ = StereoFrame{};
+  background_.release();
+}
 
 bool MockStereoCamera::decide(int every, double probability, std::uint64_t tick, std::uint64_t salt) const {
   if (every > 0 && tick % static_cast<std::uint64_t>(every) == static_cast<std::uint64_t>(every - 1)) return true;
@@ -49,12 +58,7 @@ void MockStereoCamera::draw(std::uint64_t tick, StereoFrame& out) const {
   const int w = spec_.width, h = spec_.height;
   constexpr int kShift = 4;  // sub-pixel disc centres, 1/16 px
   for (int side : {-1, +1}) {
-    cv::Mat img(h, w, CV_8UC3);
-    // A floor-like vertical gradient: dark enough for saturated LEDs to stand out.
-    for (int y = 0; y < h; ++y) {
-      const auto shade = static_cast<unsigned char>(60 + (70 * y) / std::max(1, h - 1));
-      img.row(y).setTo(cv::Scalar(shade, shade + 5, shade + 10));
-    }
+    cv::Mat img = background_.clone();
     const Eigen::Isometry3d eye = world_.eye_pose(side);
     auto disc = [&](const Eigen::Vector3d& p, const cv::Scalar& bgr) {
       const Eigen::Vector3d c = eye.inverse() * p;
@@ -90,6 +94,10 @@ Status MockStereoCamera::do_read(StereoFrame& frame) {
                                           std::to_string(faults_.fail_after_ticks) + " ticks"};
   }
   if (tick == last_tick_) {  // read twice in one tick: the same frame, not a fault
+    if (last_scene_ != world_.scene_version) {
+      draw(tick, last_);  // the target moved since: the same instant, redrawn
+      last_scene_ = world_.scene_version;
+    }
     frame = last_;
     return Status::ok();
   }
@@ -103,6 +111,7 @@ Status MockStereoCamera::do_read(StereoFrame& frame) {
   }
   draw(tick, last_);
   last_tick_ = tick;
+  last_scene_ = world_.scene_version;
   have_last_ = true;
   frame = last_;
   return Status::ok();

@@ -31,8 +31,10 @@ class MockStereoCamera : public StereoCamera {
   double led_radius_ = 0.01;  // m
   FaultOptions faults_;
 
+  cv::Mat background_;                // drawn once at configure
   StereoFrame last_;                  // the frame last delivered
   std::uint64_t last_tick_ = ~0ull;   // tick of last_
+  std::uint64_t last_scene_ = 0;      // scene version of last_
   bool have_last_ = false;
 };
 

@@ -56,6 +56,7 @@ Eigen::Isometry3d MockWorld::eye_pose(int side) const {
 Status MockTargetPlacer::place(const Eigen::Vector3d& p) {
   if (!p.allFinite()) return {StatusCode::kInvalidArgument, "target position is not finite"};
   world_.target = p;
+  ++world_.scene_version;
   return Status::ok();
 }
 

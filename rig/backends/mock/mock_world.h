@@ -37,6 +37,7 @@ struct MockWorld {
   std::vector<double> arm{0.0, 0.0};   // latest true positions of the arm (rad)
   std::vector<double> head{0.0, -0.55};  // pan, tilt (rad)
   std::optional<Eigen::Vector3d> target;
+  std::uint64_t scene_version = 0;  // bumped when the target moves: cached frames are redrawn
 
   Eigen::Vector3d hand_position() const;
   // Optical frame of an eye (z forward, x right, y down): side -1 left, +1 right, 0 centre.
@@ -49,6 +50,7 @@ class MockTargetPlacer : public TargetPlacer {
   Status place(const Eigen::Vector3d& p) override;
   Status hide() override {
     world_.target.reset();
+    ++world_.scene_version;
     return Status::ok();
   }
   std::optional<Eigen::Vector3d> position() const override { return world_.target; }

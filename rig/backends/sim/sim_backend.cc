@@ -41,11 +41,13 @@ class SimTargetPlacer final : public TargetPlacer {
   Status place(const Eigen::Vector3d& p) override {
     if (!p.allFinite()) return {StatusCode::kInvalidArgument, "target position is not finite"};
     s_.target = p;
+    ++s_.scene_version;
     if (s_.renderer) s_.renderer->set_marker("target", p, s_.target_radius, s_.target_rgba, true);
     return Status::ok();
   }
   Status hide() override {
     s_.target.reset();
+    ++s_.scene_version;
     if (s_.renderer) s_.renderer->remove_marker("target");
     return Status::ok();
   }

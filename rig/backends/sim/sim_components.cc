@@ -131,7 +131,7 @@ void SimStereoCamera::do_configure() {
 }
 
 Status SimStereoCamera::do_read(StereoFrame& frame) {
-  if (frame_tick_ != shared_.ticks) {
+  if (frame_tick_ != shared_.ticks || frame_scene_ != shared_.scene_version) {
     const auto& poses = shared_.link_poses();
     try {
       render::StereoImages images =
@@ -145,6 +145,7 @@ Status SimStereoCamera::do_read(StereoFrame& frame) {
     frame_.stamp.domain = ClockDomain::kSimulation;
     frame_.stamp.sequence = shared_.ticks;
     frame_tick_ = shared_.ticks;
+    frame_scene_ = shared_.scene_version;
   }
   frame = frame_;
   return Status::ok();

@@ -43,6 +43,7 @@ class SimStereoCamera : public StereoCamera {
   StereoSpec spec_;
   StereoFrame frame_;
   std::uint64_t frame_tick_ = ~0ull;
+  std::uint64_t frame_scene_ = 0;
 };
 
 }  // namespace eyehand::rig::simb

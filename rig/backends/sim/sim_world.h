@@ -31,6 +31,7 @@ struct SimShared {
   double target_radius = 0.012;
   Eigen::Vector4d target_rgba{0.1, 0.2, 1.0, 1.0};
   std::optional<Eigen::Vector3d> target;
+  std::uint64_t scene_version = 0;  // bumped when the target moves: cached frames are redrawn
 
   std::int64_t now_ns() const { return static_cast<std::int64_t>(ticks) * tick_ns; }
   // Joint state and link poses of the current tick (computed once per tick).

@@ -1,0 +1,62 @@
+// Rig loop throughput: ticks per second of step() + observe() on each backend, with
+// and without rendering (items_per_second is ticks per second).
+#include "rig/load.h"
+#include "rig/rig.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+using namespace eyehand::rig;
+
+std::string sim_yaml(int width, int height) {
+  const double f = 686.2 * width / 640.0;
+  return std::string("name: bench\nbackends:\n  sim:\n    urdf: \"") + EYEHAND_ASSETS_DIR +
+         "/urdf/eyehand_rig.urdf\"\ncomponents:\n  arm: {backend: sim}\n  head: {backend: sim}\n"
+         "  gripper: {backend: sim}\n  stereo: {backend: sim, width: " + std::to_string(width) + ", height: " +
+         std::to_string(height) + ", fx: " + std::to_string(f) + ", fy: " + std::to_string(f) + "}\n";
+}
+
+std::string mock_yaml() {
+  return "name: bench\ncomponents:\n  arm: {backend: mock}\n  head: {backend: mock}\n"
+         "  gripper: {backend: mock}\n  stereo: {backend: mock}\n";
+}
+
+// The loop a protocol runs: write the arm, step, observe (observe=false: no frames).
+void run(benchmark::State& state, const std::string& yaml, bool observe) {
+  Rig rig(parse_rig_config(yaml, "bench", "."));
+  rig.activate();
+  Observation obs;
+  std::vector<double> q = rig.arm().last_command();
+  const std::vector<double> home = q;
+  for (auto _ : state) {
+    q[1] = home[1] + 0.2 * std::sin(0.05 * static_cast<double>(rig.tick()));
+    (void)rig.arm().write(JointCommand::position(q));
+    if (!rig.step()) state.SkipWithError("step failed");
+    if (observe) {
+      (void)rig.observe(obs);
+      benchmark::DoNotOptimize(obs.frame.left.data);
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_MockTickObserve640(benchmark::State& s) { run(s, mock_yaml(), true); }
+BENCHMARK(BM_MockTickObserve640)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+#if EYEHAND_RIG_HAVE_SIM
+void BM_SimTickPhysicsOnly(benchmark::State& s) { run(s, sim_yaml(640, 480), false); }
+void BM_SimTickObserve640(benchmark::State& s) { run(s, sim_yaml(640, 480), true); }
+void BM_SimTickObserve320(benchmark::State& s) { run(s, sim_yaml(320, 240), true); }
+// Real time: the renderer's work runs on llvmpipe's threads, not this one.
+BENCHMARK(BM_SimTickPhysicsOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SimTickObserve640)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SimTickObserve320)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+
+}  // namespace
+
+BENCHMARK_MAIN();
