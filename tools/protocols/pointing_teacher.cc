@@ -1,0 +1,118 @@
+#include "tools/protocols/pointing_teacher.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace eyehand::protocols {
+
+void PointingTeacherConfig::validate() const {
+  if (arm_joints.size() != kPointingArmJoints)
+    throw std::invalid_argument("pointing teacher: arm_joints has " + std::to_string(arm_joints.size()) +
+                                " names, expected " + std::to_string(kPointingArmJoints));
+  if (home_posture.size() != arm_joints.size())
+    throw std::invalid_argument("pointing teacher: home_posture has " + std::to_string(home_posture.size()) +
+                                " angles, expected " + std::to_string(arm_joints.size()));
+  for (double q : home_posture)
+    if (!std::isfinite(q)) throw std::invalid_argument("pointing teacher: home_posture has a non-finite angle");
+  if (!(reach_radius_m > 0) || !std::isfinite(reach_radius_m))
+    throw std::invalid_argument("pointing teacher: reach_radius_m = " + std::to_string(reach_radius_m) + " must be > 0");
+  if (!(baseline_m > 0) || !std::isfinite(baseline_m))
+    throw std::invalid_argument("pointing teacher: baseline_m = " + std::to_string(baseline_m) + " must be > 0");
+  ik.validate();
+}
+
+PointingTeacher::PointingTeacher(const std::filesystem::path& urdf, PointingTeacherConfig config)
+    : config_(std::move(config)) {
+  config_.validate();
+  sim::ModelLoadOptions options;
+  options.load_meshes = false;
+  model_ = std::make_unique<sim::RobotModel>(sim::load_urdf(urdf, options));
+  kinematics_ = std::make_unique<sim::Kinematics>(*model_);
+  auto joint = [&](const std::string& name, const char* field) {
+    if (!model_->has_joint(name))
+      throw std::invalid_argument("pointing teacher: " + std::string(field) + " '" + name + "' is not a joint of " +
+                                  urdf.string());
+    const int q = kinematics_->q_index(model_->joint_index(name));
+    if (q < 0) throw std::invalid_argument("pointing teacher: " + std::string(field) + " '" + name + "' is fixed");
+    return q;
+  };
+  for (const auto& name : config_.arm_joints) arm_q_.push_back(joint(name, "arm_joints"));
+  if (!model_->has_link(config_.hand_link))
+    throw std::invalid_argument("pointing teacher: hand_link '" + config_.hand_link + "' is not a link of " + urdf.string());
+  if (!model_->has_link(config_.camera_frame))
+    throw std::invalid_argument("pointing teacher: camera_frame '" + config_.camera_frame + "' is not a link of " +
+                                urdf.string());
+  hand_link_ = model_->link_index(config_.hand_link);
+  joint(config_.shoulder_joint, "shoulder_joint");
+  joint(config_.pan_joint, "pan_joint");
+  joint(config_.tilt_joint, "tilt_joint");
+
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(kinematics_->dof());
+  const auto poses = kinematics_->link_poses(q0);
+  shoulder_ = poses[model_->joint(config_.shoulder_joint).child_link].translation();
+  const Eigen::Isometry3d base = poses[model_->joint(config_.pan_joint).parent_link];
+  head_base_world_inv_ = base.inverse();
+  cyclopean_in_base_ = head_base_world_inv_ * poses[model_->link_index(config_.camera_frame)].translation();
+
+  start_ = Eigen::Map<const Eigen::VectorXd>(config_.home_posture.data(), kPointingArmJoints);
+  if (config_.start_target.allFinite()) start_ = solve(config_.start_target).joints;
+}
+
+Eigen::VectorXd PointingTeacher::full_q(const Eigen::VectorXd& arm_joints) const {
+  if (arm_joints.size() != kPointingArmJoints)
+    throw std::invalid_argument("pointing teacher: " + std::to_string(arm_joints.size()) + " arm joint angles, expected 7");
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(kinematics_->dof());
+  for (int i = 0; i < kPointingArmJoints; ++i) q[arm_q_[i]] = arm_joints[i];
+  return q;
+}
+
+TeacherSolution PointingTeacher::solve(const Eigen::Vector3d& target_world) const {
+  if (!target_world.allFinite()) throw std::invalid_argument("pointing teacher: target is not finite");
+  TeacherSolution out;
+  const Eigen::Vector3d d = target_world - shoulder_;
+  const bool beyond = d.norm() > config_.reach_radius_m;
+  out.aim = beyond ? Eigen::Vector3d(shoulder_ + d * (config_.reach_radius_m / d.norm())) : target_world;
+  const sim::IkResult ik = kinematics_->solve_position_ik(kinematics_->clamp(full_q(start_)), hand_link_,
+                                                          Eigen::Vector3d::Zero(), out.aim, arm_q_, config_.ik);
+  out.joints.resize(kPointingArmJoints);
+  for (int i = 0; i < kPointingArmJoints; ++i) out.joints[i] = ik.q[arm_q_[i]];
+  out.hand = kinematics_->point_position(ik.q, hand_link_, Eigen::Vector3d::Zero());
+  out.error_m = (target_world - out.hand).norm();
+  out.aim_error_m = ik.error;
+  out.iterations = ik.iterations;
+  out.reached = !beyond && ik.converged;
+  return out;
+}
+
+Eigen::Vector3d PointingTeacher::hand_position(const Eigen::VectorXd& arm_joints) const {
+  return kinematics_->point_position(full_q(arm_joints), hand_link_, Eigen::Vector3d::Zero());
+}
+
+Eigen::MatrixXd PointingTeacher::hand_positions(const Eigen::MatrixXd& rows) const {
+  if (rows.cols() != kPointingArmJoints)
+    throw std::invalid_argument("pointing teacher: joint rows have " + std::to_string(rows.cols()) + " columns, expected 7");
+  Eigen::MatrixXd out(rows.rows(), 3);
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) out.row(i) = hand_position(rows.row(i).transpose()).transpose();
+  return out;
+}
+
+Eigen::Vector3d PointingTeacher::fixating_head_posture(const Eigen::Vector3d& point_world) const {
+  const Eigen::Vector3d p = head_base_world_inv_ * point_world - cyclopean_in_base_;
+  const double r = p.norm();
+  return {std::atan2(p.y(), p.x()), std::atan2(p.z(), std::hypot(p.x(), p.y())),
+          r > 0 ? 2.0 * std::atan(config_.baseline_m / (2.0 * r)) : M_PI};
+}
+
+Eigen::VectorXd PointingTeacher::lower_limits() const {
+  Eigen::VectorXd out(kPointingArmJoints);
+  for (int i = 0; i < kPointingArmJoints; ++i) out[i] = kinematics_->lower_limits()[arm_q_[i]];
+  return out;
+}
+
+Eigen::VectorXd PointingTeacher::upper_limits() const {
+  Eigen::VectorXd out(kPointingArmJoints);
+  for (int i = 0; i < kPointingArmJoints; ++i) out[i] = kinematics_->upper_limits()[arm_q_[i]];
+  return out;
+}
+
+}  // namespace eyehand::protocols

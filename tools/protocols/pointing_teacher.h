@@ -1,0 +1,109 @@
+// The teacher of the pointing experiment (SPEC 5): damped-least-squares inverse kinematics
+// of the hand LED on all seven arm joints, from one fixed start posture, towards the
+// triangulated ball. As the paper says, a target out of reach is projected onto the hull of
+// the reachable space: onto the sphere of radius reach_radius_m around the shoulder, along
+// the line from the shoulder to the ball, so the arm ends pointing at the ball. Also the forward kinematics the metrics need (hand position of any joint
+// vector) and the head posture that fixates a point. Everything runs on the sim's Eigen
+// kinematics of the URDF the rig uses; no simulator is involved.
+#pragma once
+
+#include "sim/kinematics.h"
+#include "sim/robot_model.h"
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace eyehand::protocols {
+
+inline constexpr int kPointingArmJoints = 7;
+
+struct PointingTeacherConfig {
+  // The arm joints the teacher moves, in the order of every joint vector of the experiment.
+  std::vector<std::string> arm_joints{"arm_joint_1", "arm_joint_2", "arm_joint_3", "arm_joint_4",
+                                      "arm_joint_5", "arm_joint_6", "arm_joint_7"};
+  // The rig's home posture (assets/README.md, rad, arm_joints order), elbow bent.
+  std::vector<double> home_posture{0.0, -0.0872664626, 1.5707963268, 1.2217304764, 1.5707963268, -0.5235987756, 0.0};
+  // Every IK solve starts from one fixed posture: the solution, from home_posture, for this
+  // point (world, m; default the centre of the default ball cube). From the home posture
+  // directly the 7-joint DLS solution flips branch (arm_joint_1 by ~2 rad) when the ball
+  // crosses the shoulder's height; from a posture that already points into the cube it is
+  // a smooth function of the target (< 0.015 rad per 5 mm over the cube). NaN: start from home.
+  Eigen::Vector3d start_target{1.40, -0.75, 1.35};
+  // Radius (m) of the sphere around the shoulder onto which out-of-reach targets are
+  // projected: a little inside the 0.98 m reach, where the arm is not singular.
+  double reach_radius_m = 0.95;
+  std::string hand_link = "hand_led";            // the point that reaches / points
+  std::string shoulder_joint = "arm_joint_2";    // its axis (on arm_joint_1's) is the shoulder
+  std::string pan_joint = "head_pan_joint";
+  std::string tilt_joint = "head_tilt_joint";
+  std::string camera_frame = "camera_optical_frame";  // cyclopean, on the pan and tilt axes
+  double baseline_m = 0.12;                      // for the vergence of a fixating posture
+  // A stretched arm is singular: more iterations than the library default let the
+  // adaptive damping settle there.
+  sim::IkOptions ik{.damping = 0.05, .max_iterations = 400, .tolerance = 1e-4, .max_step = 0.2};
+  // Throws std::invalid_argument naming the bad field and value.
+  void validate() const;
+};
+
+struct TeacherSolution {
+  Eigen::VectorXd joints;          // 7 arm joint angles (rad), arm_joints order
+  Eigen::Vector3d hand{0, 0, 0};   // hand position at `joints` (world, m)
+  Eigen::Vector3d aim{0, 0, 0};    // the IK's target: the ball, or its projection onto the reach sphere
+  double error_m = 0.0;            // |ball - hand| (m): > 0 for a ball out of reach
+  double aim_error_m = 0.0;        // |aim - hand| (m): the IK's residual
+  int iterations = 0;
+  bool reached = false;            // the ball itself was within reach and the IK converged on it
+};
+
+class PointingTeacher {
+ public:
+  // Loads the URDF (meshes are not needed). Throws std::runtime_error from the loader,
+  // std::invalid_argument for a bad config or a joint/link the URDF does not have.
+  explicit PointingTeacher(const std::filesystem::path& urdf, PointingTeacherConfig config = {});
+
+  // The IK posture for a world target (m). Throws std::invalid_argument for a non-finite target.
+  TeacherSolution solve(const Eigen::Vector3d& target_world) const;
+  // World position (m) of the hand for 7 arm joint angles (rad); the other joints at 0.
+  // Throws std::invalid_argument on a wrong size.
+  Eigen::Vector3d hand_position(const Eigen::VectorXd& arm_joints) const;
+  // The same row by row: N x 7 -> N x 3.
+  Eigen::MatrixXd hand_positions(const Eigen::MatrixXd& arm_joint_rows) const;
+  // The shoulder (m, world): the arm_joint_2 frame's origin, on the roll axis of arm_joint_1,
+  // so it does not move with the arm.
+  const Eigen::Vector3d& shoulder() const { return shoulder_; }
+  // The head posture (pan, tilt, vergence; rad) whose cyclopean line of sight passes through
+  // `point_world`: pan = atan2(p_y, p_x), tilt = atan2(p_z, hypot(p_x, p_y)) with p the point
+  // relative to the cyclopean centre in the pan joint's parent frame; vergence 2 atan(B / 2r).
+  Eigen::Vector3d fixating_head_posture(const Eigen::Vector3d& point_world) const;
+  // The cyclopean camera centre (m, world): on the pan and tilt axes, so it does not move
+  // with the head. Distances "from the head" are measured from here.
+  Eigen::Vector3d head_centre() const { return head_base_world_inv_.inverse() * cyclopean_in_base_; }
+
+  const sim::RobotModel& model() const { return *model_; }
+  const sim::Kinematics& kinematics() const { return *kinematics_; }
+  const PointingTeacherConfig& config() const { return config_; }
+  // The fixed start posture of every solve (rad, 7).
+  const Eigen::VectorXd& start_posture() const { return start_; }
+  // Joint limits of the 7 arm joints (rad).
+  Eigen::VectorXd lower_limits() const;
+  Eigen::VectorXd upper_limits() const;
+
+ private:
+  Eigen::VectorXd full_q(const Eigen::VectorXd& arm_joints) const;
+
+  PointingTeacherConfig config_;
+  std::unique_ptr<sim::RobotModel> model_;
+  std::unique_ptr<sim::Kinematics> kinematics_;
+  std::vector<int> arm_q_;  // index into the kinematics' q of each arm joint
+  int hand_link_ = -1;
+  Eigen::Vector3d shoulder_{0, 0, 0};
+  Eigen::VectorXd start_;
+  Eigen::Isometry3d head_base_world_inv_ = Eigen::Isometry3d::Identity();  // world -> pan parent frame
+  Eigen::Vector3d cyclopean_in_base_{0, 0, 0};
+};
+
+}  // namespace eyehand::protocols
