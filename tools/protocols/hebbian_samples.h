@@ -18,7 +18,7 @@ struct SampleSet {
   std::vector<double> stamp_s;             // frame time of each sample
   std::vector<int> group;                  // stage 2: the origin a sample belongs to; else 0
 
-  int size() const { return static_cast<int>(sensory.rows()); }
+  int size() const { return static_cast<int>(stamp_s.size()); }
   void reserve(int n);
   void add(const Eigen::Vector3d& s, const Eigen::Vector2d& m, double stamp, int group_index = 0);
   void shrink();  // drops the unused reserved rows
