@@ -51,7 +51,9 @@ struct Renderer::Impl {
   std::vector<DrawItem> items;
   MeshRange ground_range, unit_sphere_range;
   std::map<std::string, Marker> markers;
-  std::optional<Framebuffer> framebuffer;
+  // One target per image size in use (a viewer alternates eye and overview sizes).
+  std::map<std::pair<int, int>, Framebuffer> framebuffers;
+  Framebuffer* framebuffer = nullptr;
   SensorNoise noise;
   cv::Mat rgba;  // read-back scratch
   std::vector<ObjectPose> item_poses;
@@ -78,7 +80,7 @@ struct Renderer::Impl {
   ~Impl() {
     // GL objects are deleted by their handles; their context must be current.
     context->make_current();
-    framebuffer.reset();
+    framebuffers.clear();
     mesh.reset();
     program.reset();
     ground_program.reset();
@@ -110,10 +112,12 @@ struct Renderer::Impl {
 
   void prepare_target(int width, int height) {
     context->make_current();
-    if (!framebuffer || framebuffer->width() != width || framebuffer->height() != height) {
-      framebuffer.reset();
-      framebuffer.emplace(width, height, options.msaa_samples);
+    auto found = framebuffers.find({width, height});
+    if (found == framebuffers.end()) {
+      if (framebuffers.size() >= 4) framebuffers.clear();  // bounded: sizes rarely change
+      found = framebuffers.try_emplace({width, height}, width, height, options.msaa_samples).first;
     }
+    framebuffer = &found->second;
     framebuffer->bind_for_drawing();
     glClearColor(static_cast<float>(options.background_rgb.x()),
                  static_cast<float>(options.background_rgb.y()),

@@ -69,7 +69,7 @@ CpuMesh tessellate_cylinder(double radius, double length, int slices) {
   const float r = static_cast<float>(radius), hz = static_cast<float>(0.5 * length);
   // Side: a ring of vertex pairs with radial normals.
   for (int i = 0; i <= slices; ++i) {
-    const double t = 2.0 * M_PI * i / slices;
+    const double t = 2.0 * M_PI * (i % slices) / slices;  // the seam closes exactly
     const Eigen::Vector3f n(static_cast<float>(std::cos(t)), static_cast<float>(std::sin(t)), 0);
     add_vertex(m, Eigen::Vector3f(r * n.x(), r * n.y(), -hz), n);
     add_vertex(m, Eigen::Vector3f(r * n.x(), r * n.y(), hz), n);
@@ -84,7 +84,7 @@ CpuMesh tessellate_cylinder(double radius, double length, int slices) {
     const auto centre = static_cast<std::uint32_t>(m.positions.size());
     add_vertex(m, Eigen::Vector3f(0, 0, sign * hz), n);
     for (int i = 0; i <= slices; ++i) {
-      const double t = 2.0 * M_PI * i / slices;
+      const double t = 2.0 * M_PI * (i % slices) / slices;
       add_vertex(m, Eigen::Vector3f(r * static_cast<float>(std::cos(t)),
                                     r * static_cast<float>(std::sin(t)), sign * hz), n);
     }
@@ -104,10 +104,12 @@ CpuMesh tessellate_sphere(double radius, int stacks, int slices) {
   CpuMesh m;
   for (int i = 0; i <= stacks; ++i) {
     const double phi = M_PI * i / stacks;  // from +z down to -z
+    // Exact poles and seam, so that the surface closes without cracks.
+    const double sin_phi = (i == 0 || i == stacks) ? 0.0 : std::sin(phi);
+    const double cos_phi = i == 0 ? 1.0 : (i == stacks ? -1.0 : std::cos(phi));
     for (int j = 0; j <= slices; ++j) {
-      const double theta = 2.0 * M_PI * j / slices;
-      const Eigen::Vector3d n(std::sin(phi) * std::cos(theta), std::sin(phi) * std::sin(theta),
-                              std::cos(phi));
+      const double theta = 2.0 * M_PI * (j % slices) / slices;
+      const Eigen::Vector3d n(sin_phi * std::cos(theta), sin_phi * std::sin(theta), cos_phi);
       add_vertex(m, (radius * n).cast<float>(), n.cast<float>());
     }
   }

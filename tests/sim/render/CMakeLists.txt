@@ -5,6 +5,7 @@ endif()
 
 eyehand_add_test(render_camera_test SOURCES camera_test.cc LIBS eyehand::render LABELS render)
 eyehand_add_test(render_renderer_test SOURCES renderer_test.cc LIBS eyehand::render LABELS render)
+eyehand_add_test(render_scene_geometry_test SOURCES scene_geometry_test.cc LIBS eyehand::render LABELS render)
 eyehand_add_test(render_led_centroid_test SOURCES led_centroid_test.cc LIBS eyehand::render LABELS render)
 
 # The determinism test runs render_hash twice to compare images across processes.
