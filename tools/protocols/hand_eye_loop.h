@@ -36,8 +36,12 @@ struct ExperimentJoints {
 
 struct HandEyeConfig {
   ExperimentJoints joints;
-  vision::LedDetectorConfig detector;
-  vision::FixationConfig fixation{.gain = 0.8, .max_step_rad = 0.15, .tolerance_px = 2.0,
+  // Blue needs a wider margin than the library default: the rig's blue arm links reach
+  // a blue excess of ~81 under the light, the target LED ~200.
+  vision::LedDetectorConfig detector{.blue = {0, 150.0, 110.0}};
+  // Gain 1.2: the head's position servo carries out ~70 % of a step within one tick, so
+  // 0.8 let a moving hand lag ~4 px RMS; 1.2 halves that with no overshoot on steps.
+  vision::FixationConfig fixation{.gain = 1.2, .max_step_rad = 0.15, .tolerance_px = 2.0,
                                   .tick_s = 0.040, .pan_sign = +1.0, .tilt_sign = +1.0};
   void validate() const;
 };
