@@ -1,0 +1,153 @@
+// The second paper's experiment, pointing without depth: eyehand pointing collect / reproduce.
+#include "rig/load.h"
+#include "tools/eyehand/command.h"
+#include "tools/protocols/pointing_data.h"
+#include "tools/protocols/pointing_experiment.h"
+#include "tools/protocols/pointing_report.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+namespace eyehand::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PointingOptions {
+  std::string rig = default_rig_path();
+  std::string out;
+  std::string data;  // reproduce: an existing data set instead of collecting
+  int samples = 491;
+  std::uint64_t seed = 1;
+  bool quick = false;
+  std::optional<int> restarts;
+  std::string command_line;
+};
+
+// The URDF the rig's simulated backend loads: the kinematics of the teacher and the metrics
+// must be those of the robot the rig drives.
+fs::path rig_urdf(const std::string& rig_arg) {
+  const rig::RigConfig config = rig::rig_config_for(rig_arg);
+  for (const auto& [name, params] : config.backends)
+    if (params.has("urdf")) return params.get_path("urdf", {});
+  throw std::runtime_error(rig_arg + ": no backend names a urdf (the pointing experiment needs a simulated rig)");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+protocols::PointingDataset collect(const PointingOptions& o, const protocols::PointingTeacher& teacher, const fs::path& dir) {
+  protocols::PointingCollectionConfig config;
+  config.samples = o.samples;
+  // The paper's proportion, 100 of 491.
+  config.test_samples = std::max(1, static_cast<int>(std::lround(o.samples * 100.0 / 491.0)));
+  config.seed = o.seed;
+  auto rig = rig::open_rig(o.rig, o.seed);
+  rig->activate();
+  protocols::PointingDataset data = protocols::collect_pointing_data(*rig, teacher, config, true);
+  rig->deactivate();
+  nlohmann::ordered_json manifest;
+  manifest["experiment"] = "pointing without depth (SPEC 5)";
+  manifest["rig"] = o.rig;
+  manifest["urdf"] = teacher.model().source_file.string();
+  manifest["seed"] = o.seed;
+  manifest["backends"] = nlohmann::ordered_json::parse(rig->backend_info_json());
+  protocols::write_pointing_data(dir, data, manifest);
+  return data;
+}
+
+int run_collect(const PointingOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const protocols::PointingTeacher teacher(rig_urdf(o.rig));
+  const protocols::PointingDataset data = collect(o, teacher, o.out);
+  std::printf("pointing: %d samples (%zu train, %zu test) in %s, %.1f s\n", data.size(), data.train_rows().size(),
+              data.test_rows().size(), o.out.c_str(), seconds_since(t0));
+  return 0;
+}
+
+int run_reproduce(const PointingOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const protocols::PointingTeacher teacher(rig_urdf(o.rig));
+  const fs::path out(o.out);
+  fs::create_directories(out);
+  protocols::PointingDataset data;
+  fs::path data_dir;
+  double collect_s = 0;
+  if (!o.data.empty()) {
+    data_dir = o.data;
+    data = protocols::read_pointing_data(data_dir);
+  } else {
+    data_dir = out / "data";
+    data = collect(o, teacher, data_dir);
+    collect_s = seconds_since(t0);
+  }
+  protocols::PointingExperimentConfig config =
+      o.quick ? protocols::PointingExperimentConfig::quick() : protocols::PointingExperimentConfig::full();
+  if (o.restarts) config.restarts = *o.restarts;
+  config.seed = o.seed;
+  const auto t1 = std::chrono::steady_clock::now();
+  const protocols::PointingResults results = protocols::run_pointing_experiment(data, teacher, config);
+  nlohmann::ordered_json run;
+  run["command"] = o.command_line;
+  run["rig"] = o.rig;
+  run["data_dir"] = data_dir.string();
+  run["seed"] = o.seed;
+  run["restarts"] = config.restarts;
+  run["quick"] = o.quick;
+  run["collect_s"] = collect_s;
+  run["train_s"] = seconds_since(t1);
+  run["wall_s"] = seconds_since(t0);
+  protocols::write_pointing_report(out, data, teacher, results, run);
+  const auto& m = results.metrics;
+  std::printf("%-8s %10s %10s %10s %10s  (test, cm)\n", "", "hand", "hand var", "pointing", "point var");
+  for (const char* name : {"mlp", "elm", "src", "hebbian"}) {
+    const auto& t = m["table1"][name]["test"];
+    std::printf("%-8s %10.3f %10.3f %10.3f %10.3f\n", name, t["hand"]["mean"].get<double>(), t["hand"]["var"].get<double>(),
+                t["pointing"]["mean"].get<double>(), t["pointing"]["var"].get<double>());
+  }
+  for (const auto& [input, outputs] : m["table2"].items())
+    for (const auto& [output, splits] : outputs.items())
+      std::printf("src %s -> %s: test %.3f cm (var %.3f)\n", input.c_str(), output.c_str(),
+                  splits["test"]["mean"].get<double>(), splits["test"]["var"].get<double>());
+  std::printf("report: %s (%.1f s)\n", (out / "report.md").c_str(), seconds_since(t0));
+  return 0;
+}
+
+void add_common(CLI::App& app, PointingOptions& o) {
+  app.add_option("--rig", o.rig, "rig description (YAML) or URDF of a simulated rig")->capture_default_str();
+  app.add_option("--out", o.out, "output folder")->required();
+  app.add_option("--seed", o.seed, "seeds the rig, the ball positions, the split and the learners")->capture_default_str();
+}
+
+EYEHAND_REGISTER_COMMAND(
+    "pointing", "the second paper: pointing without depth (collect data, reproduce its tables)", [](CLI::App& app) {
+      auto o = std::make_shared<PointingOptions>();
+      app.require_subcommand(1);
+      CLI::App* c = app.add_subcommand("collect", "show the ball in the cube, record pixels, teacher IK postures and hands");
+      add_common(*c, *o);
+      c->add_option("--samples", o->samples, "number of samples (100 in 491 of them are the test set)")->capture_default_str();
+      CLI::App* r = app.add_subcommand("reproduce", "collect (or read --data), train MLP, ELM, SRC and Hebbian, write the report");
+      add_common(*r, *o);
+      r->add_flag("--quick", o->quick, "5 restarts per learner instead of the paper's 50");
+      r->add_option("--restarts", o->restarts, "restarts per learner (overrides --quick)");
+      r->add_option("--data", o->data, "a data set written by `eyehand pointing collect` (skips collection)");
+      return [o, c, r] {
+        o->command_line = std::string("eyehand pointing ") + (c->parsed() ? "collect" : "reproduce") + " --rig " + o->rig +
+                          " --out " + o->out + " --seed " + std::to_string(o->seed);
+        if (c->parsed()) return run_collect(*o);
+        if (o->quick) o->command_line += " --quick";
+        if (o->restarts) o->command_line += " --restarts " + std::to_string(*o->restarts);
+        if (!o->data.empty()) o->command_line += " --data " + o->data;
+        return run_reproduce(*o);
+      };
+    });
+
+}  // namespace
+}  // namespace eyehand::cli

@@ -1,0 +1,414 @@
+#include "tools/protocols/pointing_data.h"
+
+#include "learner/regressor.h"
+#include "learner/restarts.h"
+#include "tools/protocols/hebbian_samples.h"
+#include "tools/protocols/progress.h"
+#include "vision/led_detector.h"
+#include "vision/stereo_geometry.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace eyehand::protocols {
+
+namespace {
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("pointing collection: " + message);
+}
+
+void check_status(const rig::Status& s, const std::string& what) {
+  if (!s) throw std::runtime_error("pointing collection: " + what + ": " + s.to_string());
+}
+
+std::string format_double(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// World (m) -> pixel (u, v) in the camera whose optical frame is world_T_camera.
+Eigen::Vector3d project(const rig::StereoSpec& spec, const Eigen::Isometry3d& world_T_camera, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d c = world_T_camera.inverse() * p;
+  return {spec.cx + spec.fx * c.x() / c.z(), spec.cy + spec.fy * c.y() / c.z(), c.z()};
+}
+
+}  // namespace
+
+void PointingCollectionConfig::validate() const {
+  auto bad = [](const std::string& field, double value) {
+    throw std::invalid_argument("pointing collection: " + field + " = " + format_double(value) + " is not valid");
+  };
+  if (samples < 2) bad("samples", samples);
+  if (test_samples < 1 || test_samples >= samples) bad("test_samples", test_samples);
+  cube.validate();
+  hand_eye.validate();
+  if (fixation_max_ticks < 1) bad("fixation_max_ticks", fixation_max_ticks);
+  if (!(image_margin_px >= 0)) bad("image_margin_px", image_margin_px);
+  if (drive_max_ticks < 1) bad("drive_max_ticks", drive_max_ticks);
+  if (!(drive_tolerance_rad > 0)) bad("drive_tolerance_rad", drive_tolerance_rad);
+  if (max_redraws < 1) bad("max_redraws", max_redraws);
+}
+
+std::vector<int> PointingDataset::train_rows() const {
+  std::vector<int> out;
+  for (int i = 0; i < size(); ++i)
+    if (!test[i]) out.push_back(i);
+  return out;
+}
+
+std::vector<int> PointingDataset::test_rows() const {
+  std::vector<int> out;
+  for (int i = 0; i < size(); ++i)
+    if (test[i]) out.push_back(i);
+  return out;
+}
+
+void PointingDataset::resize(int n) {
+  pixels.resize(n, 4);
+  ball_true.resize(n, 3);
+  ball_triangulated.resize(n, 3);
+  head_joints.resize(n, 2);
+  fixation.resize(n, 3);
+  joints.resize(n, kPointingArmJoints);
+  joints_measured.resize(n, kPointingArmJoints);
+  hand.resize(n, 3);
+  hand_fk.resize(n, 3);
+  ik_error.resize(n);
+  stamp_s.resize(n);
+  drive_ticks.resize(n);
+  test.assign(n, 0);
+}
+
+Eigen::MatrixXd select_rows(const Eigen::MatrixXd& m, const std::vector<int>& rows) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), m.cols());
+  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = m.row(rows[i]);
+  return out;
+}
+
+const std::vector<std::pair<std::string, std::string>>& pointing_csv_columns() {
+  static const std::vector<std::pair<std::string, std::string>> columns = [] {
+    std::vector<std::pair<std::string, std::string>> c{
+        {"index", "sample number in collection order"},
+        {"test", "1: test sample, 0: training sample"},
+        {"i_L", "ball u in the left image (px, 0 = centre of the first pixel, right)"},
+        {"j_L", "ball v in the left image (px, down)"},
+        {"i_R", "ball u in the right image (px)"},
+        {"j_R", "ball v in the right image (px)"},
+        {"ball_x", "true ball position, where it was placed (world, m)"},
+        {"ball_y", "true ball position (world, m)"},
+        {"ball_z", "true ball position (world, m)"},
+        {"tri_x", "triangulated ball position, the teacher's estimate (world, m)"},
+        {"tri_y", "triangulated ball position (world, m)"},
+        {"tri_z", "triangulated ball position (world, m)"},
+        {"head_pan", "measured head pan held during the sample (rad)"},
+        {"head_tilt", "measured head tilt held during the sample (rad)"},
+        {"fix_pan", "pan that would fixate the triangulated ball (rad)"},
+        {"fix_tilt", "tilt that would fixate the triangulated ball (rad)"},
+        {"fix_vergence", "vergence 2 atan(B / 2 r) at the triangulated ball's range r (rad)"}};
+    for (int j = 1; j <= kPointingArmJoints; ++j)
+      c.emplace_back("q" + std::to_string(j), "teacher's IK angle of arm_joint_" + std::to_string(j) + " (rad)");
+    for (int j = 1; j <= kPointingArmJoints; ++j)
+      c.emplace_back("qm" + std::to_string(j), "measured angle of arm_joint_" + std::to_string(j) + " after driving (rad)");
+    for (const char* a : {"x", "y", "z"})
+      c.emplace_back(std::string("hand_") + a, "hand LED after driving, rig ground truth (world, m)");
+    for (const char* a : {"x", "y", "z"})
+      c.emplace_back(std::string("hand_fk_") + a, "forward kinematics of q1..q7 (world, m)");
+    c.emplace_back("ik_error", "|triangulated ball - IK hand| (m): the ball's distance beyond reach");
+    c.emplace_back("drive_ticks", "control ticks the arm took to settle at q1..q7");
+    c.emplace_back("stamp_s", "frame time of the stereo pair (s)");
+    return c;
+  }();
+  return columns;
+}
+
+PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teacher,
+                                      const PointingCollectionConfig& config, bool progress) {
+  config.validate();
+  require(rig.lifecycle_state() == rig::LifecycleState::kActive, "the rig is not active");
+  require(rig.target_placer() != nullptr, "the rig cannot place the ball (no target placer: use a simulated rig)");
+  require(rig.ground_truth() != nullptr, "the rig has no ground truth (use a simulated rig)");
+  require(rig.has_stereo(), "the rig has no stereo camera");
+  rig::TargetPlacer& placer = *rig.target_placer();
+  rig::GroundTruth& truth = *rig.ground_truth();
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  // Teacher joint i is arm group joint arm_index[i].
+  const rig::JointGroupSpec& arm_spec = rig.arm().spec();
+  std::vector<std::size_t> arm_index;
+  for (const auto& name : teacher.config().arm_joints) arm_index.push_back(arm_spec.index(name));
+  std::vector<double> start = rig.arm().last_command();
+  for (int i = 0; i < kPointingArmJoints; ++i) start[arm_index[i]] = teacher.start_posture()[i];
+
+  // 1. The head fixates the cube's centre (the ball shown there) and then holds still.
+  HandEyeConfig hand_eye = config.hand_eye;
+  hand_eye.joints.home = start;
+  HandEyeLoop loop(rig, hand_eye);
+  loop.command_arm({start[arm_spec.index(hand_eye.joints.joint0)], start[arm_spec.index(hand_eye.joints.joint1)]});
+  check_status(placer.place(config.cube.centre()), "placing the ball");
+  // The head turns towards the workspace (the robot knows where it is) until both eyes
+  // see the ball, then the fixation loop centres it.
+  const Eigen::Vector3d look = teacher.fixating_head_posture(config.cube.centre());
+  loop.follow(std::nullopt);
+  loop.command_head({look[0], look[1]});
+  for (int t = 0; t < config.fixation_max_ticks; ++t) {
+    const TickView v = loop.tick();
+    if (v.blue.seen_by_both() && (v.head - Eigen::Vector2d(look[0], look[1])).cwiseAbs().maxCoeff() < 0.02) break;
+  }
+  loop.follow(vision::Led::kBlue);
+  const TickView fixated = loop.settle(config.fixation_max_ticks);
+  if (!fixated.fixation.fixated)
+    throw std::runtime_error("pointing collection: the head did not fixate the cube centre within " +
+                             std::to_string(config.fixation_max_ticks) + " ticks (last error " +
+                             format_double(fixated.fixation.error_px) + " px, status " + fixated.status.to_string() + ")");
+  const std::vector<double> head_hold = rig.head().last_command();
+
+  // 2. Every corner of the cube must be inside both images at that posture.
+  const rig::StereoSpec& spec = rig.stereo().spec();
+  Eigen::Isometry3d left_pose, right_pose, camera_pose;
+  check_status(truth.link_pose(truth.left_camera_frame(), left_pose), "left camera pose");
+  check_status(truth.link_pose(truth.right_camera_frame(), right_pose), "right camera pose");
+  double margin = 1e9;
+  for (const Eigen::Vector3d& corner : config.cube.corners()) {
+    for (const Eigen::Isometry3d* pose : {&left_pose, &right_pose}) {
+      const Eigen::Vector3d px = project(spec, *pose, corner);
+      const double m = std::min({px.x() + 0.5, spec.width - 0.5 - px.x(), px.y() + 0.5, spec.height - 0.5 - px.y()});
+      if (!(px.z() > 0) || m < config.image_margin_px) {
+        std::ostringstream os;
+        os << "pointing collection: cube corner (" << corner.transpose() << ") m projects to (" << px.x() << ", "
+           << px.y() << ") px, not " << config.image_margin_px << " px inside the " << spec.width << " x " << spec.height
+           << " image; choose another cube";
+        throw std::runtime_error(os.str());
+      }
+      margin = std::min(margin, m);
+    }
+  }
+
+  // 3. The samples.
+  PointingDataset data;
+  data.resize(config.samples);
+  vision::LedDetector detector(config.hand_eye.detector);
+  vision::StereoCamera geometry;
+  geometry.f_px = spec.fx;
+  geometry.cx = spec.cx;
+  geometry.cy = spec.cy;
+  geometry.baseline_m = spec.baseline;
+  geometry.validate();
+  std::mt19937_64 rng(config.seed);
+  std::vector<double> arm_command = start;
+  rig::Observation obs;
+  rig::JointGroupState arm_state;
+  long ticks = 0, redraws = 0, drive_timeouts = 0;
+  double max_drive_error = 0;
+  ProgressBar bar("pointing: collecting", config.samples);
+  for (int n = 0; n < config.samples; ++n) {
+    int misses = 0;
+    Eigen::Vector3d ball;
+    vision::StereoLedObservation seen;
+    vision::StereoPoint point;
+    for (;;) {
+      ball = config.cube.draw(rng);
+      check_status(placer.place(ball), "placing the ball");
+      check_status(rig.write("arm", rig::JointCommand::position(arm_command)), "arm command");
+      check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
+      check_status(rig.step(), "step");
+      ++ticks;
+      const rig::Status observed = rig.observe(obs);
+      if (obs.has_frame) {
+        seen.left = detector.detect_full(obs.frame.left, vision::Led::kBlue);
+        seen.right = detector.detect_full(obs.frame.right, vision::Led::kBlue);
+        if (seen.seen_by_both()) point = vision::triangulate(geometry, seen.left.pixel, seen.right.pixel);
+        if (seen.seen_by_both() && point.valid()) break;
+      } else if (observed.code() == rig::StatusCode::kDeviceError) {
+        check_status(observed, "observe");
+      }
+      ++redraws;
+      if (++misses >= config.max_redraws)
+        throw std::runtime_error("pointing collection: the ball was not seen by both cameras in " +
+                                 std::to_string(misses) + " draws in a row (last at " + format_double(ball.x()) + ", " +
+                                 format_double(ball.y()) + ", " + format_double(ball.z()) + " m)");
+    }
+    check_status(truth.link_pose(teacher.config().camera_frame, camera_pose), "camera pose");
+    const Eigen::Vector3d triangulated = camera_pose * point.position_m;
+    const auto& head_state = obs.joint_state("head");
+    data.pixels.row(n) << seen.left.pixel.x(), seen.left.pixel.y(), seen.right.pixel.x(), seen.right.pixel.y();
+    data.ball_true.row(n) = ball.transpose();
+    data.ball_triangulated.row(n) = triangulated.transpose();
+    data.head_joints.row(n) << head_state.position.at(rig.head().spec().index(teacher.config().pan_joint)),
+        head_state.position.at(rig.head().spec().index(teacher.config().tilt_joint));
+    data.fixation.row(n) = teacher.fixating_head_posture(triangulated).transpose();
+    data.stamp_s[n] = obs.frame.stamp.seconds();
+
+    // The teacher reaches for the triangulated ball; the arm is driven to that posture.
+    const TeacherSolution s = teacher.solve(triangulated);
+    for (int i = 0; i < kPointingArmJoints; ++i) arm_command[arm_index[i]] = s.joints[i];
+    check_status(rig.write("arm", rig::JointCommand::position(arm_command)), "arm command");
+    int t = 0;
+    double error = 0;
+    for (; t < config.drive_max_ticks; ++t) {
+      check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
+      check_status(rig.step(), "step");
+      ++ticks;
+      check_status(rig.arm().read(arm_state), "arm state");
+      error = 0;
+      for (int i = 0; i < kPointingArmJoints; ++i)
+        error = std::max(error, std::abs(arm_state.position[arm_index[i]] - s.joints[i]));
+      if (error < config.drive_tolerance_rad) break;
+    }
+    if (t == config.drive_max_ticks) ++drive_timeouts;
+    max_drive_error = std::max(max_drive_error, error);
+    Eigen::Vector3d hand;
+    check_status(truth.link_position(teacher.config().hand_link, hand), "hand position");
+    data.joints.row(n) = s.joints.transpose();
+    for (int i = 0; i < kPointingArmJoints; ++i) data.joints_measured(n, i) = arm_state.position[arm_index[i]];
+    data.hand.row(n) = hand.transpose();
+    data.hand_fk.row(n) = s.hand.transpose();
+    data.ik_error[n] = s.error_m;
+    data.drive_ticks[n] = t + 1;
+    if (progress) bar.update(n + 1);
+  }
+  if (progress) bar.finish();
+  (void)placer.hide();
+
+  // 4. The test samples: a seeded random subset.
+  std::vector<int> order(config.samples);
+  for (int i = 0; i < config.samples; ++i) order[i] = i;
+  std::mt19937_64 split_rng(learner::restart_seed(config.seed, 1 << 20));
+  learner::portable_shuffle(order, split_rng);
+  for (int i = 0; i < config.test_samples; ++i) data.test[order[i]] = 1;
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  data.info["seed"] = config.seed;
+  data.info["cube_lo_m"] = {config.cube.lo.x(), config.cube.lo.y(), config.cube.lo.z()};
+  data.info["cube_hi_m"] = {config.cube.hi.x(), config.cube.hi.y(), config.cube.hi.z()};
+  data.info["cube_nearest_to_shoulder_m"] = config.cube.distance_from(teacher.shoulder());
+  data.info["shoulder_m"] = {teacher.shoulder().x(), teacher.shoulder().y(), teacher.shoulder().z()};
+  data.info["head_posture_rad"] = head_hold;
+  data.info["fixation_ticks"] = loop.ticks();
+  data.info["fixation_error_px"] = fixated.fixation.error_px;
+  data.info["cube_corner_image_margin_px"] = margin;
+  data.info["teacher_start_posture_rad"] = std::vector<double>(teacher.start_posture().data(), teacher.start_posture().data() + kPointingArmJoints);
+  data.info["teacher_reach_radius_m"] = teacher.config().reach_radius_m;
+  data.info["redraws_not_seen"] = redraws;
+  data.info["drive_timeouts"] = drive_timeouts;
+  data.info["max_drive_error_rad"] = max_drive_error;
+  data.info["control_ticks"] = ticks + loop.ticks();
+  data.info["wall_s"] = wall;
+  return data;
+}
+
+void write_pointing_data(const std::filesystem::path& dir, const PointingDataset& d, nlohmann::ordered_json manifest) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream csv;
+  const auto& columns = pointing_csv_columns();
+  for (std::size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << columns[c].first;
+  csv << "\n";
+  for (int n = 0; n < d.size(); ++n) {
+    std::vector<double> row{double(n), double(d.test[n])};
+    auto add = [&](const auto& m) {
+      for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(n, c));
+    };
+    add(d.pixels);
+    add(d.ball_true);
+    add(d.ball_triangulated);
+    add(d.head_joints);
+    add(d.fixation);
+    add(d.joints);
+    add(d.joints_measured);
+    add(d.hand);
+    add(d.hand_fk);
+    row.push_back(d.ik_error[n]);
+    row.push_back(d.drive_ticks[n]);
+    row.push_back(d.stamp_s[n]);
+    for (std::size_t c = 0; c < row.size(); ++c) csv << (c ? "," : "") << format_double(row[c]);
+    csv << "\n";
+  }
+  write_file_atomically(dir / "samples.csv", csv.str());
+
+  manifest["samples"] = d.size();
+  manifest["train_samples"] = d.train_rows().size();
+  manifest["test_samples"] = d.test_rows().size();
+  manifest["collection"] = d.info;
+  nlohmann::ordered_json cols = nlohmann::ordered_json::object();
+  for (const auto& [name, meaning] : columns) cols[name] = meaning;
+  manifest["columns"] = cols;
+  manifest.erase("complete");
+  manifest["complete"] = true;
+  write_file_atomically(dir / "manifest.json", manifest.dump(2) + "\n");
+}
+
+PointingDataset read_pointing_data(const std::filesystem::path& dir) {
+  const std::filesystem::path manifest_file = dir / "manifest.json", csv_file = dir / "samples.csv";
+  std::ifstream mf(manifest_file);
+  if (!mf) throw std::runtime_error(manifest_file.string() + ": cannot be read (no pointing data set here)");
+  nlohmann::ordered_json manifest;
+  try {
+    manifest = nlohmann::ordered_json::parse(mf);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(manifest_file.string() + ": not valid JSON: " + e.what());
+  }
+  if (!manifest.contains("complete") || manifest["complete"] != true)
+    throw std::runtime_error(manifest_file.string() + ": the data set is not complete (\"complete\": true missing)");
+  std::ifstream in(csv_file);
+  if (!in) throw std::runtime_error(csv_file.string() + ": cannot be read");
+  const auto& columns = pointing_csv_columns();
+  std::string line;
+  std::getline(in, line);
+  std::string expected;
+  for (std::size_t c = 0; c < columns.size(); ++c) expected += (c ? "," : "") + columns[c].first;
+  if (line != expected) throw std::runtime_error(csv_file.string() + ":1: header is not the pointing data set's: " + line);
+  std::vector<std::vector<double>> rows;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(v))
+        throw std::runtime_error(csv_file.string() + ":" + std::to_string(line_no) + ": column " +
+                                 columns[std::min(row.size(), columns.size() - 1)].first + ": '" + cell +
+                                 "' is not a finite number");
+      row.push_back(v);
+    }
+    if (row.size() != columns.size())
+      throw std::runtime_error(csv_file.string() + ":" + std::to_string(line_no) + ": " + std::to_string(row.size()) +
+                               " values, expected " + std::to_string(columns.size()));
+    rows.push_back(std::move(row));
+  }
+  PointingDataset d;
+  d.resize(static_cast<int>(rows.size()));
+  for (int n = 0; n < d.size(); ++n) {
+    const auto& r = rows[n];
+    std::size_t c = 1;
+    d.test[n] = r[c++] != 0;
+    auto take = [&](Eigen::MatrixXd& m) {
+      for (Eigen::Index k = 0; k < m.cols(); ++k) m(n, k) = r[c++];
+    };
+    take(d.pixels);
+    take(d.ball_true);
+    take(d.ball_triangulated);
+    take(d.head_joints);
+    take(d.fixation);
+    take(d.joints);
+    take(d.joints_measured);
+    take(d.hand);
+    take(d.hand_fk);
+    d.ik_error[n] = r[c++];
+    d.drive_ticks[n] = r[c++];
+    d.stamp_s[n] = r[c++];
+  }
+  if (manifest.contains("collection")) d.info = manifest["collection"];
+  d.info["source_dir"] = dir.string();
+  return d;
+}
+
+}  // namespace eyehand::protocols

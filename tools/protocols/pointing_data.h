@@ -1,0 +1,88 @@
+// The pointing experiment's data (SPEC 5): a ball (the rig's blue target LED sphere) shown
+// at random in a cube out of the arm's reach; the head fixates the cube's centre once and
+// holds that posture, so the whole cube stays in view of both cameras; for each ball, the
+// LED detector finds it in both images, the teacher triangulates it, solves the IK towards
+// it and the arm is driven there. Collected through the rig interface (a simulated rig:
+// it needs the target placer and the ground truth).
+#pragma once
+
+#include "rig/rig.h"
+#include "tools/protocols/hand_eye_loop.h"
+#include "tools/protocols/pointing_geometry.h"
+#include "tools/protocols/pointing_teacher.h"
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace eyehand::protocols {
+
+struct PointingCollectionConfig {
+  int samples = 491;       // the paper's data set size
+  int test_samples = 100;  // drawn at random from the samples; the rest (391) train
+  std::uint64_t seed = 1;  // ball positions and the split
+  BallCube cube;
+  HandEyeConfig hand_eye;  // detector and fixation for the initial fixation of the cube centre
+  int fixation_max_ticks = 200;   // ticks allowed to fixate the cube centre
+  double image_margin_px = 8.0;   // every cube corner this far inside both images, or the collection stops
+  int drive_max_ticks = 150;      // ticks allowed for the arm to reach an IK posture
+  double drive_tolerance_rad = 2e-3;  // arm settled: every joint within this of its target
+  int max_redraws = 20;           // consecutive balls not seen by both cameras before giving up
+  // Throws std::invalid_argument naming the bad field and value.
+  void validate() const;
+};
+
+// Rows are samples. Pixels (u, v) with (0, 0) the centre of the top-left pixel.
+struct PointingDataset {
+  Eigen::MatrixXd pixels;             // N x 4: i_L, j_L, i_R, j_R (px) of the ball
+  Eigen::MatrixXd ball_true;          // N x 3: where the ball was placed (world, m)
+  Eigen::MatrixXd ball_triangulated;  // N x 3: the teacher's stereo estimate (world, m)
+  Eigen::MatrixXd head_joints;        // N x 2: measured pan, tilt held during the sample (rad)
+  Eigen::MatrixXd fixation;           // N x 3: pan, tilt, vergence that would fixate the triangulated ball (rad)
+  Eigen::MatrixXd joints;             // N x 7: the teacher's IK posture (rad)
+  Eigen::MatrixXd joints_measured;    // N x 7: the arm's measured posture after driving (rad)
+  Eigen::MatrixXd hand;               // N x 3: hand LED after driving, from the rig's ground truth (world, m)
+  Eigen::MatrixXd hand_fk;            // N x 3: forward kinematics of `joints` (world, m)
+  Eigen::VectorXd ik_error;           // N: |triangulated ball - IK hand| (m)
+  Eigen::VectorXd stamp_s;            // N: frame time of the stereo pair (s)
+  Eigen::VectorXd drive_ticks;        // N: ticks the arm took to settle
+  std::vector<char> test;             // N: 1 for a test sample
+  nlohmann::ordered_json info;        // how the data were collected (for the manifest)
+
+  int size() const { return static_cast<int>(pixels.rows()); }
+  std::vector<int> train_rows() const;
+  std::vector<int> test_rows() const;
+  void resize(int n);
+};
+
+// Rows `rows` of `m`, in that order.
+Eigen::MatrixXd select_rows(const Eigen::MatrixXd& m, const std::vector<int>& rows);
+
+// The column names of samples.csv, in order, and what each means (for the manifest).
+const std::vector<std::pair<std::string, std::string>>& pointing_csv_columns();
+
+// Collects config.samples samples on an active rig with a target placer, ground truth, a
+// stereo camera and "arm"/"head" groups holding the teacher's joints. Shows a progress bar
+// when `progress` (on a terminal only). Throws std::invalid_argument for a bad config or a
+// rig without those capabilities, std::runtime_error when the head cannot fixate the cube
+// centre, a cube corner is outside an image, the ball is not seen max_redraws times in a
+// row, or the rig reports a device error.
+PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teacher,
+                                      const PointingCollectionConfig& config, bool progress = true);
+
+// Writes dir/samples.csv and then dir/manifest.json (`manifest` plus counts, columns and
+// the dataset's info, "complete": true last), each through a temporary file and a rename.
+// Throws std::runtime_error naming the file on an I/O error.
+void write_pointing_data(const std::filesystem::path& dir, const PointingDataset& data,
+                         nlohmann::ordered_json manifest);
+
+// Reads what write_pointing_data wrote. Throws std::runtime_error naming the file (and the
+// line and column for a bad value) when the manifest is missing or not complete, or the
+// CSV's header or a row is malformed.
+PointingDataset read_pointing_data(const std::filesystem::path& dir);
+
+}  // namespace eyehand::protocols

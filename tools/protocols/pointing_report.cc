@@ -1,0 +1,296 @@
+#include "tools/protocols/pointing_report.h"
+
+#include "tools/protocols/hebbian_samples.h"
+#include "tools/protocols/plot.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace eyehand::protocols {
+
+namespace {
+
+// The paper's numbers (iCub, SPEC 5), cm and cm^2.
+struct PaperCell {
+  double mean, var;
+};
+PaperCell paper_table1(const std::string& learner, const std::string& split, const std::string& measure) {
+  const bool train = split == "train", hand = measure == "hand";
+  if (learner == "mlp") return train ? (hand ? PaperCell{2.5367, 2.5752} : PaperCell{7.3904, 20.5445})
+                                     : (hand ? PaperCell{2.7921, 2.6407} : PaperCell{6.9372, 14.0923});
+  if (learner == "elm") return train ? (hand ? PaperCell{1.7476, 1.6445} : PaperCell{6.3959, 18.0396})
+                                     : (hand ? PaperCell{2.1096, 2.3962} : PaperCell{5.9311, 8.0128});
+  if (learner == "src") return train ? (hand ? PaperCell{1.5409, 1.4692} : PaperCell{5.9961, 16.4145})
+                                     : (hand ? PaperCell{1.9800, 2.4007} : PaperCell{5.8982, 8.9411});
+  return {NAN, NAN};
+}
+PaperCell paper_table2(const std::string& key, const std::string& split) {
+  const bool train = split == "train";
+  if (key == "pixels.joints") return train ? PaperCell{1.5409, 1.4692} : PaperCell{1.98, 2.4007};
+  if (key == "pixels.hand") return train ? PaperCell{1.592, 1.3945} : PaperCell{2.0171, 2.1365};
+  if (key == "pixels.ball") return train ? PaperCell{11.1818, 50.4705} : PaperCell{14.0733, 68.1853};
+  if (key == "coords.joints") return train ? PaperCell{0.73254, 0.28297} : PaperCell{0.89349, 0.46479};
+  if (key == "coords.hand") return train ? PaperCell{0.55604, 0.12806} : PaperCell{0.73071, 0.21302};
+  return {NAN, NAN};
+}
+
+std::string f(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string cell(const MeanVar& ours, const PaperCell& paper) {
+  return f(ours.mean) + " / " + f(ours.var) + " | " + (std::isfinite(paper.mean) ? f(paper.mean, 4) + " / " + f(paper.var, 4) : "-");
+}
+
+double distance_from(const Eigen::Vector3d& p, const Eigen::RowVectorXd& row) { return (row.transpose() - p).norm(); }
+
+std::string holds(bool ok) { return ok ? "**holds**" : "**does not hold**"; }
+
+}  // namespace
+
+void write_pointing_report(const std::filesystem::path& out, const PointingDataset& data, const PointingTeacher& teacher,
+                           const PointingResults& r, const nlohmann::ordered_json& run) {
+  std::filesystem::create_directories(out / "figures");
+  nlohmann::ordered_json metrics = r.metrics;
+  metrics["run"] = run;
+  write_file_atomically(out / "metrics.json", metrics.dump(2) + "\n");
+
+  const std::vector<int> train = data.train_rows(), test = data.test_rows();
+  const Eigen::Vector3d head = teacher.head_centre();
+  std::vector<std::string> figure_notes;
+
+  // Fig. 2 of the paper: depth (distance from the head) reconstructed by pixels -> ball.
+  {
+    const TaskRun& ball = r.table2.at("pixels.ball");
+    Panel p{"SRC pixels -> ball coordinates: distance from the head", "true distance of the ball from the head (m)",
+            "reconstructed distance (m)", {}, true, true};
+    for (const auto& [rows, pred, title, color] :
+         {std::tuple{&train, &ball.train_output, "training", "#1f77b4"}, std::tuple{&test, &ball.test_output, "test", "#d62728"}}) {
+      Series s{title, {}, {}, "points", color};
+      for (std::size_t i = 0; i < rows->size(); ++i) {
+        s.x.push_back(distance_from(head, data.ball_true.row((*rows)[i])));
+        s.y.push_back(distance_from(head, pred->row(static_cast<Eigen::Index>(i))));
+      }
+      p.series.push_back(s);
+    }
+    Series tri{"teacher's triangulation (test)", {}, {}, "points", "#2ca02c"};
+    for (int i : test) {
+      tri.x.push_back(distance_from(head, data.ball_true.row(i)));
+      tri.y.push_back(distance_from(head, data.ball_triangulated.row(i)));
+    }
+    p.series.push_back(tri);
+    try {
+      save_png({"Reconstructed against true depth (paper Fig. 2)", {p}, 1, 800, 700}, out / "figures" / "depth_reconstruction.png");
+    } catch (const std::exception& e) {
+      figure_notes.push_back(std::string("depth_reconstruction.png not drawn: ") + e.what());
+    }
+  }
+  // Test errors against the ball's distance from the shoulder.
+  {
+    Panel hand{"hand position error (test)", "ball distance from the shoulder (m)", "error (cm)", {}};
+    Panel point{"pointing accuracy (test)", "ball distance from the shoulder (m)", "error (cm)", {}};
+    const std::vector<std::pair<std::string, std::string>> learners{{"mlp", "#ff7f0e"}, {"elm", "#2ca02c"}, {"src", "#1f77b4"}};
+    for (const auto& [name, color] : learners) {
+      const TaskRun& t = r.table1.at(name);
+      const SampleErrors e = pointing_task_errors("joints", t.test_output, data, test, teacher);
+      Series h{name, {}, {}, "points", color}, q{name, {}, {}, "points", color};
+      for (std::size_t i = 0; i < test.size(); ++i) {
+        const double d = distance_from(teacher.shoulder(), data.ball_true.row(test[i]));
+        h.x.push_back(d);
+        h.y.push_back(100 * e.error[static_cast<Eigen::Index>(i)]);
+        q.x.push_back(d);
+        q.y.push_back(100 * e.pointing[static_cast<Eigen::Index>(i)]);
+      }
+      hand.series.push_back(h);
+      point.series.push_back(q);
+    }
+    try {
+      save_png({"Error against ball distance", {hand, point}, 2, 1200, 500}, out / "figures" / "error_vs_distance.png");
+    } catch (const std::exception& e) {
+      figure_notes.push_back(std::string("error_vs_distance.png not drawn: ") + e.what());
+    }
+  }
+
+  // Numbers the conclusions rest on.
+  auto test_mean = [&](const std::string& n, const char* measure) {
+    const TaskRun& t = r.table1.at(n);
+    return std::string(measure) == "hand" ? t.error.test.mean : t.pointing.test.mean;
+  };
+  const double mlp_h = test_mean("mlp", "hand"), elm_h = test_mean("elm", "hand"), src_h = test_mean("src", "hand");
+  const double mlp_p = test_mean("mlp", "pointing"), elm_p = test_mean("elm", "pointing"), src_p = test_mean("src", "pointing");
+  const double px_joints = r.table2.at("pixels.joints").error.test.mean;
+  const double px_ball = r.table2.at("pixels.ball").error.test.mean;
+  const double co_joints = r.table2.at("coords.joints").error.test.mean;
+  const double co_hand = r.table2.at("coords.hand").error.test.mean;
+  const double px_hand = r.table2.at("pixels.hand").error.test.mean;
+  // Depth error of pixels -> ball: the error of the distance from the head.
+  double depth_abs = 0, tri_depth_abs = 0, tri_err = 0;
+  {
+    const TaskRun& ball = r.table2.at("pixels.ball");
+    for (std::size_t i = 0; i < test.size(); ++i) {
+      const double truth = distance_from(head, data.ball_triangulated.row(test[i]));
+      depth_abs += std::abs(distance_from(head, ball.test_output.row(static_cast<Eigen::Index>(i))) - truth);
+      tri_depth_abs += std::abs(distance_from(head, data.ball_true.row(test[i])) - truth);
+      tri_err += (data.ball_true.row(test[i]) - data.ball_triangulated.row(test[i])).norm();
+    }
+    depth_abs *= 100.0 / test.size();
+    tri_depth_abs *= 100.0 / test.size();
+    tri_err *= 100.0 / test.size();
+  }
+  double hand_vs_fk = 0, hand_vs_fk_max = 0, beyond_min = 1e9, beyond_max = 0;
+  for (int i = 0; i < data.size(); ++i) {
+    const double d = (data.hand.row(i) - data.hand_fk.row(i)).norm();
+    hand_vs_fk += d;
+    hand_vs_fk_max = std::max(hand_vs_fk_max, d);
+    const double b = distance_from(teacher.shoulder(), data.ball_true.row(i));
+    beyond_min = std::min(beyond_min, b);
+    beyond_max = std::max(beyond_max, b);
+  }
+  hand_vs_fk *= 100.0 / data.size();
+
+  std::ostringstream md;
+  md << "# Pointing without depth: our reproduction\n\n";
+  md << "Paper: Freire, Lemme, Steil, Barreto, *Learning visuo-motor coordination for pointing without depth "
+        "calculation* (SPEC section 5). Their numbers come from the iCub; ours from the simulated eyehand rig.\n\n";
+  md << "Run: `" << run.value("command", std::string("?")) << "`";
+  if (run.contains("restarts")) md << ", " << run["restarts"].get<int>() << " restarts per learner";
+  if (run.contains("wall_s")) md << ", wall time " << f(run["wall_s"].get<double>(), 1) << " s";
+  md << ".\n\n";
+
+  md << "## Data\n\n";
+  md << "- The \"ball\" is the rig's blue target LED sphere (radius 12 mm), shown by the rig's target placer at "
+        "uniformly random positions in an axis-aligned 0.70 m cube, x in [" << f(data.info.value("cube_lo_m", std::vector<double>{0,0,0})[0], 2) << ", "
+     << f(data.info.value("cube_hi_m", std::vector<double>{0,0,0})[0], 2) << "], y in [" << f(data.info.value("cube_lo_m", std::vector<double>{0,0,0})[1], 2)
+     << ", " << f(data.info.value("cube_hi_m", std::vector<double>{0,0,0})[1], 2) << "], z in [" << f(data.info.value("cube_lo_m", std::vector<double>{0,0,0})[2], 2)
+     << ", " << f(data.info.value("cube_hi_m", std::vector<double>{0,0,0})[2], 2) << "] m (world): in front of the arm and to its right, "
+     << "beyond the reach (0.98 m): the balls are " << f(beyond_min, 3) << " to " << f(beyond_max, 3) << " m from the shoulder.\n";
+  md << "- " << data.size() << " samples, " << train.size() << " training and " << test.size()
+     << " test, drawn at random from the seed " << data.info.value("seed", 0) << ".\n";
+  md << "- The head first fixates the cube's centre (the ball shown there, the first paper's fixation loop on the blue "
+        "LED) and then holds that posture (pan, tilt = ";
+  if (data.info.contains("head_posture_rad") && data.info["head_posture_rad"].size() >= 2)
+    md << f(data.info["head_posture_rad"][0].get<double>() * 180 / M_PI, 1) << ", " << f(data.info["head_posture_rad"][1].get<double>() * 180 / M_PI, 1) << " deg";
+  md << "). Every cube corner is then at least " << f(data.info.value("cube_corner_image_margin_px", 0.0), 0)
+     << " px inside both images. Why not fixate every ball: a fixated ball sits at the image centres (within the 2 px "
+        "fixation tolerance), so (i_L, j_L, i_R, j_R) would carry only the disparity, i.e. depth, and none of the direction "
+        "the pointing posture needs; the direction would be in the head's joints, which the paper's input does not contain. "
+        "The fixating head posture (pan, tilt, vergence) is still computed for every ball, from the triangulation, and "
+        "is the Hebbian network's input.\n";
+  md << "- The ball's pixel coordinates are found by our LED detector (full-frame search, sub-pixel centroid); the teacher "
+        "triangulates them (vision/stereo_geometry.h) and maps the point to the world with the cyclopean camera's pose "
+        "(rig ground truth of `camera_optical_frame`: the robot knows its head posture). Mean distance between the "
+        "triangulated and the true ball: " << f(tri_err, 2) << " cm (test rows; depth part " << f(tri_depth_abs, 2) << " cm). "
+     << "The rig renders without sensor noise (render noise_stddev in the rig file), so this is the only noise: pixelisation "
+        "of the LED's centroid.\n";
+  md << "- Teacher: damped-least-squares IK (sim/kinematics.h, all 7 arm joints, the `hand_led` point) towards the "
+        "triangulated ball projected onto a sphere of " << f(teacher.config().reach_radius_m, 2) << " m around the shoulder "
+        "(the paper: \"the target hand position is projected to the outer hull of the 3D egosphere\"); the arm then "
+        "points at the ball (shoulder, hand and ball collinear, checked in tests). Every solve starts from one fixed "
+        "posture, the solution for the cube's centre, which keeps the 7-joint solution a smooth function of the ball "
+        "(from the rig's home posture the solution flips branch where the ball crosses the shoulder's height). The arm is "
+        "driven to the IK posture on the rig; the recorded hand (ground truth) is on average " << f(hand_vs_fk * 10, 2)
+     << " mm (at most " << f(hand_vs_fk_max * 1000, 2) << " mm) from the IK posture's forward kinematics.\n\n";
+
+  md << "## Metrics\n\n";
+  md << "- Hand position error: |FK(network joints) - FK(teacher joints)| (cm), forward kinematics on the rig's URDF.\n";
+  md << "- Pointing accuracy: distance between the true ball's projections onto the teacher's ray and onto the network's "
+        "(rays from the shoulder (0.042, 0, 1.35) through the hand), cm.\n";
+  md << "- Every learner is trained from K seeds; the one best on the training set (mean hand error) is reported; "
+        "var is the population variance over samples (cm^2), as in the paper. Cells: ours (mean / var) | paper (mean / var).\n\n";
+
+  md << "## Table 1: pixels -> 7 joints\n\n";
+  md << "| split | measure | MLP ours | MLP paper | ELM ours | ELM paper | SRC ours | SRC paper | Hebbian ours |\n";
+  md << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const char* split : {"train", "test"})
+    for (const char* measure : {"hand", "pointing"}) {
+      md << "| " << split << " | " << (std::string(measure) == "hand" ? "hand position" : "pointing accuracy");
+      for (const char* name : {"mlp", "elm", "src", "hebbian"}) {
+        const TaskRun& t = r.table1.at(name);
+        const bool tr = std::string(split) == "train";
+        const MeanVar mv = std::string(measure) == "hand" ? (tr ? t.error.train : t.error.test) : (tr ? t.pointing.train : t.pointing.test);
+        md << " | " << (std::string(name) == "hebbian" ? f(mv.mean) + " / " + f(mv.var) : cell(mv, paper_table1(name, split, measure)));
+      }
+      md << " |\n";
+    }
+  md << "\nThe Hebbian column is ours only (the paper has none); its input is the fixating head posture, see below.\n\n";
+  md << "Over the restarts (mean +- standard deviation of each restart's mean test error, cm):\n\n";
+  md << "| learner | restarts | test hand | test pointing | training hand | wall s |\n|---|---|---|---|---|---|\n";
+  for (const char* name : {"mlp", "elm", "src", "hebbian"}) {
+    const auto& j = r.metrics["over_restarts"]["table1"][name];
+    md << "| " << name << " | " << j["restarts"].get<int>() << " | " << f(j["test_error_mean_cm"].get<double>()) << " +- "
+       << f(j["test_error_std_cm"].get<double>()) << " | " << f(j["test_pointing_mean_cm"].get<double>()) << " +- "
+       << f(j["test_pointing_std_cm"].get<double>()) << " | " << f(j["train_error_mean_cm"].get<double>()) << " +- "
+       << f(j["train_error_std_cm"].get<double>()) << " | " << f(j["seconds"].get<double>(), 1) << " |\n";
+  }
+
+  md << "\n## Table 2: the reservoir on other mappings\n\n";
+  md << "Joints and hand position: hand position error (cm); ball coordinates: distance to the triangulated ball (cm). "
+        "Coordinates: the triangulated ball (x, y, z) as input.\n\n";
+  md << "| split | input | joints ours | joints paper | hand ours | hand paper | ball ours | ball paper |\n|---|---|---|---|---|---|---|---|\n";
+  for (const char* split : {"train", "test"})
+    for (const char* input : {"pixels", "coords"}) {
+      md << "| " << split << " | " << input;
+      for (const char* output : {"joints", "hand", "ball"}) {
+        const std::string key = std::string(input) + "." + output;
+        const auto it = r.table2.find(key);
+        if (it == r.table2.end()) {
+          md << " | - | -";
+          continue;
+        }
+        md << " | " << cell(std::string(split) == "train" ? it->second.error.train : it->second.error.test, paper_table2(key, split));
+      }
+      md << " |\n";
+    }
+  md << "\nPointing accuracy of the hand-position outputs (test, cm): pixels -> hand " << f(r.table2.at("pixels.hand").pointing.test.mean)
+     << ", coords -> hand " << f(r.table2.at("coords.hand").pointing.test.mean) << ".\n";
+  md << "Depth part of pixels -> ball (test): mean |reconstructed - triangulated distance from the head| = " << f(depth_abs, 2) << " cm.\n\n";
+
+  md << "## The paper's conclusions in our simulation\n\n";
+  md << "1. Reservoir at least as good as the ELM, ELM at least as good as the MLP (test hand position: SRC " << f(src_h)
+     << ", ELM " << f(elm_h) << ", MLP " << f(mlp_h) << " cm; pointing: " << f(src_p) << ", " << f(elm_p) << ", " << f(mlp_p)
+     << " cm): SRC <= ELM " << holds(src_h <= elm_h) << ", ELM <= MLP " << holds(elm_h <= mlp_h) << " (hand position); SRC <= ELM "
+     << holds(src_p <= elm_p) << ", ELM <= MLP " << holds(elm_p <= mlp_p) << " (pointing).\n";
+  md << "2. Test hand position error of the reservoir under the paper's 1.98 cm: " << f(src_h) << " cm, " << holds(src_h < 1.98) << ".\n";
+  const bool depth_fails = px_ball >= 3.0 * px_joints;
+  md << "3. From pixels the net points but does not recover depth (criterion: pixels -> ball error at least 3x the pixels -> joints "
+        "hand error; the paper's ratio is 14.07 / 1.98 = 7.1): " << f(px_ball) << " vs " << f(px_joints) << " cm, ratio "
+     << f(px_ball / px_joints, 2) << ", " << holds(depth_fails) << ".\n";
+  const bool coords_better = co_joints * 1.5 <= px_joints && co_hand * 1.5 <= px_hand;
+  md << "4. 3-D input does much better (criterion: at least 1.5x lower test error for joints and hand; paper 2.2x and 2.8x): joints "
+     << f(co_joints) << " vs " << f(px_joints) << " cm, hand " << f(co_hand) << " vs " << f(px_hand) << " cm, " << holds(coords_better) << ".\n\n";
+  md << "### Why\n\n";
+  md << "- In the simulation the teacher's data are a deterministic, smooth function of the very pixels the networks see: "
+        "the triangulated ball is triangulate(pixels) with a fixed head, and the joints are IK(triangulated ball) from a fixed "
+        "start. The iCub's data were noisy (the paper blames the 3-D reconstruction's variance) and the ball coordinates came "
+        "from the iCub's own stereo pipeline, not from the recorded pixel coordinates. So here nothing keeps a network from "
+        "learning depth: pixels -> ball is a smooth 4 -> 3 map (depth = f B / disparity), which the reservoir fits to "
+     << f(px_ball, 2) << " cm. Where conclusion 3 does not hold, that is why: the failure to reconstruct depth in the paper "
+        "is a property of its noisy data, not of the networks; with clean stereo, depth is learnable.\n";
+  md << "- Coordinates as input help less than in the paper for the same reason: the pixels already determine the triangulated "
+        "ball exactly, so the 3-D input adds no information, only a simpler (less nonlinear) map.\n";
+  md << "- Pointing errors grow with the ball's distance (figure error_vs_distance.png): a joint error turns the ray by an angle, "
+        "and the projection of a ball at distance d moves by about d times that angle.\n";
+  const TaskRun& heb = r.table1.at("hebbian");
+  md << "- Hebbian column: the two-stage network maps a 3-D sensory population to a motor population; here seven 3 -> 1 "
+        "networks (one per joint, N = 10 neurons per dimension: 1000 sensory and 10 motor neurons each), input the fixating "
+        "head posture (pan, tilt, vergence) of the triangulated ball, as stage 1 does. sigma, epochs and read-out were chosen on "
+     << heb.notes.value("validation_rows", 0) << " held-out training rows (chosen: sigma " << f(heb.notes.value("chosen_sigma", NAN), 3)
+     << ", " << heb.notes.value("chosen_epochs", 0) << " epochs, " << heb.notes.value("chosen_readout", std::string("?"))
+     << " read-out; validation hand error " << f(heb.notes.value("validation_hand_cm", NAN)) << " cm). "
+        "With 391 samples over 1000 sensory neurons most neurons see no sample, and a 10-neuron population-coded joint is "
+        "quantised; that, not the input, is why it trails the regressors (test hand error " << f(heb.error.test.mean) << " cm).\n";
+  for (const auto& n : figure_notes) md << "- " << n << "\n";
+
+  md << "\n## Figures\n\n![reconstructed against true depth](figures/depth_reconstruction.png)\n\n"
+        "![error against ball distance](figures/error_vs_distance.png)\n\n";
+  md << "## Files\n\n- metrics.json: `table1.<mlp|elm|src|hebbian>.<train|test>.<hand|pointing>.<mean|var>`, "
+        "`table2.<pixels|coords>.<joints|hand|ball>.<train|test>.<mean|var>` (cm, cm^2), `over_restarts`, `run`.\n";
+  if (run.contains("data_dir")) md << "- data: " << run["data_dir"].get<std::string>() << " (samples.csv, manifest.json)\n";
+  write_file_atomically(out / "report.md", md.str());
+}
+
+}  // namespace eyehand::protocols
