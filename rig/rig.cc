@@ -123,10 +123,7 @@ void Rig::release() {
 void Rig::activate() {
   if (state_ == LifecycleState::kUnconfigured) configure();
   if (state_ == LifecycleState::kActive) return;
-  if (camera_) camera_->camera->activate();
-  for (auto& g : groups_) g->group->activate();
-  for (auto& [name, b] : backends_) b->on_rig_activate();
-  tick_ = 0;
+  // The recording folder is checked first: a refused folder leaves the rig inactive.
   if (!record_dir_.empty() && !recorder_) {
     RecordingLayout layout;
     layout.rig_name = config_.name;
@@ -140,7 +137,21 @@ void Rig::activate() {
     layout.backend_info_json = backend_info_json();
     recorder_ = std::make_unique<Recorder>(record_dir_, std::move(layout), config_.text);
   }
+  if (camera_) camera_->camera->activate();
+  for (auto& g : groups_) g->group->activate();
+  for (auto& [name, b] : backends_) b->on_rig_activate();
+  tick_ = 0;
   state_ = LifecycleState::kActive;
+  // A recording starts with the state at activation (tick 0), so that a replay can
+  // activate from it as the live rig did. It is taken at the first step() unless the
+  // loop observes tick 0 itself, so tick 0 is recorded exactly once.
+  initial_record_pending_ = recorder_ != nullptr;
+}
+
+void Rig::record_initial_if_pending() {
+  if (!initial_record_pending_) return;
+  Observation initial;
+  (void)observe(initial);  // clears the flag
 }
 
 void Rig::deactivate() {
@@ -149,6 +160,7 @@ void Rig::deactivate() {
   for (auto& g : groups_) g->group->deactivate();
   if (camera_) camera_->camera->deactivate();
   if (recorder_) {
+    record_initial_if_pending();
     recorder_->finish();
     recorder_.reset();
     record_dir_.clear();  // a second activate must not overwrite the finished recording
@@ -203,6 +215,7 @@ Status Rig::step() {
   if (state_ != LifecycleState::kActive) {
     return {StatusCode::kNotActive, std::string("rig is ") + lifecycle_state_name(state_) + ", not active"};
   }
+  record_initial_if_pending();
   Status first;
   for (auto& [name, b] : backends_) {
     Status s = b->step();
@@ -246,7 +259,10 @@ Status Rig::observe(Observation& obs) {
       first = Status(StatusCode::kStale, msg.str());
     }
   }
-  if (recorder_) recorder_->record(obs);
+  if (recorder_) {
+    recorder_->record(obs);
+    if (obs.tick == 0) initial_record_pending_ = false;
+  }
   return first;
 }
 

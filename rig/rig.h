@@ -96,6 +96,7 @@ class Rig {
   struct GroupSlot;
   struct CameraSlot;
   void release();
+  void record_initial_if_pending();
 
   RigConfig config_;
   LifecycleState state_ = LifecycleState::kUnconfigured;
@@ -108,6 +109,7 @@ class Rig {
   TargetPlacer* target_ = nullptr;
   GroundTruth* ground_truth_ = nullptr;
   std::unique_ptr<Recorder> recorder_;
+  bool initial_record_pending_ = false;  // tick 0 not recorded yet
   std::uint64_t tick_ = 0;
 };
 

@@ -92,10 +92,8 @@ TEST(RecordReplay, RecordingFilesAreComplete) {
   // "complete" is the manifest's last entry.
   std::ifstream in(dir / "manifest.json");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto last_key = text.rfind('"', text.rfind(':'));
   EXPECT_NE(text.find("\"complete\": true"), std::string::npos);
   EXPECT_GT(text.find("\"complete\""), text.find("\"frames\""));
-  (void)last_key;
 }
 
 TEST(RecordReplay, KilledRecordingIsRefusedByReplay) {
@@ -128,12 +126,46 @@ TEST(RecordReplay, KilledRecordingIsRefusedByReplay) {
   EXPECT_THROW(open_rig(dir.string()), std::runtime_error);
 }
 
+TEST(RecordReplay, ALoopThatNeverObservesTickZeroStillReplays) {
+  // The state at activation is recorded once, so the replay can activate from it.
+  TempDir tmp("no_tick0");
+  const auto dir = tmp.path() / "rec";
+  std::vector<std::uint64_t> live;
+  {
+    Rig rig(config_from_text(mock_rig_yaml()));
+    rig.record_to(dir);
+    rig.activate();
+    Observation obs;
+    for (int t = 0; t < 5; ++t) {
+      write_script(rig, rig.tick());
+      ASSERT_TRUE(rig.step());
+      ASSERT_TRUE(rig.observe(obs));
+      live.push_back(hash_observation(obs));
+    }
+    rig.cleanup();
+  }
+  RecordingReader reader(dir);
+  ASSERT_EQ(reader.frames().size(), 6u);
+  EXPECT_EQ(reader.frames()[0].tick, 0u);
+  EXPECT_EQ(reader.frames()[1].tick, 1u);
+  auto replay = open_rig(dir.string());
+  replay->activate();
+  Observation obs;
+  for (int t = 0; t < 5; ++t) {
+    ASSERT_TRUE(replay->step());
+    ASSERT_TRUE(replay->observe(obs));
+    EXPECT_EQ(hash_observation(obs), live[t]) << "tick " << t + 1;
+  }
+}
+
 TEST(RecordReplay, RecordingRefusesANonEmptyFolder) {
   TempDir tmp("nonempty");
   std::ofstream(tmp.path() / "something") << "x";
   Rig rig(config_from_text(mock_rig_yaml()));
   rig.record_to(tmp.path());
   EXPECT_THROW(rig.activate(), std::runtime_error);
+  EXPECT_EQ(rig.lifecycle_state(), LifecycleState::kInactive);
+  EXPECT_FALSE(rig.arm().is_active());
 }
 
 TEST(RecordReplay, RecordingViaTheRigDescription) {
