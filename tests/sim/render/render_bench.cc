@@ -1,7 +1,7 @@
 // Stereo 640x480 render + read-back, stereo pairs per second: ours against MuJoCo
 // 2.2.2's off-screen renderer on the same URDF and camera poses, in one run.
 //
-//   build/bin/bench_render                 (5 repetitions, medians, then the ratio)
+//   build/bin/bench_render                 (9 interleaved repetitions, medians, then the ratio)
 //   EYEHAND_BENCH_DUMP=DIR build/bin/bench_render   also writes both renderers' eyes as PNG
 #include "sim/render/egl_context.h"
 #include "sim/render/renderer.h"
@@ -167,10 +167,14 @@ int main(int argc, char** argv) {
   std::vector<char*> args(argv, argv + argc);
   bool repetitions_given = false;
   for (int i = 1; i < argc; ++i) repetitions_given |= std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0;
-  std::string reps = "--benchmark_repetitions=5", aggregates = "--benchmark_report_aggregates_only=true";
+  // Repetitions of ours and MuJoCo's interleave at random, so that a change of machine
+  // load during the run hits both alike.
+  std::string reps = "--benchmark_repetitions=9", aggregates = "--benchmark_report_aggregates_only=true";
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
   if (!repetitions_given) {
     args.push_back(reps.data());
     args.push_back(aggregates.data());
+    args.push_back(interleave.data());
   }
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
