@@ -253,7 +253,17 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "1. Reservoir at least as good as the ELM, ELM at least as good as the MLP (test hand position: SRC " << f(src_h)
      << ", ELM " << f(elm_h) << ", MLP " << f(mlp_h) << " cm; pointing: " << f(src_p) << ", " << f(elm_p) << ", " << f(mlp_p)
      << " cm): SRC <= ELM " << holds(src_h <= elm_h) << ", ELM <= MLP " << holds(elm_h <= mlp_h) << " (hand position); SRC <= ELM "
-     << holds(src_p <= elm_p) << ", ELM <= MLP " << holds(elm_p <= mlp_p) << " (pointing).\n";
+     << holds(src_p <= elm_p) << ", ELM <= MLP " << holds(elm_p <= mlp_p) << " (pointing).";
+  {
+    const double elm_tr = r.table1.at("elm").error.train.mean, src_tr = r.table1.at("src").error.train.mean;
+    const auto& o = r.metrics["over_restarts"]["table1"];
+    md << " On the training set the best ELM is " << (elm_tr < src_tr ? "ahead of" : "behind") << " the best reservoir ("
+       << f(elm_tr) << " vs " << f(src_tr) << " cm). Averaged over the restarts (test hand): SRC "
+       << f(o["src"]["test_error_mean_cm"].get<double>()) << " +- " << f(o["src"]["test_error_std_cm"].get<double>())
+       << ", ELM " << f(o["elm"]["test_error_mean_cm"].get<double>()) << " +- " << f(o["elm"]["test_error_std_cm"].get<double>())
+       << ", MLP " << f(o["mlp"]["test_error_mean_cm"].get<double>()) << " +- " << f(o["mlp"]["test_error_std_cm"].get<double>())
+       << " cm: the reservoir's advantage is mostly its reliability from seed to seed.\n";
+  }
   md << "2. Test hand position error of the reservoir under the paper's 1.98 cm: " << f(src_h) << " cm, " << holds(src_h < 1.98) << ".\n";
   const bool depth_fails = px_ball >= 3.0 * px_joints;
   md << "3. From pixels the net points but does not recover depth (criterion: pixels -> ball error at least 3x the pixels -> joints "
@@ -265,15 +275,34 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "### Why\n\n";
   md << "- In the simulation the teacher's data are a deterministic, smooth function of the very pixels the networks see: "
         "the triangulated ball is triangulate(pixels) with a fixed head, and the joints are IK(triangulated ball) from a fixed "
-        "start. The iCub's data were noisy (the paper blames the 3-D reconstruction's variance) and the ball coordinates came "
-        "from the iCub's own stereo pipeline, not from the recorded pixel coordinates. So here nothing keeps a network from "
-        "learning depth: pixels -> ball is a smooth 4 -> 3 map (depth = f B / disparity), which the reservoir fits to "
-     << f(px_ball, 2) << " cm. Where conclusion 3 does not hold, that is why: the failure to reconstruct depth in the paper "
-        "is a property of its noisy data, not of the networks; with clean stereo, depth is learnable.\n";
-  md << "- Coordinates as input help less than in the paper for the same reason: the pixels already determine the triangulated "
-        "ball exactly, so the 3-D input adds no information, only a simpler (less nonlinear) map.\n";
+        "start. The iCub's data were noisy (the paper blames the 3-D reconstruction's variance) and its ball coordinates came "
+        "from the iCub's own stereo pipeline, not from the recorded pixel coordinates.";
+  if (depth_fails)
+    md << " Even so, the reservoir's pixels -> ball error (" << f(px_ball, 2) << " cm) is well above its pointing-posture error: "
+          "depth = f B / disparity is the most nonlinear part of the map, and a 50-neuron reservoir does not represent it well.\n";
+  else
+    md << " So nothing keeps a network from learning depth here: pixels -> ball is a smooth 4 -> 3 map (depth = f B / "
+          "disparity), which the reservoir fits to " << f(px_ball, 2) << " cm (depth part " << f(depth_abs, 2) << " cm; the "
+          "teacher's own triangulation is " << f(tri_err, 2) << " cm from the true ball). This is why conclusion 3 does not "
+          "hold: in the paper the failure to reconstruct depth came with its noisy data; with clean stereo, depth is "
+          "learnable. The ball error is still " << f(px_ball / px_joints, 1) << " times the joint map's hand error; in Fig. 2 the "
+          "reconstructed distance follows the true one closely, with a small systematic bend, not the flattening "
+          "(averaging of depth) the paper shows.\n";
+  if (coords_better)
+    md << "- 3-D input helps as in the paper although it adds no information here (the pixels determine the triangulated "
+          "ball exactly): the map from the 3-D position to the IK posture is much less nonlinear than the one from pixels, "
+          "which must also undo the perspective projection.\n";
+  else
+    md << "- 3-D input helps less than in the paper: the pixels already determine the triangulated ball exactly, so the "
+          "3-D input adds no information, only a less nonlinear map.\n";
   md << "- Pointing errors grow with the ball's distance (figure error_vs_distance.png): a joint error turns the ray by an angle, "
         "and the projection of a ball at distance d moves by about d times that angle.\n";
+  if (!(elm_h <= mlp_h) || mlp_h > 2 * elm_h)
+    md << "- The MLP (the paper's 3 tanh hidden neurons, batch back-propagation at rate 0.005, stopped when the training error "
+          "improves by less than 0.1 % in 100 epochs, " << r.table1.at("mlp").notes.value("epochs", 0) << " epochs for the best "
+          "restart) is far from the paper's 2.79 cm: three hidden neurons for seven joints that all vary nonlinearly with the "
+          "ball leave too little capacity, and plain gradient descent converges slowly. We kept the paper's settings rather "
+          "than tuning them.\n";
   const TaskRun& heb = r.table1.at("hebbian");
   md << "- Hebbian column: the two-stage network maps a 3-D sensory population to a motor population; here seven 3 -> 1 "
         "networks (one per joint, N = 10 neurons per dimension: 1000 sensory and 10 motor neurons each), input the fixating "
@@ -281,8 +310,9 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
      << heb.notes.value("validation_rows", 0) << " held-out training rows (chosen: sigma " << f(heb.notes.value("chosen_sigma", NAN), 3)
      << ", " << heb.notes.value("chosen_epochs", 0) << " epochs, " << heb.notes.value("chosen_readout", std::string("?"))
      << " read-out; validation hand error " << f(heb.notes.value("validation_hand_cm", NAN)) << " cm). "
-        "With 391 samples over 1000 sensory neurons most neurons see no sample, and a 10-neuron population-coded joint is "
-        "quantised; that, not the input, is why it trails the regressors (test hand error " << f(heb.error.test.mean) << " cm).\n";
+        "Test hand error " << f(heb.error.test.mean) << " cm, pointing " << f(heb.pointing.test.mean) << " cm. Likely limits: 391 "
+        "samples over 1000 sensory neurons (most neurons see few samples) and a joint coded by only 10 motor neurons; the "
+        "input itself carries the needed information (it is a smooth function of the triangulated ball).\n";
   for (const auto& n : figure_notes) md << "- " << n << "\n";
 
   md << "\n## Figures\n\n![reconstructed against true depth](figures/depth_reconstruction.png)\n\n"
