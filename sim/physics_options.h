@@ -9,11 +9,13 @@ struct PhysicsOptions {
   int substeps_per_tick = 10;  // physics steps per control tick
   double gravity = -9.81;      // m/s^2 along the world z axis
 
-  // Joint position control: per-joint PD gains set from each joint's inertia at q = 0
-  // (the whole subtree about the joint axis), kp = I w^2, kd = 2 zeta I w, with
-  // w = 2 pi control_frequency_hz. Scaling with the inertia keeps kd*dt/I the same
-  // small number on every joint (explicit PD is unstable beyond ~2), light distal links
-  // included. Torques are clamped to the URDF effort limit.
+  // Joint position control: per-joint PD gains set from each joint's inertia I (the
+  // diagonal of the joint-space mass matrix: everything beyond the joint about its axis,
+  // the other joints held) at the current posture, rescheduled every control tick,
+  // kp = I w^2, kd = 2 zeta I w, with w = 2 pi control_frequency_hz. Scaling with the
+  // inertia gives every joint the same bandwidth, light distal links included; the
+  // damping is applied implicitly (stable PD), so it stays stable at any gain. Torques
+  // are clamped to the URDF effort limit.
   double control_frequency_hz = 10.0;
   double control_damping_ratio = 1.0;
   // Adds the gravity torque of the model's own masses to the PD torque (before the

@@ -306,10 +306,15 @@ Eigen::Isometry3d PhysicsWorld::Impl::world_T_com(int body) const {
 
 void PhysicsWorld::Impl::compute_gains() {
   // Joint-space mass matrix M at the current posture, from the bodies' Jacobians.
-  // Each joint's gains scale with its effective inertia 1 / (M^-1)_ii: the inertia the
-  // joint feels when it alone is torqued and the rest of the chain is free to react.
-  // Scaling by the subtree inertia M_ii instead overestimates light distal joints on a
-  // coupled chain, and the explicit damping term then chatters.
+  // Each joint's gains scale with its own diagonal entry M_ii: the inertia of everything
+  // beyond the joint about its axis with the other joints held, which is what a servoed
+  // joint moves. The effective inertia 1 / (M^-1)_ii (the rest of the chain free) is not:
+  // it collapses when two roll axes line up (arm_joint_1 and arm_joint_3 with the
+  // shoulder near 0), because the light link between them alone can counter-rotate;
+  // gains that small leave the two joints' common mode (the whole distal arm turning)
+  // a slow, barely damped oscillation at a fraction of control_frequency_hz. With M_ii
+  // the common mode stays near the design frequency and the relative mode is stiffer
+  // and overdamped, which the implicit damping below keeps stable.
   const int dof = static_cast<int>(movable.size());
   Eigen::MatrixXd mass_matrix = Eigen::MatrixXd::Zero(dof, dof);
   for (std::size_t b = 1; b < bodies.size(); ++b) {
@@ -330,8 +335,7 @@ void PhysicsWorld::Impl::compute_gains() {
     mass_matrix += bodies[b].mass * jac.topRows<3>().transpose() * jac.topRows<3>() +
                    jac.bottomRows<3>().transpose() * i_world * jac.bottomRows<3>();
   }
-  const Eigen::MatrixXd inverse = mass_matrix.ldlt().solve(Eigen::MatrixXd::Identity(dof, dof));
-  const Eigen::VectorXd inertia = inverse.diagonal().cwiseInverse();
+  const Eigen::VectorXd inertia = mass_matrix.diagonal();
   const double w = 2 * M_PI * options.control_frequency_hz;
   kp = inertia * w * w;
   kd = inertia * 2 * options.control_damping_ratio * w;
