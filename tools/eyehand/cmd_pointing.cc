@@ -26,6 +26,7 @@ struct PointingOptions {
   int samples = 491;
   std::uint64_t seed = 1;
   bool quick = false;
+  bool fixate_each = false;
   std::optional<int> restarts;
   std::string command_line;
 };
@@ -49,6 +50,7 @@ protocols::PointingDataset collect(const PointingOptions& o, const protocols::Po
   // The paper's proportion, 100 of 491.
   config.test_samples = std::max(1, static_cast<int>(std::lround(o.samples * 100.0 / 491.0)));
   config.seed = o.seed;
+  config.fixate_each_ball = o.fixate_each;
   auto rig = rig::open_rig(o.rig, o.seed);
   rig->activate();
   protocols::PointingDataset data = protocols::collect_pointing_data(*rig, teacher, config, true);
@@ -124,6 +126,8 @@ void add_common(CLI::App& app, PointingOptions& o) {
   app.add_option("--rig", o.rig, "rig description (YAML) or URDF of a simulated rig")->capture_default_str();
   app.add_option("--out", o.out, "output folder")->required();
   app.add_option("--seed", o.seed, "seeds the rig, the ball positions, the split and the learners")->capture_default_str();
+  app.add_flag("--fixate-each", o.fixate_each,
+               "the head fixates every ball before its pixels are read (default: it holds the cube-centre fixation)");
 }
 
 EYEHAND_REGISTER_COMMAND(
@@ -142,6 +146,7 @@ EYEHAND_REGISTER_COMMAND(
         o->command_line = std::string("eyehand pointing ") + (c->parsed() ? "collect" : "reproduce") + " --rig " + o->rig +
                           " --out " + o->out + " --seed " + std::to_string(o->seed);
         if (c->parsed()) return run_collect(*o);
+        if (o->fixate_each) o->command_line += " --fixate-each";
         if (o->quick) o->command_line += " --quick";
         if (o->restarts) o->command_line += " --restarts " + std::to_string(*o->restarts);
         if (!o->data.empty()) o->command_line += " --data " + o->data;

@@ -233,14 +233,29 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
                                  std::to_string(misses) + " draws in a row (last at " + format_double(ball.x()) + ", " +
                                  format_double(ball.y()) + ", " + format_double(ball.z()) + " m)");
     }
+    const std::size_t pan = rig.head().spec().index(teacher.config().pan_joint);
+    const std::size_t tilt = rig.head().spec().index(teacher.config().tilt_joint);
+    Eigen::Vector2d head_now(obs.joint_state("head").position.at(pan), obs.joint_state("head").position.at(tilt));
+    if (config.fixate_each_ball) {
+      // The head fixates this ball (the arm meanwhile returns to the start posture), and
+      // the pixels are read there; afterwards it goes back to the cube-centre posture.
+      loop.follow(vision::Led::kBlue);
+      const TickView v = loop.settle(config.fixation_max_ticks);
+      loop.follow(std::nullopt);
+      if (v.fixation.fixated && v.blue_point.valid()) {
+        seen = v.blue;
+        point = v.blue_point;
+        head_now = v.head;
+      } else {
+        ++redraws;
+      }
+    }
     check_status(truth.link_pose(teacher.config().camera_frame, camera_pose), "camera pose");
     const Eigen::Vector3d triangulated = camera_pose * point.position_m;
-    const auto& head_state = obs.joint_state("head");
     data.pixels.row(n) << seen.left.pixel.x(), seen.left.pixel.y(), seen.right.pixel.x(), seen.right.pixel.y();
     data.ball_true.row(n) = ball.transpose();
     data.ball_triangulated.row(n) = triangulated.transpose();
-    data.head_joints.row(n) << head_state.position.at(rig.head().spec().index(teacher.config().pan_joint)),
-        head_state.position.at(rig.head().spec().index(teacher.config().tilt_joint));
+    data.head_joints.row(n) = head_now.transpose();
     data.fixation.row(n) = teacher.fixating_head_posture(triangulated).transpose();
     data.stamp_s[n] = obs.frame.stamp.seconds();
 
@@ -261,6 +276,19 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
       if (error < config.drive_tolerance_rad) break;
     }
     if (t == config.drive_max_ticks) ++drive_timeouts;
+    if (config.fixate_each_ball) {
+      loop.command_head({head_hold[pan], head_hold[tilt]});
+      for (int k = 0; k < config.fixation_max_ticks; ++k) {
+        check_status(rig.write("arm", rig::JointCommand::position(arm_command)), "arm command");
+        check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
+        check_status(rig.step(), "step");
+        ++ticks;
+        rig::JointGroupState head_state;
+        check_status(rig.head().read(head_state), "head state");
+        if (std::max(std::abs(head_state.position[pan] - head_hold[pan]), std::abs(head_state.position[tilt] - head_hold[tilt])) < 2e-3)
+          break;
+      }
+    }
     max_drive_error = std::max(max_drive_error, error);
     Eigen::Vector3d hand;
     check_status(truth.link_position(teacher.config().hand_link, hand), "hand position");
@@ -284,6 +312,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   data.info["seed"] = config.seed;
+  data.info["fixate_each_ball"] = config.fixate_each_ball;
   data.info["cube_lo_m"] = {config.cube.lo.x(), config.cube.lo.y(), config.cube.lo.z()};
   data.info["cube_hi_m"] = {config.cube.hi.x(), config.cube.hi.y(), config.cube.hi.z()};
   data.info["cube_nearest_to_shoulder_m"] = config.cube.distance_from(teacher.shoulder());

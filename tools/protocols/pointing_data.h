@@ -32,6 +32,10 @@ struct PointingCollectionConfig {
   int drive_max_ticks = 150;      // ticks allowed for the arm to reach an IK posture
   double drive_tolerance_rad = 2e-3;  // arm settled: every joint within this of its target
   int max_redraws = 20;           // consecutive balls not seen by both cameras before giving up
+  // Off (the default): the head holds the cube-centre posture for every ball. On: the head
+  // fixates each ball before its pixels are read, so the pixels sit at the image centres
+  // and carry little more than the disparity (a demonstration of why the default is off).
+  bool fixate_each_ball = false;
   // Throws std::invalid_argument naming the bad field and value.
   void validate() const;
 };

@@ -179,7 +179,11 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
         "fixation tolerance), so (i_L, j_L, i_R, j_R) would carry only the disparity, i.e. depth, and none of the direction "
         "the pointing posture needs; the direction would be in the head's joints, which the paper's input does not contain. "
         "The fixating head posture (pan, tilt, vergence) is still computed for every ball, from the triangulation, and "
-        "is the Hebbian network's input.\n";
+        "is the Hebbian network's input. `--fixate-each` collects with the head fixating every ball instead, to show the "
+        "difference (on seed 1, quick: SRC test hand error 7.6 cm instead of 1.1 cm; pixels -> ball 16 cm).\n";
+  if (data.info.value("fixate_each_ball", false))
+    md << "- **This run used --fixate-each**: the head fixated every ball before its pixels were read (and went back to "
+          "the cube-centre posture after each sample), so the pixel coordinates sit near the image centres.\n";
   md << "- The ball's pixel coordinates are found by our LED detector (full-frame search, sub-pixel centroid); the teacher "
         "triangulates them (vision/stereo_geometry.h) and maps the point to the world with the cyclopean camera's pose "
         "(rig ground truth of `camera_optical_frame`: the robot knows its head posture). Mean distance between the "
