@@ -3,6 +3,7 @@
 #include "tools/protocols/hebbian_samples.h"
 #include "tools/protocols/plot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -299,8 +300,27 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   else
     md << "- 3-D input helps less than in the paper: the pixels already determine the triangulated ball exactly, so the "
           "3-D input adds no information, only a less nonlinear map.\n";
-  md << "- Pointing errors grow with the ball's distance (figure error_vs_distance.png): a joint error turns the ray by an angle, "
-        "and the projection of a ball at distance d moves by about d times that angle.\n";
+  {
+    // Does the reservoir's pointing error grow with distance? Nearer vs farther half of the test balls.
+    const SampleErrors e = pointing_task_errors("joints", r.table1.at("src").test_output, data, test, teacher);
+    std::vector<std::pair<double, double>> by_distance;
+    for (std::size_t i = 0; i < test.size(); ++i)
+      by_distance.emplace_back(distance_from(teacher.shoulder(), data.ball_true.row(test[i])), 100 * e.pointing[static_cast<Eigen::Index>(i)]);
+    std::sort(by_distance.begin(), by_distance.end());
+    double near = 0, far = 0;
+    const std::size_t half = by_distance.size() / 2;
+    for (std::size_t i = 0; i < by_distance.size(); ++i) (i < half ? near : far) += by_distance[i].second;
+    near /= std::max<std::size_t>(half, 1);
+    far /= std::max<std::size_t>(by_distance.size() - half, 1);
+    md << "- Error against distance (figure error_vs_distance.png): the reservoir's mean test pointing error is " << f(near)
+       << " cm for the nearer half of the balls and " << f(far) << " cm for the farther half; "
+       << (far > 1.2 * near ? "it grows with distance, as in the paper (a joint error turns the ray by an angle, and the "
+                              "projection of a ball at distance d moves by about d times that angle)."
+                            : "unlike the paper it does not grow noticeably (not examined further; one possible reason: the angular error of the pointing posture "
+                              "may shrink for far balls, whose direction changes slowly with position, offsetting the longer lever); "
+                              "errors are largest at the edges of the sampled volume.")
+       << "\n";
+  }
   if (!(elm_h <= mlp_h) || mlp_h > 2 * elm_h)
     md << "- The MLP (the paper's 3 tanh hidden neurons, batch back-propagation at rate 0.005, stopped when the training error "
           "improves by less than 0.1 % in 100 epochs, " << r.table1.at("mlp").notes.value("epochs", 0) << " epochs for the best "
