@@ -16,7 +16,7 @@ backends:
       noise_stddev: 0.0  # Gaussian sensor noise, intensity levels (0-255); seeded from seed
       msaa_samples: 0
     target:              # the blue target LED placed by TargetPlacer
-      radius: 0.012      # m
+      radius: 0.006      # m: smaller than the hand LED, so that a reached target hides inside it
       rgba: [0.1, 0.2, 1.0, 1.0]
 
 components:

@@ -38,3 +38,27 @@ TEST(Metrics, ShapeMismatchIsAnError) {
 
 }  // namespace
 }  // namespace eyehand::protocols
+
+namespace eyehand::protocols {
+namespace {
+
+TEST(Metrics, AffineResidualIsZeroForAnAffineMapAndSeparatesGroups) {
+  // Two groups, each exactly affine but with different maps: one global map cannot fit
+  // both, a map per group fits each exactly.
+  Eigen::MatrixXd x(40, 2), y(40, 1);
+  std::vector<int> groups(40);
+  for (int i = 0; i < 40; ++i) {
+    x(i, 0) = std::sin(i);
+    x(i, 1) = std::cos(3 * i);
+    groups[i] = i < 20 ? 0 : 1;
+    y(i, 0) = groups[i] == 0 ? 2 * x(i, 0) - x(i, 1) + 1 : -x(i, 0) + 4 * x(i, 1);
+  }
+  const AffineFitResidual r = affine_fit_residual(x, y, groups);
+  EXPECT_GT(r.global[0], 0.5);
+  EXPECT_LT(r.per_group[0], 1e-10);
+  const AffineFitResidual single = affine_fit_residual(x.topRows(20), y.topRows(20));
+  EXPECT_LT(single.global[0], 1e-10);
+}
+
+}  // namespace
+}  // namespace eyehand::protocols

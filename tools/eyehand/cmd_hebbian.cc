@@ -152,6 +152,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests) {
   metrics["reach"]["success_rate"] = trials.empty() ? 0.0 : double(successes) / trials.size();
   metrics["reach"]["joint_error_deg"] = {joint_rms[0] * kDeg, joint_rms[1] * kDeg};
   protocols::write_file_atomically(fs::path(o.out) / "reach.json", metrics.dump(2) + "\n");
+  protocols::write_reach_trials_csv(fs::path(o.out) / "trials.csv", trials);
   return 0;
 }
 

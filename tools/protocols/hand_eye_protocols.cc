@@ -59,7 +59,7 @@ void Stage2Protocol::validate() const {
 void ReachProtocol::validate() const {
   require(tests > 0, "reach: tests must be positive");
   require(place_ticks > 0 && start_ticks > 0 && stage1_ticks > 0, "reach: tick budgets must be positive");
-  require(stage2_max_steps >= 0 && ticks_per_step > 0, "reach: stage-2 budgets must be positive");
+  require(stage2_max_ticks >= 0 && stage2_patience > 0, "reach: stage-2 budgets must be positive");
   require(success_px > 0, "reach: success_px must be positive");
   require(margin >= 0 && ((upper - lower).array() > 2 * margin).all(), "reach: margin leaves no range");
 }
@@ -187,26 +187,32 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
     const Eigen::Vector2d target_left = fixated.blue.left.pixel, target_right = fixated.blue.right.pixel;
     TickView view = settle_at(loop, trial.stage1_joints, protocol.stage1_ticks, false);
 
-    // Stage 2: pixel differences -> joint changes, until they stop shrinking; the best
-    // posture seen is kept.
-    Eigen::Vector2d command = trial.stage1_joints, best_command = command;
+    // Stage 2, every tick: pixel differences -> joint change from where the arm is,
+    // until the differences stop shrinking; the best posture seen is kept.
     double best_norm = std::numeric_limits<double>::infinity();
     Eigen::Vector3d best_pixels = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-    for (int step = 0; step <= protocol.stage2_max_steps; ++step) {
+    Eigen::Vector2d best_joints = view.arm;
+    int since_best = 0;
+    for (int t = 0; t <= protocol.stage2_max_ticks && since_best < protocol.stage2_patience; ++t) {
       if (!view.red.seen_by_both()) break;
       trial.hand_seen = true;
       const Eigen::Vector3d d = pixel_differences(target_left, target_right, view.red.left.pixel, view.red.right.pixel);
       trial.pixel_history.push_back(d);
-      if (d.norm() >= best_norm) break;
-      best_norm = d.norm();
-      best_pixels = d;
-      best_command = command;
-      if (step == protocol.stage2_max_steps) break;
-      command = clamp_to(command + stage2.predict(d), joint_lower, joint_upper);
-      trial.stage2_steps = step + 1;
-      view = settle_at(loop, command, protocol.ticks_per_step, false, 1);
+      if (d.norm() < best_norm) {
+        best_norm = d.norm();
+        best_pixels = d;
+        best_joints = view.arm;
+        since_best = 0;
+      } else {
+        ++since_best;
+      }
+      if (t == protocol.stage2_max_ticks) break;
+      loop.command_arm(clamp_to(view.arm + stage2.predict(d), joint_lower, joint_upper));
+      view = loop.tick();
+      trial.stage2_ticks = t + 1;
     }
-    if (command != best_command) view = settle_at(loop, best_command, protocol.ticks_per_step, false, 1);
+    if (trial.hand_seen && (view.arm - best_joints).norm() > 0)
+      view = settle_at(loop, best_joints, protocol.stage1_ticks, false);
     trial.final_joints = view.arm;
     trial.final_pixels = best_pixels;
     trial.success = trial.hand_seen && best_pixels.allFinite() &&

@@ -55,8 +55,11 @@ struct ReachProtocol {
   int place_ticks = 60;          // driving the hand to the target pose to place the target
   int start_ticks = 75;          // back to the start pose while the head finds the target
   int stage1_ticks = 60;         // moving to stage 1's posture until the hand is seen
-  int stage2_max_steps = 25;     // stage-2 corrections at most
-  int ticks_per_step = 8;        // ticks the arm gets to carry out one correction
+  // Stage 2 runs every tick, as in the paper: the joint change for the current pixel
+  // differences is added to the measured joints and sent; it stops when the differences
+  // have not shrunk for `stage2_patience` ticks, or after `stage2_max_ticks`.
+  int stage2_max_ticks = 100;
+  int stage2_patience = 8;
   double success_px = 10.0;      // all final pixel differences within this
   Eigen::Vector2d lower{-40.0 * M_PI / 180.0, 45.0 * M_PI / 180.0};  // target joint range (rad)
   Eigen::Vector2d upper{30.0 * M_PI / 180.0, 95.0 * M_PI / 180.0};
@@ -70,11 +73,11 @@ struct ReachTrial {
   Eigen::Vector2d stage1_joints{0, 0};   // stage 1's answer (rad)
   Eigen::Vector2d final_joints{0, 0};    // measured at the end (rad)
   Eigen::Vector3d final_pixels{0, 0, 0}; // target - hand (dy, dx_left, dx_right) px at the end
-  std::vector<Eigen::Vector3d> pixel_history;  // per stage-2 step
+  std::vector<Eigen::Vector3d> pixel_history;  // per stage-2 tick
   bool target_fixated = false;
   bool hand_seen = false;
   bool success = false;
-  int stage2_steps = 0;
+  int stage2_ticks = 0;
 };
 
 // Merged closed loop (needs a rig with a TargetPlacer and GroundTruth, i.e. simulation):

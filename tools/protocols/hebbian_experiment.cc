@@ -54,6 +54,11 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
   m["stage2"]["uniform"]["rmse_deg"] = in_degrees(r.stage2.uniform.rmse);
   m["stage2"]["uniform"]["wrong_direction"] = as_vector(r.stage2.uniform.wrong_direction);
   m["stage2"]["train_samples"] = r.stage2.train.size();
+  // How well any single map from pixel differences to joint changes can do on these
+  // samples, against one map per origin: the limit of stage 2's design on this rig.
+  const AffineFitResidual affine = affine_fit_residual(r.stage2.train.sensory, r.stage2.train.motor, r.stage2.train.group);
+  m["stage2"]["affine_residual_deg"]["one_map"] = in_degrees(affine.global);
+  if (affine.per_group.size() == 2) m["stage2"]["affine_residual_deg"]["map_per_origin"] = in_degrees(affine.per_group);
   m["stage2"]["test_samples"] = r.stage2.test.size();
   for (const auto* stage : {&r.stage1, &r.stage2}) {
     const char* key = stage == &r.stage1 ? "stage1" : "stage2";

@@ -142,8 +142,8 @@ void reach_figure(const std::vector<ReachTrial>& trials, const fs::path& png) {
   f.columns = 2;
   f.width_px = 1100;
   f.height_px = 450;
-  Panel norms{"all tests: |(dy, dx_left, dx_right)|", "stage-2 step", "pixels", {}};
-  Panel first{"first test with the hand in view", "stage-2 step", "pixels", {}};
+  Panel norms{"all tests: |(dy, dx_left, dx_right)|", "stage-2 tick", "pixels", {}};
+  Panel first{"first test with the hand in view", "stage-2 tick", "pixels", {}};
   bool first_done = false;
   for (const ReachTrial& t : trials) {
     if (t.pixel_history.empty()) continue;
@@ -249,29 +249,44 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   o << "- The sensory signal of stage 1 is the posture that fixates the LED at that tick: the measured pan and tilt plus "
        "the remaining fixation correction, and the vergence at the LED's range. The paper reads the head while it "
        "tracks; with the head a tick behind a moving hand, the raw reading lags by up to a few tenths of a degree.\n";
+  if (m["stage2"].contains("affine_residual_deg") && m["stage2"]["affine_residual_deg"].contains("map_per_origin")) {
+    const auto& a = m["stage2"]["affine_residual_deg"];
+    o << "- Stage 2 maps pixel differences to joint changes with one map for every origin, but how a joint change moves "
+         "the hand in the image depends on where the arm is (the elbow angle turns the shoulder's lever arm) and how far "
+         "the hand is from the head. On our training samples the best single affine map keeps an RMSE of "
+      << pair(a["one_map"]) << " deg, one affine map per origin only " << pair(a["map_per_origin"])
+      << " deg: most of stage 2's error is this ambiguity of its inputs, not the network. Joint 0 (the shoulder) moves "
+         "the hand mostly in depth as seen from the head, which pixels carry only through the small change of disparity.\n";
+  }
   o << "- The paper does not give sigma, eta or C; they come from the sweep above. Joint 1's random speed is redrawn "
        "once a second in [1, 8] deg/s, joint 0 moves at 5 deg/s (the paper gives neither).\n";
-  o << "- Stage 2 stops when a correction no longer shrinks the pixel differences and keeps the best posture seen; "
-       "the target's image position is taken when the head has fixated it (the head then stays still).\n";
+  o << "- Stage 2 runs every tick as in the paper: the network's joint change for the current pixel differences is "
+       "added to the measured joints and sent. It stops when the differences have not shrunk for "
+    << config.reach.stage2_patience << " ticks, and the arm returns to the best posture seen. The target's image position "
+       "is taken when the head has fixated it (the head then stays still).\n";
   return o.str();
 }
 
 }  // namespace
+
+void write_reach_trials_csv(const fs::path& file, const std::vector<ReachTrial>& trials_in) {
+  std::ostringstream trials;
+  trials.precision(10);
+  trials << "target0,target1,stage1_0,stage1_1,final0,final1,dy,dx_left,dx_right,stage2_ticks,target_fixated,hand_seen,success\n";
+  for (const ReachTrial& t : trials_in)
+    trials << t.target_joints[0] << ',' << t.target_joints[1] << ',' << t.stage1_joints[0] << ',' << t.stage1_joints[1]
+           << ',' << t.final_joints[0] << ',' << t.final_joints[1] << ',' << t.final_pixels[0] << ','
+           << t.final_pixels[1] << ',' << t.final_pixels[2] << ',' << t.stage2_ticks << ',' << t.target_fixated << ','
+           << t.hand_seen << ',' << t.success << '\n';
+  write_file_atomically(file, trials.str());
+}
 
 void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianExperimentConfig& config,
                            const fs::path& out, const std::string& rig_label) {
   fs::create_directories(out / "figures");
   write_stage_files(result.stage1, out / "stage1");
   write_stage_files(result.stage2, out / "stage2");
-  std::ostringstream trials;
-  trials.precision(10);
-  trials << "target0,target1,stage1_0,stage1_1,final0,final1,dy,dx_left,dx_right,stage2_steps,target_fixated,hand_seen,success\n";
-  for (const ReachTrial& t : result.reach)
-    trials << t.target_joints[0] << ',' << t.target_joints[1] << ',' << t.stage1_joints[0] << ',' << t.stage1_joints[1]
-           << ',' << t.final_joints[0] << ',' << t.final_joints[1] << ',' << t.final_pixels[0] << ','
-           << t.final_pixels[1] << ',' << t.final_pixels[2] << ',' << t.stage2_steps << ',' << t.target_fixated << ','
-           << t.hand_seen << ',' << t.success << '\n';
-  write_file_atomically(out / "reach" / "trials.csv", trials.str());
+  write_reach_trials_csv(out / "reach" / "trials.csv", result.reach);
 
   trajectory_figure(result, out / "figures" / "trajectories.png");
   histogram_figure(result.stage1, "Stage 1 sensory signals: histograms and neurons (paper Fig. 3)",

@@ -16,4 +16,8 @@ namespace eyehand::protocols {
 void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianExperimentConfig& config,
                            const std::filesystem::path& out, const std::string& rig_label);
 
+// One row per reaching test: target, stage-1 and final joints (rad), final pixel
+// differences (px), stage-2 ticks and flags.
+void write_reach_trials_csv(const std::filesystem::path& file, const std::vector<ReachTrial>& trials);
+
 }  // namespace eyehand::protocols

@@ -1,5 +1,8 @@
 #include "tools/protocols/metrics.h"
 
+#include <Eigen/QR>
+
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -44,6 +47,39 @@ MeanVar mean_var(const Eigen::VectorXd& values) {
 Eigen::VectorXd row_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   check_same_shape(a, b, "row_distances");
   return (a - b).rowwise().norm();
+}
+
+namespace {
+// Squared residuals of the least-squares affine fit, per column summed over rows.
+Eigen::VectorXd affine_residual_sq(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {
+  Eigen::MatrixXd design(x.rows(), x.cols() + 1);
+  design << x, Eigen::VectorXd::Ones(x.rows());
+  const Eigen::MatrixXd w = design.colPivHouseholderQr().solve(y);
+  return (design * w - y).colwise().squaredNorm().transpose();
+}
+}  // namespace
+
+AffineFitResidual affine_fit_residual(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& outputs,
+                                      const std::vector<int>& groups) {
+  if (inputs.rows() != outputs.rows() || inputs.rows() <= inputs.cols())
+    throw std::invalid_argument("affine_fit_residual: need more rows than inputs, and as many input as output rows");
+  AffineFitResidual r;
+  const double n = static_cast<double>(inputs.rows());
+  r.global = (affine_residual_sq(inputs, outputs) / n).cwiseSqrt();
+  if (groups.empty()) return r;
+  if (static_cast<Eigen::Index>(groups.size()) != inputs.rows())
+    throw std::invalid_argument("affine_fit_residual: one group per row");
+  std::map<int, std::vector<Eigen::Index>> rows_of;
+  for (Eigen::Index i = 0; i < inputs.rows(); ++i) rows_of[groups[i]].push_back(i);
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(outputs.cols());
+  double counted = 0;
+  for (const auto& [group, rows] : rows_of) {
+    if (static_cast<Eigen::Index>(rows.size()) <= inputs.cols() + 1) continue;  // too few to fit
+    sum += affine_residual_sq(inputs(rows, Eigen::all), outputs(rows, Eigen::all));
+    counted += static_cast<double>(rows.size());
+  }
+  r.per_group = counted > 0 ? Eigen::VectorXd((sum / counted).cwiseSqrt()) : Eigen::VectorXd();
+  return r;
 }
 
 }  // namespace eyehand::protocols

@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace eyehand::protocols {
 
 // Root-mean-square error per column. Throws std::invalid_argument on a shape mismatch
@@ -23,5 +25,16 @@ MeanVar mean_var(const Eigen::VectorXd& values);
 
 // Row-wise Euclidean distances between two point sets (rows are points).
 Eigen::VectorXd row_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
+// Residual RMSE per output column of the least-squares affine map inputs -> outputs: one
+// map over all rows, and (`groups` given) one map per group, pooled. Tells how much of a
+// learner's error any single map from these inputs must keep (the first paper's stage 2
+// maps pixel differences to joint changes with one map for every origin).
+struct AffineFitResidual {
+  Eigen::VectorXd global;
+  Eigen::VectorXd per_group;
+};
+AffineFitResidual affine_fit_residual(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& outputs,
+                                      const std::vector<int>& groups = {});
 
 }  // namespace eyehand::protocols
