@@ -1,4 +1,4 @@
-// The entry point an out-of-tree backend plugin exports (see rig/PLUGINS.md).
+// The entry point an out-of-tree backend plugin exports (see README.md, "Writing a rig backend plugin").
 //
 // A plugin is a shared library named libeyehand_<anything>.so that defines
 //

@@ -1,4 +1,4 @@
-// A rig description: one YAML file (schema in assets/rigs/sim.yaml and rig/PLUGINS.md).
+// A rig description: one YAML file (schema in assets/rigs/sim.yaml and README.md).
 //
 //   name: sim                 # free text
 //   seed: 1                   # every random draw of every backend derives from it
