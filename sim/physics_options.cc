@@ -29,6 +29,8 @@ void PhysicsOptions::validate() const {
           "too high for time_step (need 2 pi f dt < 0.5)");
   require(std::isfinite(control_damping_ratio) && control_damping_ratio >= 0 && control_damping_ratio <= 4,
           "control_damping_ratio", control_damping_ratio, "must be in [0, 4]");
+  require(self_collision_skip_joints >= 1, "self_collision_skip_joints", self_collision_skip_joints,
+          "must be at least 1 (a body never collides with its parent)");
   require(solver_iterations >= 1, "solver_iterations", solver_iterations, "must be at least 1");
   require(std::isfinite(collision_margin) && collision_margin >= 0 && collision_margin < 0.05, "collision_margin",
           collision_margin, "must be in [0, 0.05) m");

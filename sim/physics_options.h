@@ -23,7 +23,11 @@ struct PhysicsOptions {
   bool gravity_compensation = true;
 
   int solver_iterations = 10;         // Bullet constraint solver iterations per step
-  bool self_collision = true;         // links of the robot collide with each other (not with their parent)
+  // Links of the robot collide with each other, except a body with its ancestors up to
+  // self_collision_skip_joints movable joints up the tree (1: the parent only; 2: the
+  // grandparent too). Off: only the fixed base (table, column) collides with the arm.
+  bool self_collision = true;
+  int self_collision_skip_joints = 2;
   bool joint_limit_constraints = true;  // hard limits as btMultiBodyJointLimitConstraint
   double collision_margin = 0.004;    // m, Bullet collision margin of every shape
 

@@ -3,6 +3,7 @@
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
@@ -61,6 +62,23 @@ struct Body {
   std::vector<int> ancestors;  // bodies from this one to the first child of the base (movable joints)
 };
 
+// Which pairs of the robot's colliders the broadphase lets through, by body (0: base).
+// Rejected pairs never reach the narrowphase, which is where the time goes.
+struct PairFilter : btOverlapFilterCallback {
+  const btMultiBody* multibody = nullptr;
+  std::vector<std::vector<char>> collide;  // [body][body]
+
+  bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override {
+    if (!(p0->m_collisionFilterGroup & p1->m_collisionFilterMask) || !(p1->m_collisionFilterGroup & p0->m_collisionFilterMask)) {
+      return false;
+    }
+    const auto* a = btMultiBodyLinkCollider::upcast(static_cast<const btCollisionObject*>(p0->m_clientObject));
+    const auto* b = btMultiBodyLinkCollider::upcast(static_cast<const btCollisionObject*>(p1->m_clientObject));
+    if (!a || !b || a->m_multiBody != multibody || b->m_multiBody != multibody) return true;
+    return collide[a->m_link + 1][b->m_link + 1] != 0;
+  }
+};
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
@@ -76,6 +94,7 @@ struct PhysicsWorld::Impl {
   Eigen::MatrixXd implicit_pd;  // M (M + dt Kd)^-1, see compute_gains()
   long long steps = 0;
 
+  PairFilter pair_filter;  // outlives the world that calls it
   // Bullet objects, destroyed in reverse order by ~Impl.
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
@@ -85,7 +104,17 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btMultiBody> multibody;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::map<const btCollisionObject*, int> link_of_collider;  // model link each collider reports
+  // Hard joint limits, one per limited joint; each is in the world only while its joint
+  // is near a limit (update_limits()), so the solver has no rows to solve in free motion.
+  struct Limit {
+    int q_index = -1;
+    bool active = false;
+    std::unique_ptr<btMultiBodyJointLimitConstraint> constraint;
+  };
+  std::vector<Limit> limits;
+  mutable std::vector<Eigen::Vector3d> scratch_axis, scratch_pivot;  // gravity_torques()
+  mutable std::vector<Eigen::Isometry3d> com_poses;  // world_T_com per body, from refresh_transforms()
   mutable btAlignedObjectArray<btQuaternion> scratch_rot;
   mutable btAlignedObjectArray<btVector3> scratch_vec;
 
@@ -93,7 +122,9 @@ struct PhysicsWorld::Impl {
 
   ~Impl() {
     if (!world) return;
-    for (auto& c : limits) world->removeMultiBodyConstraint(c.get());
+    for (auto& c : limits) {
+      if (c.active) world->removeMultiBodyConstraint(c.constraint.get());
+    }
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     if (multibody) world->removeMultiBody(multibody.get());
   }
@@ -101,12 +132,31 @@ struct PhysicsWorld::Impl {
   void build_bodies();
   void build_multibody();
   void build_colliders();
+  void build_pair_filter();
   void compute_gains();
   void refresh_transforms() const;
-  Eigen::Isometry3d world_T_com(int body) const;
+  const Eigen::Isometry3d& world_T_com(int body) const;
   Eigen::VectorXd gravity_torques() const;
   void apply_control();
+  void update_limits();
 };
+
+void PhysicsWorld::Impl::update_limits() {
+  // A limit joins the solver once its joint could reach it within a few steps at its
+  // current speed (plus a 0.02 rad or m band), and leaves it when the joint is clear
+  // again; a limit constraint with its joint far inside the range does nothing.
+  const double dt = options.time_step;
+  for (Limit& limit : limits) {
+    const int i = limit.q_index;
+    const int link = body_of_q[i] - 1;
+    const double q = multibody->getJointPos(link), qd = multibody->getJointVel(link);
+    const double reach = 0.02 + 4 * std::abs(qd) * dt;
+    const bool near = q - lower[i] < reach || upper[i] - q < reach;
+    if (near && !limit.active) world->addMultiBodyConstraint(limit.constraint.get());
+    if (!near && limit.active) world->removeMultiBodyConstraint(limit.constraint.get());
+    limit.active = near;
+  }
+}
 
 void PhysicsWorld::Impl::build_bodies() {
   const int n_links = static_cast<int>(model.links.size());
@@ -223,7 +273,9 @@ void PhysicsWorld::Impl::build_multibody() {
     }
   }
   multibody->finalizeMultiDof();
-  multibody->setHasSelfCollision(options.self_collision);
+  // Bullet's own rule (off: no contact between any two of its colliders, the base
+  // included) would drop the arm-table contacts; the pair filter decides instead.
+  multibody->setHasSelfCollision(true);
   // No artificial velocity damping: the URDF's joint damping is applied explicitly.
   multibody->setLinearDamping(0);
   multibody->setAngularDamping(0);
@@ -232,15 +284,34 @@ void PhysicsWorld::Impl::build_multibody() {
   if (options.joint_limit_constraints) {
     for (int i = 0; i < static_cast<int>(movable.size()); ++i) {
       if (!std::isfinite(lower[i]) || !std::isfinite(upper[i])) continue;
-      limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(multibody.get(), body_of_q[i] - 1,
-                                                                           btScalar(lower[i]), btScalar(upper[i])));
-      world->addMultiBodyConstraint(limits.back().get());
+      Limit limit;
+      limit.q_index = i;
+      limit.constraint = std::make_unique<btMultiBodyJointLimitConstraint>(multibody.get(), body_of_q[i] - 1,
+                                                                           btScalar(lower[i]), btScalar(upper[i]));
+      limits.push_back(std::move(limit));
     }
   }
 }
 
 void PhysicsWorld::Impl::build_colliders() {
+  // Movable bodies: one compound of all their links' shapes. The fixed base (table,
+  // column, posts) instead gets one static collider per shape: its compound would span
+  // the whole scene, so its AABB would overlap every link every step and each step would
+  // test every link against every base shape; separate AABBs let the broadphase drop
+  // the far ones (table legs, the head post) at no cost.
   std::vector<std::unique_ptr<btCompoundShape>> compounds(bodies.size());
+  refresh_transforms();
+  auto add_base_piece = [&](std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry3d& world_T_shape, int link) {
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), -1);
+    collider->setCollisionShape(shape.get());
+    collider->setWorldTransform(bt_transform(world_T_shape));
+    collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    world->addCollisionObject(collider.get(), btBroadphaseProxy::StaticFilter,
+                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    link_of_collider[collider.get()] = link;
+    colliders.push_back(std::move(collider));
+    shapes.push_back(std::move(shape));
+  };
   for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {
     const int b = body_of_link[l];
     for (std::size_t k = 0; k < model.links[l].collisions.size(); ++k) {
@@ -269,40 +340,69 @@ void PhysicsWorld::Impl::build_colliders() {
         }
       }
       if (g.kind != Geometry::Kind::kSphere) shape->setMargin(btScalar(options.collision_margin));
+      if (b == 0) {
+        add_base_piece(std::move(shape), world_T_com(0) * bodies[0].ref_T_com.inverse() * ref_T_link[l] * c.origin, l);
+        continue;
+      }
       if (!compounds[b]) compounds[b] = std::make_unique<btCompoundShape>(false);
       const Eigen::Isometry3d com_T_shape = bodies[b].ref_T_com.inverse() * ref_T_link[l] * c.origin;
       compounds[b]->addChildShape(bt_transform(com_T_shape), shape.get());
       shapes.push_back(std::move(shape));
     }
   }
-  refresh_transforms();
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
     if (!compounds[b]) continue;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), static_cast<int>(b) - 1);
     collider->setCollisionShape(compounds[b].get());
     collider->setWorldTransform(bt_transform(world_T_com(static_cast<int>(b))));
-    if (b == 0) {
-      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-      world->addCollisionObject(collider.get(), btBroadphaseProxy::StaticFilter,
-                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-      multibody->setBaseCollider(collider.get());
-    } else {
-      world->addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
-      multibody->getLink(static_cast<int>(b) - 1).m_collider = collider.get();
-    }
+    world->addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+    multibody->getLink(static_cast<int>(b) - 1).m_collider = collider.get();
+    link_of_collider[collider.get()] = bodies[b].ref_link;
     colliders.push_back(std::move(collider));
     shapes.push_back(std::move(compounds[b]));
   }
+  // The base never moves: its AABBs need no update each step.
+  world->setForceUpdateAllAabbs(false);
+}
+
+void PhysicsWorld::Impl::build_pair_filter() {
+  // The base collides with every body but its direct children (they share a joint);
+  // with self-collision, a body collides with every other body except its ancestors up
+  // to options.self_collision_skip_joints movable joints up the tree (parent, and by
+  // default the grandparent too: consecutive links of a chain overlap at their joints
+  // or sit so close across a short link that only the joint limits separate them, and
+  // those contacts would fight the joints).
+  const std::size_t n = bodies.size();
+  pair_filter.multibody = multibody.get();
+  pair_filter.collide.assign(n, std::vector<char>(n, 0));
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 1; b < n; ++b) {
+      bool on = false;
+      if (a == 0) {
+        on = bodies[b].parent != 0;
+      } else if (options.self_collision) {
+        const auto& up = bodies[b].ancestors;  // b itself first, then up the tree
+        const auto it = std::find(up.begin(), up.end(), static_cast<int>(a));
+        on = it == up.end() || it - up.begin() > options.self_collision_skip_joints;
+      }
+      pair_filter.collide[a][b] = pair_filter.collide[b][a] = on;
+    }
+  }
+  world->getPairCache()->setOverlapFilterCallback(&pair_filter);
 }
 
 void PhysicsWorld::Impl::refresh_transforms() const {
   multibody->forwardKinematics(scratch_rot, scratch_vec);
+  // Converted once here: the control law reads each body's pose several times a step.
+  com_poses.resize(bodies.size());
+  com_poses[0] = to_eigen(multibody->getBaseWorldTransform());
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    com_poses[b] = to_eigen(multibody->getLink(static_cast<int>(b) - 1).m_cachedWorldTransform);
+  }
 }
 
-Eigen::Isometry3d PhysicsWorld::Impl::world_T_com(int body) const {
-  if (body == 0) return to_eigen(multibody->getBaseWorldTransform());
-  return to_eigen(multibody->getLink(body - 1).m_cachedWorldTransform);
-}
+// As of the last refresh_transforms().
+const Eigen::Isometry3d& PhysicsWorld::Impl::world_T_com(int body) const { return com_poses[body]; }
 
 void PhysicsWorld::Impl::compute_gains() {
   // Joint-space mass matrix M at the current posture, from the bodies' Jacobians.
@@ -317,23 +417,30 @@ void PhysicsWorld::Impl::compute_gains() {
   // and overdamped, which the implicit damping below keeps stable.
   const int dof = static_cast<int>(movable.size());
   Eigen::MatrixXd mass_matrix = Eigen::MatrixXd::Zero(dof, dof);
+  std::vector<Eigen::Vector3d> linear, angular;  // Jacobian columns of one body, per ancestor
   for (std::size_t b = 1; b < bodies.size(); ++b) {
-    const Eigen::Isometry3d t = world_T_com(static_cast<int>(b));
+    const Eigen::Isometry3d& t = world_T_com(static_cast<int>(b));
     const Eigen::Vector3d c = t.translation();
     const Eigen::Matrix3d i_world = t.linear() * bodies[b].principal_inertia.asDiagonal() * t.linear().transpose();
-    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(6, dof);
-    for (int a : bodies[b].ancestors) {
-      const Eigen::Isometry3d ta = world_T_com(a);
-      const Eigen::Vector3d axis = ta.linear() * bodies[a].axis_in_com;
-      if (bodies[a].prismatic) {
-        jac.col(bodies[a].q_index).head<3>() = axis;
-      } else {
-        jac.col(bodies[a].q_index).head<3>() = axis.cross(c - ta * bodies[a].pivot_in_com);
-        jac.col(bodies[a].q_index).tail<3>() = axis;
+    const auto& up = bodies[b].ancestors;
+    linear.resize(up.size());
+    angular.resize(up.size());
+    for (std::size_t k = 0; k < up.size(); ++k) {
+      const Eigen::Isometry3d& ta = world_T_com(up[k]);
+      const Eigen::Vector3d axis = ta.linear() * bodies[up[k]].axis_in_com;
+      linear[k] = bodies[up[k]].prismatic ? axis : Eigen::Vector3d(axis.cross(c - ta * bodies[up[k]].pivot_in_com));
+      angular[k] = bodies[up[k]].prismatic ? Eigen::Vector3d::Zero() : axis;
+    }
+    // M += m Jv^T Jv + Jw^T I Jw over the ancestors' columns only (the others are zero).
+    for (std::size_t k = 0; k < up.size(); ++k) {
+      const Eigen::Vector3d i_w = i_world * angular[k];
+      for (std::size_t l = 0; l <= k; ++l) {
+        const double v = bodies[b].mass * linear[k].dot(linear[l]) + i_w.dot(angular[l]);
+        const int r = bodies[up[k]].q_index, q = bodies[up[l]].q_index;
+        mass_matrix(r, q) += v;
+        if (r != q) mass_matrix(q, r) += v;
       }
     }
-    mass_matrix += bodies[b].mass * jac.topRows<3>().transpose() * jac.topRows<3>() +
-                   jac.bottomRows<3>().transpose() * i_world * jac.bottomRows<3>();
   }
   const Eigen::VectorXd inertia = mass_matrix.diagonal();
   const double w = 2 * M_PI * options.control_frequency_hz;
@@ -355,15 +462,18 @@ Eigen::VectorXd PhysicsWorld::Impl::gravity_torques() const {
   // tau_j = -sum over bodies below joint j of J_j(com)^T m g.
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(static_cast<int>(movable.size()));
   const Eigen::Vector3d g(0, 0, options.gravity);
-  std::vector<Eigen::Vector3d> axis(bodies.size()), pivot(bodies.size());
+  std::vector<Eigen::Vector3d>& axis = scratch_axis;
+  std::vector<Eigen::Vector3d>& pivot = scratch_pivot;
+  axis.resize(bodies.size());
+  pivot.resize(bodies.size());
   for (std::size_t b = 1; b < bodies.size(); ++b) {
-    const Eigen::Isometry3d t = world_T_com(static_cast<int>(b));
+    const Eigen::Isometry3d& t = world_T_com(static_cast<int>(b));
     axis[b] = t.linear() * bodies[b].axis_in_com;
     pivot[b] = t * bodies[b].pivot_in_com;
   }
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const Eigen::Vector3d weight = bodies[b].mass * g;
-    const Eigen::Vector3d c = world_T_com(static_cast<int>(b)).translation();
+    const Eigen::Vector3d& c = world_T_com(static_cast<int>(b)).translation();
     for (int a : bodies[b].ancestors) {
       const double lever = bodies[a].prismatic ? axis[a].dot(weight) : axis[a].cross(c - pivot[a]).dot(weight);
       tau[bodies[a].q_index] -= lever;
@@ -419,6 +529,7 @@ PhysicsWorld::PhysicsWorld(const RobotModel& model, const PhysicsOptions& option
   s.build_bodies();
   s.build_multibody();
   s.build_colliders();
+  s.build_pair_filter();
   s.refresh_transforms();
   s.compute_gains();
   s.targets = Eigen::VectorXd::Zero(dof()).cwiseMax(s.lower).cwiseMin(s.upper);
@@ -470,6 +581,7 @@ void PhysicsWorld::set_joint_positions(const Eigen::VectorXd& q) {
 void PhysicsWorld::step() {
   Impl& s = *impl_;
   s.apply_control();
+  s.update_limits();
   s.world->stepSimulation(btScalar(s.options.time_step), 0, btScalar(s.options.time_step));
   ++s.steps;
 }
@@ -528,7 +640,7 @@ std::vector<ContactPair> PhysicsWorld::contacts() const {
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const double distance = manifold->getContactPoint(p).getDistance();
       if (distance > 0) continue;
-      int la = s.bodies[a->m_link + 1].ref_link, lb = s.bodies[b->m_link + 1].ref_link;
+      int la = s.link_of_collider.at(a), lb = s.link_of_collider.at(b);
       if (la > lb) std::swap(la, lb);
       auto [it, inserted] = deepest.emplace(std::make_pair(la, lb), -distance);
       if (!inserted) it->second = std::max(it->second, -distance);
@@ -537,6 +649,16 @@ std::vector<ContactPair> PhysicsWorld::contacts() const {
   std::vector<ContactPair> out;
   for (const auto& [pair, depth] : deepest) out.push_back(ContactPair{pair.first, pair.second, depth});
   return out;
+}
+
+bool PhysicsWorld::collides(int link_a, int link_b) const {
+  const int n = static_cast<int>(impl_->model.links.size());
+  if (link_a < 0 || link_a >= n || link_b < 0 || link_b >= n) {
+    throw std::invalid_argument("PhysicsWorld::collides: link index " + std::to_string(link_a < 0 || link_a >= n ? link_a : link_b) +
+                                " is out of range");
+  }
+  const int a = impl_->body_of_link[link_a], b = impl_->body_of_link[link_b];
+  return a != b && impl_->pair_filter.collide[a][b] != 0;
 }
 
 double PhysicsWorld::max_penetration() const {

@@ -4,9 +4,10 @@
 // Building: links joined by fixed joints are merged into one rigid body (masses and
 // inertias combined, collision shapes kept), so the solver only sees movable joints;
 // link_poses() still reports every link. Collision geometry: URDF <collision> boxes,
-// cylinders, spheres, and meshes as convex hulls. A robot's bodies do not collide with
-// their parent body; the base (root, and everything fixed to it: table, pedestal, posts)
-// collides with the arm. Gravity along world -z. Joint <dynamics> damping is applied as
+// cylinders, spheres, and meshes as convex hulls. The base (root, and everything fixed
+// to it: table, pedestal, posts) collides with every body but its direct children; the
+// bodies collide with each other except with their parent and grandparent
+// (PhysicsOptions::self_collision, self_collision_skip_joints). Gravity along world -z. Joint <dynamics> damping is applied as
 // a passive torque; <dynamics> friction and <mimic> are ignored.
 //
 // Deterministic: the same model, options and call sequence give bit-identical states.
@@ -32,7 +33,8 @@ struct JointState {
   Eigen::VectorXd effort;    // motor torque (N m) or force (N) applied over the last step
 };
 
-// A touching or penetrating pair of links (each named by the first link of its rigid body).
+// A touching or penetrating pair of links: a movable body is named by the first link of
+// its rigid body, a part of the fixed base by its own link (table, pedestal, ...).
 struct ContactPair {
   int link_a = -1, link_b = -1;  // model link indices
   double penetration = 0.0;      // m, > 0 when the shapes overlap
@@ -74,6 +76,10 @@ class PhysicsWorld {
   // step), each pair once with its deepest point.
   std::vector<ContactPair> contacts() const;
   double max_penetration() const;  // m, 0 when nothing overlaps
+  // Whether contacts between two links (model indices) are computed at all: false for
+  // links of one rigid body and for pairs the collision filter drops. Throws
+  // std::invalid_argument for an index out of range.
+  bool collides(int link_a, int link_b) const;
 
   // The PD gains in use, over movable joints (N m/rad and N m s/rad, or N/m and N s/m).
   const Eigen::VectorXd& position_gains() const;

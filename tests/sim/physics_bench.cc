@@ -8,6 +8,11 @@
 // effort), the damping term plus the URDF damping as dof_damping, which MuJoCo's Euler
 // integrator treats implicitly: the counterpart of our implicit (stable) PD.
 // No armature is added on either side.
+//
+// Collisions: both sides use the URDF's collision primitives and compute the same pairs:
+// MuJoCo's model gets a <contact><exclude> for every pair of bodies eyehand's collision
+// filter drops (PhysicsWorld::collides: parent and grandparent links), on top of its
+// own parent-child rule; the arm collides with the table, column and posts on both.
 #include "sim/physics_world.h"
 #include "sim/robot_model.h"
 
@@ -83,11 +88,53 @@ std::string mujoco_urdf_copy() {
   return out.string();
 }
 
-void BM_MuJoCo(benchmark::State& state) {
-  const std::string file = mujoco_urdf_copy();
+// The URDF model saved as MJCF with eyehand's dropped collision pairs excluded.
+mjModel* load_mujoco_model(std::string& error_out) {
+  const std::string urdf = mujoco_urdf_copy();
   char error[1000] = "";
-  mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof error);
-  fs::remove(file);
+  mjModel* first = mj_loadXML(urdf.c_str(), nullptr, error, sizeof error);
+  fs::remove(urdf);
+  if (!first) {
+    error_out = error;
+    return nullptr;
+  }
+  const fs::path mjcf = fs::temp_directory_path() / ("eyehand_bench_" + std::to_string(getpid()) + ".xml");
+  const bool saved = mj_saveLastXML(mjcf.c_str(), first, error, sizeof error);
+  if (!saved) {
+    error_out = error;
+    mj_deleteModel(first);
+    return nullptr;
+  }
+  const auto& model = setup().model;
+  PhysicsWorld world(model, setup().options);
+  std::string excludes = "<contact>\n";
+  for (int a = 0; a < first->nbody; ++a) {
+    for (int b = a + 1; b < first->nbody; ++b) {
+      const char* na = mj_id2name(first, mjOBJ_BODY, a);
+      const char* nb = mj_id2name(first, mjOBJ_BODY, b);
+      if (!na || !nb || !model.has_link(na) || !model.has_link(nb)) continue;
+      if (!world.collides(model.link_index(na), model.link_index(nb))) {
+        excludes += "  <exclude body1=\"" + std::string(na) + "\" body2=\"" + nb + "\"/>\n";
+      }
+    }
+  }
+  excludes += "</contact>\n";
+  mj_deleteModel(first);
+  std::ifstream in(mjcf);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string xml = buffer.str();
+  xml.insert(xml.rfind("</mujoco>"), excludes);
+  std::ofstream(mjcf) << xml;
+  mjModel* m = mj_loadXML(mjcf.c_str(), nullptr, error, sizeof error);
+  fs::remove(mjcf);
+  if (!m) error_out = error;
+  return m;
+}
+
+void BM_MuJoCo(benchmark::State& state) {
+  std::string error;
+  mjModel* m = load_mujoco_model(error);
   if (!m) {
     state.SkipWithError(("MuJoCo cannot load the rig: " + std::string(error)).c_str());
     return;
@@ -124,6 +171,7 @@ void BM_MuJoCo(benchmark::State& state) {
     mj_step(m, d);
   }
   benchmark::DoNotOptimize(d->qpos[0]);
+  state.counters["excluded_pairs"] = m->nexclude;
   state.SetItemsProcessed(state.iterations());
   mj_deleteData(d);
   mj_deleteModel(m);
@@ -155,6 +203,11 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) has_repetitions |= std::string(argv[i]).rfind("--benchmark_repetitions", 0) == 0;
   std::string repetitions = "--benchmark_repetitions=5";
   if (!has_repetitions) args.push_back(repetitions.data());
+  // Repetitions of both sides interleaved, so that a change in machine load hits both.
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  bool has_interleave = false;
+  for (int i = 1; i < argc; ++i) has_interleave |= std::string(argv[i]).rfind("--benchmark_enable_random_interleaving", 0) == 0;
+  if (!has_interleave) args.push_back(interleave.data());
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
   RatioReporter reporter;

@@ -215,6 +215,37 @@ TEST_P(PhysicsOnModel, ArmDoesNotPassThroughTheTable) {
   EXPECT_GT(world.link_pose(led_).translation().z(), 0.7);
 }
 
+// Self-collision stays meaningful with parent and grandparent pairs filtered out: the
+// arm folded at the elbow and the wrist (rolled sideways, clear of the table) brings the
+// fingers back onto the shoulder links, which stop them.
+TEST(PhysicsOnRig, FoldedArmHitsItsOwnShoulder) {
+  const std::string rig = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
+  if (!std::filesystem::exists(rig)) GTEST_SKIP() << "no rig URDF";
+  const RobotModel model = load_urdf(rig);
+  PhysicsWorld world(model);
+  const Kinematics kin(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(world.dof());
+  q[kin.q_index(model.joint_index("arm_joint_1"))] = M_PI / 2;
+  world.set_joint_positions(q);
+  q[kin.q_index(model.joint_index("arm_joint_4"))] = 2.0;
+  q[kin.q_index(model.joint_index("arm_joint_6"))] = 2.0;
+  world.set_position_targets(q);
+  const int finger = model.link_index("gripper_finger_left"), shoulder = model.link_index("arm_link_2");
+  bool hit = false;
+  double deepest = 0;
+  for (int k = 0; k < 50 * world.options().substeps_per_tick; ++k) {
+    world.step();
+    for (const ContactPair& c : world.contacts()) {
+      hit = hit || (c.link_a == shoulder && c.link_b == finger) || (c.link_a == finger && c.link_b == shoulder);
+      // No contact between a link and its parent or grandparent (filtered).
+      EXPECT_FALSE(c.link_a == model.link_index("arm_link_3") && c.link_b == model.link_index("arm_link_5"));
+      deepest = std::max(deepest, c.penetration);
+    }
+  }
+  EXPECT_TRUE(hit);
+  EXPECT_LT(deepest, 0.015);
+}
+
 TEST_P(PhysicsOnModel, SameCommandsGiveBitIdenticalTrajectories) {
   auto run = [&] {
     PhysicsWorld world(model_);
