@@ -1,4 +1,6 @@
-// eyehand info --rig FILE [--json]: what a rig's URDF holds (links, joints, masses, cameras).
+// eyehand info [--rig FILE] [--json]: what a rig's URDF holds (links, joints, masses, cameras).
+#include "rig/load.h"
+#include "rig/rig_config.h"
 #include "sim/robot_model.h"
 #include "tools/eyehand/command.h"
 
@@ -7,12 +9,22 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 namespace eyehand::cli {
 namespace {
 
-// The one place a rig argument becomes a model; a rig YAML loader will take over here.
-sim::RobotModel load_rig_model(const std::string& rig) { return sim::load_urdf(rig); }
+// The robot of a rig argument (a rig YAML, a bare URDF or a recording, as every command
+// takes it): the URDF its simulated backend loads, the sim backend's `urdf:` resolved
+// against the description's folder by the same Params code the backend uses.
+sim::RobotModel load_rig_model(const std::string& rig_arg) {
+  const rig::RigConfig config = rig::rig_config_for(rig_arg);
+  const auto sim_backend = config.backends.find("sim");
+  if (sim_backend == config.backends.end() || !sim_backend->second.has("urdf")) {
+    throw std::runtime_error(rig_arg + ": the rig has no simulated backend naming a URDF (backends: sim: urdf:)");
+  }
+  return sim::load_urdf(sim_backend->second.require_path("urdf"));
+}
 
 const char* type_name(sim::JointType t) {
   switch (t) {
@@ -103,9 +115,11 @@ int run_info(const std::string& rig, bool json) {
 
 EYEHAND_REGISTER_COMMAND("info", "list a rig's links, joints, limits, masses and cameras",
                          [](CLI::App& app) -> std::function<int()> {
-                           auto rig = std::make_shared<std::string>();
+                           auto rig = std::make_shared<std::string>(default_rig_path());
                            auto json = std::make_shared<bool>(false);
-                           app.add_option("--rig", *rig, "rig URDF file")->required();
+                           app.add_option("--rig", *rig,
+                                          "rig description (YAML; its sim backend's URDF is listed), a URDF, or a recording")
+                               ->capture_default_str();
                            app.add_flag("--json", *json, "print JSON instead of tables");
                            return [rig, json] { return run_info(*rig, *json); };
                          });

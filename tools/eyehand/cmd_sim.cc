@@ -1,6 +1,10 @@
-// eyehand sim --rig FILE --seconds S --out DIR [--seed N]: a scripted smooth joint
-// trajectory on the simulated rig, written as time-stamped joint states.
+// eyehand sim [--rig FILE] --seconds S --out DIR [--seed N]: a scripted smooth joint
+// trajectory on the simulated rig, written as time-stamped joint states. A physics
+// tool: it drives the rig's URDF in PhysicsWorld directly (default physics options),
+// not through the rig's backends, and renders nothing.
 #include "sim/physics_world.h"
+#include "rig/load.h"
+#include "rig/rig_config.h"
 #include "sim/robot_model.h"
 #include "tools/eyehand/command.h"
 
@@ -17,8 +21,17 @@ namespace eyehand::cli {
 namespace {
 namespace fs = std::filesystem;
 
-// The one place a rig argument becomes a model; a rig YAML loader will take over here.
-sim::RobotModel load_rig_model(const std::string& rig) { return sim::load_urdf(rig); }
+// The robot of a rig argument (a rig YAML, a bare URDF or a recording, as every command
+// takes it): the URDF its simulated backend loads, the sim backend's `urdf:` resolved
+// against the description's folder by the same Params code the backend uses.
+sim::RobotModel load_rig_model(const std::string& rig_arg) {
+  const rig::RigConfig config = rig::rig_config_for(rig_arg);
+  const auto sim_backend = config.backends.find("sim");
+  if (sim_backend == config.backends.end() || !sim_backend->second.has("urdf")) {
+    throw std::runtime_error(rig_arg + ": the rig has no simulated backend naming a URDF (backends: sim: urdf:)");
+  }
+  return sim::load_urdf(sim_backend->second.require_path("urdf"));
+}
 
 struct Sinusoid {
   double centre, amplitude, frequency_hz, phase;
@@ -96,13 +109,17 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
 
 }  // namespace
 
-EYEHAND_REGISTER_COMMAND("sim", "run a scripted joint trajectory on the simulated rig, write joint states as CSV",
+EYEHAND_REGISTER_COMMAND("sim",
+                         "run a scripted joint trajectory on the rig's URDF in the physics engine directly "
+                         "(default physics settings, no rig backends, no rendering), write joint states as CSV",
                          [](CLI::App& app) -> std::function<int()> {
-                           auto rig = std::make_shared<std::string>();
+                           auto rig = std::make_shared<std::string>(default_rig_path());
                            auto seconds = std::make_shared<double>(5.0);
                            auto out = std::make_shared<std::string>();
                            auto seed = std::make_shared<std::uint64_t>(1);
-                           app.add_option("--rig", *rig, "rig URDF file")->required();
+                           app.add_option("--rig", *rig,
+                                          "rig description (YAML; its sim backend's URDF is simulated), a URDF, or a recording")
+                               ->capture_default_str();
                            app.add_option("--seconds", *seconds, "simulated seconds")->required();
                            app.add_option("--out", *out, "output folder")->required();
                            app.add_option("--seed", *seed, "seed of the scripted trajectory");
