@@ -21,6 +21,9 @@ import sys
 # All lengths in metres. Cylinders run along their link's z axis from z0 to z1.
 DIMENSIONS = {
     "table_top": (1.2, 0.8, 0.04),      # x, y, z; top surface at z = 0.75
+    # Collision only (URDF): the top's collision box reaches this far below the top
+    # surface, so a fast hand cannot cross the thin slab within one physics step.
+    "table_top_collision_depth": 0.30,
     "table_height": 0.75,
     "table_leg": (0.05, 0.05, 0.71),    # legs inset 0.05 from the corners
     "pedestal": (0.16, 0.20, 0.70),     # column x, y, z on the table top

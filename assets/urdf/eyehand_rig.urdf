@@ -26,9 +26,11 @@
       <geometry><mesh filename="../meshes/table.obj"/></geometry>
       <material name="table_wood"/>
     </visual>
+    <!-- Table top: the visual slab is 0.04 m; the collision box keeps its top surface
+         (z = 0.75) and reaches 0.30 m down, so that a fast hand cannot pass through. -->
     <collision>
-      <origin xyz="0 0 0.73" rpy="0 0 0"/>
-      <geometry><box size="1.2 0.8 0.04"/></geometry>
+      <origin xyz="0 0 0.6" rpy="0 0 0"/>
+      <geometry><box size="1.2 0.8 0.3"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.55 -0.35 0.355" rpy="0 0 0"/>

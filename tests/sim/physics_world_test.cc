@@ -246,6 +246,54 @@ TEST(PhysicsOnRig, FoldedArmHitsItsOwnShoulder) {
   EXPECT_LT(deepest, 0.015);
 }
 
+// The hardest way into the table: from the straight pose (the whole arm's length and
+// speed behind the hand) to a hand target 0.25 m below the table top. Nothing of the arm
+// may sink into the table: contacts with it stay a few mm deep, and the LED and the arm's
+// frames never get inside the top's volume (on the rig the straight arm's hand reaches
+// the top's height beyond the table's edge and ends against the edge, beside the table).
+TEST_P(PhysicsOnModel, ArmDrivenFromTheStraightPoseDoesNotPassThroughTheTable) {
+  const int table = model_.link_index("table");
+  ASSERT_FALSE(model_.links[table].collisions.empty());
+  const Collision& slab = model_.links[table].collisions.front();  // the top, first on both models
+  const Eigen::Vector3d half = model_.links[table].collisions.front().geometry.box_size / 2;
+  const Eigen::VectorXd straight = kin_->clamp(Eigen::VectorXd::Zero(kin_->dof()));
+  const Eigen::Vector3d centre = (kin_->link_pose(straight, table) * slab.origin).translation();
+  const double top = centre.z() + half.z();
+  // Inside the visual top slab (its lower face 4-5 cm below the surface) or below it
+  // within the collision box, over the table's footprint.
+  auto inside_table = [&](const Eigen::Vector3d& p) {
+    return std::abs(p.x() - centre.x()) < half.x() && std::abs(p.y() - centre.y()) < half.y() && p.z() < top &&
+           p.z() > top - 0.25;
+  };
+  PhysicsWorld world(model_);
+  world.set_joint_positions(straight);
+  const Eigen::Vector3d base = kin_->link_pose(straight, model_.joints[model_.movable_joints()[chain_[0]]].child_link).translation();
+  const Eigen::Vector3d through(base.x() + 0.35, base.y(), top - 0.25);
+  IkOptions options;
+  options.max_iterations = 500;
+  const IkResult ik = kin_->solve_position_ik(straight, led_, Eigen::Vector3d::Zero(), through, chain_, options);
+  ASSERT_LT(ik.error, 0.05) << "test target not reachable kinematically";
+  world.set_position_targets(ik.q);
+  const int first = model_.joints[model_.movable_joints()[chain_[0]]].child_link;
+  double deepest = 0;
+  bool touched = false;
+  for (int k = 0; k < 75 * world.options().substeps_per_tick; ++k) {
+    world.step();
+    for (const ContactPair& c : world.contacts()) {
+      if (c.link_a != table && c.link_b != table) continue;
+      touched = true;
+      deepest = std::max(deepest, c.penetration);
+    }
+    const auto poses = world.link_poses();
+    EXPECT_FALSE(inside_table(poses[led_].translation())) << "LED inside the table at t = " << world.time();
+    for (int l = led_; l != first; l = model_.joints[model_.links[l].parent_joint].parent_link) {
+      EXPECT_FALSE(inside_table(poses[l].translation())) << model_.links[l].name << " inside the table";
+    }
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_LT(deepest, 0.006);
+}
+
 TEST_P(PhysicsOnModel, SameCommandsGiveBitIdenticalTrajectories) {
   auto run = [&] {
     PhysicsWorld world(model_);
