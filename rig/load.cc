@@ -36,6 +36,16 @@ RigConfig rig_config_for(const std::string& rig_arg) {
   return load_rig_config(p);
 }
 
+std::filesystem::path simulated_urdf(const RigConfig& config) {
+  const auto sim = config.backends.find("sim");
+  if (sim == config.backends.end() || !sim->second.has("urdf"))
+    throw std::runtime_error((config.source.empty() ? config.name : config.source) +
+                             ": the rig has no simulated backend naming a URDF (backends: sim: urdf:)");
+  return sim->second.require_path("urdf");
+}
+
+std::filesystem::path simulated_urdf(const std::string& rig_arg) { return simulated_urdf(rig_config_for(rig_arg)); }
+
 std::unique_ptr<Rig> open_rig(const std::string& rig_arg) {
   auto rig = std::make_unique<Rig>(rig_config_for(rig_arg));
   rig->configure();

@@ -15,16 +15,8 @@ namespace eyehand::cli {
 namespace {
 
 // The robot of a rig argument (a rig YAML, a bare URDF or a recording, as every command
-// takes it): the URDF its simulated backend loads, the sim backend's `urdf:` resolved
-// against the description's folder by the same Params code the backend uses.
-sim::RobotModel load_rig_model(const std::string& rig_arg) {
-  const rig::RigConfig config = rig::rig_config_for(rig_arg);
-  const auto sim_backend = config.backends.find("sim");
-  if (sim_backend == config.backends.end() || !sim_backend->second.has("urdf")) {
-    throw std::runtime_error(rig_arg + ": the rig has no simulated backend naming a URDF (backends: sim: urdf:)");
-  }
-  return sim::load_urdf(sim_backend->second.require_path("urdf"));
-}
+// takes it): the URDF its simulated backend loads.
+sim::RobotModel load_rig_model(const std::string& rig_arg) { return sim::load_urdf(rig::simulated_urdf(rig_arg)); }
 
 const char* type_name(sim::JointType t) {
   switch (t) {

@@ -33,12 +33,7 @@ struct PointingOptions {
 
 // The URDF the rig's simulated backend loads: the kinematics of the teacher and the metrics
 // must be those of the robot the rig drives.
-fs::path rig_urdf(const std::string& rig_arg) {
-  const rig::RigConfig config = rig::rig_config_for(rig_arg);
-  for (const auto& [name, params] : config.backends)
-    if (params.has("urdf")) return params.get_path("urdf", {});
-  throw std::runtime_error(rig_arg + ": no backend names a urdf (the pointing experiment needs a simulated rig)");
-}
+fs::path rig_urdf(const std::string& rig_arg) { return rig::simulated_urdf(rig_arg); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -7,6 +7,7 @@
 // ground truth (not by the vision pipeline), as the overlay says.
 #include "tools/eyehand/command.h"
 
+#include "rig/load.h"
 #include "rig/rig_config.h"
 #include "sim/kinematics.h"
 #include "sim/physics_world.h"
@@ -60,11 +61,8 @@ ViewRig load_view_rig(const fs::path& rig_arg) {
   const std::string ext = rig_arg.extension().string();
   if (ext == ".yaml" || ext == ".yml") {
     const auto config = eyehand::rig::load_rig_config(rig_arg);
+    rig.model = eyehand::sim::load_urdf(eyehand::rig::simulated_urdf(config));
     const auto backend = config.backends.find("sim");
-    if (backend == config.backends.end()) {
-      throw std::runtime_error(rig_arg.string() + ": eyehand view needs a rig with a 'sim' backend (backends.sim.urdf)");
-    }
-    rig.model = eyehand::sim::load_urdf(backend->second.require_path("urdf"));
     const auto target = backend->second.section("target");
     rig.target_radius = target.get<double>("radius", rig.target_radius);
     const auto rgba = target.get<std::vector<double>>("rgba", {});

@@ -34,6 +34,15 @@ TickView settle_at(HandEyeLoop& loop, const Eigen::Vector2d& q, int max_ticks, b
   return view;
 }
 
+// Stage 1 learns (pan, tilt, vergence) -> (joint 0, joint 1).
+SampleSet stage1_samples(int capacity) {
+  SampleSet samples;
+  samples.sensory_names = {"pan_rad", "tilt_rad", "vergence_rad"};
+  samples.motor_names = {"joint0_rad", "joint1_rad"};
+  samples.reserve(capacity);
+  return samples;
+}
+
 Eigen::Vector2d clamp_to(const Eigen::Vector2d& q, const Eigen::Vector2d& lower, const Eigen::Vector2d& upper) {
   return q.cwiseMax(lower).cwiseMin(upper);
 }
@@ -73,10 +82,7 @@ Eigen::Vector3d pixel_differences(const Eigen::Vector2d& target_left, const Eige
 
 SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress) {
   protocol.validate();
-  SampleSet samples;
-  samples.sensory_names = {"pan_rad", "tilt_rad", "vergence_rad"};
-  samples.motor_names = {"joint0_rad", "joint1_rad"};
-  samples.reserve(protocol.training_samples);
+  SampleSet samples = stage1_samples(protocol.training_samples);
 
   Stage1Motion motion(protocol.motion, protocol.motion.lower, protocol.seed);
   loop.follow(vision::Led::kRed);
@@ -95,10 +101,7 @@ SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& proto
 
 SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress) {
   protocol.validate();
-  SampleSet samples;
-  samples.sensory_names = {"pan_rad", "tilt_rad", "vergence_rad"};
-  samples.motor_names = {"joint0_rad", "joint1_rad"};
-  samples.reserve(protocol.test_poses);
+  SampleSet samples = stage1_samples(protocol.test_poses);
   std::mt19937_64 rng(protocol.seed ^ 0x5eed5eed5eedULL);
   loop.follow(vision::Led::kRed);
   for (int k = 0; k < protocol.test_poses; ++k) {
