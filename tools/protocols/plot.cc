@@ -78,7 +78,8 @@ void write_panel(std::ostream& script, const Panel& panel, const fs::path& dir, 
     if (series.style == "points") script << " pt 7 ps 0.4";
     if (series.style == "boxes") script << " fs solid 0.5";
     if (!series.color.empty()) script << " lc rgb " << quoted(series.color);
-    script << " title " << quoted(series.title);
+    if (series.title.empty()) script << " notitle";  // no empty key entries
+    else script << " title " << quoted(series.title);
   }
   if (panel.diagonal) script << (first ? "" : ", ") << "x with lines dt 2 lc rgb \"gray40\" title \"ideal\"";
   if (first && !panel.diagonal) script << "NaN notitle";
