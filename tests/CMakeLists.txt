@@ -22,7 +22,24 @@ function(eyehand_add_benchmark name)
   target_compile_definitions(${name} PRIVATE EYEHAND_ASSETS_DIR="${EYEHAND_ASSETS_DIR}")
 endfunction()
 
-foreach(sub learner vision sim rig protocols bench)
+# eyehand_add_folder_tests(PREFIX p LIBS ... LABELS ...): one test binary p_<name> per
+# <name>_test.cc in the calling folder, one benchmark bench_<name> per <name>_bench.cc.
+function(eyehand_add_folder_tests)
+  cmake_parse_arguments(ARG "" "PREFIX" "LIBS;LABELS" ${ARGN})
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+  foreach(src ${tests})
+    get_filename_component(name ${src} NAME_WE)
+    eyehand_add_test(${ARG_PREFIX}_${name} SOURCES ${src} LIBS ${ARG_LIBS} LABELS ${ARG_LABELS})
+  endforeach()
+  file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+  foreach(src ${benches})
+    get_filename_component(name ${src} NAME_WE)
+    string(REGEX REPLACE "_bench$" "" name ${name})  # vision_bench.cc -> bench_vision
+    eyehand_add_benchmark(bench_${name} SOURCES ${src} LIBS ${ARG_LIBS})
+  endforeach()
+endfunction()
+
+foreach(sub learner vision sim rig protocols)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

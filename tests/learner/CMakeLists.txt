@@ -1,11 +1,2 @@
 # One test binary per tests/learner/<name>_test.cc, one benchmark per <name>_bench.cc.
-file(GLOB EYEHAND_LEARNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-foreach(src ${EYEHAND_LEARNER_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  eyehand_add_test(learner_${name} SOURCES ${src} LIBS eyehand::learner LABELS learner)
-endforeach()
-file(GLOB EYEHAND_LEARNER_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
-foreach(src ${EYEHAND_LEARNER_BENCHES})
-  get_filename_component(name ${src} NAME_WE)
-  eyehand_add_benchmark(bench_${name} SOURCES ${src} LIBS eyehand::learner)
-endforeach()
+eyehand_add_folder_tests(PREFIX learner LIBS eyehand::learner LABELS learner)
