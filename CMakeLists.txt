@@ -55,10 +55,12 @@ add_library(eyehand::warnings ALIAS eyehand_warnings)
 set(EYEHAND_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(EYEHAND_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 
-# --- libraries, dependencies pointing one way: tools -> protocols -> (learner, vision, rig) ---
+# --- libraries, dependencies pointing one way:
+#     tools -> protocols -> (learner, vision, rig) -> (sim, model) ---
 add_subdirectory(learner)   # Eigen only
 add_subdirectory(vision)    # OpenCV + Eigen
-add_subdirectory(sim)       # Bullet, urdfdom, assimp, EGL
+add_subdirectory(model)     # robot model, URDF (urdfdom), meshes (assimp), kinematics (Eigen)
+add_subdirectory(sim)       # Bullet plant and servo; sim/render: EGL renderer
 add_subdirectory(rig)       # backend interface, plugin loader, backends (sim is one of them)
 add_subdirectory(tools)     # protocols library and the eyehand program
 

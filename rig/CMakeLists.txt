@@ -1,7 +1,7 @@
 # eyehand::rig — the one interface every protocol drives: capability interfaces
 # (joint groups, stereo camera, simulated clock, target placer, ground truth), the
 # rig and its YAML description, the plugin loader, and the built-in backends
-# (mock, replay, record, and sim when the simulator targets exist).
+# (mock, replay, record). The sim backend is eyehand::sim_backend (backends/sim).
 
 # The part a plugin needs too: interfaces, statuses, lifecycle, YAML parameters.
 # Static and position-independent, so an out-of-process plugin links its own copy.
@@ -20,7 +20,7 @@ target_link_libraries(eyehand_rig_mock PUBLIC eyehand_rig_api opencv_imgproc PRI
 set_target_properties(eyehand_rig_mock PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(eyehand_rig
-  rig.cc rig_config.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc dump.cc
+  rig.cc rig_config.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc
   backends/replay/replay_backend.cc)
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})
@@ -29,18 +29,7 @@ target_link_libraries(eyehand_rig
   PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
 target_compile_definitions(eyehand_rig PRIVATE EYEHAND_RIG_VERSION="${PROJECT_VERSION}")
 
-# The sim backend needs the physics world and the renderer; it is built once both exist.
-if(TARGET eyehand_sim AND TARGET eyehand_render AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/physics_world.h
-   AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/render/renderer.h
-   AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/backends/sim/sim_backend.cc)
-  target_sources(eyehand_rig PRIVATE backends/sim/sim_backend.cc backends/sim/sim_components.cc)
-  target_link_libraries(eyehand_rig PRIVATE eyehand_sim eyehand_render)
-  target_compile_definitions(eyehand_rig PUBLIC EYEHAND_RIG_HAVE_SIM=1)
-  set(EYEHAND_RIG_HAVE_SIM ON PARENT_SCOPE)
-else()
-  target_compile_definitions(eyehand_rig PUBLIC EYEHAND_RIG_HAVE_SIM=0)
-  set(EYEHAND_RIG_HAVE_SIM OFF PARENT_SCOPE)
-  message(STATUS "eyehand_rig: sim backend not built (eyehand_sim / eyehand_render not there yet)")
-endif()
-
+# The sim backend (Bullet + EGL) is a library of its own: a rig that drives only
+# hardware links neither. It registers itself with the backend registry when linked.
+add_subdirectory(backends/sim)
 add_subdirectory(plugins/mock_plugin)

@@ -2,13 +2,26 @@
 
 #include "rig/backends/mock/mock_backend.h"
 #include "rig/backends/replay/replay_backend.h"
-#if EYEHAND_RIG_HAVE_SIM
-#include "rig/backends/sim/sim_backend.h"
-#endif
-
 #include <stdexcept>
 
 namespace eyehand::rig {
+namespace {
+
+// Filled by LinkedBackend objects during static initialisation; a function-local
+// static, so it exists before the first of them runs, whatever the link order.
+std::vector<BackendEntry>& linked_backends() {
+  static std::vector<BackendEntry> entries;
+  return entries;
+}
+
+}  // namespace
+
+LinkedBackend::LinkedBackend(std::string name, std::string description, BackendFactory factory) {
+  for (const BackendEntry& e : linked_backends()) {
+    if (e.name == name) throw std::logic_error("two linked backends are named '" + name + "'");
+  }
+  linked_backends().push_back({std::move(name), std::move(description), "built-in", std::move(factory), nullptr});
+}
 
 std::vector<BackendEntry> BackendRegistry::builtins() {
   std::vector<BackendEntry> out;
@@ -16,10 +29,7 @@ std::vector<BackendEntry> BackendRegistry::builtins() {
                  [](const BackendContext& c) { return make_mock_backend(c); }, nullptr});
   out.push_back({"replay", "plays a recording back (same observations, stamps and sequence numbers)", "built-in",
                  [](const BackendContext& c) { return make_replay_backend(c); }, nullptr});
-#if EYEHAND_RIG_HAVE_SIM
-  out.push_back({"sim", "Bullet physics and the EGL renderer in lockstep", "built-in",
-                 [](const BackendContext& c) { return make_sim_backend(c); }, nullptr});
-#endif
+  for (const BackendEntry& e : linked_backends()) out.push_back(e);
   return out;
 }
 

@@ -1,5 +1,6 @@
-// The backends a rig can use: the built-in ones (sim when the simulator is built,
-// mock, replay) and the plugins found on the search path.
+// The backends a rig can use: the built-in ones (mock, replay), the ones linked into the
+// program (sim, device backends: each registers itself with a LinkedBackend), and the
+// plugins found on the search path.
 #pragma once
 
 #include "rig/backend.h"
@@ -41,12 +42,21 @@ class BackendRegistry {
   // unknown name.
   std::shared_ptr<Backend> create(const std::string& name, const BackendContext& context) const;
 
-  // The built-in backends (name, description, factory).
+  // The built-in backends and those linked in (name, description, factory).
   static std::vector<BackendEntry> builtins();
 
  private:
   std::vector<BackendEntry> entries_;
   std::vector<PluginReport> reports_;
+};
+
+// A backend library linked into the program registers itself with one static object:
+//   static const rig::LinkedBackend kSim{"sim", "...", make_sim_backend};
+// so eyehand_rig needs no dependency on the simulator (or on any device library). Such
+// a library is an OBJECT library in CMake, so its registration is never dropped by the
+// linker. Throws std::logic_error when two linked backends share a name.
+struct LinkedBackend {
+  LinkedBackend(std::string name, std::string description, BackendFactory factory);
 };
 
 }  // namespace eyehand::rig

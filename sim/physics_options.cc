@@ -22,13 +22,6 @@ void PhysicsOptions::validate() const {
           "must be in (0, 0.05] s");
   require(substeps_per_tick >= 1, "substeps_per_tick", substeps_per_tick, "must be at least 1");
   require(std::isfinite(gravity), "gravity", gravity, "must be finite");
-  require(std::isfinite(control_frequency_hz) && control_frequency_hz > 0, "control_frequency_hz",
-          control_frequency_hz, "must be positive");
-  // Explicit PD is stable while w*dt stays well below 2; keep a wide margin.
-  require(2 * M_PI * control_frequency_hz * time_step < 0.5, "control_frequency_hz", control_frequency_hz,
-          "too high for time_step (need 2 pi f dt < 0.5)");
-  require(std::isfinite(control_damping_ratio) && control_damping_ratio >= 0 && control_damping_ratio <= 4,
-          "control_damping_ratio", control_damping_ratio, "must be in [0, 4]");
   require(self_collision_skip_joints >= 1, "self_collision_skip_joints", self_collision_skip_joints,
           "must be at least 1 (a body never collides with its parent)");
   require(solver_iterations >= 1, "solver_iterations", solver_iterations, "must be at least 1");

@@ -9,19 +9,6 @@ struct PhysicsOptions {
   int substeps_per_tick = 10;  // physics steps per control tick
   double gravity = -9.81;      // m/s^2 along the world z axis
 
-  // Joint position control: per-joint PD gains set from each joint's inertia I (the
-  // diagonal of the joint-space mass matrix: everything beyond the joint about its axis,
-  // the other joints held) at the current posture, rescheduled every control tick,
-  // kp = I w^2, kd = 2 zeta I w, with w = 2 pi control_frequency_hz. Scaling with the
-  // inertia gives every joint the same bandwidth, light distal links included; the
-  // damping is applied implicitly (stable PD), so it stays stable at any gain. Torques
-  // are clamped to the URDF effort limit.
-  double control_frequency_hz = 10.0;
-  double control_damping_ratio = 1.0;
-  // Adds the gravity torque of the model's own masses to the PD torque (before the
-  // effort clamp), as an arm's servo controller does, so a held pose does not sag.
-  bool gravity_compensation = true;
-
   int solver_iterations = 10;         // Bullet constraint solver iterations per step
   // Links of the robot collide with each other, except a body with its ancestors up to
   // self_collision_skip_joints movable joints up the tree (1: the parent only; 2: the

@@ -23,6 +23,11 @@
 #include <stdexcept>
 
 namespace eyehand::sim {
+using model::Collision;
+using model::Geometry;
+using model::Joint;
+using model::JointType;
+using model::RobotModel;
 namespace {
 
 btVector3 bt_vec(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
@@ -82,17 +87,18 @@ struct PairFilter : btOverlapFilterCallback {
 }  // namespace
 
 struct PhysicsWorld::Impl {
-  const RobotModel& model;
+  std::shared_ptr<const RobotModel> owner;
+  const RobotModel& model;  // *owner
   PhysicsOptions options;
   std::vector<int> movable;  // model joint per q entry
   std::vector<Body> bodies;
   std::vector<int> body_of_link;
   std::vector<Eigen::Isometry3d> ref_T_link;
   std::vector<int> body_of_q;  // body per q entry
-  Eigen::VectorXd lower, upper, effort, damping, velocity_limit, kp, kd, targets, applied;
-  Eigen::VectorXd reference;  // the PD's set point, moving to the target at the URDF velocity
-  Eigen::MatrixXd implicit_pd;  // M (M + dt Kd)^-1, see compute_gains()
+  Eigen::VectorXd lower, upper, effort, damping, velocity_limit;
+  Eigen::VectorXd torques;  // motor torques applied at each step, clamped to `effort`
   long long steps = 0;
+  mutable long long transforms_step = -1;  // `steps` at the last refresh_transforms(), -1: stale
 
   PairFilter pair_filter;  // outlives the world that calls it
   // Bullet objects, destroyed in reverse order by ~Impl.
@@ -118,7 +124,7 @@ struct PhysicsWorld::Impl {
   mutable btAlignedObjectArray<btQuaternion> scratch_rot;
   mutable btAlignedObjectArray<btVector3> scratch_vec;
 
-  Impl(const RobotModel& m, const PhysicsOptions& o) : model(m), options(o) {}
+  Impl(std::shared_ptr<const RobotModel> m, const PhysicsOptions& o) : owner(std::move(m)), model(*owner), options(o) {}
 
   ~Impl() {
     if (!world) return;
@@ -133,11 +139,11 @@ struct PhysicsWorld::Impl {
   void build_multibody();
   void build_colliders();
   void build_pair_filter();
-  void compute_gains();
   void refresh_transforms() const;
   const Eigen::Isometry3d& world_T_com(int body) const;
+  Eigen::MatrixXd mass_matrix() const;
   Eigen::VectorXd gravity_torques() const;
-  void apply_control();
+  void apply_torques();
   void update_limits();
 };
 
@@ -392,6 +398,8 @@ void PhysicsWorld::Impl::build_pair_filter() {
 }
 
 void PhysicsWorld::Impl::refresh_transforms() const {
+  if (transforms_step == steps) return;  // the state has not moved since
+  transforms_step = steps;
   multibody->forwardKinematics(scratch_rot, scratch_vec);
   // Converted once here: the control law reads each body's pose several times a step.
   com_poses.resize(bodies.size());
@@ -404,17 +412,9 @@ void PhysicsWorld::Impl::refresh_transforms() const {
 // As of the last refresh_transforms().
 const Eigen::Isometry3d& PhysicsWorld::Impl::world_T_com(int body) const { return com_poses[body]; }
 
-void PhysicsWorld::Impl::compute_gains() {
-  // Joint-space mass matrix M at the current posture, from the bodies' Jacobians.
-  // Each joint's gains scale with its own diagonal entry M_ii: the inertia of everything
-  // beyond the joint about its axis with the other joints held, which is what a servoed
-  // joint moves. The effective inertia 1 / (M^-1)_ii (the rest of the chain free) is not:
-  // it collapses when two roll axes line up (arm_joint_1 and arm_joint_3 with the
-  // shoulder near 0), because the light link between them alone can counter-rotate;
-  // gains that small leave the two joints' common mode (the whole distal arm turning)
-  // a slow, barely damped oscillation at a fraction of control_frequency_hz. With M_ii
-  // the common mode stays near the design frequency and the relative mode is stiffer
-  // and overdamped, which the implicit damping below keeps stable.
+// Joint-space mass matrix M at the current posture, from the bodies' Jacobians (as of
+// the last refresh_transforms()).
+Eigen::MatrixXd PhysicsWorld::Impl::mass_matrix() const {
   const int dof = static_cast<int>(movable.size());
   Eigen::MatrixXd mass_matrix = Eigen::MatrixXd::Zero(dof, dof);
   std::vector<Eigen::Vector3d> linear, angular;  // Jacobian columns of one body, per ancestor
@@ -442,20 +442,7 @@ void PhysicsWorld::Impl::compute_gains() {
       }
     }
   }
-  const Eigen::VectorXd inertia = mass_matrix.diagonal();
-  const double w = 2 * M_PI * options.control_frequency_hz;
-  kp = inertia * w * w;
-  kd = inertia * 2 * options.control_damping_ratio * w;
-  // Stable PD (Tan, Liu and Turk 2011): the PD force is evaluated at the state one step
-  // ahead, with the acceleration predicted through M, which makes the damping implicit:
-  //   tau = M (M + dt D)^-1 (Kp (target - q - dt qd) - D qd),  D = Kd + URDF damping.
-  // Explicit damping on a coupled chain with light distal links oscillates at the step
-  // frequency once D dt / I_eff nears 2 (the URDF damping alone does that on a light
-  // wrist); this stays stable at any gain.
-  const double dt = options.time_step;
-  Eigen::MatrixXd damped = mass_matrix;
-  damped.diagonal() += dt * (kd + damping);
-  implicit_pd = damped.ldlt().solve(mass_matrix).transpose();
+  return mass_matrix;
 }
 
 Eigen::VectorXd PhysicsWorld::Impl::gravity_torques() const {
@@ -482,41 +469,19 @@ Eigen::VectorXd PhysicsWorld::Impl::gravity_torques() const {
   return tau;
 }
 
-void PhysicsWorld::Impl::apply_control() {
-  refresh_transforms();
-  // Gains follow the posture: rescheduled at the start of every control tick.
-  if (steps % options.substeps_per_tick == 0) compute_gains();
-  Eigen::VectorXd gravity;
-  if (options.gravity_compensation) gravity = gravity_torques();
-  const int dof = static_cast<int>(movable.size());
-  const double dt = options.time_step;
-  Eigen::VectorXd velocity(dof), pd(dof);
-  for (int i = 0; i < dof; ++i) {
+void PhysicsWorld::Impl::apply_torques() {
+  // The motor torque plus the URDF's passive joint damping, which Bullet does not model.
+  for (std::size_t i = 0; i < movable.size(); ++i) {
     const int link = body_of_q[i] - 1;
-    const double q = multibody->getJointPos(link);
-    velocity[i] = multibody->getJointVel(link);
-    // The set point ramps toward the target no faster than the joint's URDF velocity.
-    const double max_move = velocity_limit[i] * dt;
-    const double move = std::clamp(targets[i] - reference[i], -max_move, max_move);
-    reference[i] += move;
-    const double reference_velocity = move / dt;
-    pd[i] = kp[i] * (reference[i] - q - dt * velocity[i]) + kd[i] * reference_velocity -
-            (kd[i] + damping[i]) * velocity[i];
-  }
-  // Motor torque = the implicit total minus the passive damping the joint gets anyway.
-  const Eigen::VectorXd tau_pd = implicit_pd * pd + damping.cwiseProduct(velocity);
-  for (int i = 0; i < dof; ++i) {
-    double tau = tau_pd[i];
-    if (options.gravity_compensation) tau += gravity[i];
-    tau = std::clamp(tau, -effort[i], effort[i]);
-    applied[i] = tau;
-    multibody->addJointTorque(body_of_q[i] - 1, btScalar(tau - damping[i] * velocity[i]));
+    const double velocity = multibody->getJointVel(link);
+    multibody->addJointTorque(link, btScalar(torques[i] - damping[i] * velocity));
   }
 }
 
-PhysicsWorld::PhysicsWorld(const RobotModel& model, const PhysicsOptions& options)
-    : impl_(std::make_unique<Impl>(model, options)) {
+PhysicsWorld::PhysicsWorld(std::shared_ptr<const RobotModel> model, const PhysicsOptions& options) {
+  if (!model) throw std::invalid_argument("PhysicsWorld: the robot model is null");
   options.validate();
+  impl_ = std::make_unique<Impl>(std::move(model), options);
   Impl& s = *impl_;
   s.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
   s.dispatcher = std::make_unique<btCollisionDispatcher>(s.collision_config.get());
@@ -530,21 +495,23 @@ PhysicsWorld::PhysicsWorld(const RobotModel& model, const PhysicsOptions& option
   s.build_multibody();
   s.build_colliders();
   s.build_pair_filter();
-  s.refresh_transforms();
-  s.compute_gains();
-  s.targets = Eigen::VectorXd::Zero(dof()).cwiseMax(s.lower).cwiseMin(s.upper);
-  s.applied = Eigen::VectorXd::Zero(dof());
-  set_joint_positions(s.targets);
+  s.torques = Eigen::VectorXd::Zero(dof());
+  set_joint_positions(Eigen::VectorXd::Zero(dof()));
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
 
 const RobotModel& PhysicsWorld::model() const { return impl_->model; }
+const std::shared_ptr<const RobotModel>& PhysicsWorld::shared_model() const { return impl_->owner; }
 const PhysicsOptions& PhysicsWorld::options() const { return impl_->options; }
 int PhysicsWorld::dof() const { return static_cast<int>(impl_->movable.size()); }
-const Eigen::VectorXd& PhysicsWorld::position_targets() const { return impl_->targets; }
-const Eigen::VectorXd& PhysicsWorld::position_gains() const { return impl_->kp; }
-const Eigen::VectorXd& PhysicsWorld::velocity_gains() const { return impl_->kd; }
+const Eigen::VectorXd& PhysicsWorld::lower_limits() const { return impl_->lower; }
+const Eigen::VectorXd& PhysicsWorld::upper_limits() const { return impl_->upper; }
+const Eigen::VectorXd& PhysicsWorld::effort_limits() const { return impl_->effort; }
+const Eigen::VectorXd& PhysicsWorld::velocity_limits() const { return impl_->velocity_limit; }
+const Eigen::VectorXd& PhysicsWorld::joint_damping() const { return impl_->damping; }
+const Eigen::VectorXd& PhysicsWorld::joint_torques() const { return impl_->torques; }
+long long PhysicsWorld::steps() const { return impl_->steps; }
 double PhysicsWorld::time() const { return static_cast<double>(impl_->steps) * impl_->options.time_step; }
 
 namespace {
@@ -559,36 +526,33 @@ void check_joint_vector(const Eigen::VectorXd& v, int dof, const char* what) {
 }
 }  // namespace
 
-void PhysicsWorld::set_position_targets(const Eigen::VectorXd& targets) {
-  check_joint_vector(targets, dof(), "set_position_targets");
-  impl_->targets = targets.cwiseMax(impl_->lower).cwiseMin(impl_->upper);
+void PhysicsWorld::set_joint_torques(const Eigen::VectorXd& torques) {
+  check_joint_vector(torques, dof(), "set_joint_torques");
+  impl_->torques = torques.cwiseMax(-impl_->effort).cwiseMin(impl_->effort);
 }
 
 void PhysicsWorld::set_joint_positions(const Eigen::VectorXd& q) {
   check_joint_vector(q, dof(), "set_joint_positions");
   Impl& s = *impl_;
-  s.targets = q.cwiseMax(s.lower).cwiseMin(s.upper);
-  s.reference = s.targets;
+  const Eigen::VectorXd clamped = q.cwiseMax(s.lower).cwiseMin(s.upper);
   for (int i = 0; i < dof(); ++i) {
-    s.multibody->setJointPos(s.body_of_q[i] - 1, btScalar(s.targets[i]));
+    s.multibody->setJointPos(s.body_of_q[i] - 1, btScalar(clamped[i]));
     s.multibody->setJointVel(s.body_of_q[i] - 1, 0);
   }
   s.multibody->clearForcesAndTorques();
+  s.transforms_step = -1;
   s.refresh_transforms();
   s.multibody->updateCollisionObjectWorldTransforms(s.scratch_rot, s.scratch_vec);
 }
 
 void PhysicsWorld::step() {
   Impl& s = *impl_;
-  s.apply_control();
+  s.apply_torques();
   s.update_limits();
   s.world->stepSimulation(btScalar(s.options.time_step), 0, btScalar(s.options.time_step));
   ++s.steps;
 }
 
-void PhysicsWorld::step_tick() {
-  for (int k = 0; k < impl_->options.substeps_per_tick; ++k) step();
-}
 
 JointState PhysicsWorld::joint_state() const {
   const Impl& s = *impl_;
@@ -596,7 +560,7 @@ JointState PhysicsWorld::joint_state() const {
   state.stamp = time();
   state.position.resize(dof());
   state.velocity.resize(dof());
-  state.effort = s.applied;
+  state.effort = s.torques;
   for (int i = 0; i < dof(); ++i) {
     state.position[i] = s.multibody->getJointPos(s.body_of_q[i] - 1);
     state.velocity[i] = s.multibody->getJointVel(s.body_of_q[i] - 1);
@@ -626,6 +590,11 @@ Eigen::Isometry3d PhysicsWorld::link_pose(int link) const {
 Eigen::VectorXd PhysicsWorld::gravity_torques() const {
   impl_->refresh_transforms();
   return impl_->gravity_torques();
+}
+
+Eigen::MatrixXd PhysicsWorld::mass_matrix() const {
+  impl_->refresh_transforms();
+  return impl_->mass_matrix();
 }
 
 std::vector<ContactPair> PhysicsWorld::contacts() const {

@@ -1,5 +1,9 @@
-// The robot in Bullet: one btMultiBody with a fixed base at the root link, built from
-// a RobotModel, stepped at a fixed time step under joint position control.
+// The robot in Bullet: the plant. One btMultiBody with a fixed base at the root link,
+// built from a model::RobotModel, stepped at a fixed time step with the motor torques
+// last set. Controllers are separate (position_servo.h, as Drake keeps a plant and its
+// controllers apart): they read the plant's state, mass matrix and gravity torques and
+// set torques, so a position servo, a torque mode or a hardware-like controller all
+// drive the same plant.
 //
 // Building: links joined by fixed joints are merged into one rigid body (masses and
 // inertias combined, collision shapes kept), so the solver only sees movable joints;
@@ -8,13 +12,14 @@
 // to it: table, pedestal, posts) collides with every body but its direct children; the
 // bodies collide with each other except with their parent and grandparent
 // (PhysicsOptions::self_collision, self_collision_skip_joints). Gravity along world -z. Joint <dynamics> damping is applied as
-// a passive torque; <dynamics> friction and <mimic> are ignored.
+// a passive torque; <dynamics> friction and <mimic> are ignored. Motor torques are
+// clamped to the URDF effort limits, as an actuator saturates.
 //
 // Deterministic: the same model, options and call sequence give bit-identical states.
 #pragma once
 
+#include "model/robot_model.h"
 #include "sim/physics_options.h"
-#include "sim/robot_model.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -42,35 +47,49 @@ struct ContactPair {
 
 class PhysicsWorld {
  public:
-  // Keeps a reference to `model`, which must outlive this object. Throws
-  // std::invalid_argument for invalid options, std::runtime_error for a model Bullet
-  // cannot take (names the link).
-  PhysicsWorld(const RobotModel& model, const PhysicsOptions& options = {});
+  // Shares ownership of `model`. Throws std::invalid_argument for a null model or invalid
+  // options, std::runtime_error for a model Bullet cannot take (names the link). Starts
+  // at rest at q = 0 clamped into the limits, with zero motor torques.
+  PhysicsWorld(std::shared_ptr<const model::RobotModel> model, const PhysicsOptions& options = {});
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-  const RobotModel& model() const;
+  const model::RobotModel& model() const;
+  const std::shared_ptr<const model::RobotModel>& shared_model() const;
   const PhysicsOptions& options() const;
   int dof() const;  // number of movable joints
 
-  // Position targets (rad or m), clamped into the joint limits. The controller's set
-  // point moves to a new target at the joint's URDF velocity limit. Throws
-  // std::invalid_argument on a wrong size or a non-finite value.
-  void set_position_targets(const Eigen::VectorXd& targets);
-  const Eigen::VectorXd& position_targets() const;
-  // Teleports the joints (clamped into the limits) with zero velocity and makes these
-  // positions the targets. Same throws as set_position_targets.
+  // Per movable joint, from the URDF: position limits (rad or m, +-inf for continuous
+  // joints), effort limits (N m or N) and velocity limits (rad/s or m/s; +inf where the
+  // URDF states none), passive <dynamics> damping (N m s/rad or N s/m).
+  const Eigen::VectorXd& lower_limits() const;
+  const Eigen::VectorXd& upper_limits() const;
+  const Eigen::VectorXd& effort_limits() const;
+  const Eigen::VectorXd& velocity_limits() const;
+  const Eigen::VectorXd& joint_damping() const;
+
+  // Motor torques (N m) or forces (N) applied at every following step until set again,
+  // clamped to the effort limits. Throws std::invalid_argument on a wrong size or a
+  // non-finite value.
+  void set_joint_torques(const Eigen::VectorXd& torques);
+  const Eigen::VectorXd& joint_torques() const;  // as applied, after clamping
+  // Teleports the joints (clamped into the limits) with zero velocity. A controller
+  // holding targets must be told (PositionServo::hold). Same throws as set_joint_torques.
   void set_joint_positions(const Eigen::VectorXd& q);
 
-  void step();       // one physics step of options().time_step
-  void step_tick();  // options().substeps_per_tick steps
-  double time() const;  // simulated seconds since construction
+  void step();              // one physics step of options().time_step
+  long long steps() const;  // steps taken since construction
+  double time() const;      // simulated seconds since construction
 
   JointState joint_state() const;
   // world_T_link for every link, model order, from Bullet's state.
   std::vector<Eigen::Isometry3d> link_poses() const;
   Eigen::Isometry3d link_pose(int link) const;
+  // Joint-space mass matrix at the current state (kg m^2, kg), dof x dof.
+  Eigen::MatrixXd mass_matrix() const;
+  // Gravity torque of the model's masses at the current state (what compensation adds).
+  Eigen::VectorXd gravity_torques() const;
 
   // Contacts found in the last step (not updated by set_joint_positions until the next
   // step), each pair once with its deepest point.
@@ -80,12 +99,6 @@ class PhysicsWorld {
   // links of one rigid body and for pairs the collision filter drops. Throws
   // std::invalid_argument for an index out of range.
   bool collides(int link_a, int link_b) const;
-
-  // The PD gains in use, over movable joints (N m/rad and N m s/rad, or N/m and N s/m).
-  const Eigen::VectorXd& position_gains() const;
-  const Eigen::VectorXd& velocity_gains() const;
-  // Gravity torque of the model's masses at the current state (what compensation adds).
-  Eigen::VectorXd gravity_torques() const;
 
  private:
   struct Impl;

@@ -1,4 +1,4 @@
-# eyehand::render — headless OpenGL 3.3 core renderer of a sim::RobotModel through EGL
+# eyehand::render — headless OpenGL 3.3 core renderer of a model::RobotModel through EGL
 # (Mesa surfaceless or device platform; no display, no GPU needed).
 add_library(eyehand_render
   camera.cc
@@ -16,8 +16,5 @@ add_library(eyehand::render ALIAS eyehand_render)
 target_include_directories(eyehand_render PUBLIC ${EYEHAND_SOURCE_DIR})
 target_include_directories(eyehand_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(eyehand_render
-  PUBLIC Eigen3::Eigen ${OpenCV_LIBS} nlohmann_json::nlohmann_json
+  PUBLIC eyehand::model Eigen3::Eigen ${OpenCV_LIBS} nlohmann_json::nlohmann_json
   PRIVATE OpenGL::OpenGL OpenGL::EGL eyehand::warnings)
-if(TARGET eyehand_sim)
-  target_link_libraries(eyehand_render PUBLIC eyehand_sim)
-endif()

@@ -59,7 +59,7 @@ struct Renderer::Impl {
   std::vector<ObjectPose> item_poses;
   std::vector<std::pair<float, std::size_t>> draw_order;
 
-  Impl(const sim::RobotModel& model, const RenderOptions& opts)
+  Impl(const model::RobotModel& model, const RenderOptions& opts)
       : options(opts), link_count(static_cast<int>(model.links.size())),
         noise(opts.noise_stddev, opts.noise_seed) {
     options.validate();
@@ -207,7 +207,7 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const sim::RobotModel& model, const RenderOptions& options)
+Renderer::Renderer(const model::RobotModel& model, const RenderOptions& options)
     : impl_(std::make_unique<Impl>(model, options)) {}
 
 Renderer::~Renderer() = default;

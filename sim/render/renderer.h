@@ -1,4 +1,4 @@
-// Off-screen renderer of a sim::RobotModel: colour, depth and synchronised stereo
+// Off-screen renderer of a model::RobotModel: colour, depth and synchronised stereo
 // images from pinhole cameras (camera.h), through a headless EGL OpenGL 3.3 context.
 //
 // Construction uploads every link's visual geometry once; each frame only passes the
@@ -9,7 +9,7 @@
 
 #include "sim/render/camera.h"
 #include "sim/render/render_options.h"
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -35,14 +35,14 @@ class Renderer {
   // std::invalid_argument for invalid options or visuals (naming the link), and
   // std::runtime_error when no headless OpenGL context can be created or the GPU
   // pipeline does not produce pixels.
-  explicit Renderer(const sim::RobotModel& model, const RenderOptions& options = {});
+  explicit Renderer(const model::RobotModel& model, const RenderOptions& options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
   // A colour image seen by `camera` placed at world_T_optical (optical frame: z forward,
   // x right, y down). world_T_links holds one world pose per model link, in model order
-  // (what sim::Kinematics::link_poses returns). With RenderOptions::noise_stddev > 0,
+  // (what model::Kinematics::link_poses returns). With RenderOptions::noise_stddev > 0,
   // seeded Gaussian noise is added. Throws std::invalid_argument for an invalid camera
   // (naming the field) or a wrong number of link poses.
   cv::Mat render_color(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical,

@@ -8,12 +8,12 @@
 namespace eyehand::render {
 namespace {
 
-[[noreturn]] void reject(const sim::Link& link, std::size_t visual, const std::string& what) {
+[[noreturn]] void reject(const model::Link& link, std::size_t visual, const std::string& what) {
   throw std::invalid_argument("link '" + link.name + "' visual " + std::to_string(visual) + ": " +
                               what);
 }
 
-CpuMesh from_triangle_mesh(const sim::TriangleMesh& tm, const Eigen::Vector4d& material_rgba) {
+CpuMesh from_triangle_mesh(const model::TriangleMesh& tm, const Eigen::Vector4d& material_rgba) {
   CpuMesh m;
   m.positions = tm.positions;
   m.normals = tm.normals;
@@ -69,13 +69,13 @@ bool is_closed_outward(const CpuMesh& mesh) {
   return !edges.empty() && volume6 > 0.0;
 }
 
-std::vector<DrawItem> build_scene_geometry(const sim::RobotModel& model, GpuMeshBuilder& builder) {
+std::vector<DrawItem> build_scene_geometry(const model::RobotModel& model, GpuMeshBuilder& builder) {
   std::vector<DrawItem> items;
   for (std::size_t li = 0; li < model.links.size(); ++li) {
-    const sim::Link& link = model.links[li];
+    const model::Link& link = model.links[li];
     for (std::size_t vi = 0; vi < link.visuals.size(); ++vi) {
-      const sim::Visual& visual = link.visuals[vi];
-      const sim::Geometry& g = visual.geometry;
+      const model::Visual& visual = link.visuals[vi];
+      const model::Geometry& g = visual.geometry;
       const Eigen::Vector4d rgba = visual.material ? visual.material->rgba : kDefaultVisualRgba;
       const bool emissive = visual.material && visual.material->emissive;
       DrawItem item;
@@ -84,22 +84,22 @@ std::vector<DrawItem> build_scene_geometry(const sim::RobotModel& model, GpuMesh
       item.mode = emissive ? ShadeMode::kEmissive : ShadeMode::kLit;
       CpuMesh mesh;
       switch (g.kind) {
-        case sim::Geometry::Kind::kBox:
+        case model::Geometry::Kind::kBox:
           if (!(g.box_size.array() > 0).all()) reject(link, vi, "box size must be positive");
           mesh = tessellate_box(g.box_size);
           mesh.set_color(rgba);
           break;
-        case sim::Geometry::Kind::kCylinder:
+        case model::Geometry::Kind::kCylinder:
           if (!(g.radius > 0 && g.length > 0)) reject(link, vi, "cylinder radius and length must be positive");
           mesh = tessellate_cylinder(g.radius, g.length);
           mesh.set_color(rgba);
           break;
-        case sim::Geometry::Kind::kSphere:
+        case model::Geometry::Kind::kSphere:
           if (!(g.radius > 0)) reject(link, vi, "sphere radius must be positive");
           mesh = tessellate_sphere(g.radius);
           mesh.set_color(rgba);
           break;
-        case sim::Geometry::Kind::kMesh:
+        case model::Geometry::Kind::kMesh:
           if (!g.mesh) {
             reject(link, vi, "mesh '" + g.mesh_file.string() +
                                  "' was not loaded (load the model with load_meshes = true)");

@@ -3,7 +3,7 @@
 
 #include "sim/render/gpu_mesh.h"
 #include "sim/render/shader_program.h"
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 
 #include <Eigen/Geometry>
 
@@ -32,6 +32,6 @@ inline const Eigen::Vector4d kDefaultVisualRgba{0.7, 0.7, 0.7, 1.0};
 // the file had them, else the URDF material colour. Throws std::invalid_argument naming
 // the link when a mesh visual was not loaded (ModelLoadOptions::load_meshes = false)
 // or a primitive has a non-positive size.
-std::vector<DrawItem> build_scene_geometry(const sim::RobotModel& model, GpuMeshBuilder& builder);
+std::vector<DrawItem> build_scene_geometry(const model::RobotModel& model, GpuMeshBuilder& builder);
 
 }  // namespace eyehand::render

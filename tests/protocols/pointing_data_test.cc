@@ -33,7 +33,6 @@ PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64
 class PointingDataTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    if (!EYEHAND_RIG_HAVE_SIM) return;
     teacher_ = new PointingTeacher(kUrdf);
     data_ = new PointingDataset(collect(*teacher_, 40, 3));
   }
@@ -42,9 +41,6 @@ class PointingDataTest : public ::testing::Test {
     delete teacher_;
     data_ = nullptr;
     teacher_ = nullptr;
-  }
-  void SetUp() override {
-    if (!EYEHAND_RIG_HAVE_SIM) GTEST_SKIP() << "the simulated rig backend is not built";
   }
   static PointingTeacher* teacher_;
   static PointingDataset* data_;

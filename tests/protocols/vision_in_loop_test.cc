@@ -2,8 +2,8 @@
 // renderer) driven through the rig interface and HandEyeLoop, checked against the
 // simulator's ground truth (link poses) and the rig's own kinematics.
 #include "rig/load.h"
-#include "sim/kinematics.h"
-#include "sim/robot_model.h"
+#include "model/kinematics.h"
+#include "model/robot_model.h"
 #include "tools/protocols/hand_eye_loop.h"
 #include "tools/protocols/tracking.h"
 #include "tools/protocols/trajectories.h"
@@ -40,7 +40,7 @@ const Eigen::Vector2d kStartHead{0.0, -16 * kDeg};
 // at home, from the rig URDF's kinematics (independent of the renderer and of vision).
 class HandKinematics {
  public:
-  HandKinematics() : model_(load(kUrdfFile)), kinematics_(model_) {
+  HandKinematics() : kinematics_(load(kUrdfFile)), model_(kinematics_.model()) {
     q_home_ = Eigen::VectorXd::Zero(kinematics_.dof());
     set("arm_joint_3", M_PI / 2);
     set("arm_joint_5", M_PI / 2);
@@ -56,24 +56,21 @@ class HandKinematics {
   }
 
  private:
-  static sim::RobotModel load(const std::string& file) {
-    sim::ModelLoadOptions options;
+  static std::shared_ptr<const model::RobotModel> load(const std::string& file) {
+    model::ModelLoadOptions options;
     options.load_meshes = false;
-    return sim::load_urdf(file, options);
+    return std::make_shared<const model::RobotModel>(model::load_urdf(file, options));
   }
   int index(const std::string& joint) const { return kinematics_.q_index(model_.joint_index(joint)); }
   void set(const std::string& joint, double value) { q_home_[index(joint)] = value; }
-  sim::RobotModel model_;
-  sim::Kinematics kinematics_;
+  model::Kinematics kinematics_;
+  const model::RobotModel& model_;
   Eigen::VectorXd q_home_;
 };
 
 class VisionInLoop : public ::testing::Test {
  protected:
   void SetUp() override {
-#if !EYEHAND_RIG_HAVE_SIM
-    GTEST_SKIP() << "the simulated rig backend is not built";
-#endif
     rig_ = rig::open_rig(kRigFile);
     rig_->activate();
     truth_ = rig_->ground_truth();

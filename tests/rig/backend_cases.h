@@ -49,9 +49,7 @@ inline std::vector<BackendCase> all_backend_cases() {
                    },
                    true});
   cases.push_back({"replay", [] { return replay_rig_config(mock_recording()); }, false});
-#if EYEHAND_RIG_HAVE_SIM
   cases.push_back({"sim", [] { return config_from_text(sim_rig_yaml()); }, true});
-#endif
   return cases;
 }
 

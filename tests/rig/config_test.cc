@@ -142,7 +142,6 @@ TEST(RigConfig, TickIsPartOfTheRigSpec) {
   EXPECT_THROW(config_from_text("tick: -1\ncomponents:\n  arm: {backend: mock}\n"), ConfigError);
 }
 
-#if EYEHAND_RIG_HAVE_SIM
 TEST(RigConfig, BareUrdfIsASimulatedRigWithDefaults) {
   auto rig = open_rig(std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf");
   EXPECT_EQ(rig->tick_seconds(), 0.040);
@@ -173,7 +172,6 @@ TEST(RigConfig, SimSectionErrorsNameTheKey) {
   EXPECT_EQ(error_of("    initial: {no_joint: 1}\n"), "backends.sim.initial.no_joint");
   EXPECT_EQ(error_of("", "    joints: [arm_joint_1, hand_led_joint]\n"), "components.arm.joints");
 }
-#endif
 
 }  // namespace
 }  // namespace eyehand::rig::testing

@@ -55,9 +55,7 @@ TEST(RecordReplay, FaultyMockRunReplaysItsFaults) {
       config_from_text(mock_rig_yaml("mock", "", "noise_stddev: 0.01, latency_ticks: 1", "drop_every: 4, duplicate_every: 5, noise_stddev: 2")), 20);
 }
 
-#if EYEHAND_RIG_HAVE_SIM
 TEST(RecordReplay, SimulatedRunReplaysBitIdentical) { expect_replay_identical(config_from_text(sim_rig_yaml()), 15); }
-#endif
 
 TEST(RecordReplay, ReplayAcceptsCommandsButPlaysTheRecording) {
   auto replay = open_rig(mock_recording().string());

@@ -47,7 +47,6 @@ void run(benchmark::State& state, const std::string& yaml, bool observe) {
 void BM_MockTickObserve640(benchmark::State& s) { run(s, mock_yaml(), true); }
 BENCHMARK(BM_MockTickObserve640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-#if EYEHAND_RIG_HAVE_SIM
 void BM_SimTickPhysicsOnly(benchmark::State& s) { run(s, sim_yaml(640, 480), false); }
 void BM_SimTickObserve640(benchmark::State& s) { run(s, sim_yaml(640, 480), true); }
 void BM_SimTickObserve320(benchmark::State& s) { run(s, sim_yaml(320, 240), true); }
@@ -55,7 +54,6 @@ void BM_SimTickObserve320(benchmark::State& s) { run(s, sim_yaml(320, 240), true
 BENCHMARK(BM_SimTickPhysicsOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SimTickObserve640)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SimTickObserve320)->Unit(benchmark::kMillisecond)->UseRealTime();
-#endif
 
 }  // namespace
 

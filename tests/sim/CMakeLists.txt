@@ -1,16 +1,10 @@
-# Tests of eyehand::sim. The renderer's tests are in render/.
-if(TARGET eyehand::sim)
-  eyehand_add_test(sim_urdf_loader_test SOURCES urdf_loader_test.cc LIBS eyehand::sim LABELS sim)
-  eyehand_add_test(sim_mesh_test SOURCES mesh_test.cc LIBS eyehand::sim LABELS sim)
-  eyehand_add_test(sim_kinematics_test SOURCES kinematics_test.cc LIBS eyehand::sim LABELS sim)
-  eyehand_add_test(sim_physics_world_test SOURCES physics_world_test.cc LIBS eyehand::sim LABELS sim)
-  eyehand_add_benchmark(bench_physics SOURCES physics_bench.cc LIBS eyehand::sim)
-  if(TARGET mujoco::mujoco)
-    target_link_libraries(bench_physics PRIVATE mujoco::mujoco)
-    target_compile_definitions(bench_physics PRIVATE EYEHAND_HAVE_MUJOCO)
-  endif()
+# Tests of eyehand::sim (the Bullet plant and its position servo). The renderer's tests
+# are in render/.
+eyehand_add_test(sim_physics_world_test SOURCES physics_world_test.cc LIBS eyehand::sim LABELS sim)
+eyehand_add_benchmark(bench_physics SOURCES physics_bench.cc LIBS eyehand::sim)
+if(TARGET mujoco::mujoco)
+  target_link_libraries(bench_physics PRIVATE mujoco::mujoco)
+  target_compile_definitions(bench_physics PRIVATE EYEHAND_HAVE_MUJOCO)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)

@@ -14,7 +14,8 @@
 // filter drops (PhysicsWorld::collides: parent and grandparent links), on top of its
 // own parent-child rule; the arm collides with the table, column and posts on both.
 #include "sim/physics_world.h"
-#include "sim/robot_model.h"
+#include "sim/position_servo.h"
+#include "model/robot_model.h"
 
 #include <benchmark/benchmark.h>
 
@@ -39,7 +40,9 @@ using eyehand::sim::PhysicsWorld;
 const std::string kRig = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
 
 struct Setup {
-  eyehand::sim::RobotModel model = eyehand::sim::load_urdf(kRig);
+  std::shared_ptr<const eyehand::model::RobotModel> robot =
+      std::make_shared<const eyehand::model::RobotModel>(eyehand::model::load_urdf(kRig));
+  const eyehand::model::RobotModel& model = *robot;
   eyehand::sim::PhysicsOptions options;
 };
 Setup& setup() {
@@ -48,7 +51,7 @@ Setup& setup() {
 }
 
 // Targets: slow sinusoids inside the limits, changed once per 40 ms tick.
-Eigen::VectorXd targets_at(const eyehand::sim::RobotModel& model, double t) {
+Eigen::VectorXd targets_at(const eyehand::model::RobotModel& model, double t) {
   const auto movable = model.movable_joints();
   Eigen::VectorXd q(static_cast<int>(movable.size()));
   for (std::size_t i = 0; i < movable.size(); ++i) {
@@ -60,12 +63,13 @@ Eigen::VectorXd targets_at(const eyehand::sim::RobotModel& model, double t) {
 }
 
 void BM_EyehandBullet(benchmark::State& state) {
-  PhysicsWorld world(setup().model, setup().options);
+  PhysicsWorld world(setup().robot, setup().options);
+  eyehand::sim::PositionServo servo(world);
   const int substeps = setup().options.substeps_per_tick;
   long long k = 0;
   for (auto _ : state) {
-    if (k++ % substeps == 0) world.set_position_targets(targets_at(setup().model, world.time()));
-    world.step();
+    if (k++ % substeps == 0) servo.set_targets(targets_at(setup().model, world.time()));
+    eyehand::sim::step(world, servo);
   }
   benchmark::DoNotOptimize(world.joint_state().position.data());
   state.SetItemsProcessed(state.iterations());
@@ -106,7 +110,7 @@ mjModel* load_mujoco_model(std::string& error_out) {
     return nullptr;
   }
   const auto& model = setup().model;
-  PhysicsWorld world(model, setup().options);
+  PhysicsWorld world(setup().robot, setup().options);
   std::string excludes = "<contact>\n";
   for (int a = 0; a < first->nbody; ++a) {
     for (int b = a + 1; b < first->nbody; ++b) {
@@ -142,8 +146,9 @@ void BM_MuJoCo(benchmark::State& state) {
   mjData* d = mj_makeData(m);
   const auto& model = setup().model;
   const auto movable = model.movable_joints();
-  PhysicsWorld gains_source(model, setup().options);  // the same gains as ours
-  const Eigen::VectorXd kp = gains_source.position_gains(), kd = gains_source.velocity_gains();
+  PhysicsWorld gains_source(setup().robot, setup().options);  // the same gains as ours
+  const eyehand::sim::PositionServo servo(gains_source);
+  const Eigen::VectorXd kp = servo.position_gains(), kd = servo.velocity_gains();
   m->opt.timestep = setup().options.time_step;
   std::vector<int> qadr, dadr;
   for (std::size_t i = 0; i < movable.size(); ++i) {

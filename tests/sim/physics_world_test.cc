@@ -1,9 +1,12 @@
 // Physics in the loop: real Bullet, headless, on the test arm and (when present) the rig.
-#include "sim/kinematics.h"
+#include "model/kinematics.h"
 #include "sim/physics_world.h"
+#include "sim/position_servo.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
 
 #include <cmath>
 #include <filesystem>
@@ -11,11 +14,13 @@
 
 namespace eyehand::sim {
 namespace {
+using model::IkOptions;
+using model::IkResult;
 
 constexpr double kDeg = M_PI / 180.0;
 
 std::vector<std::string> test_models() {
-  std::vector<std::string> files = {std::string(EYEHAND_TEST_FIXTURES) + "/sim/eyehand_test_arm/urdf/test_arm.urdf"};
+  std::vector<std::string> files = {std::string(EYEHAND_TEST_FIXTURES) + "/model/eyehand_test_arm/urdf/test_arm.urdf"};
   const std::string rig = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
   if (std::filesystem::exists(rig)) files.push_back(rig);
   return files;
@@ -24,9 +29,9 @@ std::vector<std::string> test_models() {
 class PhysicsOnModel : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    model_ = load_urdf(GetParam());
-    kin_ = std::make_unique<Kinematics>(model_);
-    led_ = model_.link_index("hand_led");
+    robot_ = std::make_shared<const model::RobotModel>(model::load_urdf(GetParam()));
+    kin_ = std::make_unique<model::Kinematics>(robot_);
+    led_ = robot_->link_index("hand_led");
     chain_ = kin_->chain(led_);
   }
 
@@ -35,9 +40,9 @@ class PhysicsOnModel : public ::testing::TestWithParam<std::string> {
   // Every link below the second arm joint (the shoulder) stays above z = 1 m.
   bool is_free(const Eigen::VectorXd& q) const {
     const auto poses = kin_->link_poses(q);
-    const int shoulder = model_.joints[model_.movable_joints()[chain_[1]]].child_link;
+    const int shoulder = robot_->joints[robot_->movable_joints()[chain_[1]]].child_link;
     bool clear = true;
-    for (int l = led_; l != shoulder; l = model_.joints[model_.links[l].parent_joint].parent_link) {
+    for (int l = led_; l != shoulder; l = robot_->joints[robot_->links[l].parent_joint].parent_link) {
       clear = clear && poses[l].translation().z() > 1.0;
     }
     return clear;
@@ -54,8 +59,8 @@ class PhysicsOnModel : public ::testing::TestWithParam<std::string> {
     return Eigen::VectorXd::Zero(kin_->dof());
   }
 
-  RobotModel model_;
-  std::unique_ptr<Kinematics> kin_;
+  std::shared_ptr<const model::RobotModel> robot_;
+  std::unique_ptr<model::Kinematics> kin_;
   int led_ = -1;
   std::vector<int> chain_;
 };
@@ -67,13 +72,20 @@ TEST(PhysicsOptions, DefaultsAreValidAndMakeA40msTick) {
   PhysicsOptions bad;
   bad.time_step = -1;
   EXPECT_THAT([&] { bad.validate(); }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("time_step = -1")));
-  bad = PhysicsOptions{};
+}
+
+TEST(PositionServoOptions, DefaultsAreValidAndTheBandwidthIsBoundedByTheStep) {
+  const PositionServoOptions options;
+  EXPECT_NO_THROW(options.validate(PhysicsOptions{}.time_step));
+  PositionServoOptions bad;
   bad.control_frequency_hz = 100;
-  EXPECT_THAT([&] { bad.validate(); }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("control_frequency_hz")));
+  EXPECT_THAT([&] { bad.validate(0.004); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("control_frequency_hz")));
 }
 
 TEST_P(PhysicsOnModel, BulletLinkPosesMatchForwardKinematics) {
-  PhysicsWorld world(model_);
+  PhysicsWorld world(robot_);
+  PositionServo servo(world);
   std::mt19937_64 rng(3);
   double worst = 0;
   for (int trial = 0; trial < 100; ++trial) {
@@ -84,12 +96,13 @@ TEST_P(PhysicsOnModel, BulletLinkPosesMatchForwardKinematics) {
       q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
     }
     world.set_joint_positions(q);
+    servo.hold(q);
     const auto bullet = world.link_poses();
     const auto fk = kin_->link_poses(q);
     worst = std::max(worst, (bullet[led_].translation() - fk[led_].translation()).norm());
     for (std::size_t l = 0; l < fk.size(); ++l) {
-      EXPECT_LT((bullet[l].translation() - fk[l].translation()).norm(), 1e-3) << model_.links[l].name;
-      EXPECT_LT(Eigen::AngleAxisd(bullet[l].linear().transpose() * fk[l].linear()).angle(), 1e-3) << model_.links[l].name;
+      EXPECT_LT((bullet[l].translation() - fk[l].translation()).norm(), 1e-3) << robot_->links[l].name;
+      EXPECT_LT(Eigen::AngleAxisd(bullet[l].linear().transpose() * fk[l].linear()).angle(), 1e-3) << robot_->links[l].name;
     }
   }
   EXPECT_LT(worst, 1e-3);
@@ -98,14 +111,16 @@ TEST_P(PhysicsOnModel, BulletLinkPosesMatchForwardKinematics) {
 TEST_P(PhysicsOnModel, HoldsAPoseAgainstGravityFor10Seconds) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 3; ++trial) {
-    PhysicsWorld world(model_);
+    PhysicsWorld world(robot_);
+    PositionServo servo(world);
     const Eigen::VectorXd q0 = free_pose(rng);
     world.set_joint_positions(q0);
+    servo.hold(q0);
     // The pose is loaded: gravity needs torque at the shoulder.
     ASSERT_GT(world.gravity_torques().cwiseAbs().maxCoeff(), 1.0);
     double worst = 0;
     while (world.time() < 10.0 - 1e-9) {
-      world.step_tick();
+      step_tick(world, servo);
       const JointState s = world.joint_state();
       for (int i : chain_) worst = std::max(worst, std::abs(s.position[i] - q0[i]));
     }
@@ -117,7 +132,8 @@ TEST_P(PhysicsOnModel, HoldsAPoseAgainstGravityFor10Seconds) {
 TEST_P(PhysicsOnModel, TracksAStepCommandWithin1DegreeIn1Second) {
   std::mt19937_64 rng(9);
   for (int trial = 0; trial < 3; ++trial) {
-    PhysicsWorld world(model_);
+    PhysicsWorld world(robot_);
+    PositionServo servo(world);
     Eigen::VectorXd q0, target;
     do {  // both postures clear of the table
       q0 = free_pose(rng);
@@ -128,51 +144,57 @@ TEST_P(PhysicsOnModel, TracksAStepCommandWithin1DegreeIn1Second) {
       target = kin_->clamp(target);
     } while (!is_free(target));
     world.set_joint_positions(q0);
-    world.set_position_targets(target);
-    for (int tick = 0; tick < 25; ++tick) world.step_tick();  // 1 s
+    servo.hold(q0);
+    servo.set_targets(target);
+    for (int tick = 0; tick < 25; ++tick) step_tick(world, servo);  // 1 s
     const JointState s = world.joint_state();
     for (int i : chain_) EXPECT_LT(std::abs(s.position[i] - target[i]), 1.0 * kDeg) << "joint " << i << " trial " << trial;
     // ... and stays there.
-    for (int tick = 0; tick < 25; ++tick) world.step_tick();
+    for (int tick = 0; tick < 25; ++tick) step_tick(world, servo);
     const JointState later = world.joint_state();
     for (int i : chain_) EXPECT_LT(std::abs(later.position[i] - target[i]), 1.0 * kDeg);
   }
 }
 
 TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
-  PhysicsWorld world(model_);
+  PhysicsWorld world(robot_);
+  PositionServo servo(world);
   std::mt19937_64 rng(13);
-  world.set_joint_positions(free_pose(rng));
+  const Eigen::VectorXd start = free_pose(rng);
+  world.set_joint_positions(start);
+  servo.hold(start);
   Eigen::VectorXd far = kin_->upper_limits().cwiseMin(3.0);
-  world.set_position_targets(far);
-  const auto movable = model_.movable_joints();
+  servo.set_targets(far);
+  const auto movable = robot_->movable_joints();
   for (int tick = 0; tick < 10; ++tick) {
-    world.step_tick();
+    step_tick(world, servo);
     const JointState s = world.joint_state();
     for (int i = 0; i < world.dof(); ++i) {
-      if (model_.joints[movable[i]].effort > 0) {
-        EXPECT_LE(std::abs(s.effort[i]), model_.joints[movable[i]].effort + 1e-9);
+      if (robot_->joints[movable[i]].effort > 0) {
+        EXPECT_LE(std::abs(s.effort[i]), robot_->joints[movable[i]].effort + 1e-9);
       }
     }
   }
 }
 
 TEST_P(PhysicsOnModel, RespectsJointLimits) {
-  PhysicsWorld world(model_);
+  PhysicsWorld world(robot_);
+  PositionServo servo(world);
   std::mt19937_64 rng(17);
   const Eigen::VectorXd q0 = free_pose(rng);
   world.set_joint_positions(q0);
+  servo.hold(q0);
   // Command the wrist-side joints beyond their limits; arm joints beyond too (targets get clamped).
   Eigen::VectorXd beyond = q0;
   for (int k = 2; k < static_cast<int>(chain_.size()); ++k) {
     const int i = chain_[k];
     if (std::isfinite(kin_->upper_limits()[i])) beyond[i] = kin_->upper_limits()[i] + 1.0;
   }
-  world.set_position_targets(beyond);
-  EXPECT_TRUE((world.position_targets().array() <= kin_->upper_limits().array()).all());
+  servo.set_targets(beyond);
+  EXPECT_TRUE((servo.targets().array() <= kin_->upper_limits().array()).all());
   double overshoot = 0;
   for (int tick = 0; tick < 50; ++tick) {
-    world.step_tick();
+    step_tick(world, servo);
     const JointState s = world.joint_state();
     for (int i = 0; i < world.dof(); ++i) {
       overshoot = std::max({overshoot, s.position[i] - kin_->upper_limits()[i], kin_->lower_limits()[i] - s.position[i]});
@@ -182,29 +204,32 @@ TEST_P(PhysicsOnModel, RespectsJointLimits) {
   // Teleporting beyond a limit clamps too.
   Eigen::VectorXd far = Eigen::VectorXd::Constant(world.dof(), 10.0);
   world.set_joint_positions(far);
+  servo.hold(far);
   const JointState s = world.joint_state();
   for (int i = 0; i < world.dof(); ++i) EXPECT_LE(s.position[i], std::min(10.0, kin_->upper_limits()[i]) + 1e-6);
 }
 
 TEST_P(PhysicsOnModel, ArmDoesNotPassThroughTheTable) {
-  PhysicsWorld world(model_);
+  PhysicsWorld world(robot_);
+  PositionServo servo(world);
   std::mt19937_64 rng(19);
   const Eigen::VectorXd q0 = free_pose(rng);
   world.set_joint_positions(q0);
+  servo.hold(q0);
   // A posture whose hand is 0.3 m below the table top, in front of the arm: the table
   // is in the way.
-  const Eigen::Vector3d base = kin_->link_pose(q0, model_.joints[model_.movable_joints()[chain_[0]]].child_link).translation();
+  const Eigen::Vector3d base = kin_->link_pose(q0, robot_->joints[robot_->movable_joints()[chain_[0]]].child_link).translation();
   const Eigen::Vector3d through(base.x() + 0.35, base.y(), 0.5);
   IkOptions options;
   options.max_iterations = 500;
   const IkResult ik = kin_->solve_position_ik(q0, led_, Eigen::Vector3d::Zero(), through, chain_, options);
   ASSERT_LT(ik.error, 0.05) << "test target not reachable kinematically";
-  world.set_position_targets(ik.q);
+  servo.set_targets(ik.q);
   double deepest = 0;
   bool touched = false;
   for (int tick = 0; tick < 75; ++tick) {
     for (int k = 0; k < world.options().substeps_per_tick; ++k) {
-      world.step();
+      step(world, servo);
       deepest = std::max(deepest, world.max_penetration());
       touched = touched || !world.contacts().empty();
     }
@@ -221,20 +246,23 @@ TEST_P(PhysicsOnModel, ArmDoesNotPassThroughTheTable) {
 TEST(PhysicsOnRig, FoldedArmHitsItsOwnShoulder) {
   const std::string rig = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
   if (!std::filesystem::exists(rig)) GTEST_SKIP() << "no rig URDF";
-  const RobotModel model = load_urdf(rig);
-  PhysicsWorld world(model);
-  const Kinematics kin(model);
+  const auto robot = std::make_shared<const model::RobotModel>(model::load_urdf(rig));
+  const model::RobotModel& model = *robot;
+  PhysicsWorld world(robot);
+  PositionServo servo(world);
+  const model::Kinematics kin(robot);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(world.dof());
   q[kin.q_index(model.joint_index("arm_joint_1"))] = M_PI / 2;
   world.set_joint_positions(q);
+  servo.hold(q);
   q[kin.q_index(model.joint_index("arm_joint_4"))] = 2.0;
   q[kin.q_index(model.joint_index("arm_joint_6"))] = 2.0;
-  world.set_position_targets(q);
+  servo.set_targets(q);
   const int finger = model.link_index("gripper_finger_left"), shoulder = model.link_index("arm_link_2");
   bool hit = false;
   double deepest = 0;
   for (int k = 0; k < 50 * world.options().substeps_per_tick; ++k) {
-    world.step();
+    step(world, servo);
     for (const ContactPair& c : world.contacts()) {
       hit = hit || (c.link_a == shoulder && c.link_b == finger) || (c.link_a == finger && c.link_b == shoulder);
       // No contact between a link and its parent or grandparent (filtered).
@@ -252,10 +280,10 @@ TEST(PhysicsOnRig, FoldedArmHitsItsOwnShoulder) {
 // frames never get inside the top's volume (on the rig the straight arm's hand reaches
 // the top's height beyond the table's edge and ends against the edge, beside the table).
 TEST_P(PhysicsOnModel, ArmDrivenFromTheStraightPoseDoesNotPassThroughTheTable) {
-  const int table = model_.link_index("table");
-  ASSERT_FALSE(model_.links[table].collisions.empty());
-  const Collision& slab = model_.links[table].collisions.front();  // the top, first on both models
-  const Eigen::Vector3d half = model_.links[table].collisions.front().geometry.box_size / 2;
+  const int table = robot_->link_index("table");
+  ASSERT_FALSE(robot_->links[table].collisions.empty());
+  const model::Collision& slab = robot_->links[table].collisions.front();  // the top, first on both models
+  const Eigen::Vector3d half = robot_->links[table].collisions.front().geometry.box_size / 2;
   const Eigen::VectorXd straight = kin_->clamp(Eigen::VectorXd::Zero(kin_->dof()));
   const Eigen::Vector3d centre = (kin_->link_pose(straight, table) * slab.origin).translation();
   const double top = centre.z() + half.z();
@@ -265,20 +293,22 @@ TEST_P(PhysicsOnModel, ArmDrivenFromTheStraightPoseDoesNotPassThroughTheTable) {
     return std::abs(p.x() - centre.x()) < half.x() && std::abs(p.y() - centre.y()) < half.y() && p.z() < top &&
            p.z() > top - 0.25;
   };
-  PhysicsWorld world(model_);
+  PhysicsWorld world(robot_);
+  PositionServo servo(world);
   world.set_joint_positions(straight);
-  const Eigen::Vector3d base = kin_->link_pose(straight, model_.joints[model_.movable_joints()[chain_[0]]].child_link).translation();
+  servo.hold(straight);
+  const Eigen::Vector3d base = kin_->link_pose(straight, robot_->joints[robot_->movable_joints()[chain_[0]]].child_link).translation();
   const Eigen::Vector3d through(base.x() + 0.35, base.y(), top - 0.25);
   IkOptions options;
   options.max_iterations = 500;
   const IkResult ik = kin_->solve_position_ik(straight, led_, Eigen::Vector3d::Zero(), through, chain_, options);
   ASSERT_LT(ik.error, 0.05) << "test target not reachable kinematically";
-  world.set_position_targets(ik.q);
-  const int first = model_.joints[model_.movable_joints()[chain_[0]]].child_link;
+  servo.set_targets(ik.q);
+  const int first = robot_->joints[robot_->movable_joints()[chain_[0]]].child_link;
   double deepest = 0;
   bool touched = false;
   for (int k = 0; k < 75 * world.options().substeps_per_tick; ++k) {
-    world.step();
+    step(world, servo);
     for (const ContactPair& c : world.contacts()) {
       if (c.link_a != table && c.link_b != table) continue;
       touched = true;
@@ -286,8 +316,8 @@ TEST_P(PhysicsOnModel, ArmDrivenFromTheStraightPoseDoesNotPassThroughTheTable) {
     }
     const auto poses = world.link_poses();
     EXPECT_FALSE(inside_table(poses[led_].translation())) << "LED inside the table at t = " << world.time();
-    for (int l = led_; l != first; l = model_.joints[model_.links[l].parent_joint].parent_link) {
-      EXPECT_FALSE(inside_table(poses[l].translation())) << model_.links[l].name << " inside the table";
+    for (int l = led_; l != first; l = robot_->joints[robot_->links[l].parent_joint].parent_link) {
+      EXPECT_FALSE(inside_table(poses[l].translation())) << robot_->links[l].name << " inside the table";
     }
   }
   EXPECT_TRUE(touched);
@@ -296,13 +326,16 @@ TEST_P(PhysicsOnModel, ArmDrivenFromTheStraightPoseDoesNotPassThroughTheTable) {
 
 TEST_P(PhysicsOnModel, SameCommandsGiveBitIdenticalTrajectories) {
   auto run = [&] {
-    PhysicsWorld world(model_);
+    PhysicsWorld world(robot_);
+    PositionServo servo(world);
     std::mt19937_64 rng(23);
-    world.set_joint_positions(free_pose(rng));
+    const Eigen::VectorXd start = free_pose(rng);
+    world.set_joint_positions(start);
+    servo.hold(start);
     std::vector<JointState> trajectory;
     for (int tick = 0; tick < 100; ++tick) {
-      if (tick % 10 == 0) world.set_position_targets(free_pose(rng));
-      world.step_tick();
+      if (tick % 10 == 0) servo.set_targets(free_pose(rng));
+      step_tick(world, servo);
       trajectory.push_back(world.joint_state());
     }
     return trajectory;
@@ -321,10 +354,65 @@ TEST_P(PhysicsOnModel, SameCommandsGiveBitIdenticalTrajectories) {
   EXPECT_GT((a.front().position - a.back().position).norm(), 0.1);
 }
 
+// Torque mode, the plant without its servo: from rest with zero motor torque the first
+// step's joint accelerations are M^-1 (-g) by the plant's own Eigen mass matrix and
+// gravity torques, against Bullet's Featherstone solver (single precision).
+TEST_P(PhysicsOnModel, FreeFallFromRestFollowsTheMassMatrix) {
+  PhysicsWorld world(robot_);
+  std::mt19937_64 rng(11);
+  world.set_joint_positions(free_pose(rng));
+  const Eigen::VectorXd q0 = world.joint_state().position;
+  const Eigen::MatrixXd mass = world.mass_matrix();
+  ASSERT_TRUE(mass.isApprox(mass.transpose(), 1e-12));
+  ASSERT_GT(mass.ldlt().vectorD().minCoeff(), 0.0) << "mass matrix not positive definite";
+  const Eigen::VectorXd expected = mass.ldlt().solve(-world.gravity_torques());
+  world.set_joint_torques(Eigen::VectorXd::Zero(world.dof()));
+  world.step();
+  const Eigen::VectorXd acceleration = world.joint_state().velocity / world.options().time_step;
+  // Joints far inside their limits only: a limit constraint changes the acceleration.
+  for (int i = 0; i < world.dof(); ++i) {
+    if (q0[i] - world.lower_limits()[i] < 0.05 || world.upper_limits()[i] - q0[i] < 0.05) continue;
+    EXPECT_NEAR(acceleration[i], expected[i], 0.02 * expected.cwiseAbs().maxCoeff() + 1e-3) << "joint " << i;
+  }
+  EXPECT_GT(expected.cwiseAbs().maxCoeff(), 1.0);  // gravity does move this arm
+}
+
+// Torque mode holding a pose: commanding exactly the gravity torques keeps the arm
+// nearly still, while no torque lets it fall.
+TEST_P(PhysicsOnModel, GravityTorquesHoldThePoseInTorqueMode) {
+  // Every joint 0.3 rad (or m) into its range: no joint at a limit, where a limit
+  // constraint would hold it whatever the torque.
+  Eigen::VectorXd q0 = Eigen::VectorXd::Constant(kin_->dof(), 0.3);
+  q0 = kin_->clamp(q0);
+  auto drift_after = [&](bool compensate) {
+    PhysicsWorld world(robot_);
+    world.set_joint_positions(q0);
+    for (int k = 0; k < 25; ++k) {  // 0.1 s
+      world.set_joint_torques(compensate ? world.gravity_torques() : Eigen::VectorXd::Zero(world.dof()));
+      world.step();
+    }
+    return (world.joint_state().position - q0).cwiseAbs().maxCoeff();
+  };
+  const double held = drift_after(true), fallen = drift_after(false);
+  EXPECT_LT(held, 0.2 * fallen) << "held " << held << " rad, fallen " << fallen << " rad";
+  EXPECT_GT(fallen, 0.005);
+}
+
+TEST_P(PhysicsOnModel, AModelBuiltFromATemporaryStaysAlive) {
+  PhysicsWorld world(std::make_shared<const model::RobotModel>(model::load_urdf(GetParam())));
+  PositionServo servo(world);
+  step_tick(world, servo);
+  EXPECT_EQ(world.model().links.size(), robot_->links.size());
+  EXPECT_THROW(PhysicsWorld(nullptr), std::invalid_argument);
+}
+
 TEST_P(PhysicsOnModel, RejectsWrongSizes) {
-  PhysicsWorld world(model_);
-  EXPECT_THROW(world.set_position_targets(Eigen::VectorXd::Zero(world.dof() + 1)), std::invalid_argument);
+  PhysicsWorld world(robot_);
+  PositionServo servo(world);
+  EXPECT_THROW(servo.set_targets(Eigen::VectorXd::Zero(world.dof() + 1)), std::invalid_argument);
   EXPECT_THROW(world.set_joint_positions(Eigen::VectorXd::Constant(world.dof(), NAN)), std::invalid_argument);
+  EXPECT_THROW(world.set_joint_torques(Eigen::VectorXd::Constant(world.dof(), NAN)), std::invalid_argument);
+  EXPECT_THROW(world.set_joint_torques(Eigen::VectorXd::Zero(world.dof() - 1)), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, PhysicsOnModel, ::testing::ValuesIn(test_models()),

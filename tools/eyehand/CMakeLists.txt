@@ -5,10 +5,8 @@ target_include_directories(eyehand PRIVATE ${EYEHAND_SOURCE_DIR})
 target_compile_definitions(eyehand PRIVATE
   EYEHAND_VERSION="${PROJECT_VERSION}"
   EYEHAND_ASSETS_DIR="${EYEHAND_ASSETS_DIR}")
-target_link_libraries(eyehand PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json eyehand::warnings)
-# Libraries are linked as they land; a target that does not exist yet is skipped.
-foreach(lib eyehand_protocols eyehand_rig eyehand_render eyehand_sim eyehand_vision eyehand_learner)
-  if(TARGET ${lib})
-    target_link_libraries(eyehand PRIVATE ${lib})
-  endif()
-endforeach()
+# `sim` and `view` drive the plant and renderer directly; everything else goes through
+# the rig, whose sim backend is linked in here.
+target_link_libraries(eyehand PRIVATE
+  eyehand::protocols eyehand::sim_backend eyehand::sim eyehand::render
+  CLI11::CLI11 nlohmann_json::nlohmann_json eyehand::warnings)

@@ -3,7 +3,7 @@
 // is also recorded, so that `eyehand dump --rig <recording>` reproduces it.
 #include "tools/eyehand/command.h"
 
-#include "rig/dump.h"
+#include "tools/protocols/dump.h"
 #include "rig/load.h"
 
 #include <unistd.h>
@@ -23,6 +23,7 @@ struct DumpArgs {
 
 int run_dump_command(const DumpArgs& a) {
   using namespace eyehand::rig;
+  using namespace eyehand::protocols;
   auto rig = open_rig(a.rig);
   if (!a.record.empty()) rig->record_to(a.record);
   DumpOptions options;

@@ -1,7 +1,7 @@
 // eyehand info [--rig FILE] [--json]: what a rig's URDF holds (links, joints, masses, cameras).
 #include "rig/load.h"
 #include "rig/rig_config.h"
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 #include "tools/eyehand/command.h"
 
 #include <nlohmann/json.hpp>
@@ -16,14 +16,14 @@ namespace {
 
 // The robot of a rig argument (a rig YAML, a bare URDF or a recording, as every command
 // takes it): the URDF its simulated backend loads.
-sim::RobotModel load_rig_model(const std::string& rig_arg) { return sim::load_urdf(rig::simulated_urdf(rig_arg)); }
+model::RobotModel load_rig_model(const std::string& rig_arg) { return model::load_urdf(rig::simulated_urdf(rig_arg)); }
 
-const char* type_name(sim::JointType t) {
+const char* type_name(model::JointType t) {
   switch (t) {
-    case sim::JointType::kFixed: return "fixed";
-    case sim::JointType::kRevolute: return "revolute";
-    case sim::JointType::kContinuous: return "continuous";
-    case sim::JointType::kPrismatic: return "prismatic";
+    case model::JointType::kFixed: return "fixed";
+    case model::JointType::kRevolute: return "revolute";
+    case model::JointType::kContinuous: return "continuous";
+    case model::JointType::kPrismatic: return "prismatic";
   }
   return "?";
 }
@@ -36,7 +36,7 @@ bool is_camera_frame(const std::string& name) {
 nlohmann::json limit_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 int run_info(const std::string& rig, bool json) {
-  const sim::RobotModel model = load_rig_model(rig);
+  const model::RobotModel model = load_rig_model(rig);
   double total_mass = 0;
   for (const auto& l : model.links) total_mass += l.inertial ? l.inertial->mass : 0.0;
 
@@ -54,7 +54,7 @@ int run_info(const std::string& rig, bool json) {
       if (is_camera_frame(l.name)) out["cameras"].push_back(l.name);
     }
     for (const auto& j : model.joints) {
-      const bool prismatic = j.type == sim::JointType::kPrismatic;
+      const bool prismatic = j.type == model::JointType::kPrismatic;
       out["joints"].push_back({{"name", j.name},
                                {"type", type_name(j.type)},
                                {"parent", model.links[j.parent_link].name},
@@ -81,11 +81,11 @@ int run_info(const std::string& rig, bool json) {
   std::printf("\n%-32s %-10s %-24s %18s %10s %10s\n", "joint", "type", "child", "limits", "effort", "velocity");
   for (const auto& j : model.joints) {
     char limits[64] = "";
-    if (j.type == sim::JointType::kRevolute) {
+    if (j.type == model::JointType::kRevolute) {
       std::snprintf(limits, sizeof limits, "[%.1f, %.1f] deg", j.lower * 180 / M_PI, j.upper * 180 / M_PI);
-    } else if (j.type == sim::JointType::kPrismatic) {
+    } else if (j.type == model::JointType::kPrismatic) {
       std::snprintf(limits, sizeof limits, "[%.1f, %.1f] mm", j.lower * 1e3, j.upper * 1e3);
-    } else if (j.type == sim::JointType::kContinuous) {
+    } else if (j.type == model::JointType::kContinuous) {
       std::snprintf(limits, sizeof limits, "unlimited");
     }
     std::printf("%-32s %-10s %-24s %18s %10.1f %10.2f\n", j.name.c_str(), type_name(j.type),

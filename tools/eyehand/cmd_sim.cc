@@ -3,9 +3,10 @@
 // tool: it drives the rig's URDF in PhysicsWorld directly (default physics options),
 // not through the rig's backends, and renders nothing.
 #include "sim/physics_world.h"
+#include "sim/position_servo.h"
 #include "rig/load.h"
 #include "rig/rig_config.h"
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 #include "tools/eyehand/command.h"
 
 #include <unistd.h>
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 // The robot of a rig argument (a rig YAML, a bare URDF or a recording, as every command
 // takes it): the URDF its simulated backend loads.
-sim::RobotModel load_rig_model(const std::string& rig_arg) { return sim::load_urdf(rig::simulated_urdf(rig_arg)); }
+model::RobotModel load_rig_model(const std::string& rig_arg) { return model::load_urdf(rig::simulated_urdf(rig_arg)); }
 
 struct Sinusoid {
   double centre, amplitude, frequency_hz, phase;
@@ -31,7 +32,7 @@ struct Sinusoid {
 
 // One sinusoid per movable joint inside its limits (continuous joints: +-1 rad),
 // amplitude and frequency drawn from the seed.
-std::vector<Sinusoid> script(const sim::RobotModel& model, std::uint64_t seed) {
+std::vector<Sinusoid> script(const model::RobotModel& model, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Sinusoid> out;
@@ -48,8 +49,9 @@ std::vector<Sinusoid> script(const sim::RobotModel& model, std::uint64_t seed) {
 
 int run_sim(const std::string& rig, double seconds, const std::string& out_dir, std::uint64_t seed) {
   if (!(seconds > 0) || !std::isfinite(seconds)) throw std::invalid_argument("--seconds " + std::to_string(seconds) + ": must be positive");
-  const sim::RobotModel model = load_rig_model(rig);
-  sim::PhysicsWorld world(model);
+  const auto robot = std::make_shared<const model::RobotModel>(load_rig_model(rig));
+  const model::RobotModel& model = *robot;
+  sim::PhysicsWorld world(robot);
   const auto waves = script(model, seed);
   const auto movable = model.movable_joints();
 
@@ -74,12 +76,14 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
     return q;
   };
   world.set_joint_positions(targets_at(0.0));
+  sim::PositionServo servo(world);
+  servo.hold(targets_at(0.0));
   const int ticks = static_cast<int>(std::ceil(seconds / world.options().tick() - 1e-9));
   const bool progress = isatty(2);
   char line[64];
   for (int k = 0; k < ticks; ++k) {
-    world.set_position_targets(targets_at(world.time()));
-    world.step_tick();
+    servo.set_targets(targets_at(world.time()));
+    sim::step_tick(world, servo);
     const sim::JointState s = world.joint_state();
     std::snprintf(line, sizeof line, "%.3f", s.stamp);
     csv << line;

@@ -9,11 +9,12 @@
 
 #include "rig/load.h"
 #include "rig/rig_config.h"
-#include "sim/kinematics.h"
+#include "model/kinematics.h"
 #include "sim/physics_world.h"
+#include "sim/position_servo.h"
 #include "sim/render/camera.h"
 #include "sim/render/renderer.h"
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -43,7 +44,7 @@ struct ViewArgs {
 
 // What the viewer needs from --rig: the model and the stereo camera.
 struct ViewRig {
-  eyehand::sim::RobotModel model;
+  std::shared_ptr<const eyehand::model::RobotModel> model;
   PinholeCamera eye;
   std::string left_frame = "camera_left_optical_frame";
   std::string right_frame = "camera_right_optical_frame";
@@ -61,7 +62,7 @@ ViewRig load_view_rig(const fs::path& rig_arg) {
   const std::string ext = rig_arg.extension().string();
   if (ext == ".yaml" || ext == ".yml") {
     const auto config = eyehand::rig::load_rig_config(rig_arg);
-    rig.model = eyehand::sim::load_urdf(eyehand::rig::simulated_urdf(config));
+    rig.model = std::make_shared<const eyehand::model::RobotModel>(eyehand::model::load_urdf(eyehand::rig::simulated_urdf(config)));
     const auto backend = config.backends.find("sim");
     const auto target = backend->second.section("target");
     rig.target_radius = target.get<double>("radius", rig.target_radius);
@@ -81,7 +82,7 @@ ViewRig load_view_rig(const fs::path& rig_arg) {
     }
     rig.eye.validate();
   } else {
-    rig.model = eyehand::sim::load_urdf(rig_arg);
+    rig.model = std::make_shared<const eyehand::model::RobotModel>(eyehand::model::load_urdf(rig_arg));
   }
   return rig;
 }
@@ -140,7 +141,7 @@ void label(cv::Mat& image, const std::string& text, cv::Point at, double scale =
 // Turns pan and tilt so that the cyclopean optical axis (the frame between the eyes)
 // passes through target_world; the pan/tilt corrections of SPEC section 2, iterated
 // because the pan axis is offset from the cameras.
-void look_at_target(const eyehand::sim::Kinematics& kin, int cyclops_link, int pan_q, int tilt_q,
+void look_at_target(const eyehand::model::Kinematics& kin, int cyclops_link, int pan_q, int tilt_q,
                     Eigen::VectorXd& q, const Eigen::Vector3d& target_world) {
   for (int i = 0; i < 20; ++i) {
     const Eigen::Vector3d p = kin.link_pose(q, cyclops_link).inverse() * target_world;
@@ -156,9 +157,9 @@ void look_at_target(const eyehand::sim::Kinematics& kin, int cyclops_link, int p
 int run_view(const ViewArgs& a) {
   using namespace eyehand;
   ViewRig rig = load_view_rig(a.rig);
-  const sim::RobotModel& model = rig.model;
-  const sim::Kinematics kin(model);
-  sim::PhysicsWorld world(model);
+  const model::RobotModel& model = *rig.model;
+  const model::Kinematics kin(rig.model);
+  sim::PhysicsWorld world(rig.model);
   fs::create_directories(a.out);
 
   auto q_of = [&](const std::string& joint) { return kin.q_index(model.joint_index(joint)); };
@@ -185,6 +186,8 @@ int run_view(const ViewArgs& a) {
   arm_targets(0.0, q);
   look_at_target(kin, cyclops_link, pan_q, tilt_q, q, kin.link_pose(q, led_link).translation());
   world.set_joint_positions(q);
+  sim::PositionServo servo(world);
+  servo.hold(q);
 
   render::Renderer renderer(model);
   const Eigen::Vector3d target_led(0.3, 0.25, 0.9);  // where a blue target LED sits for the viewer
@@ -208,8 +211,8 @@ int run_view(const ViewArgs& a) {
     look_at_target(kin, cyclops_link, pan_q, tilt_q, q_now, poses_now[led_link].translation());
     targets[pan_q] = q_now[pan_q];
     targets[tilt_q] = q_now[tilt_q];
-    world.set_position_targets(targets);
-    world.step_tick();
+    servo.set_targets(targets);
+    sim::step_tick(world, servo);
     if ((tick_index + 1) % a.every != 0) continue;
 
     const std::vector<Eigen::Isometry3d> links = world.link_poses();

@@ -191,7 +191,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
         "triangulated and the true ball: " << f(tri_err, 2) << " cm (test rows; depth part " << f(tri_depth_abs, 2) << " cm). "
      << "The rig renders without sensor noise (render noise_stddev in the rig file), so this is the only noise: pixelisation "
         "of the LED's centroid.\n";
-  md << "- Teacher: damped-least-squares IK (sim/kinematics.h, all 7 arm joints, the `hand_led` point) towards the "
+  md << "- Teacher: damped-least-squares IK (model/kinematics.h, all 7 arm joints, the `hand_led` point) towards the "
         "triangulated ball projected onto a sphere of " << f(teacher.config().reach_radius_m, 2) << " m around the shoulder "
         "(the paper: \"the target hand position is projected to the outer hull of the 3D egosphere\"); the arm then "
         "points at the ball (shoulder, hand and ball collinear, checked in tests). Every solve starts from one fixed "

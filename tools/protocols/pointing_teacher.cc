@@ -24,10 +24,10 @@ void PointingTeacherConfig::validate() const {
 PointingTeacher::PointingTeacher(const std::filesystem::path& urdf, PointingTeacherConfig config)
     : config_(std::move(config)) {
   config_.validate();
-  sim::ModelLoadOptions options;
+  model::ModelLoadOptions options;
   options.load_meshes = false;
-  model_ = std::make_unique<sim::RobotModel>(sim::load_urdf(urdf, options));
-  kinematics_ = std::make_unique<sim::Kinematics>(*model_);
+  model_ = std::make_shared<const model::RobotModel>(model::load_urdf(urdf, options));
+  kinematics_ = std::make_unique<model::Kinematics>(model_);
   auto joint = [&](const std::string& name, const char* field) {
     if (!model_->has_joint(name))
       throw std::invalid_argument("pointing teacher: " + std::string(field) + " '" + name + "' is not a joint of " +
@@ -72,7 +72,7 @@ TeacherSolution PointingTeacher::solve(const Eigen::Vector3d& target_world) cons
   const Eigen::Vector3d d = target_world - shoulder_;
   const bool beyond = d.norm() > config_.reach_radius_m;
   out.aim = beyond ? Eigen::Vector3d(shoulder_ + d * (config_.reach_radius_m / d.norm())) : target_world;
-  const sim::IkResult ik = kinematics_->solve_position_ik(kinematics_->clamp(full_q(start_)), hand_link_,
+  const model::IkResult ik = kinematics_->solve_position_ik(kinematics_->clamp(full_q(start_)), hand_link_,
                                                           Eigen::Vector3d::Zero(), out.aim, arm_q_, config_.ik);
   out.joints.resize(kPointingArmJoints);
   for (int i = 0; i < kPointingArmJoints; ++i) out.joints[i] = ik.q[arm_q_[i]];

@@ -7,8 +7,8 @@
 // kinematics of the URDF the rig uses; no simulator is involved.
 #pragma once
 
-#include "sim/kinematics.h"
-#include "sim/robot_model.h"
+#include "model/kinematics.h"
+#include "model/robot_model.h"
 
 #include <Eigen/Core>
 
@@ -44,7 +44,7 @@ struct PointingTeacherConfig {
   double baseline_m = 0.12;                      // for the vergence of a fixating posture
   // A stretched arm is singular: more iterations than the library default let the
   // adaptive damping settle there.
-  sim::IkOptions ik{.damping = 0.05, .max_iterations = 400, .tolerance = 1e-4, .max_step = 0.2};
+  model::IkOptions ik{.damping = 0.05, .max_iterations = 400, .tolerance = 1e-4, .max_step = 0.2};
   // Throws std::invalid_argument naming the bad field and value.
   void validate() const;
 };
@@ -83,8 +83,8 @@ class PointingTeacher {
   // with the head. Distances "from the head" are measured from here.
   Eigen::Vector3d head_centre() const { return head_base_world_inv_.inverse() * cyclopean_in_base_; }
 
-  const sim::RobotModel& model() const { return *model_; }
-  const sim::Kinematics& kinematics() const { return *kinematics_; }
+  const model::RobotModel& model() const { return *model_; }
+  const model::Kinematics& kinematics() const { return *kinematics_; }
   const PointingTeacherConfig& config() const { return config_; }
   // The fixed start posture of every solve (rad, 7).
   const Eigen::VectorXd& start_posture() const { return start_; }
@@ -96,8 +96,8 @@ class PointingTeacher {
   Eigen::VectorXd full_q(const Eigen::VectorXd& arm_joints) const;
 
   PointingTeacherConfig config_;
-  std::unique_ptr<sim::RobotModel> model_;
-  std::unique_ptr<sim::Kinematics> kinematics_;
+  std::shared_ptr<const model::RobotModel> model_;
+  std::unique_ptr<model::Kinematics> kinematics_;
   std::vector<int> arm_q_;  // index into the kinematics' q of each arm joint
   int hand_link_ = -1;
   Eigen::Vector3d shoulder_{0, 0, 0};

@@ -61,13 +61,13 @@ class SimGroundTruth final : public GroundTruth {
  public:
   explicit SimGroundTruth(SimShared& s) : s_(s) {}
   Status link_pose(const std::string& link, Eigen::Isometry3d& world_T_link) const override {
-    if (!s_.model.has_link(link)) return {StatusCode::kInvalidArgument, "the URDF has no link '" + link + "'"};
-    world_T_link = s_.link_poses()[s_.model.link_index(link)];
+    if (!s_.model().has_link(link)) return {StatusCode::kInvalidArgument, "the URDF has no link '" + link + "'"};
+    world_T_link = s_.link_poses()[s_.model().link_index(link)];
     return Status::ok();
   }
   std::vector<std::string> link_names() const override {
     std::vector<std::string> out;
-    for (const auto& l : s_.model.links) out.push_back(l.name);
+    for (const auto& l : s_.model().links) out.push_back(l.name);
     return out;
   }
 
@@ -96,14 +96,16 @@ class SimBackend final : public Backend, public SimClock {
                   " s must equal the rig tick " + std::to_string(tick_seconds_) + " s");
     }
     physics.gravity = ph.get<double>("gravity", physics.gravity);
-    physics.control_frequency_hz = ph.get<double>("control_frequency_hz", physics.control_frequency_hz);
-    physics.control_damping_ratio = ph.get<double>("control_damping_ratio", physics.control_damping_ratio);
-    physics.gravity_compensation = ph.get<bool>("gravity_compensation", physics.gravity_compensation);
+    sim::PositionServoOptions servo;
+    servo.control_frequency_hz = ph.get<double>("control_frequency_hz", servo.control_frequency_hz);
+    servo.control_damping_ratio = ph.get<double>("control_damping_ratio", servo.control_damping_ratio);
+    servo.gravity_compensation = ph.get<bool>("gravity_compensation", servo.gravity_compensation);
     physics.solver_iterations = ph.get<int>("solver_iterations", physics.solver_iterations);
     physics.self_collision = ph.get<bool>("self_collision", physics.self_collision);
     ph.finish();
     try {
       physics.validate();
+      servo.validate(physics.time_step);
     } catch (const std::invalid_argument& e) {
       ph.fail("", e.what());
     }
@@ -142,26 +144,29 @@ class SimBackend final : public Backend, public SimClock {
     }
     p.finish();
 
+    std::shared_ptr<const model::RobotModel> robot;
     try {
-      s_.model = sim::load_urdf(urdf);
+      robot = std::make_shared<const model::RobotModel>(model::load_urdf(urdf));
     } catch (const std::exception& e) {
       p.fail("urdf", e.what());
     }
-    s_.world = std::make_unique<sim::PhysicsWorld>(s_.model, physics);
-    s_.movable = s_.model.movable_joints();
+    s_.world = std::make_unique<sim::PhysicsWorld>(robot, physics);
+    s_.servo = std::make_unique<sim::PositionServo>(*s_.world, servo);
+    s_.movable = s_.model().movable_joints();
     s_.tick_ns = seconds_to_ns(tick_seconds_);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<int>(s_.movable.size()));
     for (const auto& [joint, value] : initial) {
-      if (!s_.model.has_joint(joint)) {
+      if (!s_.model().has_joint(joint)) {
         if (init.has(joint)) init.fail(joint, "the URDF has no joint '" + joint + "'");
         continue;  // a home joint this URDF does not have
       }
       for (std::size_t i = 0; i < s_.movable.size(); ++i) {
-        if (s_.movable[i] == s_.model.joint_index(joint)) q[static_cast<int>(i)] = value;
+        if (s_.movable[i] == s_.model().joint_index(joint)) q[static_cast<int>(i)] = value;
       }
     }
     s_.world->set_joint_positions(q);
-    s_.targets = s_.world->position_targets();
+    s_.servo->hold(q);
+    s_.targets = s_.servo->targets();
     s_.invalidate();
     physics_ = physics;
   }
@@ -175,8 +180,8 @@ class SimBackend final : public Backend, public SimClock {
 
   Status step() override {
     try {
-      s_.world->set_position_targets(s_.targets);
-      s_.world->step_tick();
+      s_.servo->set_targets(s_.targets);
+      sim::step_tick(*s_.world, *s_.servo);
     } catch (const std::exception& e) {
       return {StatusCode::kDeviceError, std::string("physics: ") + e.what()};
     }
@@ -192,7 +197,7 @@ class SimBackend final : public Backend, public SimClock {
 
   std::string info_json() const override {
     nlohmann::json j;
-    j["urdf"] = s_.model.source_file.string();
+    j["urdf"] = s_.model().source_file.string();
     j["physics_time_step"] = physics_.time_step;
     j["physics_substeps"] = physics_.substeps_per_tick;
     if (s_.renderer) {
@@ -219,5 +224,9 @@ class SimBackend final : public Backend, public SimClock {
 std::unique_ptr<Backend> make_sim_backend(const BackendContext& context) {
   return std::make_unique<SimBackend>(context);
 }
+
+namespace {
+const LinkedBackend kSimBackend{"sim", "Bullet physics and the EGL renderer in lockstep", make_sim_backend};
+}  // namespace
 
 }  // namespace eyehand::rig

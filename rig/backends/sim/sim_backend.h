@@ -21,6 +21,7 @@
 #pragma once
 
 #include "rig/backend.h"
+#include "rig/backend_registry.h"
 
 #include <memory>
 

@@ -24,7 +24,7 @@ const std::vector<Eigen::Isometry3d>& SimShared::link_poses() {
 
 render::Renderer& SimShared::renderer_or_make() {
   if (!renderer) {
-    renderer = std::make_unique<render::Renderer>(model, render_options);
+    renderer = std::make_unique<render::Renderer>(model(), render_options);
     if (target) renderer->set_marker("target", *target, target_radius, target_rgba, true);
   }
   return *renderer;
@@ -52,16 +52,16 @@ SimJointGroup::SimJointGroup(const ComponentContext& ctx, SimShared& shared) : J
   if (names.empty()) p.fail("joints", "expected at least one joint name");
   p.finish();
   for (const auto& n : names) {
-    if (!shared.model.has_joint(n)) {
-      p.fail("joints", "the URDF '" + shared.model.source_file.string() + "' has no joint '" + n + "'");
+    if (!shared.model().has_joint(n)) {
+      p.fail("joints", "the URDF '" + shared.model().source_file.string() + "' has no joint '" + n + "'");
     }
-    const int model_index = shared.model.joint_index(n);
+    const int model_index = shared.model().joint_index(n);
     const auto it = std::find(shared.movable.begin(), shared.movable.end(), model_index);
     if (it == shared.movable.end()) p.fail("joints", "joint '" + n + "' is fixed, it cannot be commanded");
-    const sim::Joint& j = shared.model.joints[model_index];
+    const model::Joint& j = shared.model().joints[model_index];
     JointSpec s;
     s.name = n;
-    s.kind = j.type == sim::JointType::kPrismatic ? JointKind::kPrismatic : JointKind::kRevolute;
+    s.kind = j.type == model::JointType::kPrismatic ? JointKind::kPrismatic : JointKind::kRevolute;
     s.lower = std::isfinite(j.lower) ? j.lower : -M_PI;
     s.upper = std::isfinite(j.upper) ? j.upper : M_PI;
     s.max_velocity = j.velocity;
@@ -94,10 +94,10 @@ SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared)
   const std::string left = p.get<std::string>("left_frame", "camera_left_optical_frame");
   const std::string right = p.get<std::string>("right_frame", "camera_right_optical_frame");
   for (const auto& [key, link] : {std::pair{"left_frame", left}, std::pair{"right_frame", right}}) {
-    if (!shared.model.has_link(link)) p.fail(key, "the URDF has no link '" + link + "'");
+    if (!shared.model().has_link(link)) p.fail(key, "the URDF has no link '" + link + "'");
   }
-  left_link_ = shared.model.link_index(left);
-  right_link_ = shared.model.link_index(right);
+  left_link_ = shared.model().link_index(left);
+  right_link_ = shared.model().link_index(right);
   camera_.width = p.get<int>("width", 640);
   camera_.height = p.get<int>("height", 480);
   const double f_default = 686.2 * camera_.width / 640.0;

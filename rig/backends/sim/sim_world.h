@@ -1,12 +1,13 @@
-// What the sim backend's components share: the model, the physics world, the
-// renderer (made when a camera asks for one), the tick counter and per-tick caches.
+// What the sim backend's components share: the model, the physics world and its
+// position servo, the renderer (made when a camera asks for one), the tick counter and per-tick caches.
 #pragma once
 
 #include "rig/status.h"
 
+#include "model/robot_model.h"
 #include "sim/physics_world.h"
+#include "sim/position_servo.h"
 #include "sim/render/renderer.h"
-#include "sim/robot_model.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -19,8 +20,8 @@
 namespace eyehand::rig::simb {
 
 struct SimShared {
-  sim::RobotModel model;                   // declared first: the world refers to it
-  std::unique_ptr<sim::PhysicsWorld> world;
+  std::unique_ptr<sim::PhysicsWorld> world;  // owns the model with everything else built from it
+  std::unique_ptr<sim::PositionServo> servo;
   std::unique_ptr<render::Renderer> renderer;
   render::RenderOptions render_options;
   std::vector<int> movable;                // model joint index of each entry of q
@@ -33,6 +34,7 @@ struct SimShared {
   std::optional<Eigen::Vector3d> target;
   std::uint64_t scene_version = 0;  // bumped when the target moves: cached frames are redrawn
 
+  const model::RobotModel& model() const { return world->model(); }
   std::int64_t now_ns() const { return static_cast<std::int64_t>(ticks) * tick_ns; }
   // Joint state and link poses of the current tick (computed once per tick).
   const sim::JointState& joint_state();

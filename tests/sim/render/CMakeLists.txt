@@ -1,8 +1,4 @@
 # Tests and benchmark of eyehand::render (real headless EGL rendering through Mesa).
-if(NOT TARGET eyehand_render)
-  return()
-endif()
-
 eyehand_add_test(render_camera_test SOURCES camera_test.cc LIBS eyehand::render LABELS render)
 eyehand_add_test(render_renderer_test SOURCES renderer_test.cc LIBS eyehand::render LABELS render)
 eyehand_add_test(render_scene_geometry_test SOURCES scene_geometry_test.cc LIBS eyehand::render LABELS render)
@@ -16,21 +12,13 @@ eyehand_add_test(render_determinism_test SOURCES determinism_test.cc LIBS eyehan
 target_compile_definitions(render_determinism_test PRIVATE RENDER_HASH_EXE="$<TARGET_FILE:render_hash>")
 add_dependencies(render_determinism_test render_hash)
 
-# With the URDF loader and kinematics present, the LED test also runs on the real rig.
-if(TARGET eyehand_sim AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/kinematics.h
-   AND EXISTS ${EYEHAND_ASSETS_DIR}/urdf/eyehand_rig.urdf)
-  target_link_libraries(render_led_centroid_test PRIVATE eyehand::sim)
-  target_compile_definitions(render_led_centroid_test PRIVATE EYEHAND_RENDER_TEST_RIG)
-endif()
+# The LED test also runs on the real rig, posed by the model's kinematics.
+target_compile_definitions(render_led_centroid_test PRIVATE EYEHAND_RENDER_TEST_RIG)
 
 # Stereo render + read-back frames per second, ours and (when installed) MuJoCo's.
 eyehand_add_benchmark(bench_render SOURCES render_bench.cc LIBS eyehand::render opencv_imgcodecs)
-if(TARGET eyehand_sim AND EXISTS ${EYEHAND_SOURCE_DIR}/sim/kinematics.h
-   AND EXISTS ${EYEHAND_ASSETS_DIR}/urdf/eyehand_rig.urdf)
-  target_link_libraries(bench_render PRIVATE eyehand::sim)
-  target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_RIG)
-  if(TARGET mujoco::mujoco)
-    target_link_libraries(bench_render PRIVATE mujoco::mujoco)
-    target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_MUJOCO)
-  endif()
+target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_RIG)
+if(TARGET mujoco::mujoco)
+  target_link_libraries(bench_render PRIVATE mujoco::mujoco)
+  target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_MUJOCO)
 endif()

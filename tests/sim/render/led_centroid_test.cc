@@ -31,7 +31,7 @@ TEST(LedCentroid, MatchesThePinholeImageOfTheSphereOverRandomPoses) {
   cam.fy = 684.0;
   cam.cx = 317.3;
   cam.cy = 242.8;
-  sim::Link led;
+  model::Link led;
   led.visuals.push_back(testing::sphere_visual(kLedRadius, {1, 0, 0, 1}, "led_red"));
   Renderer renderer(testing::model_with_links({led}));
 
@@ -83,7 +83,7 @@ TEST(LedCentroid, MatchesThePinholeImageOfTheSphereOverRandomPoses) {
 TEST(LedCentroid, MatchesThePinholeImageOfTheRigHandLedOverRandomArmAndHeadPoses) {
   const testing::RigScene rig(testing::rig_urdf_path());
   const double led_radius = rig.model.links[rig.led_link].visuals.at(0).geometry.radius;
-  sim::RobotModel led_only = rig.model;
+  model::RobotModel led_only = rig.model;
   for (std::size_t i = 0; i < led_only.links.size(); ++i) {
     if (static_cast<int>(i) != rig.led_link) led_only.links[i].visuals.clear();
   }

@@ -14,7 +14,7 @@
 
 #include "sim/render/camera.h"
 #include "sim/render/egl_context.h"
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 
 #include <mujoco/mujoco.h>
 
@@ -36,7 +36,7 @@ namespace eyehand::render::bench {
 
 namespace fs = std::filesystem;
 
-inline void write_obj(const sim::TriangleMesh& mesh, const fs::path& file) {
+inline void write_obj(const model::TriangleMesh& mesh, const fs::path& file) {
   std::ofstream out(file);
   for (const auto& p : mesh.positions) out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -46,17 +46,17 @@ inline void write_obj(const sim::TriangleMesh& mesh, const fs::path& file) {
 }
 
 // Returns the path of the rewritten URDF inside `scratch`; `notes` says what was changed.
-inline fs::path prepare_urdf_for_mujoco(const sim::RobotModel& model, const fs::path& urdf,
+inline fs::path prepare_urdf_for_mujoco(const model::RobotModel& model, const fs::path& urdf,
                                         const fs::path& scratch, bool ground, std::string* notes) {
   fs::create_directories(scratch);
   std::ifstream in(urdf);
   std::stringstream text;
   text << in.rdbuf();
   const std::string xml = text.str();
-  std::map<fs::path, const sim::TriangleMesh*> loaded;
+  std::map<fs::path, const model::TriangleMesh*> loaded;
   for (const auto& link : model.links) {
     for (const auto& v : link.visuals) {
-      if (v.geometry.kind == sim::Geometry::Kind::kMesh && v.geometry.mesh) {
+      if (v.geometry.kind == model::Geometry::Kind::kMesh && v.geometry.mesh) {
         loaded[fs::weakly_canonical(v.geometry.mesh_file)] = v.geometry.mesh.get();
       }
     }
@@ -119,7 +119,7 @@ inline mjvCamera free_camera(const Eigen::Isometry3d& world_T_optical) {
 
 class MujocoStereo {
  public:
-  MujocoStereo(const sim::RobotModel& model, const fs::path& urdf, const PinholeCamera& camera, bool ground)
+  MujocoStereo(const model::RobotModel& model, const fs::path& urdf, const PinholeCamera& camera, bool ground)
       : context_(GlProfile::kCompatibility), camera_(camera) {
     const fs::path scratch = fs::temp_directory_path() /
                              ("eyehand_mujoco_" + std::to_string(::getpid()) + (ground ? "_ground" : ""));
@@ -173,7 +173,7 @@ class MujocoStereo {
   MujocoStereo& operator=(const MujocoStereo&) = delete;
 
   // Joint positions by joint name (our movable joints), then forward kinematics.
-  void set_joints(const sim::RobotModel& model, const std::vector<int>& movable, const Eigen::VectorXd& q) {
+  void set_joints(const model::RobotModel& model, const std::vector<int>& movable, const Eigen::VectorXd& q) {
     for (std::size_t i = 0; i < movable.size(); ++i) {
       const int id = mj_name2id(m_, mjOBJ_JOINT, model.joints[movable[i]].name.c_str());
       if (id >= 0) d_->qpos[m_->jnt_qposadr[id]] = q[static_cast<Eigen::Index>(i)];

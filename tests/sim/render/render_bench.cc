@@ -34,14 +34,14 @@ namespace {
 struct BenchScene {
   PinholeCamera camera = PinholeCamera::from_hfov(640, 480, 50.0 * M_PI / 180.0);
   std::string description;
-  const sim::RobotModel* model = nullptr;
+  const model::RobotModel* model = nullptr;
   std::vector<Eigen::Isometry3d> links;
   Eigen::Isometry3d left, right;
 #ifdef EYEHAND_RENDER_BENCH_RIG
   std::unique_ptr<testing::RigScene> rig;
   Eigen::VectorXd q;
 #endif
-  sim::RobotModel fallback;
+  model::RobotModel fallback;
 };
 
 BenchScene& scene() {

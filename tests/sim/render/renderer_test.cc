@@ -62,7 +62,7 @@ TEST(Renderer, ReportsTheHeadlessContext) {
 
 // Sky above, checkered ground below: not black, not flat.
 TEST(Renderer, EmptySceneIsPlausibleAndNotBlack) {
-  Renderer r(testing::model_with_links({sim::Link{}}));
+  Renderer r(testing::model_with_links({model::Link{}}));
   const auto cam = eye_camera();
   const std::vector<Eigen::Isometry3d> links{Eigen::Isometry3d::Identity()};
   // Looking at the horizon: half sky, half ground.
@@ -90,7 +90,7 @@ TEST(Renderer, EmptySceneIsPlausibleAndNotBlack) {
 
 TEST(Renderer, DepthOfAWallFacingTheCameraIsItsDistance) {
   const double distance = 1.2345;
-  sim::Link wall;
+  model::Link wall;
   // Its front face at x = distance.
   wall.visuals.push_back(testing::box_visual({0.05, 6, 6}, {distance + 0.025, 0, 0}, {0.5, 0.5, 0.5, 1}));
   RenderOptions options;
@@ -107,7 +107,7 @@ TEST(Renderer, DepthOfAWallFacingTheCameraIsItsDistance) {
 }
 
 TEST(Renderer, DepthOfTheGroundMatchesRayIntersection) {
-  Renderer r(testing::model_with_links({sim::Link{}}));
+  Renderer r(testing::model_with_links({model::Link{}}));
   const auto cam = eye_camera();
   const Eigen::Isometry3d world_T_optical = look_at({0, 0, 1.3}, {1.5, 0.4, 0});
   const cv::Mat depth = r.render_depth(cam, world_T_optical, {Eigen::Isometry3d::Identity()});
@@ -132,7 +132,7 @@ TEST(Renderer, DepthOfTheGroundMatchesRayIntersection) {
 TEST(Renderer, DepthIsInfiniteWhereNothingIsDrawn) {
   RenderOptions options;
   options.ground = false;
-  Renderer r(testing::model_with_links({sim::Link{}}), options);
+  Renderer r(testing::model_with_links({model::Link{}}), options);
   const cv::Mat depth = r.render_depth(eye_camera(), look_at({0, 0, 1}, {1, 0, 1}), {Eigen::Isometry3d::Identity()});
   EXPECT_TRUE(std::isinf(depth.at<float>(240, 320)));
 }
@@ -184,10 +184,10 @@ TEST(Renderer, RejectsAWrongNumberOfLinkPoses) {
 }
 
 TEST(Renderer, RejectsAMeshVisualThatWasNotLoaded) {
-  sim::Link link;
+  model::Link link;
   link.name = "elbow";
-  sim::Visual v;
-  v.geometry.kind = sim::Geometry::Kind::kMesh;
+  model::Visual v;
+  v.geometry.kind = model::Geometry::Kind::kMesh;
   v.geometry.mesh_file = "elbow.stl";
   link.visuals.push_back(v);
   try {
@@ -201,7 +201,7 @@ TEST(Renderer, RejectsAMeshVisualThatWasNotLoaded) {
 TEST(Renderer, MarkersAppearAndDisappear) {
   RenderOptions options;
   options.ground = false;
-  Renderer r(testing::model_with_links({sim::Link{}}), options);
+  Renderer r(testing::model_with_links({model::Link{}}), options);
   const auto cam = eye_camera();
   const Eigen::Isometry3d pose = look_at({0, 0, 0}, {1, 0, 0});
   const std::vector<Eigen::Isometry3d> links{Eigen::Isometry3d::Identity()};
@@ -218,7 +218,7 @@ TEST(Renderer, MarkersAppearAndDisappear) {
 TEST(Renderer, ColoursComeOutInBgrOrder) {
   RenderOptions options;
   options.ground = false;
-  sim::Link led;
+  model::Link led;
   led.visuals.push_back(testing::sphere_visual(0.05, {1, 0, 0, 1}, "led_red"));
   Renderer r(testing::model_with_links({led}), options);
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();

@@ -2,8 +2,8 @@
 // rig tests and benchmark: link poses for a joint vector and a head aimed at a point.
 #pragma once
 
-#include "sim/kinematics.h"
-#include "sim/robot_model.h"
+#include "model/kinematics.h"
+#include "model/robot_model.h"
 
 #include <Eigen/Geometry>
 
@@ -19,13 +19,15 @@ inline std::filesystem::path rig_urdf_path() {
 }
 
 struct RigScene {
-  sim::RobotModel model;
-  std::unique_ptr<sim::Kinematics> kinematics;  // refers to `model`: RigScene is not moved
+  std::shared_ptr<const model::RobotModel> robot;
+  const model::RobotModel& model;  // *robot
+  std::unique_ptr<model::Kinematics> kinematics;
   int pan_q = -1, tilt_q = -1;                  // indices into q
   int led_link = -1, left_link = -1, right_link = -1, cyclops_link = -1;
 
-  explicit RigScene(const std::filesystem::path& urdf) : model(sim::load_urdf(urdf)) {
-    kinematics = std::make_unique<sim::Kinematics>(model);
+  explicit RigScene(const std::filesystem::path& urdf)
+      : robot(std::make_shared<const model::RobotModel>(model::load_urdf(urdf))), model(*robot) {
+    kinematics = std::make_unique<model::Kinematics>(robot);
     pan_q = kinematics->q_index(model.joint_index("head_pan_joint"));
     tilt_q = kinematics->q_index(model.joint_index("head_tilt_joint"));
     led_link = model.link_index("hand_led");

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "sim/render/camera.h"
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 
 #include <Eigen/Geometry>
 
@@ -12,43 +12,43 @@
 
 namespace eyehand::render::testing {
 
-inline sim::Visual sphere_visual(double radius, const Eigen::Vector4d& rgba, const std::string& material) {
-  sim::Visual v;
-  v.geometry.kind = sim::Geometry::Kind::kSphere;
+inline model::Visual sphere_visual(double radius, const Eigen::Vector4d& rgba, const std::string& material) {
+  model::Visual v;
+  v.geometry.kind = model::Geometry::Kind::kSphere;
   v.geometry.radius = radius;
-  v.material = sim::Material{material, rgba, material.rfind("led", 0) == 0};
+  v.material = model::Material{material, rgba, material.rfind("led", 0) == 0};
   return v;
 }
 
-inline sim::Visual box_visual(const Eigen::Vector3d& size, const Eigen::Vector3d& centre,
+inline model::Visual box_visual(const Eigen::Vector3d& size, const Eigen::Vector3d& centre,
                               const Eigen::Vector4d& rgba) {
-  sim::Visual v;
-  v.geometry.kind = sim::Geometry::Kind::kBox;
+  model::Visual v;
+  v.geometry.kind = model::Geometry::Kind::kBox;
   v.geometry.box_size = size;
   v.origin.translation() = centre;
-  v.material = sim::Material{"paint", rgba, false};
+  v.material = model::Material{"paint", rgba, false};
   return v;
 }
 
-inline sim::Visual cylinder_visual(double radius, double length, const Eigen::Vector3d& centre,
+inline model::Visual cylinder_visual(double radius, double length, const Eigen::Vector3d& centre,
                                    const Eigen::Vector4d& rgba) {
-  sim::Visual v;
-  v.geometry.kind = sim::Geometry::Kind::kCylinder;
+  model::Visual v;
+  v.geometry.kind = model::Geometry::Kind::kCylinder;
   v.geometry.radius = radius;
   v.geometry.length = length;
   v.origin.translation() = centre;
-  v.material = sim::Material{"paint", rgba, false};
+  v.material = model::Material{"paint", rgba, false};
   return v;
 }
 
 // A model of `links` links in a chain of fixed joints (poses come from the test anyway).
-inline sim::RobotModel model_with_links(std::vector<sim::Link> links) {
-  sim::RobotModel m;
+inline model::RobotModel model_with_links(std::vector<model::Link> links) {
+  model::RobotModel m;
   m.name = "test_model";
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (links[i].name.empty()) links[i].name = "link_" + std::to_string(i);
     if (i > 0) {
-      sim::Joint j;
+      model::Joint j;
       j.name = "joint_" + std::to_string(i);
       j.parent_link = static_cast<int>(i - 1);
       j.child_link = static_cast<int>(i);
@@ -62,12 +62,12 @@ inline sim::RobotModel model_with_links(std::vector<sim::Link> links) {
 }
 
 // A little table scene: a table top, a post, a red LED (link 1) and a blue box.
-inline sim::RobotModel table_scene() {
-  sim::Link base;
+inline model::RobotModel table_scene() {
+  model::Link base;
   base.visuals.push_back(box_visual({1.2, 0.8, 0.04}, {0, 0, 0.73}, {0.62, 0.46, 0.3, 1}));
   base.visuals.push_back(cylinder_visual(0.03, 0.7, {-0.3, 0.2, 1.1}, {0.2, 0.38, 0.7, 1}));
   base.visuals.push_back(box_visual({0.1, 0.1, 0.1}, {0.2, -0.2, 0.8}, {0.1, 0.2, 0.9, 1}));
-  sim::Link led;
+  model::Link led;
   led.visuals.push_back(sphere_visual(0.012, {1, 0, 0, 1}, "led_red"));
   return model_with_links({base, led});
 }

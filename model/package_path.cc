@@ -1,10 +1,10 @@
-#include "sim/package_path.h"
+#include "model/package_path.h"
 
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 namespace fs = std::filesystem;
 
 namespace {
@@ -82,4 +82,4 @@ fs::path resolve_mesh_path(const std::string& filename, const fs::path& urdf_dir
   throw std::runtime_error(message);
 }
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 
 // Throws std::runtime_error "<label>: <element>: <what>" for: malformed XML, a root
 // element other than <robot>, a link or joint without a name or defined twice, a joint
@@ -22,4 +22,4 @@ struct UrdfOutline {
 };
 UrdfOutline check_urdf_structure(const std::string& xml, const std::string& label);
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

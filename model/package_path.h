@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 
 // Resolves a URDF mesh `filename` attribute to an existing absolute file.
 //  - "package://NAME/rest": <root>/NAME/rest for each of `package_roots` in order, then
@@ -19,4 +19,4 @@ std::filesystem::path resolve_mesh_path(const std::string& filename,
                                         const std::filesystem::path& urdf_dir,
                                         const std::vector<std::filesystem::path>& package_roots);
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

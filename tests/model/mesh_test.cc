@@ -1,4 +1,4 @@
-#include "sim/mesh.h"
+#include "model/mesh.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 namespace {
 
-const std::string kMeshes = std::string(EYEHAND_TEST_FIXTURES) + "/sim/eyehand_test_arm/meshes/";
+const std::string kMeshes = std::string(EYEHAND_TEST_FIXTURES) + "/model/eyehand_test_arm/meshes/";
 
 TEST(Mesh, ObjBoxHasTwelveTrianglesAndItsMaterialColour) {
   const auto mesh = load_mesh(kMeshes + "upper_arm.obj");
@@ -41,10 +41,10 @@ TEST(Mesh, SamePathIsCachedWithinTheProcess) {
 TEST(Mesh, MissingAndUnparseableFilesThrowNamingTheFile) {
   EXPECT_THAT([] { load_mesh(kMeshes + "nope.stl"); },
               ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("nope.stl: mesh file does not exist")));
-  const std::string broken = std::string(EYEHAND_TEST_FIXTURES) + "/sim/broken_mesh.dae";
+  const std::string broken = std::string(EYEHAND_TEST_FIXTURES) + "/model/broken_mesh.dae";
   EXPECT_THAT([&] { load_mesh(broken); },
               ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("broken_mesh.dae: cannot parse the mesh")));
 }
 
 }  // namespace
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

@@ -1,4 +1,4 @@
-#include "sim/urdf_checks.h"
+#include "model/urdf_checks.h"
 
 #include <tinyxml2.h>
 
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 namespace {
 
 [[noreturn]] void fail(const std::string& label, const std::string& what) {
@@ -194,4 +194,4 @@ UrdfOutline check_urdf_structure(const std::string& xml, const std::string& labe
   return outline;
 }
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

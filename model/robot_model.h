@@ -5,7 +5,7 @@
 // child-frame coordinates to parent-frame coordinates, as URDF <origin> does.
 #pragma once
 
-#include "sim/mesh.h"
+#include "model/mesh.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 
 enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
 
@@ -119,4 +119,4 @@ RobotModel load_urdf(const std::filesystem::path& file, const ModelLoadOptions& 
 RobotModel parse_urdf(const std::string& xml, const std::filesystem::path& base_dir,
                       const std::string& label, const ModelLoadOptions& options = {});
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

@@ -1,17 +1,19 @@
 // Forward kinematics, Jacobians and damped-least-squares position IK in Eigen, built
-// from the same RobotModel as the physics. Stateless after construction: every call
+// from the same RobotModel as the physics, with no physics engine in sight (a hardware
+// rig and the pointing teacher use it too). Stateless after construction: every call
 // takes the joint vector q (radians / metres) over RobotModel::movable_joints() in
 // model order, and the root link's frame is the world frame.
 #pragma once
 
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <memory>
 #include <vector>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 
 struct IkOptions {
   // Initial DLS damping lambda (m) in dq = J^T (J J^T + lambda^2 I)^-1 e; it adapts
@@ -33,10 +35,12 @@ struct IkResult {
 
 class Kinematics {
  public:
-  // Keeps a reference to `model`, which must outlive this object.
-  explicit Kinematics(const RobotModel& model);
+  // Shares ownership of `model`, so a Kinematics never outlives its model (built from a
+  // temporary, it keeps the temporary alive). Throws std::invalid_argument when null.
+  explicit Kinematics(std::shared_ptr<const RobotModel> model);
 
   const RobotModel& model() const { return model_; }
+  const std::shared_ptr<const RobotModel>& shared_model() const { return owner_; }
   int dof() const { return static_cast<int>(movable_.size()); }
   // Position in q of model joint `joint`, or -1 for a fixed joint.
   int q_index(int joint) const { return q_index_[joint]; }
@@ -73,10 +77,11 @@ class Kinematics {
   void check_q(const Eigen::VectorXd& q) const;
   void check_link(int link) const;
 
-  const RobotModel& model_;
+  std::shared_ptr<const RobotModel> owner_;
+  const RobotModel& model_;    // *owner_, named for brevity in the algorithms
   std::vector<int> movable_;   // model joint index per q entry
   std::vector<int> q_index_;   // per model joint
   Eigen::VectorXd lower_, upper_;
 };
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

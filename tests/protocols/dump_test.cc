@@ -2,7 +2,7 @@
 // of the live run it recorded (PNG bytes compared through their hashes).
 #include "tests/rig/backend_cases.h"
 
-#include "rig/dump.h"
+#include "tools/protocols/dump.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -12,6 +12,10 @@
 
 namespace eyehand::rig::testing {
 namespace {
+using protocols::DumpOptions;
+using protocols::DumpSummary;
+using protocols::run_dump;
+using protocols::write_scripted_motion;
 
 std::string read_all(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -61,9 +65,7 @@ void expect_replay_dump_identical(const RigConfig& live_config, int frames, int 
 
 TEST(Dump, MockReplayGivesTheSameFrames) { expect_replay_dump_identical(config_from_text(mock_rig_yaml()), 12, 2); }
 
-#if EYEHAND_RIG_HAVE_SIM
 TEST(Dump, SimReplayGivesTheSameFrames) { expect_replay_dump_identical(config_from_text(sim_rig_yaml()), 6, 3); }
-#endif
 
 TEST(Dump, WritesTheDocumentedFiles) {
   TempDir tmp("dump_files");

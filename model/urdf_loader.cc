@@ -3,9 +3,9 @@
 //
 // Mimic joints: the <mimic> element is ignored; a mimicking joint is an ordinary
 // independent joint of its own type (the controller may command it to follow).
-#include "sim/package_path.h"
-#include "sim/robot_model.h"
-#include "sim/urdf_checks.h"
+#include "model/package_path.h"
+#include "model/robot_model.h"
+#include "model/urdf_checks.h"
 
 #include <urdf_parser/urdf_parser.h>
 #ifdef EYEHAND_HAVE_CONSOLE_BRIDGE
@@ -20,7 +20,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 namespace fs = std::filesystem;
 
 namespace {
@@ -258,4 +258,4 @@ RobotModel load_urdf(const fs::path& file, const ModelLoadOptions& options) {
   return model;
 }
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

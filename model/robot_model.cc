@@ -1,8 +1,8 @@
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 
 #include <stdexcept>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 
 int RobotModel::link_index(const std::string& link_name) const {
   for (int i = 0; i < static_cast<int>(links.size()); ++i) {
@@ -40,4 +40,4 @@ std::vector<int> RobotModel::movable_joints() const {
   return out;
 }
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

@@ -2,7 +2,7 @@
 //
 // Vertex coordinates are taken as the file writes them: a COLLADA file's up_axis is
 // ignored (as URDF tools do), its <unit> scale is applied.
-#include "sim/mesh.h"
+#include "model/mesh.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -16,7 +16,7 @@
 #include <mutex>
 #include <stdexcept>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 namespace fs = std::filesystem;
 
 namespace {
@@ -149,4 +149,4 @@ std::shared_ptr<const TriangleMesh> load_mesh(const fs::path& file) {
   return mesh;
 }
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

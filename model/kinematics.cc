@@ -1,10 +1,10 @@
-#include "sim/kinematics.h"
+#include "model/kinematics.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 
 void IkOptions::validate() const {
   auto bad = [](const std::string& field, double v) {
@@ -16,7 +16,16 @@ void IkOptions::validate() const {
   if (!(max_step > 0)) bad("max_step", max_step);
 }
 
-Kinematics::Kinematics(const RobotModel& model) : model_(model), q_index_(model.joints.size(), -1) {
+namespace {
+const RobotModel& checked(const std::shared_ptr<const RobotModel>& model) {
+  if (!model) throw std::invalid_argument("Kinematics: the robot model is null");
+  return *model;
+}
+}  // namespace
+
+Kinematics::Kinematics(std::shared_ptr<const RobotModel> model_ptr)
+    : owner_(std::move(model_ptr)), model_(checked(owner_)), q_index_(model_.joints.size(), -1) {
+  const RobotModel& model = model_;
   movable_ = model.movable_joints();
   lower_.resize(dof());
   upper_.resize(dof());
@@ -160,4 +169,4 @@ IkResult Kinematics::solve_position_ik(const Eigen::VectorXd& q0, int link, cons
   return result;
 }
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace eyehand::rig {
+namespace eyehand::protocols {
 
 struct DumpOptions {
   std::filesystem::path out_dir;  // created; must be absent or empty
@@ -37,15 +37,15 @@ struct DumpSummary {
 // within limits; the head fixates the hand LED when the rig has ground truth
 // ("hand_led" and "camera_optical_frame"), else sweeps slowly. `home` holds each
 // group's position at activation.
-void write_scripted_motion(Rig& rig, std::uint64_t tick,
+void write_scripted_motion(rig::Rig& rig, std::uint64_t tick,
                            const std::vector<std::pair<std::string, std::vector<double>>>& home);
 
 // Activates the rig when needed, runs the loop, writes the dump. Throws
 // std::runtime_error for an output folder that cannot be written, the rig's
 // configure errors; statuses in the loop are collected in the summary.
-DumpSummary run_dump(Rig& rig, const DumpOptions& options);
+DumpSummary run_dump(rig::Rig& rig, const DumpOptions& options);
 
 // FNV-1a 64 of a file's bytes (of manifest.json for a recording folder) as 16 hex digits.
 std::string rig_file_hash(const std::filesystem::path& rig_arg);
 
-}  // namespace eyehand::rig
+}  // namespace eyehand::protocols

@@ -1,4 +1,4 @@
-#include "sim/robot_model.h"
+#include "model/robot_model.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -6,12 +6,12 @@
 #include <cstdlib>
 #include <string>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kFixtures = std::string(EYEHAND_TEST_FIXTURES) + "/sim/";
+const std::string kFixtures = std::string(EYEHAND_TEST_FIXTURES) + "/model/";
 const std::string kTestArm = kFixtures + "eyehand_test_arm/urdf/test_arm.urdf";
 
 std::string load_error(const std::string& file) {
@@ -191,4 +191,4 @@ TEST(UrdfLoaderBadInput, MalformedNumbersNameTheElement) {
 }
 
 }  // namespace
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

@@ -1,6 +1,7 @@
-#include "rig/dump.h"
+#include "tools/protocols/dump.h"
 
 #include "rig/atomic_file.h"
+#include "rig/rig.h"
 #include "rig/seed.h"
 
 #include <nlohmann/json.hpp>
@@ -15,7 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace eyehand::rig {
+namespace eyehand::protocols {
+using namespace eyehand::rig;
 
 void DumpOptions::validate() const {
   if (out_dir.empty()) throw std::invalid_argument("dump: out_dir is empty");
@@ -206,4 +208,4 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   return summary;
 }
 
-}  // namespace eyehand::rig
+}  // namespace eyehand::protocols

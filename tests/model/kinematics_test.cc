@@ -1,4 +1,4 @@
-#include "sim/kinematics.h"
+#include "model/kinematics.h"
 
 #include <gtest/gtest.h>
 
@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <random>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 namespace {
 
 std::vector<std::string> test_models() {
-  std::vector<std::string> files = {std::string(EYEHAND_TEST_FIXTURES) + "/sim/eyehand_test_arm/urdf/test_arm.urdf"};
+  std::vector<std::string> files = {std::string(EYEHAND_TEST_FIXTURES) + "/model/eyehand_test_arm/urdf/test_arm.urdf"};
   const std::string rig = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
   if (std::filesystem::exists(rig)) files.push_back(rig);
   return files;
@@ -37,13 +37,13 @@ TEST(Kinematics, TwoLinkPlanarArmMatchesTheClosedForm) {
       <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
     <joint name="slide" type="prismatic"><parent link="b"/><child link="tip"/><origin xyz="0.3 0 0"/>
       <axis xyz="1 0 0"/><limit lower="0" upper="0.2" effort="1" velocity="1"/></joint></robot>)";
-  const RobotModel model = parse_urdf(xml, "/", "planar");
-  const Kinematics k(model);
+  // Built from a temporary: the kinematics shares the model's ownership.
+  const Kinematics k(std::make_shared<const RobotModel>(parse_urdf(xml, "/", "planar")));
   const Eigen::Vector3d q(0.3, -0.7, 0.05);
   const double reach = 0.3 + q[2];
   const Eigen::Vector3d expected(0.4 * std::cos(q[0]) + reach * std::cos(q[0] + q[1]),
                                  0.4 * std::sin(q[0]) + reach * std::sin(q[0] + q[1]), 0.0);
-  const int tip = model.link_index("tip");
+  const int tip = k.model().link_index("tip");
   EXPECT_TRUE(k.link_pose(q, tip).translation().isApprox(expected, 1e-12));
   EXPECT_NEAR(Eigen::AngleAxisd(k.link_pose(q, tip).linear()).angle(), std::abs(q[0] + q[1]), 1e-12);
   EXPECT_EQ(k.chain(tip), (std::vector<int>{0, 1, 2}));
@@ -54,11 +54,9 @@ class KinematicsOnModel : public ::testing::TestWithParam<std::string> {
   void SetUp() override {
     ModelLoadOptions options;
     options.load_meshes = false;
-    model_ = load_urdf(GetParam(), options);
-    kin_ = std::make_unique<Kinematics>(model_);
-    led_ = model_.link_index("hand_led");
+    kin_ = std::make_unique<Kinematics>(std::make_shared<const RobotModel>(load_urdf(GetParam(), options)));
+    led_ = kin_->model().link_index("hand_led");
   }
-  RobotModel model_;
   std::unique_ptr<Kinematics> kin_;
   int led_ = -1;
 };
@@ -127,13 +125,13 @@ TEST_P(KinematicsOnModel, IkOnAnUnreachableTargetPointsTheArmAtIt) {
   // movable joint's child frame).
   const Eigen::VectorXd q0 = Eigen::VectorXd::Constant(kin_->dof(), 0.1).cwiseMax(kin_->lower_limits()).cwiseMin(kin_->upper_limits());
   int shoulder_link = -1;
-  for (int j : model_.movable_joints()) {
-    if (kin_->q_index(j) == chain[1]) shoulder_link = model_.joints[j].child_link;
+  for (int j : kin_->model().movable_joints()) {
+    if (kin_->q_index(j) == chain[1]) shoulder_link = kin_->model().joints[j].child_link;
   }
   const Eigen::Vector3d shoulder = kin_->link_pose(q0, shoulder_link).translation();
   double reach = 0;
-  for (int l = led_; model_.links[l].parent_joint >= 0; l = model_.joints[model_.links[l].parent_joint].parent_link) {
-    reach += model_.joints[model_.links[l].parent_joint].origin.translation().norm();
+  for (int l = led_; kin_->model().links[l].parent_joint >= 0; l = kin_->model().joints[kin_->model().links[l].parent_joint].parent_link) {
+    reach += kin_->model().joints[kin_->model().links[l].parent_joint].origin.translation().norm();
   }
   for (const Eigen::Vector3d& direction : {Eigen::Vector3d(1, 0.5, 0.3), Eigen::Vector3d(-0.2, -1, 0.6)}) {
     const Eigen::Vector3d target = shoulder + 2.0 * reach * direction.normalized();
@@ -158,4 +156,4 @@ INSTANTIATE_TEST_SUITE_P(Models, KinematicsOnModel, ::testing::ValuesIn(test_mod
                          [](const auto& info) { return std::filesystem::path(info.param).stem().string(); });
 
 }  // namespace
-}  // namespace eyehand::sim
+}  // namespace eyehand::model

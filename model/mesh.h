@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-namespace eyehand::sim {
+namespace eyehand::model {
 
 // One mesh file flattened into a single triangle list, in the file's own units
 // scaled to metres by the caller's URDF scale. Vertices, normals and colours are
@@ -25,4 +25,4 @@ struct TriangleMesh {
 // exist, cannot be parsed, or holds no triangles.
 std::shared_ptr<const TriangleMesh> load_mesh(const std::filesystem::path& file);
 
-}  // namespace eyehand::sim
+}  // namespace eyehand::model
