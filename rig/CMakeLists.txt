@@ -25,7 +25,7 @@ add_library(eyehand_rig
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_rig
-  PUBLIC eyehand_rig_api eyehand_rig_mock
+  PUBLIC eyehand_rig_api eyehand_rig_mock eyehand::model
   PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
 target_compile_definitions(eyehand_rig PRIVATE EYEHAND_RIG_VERSION="${PROJECT_VERSION}")
 

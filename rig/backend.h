@@ -26,6 +26,7 @@ struct BackendContext {
   std::string backend_name;        // the name components use in "backend: NAME"
   Params params;                   // the rig's "backends: NAME:" section (empty when absent)
   std::filesystem::path rig_file;  // the rig description ("" when built in code)
+  std::filesystem::path model;     // the rig's URDF (RigConfig::model), "" when none
   std::uint64_t seed = 1;          // derive every random draw from this
   double tick_seconds = 0.040;     // one control tick, s
 };

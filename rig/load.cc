@@ -18,6 +18,7 @@ RigConfig replay_rig_config(const std::filesystem::path& recording_dir) {
   for (const auto& [name, spec] : layout.groups) y << "  " << name << ": {backend: replay, kind: joint_group}\n";
   if (!layout.camera.empty()) y << "  " << layout.camera << ": {backend: replay, kind: stereo_camera}\n";
   RigConfig cfg = parse_rig_config(y.str(), recording_dir.string() + " (replay)", recording_dir);
+  cfg.model = layout.model;  // the recorded rig's robot, for kinematics and viewers
   // tick printed with default precision above; use the exact value.
   cfg.tick_seconds = layout.tick_seconds;
   return cfg;
@@ -36,15 +37,14 @@ RigConfig rig_config_for(const std::string& rig_arg) {
   return load_rig_config(p);
 }
 
-std::filesystem::path simulated_urdf(const RigConfig& config) {
-  const auto sim = config.backends.find("sim");
-  if (sim == config.backends.end() || !sim->second.has("urdf"))
+std::filesystem::path model_urdf(const RigConfig& config) {
+  if (config.model.empty())
     throw std::runtime_error((config.source.empty() ? config.name : config.source) +
-                             ": the rig has no simulated backend naming a URDF (backends: sim: urdf:)");
-  return sim->second.require_path("urdf");
+                             ": the rig names no robot model (a top-level model: with the URDF, or backends: sim: urdf:)");
+  return config.model;
 }
 
-std::filesystem::path simulated_urdf(const std::string& rig_arg) { return simulated_urdf(rig_config_for(rig_arg)); }
+std::filesystem::path model_urdf(const std::string& rig_arg) { return model_urdf(rig_config_for(rig_arg)); }
 
 std::unique_ptr<Rig> open_rig(const std::string& rig_arg) {
   auto rig = std::make_unique<Rig>(rig_config_for(rig_arg));

@@ -23,12 +23,13 @@ std::unique_ptr<Rig> open_rig(const std::string& rig_arg, std::uint64_t seed);
 // The description open_rig would use, not yet configured.
 RigConfig rig_config_for(const std::string& rig_arg);
 
-// The URDF a rig's simulated backend ("sim") loads, resolved against the description's
-// folder exactly as the backend resolves it: what tools that need the robot's model
-// (kinematics, info, the viewer) read. Throws std::runtime_error naming the rig when no
-// sim backend names a URDF (mock, replay and hardware rigs).
-std::filesystem::path simulated_urdf(const RigConfig& config);
-std::filesystem::path simulated_urdf(const std::string& rig_arg);
+// The rig's robot model file (RigConfig::model: the top-level model:, else the sim
+// backend's urdf:, resolved against the description's folder; for a recording, the
+// model the recorded rig named): what tools that need the robot's model (kinematics,
+// info, the viewer, the pointing teacher) read, on simulated, hardware and replayed
+// rigs alike. Throws std::runtime_error naming the rig when it names no model.
+std::filesystem::path model_urdf(const RigConfig& config);
+std::filesystem::path model_urdf(const std::string& rig_arg);
 
 // A rig description that replays `recording_dir` with every component it recorded.
 RigConfig replay_rig_config(const std::filesystem::path& recording_dir);

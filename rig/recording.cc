@@ -189,6 +189,7 @@ void Recorder::write_manifest(bool complete) {
   m["rig_file"] = "rig.yaml";
   m["seed"] = layout_.seed;
   m["tick_seconds"] = layout_.tick_seconds;
+  m["model"] = layout_.model.string();
   ordered_json groups = ordered_json::array();
   for (const auto& [name, spec] : layout_.groups) groups.push_back({{"name", name}, {"joints", spec_json(spec)}});
   m["joint_groups"] = groups;
@@ -252,6 +253,8 @@ RecordingReader::RecordingReader(const std::filesystem::path& dir) : dir_(dir) {
       layout_.camera = s.at("name").get<std::string>();
     }
     if (m.contains("backend_info")) layout_.backend_info_json = m.at("backend_info").dump();
+    // Recordings made before the model was recorded have none: kinematics then need --rig.
+    if (m.contains("model")) layout_.model = m.at("model").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("recording '" + manifest.string() + "': " + e.what());
   }

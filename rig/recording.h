@@ -41,6 +41,7 @@ struct RecordingLayout {
   std::string camera;                   // "" when none
   std::optional<StereoSpec> stereo;
   std::string backend_info_json = "{}";
+  std::filesystem::path model;  // the rig's URDF (absolute), "" when it named none
 };
 
 class Recorder {

@@ -1,7 +1,10 @@
 #include "rig/rig.h"
 
 #include "rig/plugin_loader.h"
+#include "rig/load.h"
 #include "rig/recording.h"
+
+#include "model/robot_model.h"
 
 #include <cmath>
 #include <sstream>
@@ -54,6 +57,7 @@ void Rig::configure() {
                        ? it->second
                        : Params(YAML::Node(), config_.source, "backends." + c.backend, config_.base_dir);
       ctx.rig_file = config_.source;
+      ctx.model = config_.model;
       ctx.seed = derive_seed(config_.seed, "backend:" + c.backend);
       ctx.tick_seconds = config_.tick_seconds;
       std::shared_ptr<Backend> b = registry_->create(c.backend, ctx);
@@ -129,6 +133,7 @@ void Rig::activate() {
     layout.rig_name = config_.name;
     layout.seed = config_.seed;
     layout.tick_seconds = config_.tick_seconds;
+    layout.model = config_.model;
     for (auto& g : groups_) layout.groups.emplace_back(g->group->name(), g->group->spec());
     if (camera_) {
       layout.camera = camera_->camera->name();
@@ -279,6 +284,11 @@ std::string Rig::backend_info_json() const {
     first = false;
   }
   return out + "}";
+}
+
+std::shared_ptr<const model::RobotModel> Rig::model() const {
+  if (!model_) model_ = std::make_shared<const model::RobotModel>(model::load_urdf(model_urdf(config_)));
+  return model_;
 }
 
 }  // namespace eyehand::rig

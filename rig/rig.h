@@ -23,6 +23,10 @@
 #include <string>
 #include <vector>
 
+namespace eyehand::model {
+struct RobotModel;
+}
+
 namespace eyehand::rig {
 
 class Recorder;
@@ -36,6 +40,10 @@ class Rig {
   Rig& operator=(const Rig&) = delete;
 
   const RigConfig& config() const { return config_; }
+  // The robot the rig names (RigConfig::model), whatever drives it: loaded with its
+  // meshes on first use and shared afterwards. Throws std::runtime_error naming the
+  // rig when it names no model, or naming the file and element when the URDF is bad.
+  std::shared_ptr<const model::RobotModel> model() const;
   double tick_seconds() const { return config_.tick_seconds; }
   LifecycleState lifecycle_state() const { return state_; }
 
@@ -109,6 +117,7 @@ class Rig {
   TargetPlacer* target_ = nullptr;
   GroundTruth* ground_truth_ = nullptr;
   std::unique_ptr<Recorder> recorder_;
+  mutable std::shared_ptr<const model::RobotModel> model_;  // loaded by model()
   bool initial_record_pending_ = false;  // tick 0 not recorded yet
   std::uint64_t tick_ = 0;
 };

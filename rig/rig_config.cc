@@ -76,6 +76,17 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
       cfg.backends.emplace(name, backends.section(name));
     }
   }
+  // The model is the rig's; a sim backend that names a URDF too must name the same one.
+  if (root.has("model")) cfg.model = std::filesystem::absolute(root.require_path("model")).lexically_normal();
+  if (const auto sim = cfg.backends.find("sim"); sim != cfg.backends.end() && sim->second.has("urdf")) {
+    const auto urdf = std::filesystem::absolute(sim->second.require_path("urdf")).lexically_normal();
+    if (cfg.model.empty()) {
+      cfg.model = urdf;
+    } else if (urdf != cfg.model) {
+      sim->second.fail("urdf", "names '" + urdf.string() + "', the rig's model: names '" + cfg.model.string() +
+                                   "' (give the URDF once, as model:)");
+    }
+  }
 
   if (!root.has("components")) root.fail("components", "missing (a map from component name to its backend section)");
   const Params components = root.section("components");

@@ -45,6 +45,9 @@ struct RigConfig {
   double stale_tolerance = 0.020;     // s
   std::vector<std::filesystem::path> plugin_path;
   std::filesystem::path record_dir;   // empty: no recording
+  // The robot's URDF, whatever drives it: the top-level `model:`, else the sim
+  // backend's `urdf:`; empty when the rig names neither (a mock rig).
+  std::filesystem::path model;
   std::map<std::string, Params> backends;
   std::vector<ComponentConfig> components;  // in file order
   Params root;

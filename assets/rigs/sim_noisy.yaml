@@ -8,9 +8,10 @@ seed: 1                  # every random draw (render noise, ...) derives from it
 tick: 0.040              # control tick, s (25 Hz, as in the papers)
 stale_tolerance: 0.020   # max |joint stamp - frame stamp| within one observation, s
 
+model: ../urdf/eyehand_rig.urdf   # the robot, whatever drives it (kinematics, viewers, the sim backend)
+
 backends:
   sim:                   # shared by every component with "backend: sim"
-    urdf: ../urdf/eyehand_rig.urdf
     physics:
       substeps: 10       # physics steps per tick (0.004 s each at a 0.040 s tick)
     render:

@@ -6,6 +6,7 @@
 #include "tools/protocols/hebbian_report.h"
 #include "tools/protocols/progress.h"
 
+#include <map>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -128,9 +129,10 @@ int run_evaluate(const CommonOptions& o, const std::string& networks) {
   return 0;
 }
 
-int run_reach(const CommonOptions& o, const std::string& networks, int tests) {
+int run_reach(const CommonOptions& o, const std::string& networks, int tests, protocols::ReachTarget target) {
   HebbianExperimentConfig config = experiment_config(o);
   if (tests > 0) config.reach.tests = tests;
+  config.reach.target = target;
   const auto stage1 = load_network(networks, 1, "he");
   const auto stage2 = load_network(networks, 2, "he");
   auto rig = open_active_rig(o);
@@ -149,6 +151,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests) {
   print_pair("final joint error RMS", joint_rms, kDeg, "deg");
   nlohmann::json metrics;
   metrics["reach"]["tests"] = trials.size();
+  metrics["reach"]["target"] = protocols::reach_target_name(target);
   metrics["reach"]["success_rate"] = trials.empty() ? 0.0 : double(successes) / trials.size();
   metrics["reach"]["joint_error_deg"] = {joint_rms[0] * kDeg, joint_rms[1] * kDeg};
   protocols::write_file_atomically(fs::path(o.out) / "reach.json", metrics.dump(2) + "\n");
@@ -190,7 +193,7 @@ EYEHAND_REGISTER_COMMAND("evaluate", "evaluate trained networks on fresh test da
                            return [o, networks] { return run_evaluate(*o, *networks); };
                          });
 
-EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random blue targets (simulated rigs)",
+EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random targets where the hand was",
                          [](CLI::App& app) -> std::function<int()> {
                            auto o = std::make_shared<CommonOptions>();
                            auto networks = std::make_shared<std::string>();
@@ -198,7 +201,16 @@ EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random blue ta
                            add_common(app, *o, "folder for reach.json");
                            app.add_option("--networks", *networks, "folder written by eyehand train")->required()->check(CLI::ExistingDirectory);
                            app.add_option("--tests", *tests, "number of targets (default: 100, quick: 10)")->check(CLI::PositiveNumber);
-                           return [o, networks, tests] { return run_reach(*o, *networks, *tests); };
+                           auto target = std::make_shared<protocols::ReachTarget>(protocols::ReachTarget::kAuto);
+                           const std::map<std::string, protocols::ReachTarget> targets{
+                               {"auto", protocols::ReachTarget::kAuto},
+                               {"placed_led", protocols::ReachTarget::kPlacedLed},
+                               {"remembered_hand", protocols::ReachTarget::kRememberedHand}};
+                           app.add_option("--target", *target,
+                                          "auto: the blue LED where the rig can place it, else remembered_hand (the "
+                                          "head fixates the hand at the target posture and holds still; any rig)")
+                               ->transform(CLI::CheckedTransformer(targets, CLI::ignore_case));
+                           return [o, networks, tests, target] { return run_reach(*o, *networks, *tests, *target); };
                          });
 
 EYEHAND_REGISTER_COMMAND("reproduce", "run the first paper's experiments end to end and write a report",

@@ -33,7 +33,7 @@ struct PointingOptions {
 
 // The URDF the rig's simulated backend loads: the kinematics of the teacher and the metrics
 // must be those of the robot the rig drives.
-fs::path rig_urdf(const std::string& rig_arg) { return rig::simulated_urdf(rig_arg); }
+fs::path rig_urdf(const std::string& rig_arg) { return rig::model_urdf(rig_arg); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 // The robot of a rig argument (a rig YAML, a bare URDF or a recording, as every command
 // takes it): the URDF its simulated backend loads.
-model::RobotModel load_rig_model(const std::string& rig_arg) { return model::load_urdf(rig::simulated_urdf(rig_arg)); }
+model::RobotModel load_rig_model(const std::string& rig_arg) { return model::load_urdf(rig::model_urdf(rig_arg)); }
 
 struct Sinusoid {
   double centre, amplitude, frequency_hz, phase;

@@ -62,7 +62,7 @@ ViewRig load_view_rig(const fs::path& rig_arg) {
   const std::string ext = rig_arg.extension().string();
   if (ext == ".yaml" || ext == ".yml") {
     const auto config = eyehand::rig::load_rig_config(rig_arg);
-    rig.model = std::make_shared<const eyehand::model::RobotModel>(eyehand::model::load_urdf(eyehand::rig::simulated_urdf(config)));
+    rig.model = std::make_shared<const eyehand::model::RobotModel>(eyehand::model::load_urdf(eyehand::rig::model_urdf(config)));
     const auto backend = config.backends.find("sim");
     const auto target = backend->second.section("target");
     rig.target_radius = target.get<double>("radius", rig.target_radius);

@@ -153,9 +153,12 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
   protocol.validate();
   rig::TargetPlacer* placer = loop.rig().target_placer();
   rig::GroundTruth* truth = loop.rig().ground_truth();
-  if (!placer || !truth)
-    throw std::runtime_error("reaching needs a rig that can place the target and knows where the hand is "
-                             "(a simulated rig); this rig has no target placer or ground truth");
+  const bool can_place = placer && truth;
+  if (protocol.target == ReachTarget::kPlacedLed && !can_place)
+    throw std::runtime_error("reaching with target: placed_led needs a rig that can place the target and knows "
+                             "where the hand is (a simulated rig); use target: remembered_hand on this rig");
+  const bool place_led = protocol.target == ReachTarget::kPlacedLed ||
+                         (protocol.target == ReachTarget::kAuto && can_place);
   const Eigen::Vector2d lower = protocol.lower.array() + protocol.margin;
   const Eigen::Vector2d upper = protocol.upper.array() - protocol.margin;
   const Eigen::Vector2d joint_lower = loop.arm_lower(), joint_upper = loop.arm_upper();
@@ -163,31 +166,50 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
   std::vector<ReachTrial> trials;
   for (int k = 0; k < protocol.tests; ++k) {
     ReachTrial trial;
-    // Put the target where the hand LED is at a known joint pair.
-    (void)placer->hide();
+    // The hand at a known joint pair, the head fixating it: that is the target.
+    if (place_led) (void)placer->hide();
     loop.follow(vision::Led::kRed);
     const Eigen::Vector2d wanted = uniform_in_box(lower, upper, rng);
-    const TickView placed = settle_at(loop, wanted, protocol.place_ticks, false);
-    Eigen::Vector3d led_world;
-    if (!truth->link_position("hand_led", led_world) || !placer->place(led_world)) {
-      trials.push_back(trial);
-      continue;
-    }
+    const TickView placed = settle_at(loop, wanted, protocol.place_ticks, !place_led);
     trial.target_joints = placed.arm;
-
-    // Start from both joints at their minimum bounds; the head finds and fixates the target.
-    loop.follow(vision::Led::kBlue);
-    const TickView fixated = settle_at(loop, protocol.lower, protocol.start_ticks, true);
-    trial.target_fixated = fixated.fixation.fixated;
-    if (!fixated.fixation.valid || !fixated.blue.seen_by_both()) {
-      trials.push_back(trial);
-      report(progress, k + 1, protocol.tests);
-      continue;
+    Eigen::Vector3d target_posture;
+    Eigen::Vector2d target_left, target_right;
+    if (place_led) {
+      // The blue LED where the hand LED is; from the start posture the head finds it.
+      Eigen::Vector3d led_world;
+      if (!truth->link_position("hand_led", led_world) || !placer->place(led_world)) {
+        trials.push_back(trial);
+        continue;
+      }
+      loop.follow(vision::Led::kBlue);
+      const TickView fixated = settle_at(loop, protocol.lower, protocol.start_ticks, true);
+      trial.target_fixated = fixated.fixation.fixated;
+      if (!fixated.fixation.valid || !fixated.blue.seen_by_both()) {
+        trials.push_back(trial);
+        report(progress, k + 1, protocol.tests);
+        continue;
+      }
+      target_posture = fixated.fixating_posture;
+      target_left = fixated.blue.left.pixel;
+      target_right = fixated.blue.right.pixel;
+      loop.follow(std::nullopt);  // the head stays still from here on
+    } else {
+      // Remembered: the head holds the posture that fixates the hand here, the hand's
+      // image positions are the target, and the arm goes back to the start.
+      trial.target_fixated = placed.fixation.fixated;
+      if (!placed.fixation.valid || !placed.red.seen_by_both()) {
+        trials.push_back(trial);
+        report(progress, k + 1, protocol.tests);
+        continue;
+      }
+      target_posture = placed.fixating_posture;
+      target_left = placed.red.left.pixel;
+      target_right = placed.red.right.pixel;
+      loop.follow(std::nullopt);
+      settle_at(loop, protocol.lower, protocol.start_ticks, false);
     }
-    // Stage 1: head posture -> joints. Then the head stays still.
-    trial.stage1_joints = clamp_to(stage1.predict(fixated.fixating_posture), joint_lower, joint_upper);
-    loop.follow(std::nullopt);
-    const Eigen::Vector2d target_left = fixated.blue.left.pixel, target_right = fixated.blue.right.pixel;
+    // Stage 1: head posture -> joints.
+    trial.stage1_joints = clamp_to(stage1.predict(target_posture), joint_lower, joint_upper);
     TickView view = settle_at(loop, trial.stage1_joints, protocol.stage1_ticks, false);
 
     // Stage 2, every tick: pixel differences -> joint change from where the arm is,
@@ -223,8 +245,17 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
     trials.push_back(trial);
     report(progress, k + 1, protocol.tests);
   }
-  (void)placer->hide();
+  if (place_led) (void)placer->hide();
   return trials;
+}
+
+const char* reach_target_name(ReachTarget target) {
+  switch (target) {
+    case ReachTarget::kAuto: return "auto";
+    case ReachTarget::kPlacedLed: return "placed_led";
+    case ReachTarget::kRememberedHand: return "remembered_hand";
+  }
+  return "?";
 }
 
 }  // namespace eyehand::protocols

@@ -50,8 +50,18 @@ struct Stage2Protocol {
 // (rad). `group` holds the origin index.
 SampleSet collect_stage2(HandEyeLoop& loop, const Stage2Protocol& protocol, const Progress& progress = {});
 
+// Where a reaching trial's target comes from.
+enum class ReachTarget {
+  kAuto,            // kPlacedLed when the rig can place a target and knows the hand, else kRememberedHand
+  kPlacedLed,       // the rig's blue target LED put where the hand LED was (needs TargetPlacer + GroundTruth)
+  kRememberedHand,  // the paper's way, any rig: the head fixates the hand at the target posture,
+                    // the hand LED's image positions are the target, the head holds still
+};
+const char* reach_target_name(ReachTarget target);
+
 struct ReachProtocol {
   int tests = 100;
+  ReachTarget target = ReachTarget::kAuto;
   int place_ticks = 60;          // driving the hand to the target pose to place the target
   int start_ticks = 75;          // back to the start pose while the head finds the target
   int stage1_ticks = 60;         // moving to stage 1's posture until the hand is seen
@@ -80,9 +90,10 @@ struct ReachTrial {
   int stage2_ticks = 0;
 };
 
-// Merged closed loop (needs a rig with a TargetPlacer and GroundTruth, i.e. simulation):
-// the target is put where the hand LED is at a random joint pair; each test starts with
-// both joints at their lower bounds.
+// Merged closed loop on any rig with an arm, a head and a stereo camera: the target is
+// where the hand LED is at a random joint pair (ReachProtocol::target says how it is
+// shown); each test starts with both joints at their lower bounds. Throws
+// std::runtime_error when kPlacedLed is asked of a rig that cannot place a target.
 std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNetwork& stage1,
                                      const learner::HebbianNetwork& stage2, const ReachProtocol& protocol,
                                      const Progress& progress = {});

@@ -79,7 +79,10 @@ class SimBackend final : public Backend, public SimClock {
  public:
   explicit SimBackend(const BackendContext& ctx) : tick_seconds_(ctx.tick_seconds), targets_(s_), truth_(s_) {
     const Params& p = ctx.params;
-    const std::filesystem::path urdf = p.require_path("urdf");
+    // The rig's model (top-level model:, or this section's urdf:, which parsing has
+    // already checked are the same file).
+    const std::filesystem::path urdf = p.has("urdf") ? p.require_path("urdf") : ctx.model;
+    if (urdf.empty()) p.fail("urdf", "missing: name the robot's URDF as the rig's model: (or here as urdf:)");
 
     sim::PhysicsOptions physics;
     const Params ph = p.section("physics");
