@@ -19,13 +19,19 @@ add_library(eyehand_rig_mock STATIC
 target_link_libraries(eyehand_rig_mock PUBLIC eyehand_rig_api opencv_imgproc PRIVATE eyehand::warnings)
 set_target_properties(eyehand_rig_mock PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Serial devices: the port layer, the PTU and Dynamixel backends, their emulators.
+add_subdirectory(serial)
+add_subdirectory(backends/ptu)
+add_subdirectory(backends/dynamixel)
+add_subdirectory(emulators)
+
 add_library(eyehand_rig
   rig.cc rig_config.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc dump.cc
   backends/replay/replay_backend.cc)
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_rig
-  PUBLIC eyehand_rig_api eyehand_rig_mock
+  PUBLIC eyehand_rig_api eyehand_rig_mock eyehand_rig_ptu eyehand_rig_dynamixel
   PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
 target_compile_definitions(eyehand_rig PRIVATE EYEHAND_RIG_VERSION="${PROJECT_VERSION}")
 

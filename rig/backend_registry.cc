@@ -1,6 +1,8 @@
 #include "rig/backend_registry.h"
 
+#include "rig/backends/dynamixel/dynamixel_backend.h"
 #include "rig/backends/mock/mock_backend.h"
+#include "rig/backends/ptu/ptu_backend.h"
 #include "rig/backends/replay/replay_backend.h"
 #if EYEHAND_RIG_HAVE_SIM
 #include "rig/backends/sim/sim_backend.h"
@@ -16,6 +18,10 @@ std::vector<BackendEntry> BackendRegistry::builtins() {
                  [](const BackendContext& c) { return make_mock_backend(c); }, nullptr});
   out.push_back({"replay", "plays a recording back (same observations, stamps and sequence numbers)", "built-in",
                  [](const BackendContext& c) { return make_replay_backend(c); }, nullptr});
+  out.push_back({"ptu", "FLIR / Directed Perception PTU-D46/E46 pan-tilt unit, ASCII protocol over a serial port", "built-in",
+                 [](const BackendContext& c) { return make_ptu_backend(c); }, nullptr});
+  out.push_back({"dynamixel", "ROBOTIS Dynamixel X-series servos, Protocol 2.0 over a serial bus", "built-in",
+                 [](const BackendContext& c) { return make_dynamixel_backend(c); }, nullptr});
 #if EYEHAND_RIG_HAVE_SIM
   out.push_back({"sim", "Bullet physics and the EGL renderer in lockstep", "built-in",
                  [](const BackendContext& c) { return make_sim_backend(c); }, nullptr});

@@ -1,16 +1,23 @@
 // The backends every capability suite runs against.
 #pragma once
 
+#include "tests/rig/device_rigs.h"
 #include "tests/rig/rig_test_support.h"
 
 #include <vector>
 
 namespace eyehand::rig::testing {
 
+// One backend as the contract suites see it. A driver author adds a case with the
+// joint groups their rig file declares; nothing in the suites assumes a layout.
 struct BackendCase {
   std::string name;
   std::function<RigConfig()> make;
   bool follows_commands = true;  // false for replay: commands change nothing
+  // The joint groups the rig declares and their sizes (0: any size).
+  std::vector<std::pair<std::string, std::size_t>> groups{{"arm", 7}, {"head", 2}, {"gripper", 0}};
+  std::string moving_group = "head";  // the group the motion tests command
+  bool deterministic = true;  // same observations on every run (false: real clocks, real devices)
 };
 
 inline std::ostream& operator<<(std::ostream& os, const BackendCase& c) { return os << c.name; }
@@ -41,7 +48,7 @@ inline std::string sim_rig_yaml(int width = 160, int height = 120) {
 
 inline std::vector<BackendCase> all_backend_cases() {
   std::vector<BackendCase> cases;
-  cases.push_back({"mock", [] { return config_from_text(mock_rig_yaml()); }, true});
+  cases.push_back({"mock", [] { return config_from_text(mock_rig_yaml()); }, true, {{"arm", 7}, {"head", 2}, {"gripper", 0}}});
   cases.push_back({"mock_plugin",
                    [] {
                      return config_from_text(mock_rig_yaml("mock_plugin", std::string("plugin_path: [\"") +
@@ -52,6 +59,14 @@ inline std::vector<BackendCase> all_backend_cases() {
 #if EYEHAND_RIG_HAVE_SIM
   cases.push_back({"sim", [] { return config_from_text(sim_rig_yaml()); }, true});
 #endif
+  // The serial backends through their emulators (real protocol over a pseudo-terminal).
+  for (unsigned baud : {115200u, 9600u}) {
+    cases.push_back({"ptu_" + std::to_string(baud),
+                     [baud] { return config_from_text(ptu_rig_yaml(shared_ptu(baud).device_path().string(), baud)); },
+                     true, {{"head", 2}}, "head", false});
+  }
+  cases.push_back({"dynamixel", [] { return config_from_text(dynamixel_rig_yaml(shared_dynamixel_chain().device_path().string())); },
+                   true, {{"arm", 7}, {"head", 2}}, "head", false});
   return cases;
 }
 

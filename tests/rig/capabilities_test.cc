@@ -1,4 +1,6 @@
 // The JointGroup, StereoCamera and lifecycle contracts, run against every backend.
+// The suites take each backend's declared joint groups (BackendCase::groups), so a
+// driver author adds one case and runs them unchanged.
 #include "tests/rig/backend_cases.h"
 
 #include <cmath>
@@ -14,6 +16,9 @@ class BackendTest : public ::testing::TestWithParam<BackendCase> {
     rig_ = std::make_unique<Rig>(GetParam().make());
     rig_->configure();
   }
+  // The first declared group, and the one the motion tests command.
+  JointGroup& first() { return rig_->joint_group(GetParam().groups.front().first); }
+  JointGroup& mover() { return rig_->joint_group(GetParam().moving_group); }
   std::unique_ptr<Rig> rig_;
 };
 
@@ -22,8 +27,10 @@ using JointGroupContract = BackendTest;
 
 TEST_P(JointGroupContract, SpecHasNamedJointsWithOrderedLimits) {
   ASSERT_FALSE(rig_->joint_group_names().empty());
-  for (const auto& name : {"arm", "head", "gripper"}) {
+  EXPECT_EQ(rig_->joint_group_names().size(), GetParam().groups.size());
+  for (const auto& [name, size] : GetParam().groups) {
     ASSERT_TRUE(rig_->has_joint_group(name)) << name;
+    if (size > 0) EXPECT_EQ(rig_->joint_group(name).spec().size(), size) << name;
     const JointGroupSpec& spec = rig_->joint_group(name).spec();
     ASSERT_GT(spec.size(), 0u) << name;
     std::set<std::string> names;
@@ -34,8 +41,6 @@ TEST_P(JointGroupContract, SpecHasNamedJointsWithOrderedLimits) {
     EXPECT_EQ(spec.index(spec.joints.back().name), spec.size() - 1);
     EXPECT_THROW(spec.index("no_such_joint"), std::out_of_range);
   }
-  EXPECT_EQ(rig_->arm().spec().size(), 7u);
-  EXPECT_EQ(rig_->head().spec().size(), 2u);
 }
 
 TEST_P(JointGroupContract, ReadGivesSizedStampedState) {
@@ -51,7 +56,7 @@ TEST_P(JointGroupContract, ReadGivesSizedStampedState) {
 }
 
 TEST_P(JointGroupContract, WriteBeforeActivateIsRefused) {
-  JointGroup& arm = rig_->arm();
+  JointGroup& arm = first();
   const Status s = arm.write(JointCommand::position(std::vector<double>(arm.spec().size(), 0.0)));
   EXPECT_EQ(s.code(), StatusCode::kNotActive) << s;
 }
@@ -70,22 +75,23 @@ TEST_P(JointGroupContract, ActivateHoldsTheMeasuredPosition) {
   // Holding: one tick later nothing has moved (beyond what the hold controller allows).
   if (!GetParam().follows_commands) return;
   JointGroupState before, after;
-  ASSERT_TRUE(rig_->arm().read(before));
+  ASSERT_TRUE(first().read(before));
   ASSERT_TRUE(rig_->step());
-  ASSERT_TRUE(rig_->arm().read(after));
+  ASSERT_TRUE(first().read(after));
   for (std::size_t i = 0; i < before.position.size(); ++i) EXPECT_NEAR(after.position[i], before.position[i], 2e-3);
 }
 
 TEST_P(JointGroupContract, NanAndInfCommandsAreRejectedNamingTheJoint) {
   rig_->activate();
-  JointGroup& arm = rig_->arm();
+  JointGroup& arm = first();
   const std::vector<double> held = arm.last_command();
+  const std::size_t k = std::min<std::size_t>(2, held.size() - 1);
   for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     std::vector<double> q = held;
-    q[2] = bad;
+    q[k] = bad;
     const Status s = arm.write(JointCommand::position(q));
     EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
-    EXPECT_NE(s.message().find(arm.spec().joints[2].name), std::string::npos) << s;
+    EXPECT_NE(s.message().find(arm.spec().joints[k].name), std::string::npos) << s;
     EXPECT_NE(s.message().find(std::isnan(bad) ? "nan" : "inf"), std::string::npos) << s;
     EXPECT_EQ(arm.last_command(), held) << "a rejected command must not be applied";
   }
@@ -93,26 +99,30 @@ TEST_P(JointGroupContract, NanAndInfCommandsAreRejectedNamingTheJoint) {
 
 TEST_P(JointGroupContract, WrongSizeCommandIsRejected) {
   rig_->activate();
-  JointGroup& head = rig_->head();
+  JointGroup& head = mover();
   const std::vector<double> held = head.last_command();
-  const Status s = head.write(JointCommand::position({0.1, 0.2, 0.3}));
+  const std::size_t n = held.size();
+  const Status s = head.write(JointCommand::position(std::vector<double>(n + 1, 0.1)));
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
-  EXPECT_NE(s.message().find("takes 2 values, got 3"), std::string::npos) << s;
+  EXPECT_NE(s.message().find("takes " + std::to_string(n) + " values, got " + std::to_string(n + 1)), std::string::npos) << s;
   EXPECT_EQ(head.last_command(), held);
 }
 
 TEST_P(JointGroupContract, TargetsOutsideLimitsAreClamped) {
   rig_->activate();
-  JointGroup& head = rig_->head();
+  JointGroup& head = mover();
   const auto& spec = head.spec();
-  ASSERT_TRUE(head.write(JointCommand::position({spec.joints[0].upper + 1.0, spec.joints[1].lower - 1.0})));
-  EXPECT_EQ(head.last_command()[0], spec.joints[0].upper);
-  EXPECT_EQ(head.last_command()[1], spec.joints[1].lower);
+  std::vector<double> q = head.last_command();
+  q.front() = spec.joints.front().upper + 1.0;
+  q.back() = spec.joints.back().lower - 1.0;
+  ASSERT_TRUE(head.write(JointCommand::position(q)));
+  EXPECT_EQ(head.last_command().front(), spec.joints.front().upper);
+  EXPECT_EQ(head.last_command().back(), spec.joints.back().lower);
 }
 
 TEST_P(JointGroupContract, CommandedJointsMoveTowardsTheTarget) {
   rig_->activate();
-  JointGroup& head = rig_->head();
+  JointGroup& head = mover();
   JointGroupState start;
   ASSERT_TRUE(head.read(start));
   std::vector<double> target = start.position;
@@ -140,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, JointGroupContract, ::testing::ValuesIn(all_b
 using StereoCameraContract = BackendTest;
 
 TEST_P(StereoCameraContract, SpecIsValidWithBaseline) {
-  ASSERT_TRUE(rig_->has_stereo());
+  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
   const StereoSpec& spec = rig_->stereo().spec();
   EXPECT_NO_THROW(spec.validate());
   EXPECT_GT(spec.baseline, 0.05);
@@ -148,6 +158,7 @@ TEST_P(StereoCameraContract, SpecIsValidWithBaseline) {
 }
 
 TEST_P(StereoCameraContract, FramesHaveTheSpecSizeAndOneStampWithTheJoints) {
+  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
   rig_->activate();
   const StereoSpec& spec = rig_->stereo().spec();
   Observation obs;
@@ -173,6 +184,7 @@ TEST_P(StereoCameraContract, FramesHaveTheSpecSizeAndOneStampWithTheJoints) {
 }
 
 TEST_P(StereoCameraContract, ImagesAreNotBlankAndEyesDiffer) {
+  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
   rig_->activate();
   Observation obs;
   ASSERT_TRUE(rig_->step());
@@ -185,6 +197,7 @@ TEST_P(StereoCameraContract, ImagesAreNotBlankAndEyesDiffer) {
 }
 
 TEST_P(StereoCameraContract, ReadingTwiceInOneTickGivesTheSameFrame) {
+  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
   rig_->activate();
   ASSERT_TRUE(rig_->step());
   StereoFrame a, b;
@@ -196,6 +209,7 @@ TEST_P(StereoCameraContract, ReadingTwiceInOneTickGivesTheSameFrame) {
 }
 
 TEST_P(StereoCameraContract, PlacedTargetAppearsInTheSameTicksFrame) {
+  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
   rig_->activate();
   TargetPlacer* target = rig_->target_placer();
   GroundTruth* truth = rig_->ground_truth();
@@ -236,12 +250,12 @@ TEST_P(LifecycleContract, FullCycleTwiceGivesTheSameObservations) {
     EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kActive);
     const std::uint64_t h = run_and_hash(*rig_, 6);
     if (round == 0) first = h;
-    else EXPECT_EQ(h, first) << "configure again must start from the same state";
+    else if (GetParam().deterministic) EXPECT_EQ(h, first) << "configure again must start from the same state";
     rig_->deactivate();
     EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kInactive);
     rig_->cleanup();
     EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kUnconfigured);
-    EXPECT_THROW(rig_->arm(), std::out_of_range);
+    EXPECT_THROW(rig_->joint_group(GetParam().groups.front().first), std::out_of_range);
   }
 }
 
@@ -250,14 +264,14 @@ TEST_P(LifecycleContract, InactiveRigRefusesStepsAndCommands) {
   rig_->activate();
   rig_->deactivate();
   EXPECT_EQ(rig_->step().code(), StatusCode::kNotActive);
-  JointGroup& arm = rig_->arm();
+  JointGroup& arm = first();
   EXPECT_EQ(arm.write(JointCommand::position(arm.last_command())).code(), StatusCode::kNotActive);
   JointGroupState s;
   EXPECT_TRUE(arm.read(s)) << "an inactive group still reports its state";
 }
 
 TEST_P(LifecycleContract, AComponentCanBeCleanedUpAndConfiguredAgain) {
-  JointGroup& head = rig_->head();
+  JointGroup& head = mover();
   head.cleanup();
   EXPECT_EQ(head.lifecycle_state(), LifecycleState::kUnconfigured);
   JointGroupState s;

@@ -115,14 +115,7 @@ TEST(RigConfig, HardwareExampleDiffersFromSimOnlyInBackendLines) {
     EXPECT_EQ(sim.components[i].kind, hw.components[i].kind);
   }
   EXPECT_EQ(sim.tick_seconds, hw.tick_seconds);
-  // Unknown until its plugins are installed, and the message says so.
-  Rig rig(hw);
-  try {
-    rig.configure();
-    FAIL() << "hardware plugins are not installed here";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown backend 'schunk_lwa'"), std::string::npos) << e.what();
-  }
+  // Its devices run in tests/rig/devices/hw_example_test.cc, against their emulators.
 }
 
 TEST(RigConfig, SeedDerivationIsStableAndSeparatesNames) {
