@@ -65,7 +65,7 @@ inline std::vector<BackendCase> all_backend_cases() {
                      [baud] { return config_from_text(ptu_rig_yaml(shared_ptu(baud).device_path().string(), baud)); },
                      true, {{"head", 2}}, "head", false});
   }
-  cases.push_back({"dynamixel", [] { return config_from_text(dynamixel_rig_yaml(shared_dynamixel_chain().device_path().string())); },
+  cases.push_back({"dynamixel", [] { return config_from_text(dynamixel_rig_yaml(shared_dynamixel_chain().device_path().string(), 0.2)); },
                    true, {{"arm", 7}, {"head", 2}}, "head", false});
   return cases;
 }

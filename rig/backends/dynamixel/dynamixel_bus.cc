@@ -7,6 +7,20 @@ namespace eyehand::rig::dynamixel {
 
 using Clock = std::chrono::steady_clock;
 
+namespace {
+// The data bytes a status packet answering `p` carries; -1 when it varies.
+int expected_data(const Packet& p) {
+  switch (p.instruction) {
+    case kPing: return 3;
+    case kRead:
+    case kSyncRead: return p.params.size() >= 4 ? get_u16(p.params, 2) : -1;
+    case kWrite:
+    case kReboot: return 0;
+  }
+  return -1;
+}
+}  // namespace
+
 Status Bus::open() {
   if (is_open()) return Status::ok();
   try {
@@ -67,6 +81,12 @@ Status Bus::once(const Packet& packet, const Bytes& bytes, const std::vector<std
       const auto it = std::find(pending.begin(), pending.end(), p.id);
       if (it == pending.end()) {
         problems += "; a reply from ID " + std::to_string(p.id) + " that was not asked";
+        continue;
+      }
+      // A reply of another length answers an earlier, timed-out instruction: skip it.
+      if (expected_data(packet) >= 0 && p.params.size() - 1 != static_cast<std::size_t>(expected_data(packet)) &&
+          (p.params[0] & 0x7F) == 0) {
+        problems += "; a stale reply from ID " + std::to_string(p.id);
         continue;
       }
       pending.erase(it);
