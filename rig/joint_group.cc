@@ -37,7 +37,62 @@ Status JointGroup::read(JointGroupState& state) {
   state.position.resize(spec_.size());
   state.velocity.resize(spec_.size());
   state.effort.resize(spec_.size());
-  return do_read(state);
+  const Status s = do_read(state);
+  if (!s && s.code() != StatusCode::kStale) return s;
+  if (Status bad = check_output(state); !bad) return bad;
+  if (history_.empty() || state.stamp.sequence != history_.back().stamp.sequence ||
+      state.stamp.domain != history_.back().stamp.domain) {
+    if (!history_.empty() && (state.stamp.domain != history_.back().stamp.domain || state.stamp.time_ns < history_.back().stamp.time_ns)) {
+      history_.clear();  // another clock, or time went back (a reconfigured device): start again
+    }
+    history_.push_back(state);
+    if (history_.size() > kHistoryLength) history_.pop_front();
+  }
+  return s;
+}
+
+Status JointGroup::check_output(const JointGroupState& state) const {
+  const std::size_t n = spec_.size();
+  for (const auto& [v, what] : {std::pair{&state.position, "positions"}, std::pair{&state.velocity, "velocities"},
+                                std::pair{&state.effort, "efforts"}}) {
+    if (v->size() != n) {
+      return {StatusCode::kDeviceError, "joint group '" + name() + "': the backend returned " + std::to_string(v->size()) + " " + what +
+                                            " for " + std::to_string(n) + " joints"};
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite((*v)[i])) {
+        std::ostringstream msg;
+        msg << "joint group '" << name() << "': the backend returned " << (*v)[i] << " in " << what << " of joint '"
+            << spec_.joints[i].name << "'";
+        return {StatusCode::kDeviceError, msg.str()};
+      }
+    }
+  }
+  return Status::ok();
+}
+
+Status JointGroup::read_at(const SampleStamp& when, JointGroupState& state) {
+  const Status s = read(state);
+  if (!s || history_.size() < 2 || state.stamp.domain != when.domain || when.time_ns >= state.stamp.time_ns) return s;
+  for (std::size_t k = history_.size() - 1; k > 0; --k) {
+    const JointGroupState& a = history_[k - 1];
+    const JointGroupState& b = history_[k];
+    if (when.time_ns < a.stamp.time_ns) continue;
+    if (when.time_ns == a.stamp.time_ns) {
+      state = a;
+      return s;
+    }
+    const double f = static_cast<double>(when.time_ns - a.stamp.time_ns) / static_cast<double>(b.stamp.time_ns - a.stamp.time_ns);
+    for (std::size_t i = 0; i < state.position.size(); ++i) {
+      state.position[i] = a.position[i] + f * (b.position[i] - a.position[i]);
+      state.velocity[i] = a.velocity[i] + f * (b.velocity[i] - a.velocity[i]);
+      state.effort[i] = a.effort[i] + f * (b.effort[i] - a.effort[i]);
+    }
+    state.stamp = {when.time_ns, when.domain, b.stamp.sequence};
+    return s;
+  }
+  state = history_.front();  // older than anything recorded: the caller sees the gap
+  return s;
 }
 
 Status JointGroup::write(const JointCommand& command) {

@@ -7,6 +7,8 @@
 #include "rig/stamp.h"
 #include "rig/status.h"
 
+#include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -57,8 +59,19 @@ class JointGroup : public Component {
   const JointGroupSpec& spec() const { return spec_; }
 
   // Fills `state` (resized to the group's size). Allowed while inactive or active;
-  // kNotActive when unconfigured, kDeviceError / kStale as the device reports.
+  // kNotActive when unconfigured, kDeviceError / kStale as the device reports. What the
+  // backend returns is checked like a command: vectors of the group's size, finite
+  // values; a violation is kDeviceError naming the group and the joint. Every new
+  // sample goes into a short history (for read_at).
   Status read(JointGroupState& state);
+
+  // The state at `when`: read() first, then, when `when` lies between two recorded
+  // samples of its clock domain, the linear interpolation between them, stamped
+  // `when` (sequence of the later sample). A time past the newest sample gives the
+  // newest, one before the oldest the oldest, with their own stamps: the caller
+  // compares stamps as with read(). Devices sample on their own clock, cameras on
+  // theirs; this is what puts both at the frame's instant.
+  Status read_at(const SampleStamp& when, JointGroupState& state);
 
   // Sends position targets. Rejected, with nothing applied, when the group is not
   // active (kNotActive), the size differs from spec().size(), a value is NaN or
@@ -82,8 +95,12 @@ class JointGroup : public Component {
   void do_activate() override;
 
  private:
+  Status check_output(const JointGroupState& state) const;
+
   JointGroupSpec spec_;
   std::vector<double> last_command_;
+  std::deque<JointGroupState> history_;  // distinct samples, oldest first
+  static constexpr std::size_t kHistoryLength = 32;
 };
 
 }  // namespace eyehand::rig

@@ -247,7 +247,8 @@ Status Rig::observe(Observation& obs) {
   for (std::size_t i = 0; i < groups_.size(); ++i) {
     GroupObservation& g = obs.joints[i];
     g.name = groups_[i]->group->name();
-    g.status = groups_[i]->group->read(g.state);
+    // At the frame's instant when there is a frame: devices and cameras sample apart.
+    g.status = obs.has_frame ? groups_[i]->group->read_at(obs.frame.stamp, g.state) : groups_[i]->group->read(g.state);
     if (!g.status && first.is_ok()) first = g.status;
     if (g.status && obs.has_frame && first.is_ok() &&
         (g.state.stamp.domain != obs.frame.stamp.domain ||

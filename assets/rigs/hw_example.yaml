@@ -50,6 +50,8 @@ components:
       gripper_finger_right_joint: {id: 9, prismatic: true, gear_ratio: 50.0, offset: 0.02, lower: 0.0, upper: 0.04, max_velocity: 0.1}
   stereo:
     backend: mock                    # was: sim; a camera backend is part 2
+    clock: host_steady               # stamps on the devices' clock ...
+    latency: 0.06                    # s: ... a frame's exposure this long before delivery
     width: 640
     height: 480
     fx: 686.2                        # from the calibration

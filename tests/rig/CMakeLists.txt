@@ -12,7 +12,7 @@ foreach(bad no_entry_point wrong_abi)
   set_target_properties(eyehand_${bad}_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_BAD_PLUGIN_DIR} PREFIX "lib")
 endforeach()
 
-set(EYEHAND_RIG_TESTS capabilities config mock_faults record_replay plugin dump)
+set(EYEHAND_RIG_TESTS capabilities config mock_faults record_replay plugin dump joint_history)
 foreach(name ${EYEHAND_RIG_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.cc)
     eyehand_add_test(rig_${name}_test SOURCES ${name}_test.cc LIBS eyehand::rig eyehand::rig_emulators LABELS rig)

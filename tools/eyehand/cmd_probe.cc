@@ -27,8 +27,12 @@ int run_probe(const std::string& rig_arg, double move_deg) {
     const Status st = g.read(s);
     for (std::size_t i = 0; i < g.spec().size(); ++i) {
       const JointSpec& j = g.spec().joints[i];
-      std::printf("  %-28s limits [%8.2f, %8.2f] deg  max velocity %7.2f deg/s  now %s\n", j.name.c_str(), deg(j.lower), deg(j.upper),
-                  deg(j.max_velocity), st ? (std::to_string(deg(s.position[i])) + " deg").c_str() : "?");
+      // Degrees for revolute joints, millimetres for prismatic ones: the units of the edges.
+      const bool linear = j.kind == JointKind::kPrismatic;
+      auto edge = [&](double v) { return linear ? v * 1000.0 : deg(v); };
+      const char* unit = linear ? "mm" : "deg";
+      std::printf("  %-28s limits [%8.2f, %8.2f] %s  max velocity %7.2f %s/s  now %s\n", j.name.c_str(), edge(j.lower), edge(j.upper), unit,
+                  edge(j.max_velocity), unit, st ? (std::to_string(edge(s.position[i])) + " " + unit).c_str() : "?");
     }
     if (!st) std::cout << "  state: " << st << "\n";
   }
@@ -47,7 +51,12 @@ int run_probe(const std::string& rig_arg, double move_deg) {
   for (double sign : {1.0, 0.0}) {
     for (const auto& [name, q0] : start) {
       std::vector<double> q = q0;
-      for (double& x : q) x += sign * move_deg * std::numbers::pi / 180.0;
+      const JointGroupSpec& spec = rig->joint_group(name).spec();
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        // A linear joint moves a millimetre per degree asked: small either way.
+        const double step = spec.joints[i].kind == JointKind::kPrismatic ? move_deg * 1e-3 : move_deg * std::numbers::pi / 180.0;
+        q[i] += sign * step;
+      }
       if (Status w = rig->write(name, JointCommand::position(q)); !w) std::cout << "  " << name << ": " << w << "\n";
     }
     const int ticks = static_cast<int>(std::ceil(1.0 / rig->tick_seconds()));
@@ -61,8 +70,13 @@ int run_probe(const std::string& rig_arg, double move_deg) {
       JointGroupState s;
       const Status r = rig->joint_group(name).read(s);
       std::cout << "  " << name << (sign > 0 ? " moved:" : " back:");
-      for (std::size_t i = 0; i < s.position.size(); ++i) std::printf(" %.2f", deg(s.position[i] - q0[i]));
-      std::cout << " deg from the start" << (r ? "" : "  (" + r.to_string() + ")") << "\n";
+      const JointGroupSpec& spec = rig->joint_group(name).spec();
+      for (std::size_t i = 0; i < s.position.size(); ++i) {
+        const double d = s.position[i] - q0[i];
+        std::printf(" %.2f%s", spec.joints[i].kind == JointKind::kPrismatic ? d * 1000.0 : deg(d),
+                    spec.joints[i].kind == JointKind::kPrismatic ? "mm" : "deg");
+      }
+      std::cout << " from the start" << (r ? "" : "  (" + r.to_string() + ")") << "\n";
     }
   }
   rig->deactivate();

@@ -4,6 +4,8 @@
 #include "rig/backends/mock/mock_stereo_camera.h"
 #include "rig/backends/mock/mock_world.h"
 
+#include <chrono>
+
 namespace eyehand::rig {
 
 namespace {
@@ -31,6 +33,7 @@ class MockBackend final : public Backend, public SimClock {
 
   Status step() override {
     world_.time_ns += tick_ns();
+    world_.host_time_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
     ++world_.ticks;
     for (MockJointGroup* g : groups_) g->advance();
     return Status::ok();

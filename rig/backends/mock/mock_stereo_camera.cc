@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -27,6 +28,11 @@ MockStereoCamera::MockStereoCamera(const ComponentContext& ctx, const MockWorld&
     p.fail("", e.what());
   }
   faults_ = FaultOptions::read(p.section("faults"), true);
+  const std::string clock = p.get<std::string>("clock", "simulation");
+  if (clock != "simulation" && clock != "host_steady") p.fail("clock", "expected simulation or host_steady, got '" + clock + "'");
+  host_clock_ = clock == "host_steady";
+  latency_ = p.get<double>("latency", 0.0);
+  if (!(latency_ >= 0.0 && latency_ < 1.0)) p.fail("latency", "expected a delay in [0, 1) s");
   p.finish();
 }
 
@@ -82,8 +88,12 @@ void MockStereoCamera::draw(std::uint64_t tick, StereoFrame& out) const {
     }
     (side < 0 ? out.left : out.right) = img;
   }
-  out.stamp.time_ns = world_.time_ns;
-  out.stamp.domain = ClockDomain::kSimulation;
+  // Before the first step there is no tick end yet: the frame is of now.
+  const std::int64_t host_ns = world_.host_time_ns != 0 ? world_.host_time_ns
+                                                         : std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                               std::chrono::steady_clock::now().time_since_epoch()).count();
+  out.stamp.time_ns = host_clock_ ? host_ns - seconds_to_ns(latency_) : world_.time_ns;
+  out.stamp.domain = host_clock_ ? ClockDomain::kHostSteady : ClockDomain::kSimulation;
   out.stamp.sequence = tick;
 }
 

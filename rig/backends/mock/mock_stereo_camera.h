@@ -28,6 +28,11 @@ class MockStereoCamera : public StereoCamera {
   const MockWorld& world_;
   std::uint64_t seed_;
   StereoSpec spec_;
+  // "clock: host_steady" stamps frames on the host's clock, `latency` s before the
+  // tick ends, as a real camera delivers a frame after its exposure (beside device
+  // joint groups, which stamp on that clock).
+  bool host_clock_ = false;
+  double latency_ = 0.0;
   double led_radius_ = 0.01;  // m
   FaultOptions faults_;
 

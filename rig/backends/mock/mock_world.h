@@ -33,6 +33,7 @@ struct WorldOptions {
 struct MockWorld {
   WorldOptions options;
   std::int64_t time_ns = 0;
+  std::int64_t host_time_ns = 0;  // host steady clock at the last step, for a camera on that clock
   std::uint64_t ticks = 0;
   std::vector<double> arm{0.0, 0.0};   // latest true positions of the arm (rad)
   std::vector<double> head{0.0, -0.55};  // pan, tilt (rad)
