@@ -1,7 +1,7 @@
 // Per-tick I/O latency of the serial backends through their emulators (which hold
 // every reply for its wire time at the configured baud rate): one tick is a new
 // position target, Rig::step() (which waits for a measurement taken after the
-// command) and a read. Counters: median and 99th percentile in ms, and the median
+// command) and a read, with the backends' tick pacing off. Counters: median and 99th percentile in ms, and the median
 // against the 40 ms control tick.
 #include "rig/rig.h"
 #include "tests/rig/device_rigs.h"
@@ -17,6 +17,12 @@ namespace {
 
 using namespace eyehand::rig;
 using namespace eyehand::rig::testing;
+
+// Without pacing: step() then returns as soon as the I/O is done, which is what is measured.
+std::string unpaced(std::string yaml) {
+  const auto at = yaml.find("timeout: ");
+  return yaml.insert(at, "pace: false, ");
+}
 
 void run_ticks(benchmark::State& state, Rig& rig, const std::string& group) {
   rig.activate();
@@ -47,14 +53,14 @@ void run_ticks(benchmark::State& state, Rig& rig, const std::string& group) {
 void BM_PtuTick(benchmark::State& state) {
   const auto baud = static_cast<unsigned>(state.range(0));
   auto emu = make_test_ptu(baud);
-  Rig rig(config_from_text(ptu_rig_yaml(emu->device_path().string(), baud)));
+  Rig rig(config_from_text(unpaced(ptu_rig_yaml(emu->device_path().string(), baud))));
   run_ticks(state, rig, "head");
 }
 BENCHMARK(BM_PtuTick)->Arg(9600)->Arg(115200)->Iterations(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_DynamixelTick(benchmark::State& state) {
   auto emu = make_test_dynamixel_chain();
-  Rig rig(config_from_text(dynamixel_rig_yaml(emu->device_path().string())));
+  Rig rig(config_from_text(unpaced(dynamixel_rig_yaml(emu->device_path().string()))));
   run_ticks(state, rig, "arm");  // one step serves arm and head: 9 servos
 }
 BENCHMARK(BM_DynamixelTick)->Iterations(500)->Unit(benchmark::kMillisecond)->UseRealTime();
