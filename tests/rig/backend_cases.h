@@ -56,9 +56,7 @@ inline std::vector<BackendCase> all_backend_cases() {
                    },
                    true});
   cases.push_back({"replay", [] { return replay_rig_config(mock_recording()); }, false});
-#if EYEHAND_RIG_HAVE_SIM
   cases.push_back({"sim", [] { return config_from_text(sim_rig_yaml()); }, true});
-#endif
   // The serial backends through their emulators (real protocol over a pseudo-terminal).
   for (unsigned baud : {115200u, 9600u}) {
     cases.push_back({"ptu_" + std::to_string(baud),
