@@ -76,17 +76,18 @@ class DeviceFault : public ::testing::TestWithParam<FaultCase> {
     const FaultCase& c = GetParam();
     if (c.device == Device::kPtu) {
       emu_ = make_test_ptu(115200, 21);
-      rig_ = std::make_unique<Rig>(config_from_text(ptu_rig_yaml(emu_->device_path().string(), 115200, 0.1, 0.02)));
+      rig_ = std::make_unique<Rig>(config_from_text(ptu_rig_yaml(emu_->device_path().string(), 115200, 0.4, 0.02)));
       device_ = "PTU on '" + emu_->device_path().string() + "'";
       group_ = "head";
     } else {
       emu_ = make_test_dynamixel_chain(22);
-      rig_ = std::make_unique<Rig>(config_from_text(dynamixel_rig_yaml(emu_->device_path().string(), 0.03, 0.02)));
+      rig_ = std::make_unique<Rig>(config_from_text(dynamixel_rig_yaml(emu_->device_path().string(), 0.2, 0.02)));
       device_ = "dynamixel bus '" + emu_->device_path().string() + "'";
       group_ = "arm";
     }
     rig_->activate();
   }
+  // Deadlines generous enough for a loaded machine; the faults exceed them by far.
   // The rig goes before its emulator; both are RAII, so a failed assertion cleans up too.
   void TearDown() override {
     rig_.reset();
@@ -143,7 +144,7 @@ std::vector<FaultCase> fault_cases() {
     const std::string timeout = d == Device::kPtu ? "no reply" : "did not answer";
     out.push_back({p + "dropped_bytes", d, [](SerialEmulator& e) { e.set_faults(with([](auto& f) { f.drop_probability = 0.3; })); }, clear, ""});
     out.push_back({p + "garbled_bytes", d, [](SerialEmulator& e) { e.set_faults(with([](auto& f) { f.garble_probability = 0.3; })); }, clear, ""});
-    out.push_back({p + "late_replies", d, [](SerialEmulator& e) { e.set_faults(with([](auto& f) { f.late_reply_s = 0.2; })); }, clear, timeout});
+    out.push_back({p + "late_replies", d, [](SerialEmulator& e) { e.set_faults(with([](auto& f) { f.late_reply_s = 1.0; })); }, clear, timeout});
     out.push_back({p + "no_reply", d, [](SerialEmulator& e) { e.set_faults(with([](auto& f) { f.no_reply = true; })); }, clear, timeout});
     out.push_back({p + "disconnect_and_reconnect", d, [](SerialEmulator& e) { e.disconnect(); }, [](SerialEmulator& e) { e.reconnect(); },
                    d == Device::kPtu ? "disconnected" : "closed"});
