@@ -8,9 +8,9 @@ foreach(bad no_entry_point wrong_abi)
   set_target_properties(eyehand_${bad}_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_BAD_PLUGIN_DIR} PREFIX "lib")
 endforeach()
 
-set(EYEHAND_RIG_TESTS capabilities config mock_faults record_replay plugin rig_model)
+set(EYEHAND_RIG_TESTS capabilities config mock_faults record_replay plugin rig_model joint_history)
 foreach(name ${EYEHAND_RIG_TESTS})
-  eyehand_add_test(rig_${name}_test SOURCES ${name}_test.cc LIBS eyehand::rig eyehand::sim_backend LABELS rig)
+  eyehand_add_test(rig_${name}_test SOURCES ${name}_test.cc LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
   target_include_directories(rig_${name}_test PRIVATE ${EYEHAND_SOURCE_DIR})
   target_link_libraries(rig_${name}_test PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json)
   target_compile_definitions(rig_${name}_test PRIVATE
@@ -21,3 +21,5 @@ endforeach()
 
 eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend)
 target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})
+
+add_subdirectory(devices)
