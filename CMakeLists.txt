@@ -8,6 +8,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the rig plugins are shared libraries
+# Libraries without an explicit type are shared (cmake/install.cmake says why).
+option(BUILD_SHARED_LIBS "Build eyehand's libraries as shared libraries" ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -63,6 +65,7 @@ add_subdirectory(model)     # robot model, URDF (urdfdom), meshes (assimp), kine
 add_subdirectory(sim)       # Bullet plant and servo; sim/render: EGL renderer
 add_subdirectory(rig)       # backend interface, plugin loader, backends (sim is one of them)
 add_subdirectory(tools)     # protocols library and the eyehand program
+include(cmake/install.cmake)  # cmake --install, the exported package, cpack -G DEB
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,2 +1,3 @@
 add_subdirectory(protocols)
 add_subdirectory(eyehand)
+add_subdirectory(python)  # the `eyehand` Python module, when pybind11 is found

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
 namespace eyehand::cli {
 
@@ -14,9 +16,22 @@ std::vector<Command>& command_registry() {
   return commands;
 }
 
+// An installed program finds its assets beside itself (bin/../share/eyehand/assets),
+// so an installed tree or an unpacked .deb works wherever it is; a program in the build
+// tree uses the source tree's assets it was configured with.
+std::string assets_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "eyehand" / "assets";
+    if (std::filesystem::is_directory(installed, ec)) return installed.lexically_normal().string();
+  }
+  return EYEHAND_ASSETS_DIR;
+}
+
 std::string default_rig_path() {
   if (const char* env = std::getenv("EYEHAND_RIG")) return env;
-  return std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml";
+  return assets_dir() + "/rigs/sim.yaml";
 }
 
 }  // namespace eyehand::cli

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Builds the Debian package (cpack -G DEB), checks its Depends name the Debian packages
+# the program links and opens, unpacks it into a scratch root (dpkg -x) and runs the
+# program from there: the RPATH ($ORIGIN/../lib) finds the unpacked libraries, not the
+# build tree's. Usage: deb_test.sh BUILD_DIR SCRATCH_DIR VERSION
+set -euo pipefail
+build_dir="$1"
+scratch="$2"
+version="$3"
+rm -rf "$scratch"
+mkdir -p "$scratch"
+(cd "$build_dir" && cpack -G DEB -B "$scratch/package" > "$scratch/cpack.log") || { cat "$scratch/cpack.log"; exit 1; }
+deb="$(ls "$scratch"/package/eyehand_*.deb)"
+depends="$(dpkg-deb -f "$deb" Depends)"
+echo "Depends: $depends"
+for needed in libbullet libopencv-core libyaml-cpp libassimp liburdfdom-model libegl1 libegl-mesa0 libgl1-mesa-dri; do
+  grep -q "$needed" <<<"$depends" || { echo "Depends lacks $needed"; exit 1; }
+done
+
+root="$scratch/root"
+dpkg -x "$deb" "$root"
+got="$(env -u LD_LIBRARY_PATH "$root/usr/bin/eyehand" --version)"
+[[ "$got" == "$version" ]] || { echo "eyehand --version printed '$got', expected '$version'"; exit 1; }
+# Every eyehand library the program loads comes from the unpacked root.
+if ldd "$root/usr/bin/eyehand" | grep libeyehand_ | grep -v "$root/usr/lib/"; then
+  echo "libraries resolved outside the unpacked package"; exit 1
+fi
+echo "deb test passed: $(basename "$deb")"

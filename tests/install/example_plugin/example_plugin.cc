@@ -1,0 +1,62 @@
+// The smallest useful backend plugin: backend "example_hold", whose joint groups reach
+// every position command at once (an ideal position-controlled device). Parameters:
+// `joints: [name, ...]` with limits of +-pi.
+#include "rig/plugin_api.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace eyehand::rig;
+
+class HoldJointGroup : public JointGroup {
+ public:
+  HoldJointGroup(const ComponentContext& ctx) : JointGroup(ctx.name) {
+    names_ = ctx.params.require<std::vector<std::string>>("joints");
+    ctx.params.finish();
+  }
+
+ protected:
+  void do_configure() override {
+    JointGroupSpec spec;
+    for (const auto& n : names_) spec.joints.push_back({n, JointKind::kRevolute, -M_PI, M_PI, 1.0, 1.0});
+    set_spec(spec);
+    position_.assign(names_.size(), 0.0);
+  }
+  Status do_read(JointGroupState& state) override {
+    state.position = position_;
+    state.velocity.assign(position_.size(), 0.0);
+    state.effort.assign(position_.size(), 0.0);
+    state.stamp = {0, ClockDomain::kHostSteady, ++sequence_};
+    return Status::ok();
+  }
+  Status do_write(const std::vector<double>& targets) override {
+    position_ = targets;
+    return Status::ok();
+  }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<double> position_;
+  std::uint64_t sequence_ = 0;
+};
+
+class HoldBackend : public Backend {
+ public:
+  std::unique_ptr<JointGroup> make_joint_group(const ComponentContext& ctx) override {
+    return std::make_unique<HoldJointGroup>(ctx);
+  }
+};
+
+Backend* create(const BackendContext&) { return new HoldBackend(); }
+
+const EyehandRigPluginV1 kDescriptor{kRigPluginAbiVersion, "example_hold",
+                                     "out-of-tree example: joints that reach every command at once", &create};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const EyehandRigPluginV1* eyehand_rig_plugin_v1(void) {
+  return &kDescriptor;
+}

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs the build tree into a scratch prefix and uses it as a lab would, with no
+# source tree in sight: builds the FK example and the example plugin out of tree against
+# the installed package, runs the example, and lists the plugins with the installed
+# program. Usage: install_test.sh BUILD_DIR SCRATCH_DIR
+set -euo pipefail
+build_dir="$1"
+scratch="$2"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+rm -rf "$scratch"
+mkdir -p "$scratch"
+prefix="$scratch/prefix"
+
+cmake --install "$build_dir" --prefix "$prefix" > "$scratch/install.log"
+for f in bin/eyehand lib/cmake/eyehand/eyehandConfig.cmake lib/cmake/eyehand/eyehandConfigVersion.cmake \
+         include/eyehand/model/kinematics.h include/eyehand/rig/plugin_api.h share/eyehand/assets/rigs/sim.yaml; do
+  [[ -e "$prefix/$f" ]] || { echo "not installed: $f"; exit 1; }
+done
+# The shared libraries carry SONAMEs with the version.
+readelf -d "$prefix/lib/libeyehand_model.so" | grep -q 'SONAME.*libeyehand_model.so.0.1' \
+  || { echo "libeyehand_model.so has no versioned SONAME"; exit 1; }
+
+for project in fk_program example_plugin; do
+  cmake -S "$here/$project" -B "$scratch/$project" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_PREFIX_PATH="$prefix" > "$scratch/$project.configure.log" \
+    || { cat "$scratch/$project.configure.log"; exit 1; }
+  cmake --build "$scratch/$project" > "$scratch/$project.build.log" || { cat "$scratch/$project.build.log"; exit 1; }
+done
+grep "INTERFACE_LINK_LIBRARIES" "$scratch/fk_program.configure.log"
+
+"$scratch/fk_program/fk_example" "$here/fk_program/planar_arm.urdf" "$prefix/share/eyehand/assets/urdf/eyehand_rig.urdf"
+
+# The installed program finds its own plugins (bin/../lib) and the out-of-tree one.
+out="$("$prefix/bin/eyehand" backends --plugin-path "$scratch/example_plugin")"
+echo "$out"
+grep -Eq '^  example_hold  ok  ' <<<"$out" || { echo "example plugin not loaded"; exit 1; }
+grep -Eq '^  mock_plugin  ok  ' <<<"$out" || { echo "installed mock plugin not found beside the program"; exit 1; }
+# and its assets, not the source tree's: the default rig resolves under the prefix.
+"$prefix/bin/eyehand" info --json > "$scratch/info.json"
+grep -q "arm_joint_2" "$scratch/info.json" || { echo "installed eyehand info found no rig"; exit 1; }
+echo "install test passed"

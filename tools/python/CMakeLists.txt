@@ -1,0 +1,26 @@
+# The Python module `eyehand` (pybind11): the rig, vision, learner and robot model on
+# NumPy arrays. Built when Debian's python3-dev and pybind11-dev are present; in the
+# build tree it is build/python/eyehand*.so (PYTHONPATH=build/python), installed
+# into lib/python3/dist-packages beside the package.
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 CONFIG QUIET)
+if(NOT (Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND))
+  message(STATUS "python3-dev, python3-numpy or pybind11-dev missing: no Python module")
+  return()
+endif()
+
+include(GNUInstallDirs)
+pybind11_add_module(eyehand_python MODULE
+  module.cc status_errors.cc model_bindings.cc rig_bindings.cc vision_bindings.cc learner_bindings.cc)
+target_compile_definitions(eyehand_python PRIVATE EYEHAND_VERSION="${PROJECT_VERSION}")
+target_link_libraries(eyehand_python PRIVATE
+  eyehand::rig eyehand::sim_backend eyehand::vision eyehand::learner eyehand::model)
+set(EYEHAND_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
+set(EYEHAND_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+file(RELATIVE_PATH python_to_lib
+  ${CMAKE_INSTALL_PREFIX}/${EYEHAND_INSTALL_PYTHONDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(eyehand_python PROPERTIES
+  OUTPUT_NAME eyehand
+  LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_PYTHON_DIR}
+  INSTALL_RPATH "$ORIGIN/${python_to_lib}")
+install(TARGETS eyehand_python LIBRARY DESTINATION ${EYEHAND_INSTALL_PYTHONDIR} COMPONENT runtime)
