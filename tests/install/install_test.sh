@@ -35,7 +35,10 @@ out="$("$prefix/bin/eyehand" backends --plugin-path "$scratch/example_plugin")"
 echo "$out"
 grep -Eq '^  example_hold  ok  ' <<<"$out" || { echo "example plugin not loaded"; exit 1; }
 grep -Eq '^  mock_plugin  ok  ' <<<"$out" || { echo "installed mock plugin not found beside the program"; exit 1; }
-# and its assets, not the source tree's: the default rig resolves under the prefix.
-"$prefix/bin/eyehand" info --json > "$scratch/info.json"
-grep -q "arm_joint_2" "$scratch/info.json" || { echo "installed eyehand info found no rig"; exit 1; }
+# Moved elsewhere, the tree still works (relative RPATH), and the program reads the
+# installed assets, not the source tree's: a link renamed in the installed URDF shows.
+mv "$prefix" "$scratch/moved"
+sed -i 's/"pedestal"/"pedestal_installed"/g' "$scratch/moved/share/eyehand/assets/urdf/eyehand_rig.urdf"
+"$scratch/moved/bin/eyehand" info --json > "$scratch/info.json"
+grep -q '"pedestal_installed"' "$scratch/info.json" || { echo "the installed program did not read its installed assets"; exit 1; }
 echo "install test passed"

@@ -1,6 +1,7 @@
 // The C++ side of the Python stage-1 comparison: trains the Hebbian network with the
 // library's defaults on a CSV sample set and prints the test RMSE per joint (rad), with
-// every digit, for Python to compare with its own run through the bindings.
+// every digit, then the predicted joints of every test row, for Python to compare with
+// its own run through the bindings.
 // CSV rows: pan, tilt, vergence (rad), joint0, joint1 (rad); no header.
 // Usage: stage1_reference TRAIN_CSV TEST_CSV SEED
 #include "learner/hebbian_network.h"
@@ -48,8 +49,11 @@ int main(int argc, char** argv) {
     eyehand::learner::HebbianNetwork net(
         eyehand::learner::NetworkShape::fit(config, train.leftCols(3), train.rightCols(2)));
     net.train(train.leftCols(3), train.rightCols(2));
-    const Eigen::MatrixXd error = net.predict_rows(test.leftCols(3)) - test.rightCols(2);
-    for (int j = 0; j < 2; ++j) std::printf("%.17g\n", std::sqrt(error.col(j).squaredNorm() / double(error.rows())));
+    const Eigen::MatrixXd predicted = net.predict_rows(test.leftCols(3));
+    const Eigen::MatrixXd error = predicted - test.rightCols(2);
+    for (int j = 0; j < 2; ++j) std::printf("%.17g ", std::sqrt(error.col(j).squaredNorm() / double(error.rows())));
+    std::printf("\n");
+    for (Eigen::Index i = 0; i < predicted.rows(); ++i) std::printf("%.17g %.17g\n", predicted(i, 0), predicted(i, 1));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stage1_reference: %s\n", e.what());
     return 1;

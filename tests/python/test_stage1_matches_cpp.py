@@ -1,4 +1,5 @@
-# A short stage-1 training from Python gives the same error as the C++ run with the same seed.
+# A short stage-1 training from Python gives the same joints, bit for bit, and the same error
+# as the C++ run with the same seed (the error up to the order of summation).
 import os, subprocess, numpy as np, eyehand
 
 
@@ -11,5 +12,6 @@ def test_stage1_rmse_identical_to_cpp(tmp_path):
     for name, part in (("train", train), ("test", test)): np.savetxt(tmp_path / f"{name}.csv", part, delimiter=",", fmt="%.17g")
     net = eyehand.HebbianNetwork(train[:, :3], train[:, 3:], seed=5); net.train(train[:, :3], train[:, 3:])
     rmse = np.sqrt(np.mean((net.predict(test[:, :3]) - test[:, 3:]) ** 2, axis=0))
-    cpp = subprocess.run([os.environ["EYEHAND_STAGE1_REFERENCE"], str(tmp_path / "train.csv"), str(tmp_path / "test.csv"), "5"], check=True, capture_output=True, text=True).stdout.split()
-    assert rmse.tolist() == [float(v) for v in cpp] and rmse.max() < 0.2
+    out = subprocess.run([os.environ["EYEHAND_STAGE1_REFERENCE"], str(tmp_path / "train.csv"), str(tmp_path / "test.csv"), "5"], check=True, capture_output=True, text=True).stdout
+    cpp = np.array(out.split(), dtype=float); cpp_rmse, cpp_joints = cpp[:2], cpp[2:].reshape(-1, 2)
+    assert np.array_equal(net.predict(test[:, :3]), cpp_joints) and np.allclose(rmse, cpp_rmse, rtol=1e-14, atol=0) and rmse.max() < 0.2

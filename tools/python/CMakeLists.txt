@@ -2,6 +2,11 @@
 # NumPy arrays. Built when Debian's python3-dev and pybind11-dev are present; in the
 # build tree it is build/python/eyehand*.so (PYTHONPATH=build/python), installed
 # into lib/python3/dist-packages beside the package.
+# Debian's interpreter, which the packages above serve, unless one is named: a python3
+# earlier on PATH (a virtual environment) may lack NumPy or the headers.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 CONFIG QUIET)
 if(NOT (Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND))
@@ -16,6 +21,7 @@ target_compile_definitions(eyehand_python PRIVATE EYEHAND_VERSION="${PROJECT_VER
 target_link_libraries(eyehand_python PRIVATE
   eyehand::rig eyehand::sim_backend eyehand::vision eyehand::learner eyehand::model)
 set(EYEHAND_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
+set(EYEHAND_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "")
 set(EYEHAND_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 file(RELATIVE_PATH python_to_lib
   ${CMAKE_INSTALL_PREFIX}/${EYEHAND_INSTALL_PYTHONDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})

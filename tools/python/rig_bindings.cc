@@ -56,9 +56,9 @@ void bind_rig(py::module_& m) {
             rig::JointGroupState s;
             throw_if_error(r.joint_group(group).read(s));
             py::dict d;
-            d["position"] = Eigen::Map<const Eigen::VectorXd>(s.position.data(), Eigen::Index(s.position.size()));
-            d["velocity"] = Eigen::Map<const Eigen::VectorXd>(s.velocity.data(), Eigen::Index(s.velocity.size()));
-            d["effort"] = Eigen::Map<const Eigen::VectorXd>(s.effort.data(), Eigen::Index(s.effort.size()));
+            d["position"] = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(s.position.data(), Eigen::Index(s.position.size())));
+            d["velocity"] = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(s.velocity.data(), Eigen::Index(s.velocity.size())));
+            d["effort"] = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(s.effort.data(), Eigen::Index(s.effort.size())));
             d["stamp"] = stamp_dict(s.stamp);
             return d;
           },
