@@ -22,7 +22,12 @@ dpkg -x "$deb" "$root"
 got="$(env -u LD_LIBRARY_PATH "$root/usr/bin/eyehand" --version)"
 [[ "$got" == "$version" ]] || { echo "eyehand --version printed '$got', expected '$version'"; exit 1; }
 # Every eyehand library the program loads comes from the unpacked root.
-if ldd "$root/usr/bin/eyehand" | grep libeyehand_ | grep -v "$root/usr/lib/"; then
+if ldd "$root/usr/bin/eyehand" | grep libeyehand_ | grep -v "=> $root/usr/"; then
   echo "libraries resolved outside the unpacked package"; exit 1
+fi
+# The Python module is unpacked beside the package and finds the same libraries.
+if [[ -d "$root/usr/lib/python3/dist-packages" ]]; then
+  py="$(env -u LD_LIBRARY_PATH PYTHONPATH="$root/usr/lib/python3/dist-packages" /usr/bin/python3 -c 'import eyehand; print(eyehand.__version__)')"
+  [[ "$py" == "$version" ]] || { echo "the unpacked Python module reports '$py'"; exit 1; }
 fi
 echo "deb test passed: $(basename "$deb")"
