@@ -1,2 +1,3 @@
 add_subdirectory(protocols)
+add_subdirectory(sweep)
 add_subdirectory(eyehand)

@@ -24,6 +24,10 @@ struct CommonOptions {
   std::string out;
   bool quick = false;
   std::optional<std::uint64_t> seed;
+  // The network's shape and hyper-parameters (train, reproduce): a fixed sigma or eta
+  // narrows the training-data sweep to that one value.
+  std::optional<int> neurons;
+  std::optional<double> sigma, eta;
 };
 
 void add_common(CLI::App& app, CommonOptions& o, const std::string& out_help) {
@@ -31,6 +35,13 @@ void add_common(CLI::App& app, CommonOptions& o, const std::string& out_help) {
   app.add_option("--out", o.out, out_help)->required();
   app.add_flag("--quick", o.quick, "smaller runs: minutes instead of the paper's sizes");
   app.add_option("--seed", o.seed, "replaces the rig's seed and seeds the protocols");
+}
+
+void add_network_options(CLI::App& app, CommonOptions& o) {
+  app.add_option("--neurons", o.neurons, "neurons per dimension N of both networks (default 10)")->check(CLI::Range(2, 40));
+  app.add_option("--sigma", o.sigma, "tuning width in normalised units (fixes it; default: swept on training data)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--eta", o.eta, "learning rate (fixes it; default: swept on training data)")->check(CLI::PositiveNumber);
 }
 
 HebbianExperimentConfig experiment_config(const CommonOptions& o) {
@@ -42,6 +53,10 @@ HebbianExperimentConfig experiment_config(const CommonOptions& o) {
     config.network.seed = *o.seed + 3;
     config.sweep_options.seed = *o.seed + 4;
   }
+  if (o.neurons) config.network.neurons_per_dim = *o.neurons;
+  if (o.sigma) config.network.sigma = *o.sigma, config.sweep_options.grid.sigma = {*o.sigma};
+  if (o.eta) config.network.eta = *o.eta, config.sweep_options.grid.eta = {*o.eta};
+  config.validate();
   return config;
 }
 
@@ -181,6 +196,7 @@ EYEHAND_REGISTER_COMMAND("train", "collect stage-1 and stage-2 training data on 
                          [](CLI::App& app) -> std::function<int()> {
                            auto o = std::make_shared<CommonOptions>();
                            add_common(app, *o, "folder for the networks and their training samples");
+                           add_network_options(app, *o);
                            return [o] { return run_train(*o); };
                          });
 
@@ -217,6 +233,7 @@ EYEHAND_REGISTER_COMMAND("reproduce", "run the first paper's experiments end to 
                          [](CLI::App& app) -> std::function<int()> {
                            auto o = std::make_shared<CommonOptions>();
                            add_common(app, *o, "folder for report.md, metrics.json, figures and data");
+                           add_network_options(app, *o);
                            return [o] { return run_reproduce(*o); };
                          });
 

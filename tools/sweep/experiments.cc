@@ -1,0 +1,130 @@
+#include "tools/sweep/experiments.h"
+
+namespace eyehand::sweep {
+namespace {
+
+using T = SettingType;
+
+SettingSpec quick() { return {"quick", T::boolean, "--quick", "the subcommand's smaller sizes"}; }
+
+// The Hebbian network's shape and its hyper-parameters (a fixed sigma or eta narrows the
+// training-data sweep to that value).
+std::vector<SettingSpec> hebbian_training_settings() {
+  return {quick(),
+          {"neurons", T::integer, "--neurons", "neurons per dimension N"},
+          {"sigma", T::real, "--sigma", "tuning width, normalised units"},
+          {"eta", T::real, "--eta", "learning rate"}};
+}
+
+// Stage 1 and stage 2 of the first paper, with its numbers (SPEC.md section 4).
+std::vector<KeyMetric> stage_metrics() {
+  auto p = [](double v) { return std::optional<double>(v); };
+  return {
+      {"stage1_he_j0_deg", "/stage1/he/rmse_deg/0", "deg", p(2.8903)},
+      {"stage1_he_j1_deg", "/stage1/he/rmse_deg/1", "deg", p(2.8301)},
+      {"stage1_uniform_j0_deg", "/stage1/uniform/rmse_deg/0", "deg", p(4.1514)},
+      {"stage1_uniform_j1_deg", "/stage1/uniform/rmse_deg/1", "deg", p(3.4948)},
+      {"stage2_he_j0_deg", "/stage2/he/rmse_deg/0", "deg", p(0.85109)},
+      {"stage2_he_j1_deg", "/stage2/he/rmse_deg/1", "deg", p(1.1784)},
+      {"stage2_uniform_j0_deg", "/stage2/uniform/rmse_deg/0", "deg", p(0.98199)},
+      {"stage2_uniform_j1_deg", "/stage2/uniform/rmse_deg/1", "deg", p(1.4055)},
+      {"stage2_he_wrong_j0", "/stage2/he/wrong_direction/0", "fraction", p(0.010774)},
+      {"stage2_he_wrong_j1", "/stage2/he/wrong_direction/1", "fraction", p(0.015391)},
+      {"stage2_uniform_wrong_j0", "/stage2/uniform/wrong_direction/0", "fraction", p(0.025726)},
+      {"stage2_uniform_wrong_j1", "/stage2/uniform/wrong_direction/1", "fraction", p(0.047933)},
+  };
+}
+
+std::vector<KeyMetric> reach_metrics() {
+  return {{"reach_j0_deg", "/reach/joint_error_deg/0", "deg", 0.98394},
+          {"reach_j1_deg", "/reach/joint_error_deg/1", "deg", 0.9408},
+          {"reach_success_rate", "/reach/success_rate", "fraction", std::nullopt}};
+}
+
+const std::vector<std::pair<std::string, std::string>> kHeVsUniform = {
+    {"stage1_he_j0_deg", "stage1_uniform_j0_deg"},
+    {"stage1_he_j1_deg", "stage1_uniform_j1_deg"},
+    {"stage2_he_j0_deg", "stage2_uniform_j0_deg"},
+    {"stage2_he_j1_deg", "stage2_uniform_j1_deg"}};
+
+std::vector<ExperimentSpec> make_experiments() {
+  std::vector<ExperimentSpec> list;
+  {
+    ExperimentSpec e{"reproduce", {"reproduce"}, hebbian_training_settings(), {}, "metrics.json", stage_metrics(), kHeVsUniform};
+    for (auto& m : reach_metrics()) e.key_metrics.push_back(m);
+    list.push_back(e);
+  }
+  list.push_back({"train", {"train"}, hebbian_training_settings(), {}, "", {}, {}});
+  list.push_back({"evaluate",
+                  {"evaluate"},
+                  {quick(), {"networks", T::path, "--networks", "folder written by eyehand train"}},
+                  {"networks"},
+                  "evaluation.json",
+                  stage_metrics(),
+                  kHeVsUniform});
+  list.push_back({"reach",
+                  {"reach"},
+                  {quick(),
+                   {"networks", T::path, "--networks", "folder written by eyehand train"},
+                   {"tests", T::integer, "--tests", "number of targets"}},
+                  {"networks"},
+                  "reach.json",
+                  reach_metrics(),
+                  {}});
+  std::vector<KeyMetric> pointing;
+  const struct { const char* name; std::optional<double> hand, point; } learners[] = {
+      {"mlp", 2.7921, 6.9372}, {"elm", 2.1096, 5.9311}, {"src", 1.9800, 5.8982}, {"hebbian", {}, {}}};
+  for (const auto& l : learners) {
+    const std::string n = l.name;
+    pointing.push_back({n + "_hand_cm", "/table1/" + n + "/test/hand/mean", "cm", l.hand});
+    pointing.push_back({n + "_pointing_cm", "/table1/" + n + "/test/pointing/mean", "cm", l.point});
+  }
+  list.push_back({"pointing reproduce",
+                  {"pointing", "reproduce"},
+                  {{"quick", T::boolean, "--quick", "5 restarts per learner"},
+                   {"restarts", T::integer, "--restarts", "restarts per learner"},
+                   {"data", T::path, "--data", "a data set written by eyehand pointing collect"},
+                   {"fixate_each", T::boolean, "--fixate-each", "the head fixates every ball"}},
+                  {},
+                  "metrics.json",
+                  pointing,
+                  {}});
+  return list;
+}
+
+}  // namespace
+
+const SettingSpec* ExperimentSpec::setting(const std::string& n) const {
+  for (const auto& s : settings)
+    if (s.name == n) return &s;
+  return nullptr;
+}
+
+const std::vector<ExperimentSpec>& experiments() {
+  static const std::vector<ExperimentSpec> list = make_experiments();
+  return list;
+}
+
+const ExperimentSpec* find_experiment(const std::string& name) {
+  for (const auto& e : experiments())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::string experiment_names() {
+  std::string s;
+  for (const auto& e : experiments()) s += (s.empty() ? "" : ", ") + e.name;
+  return s;
+}
+
+const char* type_name(SettingType type) {
+  switch (type) {
+    case T::boolean: return "a boolean (true/false)";
+    case T::integer: return "an integer";
+    case T::real: return "a number";
+    case T::path: return "a path";
+  }
+  return "?";
+}
+
+}  // namespace eyehand::sweep
