@@ -110,21 +110,49 @@ PLAN
 grep -q '^#SBATCH --array=0-1$' "$tmp/dry.txt" || fail "dry run: no 2-task array in $(cat "$tmp/dry.txt")"
 [[ ! -e "$tmp/slurm_sweep" ]] || fail "--dry-run wrote the sweep folder"
 
-submitted="$("$program" sweep "$tmp/plan.yaml" --out "$tmp/slurm_sweep" --slurm --partition eyehand)"
-echo "$submitted"
-job="$(sed -n 's/^submitted job \([0-9]*\):.*/\1/p' <<< "$submitted")"
-[[ -n "$job" ]] || fail "no job id in: $submitted"
+submit() {
+  local out
+  out="$("$program" sweep "$tmp/plan.yaml" --out "$tmp/slurm_sweep" --slurm --partition eyehand)"
+  echo "$out" >&2
+  sed -n 's/^submitted job \([0-9]*\):.*/\1/p' <<< "$out"
+}
+wait_for_job() {  # job id, deadline in seconds
+  local deadline=$((SECONDS + $2))
+  while [[ -n "$(squeue -h -j "$1" 2> /dev/null)" ]]; do
+    ((SECONDS < deadline)) || fail "job $1 still queued or running after $2 s: $(squeue -j "$1")"
+    sleep 0.2
+  done
+}
 
+# First submission, cancelled (as a preemption would) once a point is finished: the
+# points under way are left half-written.
+first="$(submit)"
+[[ -n "$first" ]] || fail "no job id from the first submission"
 deadline=$((SECONDS + 300))
-while [[ -n "$(squeue -h -j "$job" 2> /dev/null)" ]]; do
-  ((SECONDS < deadline)) || fail "job $job still queued or running after 300 s: $(squeue -j "$job")"
-  sleep 1
+until compgen -G "$tmp/slurm_sweep/points/*/status.json" > /dev/null; do
+  ((SECONDS < deadline)) || fail "no point finished within 300 s under job $first"
+  sleep 0.2
+done
+scancel "$first"
+wait_for_job "$first" 60
+declare -A kept
+for status in "$tmp"/slurm_sweep/points/*/status.json; do kept["$status"]="$(stat -c %Y.%y "$status")"; done
+echo "job $first cancelled with ${#kept[@]} of 3 points finished"
+((${#kept[@]} < 3)) || fail "every point finished before the cancellation; nothing was interrupted"
+
+# Resubmitted: only the array tasks with unfinished points run; finished points are kept.
+job="$(submit)"
+[[ -n "$job" ]] || fail "no job id from the resubmission"
+grep -q "^#SBATCH --array=" "$tmp/slurm_sweep/slurm/$job.job" || fail "no script recorded for job $job"
+wait_for_job "$job" 300
+for status in "${!kept[@]}"; do
+  [[ "$(stat -c %Y.%y "$status")" == "${kept[$status]}" ]] || fail "$status was redone after the resubmission"
 done
 "$program" sweep status "$tmp/slurm_sweep" || fail "not every point finished under Slurm"
 "$program" sweep collect "$tmp/slurm_sweep" > /dev/null
 ls "$tmp"/slurm_sweep/slurm/"${job}"_*.out > /dev/null || fail "no array task output files"
 grep -h '^array task' "$tmp"/slurm_sweep/slurm/"${job}"_*.out | sort
-[[ $(grep -h '^array task' "$tmp"/slurm_sweep/slurm/"${job}"_*.out | wc -l) -eq 2 ]] || fail "expected 2 array tasks"
+! compgen -G "$tmp/slurm_sweep/points/*.partial" > /dev/null || fail "half-written points left: $(ls "$tmp/slurm_sweep/points")"
 
 # A second submission finds nothing left to do.
 again="$("$program" sweep "$tmp/plan.yaml" --out "$tmp/slurm_sweep" --slurm)"
@@ -141,4 +169,4 @@ diff <(without_wall_time "$tmp/slurm_sweep/index.csv") <(without_wall_time "$tmp
 rows=$(($(wc -l < "$tmp/slurm_sweep/index.csv") - 1))
 done_rows=$(grep -c ',done,' "$tmp/slurm_sweep/index.csv" || true)
 [[ $rows -eq 3 && $done_rows -eq 3 ]] || fail "expected 3 done points, index has $rows rows, $done_rows done"
-echo "PASS: $rows points under Slurm job $job, metrics identical to the local run"
+echo "PASS: $rows points under Slurm (job $first cancelled, job $job resumed), metrics identical to the local run"

@@ -74,7 +74,7 @@ int run_plan(const SweepOptions& o) {
       return 0;
     }
     const std::string id = sweep::submit(dir, sweep::sbatch_script(dir, this_program(), manifest, tasks, o.retry_failed));
-    std::printf("submitted job %s: %zu array tasks for %zu points; `eyehand sweep status %s`, then `eyehand sweep collect %s`\n",
+    std::printf("submitted job %s: %zu array task(s) for %zu points; `eyehand sweep status %s`, then `eyehand sweep collect %s`\n",
                 id.c_str(), tasks.size(), manifest.points.size(), dir.c_str(), dir.c_str());
     return 0;
   }
