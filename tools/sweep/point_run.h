@@ -8,6 +8,8 @@
 //   DIR/points/<id>/run/          the subcommand's --out folder (report, figures, data)
 //   DIR/points/<id>/metrics.json  the subcommand's metrics ({} when it writes none, or failed)
 //   DIR/points/<id>/status.json   done or failed, exit status or signal, error, wall time
+//   DIR/points/<id>.lock          flock'ed by the process running the point (kept: removing a
+//                                 lock file while another process waits on it would race)
 #pragma once
 
 #include "tools/sweep/points.h"
