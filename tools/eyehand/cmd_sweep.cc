@@ -29,7 +29,11 @@ struct SweepOptions {
   int task = -1;
 };
 
-fs::path this_program() { return fs::read_symlink("/proc/self/exe"); }
+// Local points run this very executable through /proc/self/exe, so a sweep keeps running
+// the build it started with even when the file is rebuilt meanwhile. Slurm tasks need the
+// file's path.
+const fs::path kThisProgram = "/proc/self/exe";
+fs::path this_program_path() { return fs::read_symlink(kThisProgram); }
 
 void collect(const fs::path& dir) {
   const auto records = sweep::gather(dir);
@@ -61,7 +65,7 @@ int run_plan(const SweepOptions& o) {
       std::printf("every point is finished; nothing to submit\n");
       return 0;
     }
-    std::cout << sweep::sbatch_script(dir, this_program(), manifest, tasks, o.retry_failed);
+    std::cout << sweep::sbatch_script(dir, this_program_path(), manifest, tasks, o.retry_failed);
     return 0;
   }
   fs::create_directories(dir);
@@ -73,7 +77,7 @@ int run_plan(const SweepOptions& o) {
       collect(dir);
       return 0;
     }
-    const std::string id = sweep::submit(dir, sweep::sbatch_script(dir, this_program(), manifest, tasks, o.retry_failed));
+    const std::string id = sweep::submit(dir, sweep::sbatch_script(dir, this_program_path(), manifest, tasks, o.retry_failed));
     std::printf("submitted job %s: %zu array task(s) for %zu points; `eyehand sweep status %s`, then `eyehand sweep collect %s`\n",
                 id.c_str(), tasks.size(), manifest.points.size(), dir.c_str(), dir.c_str());
     return 0;
@@ -90,7 +94,7 @@ int run_plan(const SweepOptions& o) {
   local.jobs = o.jobs;
   local.retry_failed = o.retry_failed;
   local.progress = ::isatty(STDOUT_FILENO);
-  const auto counts = sweep::run_points(dir, *plan.experiment, manifest.points, this_program(), local);
+  const auto counts = sweep::run_points(dir, *plan.experiment, manifest.points, kThisProgram, local);
   collect(dir);
   std::printf("sweep: %d points, %d done, %d failed, %d run now%s; %s, %s\n", counts.total, counts.done, counts.failed, counts.ran,
               counts.skipped_claimed ? (", " + std::to_string(counts.skipped_claimed) + " held by another process").c_str() : "",
@@ -104,7 +108,7 @@ int run_task(const SweepOptions& o) {
   const auto points = sweep::task_points(manifest, o.task);
   sweep::LocalOptions local;
   local.retry_failed = o.retry_failed;
-  const auto counts = sweep::run_points(dir, *sweep::find_experiment(manifest.experiment), points, this_program(), local);
+  const auto counts = sweep::run_points(dir, *sweep::find_experiment(manifest.experiment), points, kThisProgram, local);
   std::printf("array task %d: %d points, %d done, %d failed, %d run now\n", o.task, counts.total, counts.done, counts.failed,
               counts.ran);
   return counts.skipped_claimed ? 1 : 0;

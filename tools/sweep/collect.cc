@@ -66,6 +66,17 @@ std::string slug(const std::string& s) {
   return out;
 }
 
+// Room above the data for the key, which gnuplot draws opaque at the top left.
+void leave_room_for_key(protocols::Panel& panel) {
+  double lo = 1e300, hi = -1e300;
+  for (const auto& s : panel.series)
+    for (double y : s.y) lo = std::min(lo, y), hi = std::max(hi, y);
+  if (lo > hi) return;
+  const double span = hi > lo ? hi - lo : std::max(1e-3, std::abs(hi));
+  panel.ymin = lo - 0.05 * span;
+  panel.ymax = hi + 0.6 * span;
+}
+
 protocols::Series reference_line(double value, double x0, double x1) {
   protocols::Series s{"paper", {x0, x1}, {value, value}, "lines", "#808080"};
   return s;
@@ -122,6 +133,7 @@ std::string setting_figure(const fs::path& dir, const SweepRecords& r, const std
     panel.xmin = xlo - pad;
     panel.xmax = xhi + pad;
     if (m.paper) panel.series.push_back(reference_line(*m.paper, panel.xmin, panel.xmax));
+    leave_room_for_key(panel);
     fig.panels.push_back(panel);
   }
   if (fig.panels.empty()) return "";
@@ -172,6 +184,7 @@ std::string he_vs_uniform_figure(const fs::path& dir, const SweepRecords& r) {
       line.color = "#ff7f0e";
       panel.series.push_back(line);
     }
+    leave_room_for_key(panel);
     fig.panels.push_back(panel);
   }
   if (fig.panels.empty()) return "";

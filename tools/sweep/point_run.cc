@@ -162,7 +162,10 @@ std::unique_ptr<PointRun> PointRun::start(const fs::path& dir, const ExperimentS
   const std::vector<std::string> args = point_arguments(experiment, point, run->partial_ / "run");
   std::vector<std::string> argv{program.string()};
   argv.insert(argv.end(), args.begin(), args.end());
-  rig::write_file_atomic(run->partial_ / "config.yaml", config_yaml(experiment, point, argv));
+  std::vector<std::string> recorded = argv;  // the file's path, not /proc/self/exe
+  std::error_code ec;
+  if (program == "/proc/self/exe") recorded[0] = fs::read_symlink(program, ec).string();
+  rig::write_file_atomic(run->partial_ / "config.yaml", config_yaml(experiment, point, recorded));
 
   const fs::path log = run->partial_ / "log.txt";
   const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
