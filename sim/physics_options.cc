@@ -30,6 +30,12 @@ void PhysicsOptions::validate() const {
   require(std::isfinite(min_body_mass) && min_body_mass > 0, "min_body_mass", min_body_mass, "must be positive");
   require(std::isfinite(min_body_inertia) && min_body_inertia > 0, "min_body_inertia", min_body_inertia,
           "must be positive");
+  require(std::isfinite(watchdog_limit_margin) && watchdog_limit_margin > 0, "watchdog_limit_margin",
+          watchdog_limit_margin, "must be positive");
+  require(std::isfinite(watchdog_velocity_factor) && (watchdog_velocity_factor == 0 || watchdog_velocity_factor >= 1),
+          "watchdog_velocity_factor", watchdog_velocity_factor, "must be 0 (off) or at least 1");
+  require(std::isfinite(watchdog_velocity_cap) && watchdog_velocity_cap > 0, "watchdog_velocity_cap",
+          watchdog_velocity_cap, "must be positive");
 }
 
 }  // namespace eyehand::sim

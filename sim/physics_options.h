@@ -23,6 +23,19 @@ struct PhysicsOptions {
   double min_body_mass = 1e-3;
   double min_body_inertia = 1e-6;
 
+  // The watchdog, checked after every step: a joint position or velocity that is not
+  // finite, a joint further than `watchdog_limit_margin` (rad or m) past a limit, or
+  // faster than `watchdog_velocity_cap` (rad/s or m/s) stops the simulation with
+  // PhysicsDiverged naming the joint, instead of carrying on with garbage. With
+  // `watchdog_velocity_factor` > 0 a joint is also stopped above that many times its
+  // URDF velocity limit: off by default, because a URDF velocity limit is the motor's,
+  // and falls and contacts exceed it (light distal links in torque mode spin at tens of
+  // rad/s under the explicit URDF damping); a diverged simulation runs at hundreds.
+  bool watchdog = true;
+  double watchdog_limit_margin = 0.1;
+  double watchdog_velocity_cap = 100.0;
+  double watchdog_velocity_factor = 0.0;
+
   double tick() const { return time_step * substeps_per_tick; }  // s
   // Throws std::invalid_argument naming the bad field and its value.
   void validate() const;

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace eyehand::sim {
@@ -145,7 +146,37 @@ struct PhysicsWorld::Impl {
   Eigen::VectorXd gravity_torques() const;
   void apply_torques();
   void update_limits();
+  void check_watchdog() const;
 };
+
+void PhysicsWorld::Impl::check_watchdog() const {
+  for (std::size_t i = 0; i < movable.size(); ++i) {
+    const int link = body_of_q[i] - 1;
+    const double q = multibody->getJointPos(link), qd = multibody->getJointVel(link);
+    const std::string& name = model.joints[movable[i]].name;
+    auto trip = [&](const std::string& why) {
+      std::ostringstream m;
+      m << "physics diverged at t = " << static_cast<double>(steps) * options.time_step << " s: joint '" << name
+        << "' " << why << " (" << (owner->source_file.empty() ? model.name : owner->source_file.string()) << ")";
+      throw PhysicsDiverged(name, m.str());
+    };
+    if (!std::isfinite(q) || !std::isfinite(qd)) trip("position or velocity is not finite");
+    const double m = options.watchdog_limit_margin;
+    if (q < lower[i] - m || q > upper[i] + m) {
+      std::ostringstream w;
+      w << "is at " << q << ", beyond its limits [" << lower[i] << ", " << upper[i] << "] by more than " << m;
+      trip(w.str());
+    }
+    double v_max = options.watchdog_velocity_cap;
+    if (options.watchdog_velocity_factor > 0 && std::isfinite(velocity_limit[i]))
+      v_max = std::min(v_max, options.watchdog_velocity_factor * velocity_limit[i]);
+    if (std::abs(qd) > v_max) {
+      std::ostringstream w;
+      w << "moves at " << qd << ", above " << v_max << " (its URDF velocity limit " << velocity_limit[i] << ")";
+      trip(w.str());
+    }
+  }
+}
 
 void PhysicsWorld::Impl::update_limits() {
   // A limit joins the solver once its joint could reach it within a few steps at its
@@ -551,6 +582,7 @@ void PhysicsWorld::step() {
   s.update_limits();
   s.world->stepSimulation(btScalar(s.options.time_step), 0, btScalar(s.options.time_step));
   ++s.steps;
+  if (s.options.watchdog) s.check_watchdog();
 }
 
 

@@ -25,6 +25,7 @@
 #include <Eigen/Geometry>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,16 @@ struct JointState {
 struct ContactPair {
   int link_a = -1, link_b = -1;  // model link indices
   double penetration = 0.0;      // m, > 0 when the shapes overlap
+};
+
+// Thrown by PhysicsWorld::step when the watchdog trips (PhysicsOptions::watchdog).
+class PhysicsDiverged : public std::runtime_error {
+ public:
+  PhysicsDiverged(std::string joint, const std::string& what) : std::runtime_error(what), joint_(std::move(joint)) {}
+  const std::string& joint() const { return joint_; }  // the URDF joint at fault
+
+ private:
+  std::string joint_;
 };
 
 class PhysicsWorld {
@@ -78,7 +89,9 @@ class PhysicsWorld {
   // holding targets must be told (PositionServo::hold). Same throws as set_joint_torques.
   void set_joint_positions(const Eigen::VectorXd& q);
 
-  void step();              // one physics step of options().time_step
+  // One physics step of options().time_step. Throws PhysicsDiverged when the watchdog
+  // trips (the state stays as the step left it, for inspection).
+  void step();
   long long steps() const;  // steps taken since construction
   double time() const;      // simulated seconds since construction
 

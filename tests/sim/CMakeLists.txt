@@ -1,6 +1,7 @@
 # Tests of eyehand::sim (the Bullet plant and its position servo). The renderer's tests
 # are in render/.
 eyehand_add_test(sim_physics_world_test SOURCES physics_world_test.cc LIBS eyehand::sim LABELS sim)
+eyehand_add_test(sim_watchdog_test SOURCES watchdog_test.cc LIBS eyehand::sim LABELS sim)
 eyehand_add_benchmark(bench_physics SOURCES physics_bench.cc LIBS eyehand::sim)
 if(TARGET mujoco::mujoco)
   target_link_libraries(bench_physics PRIVATE mujoco::mujoco)
