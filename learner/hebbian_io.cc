@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -102,6 +103,14 @@ class Header {
     return v;
   }
   double real(const std::string& key) { return doubles(key, 1)[0]; }
+  // An integer in [lo, hi]: nothing is narrowed silently (2^32 + 10 neurons is not 10).
+  long long integer(const std::string& key, long long lo, long long hi) {
+    const long long v = integer(key);
+    if (v < lo || v > hi)
+      fail("header field '" + key + "' = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]");
+    return v;
+  }
   long long integer(const std::string& key) {
     const std::string s = text(key);
     char* end = nullptr;
@@ -191,10 +200,15 @@ HebbianNetwork load_hebbian(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  Header header(path);
+  if (in.bad()) throw std::runtime_error(path + ": read failed: " + std::strerror(errno));
+  return parse_hebbian(bytes, path);
+}
+
+HebbianNetwork parse_hebbian(std::string_view bytes, const std::string& source) {
+  Header header(source);
 
   const std::size_t first_nl = bytes.find('\n');
-  const std::string first = bytes.substr(0, first_nl);
+  const std::string first(bytes.substr(0, first_nl));
   if (first.rfind("eyehand-hebbian ", 0) != 0) header.fail("not an eyehand-hebbian file (first line '" + first.substr(0, 40) + "')");
   if (first != kHebbianFormat)
     header.fail("unsupported version '" + first.substr(16) + "', this build reads '" + kHebbianFormat + "'");
@@ -202,7 +216,7 @@ HebbianNetwork load_hebbian(const std::string& path) {
   if (bytes.size() < kTrailerSize || bytes.compare(bytes.size() - kTrailerSize, 18, kTrailerPrefix) != 0 ||
       bytes.back() != '\n')
     header.fail("truncated: the checksum trailer is missing");
-  const std::string stored = bytes.substr(bytes.size() - 17, 16);
+  const std::string stored(bytes.substr(bytes.size() - 17, 16));
   const std::size_t body_size = bytes.size() - kTrailerSize;
   const std::string actual = hex64(fnv1a64(bytes.data(), body_size));
   if (stored != actual) header.fail("corrupt: checksum " + actual + " does not match the stored " + stored);
@@ -211,13 +225,14 @@ HebbianNetwork load_hebbian(const std::string& path) {
   const std::size_t end = bytes.find(end_marker);
   if (end == std::string::npos || end > body_size) header.fail("header has no end_header line");
   {
-    std::istringstream lines(bytes.substr(first_nl + 1, end - first_nl - 1));
+    std::istringstream lines(std::string(bytes.substr(first_nl + 1, end - first_nl - 1)));
     std::string line;
     while (std::getline(lines, line)) header.add(line);
   }
 
   HebbianConfig c;
-  c.neurons_per_dim = static_cast<int>(header.integer("neurons_per_dim"));
+  constexpr long long kIntMax = std::numeric_limits<int>::max();
+  c.neurons_per_dim = static_cast<int>(header.integer("neurons_per_dim", 0, kIntMax));
   c.sigma = header.real("sigma");
   c.eta = header.real("eta");
   c.training_weight = header.real("training_weight");
@@ -229,19 +244,17 @@ HebbianNetwork load_hebbian(const std::string& path) {
     header.fail(e.what());
   }
   c.seed = header.unsigned_integer("seed");
-  c.epochs = static_cast<int>(header.integer("epochs"));
-  c.sigma_follows_spacing = header.integer("sigma_follows_spacing") != 0;
-  c.local_peak_radius = static_cast<int>(header.integer("local_peak_radius"));
+  c.epochs = static_cast<int>(header.integer("epochs", 0, kIntMax));
+  c.sigma_follows_spacing = header.integer("sigma_follows_spacing", 0, 1) != 0;
+  c.local_peak_radius = static_cast<int>(header.integer("local_peak_radius", 0, kIntMax));
   c.activity_cutoff = header.real("activity_cutoff");
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
     header.fail(e.what());
   }
-  const long updates = static_cast<long>(header.integer("updates"));
-  const long long sensory_dims = header.integer("sensory_dims"), motor_dims = header.integer("motor_dims");
-  if (sensory_dims < 1 || sensory_dims > 6 || motor_dims < 1 || motor_dims > 6)
-    header.fail("sensory_dims / motor_dims must be in [1, 6]");
+  const long updates = static_cast<long>(header.integer("updates", 0, std::numeric_limits<long>::max()));
+  const long long sensory_dims = header.integer("sensory_dims", 1, 6), motor_dims = header.integer("motor_dims", 1, 6);
   const std::size_t n = static_cast<std::size_t>(c.neurons_per_dim);
 
   NetworkShape shape;

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <string_view>
 
 namespace eyehand::learner {
 
@@ -34,9 +35,13 @@ void save_hebbian(const HebbianNetwork& network, const std::string& path);
 
 // Throws std::runtime_error whose message starts with the file name and says what is wrong:
 // cannot open, wrong format or version, truncated, checksum mismatch, a missing, repeated,
-// unknown or unparsable header field (named), sizes that do not match the shape, or weights that
-// fail HebbianWeights::from_parts.
+// unknown or unparsable header field (named), an integer out of its range, sizes that do not
+// match the shape, or weights that fail HebbianWeights::from_parts (all zero, a zero weight, a
+// row that does not sum to 1, ...).
 HebbianNetwork load_hebbian(const std::string& path);
+
+// The same from the file's bytes; `source` (a file name) starts every error message.
+HebbianNetwork parse_hebbian(std::string_view bytes, const std::string& source);
 
 // FNV-1a 64-bit hash of bytes (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
 std::uint64_t fnv1a64(const void* data, std::size_t size);

@@ -1,9 +1,7 @@
 #include "learner/hebbian_network.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
-#include <cstdlib>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -15,6 +13,10 @@ namespace {
 // A row's scale shrinks by 1 / (1 + eta ma) per update; before it can underflow it is folded
 // into S. Far from both ends of the double range, so folding is rare and exact enough.
 constexpr double kFoldBelow = 1e-150;
+
+// How far from 1 a stored row of W may sum: training keeps rows within ~1e-13 of 1 (tested),
+// so anything further off was not written by save_hebbian.
+constexpr double kRowSumTolerance = 1e-9;
 
 template <typename T>
 std::string str(const T& v) {
@@ -144,7 +146,9 @@ NetworkShape NetworkShape::fit(const HebbianConfig& config, const Eigen::MatrixX
 // Weights
 
 HebbianWeights HebbianWeights::random(int rows, int cols, std::uint64_t seed) {
-  assert(rows > 0 && cols > 0);
+  if (rows <= 0 || cols <= 0)
+    throw std::invalid_argument("HebbianWeights::random: rows and cols must be > 0, got " + std::to_string(rows) +
+                                " x " + std::to_string(cols));
   HebbianWeights w;
   w.rows_ = rows;
   w.cols_ = cols;
@@ -172,20 +176,37 @@ HebbianWeights HebbianWeights::from_parts(int rows, int cols, std::vector<double
   if (scale.size() != std::size_t(rows))
     throw std::invalid_argument("HebbianWeights: " + std::to_string(scale.size()) + " row scales for " +
                                 std::to_string(rows) + " rows");
+  // The invariants of every weight matrix this class makes: W(i, k) = scale(i) S(i, k) finite
+  // and strictly positive (random weights in (0, 1], updates only add to them) and every row of W
+  // summing to 1. A matrix without them is not a trained network: a row or column of zeros
+  // leaves motor neurons, or whole inputs, without any activity at recall.
   HebbianWeights w;
   w.rows_ = rows;
   w.cols_ = cols;
   w.unscaled_row_sum_.assign(rows, 0.0);
+  const auto where = [](int i, int k) { return "weight (" + std::to_string(i) + ", " + std::to_string(k) + ")"; };
   for (int i = 0; i < rows; ++i) {
     if (!(std::isfinite(scale[i]) && scale[i] > 0.0))
-      throw std::invalid_argument("HebbianWeights: row " + std::to_string(i) + " scale is not finite and positive");
+      throw std::invalid_argument("HebbianWeights: row " + std::to_string(i) + " scale " + str(scale[i]) +
+                                  " is not finite and positive");
+    int zeros = 0;
     for (int k = 0; k < cols; ++k) {
       const double v = unscaled[std::size_t(k) * rows + i];
       if (!(std::isfinite(v) && v >= 0.0))
-        throw std::invalid_argument("HebbianWeights: weight (" + std::to_string(i) + ", " + std::to_string(k) +
-                                    ") is not finite and non-negative");
+        throw std::invalid_argument("HebbianWeights: " + where(i, k) + " = " + str(v) + " is not finite and non-negative");
+      zeros += !(scale[i] * v > 0.0);
       w.unscaled_row_sum_[i] += v;
     }
+    if (zeros == cols)
+      throw std::invalid_argument("HebbianWeights: every weight of row " + std::to_string(i) +
+                                  " is zero; a trained network's weights are all positive");
+    if (zeros > 0)
+      throw std::invalid_argument("HebbianWeights: row " + std::to_string(i) + " has " + std::to_string(zeros) +
+                                  " zero weight(s); a trained network's weights are all positive");
+    const double row_sum = scale[i] * w.unscaled_row_sum_[i];
+    if (!(std::abs(row_sum - 1.0) <= kRowSumTolerance))
+      throw std::invalid_argument("HebbianWeights: row " + std::to_string(i) + " sums to " + str(row_sum) +
+                                  ", not 1 (rows are renormalised after every update)");
   }
   w.unscaled_ = std::move(unscaled);
   w.scale_ = std::move(scale);
@@ -211,50 +232,105 @@ Eigen::VectorXd HebbianWeights::row_sums() const {
 
 namespace {
 
-// The hot loops: 100-long contiguous vectors (one sensory neuron's weights to every motor
-// neuron). Compiled for AVX-512, AVX2+FMA and the baseline and picked at load time, since the
-// library is built for generic x86-64.
+// The hot loops run over 100-long contiguous vectors (one sensory neuron's weights to every
+// motor neuron). They are compiled twice, for AVX2 and for the x86-64 baseline, and picked at
+// load time; the AVX2 clone excludes FMA, and the whole library is built with -ffp-contract=off
+// (learner/CMakeLists.txt), so neither clone fuses a multiply with an add: both do the same IEEE
+// operations on each element, only on wider registers, and the same binary trains the same
+// weights on every x86-64 CPU. (A former FMA clone made the weights depend on the CPU.)
+// tests/learner/hebbian_determinism_test.cc checks the bits against a scalar reference.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define EYEHAND_HOT __attribute__((target_clones("arch=skylake-avx512", "arch=haswell", "default")))
+#define EYEHAND_WIDE_CLONES __attribute__((target_clones("avx2", "default")))
 #else
-#define EYEHAND_HOT
+#define EYEHAND_WIDE_CLONES
 #endif
 
 // acc[0..n) += a * x[0..n)
-EYEHAND_HOT void axpy(double* __restrict acc, double a, const double* __restrict x, int n) {
+EYEHAND_WIDE_CLONES void axpy(double* __restrict acc, double a, const double* __restrict x, int n) {
   for (int i = 0; i < n; ++i) acc[i] += a * x[i];
+}
+
+// step = eta (ma + c pe) / scale; row_sum += step * pv_sum (see HebbianWeights::update).
+EYEHAND_WIDE_CLONES void hebbian_steps(double* __restrict step, double* __restrict row_sum, const double* __restrict ma,
+                                       const double* __restrict pe, const double* __restrict scale, double eta,
+                                       double c, double pv_sum, int n) {
+  for (int i = 0; i < n; ++i) {
+    const double activity = ma[i] + c * pe[i];
+    step[i] = eta * activity / scale[i];
+    row_sum[i] += step[i] * pv_sum;
+  }
+}
+
+// out = 1 / in, elementwise.
+EYEHAND_WIDE_CLONES void reciprocals(double* __restrict out, const double* __restrict in, int n) {
+  for (int i = 0; i < n; ++i) out[i] = 1.0 / in[i];
+}
+
+// out[i] = sum_k pv_k S(i, index_k), summed in k order from 0 (the same bits as one axpy per
+// column into a zeroed out), 8 rows at a time so the partial sums stay in registers.
+EYEHAND_WIDE_CLONES void weighted_column_sum(double* __restrict out, const double* __restrict S, int rows, const SparseActivity& pv) {
+  constexpr int kBlock = 8;
+  const std::size_t nnz = pv.index.size();
+  int i0 = 0;
+  for (; i0 + kBlock <= rows; i0 += kBlock) {
+    double acc[kBlock] = {};
+    for (std::size_t k = 0; k < nnz; ++k) {
+      const double a = pv.value[k];
+      const double* column = S + std::size_t(pv.index[k]) * rows + i0;
+      for (int t = 0; t < kBlock; ++t) acc[t] += a * column[t];
+    }
+    for (int t = 0; t < kBlock; ++t) out[i0 + t] = acc[t];
+  }
+  for (int i = i0; i < rows; ++i) {
+    double acc = 0.0;
+    for (std::size_t k = 0; k < nnz; ++k) acc += pv.value[k] * S[std::size_t(pv.index[k]) * rows + i];
+    out[i] = acc;
+  }
 }
 
 }  // namespace
 
+void HebbianWeights::check_activity(const SparseActivity& pv, const char* caller) const {
+  if (pv.index.size() != pv.value.size())
+    throw std::invalid_argument(std::string(caller) + ": pv has " + std::to_string(pv.index.size()) + " indices but " +
+                                std::to_string(pv.value.size()) + " values");
+  for (int k : pv.index)
+    if (k < 0 || k >= cols_)
+      throw std::invalid_argument(std::string(caller) + ": pv index " + std::to_string(k) + " outside [0, " +
+                                  std::to_string(cols_) + ")");
+}
+
 void HebbianWeights::motor_activity(const SparseActivity& pv, Eigen::VectorXd& ma) const {
-  ma.setZero(rows_);
-  // ma = S pv, one column of S (one active sensory neuron) at a time.
-  for (std::size_t k = 0; k < pv.index.size(); ++k)
-    axpy(ma.data(), pv.value[k], unscaled_.data() + std::size_t(pv.index[k]) * rows_, rows_);
+  check_activity(pv, "HebbianWeights::motor_activity");
+  motor_activity_unchecked(pv, ma);
+}
+
+void HebbianWeights::motor_activity_unchecked(const SparseActivity& pv, Eigen::VectorXd& ma) const {
+  ma.resize(rows_);
+  weighted_column_sum(ma.data(), unscaled_.data(), rows_, pv);  // S pv
   for (int i = 0; i < rows_; ++i) ma[i] *= scale_[i];
 }
 
 void HebbianWeights::update(const SparseActivity& pv, const Eigen::VectorXd& pe, double eta, double training_weight) {
-  assert(pe.size() == rows_);
-  motor_activity(pv, ma_scratch_);
+  if (pe.size() != rows_)
+    throw std::invalid_argument("HebbianWeights::update: pe has " + std::to_string(pe.size()) + " entries for " +
+                                std::to_string(rows_) + " rows");
+  check_activity(pv, "HebbianWeights::update");
+  motor_activity_unchecked(pv, ma_scratch_);
   double pv_sum = 0.0;
   for (double v : pv.value) pv_sum += v;
   // W(i, .) += eta ma(i) pv  <=>  S(i, .) += step(i) pv with step(i) = eta ma(i) / scale(i); the
   // new row sum of W is scale(i) * (old S row sum + step(i) * sum pv), so renormalising every
   // row is just scale(i) = 1 / new S row sum: O(rows), not O(rows * cols).
   step_scratch_.resize(rows_);
-  for (int i = 0; i < rows_; ++i) {
-    const double ma = ma_scratch_[i] + training_weight * pe[i];
-    step_scratch_[i] = eta * ma / scale_[i];
-    unscaled_row_sum_[i] += step_scratch_[i] * pv_sum;
-  }
+  hebbian_steps(step_scratch_.data(), unscaled_row_sum_.data(), ma_scratch_.data(), pe.data(), scale_.data(), eta,
+                training_weight, pv_sum, rows_);
   for (std::size_t k = 0; k < pv.index.size(); ++k)
     axpy(unscaled_.data() + std::size_t(pv.index[k]) * rows_, pv.value[k], step_scratch_.data(), rows_);
-  for (int i = 0; i < rows_; ++i) {
-    scale_[i] = 1.0 / unscaled_row_sum_[i];
+  // Folding is rare: checked in a loop of its own, so that the divisions vectorise.
+  reciprocals(scale_.data(), unscaled_row_sum_.data(), rows_);
+  for (int i = 0; i < rows_; ++i)
     if (scale_[i] < kFoldBelow) fold_row(i);
-  }
 }
 
 void HebbianWeights::fold_row(int row) {
@@ -329,7 +405,9 @@ Eigen::VectorXd HebbianNetwork::motor_activity_normalised(const Eigen::VectorXd&
 
 Eigen::VectorXd HebbianNetwork::read_out(const Eigen::VectorXd& ma) const {
   const PopulationCode& motor = shape_.motor;
-  assert(ma.size() == motor.size());
+  if (ma.size() != motor.size())
+    throw std::invalid_argument("HebbianNetwork::read_out: " + std::to_string(ma.size()) + " motor activities for " +
+                                std::to_string(motor.size()) + " motor neurons");
   const int dims = motor.dimensions();
   Eigen::VectorXd command = Eigen::VectorXd::Zero(dims);
   double mass = 0.0;
@@ -357,8 +435,11 @@ Eigen::VectorXd HebbianNetwork::read_out(const Eigen::VectorXd& ma) const {
       if (inside) accumulate(flat);
     }
   }
-  // Every weight is positive and pv sums to 1, so the mass is positive: a zero mass is a bug.
-  if (!(mass > 0.0) || !std::isfinite(mass)) std::abort();
+  // Every weight is positive and pv sums to 1, so the mass is positive unless a loaded network's
+  // weights are so small that W pv underflows: a property of the input, so an error, not a crash.
+  if (!(mass > 0.0) || !std::isfinite(mass))
+    throw std::runtime_error("HebbianNetwork::read_out: the motor activity sums to " + str(mass) +
+                             ", so no motor command can be read out (weights too small or not finite)");
   return command / mass;
 }
 

@@ -93,10 +93,12 @@ class HebbianWeights {
  public:
   HebbianWeights() = default;
   // Random positive weights, uniform in (0, 1] from a mt19937_64 seeded with `seed`, each row
-  // normalised to sum 1.
+  // normalised to sum 1. Throws std::invalid_argument if rows or cols is not positive.
   static HebbianWeights random(int rows, int cols, std::uint64_t seed);
-  // From stored parts (hebbian_io), `unscaled` in the sensory-major layout of unscaled(). Throws std::invalid_argument on sizes that do not match,
-  // non-finite or negative entries, or non-positive scales.
+  // From stored parts (hebbian_io), `unscaled` in the sensory-major layout of unscaled(). Throws
+  // std::invalid_argument naming the row (and weight) on sizes that do not match, non-finite or
+  // negative entries, non-positive scales, a weight W(i, k) that is zero (all of a trained
+  // network's weights are positive), or a row of W that does not sum to 1 within 1e-9.
   static HebbianWeights from_parts(int rows, int cols, std::vector<double> unscaled, std::vector<double> scale);
 
   int rows() const { return rows_; }
@@ -108,14 +110,17 @@ class HebbianWeights {
   const std::vector<double>& unscaled() const { return unscaled_; }
   const std::vector<double>& scale() const { return scale_; }
 
-  // ma = W pv (size rows). pv sparse.
+  // ma = W pv (size rows). pv sparse. Throws std::invalid_argument on a pv index outside
+  // [0, cols) or index and value lists of different lengths.
   void motor_activity(const SparseActivity& pv, Eigen::VectorXd& ma) const;
   // One Hebbian step: ma = W pv + C pe; W += eta ma pv^T; rows renormalised to 1. pe has
-  // `rows` entries. Returns nothing; asserts on sizes.
+  // `rows` entries. Same throws as motor_activity, and on a pe of the wrong size.
   void update(const SparseActivity& pv, const Eigen::VectorXd& pe, double eta, double training_weight);
 
  private:
   void fold_row(int row);  // moves the scale into S for one row when it gets extreme
+  void check_activity(const SparseActivity& pv, const char* caller) const;
+  void motor_activity_unchecked(const SparseActivity& pv, Eigen::VectorXd& ma) const;
   int rows_ = 0, cols_ = 0;
   std::vector<double> unscaled_;  // S, sensory-major
   std::vector<double> scale_;     // per row
@@ -157,7 +162,8 @@ class HebbianNetwork {
   Eigen::VectorXd predict_normalised(const Eigen::VectorXd& sensory01) const;
   // ma = W pv for a normalised sensory input (motor neuron order as the motor PopulationCode).
   Eigen::VectorXd motor_activity_normalised(const Eigen::VectorXd& sensory01) const;
-  // Read-out of a motor activity vector by the configured read-out (normalised units).
+  // Read-out of a motor activity vector by the configured read-out (normalised units). Throws
+  // std::invalid_argument on a wrong size, std::runtime_error if the activity sums to zero.
   Eigen::VectorXd read_out(const Eigen::VectorXd& motor_activity) const;
 
  private:

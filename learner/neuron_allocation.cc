@@ -1,5 +1,7 @@
 #include "learner/neuron_allocation.h"
 
+#include "learner/invariant.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -76,7 +78,7 @@ Equalisation histogram_equalise(const std::vector<double>& samples_in_01, int n)
     }
   }
   // Invariant: the last bin carries cumulative == total, so every level j <= N was reached.
-  if (j != n + 1) std::abort();
+  EYEHAND_LEARNER_INVARIANT(j == n + 1);
 
   eq.centres.resize(n);
   for (int k = 0; k < n; ++k) eq.centres[k] = 0.5 * (eq.edges[k] + eq.edges[k + 1]);

@@ -1,5 +1,7 @@
 #include "learner/population_code.h"
 
+#include "learner/portable_math.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -39,6 +41,7 @@ PopulationCode::PopulationCode(std::vector<std::vector<double>> centres, std::ve
     if (total > std::numeric_limits<int>::max() / 2) throw std::invalid_argument("PopulationCode: too many neurons");
   }
   size_ = static_cast<int>(total);
+  log_cutoff_ = portable_log(cutoff_);
 }
 
 PopulationCode PopulationCode::isotropic(std::vector<std::vector<double>> centres, double sigma, double cutoff) {
@@ -71,7 +74,7 @@ void PopulationCode::factors_into(int d, double x, std::vector<double>& f) const
     best = std::max(best, f[j]);
   }
   double sum = 0.0;
-  for (int j = 0; j < n; ++j) sum += (f[j] = std::exp(f[j] - best));
+  for (int j = 0; j < n; ++j) sum += (f[j] = portable_exp(f[j] - best));
   for (int j = 0; j < n; ++j) f[j] /= sum;
 }
 
@@ -93,66 +96,99 @@ SparseActivity PopulationCode::encode(const Eigen::VectorXd& x) const {
   return out;
 }
 
+namespace {
+
+// Per-thread working memory of encode(), so that an encode allocates nothing once warm.
+struct Scratch {
+  std::vector<double> log_factor, kept_value;
+  std::vector<int> kept_index;
+};
+
+}  // namespace
+
 void PopulationCode::encode(const Eigen::VectorXd& x, SparseActivity& out) const {
   check_input(x);
-  const int dims = dimensions();
-  // Per dimension: the kept neurons (factor >= cutoff * max) and their renormalised factors.
-  // Renormalising after the cut keeps the sum exactly 1 (up to rounding); the change is within
-  // the dropped mass.
-  thread_local std::vector<std::vector<int>> kept_index;
-  thread_local std::vector<std::vector<double>> kept_value;
-  kept_index.resize(dims);
-  kept_value.resize(dims);
-  // Only neurons within the cutoff get an exp(): log-factor - best >= log(cutoff).
-  const double log_cutoff = std::log(cutoff_);
-  std::size_t count = 1;
-  for (int d = 0; d < dims; ++d) {
-    if (std::isnan(x[d])) throw std::invalid_argument("PopulationCode: input along dimension " + std::to_string(d) + " is NaN");
-    const auto& c = centres_[d];
-    const auto& s = sigmas_[d];
-    auto& ki = kept_index[d];
-    auto& kv = kept_value[d];
-    ki.clear();
-    kv.clear();
-    double best = -std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < c.size(); ++j) {
-      const double z = (x[d] - c[j]) / s[j];
-      best = std::max(best, -0.5 * z * z);
+  // Per dimension: the kept neurons (factor >= cutoff * max) and their renormalised factors,
+  // multiplied into the outer product built so far. Renormalising after the cut keeps the sum
+  // exactly 1 (up to rounding); the change is within the dropped mass.
+  thread_local Scratch scratch_of_thread;
+  Scratch& scratch = scratch_of_thread;  // one thread-local look-up per call
+  std::vector<double>& log_factor = scratch.log_factor;
+  std::vector<double>& kept_value = scratch.kept_value;
+  std::vector<int>& kept_index = scratch.kept_index;
+  out.index.assign(1, 0);
+  out.value.assign(1, 1.0);
+  for (int d = 0; d < dimensions(); ++d) {
+    const double* c = centres_[d].data();
+    const double* s = sigmas_[d].data();
+    const std::size_t n = centres_[d].size();
+    log_factor.resize(n);
+    double* q = log_factor.data();
+    const double xd = x[d];
+    for (std::size_t j = 0; j < n; ++j) {  // vectorises: no reduction in this loop
+      const double z = (xd - c[j]) / s[j];
+      q[j] = -0.5 * z * z;
     }
+    double best = -std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < n; ++j) best = std::max(best, q[j]);
+    // Only neurons within the cutoff get an exp(): log-factor - best >= log(cutoff); the
+    // nearest neuron's is exp(0) = 1 exactly.
+    kept_index.clear();
+    kept_value.clear();
     double sum = 0.0;
-    for (std::size_t j = 0; j < c.size(); ++j) {
-      const double z = (x[d] - c[j]) / s[j];
-      const double rel = -0.5 * z * z - best;
-      if (rel >= log_cutoff) {
-        ki.push_back(static_cast<int>(j));
-        kv.push_back(std::exp(rel));
-        sum += kv.back();
+    for (std::size_t j = 0; j < n; ++j) {
+      const double rel = q[j] - best;
+      if (rel >= log_cutoff_) {
+        kept_index.push_back(static_cast<int>(j) * strides_[d]);
+        kept_value.push_back(rel == 0.0 ? 1.0 : portable_exp(rel));
+        sum += kept_value.back();
       }
     }
-    for (double& v : kv) v /= sum;
-    count *= ki.size();
-  }
-  out.index.resize(count);
-  out.value.resize(count);
-  // Outer product, last dimension fastest, so indices come out ascending.
-  std::vector<std::size_t> pos(dims, 0);
-  for (std::size_t k = 0; k < count; ++k) {
-    int flat = 0;
-    double v = 1.0;
-    for (int d = 0; d < dims; ++d) {
-      flat += kept_index[d][pos[d]] * strides_[d];
-      v *= kept_value[d][pos[d]];
-    }
-    out.index[k] = flat;
-    out.value[k] = v;
-    for (int d = dims - 1; d >= 0; --d) {
-      if (++pos[d] < kept_index[d].size()) break;
-      pos[d] = 0;
+    for (double& v : kept_value) v /= sum;
+    // Outer product in place, from the back: entry a of the product so far becomes entries
+    // a * k .. a * k + k - 1, so the flat indices stay ascending (last dimension fastest).
+    const std::size_t m = out.index.size(), k = kept_index.size();
+    out.index.resize(m * k);
+    out.value.resize(m * k);
+    for (std::size_t a = m; a-- > 0;) {
+      const int base_index = out.index[a];
+      const double base_value = out.value[a];
+      for (std::size_t b = k; b-- > 0;) {
+        out.index[a * k + b] = base_index + kept_index[b];
+        out.value[a * k + b] = base_value * kept_value[b];
+      }
     }
   }
 }
 
 Eigen::VectorXd PopulationCode::encode_dense(const Eigen::VectorXd& x) const {
+  check_input(x);
+  const int dims = dimensions();
+  // Largest log-factor along each dimension (the nearest neuron's): the truncation's reference.
+  std::vector<double> best(dims, -std::numeric_limits<double>::infinity());
+  for (int d = 0; d < dims; ++d)
+    for (int j = 0; j < neurons(d); ++j) {
+      const double z = (x[d] - centres_[d][j]) / sigmas_[d][j];
+      best[d] = std::max(best[d], -0.5 * z * z);
+    }
+  const double log_cutoff = log_cutoff_;
+  Eigen::VectorXd act = Eigen::VectorXd::Zero(size_);
+  for (int flat = 0; flat < size_; ++flat) {
+    double e = 0.0;
+    bool kept = true;
+    for (int d = 0; d < dims; ++d) {
+      const int j = (flat / strides_[d]) % neurons(d);
+      const double z = (x[d] - centres_[d][j]) / sigmas_[d][j];
+      const double rel = -0.5 * z * z - best[d];
+      kept = kept && rel >= log_cutoff;
+      e += rel;
+    }
+    if (kept) act[flat] = portable_exp(e);
+  }
+  return act / act.sum();
+}
+
+Eigen::VectorXd PopulationCode::encode_untruncated(const Eigen::VectorXd& x) const {
   check_input(x);
   Eigen::VectorXd log_act(size_);
   for (int flat = 0; flat < size_; ++flat) {
@@ -164,7 +200,7 @@ Eigen::VectorXd PopulationCode::encode_dense(const Eigen::VectorXd& x) const {
     }
     log_act[flat] = e;
   }
-  Eigen::VectorXd act = (log_act.array() - log_act.maxCoeff()).exp();
+  Eigen::VectorXd act = (log_act.array() - log_act.maxCoeff()).unaryExpr([](double v) { return portable_exp(v); });
   return act / act.sum();
 }
 

@@ -4,12 +4,16 @@
 //
 // With an isotropic Gaussian the D-dimensional tuning is a product of 1-D factors, so the
 // normalised activity is the outer product of the normalised 1-D activities. Almost all of it
-// is near zero, so it is kept sparse: along each dimension only neurons whose factor is at least
-// `cutoff` times the largest factor of that dimension are kept. The default cutoff 1e-14 keeps
-// neurons within sqrt(2 ln 1e14) = 8.0 sigma of the input along each dimension; every dropped
-// 1-D factor is below 1e-14 of the largest, so the sparse activity equals the dense computation
-// to 1e-12 of its largest value (tested). With N = 10 and sigma = 0.035 that is ~115 of the
-// 1000 sensory neurons (~5 per dimension).
+// is near zero, so it is truncated and kept sparse: along each dimension only neurons whose
+// factor is at least `cutoff` times the largest factor of that dimension are kept, and the kept
+// activity is renormalised to sum 1. In distances: neuron j is kept along d when
+// z_j^2 <= z_nearest^2 + 2 ln(1 / cutoff), z = (x - c) / sigma. The default cutoff exp(-4.5)
+// is the 3-sigma rule: for an input on a neuron centre, exactly the neurons within 3 sigma.
+// It drops at most about 1 % of a dimension's activity inside the training range (tested
+// against the untruncated Gaussian) and makes training an order of magnitude faster: with
+// N = 10 and sigma = 0.035 at most 3 neurons per dimension are active, 27 of the 1000 sensory
+// and 9 of the 100 motor neurons (a cutoff of 1e-14, 8 sigma, kept ~115 sensory neurons).
+// Inputs far outside the range still activate the nearest neuron(s): the rule is relative.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,7 +29,8 @@ struct SparseActivity {
   std::size_t nonzeros() const { return index.size(); }
 };
 
-inline constexpr double kDefaultActivityCutoff = 1e-14;
+// exp(-3^2 / 2), the 3-sigma truncation (the double nearest to it; a test checks).
+inline constexpr double kDefaultActivityCutoff = 0.011108996538242306;
 
 class PopulationCode {
  public:
@@ -60,9 +65,12 @@ class PopulationCode {
   // on a wrong size or non-finite input.
   SparseActivity encode(const Eigen::VectorXd& x) const;
   void encode(const Eigen::VectorXd& x, SparseActivity& out) const;  // reuses out's storage
-  // Dense reference: every neuron's exp(-|c - x|^2 / (2 sigma^2)), normalised to sum 1, computed
-  // in log space relative to the largest term. Same throws.
+  // Dense reference for encode(): the same truncation rule, applied neuron by neuron over the
+  // whole grid in D-dimensional log space, normalised over the kept neurons. Same throws.
   Eigen::VectorXd encode_dense(const Eigen::VectorXd& x) const;
+  // The untruncated Gaussian of SPEC 3: every neuron's exp(-|c - x|^2 / (2 sigma^2)), normalised
+  // to sum 1, computed in log space relative to the largest term. Same throws.
+  Eigen::VectorXd encode_untruncated(const Eigen::VectorXd& x) const;
 
  private:
   void check_input(const Eigen::VectorXd& x) const;
@@ -71,6 +79,7 @@ class PopulationCode {
   std::vector<int> strides_;
   int size_ = 0;
   double cutoff_ = kDefaultActivityCutoff;
+  double log_cutoff_ = 0.0;  // log(cutoff_), computed once
 };
 
 }  // namespace eyehand::learner

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <functional>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -101,6 +104,91 @@ TEST(HebbianIo, BrokenFilesAreRejectedNamingTheFileAndTheProblem) {
   expect_rejected(kFixtures + "bad_field.ehb", "'sigma'");
   expect_rejected(kFixtures + "not_hebbian.ehb", "not an eyehand-hebbian file");
   expect_rejected(kFixtures + "does_not_exist.ehb", "cannot open");
+}
+
+// A saved network's bytes with the weight block rewritten by `edit` (S then the row scales,
+// as doubles) and a fresh, valid checksum: a well-formed file with the given weights.
+std::string with_weights(const std::string& saved, const std::function<void(std::vector<double>&)>& edit) {
+  const std::size_t data = saved.find("\nend_header\n") + std::string("\nend_header\n").size();
+  const std::size_t trailer = saved.size() - 35;  // "\nchecksum fnv1a64 " + 16 hex + "\n"
+  std::vector<double> values((trailer - data) / sizeof(double));
+  std::memcpy(values.data(), saved.data() + data, values.size() * sizeof(double));
+  edit(values);
+  std::string body = saved.substr(0, data);
+  body.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(double));
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(body.data(), body.size())));
+  return body + "\nchecksum fnv1a64 " + hex + "\n";
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void write_all(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+TEST(HebbianIo, WeightsThatNoTrainingCanGiveAreRejectedAtLoad) {
+  const HebbianNetwork net = trained();
+  const std::string path = temp_path("weights.ehb");
+  save_hebbian(net, path);
+  const std::string saved = read_all(path);
+  const std::size_t rows = net.weights().rows(), count = net.weights().unscaled().size();
+  // The file rewritten with its own weights loads: the helper itself is sound.
+  write_all(path, with_weights(saved, [](std::vector<double>&) {}));
+  EXPECT_EQ(load_hebbian(path).weights().unscaled(), net.weights().unscaled());
+  // All weights zero (a zero S with the stored scales): recall would have no activity at all.
+  write_all(path, with_weights(saved, [&](std::vector<double>& v) { std::fill(v.begin(), v.begin() + count, 0.0); }));
+  expect_rejected(path, "every weight of row 0 is zero");
+  // One motor neuron's weights all zero.
+  write_all(path, with_weights(saved, [&](std::vector<double>& v) {
+    for (std::size_t k = 0; k < count / rows; ++k) v[k * rows + 3] = 0.0;
+  }));
+  expect_rejected(path, "every weight of row 3 is zero");
+  // A single zero weight, the rest renormalised: still impossible after training.
+  write_all(path, with_weights(saved, [&](std::vector<double>& v) {
+    v[5 * rows + 2] = 0.0;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < count / rows; ++k) sum += v[k * rows + 2];
+    v[count + 2] = 1.0 / sum;
+  }));
+  expect_rejected(path, "row 2 has 1 zero weight(s)");
+  // A row that does not sum to 1.
+  write_all(path, with_weights(saved, [&](std::vector<double>& v) { v[count + 7] *= 1.5; }));
+  expect_rejected(path, "row 7 sums to ");
+  // A negative scale.
+  write_all(path, with_weights(saved, [&](std::vector<double>& v) { v[count] = -v[count]; }));
+  expect_rejected(path, "row 0 scale");
+  std::filesystem::remove(path);
+}
+
+TEST(HebbianIo, IntegersOutOfRangeAreNamedNotNarrowed) {
+  const std::string path = temp_path("integers.ehb");
+  save_hebbian(trained(), path);
+  const std::string saved = read_all(path);
+  // Replaces one header line's value and fixes the checksum, so only the value is wrong.
+  const auto with_field = [&](const std::string& key, const std::string& value) {
+    std::string bytes = saved;
+    const std::size_t at = bytes.find("\n" + key + " ") + 1;
+    const std::size_t eol = bytes.find('\n', at);
+    bytes.replace(at, eol - at, key + " " + value);
+    const std::size_t body = bytes.size() - 35;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.data(), body)));
+    bytes.replace(body + 18, 16, hex);
+    return bytes;
+  };
+  write_all(path, with_field("neurons_per_dim", "4294967306"));  // 2^32 + 10
+  expect_rejected(path, "'neurons_per_dim' = 4294967306 is outside");
+  write_all(path, with_field("sigma_follows_spacing", "7"));
+  expect_rejected(path, "'sigma_follows_spacing' = 7 is outside [0, 1]");
+  write_all(path, with_field("updates", "-3"));
+  expect_rejected(path, "'updates' = -3 is outside");
+  write_all(path, with_field("sensory_dims", "9"));
+  expect_rejected(path, "'sensory_dims' = 9 is outside [1, 6]");
+  std::filesystem::remove(path);
 }
 
 TEST(HebbianIo, SaveToAnUnwritablePlaceThrowsNamingIt) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -129,6 +130,39 @@ TEST(HebbianWeights, SparseLazyUpdateEqualsDenseReferenceAndRowsSumToOne) {
   EXPECT_LT((ma - dense * sensory.encode_dense(probe)).cwiseAbs().maxCoeff(), 1e-12 * ma.maxCoeff());
 }
 
+// The 3-sigma truncation against SPEC 3's untruncated Gaussians, on what matters: the learned
+// map. Reference: the dense update on untruncated activities, for training and for recall.
+TEST(HebbianNetwork, TruncatedActivitiesLearnTheSameMapAsUntruncatedOnes) {
+  const Eigen::MatrixXd m = trajectory(3000, 1), s = nonlinear_map(m);
+  const Eigen::MatrixXd mt = trajectory(400, 99), st = nonlinear_map(mt);
+  const HebbianConfig c;
+  const HebbianNetwork net = fit_hebbian(c, s, m);  // truncated (the default)
+  const NetworkShape& shape = net.shape();
+  Eigen::MatrixXd dense = HebbianWeights::random(shape.motor.size(), shape.sensory.size(), c.seed).dense();
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    dense_reference_update(dense, shape.sensory.encode_untruncated(shape.sensory_scaler.transform(s.row(r).transpose())),
+                           shape.motor.encode_untruncated(shape.motor_scaler.transform(m.row(r).transpose())), c.eta,
+                           c.training_weight);
+  double largest = 0.0, sq_truncated = 0.0, sq_full = 0.0;
+  for (Eigen::Index r = 0; r < mt.rows(); ++r) {
+    const Eigen::VectorXd s01 = shape.sensory_scaler.transform(st.row(r).transpose());
+    const Eigen::VectorXd truth = shape.motor_scaler.transform(mt.row(r).transpose());
+    const Eigen::VectorXd a = net.predict_normalised(s01);
+    const Eigen::VectorXd b = net.read_out(dense * shape.sensory.encode_untruncated(s01));
+    largest = std::max(largest, (a - b).cwiseAbs().maxCoeff());
+    sq_truncated += (a - truth).squaredNorm();
+    sq_full += (b - truth).squaredNorm();
+  }
+  const double rmse_truncated = std::sqrt(sq_truncated / (2.0 * mt.rows()));
+  const double rmse_full = std::sqrt(sq_full / (2.0 * mt.rows()));
+  std::printf("truncated vs untruncated: largest read-out difference %.4f, RMSE %.4f vs %.4f (normalised)\n", largest,
+              rmse_truncated, rmse_full);
+  // Motor neurons are 0.1 apart: the two networks' answers differ by a small part of that
+  // everywhere (measured 0.002), and the truncated one is no less accurate.
+  EXPECT_LT(largest, 0.005);
+  EXPECT_LT(rmse_truncated, rmse_full * 1.05);
+}
+
 TEST(HebbianWeights, ScaleFoldingKeepsTheWeights) {
   // A huge eta * C makes the row scales shrink by ~1e3 per update, forcing folds.
   const PopulationCode sensory = PopulationCode::isotropic({uniform_centres(4), uniform_centres(4), uniform_centres(4)}, 0.1);
@@ -230,6 +264,23 @@ TEST(HebbianNetwork, ShapeFollowsTheTrainingData) {
   Eigen::MatrixXd bad = s;
   bad(3, 1) = std::nan("");
   EXPECT_THROW(NetworkShape::fit(HebbianConfig{}, bad, m), std::invalid_argument);
+}
+
+TEST(HebbianWeights, BadArgumentsThrowInsteadOfCorruptingMemory) {
+  HebbianWeights w = HebbianWeights::random(4, 8, 1);
+  Eigen::VectorXd ma;
+  SparseActivity pv{{3, 8}, {0.5, 0.5}};  // 8 is past the last of 8 columns
+  EXPECT_THROW(w.motor_activity(pv, ma), std::invalid_argument);
+  EXPECT_THROW(w.update(pv, Eigen::VectorXd::Zero(4), 0.01, 10.0), std::invalid_argument);
+  pv = {{3}, {0.5, 0.5}};
+  EXPECT_THROW(w.motor_activity(pv, ma), std::invalid_argument);
+  pv = {{3}, {1.0}};
+  EXPECT_THROW(w.update(pv, Eigen::VectorXd::Zero(5), 0.01, 10.0), std::invalid_argument);
+  EXPECT_THROW(HebbianWeights::random(0, 8, 1), std::invalid_argument);
+  const Eigen::MatrixXd m = trajectory(500, 1), s = linear_map(m);
+  const HebbianNetwork net = fit_hebbian(HebbianConfig{}, s, m);
+  EXPECT_THROW(net.read_out(Eigen::VectorXd::Ones(7)), std::invalid_argument);
+  EXPECT_THROW(net.read_out(Eigen::VectorXd::Zero(100)), std::runtime_error);  // no activity to read out
 }
 
 TEST(HebbianNetwork, PredictRejectsBadInputAndAcceptsFarInput) {
