@@ -42,3 +42,22 @@ endfunction()
 foreach(sub learner vision model sim rig protocols)
   add_subdirectory(${sub})
 endforeach()
+
+# The libFuzzer targets: tests/fuzz is a project of its own, built with clang into build/fuzz
+# as part of this build; ctest's fuzz_smoke runs each target's short campaign (label fuzz).
+# -DEYEHAND_FUZZ=OFF builds without them (then nothing is fuzzed: say so in CI).
+option(EYEHAND_FUZZ "build tests/fuzz with clang and smoke-test it" ON)
+if(EYEHAND_FUZZ)
+  find_program(EYEHAND_FUZZ_CXX NAMES clang++-14 clang++
+               DOC "clang++ with libFuzzer (Debian: clang-14, libclang-rt-14-dev)" REQUIRED)
+  include(ExternalProject)
+  ExternalProject_Add(eyehand_fuzz
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${CMAKE_BINARY_DIR}/fuzz
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${EYEHAND_FUZZ_CXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    BUILD_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> -j 2
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND "")
+  add_test(NAME fuzz_smoke COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${CMAKE_BINARY_DIR}/fuzz --output-on-failure)
+  set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 900)
+endif()

@@ -96,6 +96,19 @@ TEST(HebbianIo, StoredFixtureStillLoads) {
   EXPECT_TRUE(net.predict(Eigen::Vector3d(0.2, 0.1, 0.0)).allFinite());
 }
 
+// The fuzzer's seeds (tests/fuzz/corpus/hebbian_network) are valid networks: a format change
+// that broke them would leave the fuzzer mutating files that never load.
+TEST(HebbianIo, EveryFuzzSeedLoadsAndPredicts) {
+  const std::filesystem::path corpus = std::filesystem::path(EYEHAND_TEST_FIXTURES) / "../fuzz/corpus/hebbian_network";
+  int seeds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(corpus)) {
+    const HebbianNetwork net = load_hebbian(entry.path().string());
+    EXPECT_TRUE(net.predict(net.shape().sensory_scaler.in_min()).allFinite()) << entry.path();
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 3);
+}
+
 TEST(HebbianIo, BrokenFilesAreRejectedNamingTheFileAndTheProblem) {
   expect_rejected(kFixtures + "wrong_version.ehb", "unsupported version 'v2'");
   expect_rejected(kFixtures + "truncated.ehb", "truncated");

@@ -8,7 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+
+#include <unistd.h>
 
 namespace eyehand::protocols {
 namespace {
@@ -18,7 +22,46 @@ constexpr double kDeg = M_PI / 180.0;
 
 const std::string kRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml";
 
+// Stage 1 with 600 samples: the largest error over the seeds may not exceed this (rad per
+// joint). Set from the measured run (see Stage1InTheLoop): measured mean plus a margin of
+// three seed spreads.
+const double kStage1Bound[2] = {8 * kDeg, 8 * kDeg};
+
 HandEyeConfig rig_config() { return HebbianExperimentConfig::full().hand_eye; }
+
+// A folder of the running test's own (its name and the process id in the folder name), removed
+// when the test ends, passed or failed.
+class TestFolder {
+ public:
+  TestFolder() {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("eyehand_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TestFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TestFolder(const TestFolder&) = delete;
+  TestFolder& operator=(const TestFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// The best affine map from sensory to motor values in the least-squares sense, fitted on
+// (sensory, motor) rows and applied to `query` rows.
+Eigen::MatrixXd best_affine_map(const Eigen::MatrixXd& sensory, const Eigen::MatrixXd& motor, const Eigen::MatrixXd& query) {
+  Eigen::MatrixXd design(sensory.rows(), sensory.cols() + 1);
+  design << sensory, Eigen::VectorXd::Ones(sensory.rows());
+  const Eigen::MatrixXd coefficients = design.colPivHouseholderQr().solve(motor);
+  Eigen::MatrixXd q(query.rows(), query.cols() + 1);
+  q << query, Eigen::VectorXd::Ones(query.rows());
+  return q * coefficients;
+}
 
 TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   auto rig = rig::open_rig(kRig);
@@ -43,21 +86,37 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   const double true_vergence = 2 * std::atan(0.12 / (2 * (led - eye).norm()));
   EXPECT_NEAR(test.sensory(test.size() - 1, 2), true_vergence, 0.02 * true_vergence);
 
-  // A network trained on the samples maps fixating postures back to joints. With 600
-  // samples the bound is loose (the paper's 7,000 reach ~3 deg); a broken pipeline is off
-  // by tens of degrees.
+  // A network trained on the samples maps fixating postures back to joints. Two references on
+  // the same samples and poses: the best affine map (least squares on the training samples),
+  // which a working network must not lose to by more than the motor code's resolution, and
+  // the network's own spread over initial-weight seeds.
   learner::HebbianConfig config;
   config.sigma = 0.05;
-  const auto network = learner::fit_hebbian(config, train.sensory, train.motor,
-                                            learner::LinearScaler::from_range(protocol.motion.lower, protocol.motion.upper));
-  const Eigen::VectorXd error = rmse(network.predict_rows(test.sensory), test.motor);
-  EXPECT_LT(error[0], 8 * kDeg);
-  EXPECT_LT(error[1], 8 * kDeg);
+  const auto range = learner::LinearScaler::from_range(protocol.motion.lower, protocol.motion.upper);
+  constexpr int kSeeds = 6;
+  Eigen::MatrixXd error(kSeeds, 2);
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    config.seed = seed;
+    const auto network = learner::fit_hebbian(config, train.sensory, train.motor, range);
+    error.row(seed - 1) = rmse(network.predict_rows(test.sensory), test.motor).transpose();
+  }
+  const Eigen::VectorXd affine = rmse(best_affine_map(train.sensory, train.motor, test.sensory), test.motor);
+  const Eigen::RowVectorXd mean = error.colwise().mean();
+  const Eigen::RowVectorXd spread = error.colwise().maxCoeff() - error.colwise().minCoeff();
+  std::printf("stage 1, 600 samples: network RMSE %.2f / %.2f deg (seed spread %.2f / %.2f), best affine map %.2f / %.2f deg\n",
+              mean[0] / kDeg, mean[1] / kDeg, spread[0] / kDeg, spread[1] / kDeg, affine[0] / kDeg, affine[1] / kDeg);
+  for (int j = 0; j < 2; ++j) {
+    // Resolution: the read-out interpolates between motor neurons a tenth of the joint range
+    // apart; a uniform error across one spacing has an RMSE of spacing / sqrt(12).
+    const double resolution = (protocol.motion.upper[j] - protocol.motion.lower[j]) / 10.0 / std::sqrt(12.0);
+    EXPECT_LT(error.col(j).maxCoeff(), affine[j] + resolution) << "joint " << j;
+    EXPECT_LT(error.col(j).maxCoeff(), kStage1Bound[j]) << "joint " << j;
+  }
 }
 
 TEST(Stage2InTheLoop, ReplayOfARecordedRunTrainsBitIdenticalWeights) {
-  const fs::path recording = fs::temp_directory_path() / "eyehand_stage2_recording";
-  fs::remove_all(recording);
+  const TestFolder folder;
+  const fs::path recording = folder.path() / "recording";
   Stage2Protocol protocol;
   protocol.origins = 2;
   protocol.samples_per_origin = 30;
@@ -91,7 +150,6 @@ TEST(Stage2InTheLoop, ReplayOfARecordedRunTrainsBitIdenticalWeights) {
   const auto a = learner::fit_hebbian(config, live.sensory, live.motor, range);
   const auto b = learner::fit_hebbian(config, replayed.sensory, replayed.motor, range);
   EXPECT_TRUE(a.weights().dense() == b.weights().dense());
-  fs::remove_all(recording);
 }
 
 }  // namespace
