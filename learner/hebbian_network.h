@@ -53,7 +53,8 @@ struct HebbianConfig {
   bool sigma_follows_spacing = false;
   Readout readout = Readout::population_vector;
   int local_peak_radius = 1;  // neighbourhood half-width in neurons for Readout::local_peak
-  // Relative 1-D factor below which a neuron's activity is dropped (see population_code.h).
+  // Relative 1-D factor below which a neuron's activity is dropped (see population_code.h):
+  // exp(-4.5), the 3-sigma rule. A saved network keeps the cutoff it was trained with.
   double activity_cutoff = kDefaultActivityCutoff;
 
   // Throws std::invalid_argument naming the first bad field and its value.
