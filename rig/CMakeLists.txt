@@ -31,8 +31,8 @@ add_library(eyehand_rig
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_rig
-  PUBLIC eyehand_rig_api eyehand_rig_mock eyehand_rig_ptu eyehand_rig_dynamixel eyehand::model
-  PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
+  PUBLIC eyehand_rig_api eyehand_rig_mock eyehand::model
+  PRIVATE eyehand_rig_ptu eyehand_rig_dynamixel nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
 target_compile_definitions(eyehand_rig PRIVATE EYEHAND_RIG_VERSION="${PROJECT_VERSION}")
 
 # The sim backend (Bullet + EGL) is a library of its own: a rig that drives only
