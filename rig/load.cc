@@ -2,25 +2,50 @@
 
 #include "rig/recording.h"
 
-#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+#include <cctype>
+#include <fstream>
 
 namespace eyehand::rig {
+
+namespace {
+
+bool looks_like_xml(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char c = 0;
+  while (in.get(c)) {
+    if (c == '\xef' || c == '\xbb' || c == '\xbf') continue;  // a UTF-8 byte-order mark
+    if (!std::isspace(static_cast<unsigned char>(c))) return c == '<';
+  }
+  return false;
+}
+
+}  // namespace
 
 RigConfig replay_rig_config(const std::filesystem::path& recording_dir) {
   RecordingReader reader(recording_dir);  // refuses incomplete recordings, says why
   const RecordingLayout& layout = reader.layout();
-  std::ostringstream y;
-  y << "name: \"replay of " << layout.rig_name << "\"\n"
-    << "seed: " << layout.seed << "\n"
-    << "tick: " << layout.tick_seconds << "\n"
-    << "backends:\n  replay:\n    recording: \"" << std::filesystem::absolute(recording_dir).string() << "\"\n"
-    << "components:\n";
-  for (const auto& [name, spec] : layout.groups) y << "  " << name << ": {backend: replay, kind: joint_group}\n";
-  if (!layout.camera.empty()) y << "  " << layout.camera << ": {backend: replay, kind: stereo_camera}\n";
-  RigConfig cfg = parse_rig_config(y.str(), recording_dir.string() + " (replay)", recording_dir);
+  // Built as a YAML document, not text: names and paths with quotes, colons or line
+  // breaks round-trip.
+  YAML::Node doc;
+  doc["name"] = "replay of " + layout.rig_name;
+  doc["seed"] = layout.seed;
+  doc["tick"] = layout.tick_seconds;
+  doc["backends"]["replay"]["recording"] = std::filesystem::absolute(recording_dir).string();
+  YAML::Node components;
+  for (const auto& [name, spec] : layout.groups) {
+    components[name]["backend"] = "replay";
+    components[name]["kind"] = "joint_group";
+  }
+  if (!layout.camera.empty()) {
+    components[layout.camera]["backend"] = "replay";
+    components[layout.camera]["kind"] = "stereo_camera";
+  }
+  doc["components"] = components;
+  RigConfig cfg = parse_rig_config(emit_yaml(doc), recording_dir.string() + " (replay)", recording_dir);
   cfg.model = layout.model;  // the recorded rig's robot, for kinematics and viewers
-  // tick printed with default precision above; use the exact value.
-  cfg.tick_seconds = layout.tick_seconds;
+  cfg.tick_seconds = layout.tick_seconds;  // exact, whatever the emitter's precision
   return cfg;
 }
 
@@ -32,8 +57,9 @@ RigConfig rig_config_for(const std::string& rig_arg) {
     throw ConfigError(rig_arg, 0, "", "a folder given as a rig must be a recording (with manifest.json)");
   }
   if (!std::filesystem::exists(p, ec)) throw ConfigError(rig_arg, 0, "", "no such file");
-  const std::string ext = p.extension().string();
-  if (ext == ".urdf" || ext == ".URDF") return default_sim_rig_config(p);
+  // By content, not extension: a URDF saved as .xml is still XML, and a rig
+  // description, being a YAML map, never starts with '<'.
+  if (looks_like_xml(p)) return default_sim_rig_config(p);
   return load_rig_config(p);
 }
 

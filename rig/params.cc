@@ -1,5 +1,7 @@
 #include "rig/params.h"
 
+#include <cstdio>
+
 namespace eyehand::rig {
 
 ConfigError::ConfigError(std::string file, int line, std::string key, const std::string& problem)
@@ -18,6 +20,11 @@ std::string describe(const YAML::Node& value) {
     case YAML::NodeType::Map: return "a map";
     default: return "an undefined value";
   }
+}
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
 }
 }  // namespace detail
 
@@ -60,6 +67,20 @@ int Params::line_of(const std::string& key) const {
 
 void Params::fail(const std::string& key, const std::string& problem) const {
   throw ConfigError(file_, line_of(key), full_key(key), problem);
+}
+
+std::vector<std::string> Params::keys(const std::string& what) const {
+  std::vector<std::string> out;
+  if (!node_ || !node_.IsMap()) return out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (!it->first.IsScalar()) {
+      const YAML::Mark m = it->first.Mark();
+      throw ConfigError(file_, m.line >= 0 ? m.line + 1 : line(), path_,
+                        "a " + what + " name must be a plain string, got " + detail::describe(it->first));
+    }
+    out.push_back(it->first.Scalar());
+  }
+  return out;
 }
 
 void Params::accept(const std::string& key) const { used_->insert(key); }

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -53,6 +54,14 @@ class Params {
   // The same, and throws ConfigError when the key is absent.
   template <typename T>
   T require(const std::string& key) const;
+  // get() with the value checked to lie in [lo, hi]; the message states the range and
+  // `unit` ("s", "px"). Every duration and size read from a file goes through this, so
+  // nothing out of range reaches a conversion that cannot hold it.
+  template <typename T>
+  T get_in(const std::string& key, const T& fallback, const T& lo, const T& hi, const std::string& unit = "") const;
+  // The keys of this section in file order; throws ConfigError naming the line of a
+  // key that is not a plain string (`what` says what the keys name: "component").
+  std::vector<std::string> keys(const std::string& what) const;
   // A path, resolved against base_dir when relative.
   std::filesystem::path get_path(const std::string& key, const std::filesystem::path& fallback) const;
   std::filesystem::path require_path(const std::string& key) const;
@@ -92,6 +101,7 @@ template <> struct TypeName<std::string> { static constexpr const char* value = 
 template <typename T>
 struct TypeName<std::vector<T>> { static constexpr const char* value = "a list"; };
 std::string describe(const YAML::Node& value);
+std::string number_text(double v);
 }  // namespace detail
 
 template <typename T>
@@ -103,21 +113,41 @@ T Params::convert(const std::string& key, const YAML::Node& value) const {
       using E = typename T::value_type;
       const YAML::Node item = value[i];
       if (!item.IsScalar()) fail(key, "item " + std::to_string(i) + ": expected " + detail::TypeName<E>::value + ", got " + detail::describe(item));
+      E v{};
       try {
-        out.push_back(item.as<E>());
+        v = item.as<E>();
       } catch (const YAML::Exception&) {
         fail(key, "item " + std::to_string(i) + ": expected " + detail::TypeName<E>::value + ", got " + detail::describe(item));
       }
+      if constexpr (std::is_floating_point_v<E>) {
+        if (!std::isfinite(v)) fail(key, "item " + std::to_string(i) + ": expected a finite number, got " + detail::describe(item));
+      }
+      out.push_back(v);
     }
     return out;
   } else {
     if (!value.IsScalar()) fail(key, std::string("expected ") + detail::TypeName<T>::value + ", got " + detail::describe(value));
     try {
-      return value.as<T>();
+      const T v = value.as<T>();
+      if constexpr (std::is_floating_point_v<T>) {
+        if (!std::isfinite(v)) fail(key, "expected a finite number, got " + detail::describe(value));
+      }
+      return v;
     } catch (const YAML::Exception&) {
       fail(key, std::string("expected ") + detail::TypeName<T>::value + ", got " + detail::describe(value));
     }
   }
+}
+
+template <typename T>
+T Params::get_in(const std::string& key, const T& fallback, const T& lo, const T& hi, const std::string& unit) const {
+  const T v = get<T>(key, fallback);
+  if (!(v >= lo && v <= hi)) {
+    const std::string u = unit.empty() ? "" : " " + unit;
+    fail(key, "must be in [" + detail::number_text(lo) + ", " + detail::number_text(hi) + "]" + u + ", got " +
+                  detail::number_text(v) + u);
+  }
+  return v;
 }
 
 template <typename T>

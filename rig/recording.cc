@@ -5,8 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <charconv>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -81,6 +84,25 @@ std::vector<std::string> split(const std::string& line) {
   while (std::getline(ss, item, ',')) out.push_back(item);
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
+}
+
+// Full-match number parsing: the whole cell must be the number ("1.5garbage", " 1",
+// "" are errors, not 1.5, 1 or 0), and doubles must be finite. Throws
+// std::invalid_argument naming the column and the cell; the caller adds file:line.
+template <typename T>
+T parse_cell(const std::string& text, const char* column) {
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) {
+    throw std::invalid_argument(std::string(column) + ": expected " +
+                                (std::is_floating_point_v<T> ? "a number" : std::is_signed_v<T> ? "an integer" : "a non-negative integer") +
+                                ", got '" + text + "'");
+  }
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(value)) throw std::invalid_argument(std::string(column) + ": expected a finite number, got '" + text + "'");
+  }
+  return value;
 }
 
 }  // namespace
@@ -266,26 +288,35 @@ RecordingReader::RecordingReader(const std::filesystem::path& dir) : dir_(dir) {
     std::string line;
     std::getline(csv, line);  // header
     int lineno = 1;
+    std::optional<std::uint64_t> previous_tick;
     while (std::getline(csv, line)) {
       ++lineno;
       if (line.empty()) continue;
+      const std::string where = path.string() + ":" + std::to_string(lineno) + ": ";
       const auto cells = split(line);
       if (cells.size() != 7 + extra) {
-        throw std::runtime_error(path.string() + ":" + std::to_string(lineno) + ": expected " +
-                                 std::to_string(7 + extra) + " columns, got " + std::to_string(cells.size()));
+        throw std::runtime_error(where + "expected " + std::to_string(7 + extra) + " columns, got " +
+                                 std::to_string(cells.size()));
       }
       try {
         RecordedSample s;
-        s.index = std::stoull(cells[0]);
-        s.tick = std::stoull(cells[1]);
-        s.stamp.time_ns = std::stoll(cells[2]);
+        s.index = parse_cell<std::uint64_t>(cells[0], "index");
+        s.tick = parse_cell<std::uint64_t>(cells[1], "tick");
+        s.stamp.time_ns = parse_cell<std::int64_t>(cells[2], "time_ns");
         s.stamp.domain = clock_domain_from_name(cells[3]);
-        s.stamp.sequence = std::stoull(cells[4]);
+        s.stamp.sequence = parse_cell<std::uint64_t>(cells[4], "sequence");
         s.status = Status(status_code_from_name(cells[5]), cells[6]);
+        // Replay walks the rows in order and waits for the next tick: a tick that
+        // repeats or goes back would never be reached.
+        if (previous_tick && s.tick <= *previous_tick) {
+          throw std::invalid_argument("tick: " + std::to_string(s.tick) + " after tick " + std::to_string(*previous_tick) +
+                                      ": ticks must increase strictly");
+        }
+        previous_tick = s.tick;
         on_row(s, cells);
         last_tick_ = std::max(last_tick_, s.tick);
       } catch (const std::logic_error& e) {
-        throw std::runtime_error(path.string() + ":" + std::to_string(lineno) + ": " + e.what());
+        throw std::runtime_error(where + e.what());
       }
     }
   };
@@ -303,9 +334,9 @@ RecordingReader::RecordingReader(const std::filesystem::path& dir) : dir_(dir) {
       g.state.velocity.resize(n);
       g.state.effort.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
-        g.state.position[i] = std::stod(cells[7 + i]);
-        g.state.velocity[i] = std::stod(cells[7 + n + i]);
-        g.state.effort[i] = std::stod(cells[7 + 2 * n + i]);
+        g.state.position[i] = parse_cell<double>(cells[7 + i], "position");
+        g.state.velocity[i] = parse_cell<double>(cells[7 + n + i], "velocity");
+        g.state.effort[i] = parse_cell<double>(cells[7 + 2 * n + i], "effort");
       }
       rows.push_back(std::move(g));
     });

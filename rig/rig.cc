@@ -6,6 +6,8 @@
 
 #include "model/robot_model.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -277,13 +279,16 @@ void Rig::record_to(const std::filesystem::path& dir) {
 }
 
 std::string Rig::backend_info_json() const {
-  std::string out = "{";
-  bool first = true;
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
   for (const auto& [name, b] : backends_) {
-    out += (first ? "\"" : ",\"") + name + "\":" + b->info_json();
-    first = false;
+    const std::string info = b->info_json();
+    auto parsed = nlohmann::ordered_json::parse(info, nullptr, false);
+    if (parsed.is_discarded()) {
+      throw std::runtime_error("backend '" + name + "': info_json() is not valid JSON: " + info.substr(0, 200));
+    }
+    out[name] = std::move(parsed);
   }
-  return out + "}";
+  return out.dump();
 }
 
 std::shared_ptr<const model::RobotModel> Rig::model() const {

@@ -23,11 +23,12 @@ bool default_kind(const std::string& name, ComponentKind& kind) {
 }  // namespace
 
 void RigConfig::validate() const {
-  if (!(tick_seconds > 0.0 && tick_seconds <= 10.0)) {
+  if (!(tick_seconds > 0.0 && tick_seconds <= kMaxTickSeconds)) {
     throw std::invalid_argument("rig tick = " + std::to_string(tick_seconds) + " s must be in (0, 10]");
   }
-  if (!(stale_tolerance >= 0.0)) {
-    throw std::invalid_argument("rig stale_tolerance = " + std::to_string(stale_tolerance) + " s must be >= 0");
+  if (!(stale_tolerance >= 0.0 && stale_tolerance <= kMaxStaleToleranceSeconds)) {
+    throw std::invalid_argument("rig stale_tolerance = " + std::to_string(stale_tolerance) + " s must be in [0, " +
+                                std::to_string(kMaxStaleToleranceSeconds) + "]");
   }
   int cameras = 0;
   for (const auto& c : components) cameras += c.kind == ComponentKind::kStereoCamera;
@@ -59,10 +60,9 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
   const Params& root = cfg.root;
   cfg.name = root.get<std::string>("name", cfg.name);
   cfg.seed = root.get<std::uint64_t>("seed", cfg.seed);
-  cfg.tick_seconds = root.get<double>("tick", cfg.tick_seconds);
-  if (!(cfg.tick_seconds > 0.0 && cfg.tick_seconds <= 10.0)) root.fail("tick", "must be in (0, 10] s, got " + std::to_string(cfg.tick_seconds));
-  cfg.stale_tolerance = root.get<double>("stale_tolerance", cfg.tick_seconds / 2);
-  if (!(cfg.stale_tolerance >= 0.0)) root.fail("stale_tolerance", "must be >= 0 s");
+  cfg.tick_seconds = root.get_in<double>("tick", cfg.tick_seconds, 0.0, kMaxTickSeconds, "s");
+  if (!(cfg.tick_seconds > 0.0)) root.fail("tick", "must be in (0, 10] s, got " + std::to_string(cfg.tick_seconds));
+  cfg.stale_tolerance = root.get_in<double>("stale_tolerance", cfg.tick_seconds / 2, 0.0, kMaxStaleToleranceSeconds, "s");
   for (const auto& p : root.get<std::vector<std::string>>("plugin_path", {})) {
     std::filesystem::path dir(p);
     cfg.plugin_path.push_back(dir.is_relative() ? base_dir / dir : dir);
@@ -71,10 +71,7 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
 
   const Params backends = root.section("backends");
   if (backends.node().IsMap()) {
-    for (auto it = backends.node().begin(); it != backends.node().end(); ++it) {
-      const std::string name = it->first.as<std::string>();
-      cfg.backends.emplace(name, backends.section(name));
-    }
+    for (const std::string& name : backends.keys("backend")) cfg.backends.emplace(name, backends.section(name));
   }
   // The model is the rig's; a sim backend that names a URDF too must name the same one.
   if (root.has("model")) cfg.model = std::filesystem::absolute(root.require_path("model")).lexically_normal();
@@ -93,9 +90,9 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
   if (!components.node().IsMap() || components.node().size() == 0) {
     root.fail("components", "expected a map with at least one component");
   }
-  for (auto it = components.node().begin(); it != components.node().end(); ++it) {
+  for (const std::string& name : components.keys("component")) {
     ComponentConfig c;
-    c.name = it->first.as<std::string>();
+    c.name = name;
     c.params = components.section(c.name);
     if (!c.params.node().IsMap()) components.fail(c.name, "expected a map with a 'backend' key");
     c.backend = c.params.require<std::string>("backend");
@@ -131,18 +128,23 @@ RigConfig load_rig_config(const std::filesystem::path& file) {
   return parse_rig_config(text.str(), file.string(), file.parent_path());
 }
 
+std::string emit_yaml(const YAML::Node& doc) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << doc;
+  if (!out.good()) throw std::logic_error("YAML emitter: " + out.GetLastError());
+  return std::string(out.c_str()) + "\n";
+}
+
 RigConfig default_sim_rig_config(const std::filesystem::path& urdf) {
   const std::string abs = std::filesystem::absolute(urdf).lexically_normal().string();
-  std::ostringstream y;
-  y << "name: sim\n"
-    << "seed: 1\n"
-    << "backends:\n  sim:\n    urdf: \"" << abs << "\"\n"
-    << "components:\n"
-    << "  arm: {backend: sim}\n"
-    << "  head: {backend: sim}\n"
-    << "  gripper: {backend: sim}\n"
-    << "  stereo: {backend: sim}\n";
-  return parse_rig_config(y.str(), urdf.string() + " (default simulated rig)", std::filesystem::absolute(urdf).parent_path());
+  YAML::Node doc;
+  doc["name"] = "sim";
+  doc["seed"] = 1;
+  doc["backends"]["sim"]["urdf"] = abs;
+  for (const char* c : {"arm", "head", "gripper", "stereo"}) doc["components"][c]["backend"] = "sim";
+  return parse_rig_config(emit_yaml(doc), urdf.string() + " (default simulated rig)",
+                          std::filesystem::absolute(urdf).parent_path());
 }
 
 }  // namespace eyehand::rig

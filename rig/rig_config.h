@@ -35,6 +35,11 @@ struct ComponentConfig {
   Params params;         // the whole section; "backend" and "kind" are marked read
 };
 
+// Upper bounds checked at parse time: a tick of more than 10 s is no control loop, and
+// a tolerance of an hour already accepts any pairing a rig can produce.
+inline constexpr double kMaxTickSeconds = 10.0;
+inline constexpr double kMaxStaleToleranceSeconds = 3600.0;
+
 struct RigConfig {
   std::string source;                 // file label used in messages ("" when built in code)
   std::filesystem::path base_dir;     // relative paths resolve against it
@@ -67,5 +72,8 @@ RigConfig load_rig_config(const std::filesystem::path& file);
 // The default simulated rig around a URDF: sim backend for arm, head, gripper and
 // stereo with default settings.
 RigConfig default_sim_rig_config(const std::filesystem::path& urdf);
+// A YAML document as text (block style, doubles with 17 significant digits), for
+// rig descriptions made in code: quoting is the emitter's job, never ours.
+std::string emit_yaml(const YAML::Node& doc);
 
 }  // namespace eyehand::rig

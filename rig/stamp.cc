@@ -21,6 +21,13 @@ ClockDomain clock_domain_from_name(const std::string& name) {
   throw std::invalid_argument("unknown clock domain '" + name + "'");
 }
 
-std::int64_t seconds_to_ns(double seconds) { return static_cast<std::int64_t>(std::llround(seconds * 1e9)); }
+std::int64_t seconds_to_ns(double seconds) {
+  // 9.2e9 s is just inside int64's 9.223e18 ns; llround past it is undefined.
+  constexpr double kLimit = 9.2e9;
+  if (!(std::abs(seconds) <= kLimit)) {
+    throw std::out_of_range("time " + std::to_string(seconds) + " s is outside [-9.2e9, 9.2e9] s");
+  }
+  return static_cast<std::int64_t>(std::llround(seconds * 1e9));
+}
 
 }  // namespace eyehand::rig

@@ -28,7 +28,8 @@ struct SampleStamp {
   friend bool operator==(const SampleStamp&, const SampleStamp&) = default;
 };
 
-// Converts seconds to the nearest nanosecond.
+// Converts seconds to the nearest nanosecond. Throws std::out_of_range for a value
+// that is not finite or lies past +-9.2e9 s (what an int64 of nanoseconds holds).
 std::int64_t seconds_to_ns(double seconds);
 
 }  // namespace eyehand::rig

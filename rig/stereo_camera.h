@@ -13,6 +13,10 @@
 
 namespace eyehand::rig {
 
+// Largest image side accepted anywhere (px): 16384 keeps a stereo pair's 2 * width
+// and width * height * 4 bytes far inside int.
+inline constexpr int kMaxImageSide = 16384;
+
 // Pinhole intrinsics shared by both eyes (rectified, parallel cameras).
 struct StereoSpec {
   int width = 640;         // pixels
@@ -65,8 +69,8 @@ inline void StereoSpec::validate() const {
   auto bad = [](const char* field, double v) {
     throw std::invalid_argument(std::string("stereo spec: ") + field + " = " + std::to_string(v) + " is not valid");
   };
-  if (width <= 0) bad("width", width);
-  if (height <= 0) bad("height", height);
+  if (width <= 0 || width > kMaxImageSide) bad("width", width);
+  if (height <= 0 || height > kMaxImageSide) bad("height", height);
   if (!(fx > 0)) bad("fx", fx);
   if (!(fy > 0)) bad("fy", fy);
   if (!(cx >= -0.5 && cx <= width - 0.5)) bad("cx", cx);

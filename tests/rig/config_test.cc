@@ -2,6 +2,10 @@
 #include "tests/rig/rig_test_support.h"
 
 #include "rig/params.h"
+#include "rig/stamp.h"
+
+#include <cmath>
+#include <limits>
 
 namespace eyehand::rig::testing {
 namespace {
@@ -171,6 +175,72 @@ TEST(RigConfig, SimSectionErrorsNameTheKey) {
   EXPECT_EQ(error_of("    render: {noise_stdev: 1}\n"), "backends.sim.render.noise_stdev");
   EXPECT_EQ(error_of("    initial: {no_joint: 1}\n"), "backends.sim.initial.no_joint");
   EXPECT_EQ(error_of("", "    joints: [arm_joint_1, hand_led_joint]\n"), "components.arm.joints");
+}
+
+// Returns "LINE: KEY: what()" of the ConfigError that configuring `yaml` raises, or "accepted".
+std::string configure_error(const std::string& yaml) {
+  try {
+    Rig rig(config_from_text(yaml));
+    rig.configure();
+  } catch (const ConfigError& e) {
+    return std::to_string(e.line()) + ": " + e.key() + ": " + e.what();
+  } catch (const std::exception& e) {
+    return std::string("not a ConfigError: ") + e.what();
+  }
+  return "accepted";
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(RigConfig, DurationsOutsideTheirRangeAreRejectedAtParseTime) {
+  const std::string arm = "components:\n  arm: {backend: mock}\n";
+  for (const char* bad : {".inf", "-.inf", ".nan", "1e10", "-1"}) {
+    const std::string e = configure_error(std::string("stale_tolerance: ") + bad + "\n" + arm);
+    EXPECT_TRUE(has(e, "1: stale_tolerance: ")) << bad << " -> " << e;
+    EXPECT_TRUE(has(e, "test.yaml:1: stale_tolerance")) << e;
+  }
+  EXPECT_EQ(configure_error("stale_tolerance: 3600\n" + arm), "accepted");
+  EXPECT_TRUE(has(configure_error("tick: .nan\n" + arm), "1: tick: ")) << configure_error("tick: .nan\n" + arm);
+}
+
+TEST(RigConfig, TimeConversionRefusesWhatAnInt64CannotHold) {
+  EXPECT_EQ(seconds_to_ns(9.0e9), 9'000'000'000'000'000'000);
+  EXPECT_THROW(seconds_to_ns(9.3e9), std::out_of_range);
+  EXPECT_THROW(seconds_to_ns(std::numeric_limits<double>::infinity()), std::out_of_range);
+  EXPECT_THROW(seconds_to_ns(std::nan("")), std::out_of_range);
+}
+
+TEST(RigConfig, CameraSizesHaveAnUpperBound) {
+  const std::string e = configure_error("components:\n  arm: {backend: mock}\n  stereo:\n    backend: mock\n    width: 2000000000\n");
+  EXPECT_TRUE(has(e, "5: components.stereo.width: ")) << e;
+  EXPECT_TRUE(has(e, "16384")) << "states the accepted range: " << e;
+  EXPECT_TRUE(has(configure_error("components:\n  arm: {backend: mock}\n  stereo: {backend: mock, height: 0}\n"),
+                  "components.stereo.height"));
+}
+
+TEST(RigConfig, NonScalarComponentKeyIsNamed) {
+  const std::string e = configure_error("components:\n  arm: {backend: mock}\n  [a, b]: {backend: mock}\n");
+  EXPECT_TRUE(has(e, "3: components: ")) << e;
+  EXPECT_TRUE(has(e, "a component name must be a plain string")) << e;
+  EXPECT_FALSE(has(e, "bad conversion")) << e;
+}
+
+TEST(RigConfig, SimValuesAreCheckedAtConfigure) {
+  const std::string urdf = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
+  auto sim = [&](const std::string& lines) {
+    return configure_error("backends:\n  sim:\n    urdf: \"" + urdf + "\"\n" + lines + "components:\n  arm:\n    backend: sim\n");
+  };
+  const std::string nan = sim("    initial: {arm_joint_2: .nan}\n");
+  EXPECT_TRUE(has(nan, "test.yaml:4: backends.sim.initial.arm_joint_2: ")) << nan;
+  EXPECT_TRUE(has(nan, "finite")) << nan;
+  const std::string rgba = sim("    target: {rgba: [2, 0, 0, 1]}\n");
+  EXPECT_TRUE(has(rgba, "4: backends.sim.target.rgba: ")) << rgba;
+  EXPECT_TRUE(has(rgba, "item 0")) << rgba;
+  EXPECT_TRUE(has(sim("    target: {rgba: [0, 0, 0, -0.1]}\n"), "item 3")) << sim("    target: {rgba: [0, 0, 0, -0.1]}\n");
+  EXPECT_EQ(sim("    target: {rgba: [1, 0, 0, 1]}\n"), "accepted");
+  const std::string key = sim("    initial: {[x]: 1}\n");
+  EXPECT_TRUE(has(key, "backends.sim.initial")) << key;
+  EXPECT_FALSE(has(key, "bad conversion")) << key;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include "rig/recording.h"
 
+#include <nlohmann/json.hpp>
+
 #include <csignal>
 #include <fstream>
 #include <sys/wait.h>
@@ -174,6 +176,45 @@ TEST(RecordReplay, RecordingViaTheRigDescription) {
   run_and_hash(rig, 3);
   rig.cleanup();
   EXPECT_TRUE(recording_is_complete(dir));
+}
+
+TEST(RecordReplay, ARigNamedWithQuotesRecordsAndReplays) {
+  TempDir tmp("quoted");
+  const auto dir = tmp.path() / "rec \"A\": 1";  // a folder name that is no plain YAML scalar either
+  std::string yaml = mock_rig_yaml();
+  const std::string plain = "name: test-mock\n";
+  ASSERT_EQ(yaml.find(plain), 0u);
+  yaml.replace(0, plain.size(), "name: 'lab \"A\"'\n");
+  std::vector<std::uint64_t> live;
+  {
+    Rig rig(config_from_text(yaml));
+    EXPECT_EQ(rig.config().name, "lab \"A\"");
+    rig.record_to(dir);
+    rig.activate();
+    live = observation_hashes(rig, 6);
+    rig.cleanup();
+  }
+  ASSERT_TRUE(recording_is_complete(dir));
+  const RigConfig replay_cfg = replay_rig_config(dir);
+  EXPECT_EQ(replay_cfg.name, "replay of lab \"A\"");
+  Rig replay(replay_cfg);
+  replay.activate();
+  EXPECT_EQ(observation_hashes(replay, 6), live);
+}
+
+TEST(RecordReplay, BackendInfoIsOneJsonDocument) {
+  Rig rig(config_from_text(mock_rig_yaml()));
+  rig.configure();
+  const auto info = nlohmann::json::parse(rig.backend_info_json());
+  ASSERT_TRUE(info.is_object());
+  EXPECT_EQ(info.at("mock").at("backend"), "mock");
+}
+
+TEST(RecordReplay, DefaultSimRigKeepsAQuotedUrdfPath) {
+  const std::filesystem::path urdf = "/nonexistent/a \"b\": c/rig.urdf";
+  const RigConfig cfg = default_sim_rig_config(urdf);
+  EXPECT_EQ(model_urdf(cfg), urdf);
+  EXPECT_EQ(cfg.components.size(), 4u);
 }
 
 }  // namespace

@@ -12,8 +12,8 @@ namespace eyehand::rig::mock {
 MockStereoCamera::MockStereoCamera(const ComponentContext& ctx, const MockWorld& world)
     : StereoCamera(ctx.name), world_(world), seed_(ctx.seed) {
   const Params& p = ctx.params;
-  spec_.width = p.get<int>("width", spec_.width);
-  spec_.height = p.get<int>("height", spec_.height);
+  spec_.width = p.get_in<int>("width", spec_.width, 1, kMaxImageSide, "px");
+  spec_.height = p.get_in<int>("height", spec_.height, 1, kMaxImageSide, "px");
   spec_.fx = p.get<double>("fx", spec_.fx);
   spec_.fy = p.get<double>("fy", spec_.fy);
   spec_.cx = p.get<double>("cx", (spec_.width - 1) / 2.0);

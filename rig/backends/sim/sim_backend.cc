@@ -1,5 +1,7 @@
 #include "rig/backends/sim/sim_backend.h"
 
+#include "model/home_posture.h"
+
 #include "rig/backends/sim/sim_components.h"
 #include "rig/seed.h"
 
@@ -17,12 +19,12 @@ using simb::SimShared;
 
 constexpr double kDeg = M_PI / 180.0;
 
-// The experiment's home posture (assets/README.md): shoulder and elbow mid-range,
-// the other joints where the experiments hold them, the gripper half open.
-std::vector<std::pair<std::string, double>> home_posture() {
-  return {{"arm_joint_2", -5 * kDeg}, {"arm_joint_3", 90 * kDeg},     {"arm_joint_4", 70 * kDeg},
-          {"arm_joint_5", 90 * kDeg}, {"arm_joint_6", -30 * kDeg},    {"gripper_finger_left_joint", 0.02},
-          {"gripper_finger_right_joint", 0.02}, {"head_tilt_joint", -20 * kDeg}};
+// Where the simulated rig starts: the experiments' home (model/home_posture.h) with the
+// shoulder and elbow mid-range and the head tilted onto the workspace.
+std::vector<std::pair<std::string, double>> start_posture() {
+  std::vector<std::pair<std::string, double>> q = model::home_posture();
+  q.insert(q.end(), {{"arm_joint_2", -5 * kDeg}, {"arm_joint_4", 70 * kDeg}, {"head_tilt_joint", -20 * kDeg}});
+  return q;
 }
 
 Eigen::Vector3d read_rgb(const Params& p, const std::string& key, const Eigen::Vector3d& fallback) {
@@ -133,18 +135,18 @@ class SimBackend final : public Backend, public SimClock {
     if (t.has("rgba")) {
       const auto v = t.require<std::vector<double>>("rgba");
       if (v.size() != 4) t.fail("rgba", "expected [r, g, b, a] in [0, 1]");
+      for (std::size_t i = 0; i < 4; ++i) {
+        if (!(v[i] >= 0.0 && v[i] <= 1.0)) {
+          t.fail("rgba", "item " + std::to_string(i) + " = " + std::to_string(v[i]) + " must be in [0, 1]");
+        }
+      }
       s_.target_rgba = {v[0], v[1], v[2], v[3]};
     }
     t.finish();
 
-    std::vector<std::pair<std::string, double>> initial = home_posture();
+    std::vector<std::pair<std::string, double>> initial = start_posture();
     const Params init = p.section("initial");
-    if (init.node().IsMap()) {
-      for (auto it = init.node().begin(); it != init.node().end(); ++it) {
-        const std::string joint = it->first.as<std::string>();
-        initial.emplace_back(joint, init.require<double>(joint));
-      }
-    }
+    for (const std::string& joint : init.keys("joint")) initial.emplace_back(joint, init.require<double>(joint));
     p.finish();
 
     std::shared_ptr<const model::RobotModel> robot;
@@ -200,7 +202,7 @@ class SimBackend final : public Backend, public SimClock {
 
   std::string info_json() const override {
     nlohmann::json j;
-    j["urdf"] = s_.model().source_file.string();
+    j["urdf"] = std::filesystem::absolute(s_.model().source_file).lexically_normal().string();  // usable from any folder
     j["physics_time_step"] = physics_.time_step;
     j["physics_substeps"] = physics_.substeps_per_tick;
     if (s_.renderer) {

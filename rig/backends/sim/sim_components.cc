@@ -98,8 +98,8 @@ SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared)
   }
   left_link_ = shared.model().link_index(left);
   right_link_ = shared.model().link_index(right);
-  camera_.width = p.get<int>("width", 640);
-  camera_.height = p.get<int>("height", 480);
+  camera_.width = p.get_in<int>("width", 640, 1, kMaxImageSide, "px");
+  camera_.height = p.get_in<int>("height", 480, 1, kMaxImageSide, "px");
   const double f_default = 686.2 * camera_.width / 640.0;
   camera_.fx = p.get<double>("fx", f_default);
   camera_.fy = p.get<double>("fy", f_default);

@@ -1,0 +1,31 @@
+// The experiments' home posture of the shipped rig (assets/README.md, "Experiment
+// joints"): the one place it is written down in code. The simulated rig starts there,
+// the experiments hold the joints they do not move there, and tests pose the model
+// there.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace eyehand::model {
+
+// Joint name and position (rad, or m for the fingers) for every joint the home
+// fixes; joints not listed are at 0.
+inline const std::vector<std::pair<std::string, double>>& home_posture() {
+  static const std::vector<std::pair<std::string, double>> home{
+      {"arm_joint_3", M_PI / 2}, {"arm_joint_5", M_PI / 2}, {"arm_joint_6", -M_PI / 6},
+      {"gripper_finger_left_joint", 0.02}, {"gripper_finger_right_joint", 0.02}};
+  return home;
+}
+
+// Position of `joint` at home (0 when the home does not fix it).
+inline double home_position(const std::string& joint) {
+  for (const auto& [name, q] : home_posture()) {
+    if (name == joint) return q;
+  }
+  return 0.0;
+}
+
+}  // namespace eyehand::model
