@@ -20,7 +20,7 @@ target_link_libraries(eyehand_rig_mock PUBLIC eyehand_rig_api opencv_imgproc PRI
 set_target_properties(eyehand_rig_mock PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(eyehand_rig
-  rig.cc rig_config.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc
+  rig.cc rig_config.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc output_folder.cc
   backends/replay/replay_backend.cc)
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})

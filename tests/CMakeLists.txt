@@ -39,6 +39,6 @@ function(eyehand_add_folder_tests)
   endforeach()
 endfunction()
 
-foreach(sub learner vision model sim rig protocols)
+foreach(sub learner vision model sim rig protocols tools)
   add_subdirectory(${sub})
 endforeach()

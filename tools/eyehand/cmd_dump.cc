@@ -1,6 +1,8 @@
 // eyehand dump: drives a rig through a scripted motion and writes its stereo frames,
 // joint states and a manifest (format in README.md, "Image dumps"). With --record, the run
 // is also recorded, so that `eyehand dump --rig <recording>` reproduces it.
+#include "rig/output_folder.h"
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 
 #include "tools/protocols/dump.h"
@@ -19,11 +21,14 @@ struct DumpArgs {
   std::string record;
   int frames = 100;
   int every = 1;
+  bool force = false;
 };
 
 int run_dump_command(const DumpArgs& a) {
   using namespace eyehand::rig;
   using namespace eyehand::protocols;
+  prepare_output_folder(a.out, a.force);
+  if (!a.record.empty()) prepare_output_folder(a.record, a.force, "--record");
   auto rig = open_rig(a.rig);
   if (!a.record.empty()) rig->record_to(a.record);
   DumpOptions options;
@@ -59,9 +64,10 @@ EYEHAND_REGISTER_COMMAND(
       auto a = std::make_shared<DumpArgs>();
       a->rig = eyehand::cli::default_rig_path();
       app.add_option("--rig", a->rig, "Rig description (.yaml), bare URDF, or recording folder")->capture_default_str();
-      app.add_option("--out", a->out, "Output folder (created; must be empty)")->required();
-      app.add_option("--frames", a->frames, "Frames to write")->capture_default_str()->check(CLI::PositiveNumber);
-      app.add_option("--every", a->every, "Write one frame every K ticks")->capture_default_str()->check(CLI::PositiveNumber);
+      app.add_option("--out", a->out, "Output folder (created; must be empty unless --force)")->required();
+      eyehand::cli::add_force_flag(app, a->force);
+      app.add_option("--frames", a->frames, "Frames to write")->capture_default_str()->check(eyehand::cli::positive_count());
+      app.add_option("--every", a->every, "Write one frame every K ticks")->capture_default_str()->check(eyehand::cli::positive_count());
       app.add_option("--record", a->record, "Also record the run into this folder (replay it with --rig FOLDER)");
       return [a] { return run_dump_command(*a); };
     });

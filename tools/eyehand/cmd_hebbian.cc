@@ -1,6 +1,8 @@
 // The first paper's experiments: eyehand train / evaluate / reach / reproduce.
 #include "learner/hebbian_io.h"
 #include "rig/load.h"
+#include "rig/output_folder.h"
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/hebbian_report.h"
@@ -24,6 +26,7 @@ struct CommonOptions {
   std::string out;
   bool quick = false;
   std::optional<std::uint64_t> seed;
+  bool force = false;
 };
 
 void add_common(CLI::App& app, CommonOptions& o, const std::string& out_help) {
@@ -31,6 +34,7 @@ void add_common(CLI::App& app, CommonOptions& o, const std::string& out_help) {
   app.add_option("--out", o.out, out_help)->required();
   app.add_flag("--quick", o.quick, "smaller runs: minutes instead of the paper's sizes");
   app.add_option("--seed", o.seed, "replaces the rig's seed and seeds the protocols");
+  add_force_flag(app, o.force);
 }
 
 HebbianExperimentConfig experiment_config(const CommonOptions& o) {
@@ -45,7 +49,10 @@ HebbianExperimentConfig experiment_config(const CommonOptions& o) {
   return config;
 }
 
+// Every command here opens its rig through this, after the output folder is checked
+// (a refused folder costs no simulation time).
 std::unique_ptr<rig::Rig> open_active_rig(const CommonOptions& o) {
+  rig::prepare_output_folder(o.out, o.force);
   auto rig = o.seed ? rig::open_rig(o.rig, *o.seed) : rig::open_rig(o.rig);
   rig->activate();
   return rig;
@@ -200,7 +207,7 @@ EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random targets
                            auto tests = std::make_shared<int>(0);
                            add_common(app, *o, "folder for reach.json");
                            app.add_option("--networks", *networks, "folder written by eyehand train")->required()->check(CLI::ExistingDirectory);
-                           app.add_option("--tests", *tests, "number of targets (default: 100, quick: 10)")->check(CLI::PositiveNumber);
+                           app.add_option("--tests", *tests, "number of targets (default: 100, quick: 10)")->check(positive_count());
                            auto target = std::make_shared<protocols::ReachTarget>(protocols::ReachTarget::kAuto);
                            const std::map<std::string, protocols::ReachTarget> targets{
                                {"auto", protocols::ReachTarget::kAuto},

@@ -1,5 +1,7 @@
 // The second paper's experiment, pointing without depth: eyehand pointing collect / reproduce.
 #include "rig/load.h"
+#include "rig/output_folder.h"
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 #include "tools/protocols/pointing_data.h"
 #include "tools/protocols/pointing_experiment.h"
@@ -27,6 +29,7 @@ struct PointingOptions {
   std::uint64_t seed = 1;
   bool quick = false;
   bool fixate_each = false;
+  bool force = false;
   std::optional<int> restarts;
   std::string command_line;
 };
@@ -61,6 +64,7 @@ protocols::PointingDataset collect(const PointingOptions& o, const protocols::Po
 }
 
 int run_collect(const PointingOptions& o) {
+  rig::prepare_output_folder(o.out, o.force);  // a data set is never overwritten silently
   const auto t0 = std::chrono::steady_clock::now();
   const protocols::PointingTeacher teacher(rig_urdf(o.rig));
   const protocols::PointingDataset data = collect(o, teacher, o.out);
@@ -70,6 +74,7 @@ int run_collect(const PointingOptions& o) {
 }
 
 int run_reproduce(const PointingOptions& o) {
+  rig::prepare_output_folder(o.out, o.force);
   const auto t0 = std::chrono::steady_clock::now();
   const protocols::PointingTeacher teacher(rig_urdf(o.rig));
   const fs::path out(o.out);
@@ -120,6 +125,7 @@ int run_reproduce(const PointingOptions& o) {
 void add_common(CLI::App& app, PointingOptions& o) {
   app.add_option("--rig", o.rig, "rig description (YAML) or URDF of a simulated rig")->capture_default_str();
   app.add_option("--out", o.out, "output folder")->required();
+  add_force_flag(app, o.force);
   app.add_option("--seed", o.seed, "seeds the rig, the ball positions, the split and the learners")->capture_default_str();
   app.add_flag("--fixate-each", o.fixate_each,
                "the head fixates every ball before its pixels are read (default: it holds the cube-centre fixation)");
@@ -131,11 +137,11 @@ EYEHAND_REGISTER_COMMAND(
       app.require_subcommand(1);
       CLI::App* c = app.add_subcommand("collect", "show the ball in the cube, record pixels, teacher IK postures and hands");
       add_common(*c, *o);
-      c->add_option("--samples", o->samples, "number of samples (100 in 491 of them are the test set)")->capture_default_str();
+      c->add_option("--samples", o->samples, "number of samples (100 in 491 of them are the test set)")->capture_default_str()->check(positive_count());
       CLI::App* r = app.add_subcommand("reproduce", "collect (or read --data), train MLP, ELM, SRC and Hebbian, write the report");
       add_common(*r, *o);
       r->add_flag("--quick", o->quick, "5 restarts per learner instead of the paper's 50");
-      r->add_option("--restarts", o->restarts, "restarts per learner (overrides --quick)");
+      r->add_option("--restarts", o->restarts, "restarts per learner (overrides --quick)")->check(positive_count());
       r->add_option("--data", o->data, "a data set written by `eyehand pointing collect` (skips collection)");
       return [o, c, r] {
         o->command_line = std::string("eyehand pointing ") + (c->parsed() ? "collect" : "reproduce") + " --rig " + o->rig +

@@ -7,6 +7,9 @@
 #include "rig/load.h"
 #include "rig/rig_config.h"
 #include "model/robot_model.h"
+#include "rig/atomic_file.h"
+#include "rig/output_folder.h"
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 
 #include <unistd.h>
@@ -47,19 +50,18 @@ std::vector<Sinusoid> script(const model::RobotModel& model, std::uint64_t seed)
   return out;
 }
 
-int run_sim(const std::string& rig, double seconds, const std::string& out_dir, std::uint64_t seed) {
-  if (!(seconds > 0) || !std::isfinite(seconds)) throw std::invalid_argument("--seconds " + std::to_string(seconds) + ": must be positive");
+int run_sim(const std::string& rig, double seconds, const std::string& out_dir, std::uint64_t seed, bool force) {
+  if (!(seconds > 0 && seconds <= kMaxSeconds)) {
+    throw std::invalid_argument("--seconds " + std::to_string(seconds) + ": expected seconds in (0, 1e+06] s");
+  }
+  eyehand::rig::prepare_output_folder(out_dir, force);
   const auto robot = std::make_shared<const model::RobotModel>(load_rig_model(rig));
   const model::RobotModel& model = *robot;
   sim::PhysicsWorld world(robot);
   const auto waves = script(model, seed);
   const auto movable = model.movable_joints();
 
-  fs::create_directories(out_dir);
-  const fs::path final_path = fs::path(out_dir) / "joint_states.csv";
-  const fs::path temp_path = fs::path(out_dir) / "joint_states.csv.partial";
-  std::ofstream csv(temp_path);
-  if (!csv) throw std::runtime_error(temp_path.string() + ": cannot write");
+  eyehand::rig::AtomicFileStream csv(fs::path(out_dir) / "joint_states.csv");
   csv << "stamp";
   for (const char* what : {"position", "velocity", "effort"}) {
     for (int j : movable) csv << "," << model.joints[j].name << "." << what;
@@ -97,9 +99,7 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
     if (progress && (k % 25 == 0 || k + 1 == ticks)) std::fprintf(stderr, "\rsim %.1f / %.1f s", s.stamp, seconds);
   }
   if (progress) std::fprintf(stderr, "\n");
-  csv.close();
-  if (!csv) throw std::runtime_error(temp_path.string() + ": write failed");
-  fs::rename(temp_path, final_path);
+  csv.commit();
   return 0;
 }
 
@@ -113,13 +113,15 @@ EYEHAND_REGISTER_COMMAND("sim",
                            auto seconds = std::make_shared<double>(5.0);
                            auto out = std::make_shared<std::string>();
                            auto seed = std::make_shared<std::uint64_t>(1);
+                           auto force = std::make_shared<bool>(false);
                            app.add_option("--rig", *rig,
                                           "rig description (YAML; its sim backend's URDF is simulated), a URDF, or a recording")
                                ->capture_default_str();
-                           app.add_option("--seconds", *seconds, "simulated seconds")->required();
+                           app.add_option("--seconds", *seconds, "simulated seconds")->required()->check(seconds_up_to(kMaxSeconds));
                            app.add_option("--out", *out, "output folder")->required();
+                           add_force_flag(app, *force);
                            app.add_option("--seed", *seed, "seed of the scripted trajectory");
-                           return [=] { return run_sim(*rig, *seconds, *out, *seed); };
+                           return [=] { return run_sim(*rig, *seconds, *out, *seed, *force); };
                          });
 
 }  // namespace eyehand::cli

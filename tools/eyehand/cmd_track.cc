@@ -1,6 +1,9 @@
 // eyehand track: the head following the moving hand (stage-1 training motion), with
 // stereo frames showing the detections, the error series as CSV and a plot.
+#include "rig/atomic_file.h"
 #include "rig/load.h"
+#include "rig/output_folder.h"
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 #include "tools/protocols/progress.h"
 #include "tools/protocols/tracking.h"
@@ -24,6 +27,7 @@ struct TrackOptions {
   int ticks = 750;
   int every = 5;
   std::optional<std::uint64_t> seed;
+  bool force = false;
 };
 
 std::string frame_name(long tick) {
@@ -41,6 +45,7 @@ int run_track(const TrackOptions& o) {
   config.validate();
 
   const fs::path out(o.out);
+  rig::prepare_output_folder(out, o.force);
   const fs::path frames = out / "frames";
   fs::create_directories(frames);
 
@@ -54,7 +59,7 @@ int run_track(const TrackOptions& o) {
     if (sample.tick % o.every != 0 || !observation.has_frame) return;
     const cv::Mat pair = protocols::stereo_overlay(observation.frame, view, loop.stereo_geometry());
     const fs::path file = frames / frame_name(sample.tick);
-    if (!cv::imwrite(file.string(), pair)) throw std::runtime_error("cannot write " + file.string());
+    rig::write_png_atomic(file, pair);
     ++written;
   };
   protocols::ProgressBar bar("tracking", o.ticks);
@@ -83,9 +88,11 @@ EYEHAND_REGISTER_COMMAND(
       auto o = std::make_shared<TrackOptions>();
       app.add_option("--rig", o->rig, "rig description (YAML), URDF or recording folder")->capture_default_str();
       app.add_option("--out", o->out, "output folder (frames/, tracking.csv, tracking_error.png)")->required();
+      add_force_flag(app, o->force);
       app.add_option("--ticks", o->ticks, "ticks of the stage-1 motion to follow (25 per second)")
-          ->capture_default_str();
-      app.add_option("--every", o->every, "write every K-th tick's stereo frame")->capture_default_str();
+          ->capture_default_str()
+          ->check(positive_count());
+      app.add_option("--every", o->every, "write every K-th tick's stereo frame")->capture_default_str()->check(positive_count());
       app.add_option("--seed", o->seed, "replaces the rig's seed and seeds the motion");
       return [o] { return run_track(*o); };
     });

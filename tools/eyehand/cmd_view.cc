@@ -5,8 +5,11 @@
 // The arm follows a scripted motion under Bullet physics (PD position control); the
 // head is pointed at the hand LED by a geometric look-at computed from the simulator's
 // ground truth (not by the vision pipeline), as the overlay says.
+#include "rig/output_folder.h"
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 
+#include "rig/atomic_file.h"
 #include "rig/load.h"
 #include "rig/rig_config.h"
 #include "model/kinematics.h"
@@ -40,6 +43,7 @@ struct ViewArgs {
   std::string out;
   int frames = 100;
   int every = 1;
+  bool force = false;
 };
 
 // What the viewer needs from --rig: the model and the stereo camera.
@@ -156,11 +160,11 @@ void look_at_target(const eyehand::model::Kinematics& kin, int cyclops_link, int
 
 int run_view(const ViewArgs& a) {
   using namespace eyehand;
+  rig::prepare_output_folder(a.out, a.force);  // a longer earlier run's frames never stay beside these
   ViewRig rig = load_view_rig(a.rig);
   const model::RobotModel& model = *rig.model;
   const model::Kinematics kin(rig.model);
   sim::PhysicsWorld world(rig.model);
-  fs::create_directories(a.out);
 
   auto q_of = [&](const std::string& joint) { return kin.q_index(model.joint_index(joint)); };
   const int pan_q = q_of("head_pan_joint"), tilt_q = q_of("head_tilt_joint");
@@ -248,9 +252,7 @@ int run_view(const ViewArgs& a) {
     cv::vconcat(top, bottom, frame);
     char name[32];
     std::snprintf(name, sizeof name, "view_%06d.png", written);
-    if (!cv::imwrite((fs::path(a.out) / name).string(), frame)) {
-      throw std::runtime_error("cannot write " + (fs::path(a.out) / name).string());
-    }
+    eyehand::rig::write_png_atomic(fs::path(a.out) / name, frame);
     ++written;
     if (isatty(2)) std::fprintf(stderr, "\rview: frame %d / %d", written, a.frames);
   }
@@ -280,10 +282,11 @@ EYEHAND_REGISTER_COMMAND(
       auto a = std::make_shared<ViewArgs>();
       a->rig = eyehand::cli::default_rig_path();
       app.add_option("--rig", a->rig, "Rig description (.yaml) or URDF")->capture_default_str();
-      app.add_option("--out", a->out, "Output folder (created)")->required();
-      app.add_option("--frames", a->frames, "Frames to write")->capture_default_str()->check(CLI::PositiveNumber);
+      app.add_option("--out", a->out, "Output folder (created; must be empty unless --force)")->required();
+      eyehand::cli::add_force_flag(app, a->force);
+      app.add_option("--frames", a->frames, "Frames to write")->capture_default_str()->check(eyehand::cli::positive_count());
       app.add_option("--every", a->every, "Write one frame every K control ticks")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->check(eyehand::cli::positive_count());
       return [a] { return run_view(*a); };
     });

@@ -24,6 +24,14 @@ struct CommandRegistrar {
   explicit CommandRegistrar(Command command) { command_registry().push_back(std::move(command)); }
 };
 
+// "unknown command 'infos' (did you mean 'info'?); the commands are: ...".
+std::string unknown_command_message(const std::string& word);
+
+// The --force flag of every command that writes a folder (rig/output_folder.h).
+inline void add_force_flag(CLI::App& app, bool& force) {
+  app.add_flag("--force", force, "empty a non-empty output folder first (without it, a non-empty folder is refused)");
+}
+
 // Default rig description, shipped in assets/.
 std::string default_rig_path();
 

@@ -6,12 +6,47 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace eyehand::cli {
 
 std::vector<Command>& command_registry() {
   static std::vector<Command> commands;
   return commands;
+}
+
+namespace {
+
+// Levenshtein distance, for suggesting the command a typo meant.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string unknown_command_message(const std::string& word) {
+  std::string nearest, all;
+  std::size_t best = std::string::npos;
+  for (const auto& c : command_registry()) {
+    all += (all.empty() ? "" : ", ") + c.name;
+    const std::size_t d = edit_distance(word, c.name);
+    if (d < best) best = d, nearest = c.name;
+  }
+  std::string msg = "unknown command '" + word + "'";
+  if (best <= std::max<std::size_t>(2, word.size() / 3)) msg += " (did you mean '" + nearest + "'?)";
+  return msg + "; the commands are: " + all;
 }
 
 std::string default_rig_path() {
@@ -36,6 +71,15 @@ int main(int argc, char** argv) {
     runners.emplace_back(sub, command.setup(*sub));
   }
 
+  // CLI11 reports a mistyped command as a missing one; name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    const bool known = std::any_of(commands.begin(), commands.end(), [&](const auto& c) { return c.name == word; });
+    if (!known) {
+      std::cerr << "eyehand: error: " << eyehand::cli::unknown_command_message(word) << "\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

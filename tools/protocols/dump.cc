@@ -3,6 +3,8 @@
 #include "rig/atomic_file.h"
 #include "rig/rig.h"
 #include "rig/seed.h"
+#include "tools/protocols/tracking.h"
+#include "vision/fixation.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -57,12 +59,14 @@ void write_scripted_motion(Rig& rig, std::uint64_t tick,
       Eigen::Isometry3d eye;
       JointGroupState s;
       if (truth && truth->link_position("hand_led", hand) && truth->link_pose("camera_optical_frame", eye) && g.read(s)) {
-        // The fixation rule of the spec: turn by the angles that put the hand on the
-        // cyclopean axis (positive pan turns left, positive tilt raises the line of sight).
+        // The fixation rule of the spec (vision/fixation.h): turn by the angles that put
+        // the hand on the cyclopean axis, with the rig's signs from the experiments' config.
         const Eigen::Vector3d c = eye.inverse() * hand;
         if (c.z() > 0) {
-          q[0] = s.position[0] - std::atan2(c.x(), c.z());
-          q[1] = s.position[1] - std::atan2(c.y(), std::hypot(c.x(), c.z()));
+          const vision::FixationConfig& signs = experiment_hand_eye_config().fixation;
+          const Eigen::Vector2d turn = vision::FixationController::line_of_sight_correction(c);
+          q[0] = s.position[0] + signs.pan_sign * turn[0];
+          q[1] = s.position[1] + signs.tilt_sign * turn[1];
         } else {
           q = g.last_command();
         }
@@ -120,10 +124,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
     for (const auto& j : rig.joint_group(group).spec().joints) columns.push_back(duplicate.count(j.name) ? group + "." + j.name : j.name);
   }
 
-  const std::filesystem::path csv_final = out / "frames.csv";
-  const std::filesystem::path csv_partial = out / ".frames.csv.partial";
-  std::ofstream csv(csv_partial, std::ios::binary | std::ios::trunc);
-  if (!csv) throw std::runtime_error("dump: cannot write '" + csv_partial.string() + "'");
+  AtomicFileStream csv(out / "frames.csv");
   csv << "frame,tick,stamp_s,time_ns,sequence,status";
   for (const auto& c : columns) csv << ',' << c;
   csv << '\n';
@@ -169,10 +170,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   }
   summary.ticks = rig.tick();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  csv.close();
-  if (!csv || std::rename(csv_partial.c_str(), csv_final.c_str()) != 0) {
-    throw std::runtime_error("dump: cannot write '" + csv_final.string() + "'");
-  }
+  csv.commit();
 
   nlohmann::ordered_json m;
   m["format"] = "eyehand-dump";

@@ -1,5 +1,7 @@
 #include "tools/protocols/hebbian_samples.h"
 
+#include "rig/atomic_file.h"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -36,16 +38,7 @@ void SampleSet::shrink() {
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  const std::filesystem::path partial = file.string() + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + partial.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, file, ec);
-  if (ec) throw std::runtime_error("cannot rename " + partial.string() + " to " + file.string() + ": " + ec.message());
+  rig::write_file_atomic(file, text);
 }
 
 void write_samples_csv(const std::filesystem::path& file, const SampleSet& samples,

@@ -1,5 +1,7 @@
 #include "tools/protocols/plot.h"
 
+#include "rig/atomic_file.h"
+
 #include <unistd.h>
 
 #include <array>
@@ -115,10 +117,7 @@ void save_png(const Figure& figure, const fs::path& png) {
                              (status == 127 * 256 ? " (gnuplot is not installed: see tools/deps.txt)" : "") +
                              ": " + output);
   if (png.has_parent_path()) fs::create_directories(png.parent_path());
-  // Same filesystem is not guaranteed for the temp folder: copy, then rename in place.
-  const fs::path partial = png.string() + ".partial";
-  fs::copy_file(staged, partial, fs::copy_options::overwrite_existing);
-  fs::rename(partial, png);
+  rig::copy_file_atomic(staged, png);  // the staging folder may be on another file system
 }
 
 Series histogram_series(const std::string& title, const std::vector<double>& values, int bins,

@@ -53,6 +53,12 @@ PointingTeacher::PointingTeacher(const std::filesystem::path& urdf, PointingTeac
   const Eigen::Isometry3d base = poses[model_->joint(config_.pan_joint).parent_link];
   head_base_world_inv_ = base.inverse();
   cyclopean_in_base_ = head_base_world_inv_ * poses[model_->link_index(config_.camera_frame)].translation();
+  // The head's signs as vision derives them, from the joint axes in the head's base frame.
+  auto axis_in_base = [&](const std::string& name) -> Eigen::Vector3d {
+    const model::Joint& j = model_->joint(name);
+    return base.linear().transpose() * (poses[j.child_link].linear() * j.axis);
+  };
+  head_signs_ = vision::fixation_signs_from_axes(axis_in_base(config_.pan_joint), axis_in_base(config_.tilt_joint));
 
   start_ = Eigen::Map<const Eigen::VectorXd>(config_.home_posture.data(), kPointingArmJoints);
   if (config_.start_target.allFinite()) start_ = solve(config_.start_target).joints;
@@ -99,8 +105,11 @@ Eigen::MatrixXd PointingTeacher::hand_positions(const Eigen::MatrixXd& rows) con
 Eigen::Vector3d PointingTeacher::fixating_head_posture(const Eigen::Vector3d& point_world) const {
   const Eigen::Vector3d p = head_base_world_inv_ * point_world - cyclopean_in_base_;
   const double r = p.norm();
-  return {std::atan2(p.y(), p.x()), std::atan2(p.z(), std::hypot(p.x(), p.y())),
-          r > 0 ? 2.0 * std::atan(config_.baseline_m / (2.0 * r)) : M_PI};
+  // The point in the optical frame the head has at pan = tilt = 0 (x right, y down, z
+  // forward), turned by the paper's fixation angles with the signs of this URDF's axes.
+  const Eigen::Vector2d turn = vision::FixationController::line_of_sight_correction({-p.y(), -p.z(), p.x()});
+  return {head_signs_.pan_sign * turn[0], head_signs_.tilt_sign * turn[1],
+          r > 0 ? vision::vergence_from_depth(r, config_.baseline_m) : M_PI};
 }
 
 Eigen::VectorXd PointingTeacher::lower_limits() const {

@@ -9,6 +9,7 @@
 
 #include "model/kinematics.h"
 #include "model/robot_model.h"
+#include "vision/fixation.h"
 
 #include <Eigen/Core>
 
@@ -104,6 +105,7 @@ class PointingTeacher {
   Eigen::VectorXd start_;
   Eigen::Isometry3d head_base_world_inv_ = Eigen::Isometry3d::Identity();  // world -> pan parent frame
   Eigen::Vector3d cyclopean_in_base_{0, 0, 0};
+  vision::FixationSigns head_signs_;  // from the URDF's pan and tilt axes (vision/fixation.h)
 };
 
 }  // namespace eyehand::protocols

@@ -1,0 +1,93 @@
+// Bad command lines get messages that name the value and the accepted range; the
+// rig argument is recognised by content; a mistyped command is named.
+#include "tests/tools/program.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+using namespace eyehand::testing;
+namespace fs = std::filesystem;
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(Cli, HugeSecondsAreRefusedWithTheRange) {
+  TempDir tmp;
+  const Result r = run("sim --seconds 1e12 --out " + quoted((tmp.path() / "o").string()));
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "expected seconds in (0, 1e+06] s, got '1e12'")) << r.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "o")) << "nothing written";
+}
+
+TEST(Cli, BadFrameCountsNameTheValueAndTheRange) {
+  TempDir tmp;
+  for (const char* bad : {"-1", "0", "abc", "3x", "1e3"}) {
+    const Result r = run(std::string("dump --frames ") + bad + " --out " + quoted((tmp.path() / "o").string()));
+    EXPECT_NE(r.exit_code, 0) << bad;
+    EXPECT_TRUE(has(r.output, std::string("expected an integer in [1, 100000000], got '") + bad + "'")) << r.output;
+    EXPECT_LT(r.output.size(), 400u) << "a short message, no 309-digit range: " << r.output;
+  }
+}
+
+TEST(Cli, AMistypedCommandIsNamedWithTheNearestOne) {
+  const Result r = run("infos");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.output, "unknown command 'infos' (did you mean 'info'?)")) << r.output;
+  EXPECT_TRUE(has(r.output, "dump")) << "lists the commands: " << r.output;
+  const Result far = run("zzzzzzzz");
+  EXPECT_TRUE(has(far.output, "unknown command 'zzzzzzzz'")) << far.output;
+  EXPECT_FALSE(has(far.output, "did you mean")) << far.output;
+}
+
+TEST(Cli, AUrdfSavedAsXmlIsReadAsAUrdf) {
+  TempDir tmp;
+  const fs::path assets = EYEHAND_ASSETS_DIR;
+  fs::copy(assets, tmp.path() / "assets", fs::copy_options::recursive);
+  const fs::path xml = tmp.path() / "assets" / "urdf" / "robot.xml";
+  fs::rename(tmp.path() / "assets" / "urdf" / "eyehand_rig.urdf", xml);
+  const Result r = run("info --json --rig " + quoted(xml.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "\"arm_joint_2\"")) << r.output;
+}
+
+TEST(Cli, InfoDescribesTheRobotOfARecording) {
+  TempDir tmp;
+  const std::string rec = (tmp.path() / "rec").string();
+  const Result dump = run("dump --frames 1 --out " + quoted((tmp.path() / "d").string()) + " --record " + quoted(rec));
+  ASSERT_EQ(dump.exit_code, 0) << dump.output;
+  const Result r = run("info --json --rig " + quoted(rec));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "\"head_pan_joint\"")) << r.output;
+}
+
+TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {
+  TempDir tmp;
+  const fs::path out = tmp.path() / "o";
+  fs::create_directories(out);
+  {
+    std::FILE* f = std::fopen((out / "stale.csv").c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("from an earlier run", f);
+    std::fclose(f);
+  }
+  for (const std::string& command : {"sim --seconds 0.1", "view --frames 1", "track --ticks 1", "dump --frames 1",
+                                     "train --quick", "pointing collect --samples 1"}) {
+    const Result r = run(command + " --out " + quoted(out.string()));
+    EXPECT_NE(r.exit_code, 0) << command;
+    EXPECT_TRUE(has(r.output, "--out '" + out.string() + "': the folder is not empty")) << command << ": " << r.output;
+  }
+  EXPECT_TRUE(fs::exists(out / "stale.csv"));
+  const Result forced = run("sim --seconds 0.1 --force --out " + quoted(out.string()));
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_FALSE(fs::exists(out / "stale.csv")) << "--force empties the folder first";
+  EXPECT_TRUE(fs::exists(out / "joint_states.csv"));
+}
+
+}  // namespace
