@@ -34,10 +34,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
-find_package(mujoco CONFIG)  # peer for the benchmarks only
-if(NOT mujoco_FOUND)
-  message(STATUS "MuJoCo not found: benchmarks run without the peer comparison")
-endif()
+# The benchmarks' peer. Required: a benchmark that silently lost its peer would print
+# no ratio, and tools/deps.txt installs it.
+find_package(mujoco CONFIG REQUIRED)
 
 # Bullet's module gives plain variables; wrap them as one imported target.
 add_library(eyehand_bullet INTERFACE)

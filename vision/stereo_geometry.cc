@@ -10,14 +10,14 @@ namespace {
 
 void require(bool ok, const char* field, double value, const char* what) {
   if (!ok) {
-    throw std::invalid_argument(std::string("StereoCamera.") + field + " = " + std::to_string(value) +
+    throw std::invalid_argument(std::string("StereoGeometry.") + field + " = " + std::to_string(value) +
                                 ": " + what);
   }
 }
 
 }  // namespace
 
-void StereoCamera::validate() const {
+void StereoGeometry::validate() const {
   require(std::isfinite(f_px) && f_px > 0.0, "f_px", f_px, "must be a positive finite focal length in px");
   require(std::isfinite(cx), "cx", cx, "must be finite");
   require(std::isfinite(cy), "cy", cy, "must be finite");
@@ -25,17 +25,17 @@ void StereoCamera::validate() const {
           "must be a positive finite baseline in m");
 }
 
-StereoCamera StereoCamera::from_field_of_view(int width_px, int height_px, double hfov_rad,
+StereoGeometry StereoGeometry::from_field_of_view(int width_px, int height_px, double hfov_rad,
                                               double baseline_m) {
   if (width_px <= 0 || height_px <= 0) {
-    throw std::invalid_argument("StereoCamera: image size " + std::to_string(width_px) + "x" +
+    throw std::invalid_argument("StereoGeometry: image size " + std::to_string(width_px) + "x" +
                                 std::to_string(height_px) + " must be positive");
   }
   if (!(hfov_rad > 0.0 && hfov_rad < std::numbers::pi)) {
-    throw std::invalid_argument("StereoCamera: hfov_rad = " + std::to_string(hfov_rad) +
+    throw std::invalid_argument("StereoGeometry: hfov_rad = " + std::to_string(hfov_rad) +
                                 " must be in (0, pi)");
   }
-  StereoCamera camera;
+  StereoGeometry camera;
   camera.f_px = 0.5 * width_px / std::tan(0.5 * hfov_rad);
   camera.cx = 0.5 * (width_px - 1);
   camera.cy = 0.5 * (height_px - 1);
@@ -44,11 +44,11 @@ StereoCamera StereoCamera::from_field_of_view(int width_px, int height_px, doubl
   return camera;
 }
 
-Eigen::Vector2d StereoCamera::to_centered(const Eigen::Vector2d& pixel) const {
+Eigen::Vector2d StereoGeometry::to_centered(const Eigen::Vector2d& pixel) const {
   return {pixel.x() - cx, pixel.y() - cy};
 }
 
-Eigen::Vector2d StereoCamera::to_pixel(const Eigen::Vector2d& centered) const {
+Eigen::Vector2d StereoGeometry::to_pixel(const Eigen::Vector2d& centered) const {
   return {centered.x() + cx, centered.y() + cy};
 }
 
@@ -57,11 +57,12 @@ const char* to_string(TriangulationStatus status) {
     case TriangulationStatus::kOk: return "ok";
     case TriangulationStatus::kNonPositiveDisparity: return "non-positive disparity";
     case TriangulationStatus::kNonFinite: return "non-finite input";
+    case TriangulationStatus::kPartlyHidden: return "partly hidden";
   }
   return "unknown";
 }
 
-Eigen::Vector2d cyclopean_position(const StereoCamera& camera, const Eigen::Vector2d& left_px,
+Eigen::Vector2d cyclopean_position(const StereoGeometry& camera, const Eigen::Vector2d& left_px,
                                    const Eigen::Vector2d& right_px) {
   return 0.5 * (camera.to_centered(left_px) + camera.to_centered(right_px));
 }
@@ -71,7 +72,7 @@ double vergence_from_depth(double z_m, double baseline_m) {
   return 2.0 * std::atan(baseline_m / (2.0 * z_m));
 }
 
-StereoPoint triangulate(const StereoCamera& camera, const Eigen::Vector2d& left_px,
+StereoPoint triangulate(const StereoGeometry& camera, const Eigen::Vector2d& left_px,
                         const Eigen::Vector2d& right_px) {
   StereoPoint point;
   if (!left_px.allFinite() || !right_px.allFinite()) {

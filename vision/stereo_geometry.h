@@ -12,8 +12,9 @@
 
 namespace eyehand::vision {
 
-// Intrinsics shared by both (rectified, parallel) cameras and their baseline.
-struct StereoCamera {
+// Intrinsics shared by both (rectified, parallel) cameras and their baseline: the
+// geometry vision computes with (rig::StereoCamera is the device that gives the images).
+struct StereoGeometry {
   double f_px = 686.2;      // focal length (px): 640 px over a 50 deg horizontal field
   double cx = 319.5;        // principal point (px), default (w - 1) / 2 for w = 640
   double cy = 239.5;        // principal point (px), default (h - 1) / 2 for h = 480
@@ -26,7 +27,7 @@ struct StereoCamera {
   // Camera for a w x h image with the given horizontal field of view (rad), principal
   // point at the image centre. Throws std::invalid_argument on non-positive sizes or a
   // field of view outside (0, pi).
-  static StereoCamera from_field_of_view(int width_px, int height_px, double hfov_rad,
+  static StereoGeometry from_field_of_view(int width_px, int height_px, double hfov_rad,
                                          double baseline_m = 0.12);
 
   // Pixel (u, v) -> centre-relative (x, y), both in px.
@@ -39,6 +40,7 @@ enum class TriangulationStatus {
   kOk,
   kNonPositiveDisparity,  // d = x_left - x_right <= 0: at or beyond infinity, or mismatched
   kNonFinite,             // a NaN or infinite input
+  kPartlyHidden,          // seen, but smaller than a whole LED at its depth (led_size.h)
 };
 
 const char* to_string(TriangulationStatus status);
@@ -58,12 +60,12 @@ struct StereoPoint {
 // formulas: Zc = f B / d, Xc = (xl + xr) B / (2 d), Yc = (yl + yr) B / (2 d). Never
 // divides by a non-positive disparity: that is reported in the status. Does not throw
 // (call camera.validate() once when the camera is configured).
-StereoPoint triangulate(const StereoCamera& camera, const Eigen::Vector2d& left_px,
+StereoPoint triangulate(const StereoGeometry& camera, const Eigen::Vector2d& left_px,
                         const Eigen::Vector2d& right_px);
 
 // Mean of the two centre-relative image positions (px): zero when the point is on the
 // cyclopean axis, which is what fixation drives to zero.
-Eigen::Vector2d cyclopean_position(const StereoCamera& camera, const Eigen::Vector2d& left_px,
+Eigen::Vector2d cyclopean_position(const StereoGeometry& camera, const Eigen::Vector2d& left_px,
                                    const Eigen::Vector2d& right_px);
 
 // Angle between the two lines of sight at a point at depth z_m on the cyclopean axis:

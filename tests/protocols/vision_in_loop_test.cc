@@ -2,6 +2,7 @@
 // renderer) driven through the rig interface and HandEyeLoop, checked against the
 // simulator's ground truth (link poses) and the rig's own kinematics.
 #include "rig/load.h"
+#include "model/home_posture.h"
 #include "model/kinematics.h"
 #include "model/robot_model.h"
 #include "tools/protocols/hand_eye_loop.h"
@@ -42,11 +43,7 @@ class HandKinematics {
  public:
   HandKinematics() : kinematics_(load(kUrdfFile)), model_(kinematics_.model()) {
     q_home_ = Eigen::VectorXd::Zero(kinematics_.dof());
-    set("arm_joint_3", M_PI / 2);
-    set("arm_joint_5", M_PI / 2);
-    set("arm_joint_6", -M_PI / 6);
-    set("gripper_finger_left_joint", 0.02);
-    set("gripper_finger_right_joint", 0.02);
+    for (const auto& [joint, q] : model::home_posture()) set(joint, q);
   }
   Eigen::Vector3d hand_led(const Eigen::Vector2d& joints) const {
     Eigen::VectorXd q = q_home_;
@@ -136,7 +133,7 @@ class VisionInLoop : public ::testing::Test {
     loop_->command_head(view.head);
     const Eigen::Isometry3d camera = pose("camera_optical_frame");
     double worst = 0.0;
-    int triangulated = 0, cases = 0;
+    int triangulated = 0, cases = 0, flagged = 0;
     for (double depth : {0.03, 0.06, 0.12}) {
       for (double lateral : {0.0, 0.012, 0.02}) {
         SCOPED_TRACE("behind " + std::to_string(depth) + " m, beside " + std::to_string(lateral) + " m");
@@ -151,7 +148,12 @@ class VisionInLoop : public ::testing::Test {
         for (const vision::LedObservation* o : {&view.blue.left, &view.blue.right}) {
           EXPECT_EQ(o->seen, o->pixel.allFinite());
         }
-        EXPECT_EQ(view.blue_point.valid(), view.blue.seen_by_both());
+        const bool partial = view.blue_point.status == vision::TriangulationStatus::kPartlyHidden;
+        EXPECT_EQ(view.blue_point.valid() || partial, view.blue.seen_by_both());
+        if (partial) {
+          ++flagged;
+          EXPECT_TRUE(view.blue_point.position_m.array().isNaN().all()) << "a partly hidden LED carries no position";
+        }
         if (!view.blue_point.valid()) continue;
         ++triangulated;
         const double e = relative_error(view.blue_point, in_cyclopean(target));
@@ -161,8 +163,9 @@ class VisionInLoop : public ::testing::Test {
         }
       }
     }
-    std::printf("partly hidden target: %d of %d cases triangulated, worst error %.1f %% of depth\n", triangulated,
-                cases, 100 * worst);
+    std::printf("partly hidden target: %d of %d cases triangulated, %d flagged partly hidden, worst error %.1f %% of depth\n",
+                triangulated, cases, flagged, 100 * worst);
+    if (strict) EXPECT_GT(flagged, 0) << "some of these cases hide part of the target";
   }
 
   // |triangulated - truth| relative to the truth's depth.
@@ -446,10 +449,10 @@ TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedLeavesTheHandRightAndIsEx
   partial_occlusions(false);
 }
 
-// Known limitation: the centroid of the visible crescent of a partly hidden LED is
-// biased, and both eyes' biases point outward, so the depth is off by up to ~20 %
-// (vision reports the crescent as seen). Run with --gtest_also_run_disabled_tests.
-TEST_F(VisionInLoop, DISABLED_TargetPartlyHiddenBehindTheHandLedIsRightOrNotSeen) { partial_occlusions(true); }
+// A partly hidden LED's centroid is the visible crescent's, biased outward in both eyes
+// (depth off by up to ~20 %): vision flags it partly hidden (blob smaller than a whole
+// LED at its depth), so every position it gives is within 2 % of depth.
+TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedIsRightOrNotSeen) { partial_occlusions(true); }
 
 }  // namespace
 }  // namespace eyehand::protocols

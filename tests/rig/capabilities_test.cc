@@ -199,7 +199,11 @@ TEST_P(StereoCameraContract, PlacedTargetAppearsInTheSameTicksFrame) {
   rig_->activate();
   TargetPlacer* target = rig_->target_placer();
   GroundTruth* truth = rig_->ground_truth();
-  if (!target || !truth) GTEST_SKIP() << "no target placer on this backend (replay, hardware)";
+  if (!target || !truth) {
+    // Not a skip: only a replay may lack them (it plays what was recorded, target included).
+    EXPECT_FALSE(GetParam().follows_commands) << GetParam().name << " has no target placer or ground truth";
+    return;
+  }
   ASSERT_TRUE(rig_->step());
   StereoFrame before;
   ASSERT_TRUE(rig_->stereo().read(before));

@@ -8,6 +8,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -156,23 +157,48 @@ TEST_P(PhysicsOnModel, TracksAStepCommandWithin1DegreeIn1Second) {
   }
 }
 
+// The servo is made to demand more than the URDF allows (a target step handed to the
+// PD whole), so the clamp must act; then the plant's own response is the check: from
+// rest, M qdd = tau - g holds for the clamped torque and not for the demanded one.
 TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
   PhysicsWorld world(robot_);
-  PositionServo servo(world);
+  PositionServoOptions options;
+  options.ramp_at_velocity_limit = false;
+  PositionServo servo(world, options);
   std::mt19937_64 rng(13);
   const Eigen::VectorXd start = free_pose(rng);
   world.set_joint_positions(start);
   servo.hold(start);
-  Eigen::VectorXd far = kin_->upper_limits().cwiseMin(3.0);
-  servo.set_targets(far);
-  const auto movable = robot_->movable_joints();
+  servo.set_targets(kin_->upper_limits().cwiseMin(3.0));
+
+  const Eigen::VectorXd limit = world.effort_limits();
+  const Eigen::VectorXd demanded = servo.torques(world);
+  int saturated = 0;
+  for (int i = 0; i < world.dof(); ++i) saturated += limit[i] > 0 && std::abs(demanded[i]) > 1.5 * limit[i];
+  ASSERT_GT(saturated, 0) << "the servo never demanded more than a limit: the clamp is not exercised";
+
+  const Eigen::MatrixXd mass = world.mass_matrix();
+  const Eigen::VectorXd gravity = world.gravity_torques();
+  const Eigen::VectorXd v0 = world.joint_state().velocity;
+  ASSERT_LT(v0.norm(), 1e-9) << "starts from rest, so no Coriolis or damping terms";
+  world.set_joint_torques(demanded);
+  world.step();
+  const Eigen::VectorXd acceleration = (world.joint_state().velocity - v0) / world.options().time_step;
+  const Eigen::VectorXd applied = mass * acceleration + gravity;  // what the plant actually felt
+
+  for (int i = 0; i < world.dof(); ++i) {
+    if (!(limit[i] > 0)) continue;
+    const double clamped = std::clamp(demanded[i], -limit[i], limit[i]);
+    const std::string joint = robot_->joints[robot_->movable_joints()[i]].name;
+    EXPECT_NEAR(applied[i], clamped, 0.05 * limit[i] + 1e-3) << joint << ": demanded " << demanded[i];
+    if (std::abs(demanded[i]) > 1.5 * limit[i]) {
+      EXPECT_GT(std::abs(applied[i] - demanded[i]), 0.4 * limit[i]) << joint << ": the demanded torque was not clamped";
+    }
+  }
   for (int tick = 0; tick < 10; ++tick) {
     step_tick(world, servo);
-    const JointState s = world.joint_state();
     for (int i = 0; i < world.dof(); ++i) {
-      if (robot_->joints[movable[i]].effort > 0) {
-        EXPECT_LE(std::abs(s.effort[i]), robot_->joints[movable[i]].effort + 1e-9);
-      }
+      if (limit[i] > 0) EXPECT_LE(std::abs(world.joint_state().effort[i]), limit[i] + 1e-9);
     }
   }
 }
@@ -245,7 +271,6 @@ TEST_P(PhysicsOnModel, ArmDoesNotPassThroughTheTable) {
 // fingers back onto the shoulder links, which stop them.
 TEST(PhysicsOnRig, FoldedArmHitsItsOwnShoulder) {
   const std::string rig = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
-  if (!std::filesystem::exists(rig)) GTEST_SKIP() << "no rig URDF";
   const auto robot = std::make_shared<const model::RobotModel>(model::load_urdf(rig));
   const model::RobotModel& model = *robot;
   PhysicsWorld world(robot);

@@ -28,7 +28,7 @@ struct Head {
 };
 
 // The pixel measurement of an ideal parallel stereo pair, then the library's triangulation.
-StereoPoint observe(const StereoCamera& cam, const Head& head, const Eigen::Vector3d& target) {
+StereoPoint observe(const StereoGeometry& cam, const Head& head, const Eigen::Vector3d& target) {
   const Eigen::Vector3d p = head.to_optical(target);
   const double half_b = 0.5 * cam.baseline_m;
   const Eigen::Vector2d left(cam.cx + cam.f_px * (p.x() + half_b) / p.z(), cam.cy + cam.f_px * p.y() / p.z());
@@ -50,7 +50,7 @@ std::vector<Eigen::Vector3d> targets(std::uint64_t seed, int count) {
 
 // Runs `ticks` control ticks; returns the final cyclopean error (px), or +inf if lost.
 double run(const FixationController& controller, Head head, const Eigen::Vector3d& target, int ticks) {
-  const StereoCamera cam;
+  const StereoGeometry cam;
   for (int t = 0; t < ticks; ++t) {
     const FixationCommand command = controller.correction(observe(cam, head, target));
     if (!command.valid) return INFINITY;
@@ -92,7 +92,7 @@ TEST(FixationSigns, FromAxes) {
 
 TEST(FixationController, TargetRightAndBelowTurnsTheGazeRightAndDown) {
   const FixationController controller;  // shipped rig: +pan turns left, +tilt turns up
-  const StereoCamera cam;
+  const StereoGeometry cam;
   const Head head;
   // 0.2 m right of and 0.1 m below the line of sight (base frame y left, z up).
   const FixationCommand c = controller.correction(observe(cam, head, {1.0, -0.2, -0.1}));
@@ -134,7 +134,7 @@ TEST(FixationController, StepsAreSaturatedAndScaledByGain) {
   config.max_step_rad = 0.05;
   config.gain = 0.5;
   const FixationController controller(config);
-  const StereoCamera cam;
+  const StereoGeometry cam;
   const FixationCommand big = controller.correction(observe(cam, Head{}, {1.0, 0.5, 0.4}));
   EXPECT_DOUBLE_EQ(big.d_pan_rad, 0.05);
   EXPECT_DOUBLE_EQ(big.d_tilt_rad, 0.05);
@@ -144,7 +144,7 @@ TEST(FixationController, StepsAreSaturatedAndScaledByGain) {
 
 TEST(FixationController, InvalidMeasurementHoldsTheHead) {
   const FixationController controller;
-  const StereoPoint invalid = triangulate(StereoCamera{}, {300, 240}, {310, 240});  // d < 0
+  const StereoPoint invalid = triangulate(StereoGeometry{}, {300, 240}, {310, 240});  // d < 0
   const FixationCommand c = controller.correction(invalid);
   EXPECT_FALSE(c.valid);
   EXPECT_EQ(c.d_pan_rad, 0.0);
@@ -155,7 +155,7 @@ TEST(FixationController, InvalidMeasurementHoldsTheHead) {
 
 TEST(FixationController, FixatedWithinTolerance) {
   const FixationController controller;
-  const StereoCamera cam;
+  const StereoGeometry cam;
   // On the cyclopean axis at 0.8 m: each eye is off by half the disparity, the mean is zero.
   const StereoPoint on_axis = observe(cam, Head{}, {0.8, 0.0, 0.0});
   EXPECT_TRUE(controller.fixated(on_axis));

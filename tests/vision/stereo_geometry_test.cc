@@ -16,24 +16,24 @@ namespace {
 struct Projection {
   Eigen::Vector2d left, right;
 };
-Projection project(const StereoCamera& cam, const Eigen::Vector3d& p) {
+Projection project(const StereoGeometry& cam, const Eigen::Vector3d& p) {
   const double half_b = 0.5 * cam.baseline_m;
   return {{cam.cx + cam.f_px * (p.x() + half_b) / p.z(), cam.cy + cam.f_px * p.y() / p.z()},
           {cam.cx + cam.f_px * (p.x() - half_b) / p.z(), cam.cy + cam.f_px * p.y() / p.z()}};
 }
 
-TEST(StereoCamera, DefaultsAreValidAndMatchTheBumblebee) {
-  const StereoCamera cam;
+TEST(StereoGeometry, DefaultsAreValidAndMatchTheBumblebee) {
+  const StereoGeometry cam;
   EXPECT_NO_THROW(cam.validate());
-  const StereoCamera fov = StereoCamera::from_field_of_view(640, 480, 50.0 * std::numbers::pi / 180.0);
+  const StereoGeometry fov = StereoGeometry::from_field_of_view(640, 480, 50.0 * std::numbers::pi / 180.0);
   EXPECT_NEAR(fov.f_px, cam.f_px, 0.05);
   EXPECT_DOUBLE_EQ(fov.cx, cam.cx);
   EXPECT_DOUBLE_EQ(fov.cy, cam.cy);
   EXPECT_DOUBLE_EQ(fov.baseline_m, 0.12);
 }
 
-TEST(StereoCamera, BadFieldsThrowNamingTheField) {
-  StereoCamera cam;
+TEST(StereoGeometry, BadFieldsThrowNamingTheField) {
+  StereoGeometry cam;
   cam.baseline_m = 0.0;
   try {
     cam.validate();
@@ -47,19 +47,19 @@ TEST(StereoCamera, BadFieldsThrowNamingTheField) {
   cam = {};
   cam.cx = std::nan("");
   EXPECT_THROW(cam.validate(), std::invalid_argument);
-  EXPECT_THROW(StereoCamera::from_field_of_view(0, 480, 0.8), std::invalid_argument);
-  EXPECT_THROW(StereoCamera::from_field_of_view(640, 480, 4.0), std::invalid_argument);
+  EXPECT_THROW(StereoGeometry::from_field_of_view(0, 480, 0.8), std::invalid_argument);
+  EXPECT_THROW(StereoGeometry::from_field_of_view(640, 480, 4.0), std::invalid_argument);
 }
 
-TEST(StereoCamera, CentredCoordinates) {
-  const StereoCamera cam;
+TEST(StereoGeometry, CentredCoordinates) {
+  const StereoGeometry cam;
   EXPECT_EQ(cam.to_centered({319.5, 239.5}), Eigen::Vector2d(0, 0));
   EXPECT_EQ(cam.to_centered({0, 0}), Eigen::Vector2d(-319.5, -239.5));
   EXPECT_EQ(cam.to_pixel(cam.to_centered({12.25, 400.5})), Eigen::Vector2d(12.25, 400.5));
 }
 
 TEST(Triangulate, ExactProjectionsGiveThePoint) {
-  const StereoCamera cam;
+  const StereoGeometry cam;
   const Eigen::Vector3d p(0.1, -0.05, 0.7);
   const Projection proj = project(cam, p);
   const StereoPoint s = triangulate(cam, proj.left, proj.right);
@@ -69,7 +69,7 @@ TEST(Triangulate, ExactProjectionsGiveThePoint) {
 }
 
 TEST(Triangulate, NoisyProjectionsWithinTwoPercentOfDepth) {
-  StereoCamera cam;
+  StereoGeometry cam;
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> depth(0.3, 1.5), angle(-0.35, 0.35);
   std::normal_distribution<double> noise(0.0, 0.1);
@@ -89,7 +89,7 @@ TEST(Triangulate, NoisyProjectionsWithinTwoPercentOfDepth) {
 }
 
 TEST(Triangulate, NonPositiveDisparityIsInvalid) {
-  const StereoCamera cam;
+  const StereoGeometry cam;
   for (double d : {0.0, -0.5, -40.0}) {
     const StereoPoint s = triangulate(cam, {300.0 + d, 200.0}, {300.0, 201.0});
     EXPECT_FALSE(s.valid());
@@ -104,7 +104,7 @@ TEST(Triangulate, NonPositiveDisparityIsInvalid) {
 }
 
 TEST(Triangulate, VergenceIsTheAngleBetweenTheLinesOfSight) {
-  const StereoCamera cam;
+  const StereoGeometry cam;
   for (double z : {0.3, 0.6, 1.5}) {
     const Eigen::Vector3d p(0.0, 0.0, z);
     const Projection proj = project(cam, p);
@@ -122,7 +122,7 @@ TEST(Triangulate, VergenceIsTheAngleBetweenTheLinesOfSight) {
 }
 
 TEST(Triangulate, CyclopeanPositionIsTheMeanOfBothEyes) {
-  const StereoCamera cam;
+  const StereoGeometry cam;
   const Eigen::Vector2d c = cyclopean_position(cam, {329.5, 250.5}, {309.5, 248.5});
   EXPECT_EQ(c, Eigen::Vector2d(0.0, 10.0));
 }

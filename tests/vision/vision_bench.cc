@@ -65,7 +65,7 @@ void BM_TrackerAndTriangulationStereoBothLeds(benchmark::State& state) {
   cv::setNumThreads(1);
   const StereoScene& s = scene();
   eyehand::vision::LedTracker tracker;
-  const eyehand::vision::StereoCamera camera;
+  const eyehand::vision::StereoGeometry camera;
   for (auto _ : state) {
     for (Led led : {Led::kRed, Led::kBlue}) {
       const auto o = tracker.update(s.left, s.right, led);

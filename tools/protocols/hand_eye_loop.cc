@@ -19,6 +19,8 @@ void ExperimentJoints::validate() const {
 void HandEyeConfig::validate() const {
   joints.validate();
   detector.validate();
+  red_size.validate();
+  blue_size.validate();
   fixation.validate();
 }
 
@@ -87,10 +89,14 @@ TickView HandEyeLoop::tick() {
 
   view.red = tracker_.update(observation_.frame.left, observation_.frame.right, vision::Led::kRed);
   view.blue = tracker_.update(observation_.frame.left, observation_.frame.right, vision::Led::kBlue);
-  if (view.red.seen_by_both())
+  if (view.red.seen_by_both()) {
     view.red_point = vision::triangulate(geometry_, view.red.left.pixel, view.red.right.pixel);
-  if (view.blue.seen_by_both())
+    vision::flag_partly_hidden(geometry_, config_.red_size, view.red, view.red_point);
+  }
+  if (view.blue.seen_by_both()) {
     view.blue_point = vision::triangulate(geometry_, view.blue.left.pixel, view.blue.right.pixel);
+    vision::flag_partly_hidden(geometry_, config_.blue_size, view.blue, view.blue_point);
+  }
 
   if (follow_) {
     const vision::StereoPoint& target = *follow_ == vision::Led::kRed ? view.red_point : view.blue_point;

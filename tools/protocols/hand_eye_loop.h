@@ -8,6 +8,7 @@
 #include "rig/rig.h"
 #include "vision/fixation.h"
 #include "vision/led_detector.h"
+#include "vision/led_size.h"
 #include "vision/stereo_geometry.h"
 
 #include <Eigen/Core>
@@ -41,6 +42,11 @@ struct HandEyeConfig {
   vision::LedDetectorConfig detector{.blue = {0, 150.0, 110.0}};
   // Gain 1.2: the head's position servo carries out ~70 % of a step within one tick, so
   // 0.8 let a moving hand lag ~4 px RMS; 1.2 halves that with no overshoot on steps.
+  // The LEDs' radii (m): the hand LED's sphere in the URDF, the target's in
+  // assets/rigs/sim.yaml. A detection much smaller than a whole LED at its triangulated
+  // depth is flagged partly hidden rather than given a biased position.
+  vision::LedSizeCheck red_size{.radius_m = 0.012};
+  vision::LedSizeCheck blue_size{.radius_m = 0.006};
   vision::FixationConfig fixation{.gain = 1.2, .max_step_rad = 0.15, .tolerance_px = 2.0,
                                   .tick_s = 0.040, .pan_sign = +1.0, .tilt_sign = +1.0};
   void validate() const;
@@ -54,7 +60,9 @@ struct TickView {
   Eigen::Vector2d arm{0, 0};    // measured experiment joints (joint0, joint1)
   Eigen::Vector2d head{0, 0};   // measured pan, tilt
   vision::StereoLedObservation red, blue;  // detections (not seen is explicit)
-  vision::StereoPoint red_point, blue_point;  // triangulated (invalid when not seen by both)
+  // Triangulated; invalid when not seen by both, and kPartlyHidden (no position) when
+  // a blob is too small for a whole LED at its depth.
+  vision::StereoPoint red_point, blue_point;
   vision::FixationCommand fixation;  // correction for the followed LED (invalid when none)
   // The head posture that fixates the followed LED now: measured pan/tilt plus the full
   // (gain 1, unsaturated) correction, and the vergence at the LED's range. Removes the
@@ -88,7 +96,7 @@ class HandEyeLoop {
   // What the last tick observed (frame and joint states); the images may share the
   // backend's buffers until the next tick: clone to keep them.
   const rig::Observation& observation() const { return observation_; }
-  const vision::StereoCamera& stereo_geometry() const { return geometry_; }
+  const vision::StereoGeometry& stereo_geometry() const { return geometry_; }
   long ticks() const { return ticks_; }
   // Arm joint limits of the experiment joints (rad).
   Eigen::Vector2d arm_lower() const { return arm_lower_; }
@@ -99,7 +107,7 @@ class HandEyeLoop {
   HandEyeConfig config_;
   vision::LedTracker tracker_;
   vision::FixationController fixation_;
-  vision::StereoCamera geometry_;
+  vision::StereoGeometry geometry_;
   std::size_t joint0_, joint1_, pan_, tilt_;
   std::vector<double> arm_command_;
   Eigen::Vector2d arm_target_{0, 0}, head_target_{0, 0};

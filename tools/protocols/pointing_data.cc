@@ -193,7 +193,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   PointingDataset data;
   data.resize(config.samples);
   vision::LedDetector detector(config.hand_eye.detector);
-  vision::StereoCamera geometry;
+  vision::StereoGeometry geometry;
   geometry.f_px = spec.fx;
   geometry.cx = spec.cx;
   geometry.cy = spec.cy;

@@ -1,5 +1,7 @@
 #include "tools/protocols/tracking.h"
 
+#include "model/home_posture.h"
+#include "rig/atomic_file.h"
 #include "tools/protocols/plot.h"
 #include "vision/overlay.h"
 
@@ -24,7 +26,7 @@ void require(bool ok, const std::string& what) {
 
 double degrees(double rad) { return rad * 180.0 / M_PI; }
 
-TrackingSample sample_of(const TickView& view, long tick, const vision::StereoCamera& camera) {
+TrackingSample sample_of(const TickView& view, long tick, const vision::StereoGeometry& camera) {
   TrackingSample s;
   s.tick = tick;
   s.stamp_s = view.stamp_s;
@@ -45,7 +47,8 @@ TrackingSample sample_of(const TickView& view, long tick, const vision::StereoCa
 
 HandEyeConfig experiment_hand_eye_config() {
   HandEyeConfig config;
-  config.joints.home = {0.0, 0.0, M_PI / 2, 0.0, M_PI / 2, -M_PI / 6, 0.0};
+  config.joints.home.clear();
+  for (int i = 1; i <= 7; ++i) config.joints.home.push_back(model::home_position("arm_joint_" + std::to_string(i)));
   return config;
 }
 
@@ -111,8 +114,8 @@ TrackingRun run_tracking(HandEyeLoop& loop, const TrackingConfig& config, const 
 }
 
 void write_tracking_csv(const TrackingRun& run, const std::filesystem::path& csv) {
-  std::ofstream out(csv);
-  if (!out) throw std::runtime_error("cannot write " + csv.string());
+  rig::AtomicFileStream file(csv);
+  std::ostream& out = file.stream();
   out << "tick,stamp_s,error_px,seen_left,seen_right,status_ok,pan_deg,tilt_deg,joint0_deg,joint1_deg\n";
   out.precision(9);
   for (const TrackingSample& s : run.samples) {
@@ -122,8 +125,7 @@ void write_tracking_csv(const TrackingRun& run, const std::filesystem::path& csv
         << degrees(s.pan_rad) << ',' << degrees(s.tilt_rad) << ',' << degrees(s.arm[0]) << ','
         << degrees(s.arm[1]) << '\n';
   }
-  out.flush();
-  if (!out) throw std::runtime_error("error while writing " + csv.string());
+  file.commit();
 }
 
 void save_tracking_plot(const TrackingRun& run, const std::filesystem::path& png) {
@@ -156,7 +158,7 @@ void save_tracking_plot(const TrackingRun& run, const std::filesystem::path& png
   save_png(figure, png);
 }
 
-cv::Mat stereo_overlay(const rig::StereoFrame& frame, const TickView& view, const vision::StereoCamera& camera) {
+cv::Mat stereo_overlay(const rig::StereoFrame& frame, const TickView& view, const vision::StereoGeometry& camera) {
   const auto ok = [](const cv::Mat& m) { return !m.empty() && m.type() == CV_8UC3; };
   if (!ok(frame.left) || !ok(frame.right) || frame.left.size() != frame.right.size())
     throw std::invalid_argument("stereo_overlay: left and right must be non-empty CV_8UC3 images of one size");

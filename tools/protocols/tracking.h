@@ -92,6 +92,6 @@ void save_tracking_plot(const TrackingRun& run, const std::filesystem::path& png
 // The left and right images side by side (left on the left) with both LEDs' detections
 // and the image centres drawn. Throws std::invalid_argument unless both images are
 // non-empty CV_8UC3 of the same size.
-cv::Mat stereo_overlay(const rig::StereoFrame& frame, const TickView& view, const vision::StereoCamera& camera);
+cv::Mat stereo_overlay(const rig::StereoFrame& frame, const TickView& view, const vision::StereoGeometry& camera);
 
 }  // namespace eyehand::protocols

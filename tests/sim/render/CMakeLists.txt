@@ -18,7 +18,5 @@ target_compile_definitions(render_led_centroid_test PRIVATE EYEHAND_RENDER_TEST_
 # Stereo render + read-back frames per second, ours and (when installed) MuJoCo's.
 eyehand_add_benchmark(bench_render SOURCES render_bench.cc LIBS eyehand::render opencv_imgcodecs)
 target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_RIG)
-if(TARGET mujoco::mujoco)
-  target_link_libraries(bench_render PRIVATE mujoco::mujoco)
-  target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_MUJOCO)
-endif()
+target_link_libraries(bench_render PRIVATE mujoco::mujoco)
+target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_MUJOCO)

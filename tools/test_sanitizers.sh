@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The whole ctest suite again in a second build tree under AddressSanitizer,
+# UndefinedBehaviorSanitizer and LeakSanitizer (RelWithDebInfo, ccache shared with
+# the Release tree). Any report fails the run: UBSan halts on the first error, ASan
+# and LSan exit non-zero. Leaks inside Mesa's EGL stack are suppressed by
+# tools/sanitizers/lsan.supp, which names third-party libraries only.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${EYEHAND_SANITIZER_BUILD_DIR:-$root/build-sanitize}"
+flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
+  cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined"
+fi
+cmake --build "$build_dir" -j "$(nproc)"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
+export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+cd "$build_dir"
+# Excluded here only: the two in-the-loop training experiments (thousands of rendered
+# ticks each, minutes in the Release tree and many times that instrumented); every
+# other test, the rendering ones included, runs instrumented.
+ctest --output-on-failure --no-tests=error -j "$(nproc)" --timeout 1800 -E 'Stage1InTheLoop|Stage2InTheLoop' "$@"
