@@ -161,7 +161,13 @@ TEST_P(PhysicsOnModel, TracksAStepCommandWithin1DegreeIn1Second) {
 // PD whole), so the clamp must act; then the plant's own response is the check: from
 // rest, M qdd = tau - g holds for the clamped torque and not for the demanded one.
 TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
-  PhysicsWorld world(robot_);
+  // A 0.1 ms step keeps the first step's velocity change small on light links, so the
+  // step stays in the linear regime (no joint-limit or speed constraint acts) that
+  // M qdd = tau - g describes.
+  PhysicsOptions fine;
+  fine.time_step = 1e-4;
+  fine.substeps_per_tick = 400;
+  PhysicsWorld world(robot_, fine);
   PositionServoOptions options;
   options.ramp_at_velocity_limit = false;
   PositionServo servo(world, options);
@@ -188,6 +194,8 @@ TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
 
   for (int i = 0; i < world.dof(); ++i) {
     if (!(limit[i] > 0)) continue;
+    // A joint resting on a limit stop is held by the stop, not by its motor alone.
+    if (std::abs(start[i] - world.lower_limits()[i]) < 1e-6 || std::abs(start[i] - world.upper_limits()[i]) < 1e-6) continue;
     const double clamped = std::clamp(demanded[i], -limit[i], limit[i]);
     const std::string joint = robot_->joints[robot_->movable_joints()[i]].name;
     EXPECT_NEAR(applied[i], clamped, 0.05 * limit[i] + 1e-3) << joint << ": demanded " << demanded[i];
