@@ -39,7 +39,7 @@ function(eyehand_add_folder_tests)
   endforeach()
 endfunction()
 
-foreach(sub learner vision model sim rig protocols sweep install python)
+foreach(sub learner vision model sim rig protocols sweep install python tools)
   add_subdirectory(${sub})
 endforeach()
 
