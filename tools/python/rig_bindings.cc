@@ -81,7 +81,7 @@ void bind_rig(py::module_& m) {
           "stereo_camera",
           [](rig::Rig& r) {
             const rig::StereoSpec& s = r.stereo().spec();
-            return vision::StereoCamera{s.fx, s.cx, s.cy, s.baseline};
+            return vision::StereoGeometry{s.fx, s.cx, s.cy, s.baseline};
           },
           "The stereo camera's intrinsics for eyehand.triangulate / fixation_step")
       .def(

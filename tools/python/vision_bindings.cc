@@ -22,17 +22,17 @@ vision::Led led_from_name(const std::string& name) {
 }  // namespace
 
 void bind_vision(py::module_& m) {
-  py::class_<vision::StereoCamera>(m, "StereoCamera", "Parallel stereo intrinsics (px) and baseline (m)")
+  py::class_<vision::StereoGeometry>(m, "StereoCamera", "Parallel stereo intrinsics (px) and baseline (m)")
       .def(py::init([](double f_px, double cx, double cy, double baseline_m) {
-             vision::StereoCamera c{f_px, cx, cy, baseline_m};
+             vision::StereoGeometry c{f_px, cx, cy, baseline_m};
              c.validate();
              return c;
            }),
            py::arg("f_px") = 686.2, py::arg("cx") = 319.5, py::arg("cy") = 239.5, py::arg("baseline_m") = 0.12)
-      .def_readonly("f_px", &vision::StereoCamera::f_px)
-      .def_readonly("cx", &vision::StereoCamera::cx)
-      .def_readonly("cy", &vision::StereoCamera::cy)
-      .def_readonly("baseline_m", &vision::StereoCamera::baseline_m);
+      .def_readonly("f_px", &vision::StereoGeometry::f_px)
+      .def_readonly("cx", &vision::StereoGeometry::cx)
+      .def_readonly("cy", &vision::StereoGeometry::cy)
+      .def_readonly("baseline_m", &vision::StereoGeometry::baseline_m);
 
   m.def(
       "detect",
@@ -47,7 +47,7 @@ void bind_vision(py::module_& m) {
 
   m.def(
       "triangulate",
-      [](const vision::StereoCamera& camera, const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px) {
+      [](const vision::StereoGeometry& camera, const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px) {
         const auto p = vision::triangulate(camera, left_px, right_px);
         if (!p.valid()) {
           throw std::invalid_argument(std::string("triangulate: ") + vision::to_string(p.status) +
@@ -60,7 +60,7 @@ void bind_vision(py::module_& m) {
 
   m.def(
       "fixation_step",
-      [](const vision::StereoCamera& camera, const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px,
+      [](const vision::StereoGeometry& camera, const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px,
          double gain, double max_step_rad) {
         vision::FixationConfig config;
         config.gain = gain;
