@@ -150,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, JointGroupContract, ::testing::ValuesIn(all_b
 using StereoCameraContract = BackendTest;
 
 TEST_P(StereoCameraContract, SpecIsValidWithBaseline) {
-  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
+  ASSERT_TRUE(rig_->has_stereo()) << "a camera case must declare a stereo camera";
   const StereoSpec& spec = rig_->stereo().spec();
   EXPECT_NO_THROW(spec.validate());
   EXPECT_GT(spec.baseline, 0.05);
@@ -158,7 +158,7 @@ TEST_P(StereoCameraContract, SpecIsValidWithBaseline) {
 }
 
 TEST_P(StereoCameraContract, FramesHaveTheSpecSizeAndOneStampWithTheJoints) {
-  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
+  ASSERT_TRUE(rig_->has_stereo()) << "a camera case must declare a stereo camera";
   rig_->activate();
   const StereoSpec& spec = rig_->stereo().spec();
   Observation obs;
@@ -184,7 +184,7 @@ TEST_P(StereoCameraContract, FramesHaveTheSpecSizeAndOneStampWithTheJoints) {
 }
 
 TEST_P(StereoCameraContract, ImagesAreNotBlankAndEyesDiffer) {
-  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
+  ASSERT_TRUE(rig_->has_stereo()) << "a camera case must declare a stereo camera";
   rig_->activate();
   Observation obs;
   ASSERT_TRUE(rig_->step());
@@ -197,7 +197,7 @@ TEST_P(StereoCameraContract, ImagesAreNotBlankAndEyesDiffer) {
 }
 
 TEST_P(StereoCameraContract, ReadingTwiceInOneTickGivesTheSameFrame) {
-  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
+  ASSERT_TRUE(rig_->has_stereo()) << "a camera case must declare a stereo camera";
   rig_->activate();
   ASSERT_TRUE(rig_->step());
   StereoFrame a, b;
@@ -209,7 +209,7 @@ TEST_P(StereoCameraContract, ReadingTwiceInOneTickGivesTheSameFrame) {
 }
 
 TEST_P(StereoCameraContract, PlacedTargetAppearsInTheSameTicksFrame) {
-  if (!rig_->has_stereo()) GTEST_SKIP() << "this rig declares no stereo camera";
+  ASSERT_TRUE(rig_->has_stereo()) << "a camera case must declare a stereo camera";
   rig_->activate();
   TargetPlacer* target = rig_->target_placer();
   GroundTruth* truth = rig_->ground_truth();
@@ -240,7 +240,16 @@ TEST_P(StereoCameraContract, PlacedTargetAppearsInTheSameTicksFrame) {
   EXPECT_EQ(target->place(Eigen::Vector3d(std::nan(""), 0, 0)).code(), StatusCode::kInvalidArgument);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, StereoCameraContract, ::testing::ValuesIn(all_backend_cases()), case_name);
+// The camera contract runs on the rigs that declare a camera: the serial device rigs
+// are joint groups only (their cameras are other backends).
+std::vector<BackendCase> camera_backend_cases() {
+  std::vector<BackendCase> out;
+  for (auto& c : all_backend_cases()) {
+    if (c.name.rfind("ptu", 0) != 0 && c.name.rfind("dynamixel", 0) != 0) out.push_back(std::move(c));
+  }
+  return out;
+}
+INSTANTIATE_TEST_SUITE_P(Backends, StereoCameraContract, ::testing::ValuesIn(camera_backend_cases()), case_name);
 
 // ----------------------------------------------------------------- Lifecycle
 using LifecycleContract = BackendTest;

@@ -45,7 +45,7 @@ TEST(PluginLoader, WrongAbiVersionIsNamed) {
   } catch (const PluginError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(file.string()), std::string::npos) << what;
-    EXPECT_NE(what.find("ABI version 999"), std::string::npos) << what;
+    EXPECT_NE(what.find("ABI version " + std::to_string(kRigPluginAbiVersion + 998)), std::string::npos) << what;
     EXPECT_NE(what.find("needs version " + std::to_string(kRigPluginAbiVersion)), std::string::npos) << what;
   }
 }

@@ -75,16 +75,21 @@ void expect_recording_honest(const fs::path& rec) {
 }
 
 TEST(KillNine, DumpWithRecordingNeverClaimsWhatItLacksAndRerunsCleanly) {
-  std::mt19937_64 rng(20261216);  // the kill moments are seeded: a failure reproduces
-  std::uniform_int_distribution<int> moment_ms(50, 4000);
   TempDir tmp;
   const std::string out = (tmp.path() / "dump").string(), rec = (tmp.path() / "rec").string();
   const std::vector<std::string> args{"dump", "--frames", "8", "--every", "2", "--force", "--out", out, "--record", rec};
+  // The kill moments are seeded fractions of how long a whole run takes on this machine,
+  // so they fall inside the run however fast the machine is.
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_FALSE(run_and_kill(args, std::chrono::minutes(5))) << "a whole run did not finish";
+  const auto whole = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
+  std::mt19937_64 rng(20261216);  // a failure reproduces
+  std::uniform_real_distribution<double> fraction(0.05, 0.9);
   int killed = 0;
   for (int trial = 0; trial < 4; ++trial) {
-    const int ms = moment_ms(rng);
-    SCOPED_TRACE("killed after " + std::to_string(ms) + " ms");
-    killed += run_and_kill(args, std::chrono::milliseconds(ms));
+    const auto ms = std::chrono::milliseconds(static_cast<long>(fraction(rng) * static_cast<double>(whole.count())));
+    SCOPED_TRACE("killed after " + std::to_string(ms.count()) + " ms of a " + std::to_string(whole.count()) + " ms run");
+    killed += run_and_kill(args, ms);
     expect_dump_honest(out);
     expect_recording_honest(rec);
   }
