@@ -33,7 +33,16 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("PTU: ") + e.what());
   }
-  setup(true);
+  // A unit opened while it boots, or with half a line in its buffer, can miss a command
+  // of the set-up: try the whole set-up three times before reporting the last failure.
+  for (int attempt = 1;; ++attempt) {
+    try {
+      setup(true);
+      break;
+    } catch (const std::runtime_error&) {
+      if (attempt == 3) throw;
+    }
+  }
 }
 
 Session::~Session() {
