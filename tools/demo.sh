@@ -11,10 +11,12 @@ eyehand="$build_dir/bin/eyehand"
 rig="$root/assets/rigs/sim.yaml"
 
 echo "eyehand: the two-stage Hebbian experiments (quick) on $rig"
-"$eyehand" reproduce --rig "$rig" --quick --out "$out/hebbian"
+# --force: the demo's own folders are redone on every run (other folders are refused
+# when not empty, see README "Reliability").
+"$eyehand" reproduce --rig "$rig" --quick --force --out "$out/hebbian"
 if "$eyehand" pointing --help >/dev/null 2>&1; then
   echo "eyehand: pointing without depth (quick) on $rig"
-  "$eyehand" pointing reproduce --rig "$rig" --quick --out "$out/pointing"
+  "$eyehand" pointing reproduce --rig "$rig" --quick --force --out "$out/pointing"
 fi
 echo
 echo "Reports:"
