@@ -2,6 +2,8 @@
 // backend, and a hash of observations.
 #pragma once
 
+#include "tests/temp_dir.h"
+
 #include "rig/load.h"
 #include "rig/rig.h"
 #include "rig/seed.h"
@@ -18,22 +20,7 @@
 namespace eyehand::rig::testing {
 
 // A fresh empty folder under the system temp dir, removed at scope exit.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    std::string templ = (std::filesystem::temp_directory_path() / ("eyehand_rig_" + tag + "_XXXXXX")).string();
-    if (!mkdtemp(templ.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = templ;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using eyehand::testing::TempDir;
 
 inline RigConfig config_from_text(const std::string& yaml, const std::string& label = "test.yaml") {
   return parse_rig_config(yaml, label, std::filesystem::current_path());
