@@ -100,6 +100,9 @@ class DeviceFault : public ::testing::TestWithParam<FaultCase> {
 
 TEST_P(DeviceFault, GivesAStatusNamingTheDeviceAndRecovers) {
   const FaultCase& c = GetParam();
+  // The first ticks after activation settle the emulator's thread and the bus; the
+  // healthy baseline is taken after them.
+  run(*rig_, group_, 3);
   const Tally healthy = run(*rig_, group_, 5);
   ASSERT_EQ(healthy.bad, 0) << joined(healthy);
 
