@@ -78,8 +78,10 @@ struct Renderer::Impl {
   }
 
   ~Impl() {
-    // GL objects are deleted by their handles; their context must be current.
+    // GL objects are deleted by their handles; their context must be current. A program
+    // still in use would only be flagged for deletion and outlive the renderer.
     context->make_current();
+    glUseProgram(0);
     framebuffers.clear();
     mesh.reset();
     program.reset();

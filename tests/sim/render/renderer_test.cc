@@ -237,6 +237,44 @@ TEST(Renderer, TwoRenderersInOneProcessDrawTheSame) {
   EXPECT_EQ(cv::norm(ia, ib, cv::NORM_INF), 0.0);
 }
 
+// Every GL object a renderer creates is its own and goes with it; frames, stereo pairs
+// and markers create none that stay (what bench_soak watches over an hour).
+TEST(Renderer, GlObjectsStayConstantOverFramesAndGoWithTheRenderer) {
+  const GlObjectCounts before = live_gl_objects();
+  {
+    Renderer r(testing::table_scene());
+    const auto cam = eye_camera();
+    auto frame = [&](int i) {
+      const Eigen::Isometry3d pose = look_at({0.9, -0.9 + 0.01 * i, 1.4}, {0.0, 0.0, 0.8});
+      r.set_marker("target", {0.2, 0.0, 0.9}, 0.02, {0, 0, 1, 1}, true);
+      r.render_color(cam, pose, table_links());
+      r.render_depth(cam, pose, table_links());
+      r.render_stereo(cam, pose, look_at({0.9, -0.8, 1.4}, {0.0, 0.0, 0.8}), table_links());
+      r.remove_marker("target");
+    };
+    frame(0);  // the render target is made for the first frame of its size
+    const GlObjectCounts built = live_gl_objects();
+    EXPECT_GT(built.buffers, before.buffers);
+    EXPECT_GT(built.vertex_arrays, before.vertex_arrays);
+    EXPECT_GT(built.framebuffers, before.framebuffers);
+    EXPECT_GT(built.programs, before.programs);
+    for (int i = 1; i < 20; ++i) frame(i);
+    const GlObjectCounts after_frames = live_gl_objects();
+    EXPECT_EQ(after_frames.total(), built.total());
+    EXPECT_EQ(after_frames.buffers, built.buffers);
+    EXPECT_EQ(after_frames.framebuffers, built.framebuffers);
+    EXPECT_EQ(after_frames.textures, built.textures);
+  }
+  const GlObjectCounts gone = live_gl_objects();
+  EXPECT_EQ(gone.buffers, before.buffers);
+  EXPECT_EQ(gone.vertex_arrays, before.vertex_arrays);
+  EXPECT_EQ(gone.framebuffers, before.framebuffers);
+  EXPECT_EQ(gone.renderbuffers, before.renderbuffers);
+  EXPECT_EQ(gone.programs, before.programs) << "a program in use outlived its renderer";
+  EXPECT_EQ(gone.shaders, before.shaders);
+  EXPECT_EQ(gone.total(), before.total());
+}
+
 TEST(Renderer, NoiseIsSeededAndHasTheRequestedSpread) {
   RenderOptions options;
   options.noise_stddev = 4.0;
