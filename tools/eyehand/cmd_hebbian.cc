@@ -4,6 +4,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/protocols/completion.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/hebbian_report.h"
 #include "tools/protocols/progress.h"
@@ -110,10 +111,14 @@ int run_train(const CommonOptions& o) {
     }
     std::printf("stage %d: %d training samples, networks in %s\n", stage, samples.size(), dir.c_str());
   }
+  // Last: evaluate and reach take the folder only with every network in place.
+  protocols::write_completion_manifest(out, "train");
   return 0;
 }
 
+// `dir` was written by train or reproduce; a folder left by an interrupted run is refused.
 learner::HebbianNetwork load_network(const fs::path& dir, int stage, const std::string& tag) {
+  protocols::require_complete_folder(dir);
   return learner::load_hebbian((dir / ("stage" + std::to_string(stage)) / ("network_" + tag + ".ehn")).string());
 }
 
@@ -212,7 +217,7 @@ EYEHAND_REGISTER_COMMAND("evaluate", "evaluate trained networks on fresh test da
                            auto o = std::make_shared<CommonOptions>();
                            auto networks = std::make_shared<std::string>();
                            add_common(app, *o, "folder for evaluation.json");
-                           app.add_option("--networks", *networks, "folder written by eyehand train")->required()->check(CLI::ExistingDirectory);
+                           app.add_option("--networks", *networks, "folder written by eyehand train or reproduce (complete: with its manifest.json)")->required()->check(CLI::ExistingDirectory);
                            return [o, networks] { return run_evaluate(*o, *networks); };
                          });
 
@@ -222,7 +227,7 @@ EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random targets
                            auto networks = std::make_shared<std::string>();
                            auto tests = std::make_shared<int>(0);
                            add_common(app, *o, "folder for reach.json");
-                           app.add_option("--networks", *networks, "folder written by eyehand train")->required()->check(CLI::ExistingDirectory);
+                           app.add_option("--networks", *networks, "folder written by eyehand train or reproduce (complete: with its manifest.json)")->required()->check(CLI::ExistingDirectory);
                            app.add_option("--tests", *tests, "number of targets (default: 100, quick: 10)")->check(positive_count());
                            auto target = std::make_shared<protocols::ReachTarget>(protocols::ReachTarget::kAuto);
                            const std::map<std::string, protocols::ReachTarget> targets{

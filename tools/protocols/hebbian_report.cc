@@ -2,6 +2,7 @@
 
 #include "learner/hebbian_io.h"
 #include "learner/neuron_allocation.h"
+#include "tools/protocols/completion.h"
 #include "tools/protocols/plot.h"
 
 #include <cmath>
@@ -301,6 +302,7 @@ void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianE
 
   write_file_atomically(out / "metrics.json", result.metrics.dump(2) + "\n");
   write_file_atomically(out / "report.md", report_text(result, config, rig_label));
+  write_completion_manifest(out, "reproduce");  // last: the folder is complete
 }
 
 }  // namespace eyehand::protocols

@@ -11,7 +11,8 @@ namespace eyehand::protocols {
 
 // Writes under `out`: stage1/ and stage2/ (networks as eyehand-hebbian files, training
 // samples as CSV raw and normalised, test samples), reach/trials.csv, figures/*.png,
-// metrics.json and report.md. Every file is written through a temporary name and a rename.
+// metrics.json and report.md, then the completion marker manifest.json (completion.h).
+// Every file is written through a temporary name and a rename.
 // Throws std::runtime_error naming the file on an I/O error.
 void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianExperimentConfig& config,
                            const std::filesystem::path& out, const std::string& rig_label);
