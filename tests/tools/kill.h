@@ -21,13 +21,16 @@
 
 namespace eyehand::testing {
 
-// Any regular file under `dir`, temporary or published.
-inline bool has_files(const std::filesystem::path& dir) {
+// Regular files under `dir`, temporary or published, last written at or after `since`.
+inline int files_written_since(const std::filesystem::path& dir, std::filesystem::file_time_type since) {
+  int n = 0;
   std::error_code ec;
   for (auto it = std::filesystem::recursive_directory_iterator(dir, ec); !ec && it != std::filesystem::recursive_directory_iterator();
-       it.increment(ec))
-    if (it->is_regular_file(ec)) return true;
-  return false;
+       it.increment(ec)) {
+    std::error_code gone;  // a temporary file may be renamed between listing and asking
+    if (it->is_regular_file(gone) && std::filesystem::last_write_time(it->path(), gone) >= since && !gone) ++n;
+  }
+  return n;
 }
 
 struct RunTimes {
@@ -35,14 +38,34 @@ struct RunTimes {
   std::chrono::milliseconds first_file{-1};  // when the first file appeared under `watch`; -1: never
 };
 
-// Runs eyehand with `args` (output to `log`, or discarded); kills it with SIGKILL after
-// `kill_after` unless it ends first. Returns true when it was killed; throws when it
-// ended by itself with a non-zero status (its log then says why). With `times`, records
-// how long the run took and when a first file appeared under `watch`.
-inline bool run_and_kill(const std::vector<std::string>& args, std::chrono::milliseconds kill_after,
-                         const std::filesystem::path& log = "/dev/null", RunTimes* times = nullptr,
-                         const std::filesystem::path& watch = {}) {
+// When to kill a run: after `after`, or as soon as `files` files (of this run: written
+// since it started) are under `watch`, then `then` later. Whichever comes first.
+struct KillAt {
+  std::chrono::milliseconds after = std::chrono::minutes(5);
+  std::filesystem::path watch;
+  int files = 0;  // 0: not on files
+  std::chrono::milliseconds then{0};
+
+  static KillAt moment(std::chrono::milliseconds after) {
+    KillAt at;
+    at.after = after;
+    return at;
+  }
+  static KillAt on_files(const std::filesystem::path& watch, int files, std::chrono::milliseconds then) {
+    KillAt at;
+    at.watch = watch, at.files = files, at.then = then;
+    return at;
+  }
+};
+
+// Runs eyehand with `args` (output to `log`, or discarded) and kills it with SIGKILL at
+// `at` unless it ends first. Returns true when it was killed; throws when it ended by
+// itself with a non-zero status (its log then says why). With `times`, records how long
+// the run took and when a first file appeared under `at.watch`.
+inline bool run_and_kill(const std::vector<std::string>& args, const KillAt& at, const std::filesystem::path& log = "/dev/null",
+                         RunTimes* times = nullptr) {
   const auto start = std::chrono::steady_clock::now();
+  const auto written_since = std::filesystem::file_time_type::clock::now() - std::chrono::milliseconds(1);
   const pid_t child = fork();
   if (child < 0) throw std::runtime_error("fork failed");
   if (child == 0) {
@@ -56,16 +79,22 @@ inline bool run_and_kill(const std::vector<std::string>& args, std::chrono::mill
   const auto since_start = [&] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
   };
+  auto deadline = at.after;
+  bool files_seen = false;
   int status = 0;
-  while (since_start() < kill_after) {
+  while (since_start() < deadline) {
     if (waitpid(child, &status, WNOHANG) == child) {
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         throw std::runtime_error("eyehand " + args.front() + " failed by itself (see " + log.string() + ")");
       if (times) times->total = since_start();
       return false;
     }
-    if (times && !watch.empty() && times->first_file.count() < 0 && has_files(watch)) times->first_file = since_start();
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (!at.watch.empty() && (times || (at.files > 0 && !files_seen))) {
+      const int n = files_written_since(at.watch, written_since);
+      if (times && times->first_file.count() < 0 && n > 0) times->first_file = since_start();
+      if (at.files > 0 && !files_seen && n >= at.files) files_seen = true, deadline = std::min(deadline, since_start() + at.then);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   kill(child, SIGKILL);
   waitpid(child, &status, 0);
@@ -77,8 +106,9 @@ inline bool run_and_kill(const std::vector<std::string>& args, std::chrono::mill
 inline RunTimes time_whole_run(const std::vector<std::string>& args, const std::filesystem::path& log,
                                const std::filesystem::path& watch = {}) {
   RunTimes times;
-  if (run_and_kill(args, std::chrono::minutes(5), log, &times, watch))
-    throw std::runtime_error("a whole run did not finish in 5 minutes");
+  KillAt at;
+  at.watch = watch;
+  if (run_and_kill(args, at, log, &times)) throw std::runtime_error("a whole run did not finish in 5 minutes");
   return times;
 }
 

@@ -52,7 +52,7 @@ TEST(KillNine, DumpWithRecordingNeverClaimsWhatItLacksAndRerunsCleanly) {
   int killed = 0;
   for (const auto ms : kill_moments(20261216, 4, whole / 20, whole * 9 / 10)) {  // seeded: a failure reproduces
     SCOPED_TRACE("killed after " + std::to_string(ms.count()) + " ms of a " + std::to_string(whole.count()) + " ms run");
-    killed += run_and_kill(args, ms);
+    killed += run_and_kill(args, KillAt::moment(ms));
     expect_dump_honest(out);
     expect_recording_honest(rec);
   }

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -94,8 +95,10 @@ std::map<std::string, std::string> networks(const fs::path& out) {
   return bytes;
 }
 
-// Kills `command` at seeded moments, `early` of them before its first file appears and
-// `writing` while it writes its files, then reruns it to completion.
+// Kills `command` `early` times at seeded moments before its first file appears, and
+// `writing` times while it writes its files: as soon as a seeded number of them is there
+// (the moments of the writes vary with the machine's load more than the writes last),
+// then a seeded few milliseconds later. Then reruns it to completion.
 void kill_and_rerun(const std::string& command, std::uint64_t seed, int early, int writing) {
   TempDir tmp("kill_" + command);
   const fs::path out = tmp.path() / "out", reference = tmp.path() / "reference", rig = write_small_rig(tmp.path());
@@ -105,19 +108,27 @@ void kill_and_rerun(const std::string& command, std::uint64_t seed, int early, i
   const RunTimes whole = time_whole_run(args_for(reference), tmp.path() / "reference.log", reference);
   ASSERT_GE(whole.first_file.count(), 0) << "the reference run wrote nothing";
   expect_honest(reference, tmp.path());
-  auto moments = kill_moments(seed, early, whole.total / 20, whole.first_file);
-  for (const auto m : kill_moments(seed + 1, writing, std::max(whole.first_file - whole.total / 20, whole.total / 20), whole.total))
-    moments.push_back(m);
+  const int files = static_cast<int>(published_files(reference).size());
+  std::vector<KillAt> kills;
+  for (const auto m : kill_moments(seed, early, whole.total / 20, whole.first_file * 9 / 10)) kills.push_back(KillAt::moment(m));
+  std::mt19937_64 rng(seed + 1);
+  for (int i = 0; i < writing; ++i)
+    kills.push_back(KillAt::on_files(out, std::uniform_int_distribution<int>(1, files - 2)(rng),
+                                     std::chrono::milliseconds(std::uniform_int_distribution<int>(0, 20)(rng))));
   int killed = 0;
-  for (const auto moment : moments) {
-    SCOPED_TRACE("killed after " + std::to_string(moment.count()) + " ms of a " + std::to_string(whole.total.count()) +
-                 " ms run whose first file appeared after " + std::to_string(whole.first_file.count()) + " ms");
-    killed += run_and_kill(args_for(out), moment, tmp.path() / "killed.log");
-    std::printf("killed after %ld ms: %zu files published, manifest %s\n", static_cast<long>(moment.count()),
+  for (const auto& at : kills) {
+    const std::string when = at.files ? std::to_string(at.files) + " files + " + std::to_string(at.then.count()) + " ms"
+                                      : std::to_string(at.after.count()) + " ms";
+    SCOPED_TRACE("killed after " + when + " of a " + std::to_string(whole.total.count()) + " ms run of " +
+                 std::to_string(files) + " files, the first after " + std::to_string(whole.first_file.count()) + " ms");
+    const bool k = run_and_kill(args_for(out), at, tmp.path() / "killed.log");
+    killed += k;
+    std::printf("%s after %s: %zu files published, manifest %s\n", k ? "killed" : "finished", when.c_str(),
                 published_files(out).size(), fs::exists(out / "manifest.json") ? "present" : "absent");
     expect_honest(out, tmp.path());
   }
-  EXPECT_GT(killed, 0) << "no run was interrupted: the moments are too late for this machine";
+  // A kill on the last few files may come after the run ended; most must not.
+  EXPECT_GT(killed, (early + writing) / 2) << "runs finished before their kills";
   // A rerun over the remains finishes, is complete, and trained what an uninterrupted run trained.
   time_whole_run(args_for(out), tmp.path() / "rerun.log");
   expect_honest(out, tmp.path());

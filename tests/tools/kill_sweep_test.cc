@@ -104,7 +104,7 @@ TEST(KillNine, SweepNeverClaimsWhatItLacksAndResumes) {
   int killed = 0;
   for (const auto moment : kill_moments(20261603, 4, whole / 20, whole * 6 / 10)) {
     SCOPED_TRACE("killed after " + std::to_string(moment.count()) + " ms of a " + std::to_string(whole.count()) + " ms sweep");
-    killed += run_and_kill(args_for(dir), moment, tmp.path() / "killed.log");
+    killed += run_and_kill(args_for(dir), KillAt::moment(moment), tmp.path() / "killed.log");
     for (const auto& [id, written] : finished)
       EXPECT_EQ(fs::last_write_time(dir / "points" / id / "status.json"), written) << id << " was redone";
     std::vector<std::string> done;
