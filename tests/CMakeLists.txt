@@ -15,9 +15,16 @@ function(eyehand_add_test name)
 endfunction()
 
 # eyehand_add_benchmark(name SOURCES ... LIBS ...): a Google Benchmark program in build/bin.
+# -DEYEHAND_BENCHMARKS=OFF leaves them out of the default build (the sanitizer tree, where
+# timings mean nothing); the targets still exist, so `ninja bench_rig` builds one.
+option(EYEHAND_BENCHMARKS "build the benchmark programs by default" ON)
 function(eyehand_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  if(EYEHAND_BENCHMARKS)
+    add_executable(${name} ${ARG_SOURCES})
+  else()
+    add_executable(${name} EXCLUDE_FROM_ALL ${ARG_SOURCES})
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark eyehand::warnings)
   target_compile_definitions(${name} PRIVATE EYEHAND_ASSETS_DIR="${EYEHAND_ASSETS_DIR}")
 endfunction()

@@ -9,10 +9,14 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${EYEHAND_SANITIZER_BUILD_DIR:-$root/build-sanitize}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-# -O1 with minimal debug information (-g1: line tables for the reports): the instrumented build is compiled cold in CI, and full debug
-# information roughly doubles its compile time while reports need only file:line.
+# -O1 with minimal debug information (-g1: line tables for the reports): the instrumented
+# tree is compiled cold in CI, and full debug information costs compile time that a
+# report, which needs only file:line, does not use.
+# The fuzz targets are instrumented in the Release tree already, and benchmarks measure
+# nothing under instrumentation: both stay out of this tree.
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DEYEHAND_FUZZ=OFF -DEYEHAND_BENCHMARKS=OFF \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
