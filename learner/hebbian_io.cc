@@ -141,16 +141,6 @@ class Header {
 
 }  // namespace
 
-std::uint64_t fnv1a64(const void* data, std::size_t size) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 void save_hebbian(const HebbianNetwork& network, const std::string& path) {
   const NetworkShape& shape = network.shape();
   const HebbianConfig& c = shape.config;

@@ -18,6 +18,7 @@
 //            the trailer.
 #pragma once
 
+#include "common/fnv1a.h"
 #include "learner/hebbian_network.h"
 
 #include <Eigen/Core>
@@ -43,8 +44,8 @@ HebbianNetwork load_hebbian(const std::string& path);
 // The same from the file's bytes; `source` (a file name) starts every error message.
 HebbianNetwork parse_hebbian(std::string_view bytes, const std::string& source);
 
-// FNV-1a 64-bit hash of bytes (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
-std::uint64_t fnv1a64(const void* data, std::size_t size);
+// FNV-1a 64-bit hash of bytes (common/fnv1a.h): the checksum of the file's trailer.
+using eyehand::fnv1a64;
 
 // The samples a network learned from, as CSV with a header row: for each sample (in training
 // order) the raw sensory values s<d>_raw, the normalised ones s<d>_norm (through the network's

@@ -2,17 +2,8 @@
 
 namespace eyehand::rig {
 
-std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 std::uint64_t derive_seed(std::uint64_t seed, const std::string& name) {
-  std::uint64_t x = seed ^ fnv1a64(name.data(), name.size());
+  std::uint64_t x = seed ^ fnv1a64(name.data(), name.size(), kSeedHashBasis);
   x += 0x9e3779b97f4a7c15ull;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;

@@ -107,6 +107,14 @@ TEST(Dump, WritesTheDocumentedFiles) {
   EXPECT_GT(text.rfind("\"complete\""), text.rfind("\"frames\"")) << "complete is the last entry";
 }
 
+// The manifest's rig_file_fnv1a64 is FNV-1a 64 as published (README, "Image dumps"), so
+// that anyone can check it with any FNV-1a implementation.
+TEST(Dump, RigFileHashIsFnv1aAsPublished) {
+  TempDir tmp("rig_hash");
+  std::ofstream(tmp.path() / "rig.yaml", std::ios::binary) << "foobar";
+  EXPECT_EQ(protocols::rig_file_hash(tmp.path() / "rig.yaml"), "85944171f73967e8");
+}
+
 TEST(Dump, HeadFollowsTheHandWhenGroundTruthIsThere) {
   Rig rig(config_from_text(mock_rig_yaml()));
   rig.activate();

@@ -128,6 +128,17 @@ TEST(RigConfig, SeedDerivationIsStableAndSeparatesNames) {
   EXPECT_NE(derive_seed(1, "arm"), derive_seed(2, "arm"));
 }
 
+// Every random stream and every sweep point id depends on the seed hash's offset basis, so
+// moving FNV-1a into common/fnv1a.h must not change it: these values are those of the
+// earlier implementation, computed outside it (SplitMix64 of seed ^ FNV-1a from basis
+// 1469598103934665603).
+TEST(RigConfig, DerivedSeedsAreThoseOfEarlierReleases) {
+  EXPECT_EQ(derive_seed(1, "arm"), 0x31348b73973e5449ull);
+  EXPECT_EQ(derive_seed(42, "backend:mock"), 0xc89c0054e4528460ull);
+  EXPECT_EQ(fnv1a64("foobar", 6, kSeedHashBasis), 0x88fad7c0a8ff07f2ull);
+  EXPECT_EQ(fnv1a64("foobar", 6), 0x85944171f73967e8ull);  // FNV-1a's published value
+}
+
 TEST(RigConfig, TickIsPartOfTheRigSpec) {
   auto cfg = config_from_text("tick: 0.02\ncomponents:\n  arm: {backend: mock}\n");
   Rig rig(cfg);

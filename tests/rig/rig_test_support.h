@@ -41,7 +41,7 @@ inline std::string mock_rig_yaml(const std::string& backend = "mock", const std:
 }
 
 // FNV-1a over everything an observation carries: pixels, stamps, sequences, states.
-inline std::uint64_t hash_observation(const Observation& obs, std::uint64_t h = 1469598103934665603ull) {
+inline std::uint64_t hash_observation(const Observation& obs, std::uint64_t h = kFnv1a64OffsetBasis) {
   auto mix = [&](const void* p, std::size_t n) { h = fnv1a64(p, n, h); };
   mix(&obs.tick, sizeof obs.tick);
   mix(&obs.has_frame, sizeof obs.has_frame);

@@ -27,7 +27,7 @@ std::string canonical(const std::string& experiment, const Point& p) {
 std::string point_id(const std::string& experiment, const Point& p) {
   const std::string c = canonical(experiment, p);
   char buf[24];
-  std::snprintf(buf, sizeof buf, "p%016" PRIx64, rig::fnv1a64(c.data(), c.size()));
+  std::snprintf(buf, sizeof buf, "p%016" PRIx64, rig::fnv1a64(c.data(), c.size(), rig::kSeedHashBasis));
   return buf;
 }
 
