@@ -113,12 +113,34 @@ TEST(SweepPlan, MistakesNameFileLineAndKey) {
                "both fixed");
   expect_error("experiment: reach\nseeds: [1]\n", 1, "networks", "required");
   expect_error("experiment: reproduce\nseeds: [1\n", 3, "yaml", "malformed YAML");
+  // Found by fuzz_sweep_plan: a count that would fill memory before anything runs, and seeds
+  // past 2^64 - 1 that would wrap round to 0.
+  expect_error("experiment: reproduce\nseeds: {from: 1, count: 2000000000}\n", 2, "seeds.count", "at most 100000 seeds");
+  expect_error("experiment: reproduce\nseeds: {from: 18446744073709551615, count: 2}\n", 2, "seeds.from",
+               "would pass the largest seed");
   try {
     expand(parse("experiment: reproduce\nlist:\n  - {sigma: 0.05}\n  - {sigma: 0.050}\nseeds: [1]\n"));
     ADD_FAILURE() << "no error for two list entries describing the same point";
   } catch (const PlanError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("plan.yaml:2: list: two entries describe the same point", 0), 0u) << e.what();
   }
+}
+
+// Found by fuzz_sweep_plan under AddressSanitizer: the plan's values were held by reference
+// into yaml-cpp's temporary iterator pairs, read after those were gone (stack-use-after-scope;
+// the sanitizer tree runs this test). Settings, grid values and path settings read right.
+TEST(SweepPlan, ValuesOfEveryKeyAreReadWhileTheyLive) {
+  const Plan plan = parse(
+      "experiment: evaluate\n"
+      "settings: {networks: rigs}\n"
+      "grid:\n"
+      "  quick: [true, false]\n"
+      "seeds: [1, 2, 3]\n");
+  EXPECT_EQ(plan.fixed.at("networks").text, fs::weakly_canonical(fs::path(EYEHAND_ASSETS_DIR) / "rigs").string());
+  ASSERT_EQ(plan.grid.size(), 1u);
+  EXPECT_EQ(plan.grid[0].second.size(), 2u);
+  EXPECT_EQ(plan.grid[0].second[1].text, "false");
+  EXPECT_EQ(plan.seeds, (std::vector<std::uint64_t>{1, 2, 3}));
 }
 
 TEST(SweepPlan, ReadPlanNamesTheFile) {

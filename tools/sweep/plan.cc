@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -117,6 +118,8 @@ int parse_positive(const Context& c, const YAML::Node& node, const std::string& 
 void parse_seeds(const Context& c, Plan& plan, const YAML::Node& node) {
   if (node.IsSequence()) {
     if (node.size() == 0) c.fail(node, "seeds", "empty list: a sweep needs at least one seed");
+    if (node.size() > static_cast<std::size_t>(kMaxSeeds))
+      c.fail(node, "seeds", "at most " + std::to_string(kMaxSeeds) + " seeds, got " + std::to_string(node.size()));
     for (const auto& s : node) plan.seeds.push_back(parse_seed(c, s, "seeds"));
   } else if (node.IsMap()) {
     std::uint64_t from = 0;
@@ -129,6 +132,9 @@ void parse_seeds(const Context& c, Plan& plan, const YAML::Node& node) {
       else c.fail(it->first, "seeds." + k, "unknown key; seeds take `from` and `count`");
     }
     if (!has_from || !has_count) c.fail(node, "seeds", "needs both `from` and `count`");
+    if (count > kMaxSeeds) c.fail(node, "seeds.count", "at most " + std::to_string(kMaxSeeds) + " seeds, got " + std::to_string(count));
+    if (from > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(count - 1))
+      c.fail(node, "seeds.from", "seeds from " + std::to_string(from) + " on would pass the largest seed, 2^64 - 1");
     for (int i = 0; i < count; ++i) plan.seeds.push_back(from + i);
   } else {
     c.fail(node, "seeds", "expected a list of seeds or {from: S, count: N}");
@@ -177,7 +183,9 @@ Plan parse_plan(const std::string& text, const std::string& label, const fs::pat
   std::set<std::string> swept;  // settings in the grid or the list: none may be fixed too
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = scalar_text(c, it->first, "plan", "a key");
-    const YAML::Node& value = it->second;
+    // A copy: yaml-cpp's iterator hands out a temporary pair, so a reference to its
+    // second would dangle before the value is read.
+    const YAML::Node value = it->second;
     if (key == "experiment") continue;
     if (key == "settings") {
       plan.fixed = parse_settings_map(c, plan, value, "settings");
@@ -185,10 +193,11 @@ Plan parse_plan(const std::string& text, const std::string& label, const fs::pat
       if (!value.IsMap() || value.size() == 0) c.fail(value, "grid", "empty grid: expected a map of setting: [values]");
       for (auto g = value.begin(); g != value.end(); ++g) {
         const SettingSpec& spec = setting_spec(c, plan, g->first);
-        if (!g->second.IsSequence()) c.fail(g->second, spec.name, "expected a list of values to sweep");
-        if (g->second.size() == 0) c.fail(g->second, spec.name, "empty grid: no values to sweep");
+        const YAML::Node swept_values = g->second;  // a copy, as above
+        if (!swept_values.IsSequence()) c.fail(swept_values, spec.name, "expected a list of values to sweep");
+        if (swept_values.size() == 0) c.fail(swept_values, spec.name, "empty grid: no values to sweep");
         std::vector<Value> values;
-        for (const auto& v : g->second) {
+        for (const auto& v : swept_values) {
           Value parsed = parse_value(c, v, spec.name, spec.type);
           for (const auto& seen : values)
             if (seen == parsed) c.fail(v, spec.name, "value '" + parsed.text + "' appears twice");

@@ -42,6 +42,10 @@ struct Value {
 };
 using Settings = std::map<std::string, Value>;
 
+// The seeds one plan may list or count: more is a slip of the keyboard, not a sweep (and
+// would fill memory before anything runs).
+inline constexpr int kMaxSeeds = 100000;
+
 struct SlurmOptions {
   std::string partition;   // empty: the cluster's default partition
   std::string time;        // sbatch --time, e.g. "00:30:00"; empty: the partition's default
