@@ -1,6 +1,7 @@
 #include "rig/recording.h"
 
 #include "rig/atomic_file.h"
+#include "rig/rig_config.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -9,6 +10,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -49,32 +51,64 @@ std::string stamp_cells(std::uint64_t index, std::uint64_t tick, const SampleSta
   return o.str();
 }
 
+// JSON has no infinity (nlohmann writes null): a continuous joint's open limits are
+// written as null and read back as -inf / +inf.
+ordered_json limit_json(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+
+double limit_from_json(const nlohmann::json& v, double open) { return v.is_null() ? open : v.get<double>(); }
+
 ordered_json spec_json(const JointGroupSpec& spec) {
   ordered_json joints = ordered_json::array();
   for (const auto& j : spec.joints) {
     joints.push_back({{"name", j.name},
                       {"kind", j.kind == JointKind::kPrismatic ? "prismatic" : "revolute"},
-                      {"lower", j.lower},
-                      {"upper", j.upper},
+                      {"lower", limit_json(j.lower)},
+                      {"upper", limit_json(j.upper)},
                       {"max_velocity", j.max_velocity},
                       {"max_effort", j.max_effort}});
   }
   return joints;
 }
 
-JointGroupSpec spec_from_json(const nlohmann::json& joints) {
+// A name that becomes part of a file name in the recording folder (joints_<group>.csv).
+bool plain_file_name_part(const std::string& name) {
+  return !name.empty() && name.find_first_of("/\\") == std::string::npos && name.find('\0') == std::string::npos &&
+         name != "." && name != "..";
+}
+
+JointGroupSpec spec_from_json(const nlohmann::json& joints, const std::string& group) {
+  if (!joints.is_array()) throw std::invalid_argument("joint group '" + group + "': joints is not a list");
   JointGroupSpec spec;
   for (const auto& j : joints) {
     JointSpec s;
     s.name = j.at("name").get<std::string>();
-    s.kind = j.at("kind").get<std::string>() == "prismatic" ? JointKind::kPrismatic : JointKind::kRevolute;
-    s.lower = j.at("lower").get<double>();
-    s.upper = j.at("upper").get<double>();
+    const std::string where = "joint group '" + group + "', joint '" + s.name + "': ";
+    const std::string kind = j.at("kind").get<std::string>();
+    if (kind != "prismatic" && kind != "revolute") throw std::invalid_argument(where + "unknown kind '" + kind + "'");
+    s.kind = kind == "prismatic" ? JointKind::kPrismatic : JointKind::kRevolute;
+    s.lower = limit_from_json(j.at("lower"), -std::numeric_limits<double>::infinity());
+    s.upper = limit_from_json(j.at("upper"), std::numeric_limits<double>::infinity());
+    if (!(s.lower <= s.upper)) throw std::invalid_argument(where + "lower " + exact(s.lower) + " > upper " + exact(s.upper));
     s.max_velocity = j.value("max_velocity", 0.0);
     s.max_effort = j.value("max_effort", 0.0);
+    if (!(s.max_velocity >= 0) || !(s.max_effort >= 0)) throw std::invalid_argument(where + "negative max_velocity or max_effort");
+    for (const auto& other : spec.joints) {
+      if (other.name == s.name) throw std::invalid_argument(where + "appears twice");
+    }
     spec.joints.push_back(std::move(s));
   }
   return spec;
+}
+
+// An integer field in [lo, hi]; JSON numbers may be written as floats, and a float past
+// int's range must not reach a conversion.
+int int_in_range(const nlohmann::json& v, const char* field, int lo, int hi) {
+  const double d = v.get<double>();
+  if (!(d >= lo && d <= hi) || d != std::floor(d)) {
+    throw std::invalid_argument(std::string(field) + " = " + v.dump() + " is not an integer in [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "]");
+  }
+  return static_cast<int>(d);
 }
 
 std::vector<std::string> split(const std::string& line) {
@@ -232,114 +266,164 @@ bool recording_is_complete(const std::filesystem::path& dir) {
   std::ifstream in(dir / "manifest.json");
   if (!in) return false;
   const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  return !m.is_discarded() && m.is_object() && m.value("complete", false) == true;
+  if (m.is_discarded() || !m.is_object()) return false;
+  const auto complete = m.find("complete");
+  return complete != m.end() && *complete == true;  // a comparison: a non-boolean is "not complete", not a throw
 }
 
-RecordingReader::RecordingReader(const std::filesystem::path& dir) : dir_(dir) {
-  const std::filesystem::path manifest = dir_ / "manifest.json";
-  std::ifstream in(manifest);
-  if (!in) throw std::runtime_error("recording '" + dir_.string() + "': no manifest.json (not a recording)");
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (m.is_discarded() || !m.is_object()) throw std::runtime_error("recording '" + manifest.string() + "': manifest is not valid JSON");
-  if (m.value("format", std::string()) != kRecordingFormat) {
-    throw std::runtime_error("recording '" + manifest.string() + "': format is not '" + kRecordingFormat + "'");
+namespace {
+
+std::string read_text(const std::filesystem::path& file, const std::string& what_if_missing) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(what_if_missing);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Walks the data rows of a recording CSV (`extra` columns after the seven stamp columns),
+// checking each and handing it to `on_row`; errors name `label` and the line.
+template <typename OnRow>
+void parse_rows(const std::string& csv, const std::string& label, std::size_t extra, OnRow&& on_row) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  int lineno = 1;
+  std::optional<std::uint64_t> previous_tick;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty()) continue;
+    const std::string where = label + ":" + std::to_string(lineno) + ": ";
+    const auto cells = split(line);
+    if (cells.size() != 7 + extra) {
+      throw std::runtime_error(where + "expected " + std::to_string(7 + extra) + " columns, got " +
+                               std::to_string(cells.size()));
+    }
+    try {
+      RecordedSample s;
+      s.index = parse_cell<std::uint64_t>(cells[0], "index");
+      s.tick = parse_cell<std::uint64_t>(cells[1], "tick");
+      s.stamp.time_ns = parse_cell<std::int64_t>(cells[2], "time_ns");
+      s.stamp.domain = clock_domain_from_name(cells[3]);
+      s.stamp.sequence = parse_cell<std::uint64_t>(cells[4], "sequence");
+      s.status = Status(status_code_from_name(cells[5]), cells[6]);
+      // Replay walks the rows in order and waits for the next tick: a tick that
+      // repeats or goes back would never be reached.
+      if (previous_tick && s.tick <= *previous_tick) {
+        throw std::invalid_argument("tick: " + std::to_string(s.tick) + " after tick " + std::to_string(*previous_tick) +
+                                    ": ticks must increase strictly");
+      }
+      previous_tick = s.tick;
+      on_row(s, cells);
+    } catch (const std::logic_error& e) {
+      throw std::runtime_error(where + e.what());
+    }
   }
-  if (m.value("format_version", 0) != kRecordingFormatVersion) {
-    throw std::runtime_error("recording '" + manifest.string() + "': format_version " +
-                             std::to_string(m.value("format_version", 0)) + ", this program reads " +
-                             std::to_string(kRecordingFormatVersion));
-  }
-  if (m.value("complete", false) != true) {
-    throw std::runtime_error("recording '" + dir_.string() +
-                             "' is incomplete (manifest.json lacks \"complete\": true): the recording process "
-                             "stopped before finishing it; record it again");
-  }
+}
+
+}  // namespace
+
+RecordingLayout parse_recording_manifest(const std::string& json, const std::string& label) {
+  const nlohmann::json m = nlohmann::json::parse(json, nullptr, false);
+  if (m.is_discarded() || !m.is_object()) throw std::runtime_error("recording '" + label + "': manifest is not valid JSON");
+  RecordingLayout layout;
   try {
-    layout_.rig_name = m.value("rig_name", std::string());
-    layout_.seed = m.at("seed").get<std::uint64_t>();
-    layout_.tick_seconds = m.at("tick_seconds").get<double>();
-    for (const auto& g : m.at("joint_groups")) {
-      layout_.groups.emplace_back(g.at("name").get<std::string>(), spec_from_json(g.at("joints")));
+    if (m.value("format", std::string()) != kRecordingFormat) {
+      throw std::runtime_error("recording '" + label + "': format is not '" + kRecordingFormat + "'");
+    }
+    const nlohmann::json version = m.contains("format_version") ? m.at("format_version") : nlohmann::json(0);
+    if (!version.is_number_integer() || version.get<std::int64_t>() != kRecordingFormatVersion) {
+      throw std::runtime_error("recording '" + label + "': format_version " + version.dump() + ", this program reads " +
+                               std::to_string(kRecordingFormatVersion));
+    }
+    if (const auto complete = m.find("complete"); complete == m.end() || *complete != true) {
+      throw std::runtime_error("recording '" + label +
+                               "' is incomplete (manifest.json lacks \"complete\": true): the recording process "
+                               "stopped before finishing it; record it again");
+    }
+    layout.rig_name = m.value("rig_name", std::string());
+    if (!m.at("seed").is_number_unsigned()) throw std::invalid_argument("seed = " + m.at("seed").dump() + " is not a non-negative integer");
+    layout.seed = m.at("seed").get<std::uint64_t>();
+    layout.tick_seconds = m.at("tick_seconds").get<double>();
+    if (!(layout.tick_seconds > 0 && layout.tick_seconds <= kMaxTickSeconds)) {
+      throw std::invalid_argument("tick_seconds = " + exact(layout.tick_seconds) + " is not in (0, 10]");
+    }
+    const auto& groups = m.at("joint_groups");
+    if (!groups.is_array()) throw std::invalid_argument("joint_groups is not a list");
+    for (const auto& g : groups) {
+      const std::string name = g.at("name").get<std::string>();
+      if (!plain_file_name_part(name)) throw std::invalid_argument("joint group name '" + name + "' cannot name a file");
+      for (const auto& [other, spec] : layout.groups) {
+        if (other == name) throw std::invalid_argument("joint group '" + name + "' appears twice");
+      }
+      layout.groups.emplace_back(name, spec_from_json(g.at("joints"), name));
     }
     if (m.contains("stereo")) {
       const auto& s = m.at("stereo");
       StereoSpec spec;
-      spec.width = s.at("width");
-      spec.height = s.at("height");
-      spec.fx = s.at("fx");
-      spec.fy = s.at("fy");
-      spec.cx = s.at("cx");
-      spec.cy = s.at("cy");
-      spec.baseline = s.at("baseline");
-      layout_.stereo = spec;
-      layout_.camera = s.at("name").get<std::string>();
+      spec.width = int_in_range(s.at("width"), "stereo.width", 1, kMaxImageSide);
+      spec.height = int_in_range(s.at("height"), "stereo.height", 1, kMaxImageSide);
+      spec.fx = s.at("fx").get<double>();
+      spec.fy = s.at("fy").get<double>();
+      spec.cx = s.at("cx").get<double>();
+      spec.cy = s.at("cy").get<double>();
+      spec.baseline = s.at("baseline").get<double>();
+      spec.validate();
+      layout.stereo = spec;
+      layout.camera = s.at("name").get<std::string>();
+      if (layout.camera.empty()) throw std::invalid_argument("stereo.name is empty");
     }
-    if (m.contains("backend_info")) layout_.backend_info_json = m.at("backend_info").dump();
+    if (m.contains("backend_info")) layout.backend_info_json = m.at("backend_info").dump();
     // Recordings made before the model was recorded have none: kinematics then need --rig.
-    if (m.contains("model")) layout_.model = m.at("model").get<std::string>();
+    if (m.contains("model")) layout.model = m.at("model").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error("recording '" + manifest.string() + "': " + e.what());
+    throw std::runtime_error("recording '" + label + "': " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("recording '" + label + "': " + e.what());
   }
+  return layout;
+}
 
-  auto read_rows = [&](const std::string& file, std::size_t extra, auto&& on_row) {
-    const std::filesystem::path path = dir_ / file;
-    std::ifstream csv(path);
-    if (!csv) throw std::runtime_error("recording '" + dir_.string() + "': cannot read " + file);
-    std::string line;
-    std::getline(csv, line);  // header
-    int lineno = 1;
-    std::optional<std::uint64_t> previous_tick;
-    while (std::getline(csv, line)) {
-      ++lineno;
-      if (line.empty()) continue;
-      const std::string where = path.string() + ":" + std::to_string(lineno) + ": ";
-      const auto cells = split(line);
-      if (cells.size() != 7 + extra) {
-        throw std::runtime_error(where + "expected " + std::to_string(7 + extra) + " columns, got " +
-                                 std::to_string(cells.size()));
-      }
-      try {
-        RecordedSample s;
-        s.index = parse_cell<std::uint64_t>(cells[0], "index");
-        s.tick = parse_cell<std::uint64_t>(cells[1], "tick");
-        s.stamp.time_ns = parse_cell<std::int64_t>(cells[2], "time_ns");
-        s.stamp.domain = clock_domain_from_name(cells[3]);
-        s.stamp.sequence = parse_cell<std::uint64_t>(cells[4], "sequence");
-        s.status = Status(status_code_from_name(cells[5]), cells[6]);
-        // Replay walks the rows in order and waits for the next tick: a tick that
-        // repeats or goes back would never be reached.
-        if (previous_tick && s.tick <= *previous_tick) {
-          throw std::invalid_argument("tick: " + std::to_string(s.tick) + " after tick " + std::to_string(*previous_tick) +
-                                      ": ticks must increase strictly");
-        }
-        previous_tick = s.tick;
-        on_row(s, cells);
-        last_tick_ = std::max(last_tick_, s.tick);
-      } catch (const std::logic_error& e) {
-        throw std::runtime_error(where + e.what());
-      }
+std::vector<RecordedSample> parse_frame_rows(const std::string& csv, const std::string& label) {
+  std::vector<RecordedSample> rows;
+  parse_rows(csv, label, 0, [&](RecordedSample& s, const auto&) { rows.push_back(s); });
+  return rows;
+}
+
+std::vector<RecordedGroupSample> parse_joint_rows(const std::string& csv, const std::string& label, std::size_t joints) {
+  const std::size_t n = joints;
+  std::vector<RecordedGroupSample> rows;
+  parse_rows(csv, label, 3 * n, [&](RecordedSample& s, const std::vector<std::string>& cells) {
+    RecordedGroupSample g;
+    static_cast<RecordedSample&>(g) = s;
+    g.state.stamp = s.stamp;
+    g.state.position.resize(n);
+    g.state.velocity.resize(n);
+    g.state.effort.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      g.state.position[i] = parse_cell<double>(cells[7 + i], "position");
+      g.state.velocity[i] = parse_cell<double>(cells[7 + n + i], "velocity");
+      g.state.effort[i] = parse_cell<double>(cells[7 + 2 * n + i], "effort");
     }
+    rows.push_back(std::move(g));
+  });
+  return rows;
+}
+
+RecordingReader::RecordingReader(const std::filesystem::path& dir) : dir_(dir) {
+  const std::filesystem::path manifest = dir_ / "manifest.json";
+  const std::string text = read_text(manifest, "recording '" + dir_.string() + "': no manifest.json (not a recording)");
+  layout_ = parse_recording_manifest(text, manifest.string());
+  auto read_csv = [&](const std::string& file) {
+    return read_text(dir_ / file, "recording '" + dir_.string() + "': cannot read " + file);
   };
-  if (!layout_.camera.empty()) {
-    read_rows("frames.csv", 0, [&](RecordedSample& s, const auto&) { frames_.push_back(s); });
-  }
+  if (!layout_.camera.empty()) frames_ = parse_frame_rows(read_csv("frames.csv"), (dir_ / "frames.csv").string());
+  for (const auto& s : frames_) last_tick_ = std::max(last_tick_, s.tick);
   for (const auto& [name, spec] : layout_.groups) {
-    const std::size_t n = spec.size();
+    const std::string file = "joints_" + name + ".csv";
     auto& rows = groups_[name];
-    read_rows("joints_" + name + ".csv", 3 * n, [&](RecordedSample& s, const std::vector<std::string>& cells) {
-      RecordedGroupSample g;
-      static_cast<RecordedSample&>(g) = s;
-      g.state.stamp = s.stamp;
-      g.state.position.resize(n);
-      g.state.velocity.resize(n);
-      g.state.effort.resize(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        g.state.position[i] = parse_cell<double>(cells[7 + i], "position");
-        g.state.velocity[i] = parse_cell<double>(cells[7 + n + i], "velocity");
-        g.state.effort[i] = parse_cell<double>(cells[7 + 2 * n + i], "effort");
-      }
-      rows.push_back(std::move(g));
-    });
+    rows = parse_joint_rows(read_csv(file), (dir_ / file).string(), spec.size());
+    for (const auto& s : rows) last_tick_ = std::max(last_tick_, s.tick);
   }
 }
 

@@ -116,6 +116,17 @@ class RecordingReader {
   std::uint64_t last_tick_ = 0;
 };
 
+// The parsers RecordingReader runs on the files' text; `label` (the file) starts every
+// message. Each throws std::runtime_error naming the label (and line, for CSV rows): a
+// manifest that is not JSON, of another format or version, incomplete, or with a field
+// missing, mistyped or out of range (a group name that cannot name a file, a joint of
+// unknown kind or with lower > upper, a camera size outside 1..kMaxImageSide); a CSV row
+// with the wrong column count, a cell that is not entirely a number, a non-finite value,
+// an unknown status or clock domain, or a tick that does not increase.
+RecordingLayout parse_recording_manifest(const std::string& json, const std::string& label);
+std::vector<RecordedSample> parse_frame_rows(const std::string& csv, const std::string& label);
+std::vector<RecordedGroupSample> parse_joint_rows(const std::string& csv, const std::string& label, std::size_t joints);
+
 // Reads "complete" from DIR/manifest.json: true only for a finished recording.
 bool recording_is_complete(const std::filesystem::path& dir);
 
