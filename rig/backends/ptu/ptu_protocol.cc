@@ -44,6 +44,12 @@ std::optional<double> reply_number(const Reply& reply) {
   return v;
 }
 
+std::optional<long> reply_count(const Reply& reply) {
+  const std::optional<double> v = reply_number(reply);
+  if (!v || std::abs(*v) > static_cast<double>(kMaxCount) || *v != std::floor(*v)) return std::nullopt;
+  return static_cast<long>(*v);
+}
+
 std::optional<Reply> ReplyReader::next() {
   for (;;) {
     // Alerts first, wherever they start a line or stand before a reply.

@@ -46,6 +46,10 @@ const char* reply_kind_name(Reply::Kind kind);
 // The number at the end of a query's answer, terse ("1200") or verbose
 // ("Current Pan position is 1200"). nullopt when there is none or it is not a number.
 std::optional<double> reply_number(const Reply& reply);
+// The same number as a count (positions, limits, speeds): nullopt unless it is a whole
+// number within +-kMaxCount, so that a garbled "* 1e300" never reaches an integer cast.
+inline constexpr long kMaxCount = 2147483647;
+std::optional<long> reply_count(const Reply& reply);
 
 // Splits the unit's byte stream into replies. Alerts are taken out wherever they
 // appear (also glued to the front of a reply: "!P*").

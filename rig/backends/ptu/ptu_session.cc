@@ -125,14 +125,20 @@ void Session::setup(bool first) {
     if (!v) fail("'" + cmd + "' gave no number: '" + printable(r[0].text) + "'");
     return *v;
   };
+  auto count = [&](const std::string& cmd) {
+    if (!converse(cmd, 1, r, error)) fail(error);
+    const auto v = reply_count(r[0]);
+    if (!v) fail("'" + cmd + "' gave no count (a whole number within +-" + std::to_string(kMaxCount) + "): '" + printable(r[0].text) + "'");
+    return *v;
+  };
   if (converse("V ", 1, r, error) && r[0].kind == Reply::Kind::kOk) info_.version = r[0].text;
   for (int a = 0; a < 2; ++a) {
     const std::string x(1, axes[a]);
     info_.resolution_arcsec[a] = number(x + "R ");
     if (!(info_.resolution_arcsec[a] > 0)) fail(x + "R gave resolution " + std::to_string(info_.resolution_arcsec[a]) + " arcsec/count");
-    info_.min_counts[a] = static_cast<long>(number(x + "N "));
-    info_.max_counts[a] = static_cast<long>(number(x + "X "));
-    info_.max_speed[a] = static_cast<long>(number(x + "U "));
+    info_.min_counts[a] = count(x + "N ");
+    info_.max_counts[a] = count(x + "X ");
+    info_.max_speed[a] = count(x + "U ");
     if (info_.min_counts[a] > info_.max_counts[a]) fail(x + "N > " + x + "X");
   }
   // One measurement before anything is commanded.

@@ -31,6 +31,19 @@ TEST(PtuReplies, TerseAndVerboseAnswersGiveTheSameNumber) {
   EXPECT_FALSE(reply_number(r[2]).has_value());
 }
 
+// A count (limits, speeds, positions) is a whole number an integer holds: the unit's garbled
+// "* 1e300" used to reach static_cast<long>, which is undefined past long's range.
+TEST(PtuReplies, CountsAreWholeNumbersInRange) {
+  const auto r = all("* -3090\r\n* 1e300\r\n* 12.5\r\n* 2147483648\r\n* Current Pan position is 604\r\n");
+  ASSERT_EQ(r.size(), 5u);
+  EXPECT_EQ(reply_count(r[0]), -3090L);
+  EXPECT_EQ(reply_number(r[1]), 1e300);
+  EXPECT_FALSE(reply_count(r[1]).has_value());
+  EXPECT_FALSE(reply_count(r[2]).has_value());
+  EXPECT_FALSE(reply_count(r[3]).has_value());
+  EXPECT_EQ(reply_count(r[4]), 604L);
+}
+
 TEST(PtuReplies, ResolutionIsAFraction) {
   const auto r = all("* 185.1428\r\n");
   ASSERT_EQ(r.size(), 1u);
