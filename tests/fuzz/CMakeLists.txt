@@ -36,24 +36,69 @@ set(EYEHAND_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)
+find_library(EYEHAND_CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
 
 # Everything is instrumented (coverage for the fuzzer, ASan, UBSan); undefined behaviour aborts
 # instead of printing and going on, so that the fuzzer counts it as a crash.
 set(EYEHAND_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
+# eyehand_fuzz_library(name SOURCES ... LIBS ...): eyehand sources (paths relative to the source
+# root) compiled once, instrumented, into a static library the fuzz targets link. Each area gets
+# only the sources its parsers need, so the fuzz build stays a small part of the tree.
+function(eyehand_fuzz_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PRIVATE_LIBS;OPTIONS" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND ${EYEHAND_SOURCE_DIR}/)
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${EYEHAND_SOURCE_DIR})
+  target_compile_options(${name} PUBLIC ${EYEHAND_FUZZ_SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link ${ARG_OPTIONS})
+  target_link_options(${name} PUBLIC ${EYEHAND_FUZZ_SANITIZERS})
+  target_link_libraries(${name} PUBLIC ${ARG_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+endfunction()
+
 # The saved-network loader and what it needs from eyehand::learner (Eigen and SLEEF only).
-add_library(eyehand_fuzz_learner STATIC
-  ${EYEHAND_SOURCE_DIR}/learner/hebbian_io.cc
-  ${EYEHAND_SOURCE_DIR}/learner/hebbian_network.cc
-  ${EYEHAND_SOURCE_DIR}/learner/invariant.cc
-  ${EYEHAND_SOURCE_DIR}/learner/linear_scaler.cc
-  ${EYEHAND_SOURCE_DIR}/learner/neuron_allocation.cc
-  ${EYEHAND_SOURCE_DIR}/learner/population_code.cc
-  ${EYEHAND_SOURCE_DIR}/learner/portable_math.cc)
-target_include_directories(eyehand_fuzz_learner PUBLIC ${EYEHAND_SOURCE_DIR})
-target_compile_options(eyehand_fuzz_learner PUBLIC ${EYEHAND_FUZZ_SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link -ffp-contract=off)
-target_link_options(eyehand_fuzz_learner PUBLIC ${EYEHAND_FUZZ_SANITIZERS})
-target_link_libraries(eyehand_fuzz_learner PUBLIC Eigen3::Eigen PRIVATE PkgConfig::SLEEF)
+eyehand_fuzz_library(eyehand_fuzz_learner
+  SOURCES learner/hebbian_io.cc learner/hebbian_network.cc learner/invariant.cc learner/linear_scaler.cc
+          learner/neuron_allocation.cc learner/population_code.cc learner/portable_math.cc
+  LIBS Eigen3::Eigen PRIVATE_LIBS PkgConfig::SLEEF OPTIONS -ffp-contract=off)
+
+# The robot model: URDF checks, urdfdom, conversion, kinematics (meshes are never read: the
+# URDF target resolves mesh paths only).
+eyehand_fuzz_library(eyehand_fuzz_model
+  SOURCES model/robot_model.cc model/package_path.cc model/urdf_checks.cc model/urdf_loader.cc model/mesh.cc
+          model/kinematics.cc
+  LIBS Eigen3::Eigen PRIVATE_LIBS urdfdom::urdfdom_model tinyxml2::tinyxml2 assimp::assimp ${EYEHAND_CONSOLE_BRIDGE_LIBRARY})
+target_compile_definitions(eyehand_fuzz_model PRIVATE EYEHAND_HAVE_CONSOLE_BRIDGE)
+
+# The device reply parsers, each on its own (no serial port, no thread).
+eyehand_fuzz_library(eyehand_fuzz_ptu_protocol SOURCES rig/backends/ptu/ptu_protocol.cc)
+eyehand_fuzz_library(eyehand_fuzz_dynamixel_protocol SOURCES rig/backends/dynamixel/dynamixel_protocol.cc)
+
+# eyehand::rig without the rig itself and the sim backend: rig descriptions, the backend
+# registry with the built-in backends (their parameter checks; devices are opened only by
+# configure, which the fuzz targets call for the mock alone), recordings.
+eyehand_fuzz_library(eyehand_fuzz_rig
+  SOURCES rig/status.cc rig/stamp.cc rig/seed.cc rig/lifecycle.cc rig/joint_group.cc rig/params.cc
+          rig/backend.cc rig/observation.cc rig/rig_config.cc rig/backend_registry.cc rig/plugin_loader.cc
+          rig/recording.cc rig/atomic_file.cc rig/backends/replay/replay_backend.cc
+          rig/backends/mock/mock_backend.cc rig/backends/mock/mock_joint_group.cc
+          rig/backends/mock/mock_stereo_camera.cc rig/backends/mock/mock_world.cc
+          rig/backends/ptu/ptu_session.cc rig/backends/ptu/ptu_backend.cc
+          rig/backends/dynamixel/dynamixel_bus.cc rig/backends/dynamixel/dynamixel_backend.cc
+          rig/serial/serial_port.cc
+  LIBS eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol yaml-cpp opencv_core opencv_imgproc Eigen3::Eigen
+       Threads::Threads
+  PRIVATE_LIBS nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS})
+target_compile_definitions(eyehand_fuzz_rig PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
+
+# Sweep plans: the plan reader and the experiments it checks settings against.
+eyehand_fuzz_library(eyehand_fuzz_sweep SOURCES tools/sweep/plan.cc tools/sweep/experiments.cc LIBS yaml-cpp)
 
 enable_testing()
 
@@ -74,3 +119,9 @@ function(eyehand_add_fuzzer name)
 endfunction()
 
 eyehand_add_fuzzer(hebbian_network SOURCES hebbian_network_fuzz.cc LIBS eyehand_fuzz_learner)
+eyehand_add_fuzzer(urdf SOURCES urdf_fuzz.cc LIBS eyehand_fuzz_model)
+eyehand_add_fuzzer(rig_yaml SOURCES rig_yaml_fuzz.cc LIBS eyehand_fuzz_rig)
+eyehand_add_fuzzer(recording SOURCES recording_fuzz.cc LIBS eyehand_fuzz_rig)
+eyehand_add_fuzzer(ptu_reply SOURCES ptu_reply_fuzz.cc LIBS eyehand_fuzz_ptu_protocol)
+eyehand_add_fuzzer(dynamixel_reply SOURCES dynamixel_reply_fuzz.cc LIBS eyehand_fuzz_dynamixel_protocol)
+eyehand_add_fuzzer(sweep_plan SOURCES sweep_plan_fuzz.cc LIBS eyehand_fuzz_sweep)
