@@ -83,7 +83,7 @@ install(TARGETS eyehand_mock_plugin LIBRARY DESTINATION ${EYEHAND_INSTALL_PLUGIN
 install(DIRECTORY ${EYEHAND_ASSETS_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/eyehand/assets COMPONENT runtime)
 
 # Public headers, keeping their source-tree paths (model/..., rig/..., tools/protocols/...).
-foreach(folder common model sim vision learner rig tools/protocols)
+foreach(folder model sim vision learner rig tools/protocols)
   install(DIRECTORY ${EYEHAND_SOURCE_DIR}/${folder}/ DESTINATION ${EYEHAND_INSTALL_INCLUDEDIR}/${folder}
     COMPONENT development FILES_MATCHING PATTERN "*.h")
 endforeach()

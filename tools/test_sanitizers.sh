@@ -25,11 +25,16 @@ if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
     -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined"
 fi
 cmake --build "$build_dir" -j "$(nproc)"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
+# Mesa unloads its driver (dlclose) before LeakSanitizer looks at exit, and leaks of an
+# unloaded library are "<unknown module>", which no suppression can match: preloading
+# keep_loaded.so makes dlclose a no-op for the run, so every library is still there to be
+# named. It is preloaded ahead of libasan, hence verify_asan_link_order=0.
+cc -shared -fPIC -O2 -o "$build_dir/keep_loaded.so" "$root/tools/sanitizers/keep_loaded.c"
+export LD_PRELOAD="$build_dir/keep_loaded.so${LD_PRELOAD:+ $LD_PRELOAD}"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:verify_asan_link_order=0"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-cd "$build_dir"
 # Excluded here only: the two in-the-loop training experiments (thousands of rendered
 # ticks each, minutes in the Release tree and many times that instrumented); every
 # other test, the rendering ones included, runs instrumented.
-ctest --output-on-failure --no-tests=error -j "$(nproc)" --timeout 1800 -E 'Stage1InTheLoop|Stage2InTheLoop' "$@"
+"$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 -E 'Stage1InTheLoop|Stage2InTheLoop' "$@"

@@ -129,7 +129,7 @@ TEST(RigConfig, SeedDerivationIsStableAndSeparatesNames) {
 }
 
 // Every random stream and every sweep point id depends on the seed hash's offset basis, so
-// moving FNV-1a into common/fnv1a.h must not change it: these values are those of the
+// moving FNV-1a into learner/fnv1a.h must not change it: these values are those of the
 // earlier implementation, computed outside it (SplitMix64 of seed ^ FNV-1a from basis
 // 1469598103934665603).
 TEST(RigConfig, DerivedSeedsAreThoseOfEarlierReleases) {
