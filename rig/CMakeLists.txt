@@ -6,7 +6,7 @@
 # The part a plugin needs too: interfaces, statuses, lifecycle, YAML parameters.
 # Static and position-independent, so an out-of-process plugin links its own copy.
 add_library(eyehand_rig_api STATIC
-  status.cc stamp.cc seed.cc lifecycle.cc joint_group.cc params.cc backend.cc observation.cc)
+  status.cc stamp.cc seed.cc lifecycle.cc joint_group.cc stereo_camera.cc params.cc backend.cc observation.cc)
 add_library(eyehand::rig_api ALIAS eyehand_rig_api)
 target_include_directories(eyehand_rig_api PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_rig_api PUBLIC yaml-cpp opencv_core Eigen3::Eigen PRIVATE eyehand::warnings)
@@ -26,7 +26,7 @@ add_subdirectory(backends/dynamixel)
 add_subdirectory(emulators)
 
 add_library(eyehand_rig
-  rig.cc rig_config.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc output_folder.cc
+  rig.cc rig_config.cc step_limit.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc output_folder.cc
   backends/replay/replay_backend.cc)
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})

@@ -100,6 +100,10 @@ Status JointGroup::write(const JointCommand& command) {
     return {StatusCode::kNotActive, "joint group '" + name() + "' is " +
                                         lifecycle_state_name(lifecycle_state()) + ", not active"};
   }
+  if (emergency_stopped()) {
+    return {StatusCode::kEmergencyStop, "joint group '" + name() + "' is in emergency stop (" + stop_reason_ +
+                                            "): it holds its position; deactivate and activate to command it again"};
+  }
   if (std::find(spec_.control_modes.begin(), spec_.control_modes.end(), command.mode) ==
       spec_.control_modes.end()) {
     return {StatusCode::kInvalidArgument, "joint group '" + name() + "' does not offer control mode " +
@@ -121,8 +125,83 @@ Status JointGroup::write(const JointCommand& command) {
     }
     targets[i] = std::clamp(v, spec_.joints[i].lower, spec_.joints[i].upper);
   }
-  Status s = do_write(targets);
-  if (s) last_command_ = std::move(targets);
+  // Limited against the set point of the tick before, so several writes within one
+  // tick still move it one step at most.
+  std::vector<double> setpoint = step_toward(tick_start_, targets);
+  Status s = do_write(setpoint);
+  if (s) {
+    last_command_ = std::move(setpoint);
+    goal_ = std::move(targets);
+    written_this_tick_ = true;
+  }
+  return s;
+}
+
+std::vector<double> JointGroup::step_toward(const std::vector<double>& from, const std::vector<double>& goal) const {
+  std::vector<double> out = goal;
+  if (max_velocity_.empty() || from.size() != out.size()) return out;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double step = max_velocity_[i] * tick_seconds_;
+    out[i] = from[i] + std::clamp(goal[i] - from[i], -step, step);
+  }
+  return out;
+}
+
+void JointGroup::limit_steps(std::vector<double> max_velocity, double tick_seconds) {
+  if (!(std::isfinite(tick_seconds) && tick_seconds > 0)) {
+    throw std::invalid_argument("joint group '" + name() + "': step limit tick " + std::to_string(tick_seconds) + " s must be > 0");
+  }
+  if (max_velocity.size() != spec_.size()) {
+    throw std::invalid_argument("joint group '" + name() + "': " + std::to_string(max_velocity.size()) +
+                                " velocity limits for " + std::to_string(spec_.size()) + " joints");
+  }
+  for (std::size_t i = 0; i < max_velocity.size(); ++i) {
+    if (!(std::isfinite(max_velocity[i]) && max_velocity[i] > 0)) {
+      std::ostringstream msg;
+      msg << "joint group '" << name() << "': velocity limit of joint '" << spec_.joints[i].name << "' is "
+          << max_velocity[i] << ", expected a finite number > 0";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+  max_velocity_ = std::move(max_velocity);
+  tick_seconds_ = tick_seconds;
+}
+
+Status JointGroup::emergency_stop(const std::string& reason) {
+  if (!is_active()) {
+    return {StatusCode::kNotActive, "joint group '" + name() + "' is " + lifecycle_state_name(lifecycle_state()) + ", not active"};
+  }
+  stop_reason_ = reason.empty() ? std::string("emergency stop") : reason;
+  JointGroupState state;
+  Status s = read(state);
+  std::vector<double> hold = last_command_;
+  if (s) {
+    hold = state.position;
+  } else if (!history_.empty()) {
+    hold = history_.back().position;
+  }
+  for (std::size_t i = 0; i < hold.size() && i < spec_.size(); ++i) {
+    hold[i] = std::clamp(hold[i], spec_.joints[i].lower, spec_.joints[i].upper);
+  }
+  // Sent whole: stopping where the joints are is no jump.
+  const Status w = do_write(hold);
+  if (w) last_command_ = hold;
+  goal_ = last_command_;
+  tick_start_ = last_command_;
+  written_this_tick_ = false;
+  return s ? w : s;
+}
+
+Status JointGroup::advance_tick() {
+  if (!is_active() || emergency_stopped()) return Status::ok();
+  Status s;
+  if (!written_this_tick_ && last_command_ != goal_) {
+    std::vector<double> setpoint = step_toward(last_command_, goal_);
+    s = do_write(setpoint);
+    if (s) last_command_ = std::move(setpoint);
+  }
+  tick_start_ = last_command_;
+  written_this_tick_ = false;
   return s;
 }
 
@@ -136,7 +215,11 @@ void JointGroup::do_activate() {
   }
   const Status w = do_write(hold);
   if (!w) throw std::runtime_error("joint group '" + name() + "': cannot hold the measured position: " + w.to_string());
-  last_command_ = std::move(hold);
+  last_command_ = hold;
+  goal_ = hold;
+  tick_start_ = std::move(hold);
+  written_this_tick_ = false;
+  stop_reason_.clear();
 }
 
 }  // namespace eyehand::rig

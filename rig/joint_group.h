@@ -77,12 +77,36 @@ class JointGroup : public Component {
   // active (kNotActive), the size differs from spec().size(), a value is NaN or
   // infinite, or the mode is not offered (kInvalidArgument, naming the joint and the
   // value). Targets outside a joint's limits are clamped to them: a hardware
-  // controller saturates the same way.
+  // controller saturates the same way. The clamped targets become the goal; with a
+  // step limit (limit_steps) the backend receives a set point no further from the
+  // one of the tick before than max velocity x tick per joint, and advance_tick()
+  // moves it on toward the goal every tick: no command jumps, on any backend.
   Status write(const JointCommand& command);
 
-  // The last command accepted (after clamping), rad or m; after activate it is the
+  // The set point last sent to the backend, rad or m; after activate it is the
   // measured position at activation time.
   const std::vector<double>& last_command() const { return last_command_; }
+  // Where the set point is heading: the last targets accepted (after clamping).
+  const std::vector<double>& goal() const { return goal_; }
+
+  // Limits every commanded step: joint i's set point moves at most
+  // max_velocity[i] * tick_seconds per tick (rad/s or m/s). Rig::configure sets it from
+  // the rig file or the model. Throws std::invalid_argument naming the joint for a
+  // wrong size or a limit that is not finite and > 0, or a tick that is not > 0.
+  void limit_steps(std::vector<double> max_velocity, double tick_seconds);
+  // The velocity limit in force per joint; empty when no limit was set.
+  const std::vector<double>& step_velocity_limit() const { return max_velocity_; }
+  // Emergency stop: the joints hold their last measured position and every write is
+  // refused with kEmergencyStop (saying `reason`) until the group is deactivated and
+  // activated again. Returns the status of reading and holding the position (when the
+  // device cannot be read, the last sample read is held, or else the last set point).
+  Status emergency_stop(const std::string& reason);
+  bool emergency_stopped() const { return !stop_reason_.empty(); }
+
+  // Once per control tick, before the backends step (Rig::step does it): when the
+  // last write left the set point short of the goal, sends the next step toward it.
+  // Returns do_write's status; kOk when inactive or nothing is left to move.
+  Status advance_tick();
 
  protected:
   // The backend fills spec in do_configure (set_spec) before anything else is called.
@@ -91,14 +115,23 @@ class JointGroup : public Component {
   // Receives a checked, clamped position command of the right size.
   virtual Status do_write(const std::vector<double>& targets) = 0;
   // Holds the measured position: every backend starts from where the joints are.
-  // Throws std::runtime_error when the state cannot be read.
+  // Clears an emergency stop. Throws std::runtime_error when the state cannot be read.
   void do_activate() override;
 
  private:
   Status check_output(const JointGroupState& state) const;
 
+  // The set point one step from `from` toward `goal` (`goal` itself without a limit).
+  std::vector<double> step_toward(const std::vector<double>& from, const std::vector<double>& goal) const;
+
   JointGroupSpec spec_;
   std::vector<double> last_command_;
+  std::vector<double> goal_;
+  std::vector<double> tick_start_;     // the set point in force during the last tick
+  std::vector<double> max_velocity_;   // rad/s or m/s per joint, empty: no step limit
+  double tick_seconds_ = 0.0;
+  bool written_this_tick_ = false;
+  std::string stop_reason_;            // non-empty: emergency stop
   std::deque<JointGroupState> history_;  // distinct samples, oldest first
   static constexpr std::size_t kHistoryLength = 32;
 };

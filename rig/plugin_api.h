@@ -18,7 +18,7 @@
 namespace eyehand::rig {
 // Bump on any change to backend.h, joint_group.h, stereo_camera.h, lifecycle.h,
 // params.h, status.h, stamp.h, sim_clock.h, target_placer.h, ground_truth.h.
-inline constexpr std::uint32_t kRigPluginAbiVersion = 2;  // 2: JointGroup history and read_at
+inline constexpr std::uint32_t kRigPluginAbiVersion = 3;  // 3: step limits, emergency stop, image checks
 }  // namespace eyehand::rig
 
 extern "C" {

@@ -131,14 +131,10 @@ Recorder::Recorder(const std::filesystem::path& dir, RecordingLayout layout, con
   }
 }
 
-Recorder::~Recorder() {
-  if (!finished_) {
-    try {
-      finish();
-    } catch (...) {
-    }
-  }
-}
+// Never finishes: a recorder destroyed unfinished belongs to a run that stopped
+// early, and its recording stays incomplete (CSVs partial, manifest without
+// "complete": true) so that replay refuses it.
+Recorder::~Recorder() = default;
 
 Recorder::Csv& Recorder::csv(const std::string& file, const std::string& header) {
   auto it = csv_.find(file);

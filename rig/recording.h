@@ -49,8 +49,8 @@ class Recorder {
   // Creates `dir` (it must be absent or empty) and writes an incomplete manifest.
   // Throws std::runtime_error naming the folder.
   Recorder(const std::filesystem::path& dir, RecordingLayout layout, const std::string& rig_yaml);
-  // Finishes when not finished yet (errors are swallowed: a destructor must not throw,
-  // and an unfinished recording is refused by replay anyway).
+  // Does not finish: only finish() marks a recording complete. An unfinished one
+  // (the run stopped early) stays incomplete, and replay refuses it.
   ~Recorder();
 
   // Appends one observation. Throws std::runtime_error when a file cannot be written.

@@ -3,6 +3,7 @@
 #include "rig/plugin_loader.h"
 #include "rig/load.h"
 #include "rig/recording.h"
+#include "rig/step_limit.h"
 
 #include "model/robot_model.h"
 
@@ -21,6 +22,7 @@ struct Rig::GroupSlot {
   std::unique_ptr<JointGroup> group;
 };
 struct Rig::CameraSlot {
+  std::string backend_name;
   std::shared_ptr<Backend> backend;
   std::unique_ptr<StereoCamera> camera;
 };
@@ -31,6 +33,9 @@ Rig::Rig(RigConfig config) : config_(std::move(config)) {
 }
 
 Rig::~Rig() {
+  // A recording still open here was not ended by deactivate(): the run stopped
+  // early (an exception, a failed activation). It stays incomplete, never complete.
+  recorder_.reset();
   try {
     cleanup();
   } catch (...) {
@@ -82,6 +87,7 @@ void Rig::configure() {
       ctx.params = c.params;
       ctx.params.accept("backend");
       ctx.params.accept("kind");
+      if (c.kind == ComponentKind::kJointGroup) ctx.params.accept("max_velocity");  // the rig's, see below
       ctx.seed = derive_seed(config_.seed, c.name);
       if (c.kind == ComponentKind::kJointGroup) {
         auto slot = std::make_unique<GroupSlot>();
@@ -91,6 +97,7 @@ void Rig::configure() {
         groups_.push_back(std::move(slot));
       } else {
         camera_ = std::make_unique<CameraSlot>();
+        camera_->backend_name = c.backend;
         camera_->backend = b;
         camera_->camera = b->make_stereo_camera(ctx);
         if (!camera_->camera) throw std::runtime_error("backend '" + c.backend + "' made no camera for '" + c.name + "'");
@@ -103,6 +110,17 @@ void Rig::configure() {
     }
     for (auto& g : groups_) g->group->configure();
     if (camera_) camera_->camera->configure();
+    // Every backend gets the same step limit: nothing a protocol writes jumps.
+    std::shared_ptr<const model::RobotModel> robot = model_;
+    if (!robot && !config_.model.empty()) {
+      model::ModelLoadOptions light;
+      light.load_meshes = false;  // the joint limits are all that is needed here
+      robot = std::make_shared<const model::RobotModel>(model::load_urdf(config_.model, light));
+    }
+    for (auto& g : groups_) {
+      const ComponentConfig* c = config_.find(g->group->name());
+      g->group->limit_steps(step_velocity_limits(c->params, g->group->spec(), robot.get()), config_.tick_seconds);
+    }
   } catch (...) {
     release();
     throw;
@@ -144,9 +162,40 @@ void Rig::activate() {
     layout.backend_info_json = backend_info_json();
     recorder_ = std::make_unique<Recorder>(record_dir_, std::move(layout), config_.text);
   }
-  if (camera_) camera_->camera->activate();
-  for (auto& g : groups_) g->group->activate();
-  for (auto& [name, b] : backends_) b->on_rig_activate();
+  // What was activated is deactivated again when a later component fails, as
+  // configure releases what it made: a failed activate leaves the rig inactive.
+  std::vector<Component*> activated;
+  std::size_t streaming = 0;
+  try {
+    if (camera_) {
+      camera_->camera->activate();
+      activated.push_back(camera_->camera.get());
+    }
+    for (auto& g : groups_) {
+      g->group->activate();
+      activated.push_back(g->group.get());
+    }
+    for (auto& [name, b] : backends_) {
+      b->on_rig_activate();
+      ++streaming;
+    }
+  } catch (...) {
+    for (std::size_t i = streaming; i > 0; --i) {
+      try {
+        backends_[i - 1].second->on_rig_deactivate();
+      } catch (...) {
+      }
+    }
+    for (auto it = activated.rbegin(); it != activated.rend(); ++it) {
+      try {
+        (*it)->deactivate();
+      } catch (...) {
+      }
+    }
+    recorder_.reset();  // left incomplete: nothing was run
+    throw;
+  }
+  stop_reason_.clear();
   tick_ = 0;
   state_ = LifecycleState::kActive;
   // A recording starts with the state at activation (tick 0), so that a replay can
@@ -163,6 +212,7 @@ void Rig::record_initial_if_pending() {
 
 void Rig::deactivate() {
   if (state_ != LifecycleState::kActive) return;
+  stop_reason_.clear();
   for (auto& [name, b] : backends_) b->on_rig_deactivate();
   for (auto& g : groups_) g->group->deactivate();
   if (camera_) camera_->camera->deactivate();
@@ -224,6 +274,10 @@ Status Rig::step() {
   }
   record_initial_if_pending();
   Status first;
+  for (auto& g : groups_) {
+    Status s = g->group->advance_tick();
+    if (!s && first.is_ok()) first = s;
+  }
   for (auto& [name, b] : backends_) {
     Status s = b->step();
     if (!s && first.is_ok()) first = Status(s.code(), "backend '" + name + "': " + s.message());
@@ -233,6 +287,23 @@ Status Rig::step() {
   ++tick_;
   if (recorder_) {
     for (auto& g : groups_) recorder_->record_commands(tick_, g->group->name(), g->group->last_command());
+  }
+  if (!stop_reason_.empty() && first.is_ok()) {
+    return {StatusCode::kEmergencyStop, "rig '" + config_.name + "' is in emergency stop (" + stop_reason_ +
+                                            "): joints hold their position; deactivate and activate to resume"};
+  }
+  return first;
+}
+
+Status Rig::emergency_stop(const std::string& reason) {
+  if (state_ != LifecycleState::kActive) {
+    return {StatusCode::kNotActive, std::string("rig is ") + lifecycle_state_name(state_) + ", not active"};
+  }
+  stop_reason_ = reason.empty() ? std::string("emergency stop") : reason;
+  Status first;
+  for (auto& g : groups_) {
+    Status s = g->group->emergency_stop(stop_reason_);
+    if (!s && first.is_ok()) first = s;
   }
   return first;
 }
@@ -244,6 +315,9 @@ Status Rig::observe(Observation& obs) {
   obs.has_frame = false;
   if (camera_) {
     obs.frame_status = camera_->camera->read(obs.frame);
+    if (obs.frame_status.code() == StatusCode::kDeviceError) {
+      obs.frame_status = Status(StatusCode::kDeviceError, "backend '" + camera_->backend_name + "': " + obs.frame_status.message());
+    }
     obs.has_frame = obs.frame_status.is_ok() || obs.frame_status.code() == StatusCode::kStale;
     if (!obs.frame_status) first = obs.frame_status;
   } else {

@@ -48,17 +48,29 @@ class Rig {
   LifecycleState lifecycle_state() const { return state_; }
 
   // unconfigured -> inactive: finds plugins, creates the backends and components and
-  // configures them. Throws ConfigError (file, line, key) for an unknown backend or a
+  // configures them, and limits each joint group's steps (rig/step_limit.h). Throws ConfigError (file, line, key) for an unknown backend or a
   // bad section, std::runtime_error when a device cannot be opened; on failure
   // everything created is released and the rig stays unconfigured.
   void configure();
   // inactive -> active (configures first when unconfigured): every joint group holds
-  // its measured position. Starts recording when the description asks for it.
+  // its measured position. Starts recording when the description asks for it. When a
+  // component fails to activate, those already active are deactivated again, the
+  // rig stays inactive and a recording it began stays incomplete.
   void activate();
-  // active -> inactive.
+  // active -> inactive: finishes a recording (marks it complete) and clears an
+  // emergency stop.
   void deactivate();
-  // -> unconfigured: finishes a recording, releases every component and backend.
+  // -> unconfigured: deactivates first when active, releases every component and
+  // backend. The destructor cleans up too, but leaves a recording incomplete: only
+  // deactivate() ends one.
   void cleanup();
+
+  // Every joint group holds its measured position and refuses commands
+  // (kEmergencyStop); step() goes on stepping the backends, so devices stay served,
+  // and returns kEmergencyStop until deactivate(). Returns the first group's failure
+  // to read or hold its position; kNotActive unless active.
+  Status emergency_stop(const std::string& reason);
+  bool emergency_stopped() const { return !stop_reason_.empty(); }
 
   // Components (valid between configure and cleanup). Throw std::out_of_range naming
   // the missing component and the rig's components.
@@ -78,8 +90,9 @@ class Rig {
 
   // Shorthand for joint_group(group).write(command); kInvalidArgument for an unknown group.
   Status write(const std::string& group, const JointCommand& command);
-  // One control tick: every backend steps once (simulated: physics for one tick;
-  // hardware: waits for the next frame). kNotActive unless active.
+  // One control tick: every joint group's set point moves one step on toward its
+  // goal (JointGroup::advance_tick), then every backend steps once (simulated:
+  // physics for one tick; hardware: waits for the next frame). kNotActive unless active.
   Status step();
   // The stereo frame and every joint group's state at its time. Returns the first
   // problem: the camera's status (kNoData: no frame this tick; kStale: repeated
@@ -119,6 +132,7 @@ class Rig {
   std::unique_ptr<Recorder> recorder_;
   mutable std::shared_ptr<const model::RobotModel> model_;  // loaded by model()
   bool initial_record_pending_ = false;  // tick 0 not recorded yet
+  std::string stop_reason_;              // non-empty: emergency stop
   std::uint64_t tick_ = 0;
 };
 

@@ -6,7 +6,7 @@
 namespace eyehand::rig {
 
 namespace {
-constexpr std::array<std::pair<StatusCode, const char*>, 8> kNames{{
+constexpr std::array<std::pair<StatusCode, const char*>, 9> kNames{{
     {StatusCode::kOk, "ok"},
     {StatusCode::kInvalidArgument, "invalid_argument"},
     {StatusCode::kNotActive, "not_active"},
@@ -15,6 +15,7 @@ constexpr std::array<std::pair<StatusCode, const char*>, 8> kNames{{
     {StatusCode::kDeviceError, "device_error"},
     {StatusCode::kEndOfStream, "end_of_stream"},
     {StatusCode::kUnsupported, "unsupported"},
+    {StatusCode::kEmergencyStop, "emergency_stop"},
 }};
 }  // namespace
 

@@ -18,6 +18,7 @@ enum class StatusCode {
   kDeviceError,      // the device reported a fault or stopped answering
   kEndOfStream,      // a recording has no more ticks
   kUnsupported,      // the backend does not offer this operation
+  kEmergencyStop,    // stopped: joints hold their measured position, commands are refused
 };
 
 // Stable lower-case name of a code ("ok", "invalid_argument", ...), used in files.

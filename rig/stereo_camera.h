@@ -47,12 +47,10 @@ class StereoCamera : public Component {
   // when no frame arrived this tick (frame untouched), kStale when the frame repeats
   // the previous one (same sequence number), kDeviceError on a fault. The images may
   // share memory with the backend's buffers until the next read: clone to keep them.
-  Status read(StereoFrame& frame) {
-    if (lifecycle_state() == LifecycleState::kUnconfigured) {
-      return {StatusCode::kNotActive, "stereo camera '" + name() + "' is not configured"};
-    }
-    return do_read(frame);
-  }
+  // What the backend delivers is checked against the spec: two 8-bit BGR images of
+  // spec().width x spec().height, else kDeviceError naming the camera, the eye and
+  // both sizes.
+  Status read(StereoFrame& frame);
 
  protected:
   void set_spec(const StereoSpec& spec) {

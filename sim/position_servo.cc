@@ -2,7 +2,6 @@
 
 #include <Eigen/Cholesky>
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -34,7 +33,6 @@ PositionServo::PositionServo(const PhysicsWorld& plant, const PositionServoOptio
     : options_(options),
       lower_(plant.lower_limits()),
       upper_(plant.upper_limits()),
-      velocity_limit_(plant.velocity_limits()),
       damping_(plant.joint_damping()),
       time_step_(plant.options().time_step) {
   options_.validate(time_step_);
@@ -55,10 +53,7 @@ void PositionServo::set_targets(const Eigen::VectorXd& targets) {
   targets_ = targets.cwiseMax(lower_).cwiseMin(upper_);
 }
 
-void PositionServo::hold(const Eigen::VectorXd& q) {
-  set_targets(q);
-  reference_ = targets_;
-}
+void PositionServo::hold(const Eigen::VectorXd& q) { set_targets(q); }
 
 void PositionServo::compute_gains(const PhysicsWorld& plant) {
   // Each joint's gains scale with its own diagonal entry M_ii: the inertia of everything
@@ -97,15 +92,8 @@ Eigen::VectorXd PositionServo::torques(const PhysicsWorld& plant) {
   Eigen::VectorXd pd(dof);
   for (Eigen::Index i = 0; i < dof; ++i) {
     const double q = state.position[i], velocity = state.velocity[i];
-    double move = targets_[i] - reference_[i];
-    if (options_.ramp_at_velocity_limit) {
-      const double max_move = velocity_limit_[i] * dt;
-      move = std::clamp(move, -max_move, max_move);
-    }
-    reference_[i] += move;
-    const double reference_velocity = move / dt;
-    pd[i] = kp_[i] * (reference_[i] - q - dt * velocity) + kd_[i] * reference_velocity -
-            (kd_[i] + damping_[i]) * velocity;
+    // Damping on the measured velocity alone: a target step gives no derivative kick.
+    pd[i] = kp_[i] * (targets_[i] - q - dt * velocity) - (kd_[i] + damping_[i]) * velocity;
   }
   // Motor torque = the implicit total minus the passive damping the joint gets anyway.
   Eigen::VectorXd tau = implicit_pd_ * pd + damping_.cwiseProduct(state.velocity);

@@ -22,10 +22,9 @@ struct PositionServoOptions {
   // Adds the gravity torque of the model's own masses to the PD torque (before the
   // plant's effort clamp), as an arm's servo controller does, so a held pose does not sag.
   bool gravity_compensation = true;
-  // The set point moves toward a new target no faster than the joint's URDF velocity
-  // limit, as a servo's profile generator does (Dynamixel profile velocity, a PTU's
-  // speed setting); off, a target step is handed to the PD whole.
-  bool ramp_at_velocity_limit = true;
+  // A new target is handed to the PD whole: the servo does not ramp it. Keeping set
+  // points free of jumps is the commander's job (rig::JointGroup limits every step),
+  // so a jump that reaches the plant shows as one.
 
   // Throws std::invalid_argument naming the bad field and its value; `time_step` is the
   // plant's (s), which bounds the bandwidth.
@@ -44,7 +43,7 @@ class PositionServo {
   // limits. Throws std::invalid_argument on a wrong size or a non-finite value.
   void set_targets(const Eigen::VectorXd& targets);
   const Eigen::VectorXd& targets() const { return targets_; }
-  // Targets and set point become `q` clamped into the limits: call it with the q the
+  // The targets become `q` clamped into the limits: call it with the q the
   // plant was teleported to (set_joint_positions), exactly as given, not as read back
   // (Bullet's single precision would round it). Same throws as set_targets.
   void hold(const Eigen::VectorXd& q);
@@ -61,9 +60,8 @@ class PositionServo {
   void compute_gains(const PhysicsWorld& plant);
 
   PositionServoOptions options_;
-  Eigen::VectorXd lower_, upper_, velocity_limit_, damping_;
+  Eigen::VectorXd lower_, upper_, damping_;
   Eigen::VectorXd targets_;
-  Eigen::VectorXd reference_;   // the PD's set point, moving to the target (see options)
   Eigen::VectorXd kp_, kd_;
   Eigen::MatrixXd implicit_pd_;  // M (M + dt D)^-1, see compute_gains()
   double time_step_ = 0.0;

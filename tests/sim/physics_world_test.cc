@@ -157,8 +157,29 @@ TEST_P(PhysicsOnModel, TracksAStepCommandWithin1DegreeIn1Second) {
   }
 }
 
-// The servo is made to demand more than the URDF allows (a target step handed to the
-// PD whole), so the clamp must act; then the plant's own response is the check: from
+// A target step reaches the plant as a step: the servo does not ramp it at the URDF
+// velocity (that would hide a jump its commander sent). Critically damped at 10 Hz,
+// a step response covers 1 - (1 + w t) e^(-w t) = 72 % of the step in one 40 ms tick
+// while the torque allows; a ramp at the velocity limit would cover limit x 40 ms.
+TEST_P(PhysicsOnModel, ATargetStepIsNotRampedAtTheVelocityLimit) {
+  PhysicsWorld world(robot_);
+  PositionServo servo(world);
+  std::mt19937_64 rng(23);
+  const Eigen::VectorXd q0 = free_pose(rng);
+  world.set_joint_positions(q0);
+  servo.hold(q0);
+  const int wrist = chain_.back();  // light: its torque limit is no bound on one tick
+  Eigen::VectorXd target = q0;
+  target[wrist] += q0[wrist] > 0 ? -0.3 : 0.3;
+  servo.set_targets(target);
+  step_tick(world, servo);
+  const double moved = std::abs(world.joint_state().position[wrist] - q0[wrist]);
+  const double ramp = world.velocity_limits()[wrist] * world.options().tick();
+  EXPECT_GT(moved, 1.5 * ramp) << "moved " << moved << " rad in one tick, a ramp allows " << ramp;
+}
+
+// The servo is made to demand more than the URDF allows (a target step, which it hands
+// to the PD whole), so the clamp must act; then the plant's own response is the check: from
 // rest, M qdd = tau - g holds for the clamped torque and not for the demanded one.
 TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
   // A 0.1 ms step keeps the first step's velocity change small on light links, so the
@@ -168,9 +189,7 @@ TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
   fine.time_step = 1e-4;
   fine.substeps_per_tick = 400;
   PhysicsWorld world(robot_, fine);
-  PositionServoOptions options;
-  options.ramp_at_velocity_limit = false;
-  PositionServo servo(world, options);
+  PositionServo servo(world);
   std::mt19937_64 rng(13);
   const Eigen::VectorXd start = free_pose(rng);
   world.set_joint_positions(start);

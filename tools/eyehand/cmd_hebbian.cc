@@ -93,6 +93,7 @@ int run_train(const CommonOptions& o) {
   const auto s2 = protocols::collect_stage2(
       loop, config.stage2, bar(b2, "stage 2: training data", long(config.stage2.origins) * config.stage2.samples_per_origin));
   b2->finish();
+  rig->deactivate();  // the normal end: a recording is complete only from here
   const fs::path out(o.out);
   for (int stage = 1; stage <= 2; ++stage) {
     const auto& samples = stage == 1 ? s1 : s2;
@@ -133,6 +134,7 @@ int run_evaluate(const CommonOptions& o, const std::string& networks) {
   const auto test2 = protocols::collect_stage2(
       loop, test_protocol, bar(b2, "stage 2: test data", long(test_protocol.origins) * test_protocol.samples_per_origin));
   b2->finish();
+  rig->deactivate();
   nlohmann::json metrics;
   for (int stage = 0; stage < 2; ++stage) {
     for (int a = 0; a < 2; ++a) {
@@ -162,6 +164,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   std::optional<protocols::ProgressBar> b;
   const auto trials = protocols::run_reaching(loop, stage1, stage2, config.reach, bar(b, "reaching", config.reach.tests));
   b->finish();
+  rig->deactivate();
   int successes = 0;
   Eigen::Vector2d joint_sq = Eigen::Vector2d::Zero();
   for (const auto& t : trials) {
@@ -185,6 +188,7 @@ int run_reproduce(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
   auto rig = open_active_rig(o);
   const auto result = protocols::run_hebbian_experiment(*rig, config, o.out, o.rig);
+  rig->deactivate();
   const auto& m = result.metrics;
   std::printf("stage 1 RMSE (deg): HE %.3f / %.3f, uniform %.3f / %.3f\n", m["stage1"]["he"]["rmse_deg"][0].get<double>(),
               m["stage1"]["he"]["rmse_deg"][1].get<double>(), m["stage1"]["uniform"]["rmse_deg"][0].get<double>(),
