@@ -116,8 +116,31 @@ TEST_P(JointGroupContract, TargetsOutsideLimitsAreClamped) {
   q.front() = spec.joints.front().upper + 1.0;
   q.back() = spec.joints.back().lower - 1.0;
   ASSERT_TRUE(head.write(JointCommand::position(q)));
-  EXPECT_EQ(head.last_command().front(), spec.joints.front().upper);
-  EXPECT_EQ(head.last_command().back(), spec.joints.back().lower);
+  EXPECT_EQ(head.goal().front(), spec.joints.front().upper);
+  EXPECT_EQ(head.goal().back(), spec.joints.back().lower);
+}
+
+// Whatever the backend, a jump reaches it as steps of at most its velocity limit x
+// tick, one per tick, and the set point goes on to the goal without further writes.
+TEST_P(JointGroupContract, AJumpIsSentAsStepsOfTheVelocityLimit) {
+  rig_->activate();
+  JointGroup& g = mover();
+  const auto& joint = g.spec().joints[0];
+  ASSERT_EQ(g.step_velocity_limit().size(), g.spec().size());
+  const double step = g.step_velocity_limit()[0] * rig_->tick_seconds();
+  std::vector<double> q = g.last_command();
+  const double start = q[0];
+  q[0] = start - joint.lower > joint.upper - start ? joint.lower : joint.upper;  // the far limit
+  ASSERT_GT(std::abs(q[0] - start), 3 * step) << "the test needs a jump of several steps";
+  ASSERT_TRUE(g.write(JointCommand::position(q)));
+  double previous = start;
+  for (int t = 0; t < 3; ++t) {
+    ASSERT_TRUE(rig_->step());
+    // The set point this tick ran with (step() moves it on before the backends step).
+    EXPECT_NEAR(std::abs(g.last_command()[0] - previous), step, 1e-9) << "tick " << t;
+    previous = g.last_command()[0];
+  }
+  EXPECT_EQ(g.goal()[0], q[0]);
 }
 
 TEST_P(JointGroupContract, CommandedJointsMoveTowardsTheTarget) {

@@ -67,7 +67,7 @@ TEST(RecordReplay, ReplayAcceptsCommandsButPlaysTheRecording) {
   std::vector<double> q = replay->arm().last_command();
   q[0] += 0.5;
   EXPECT_TRUE(replay->arm().write(JointCommand::position(q)));
-  EXPECT_EQ(replay->arm().last_command(), q);
+  EXPECT_EQ(replay->arm().goal(), q);
   q[1] = std::nan("");
   EXPECT_EQ(replay->arm().write(JointCommand::position(q)).code(), StatusCode::kInvalidArgument);
   RecordingReader reader(mock_recording());

@@ -2,6 +2,7 @@
 #include "model/kinematics.h"
 #include "sim/physics_world.h"
 #include "sim/position_servo.h"
+#include "tests/sim/stepped_goal.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 namespace eyehand::sim {
 namespace {
 using model::IkOptions;
+using testing::SteppedGoal;
 using model::IkResult;
 
 constexpr double kDeg = M_PI / 180.0;
@@ -168,14 +170,18 @@ TEST_P(PhysicsOnModel, ATargetStepIsNotRampedAtTheVelocityLimit) {
   const Eigen::VectorXd q0 = free_pose(rng);
   world.set_joint_positions(q0);
   servo.hold(q0);
-  const int wrist = chain_.back();  // light: its torque limit is no bound on one tick
   Eigen::VectorXd target = q0;
-  target[wrist] += q0[wrist] > 0 ? -0.3 : 0.3;
+  for (int i : chain_) target[i] += q0[i] > 0 ? -0.3 : 0.3;
   servo.set_targets(target);
   step_tick(world, servo);
-  const double moved = std::abs(world.joint_state().position[wrist] - q0[wrist]);
-  const double ramp = world.velocity_limits()[wrist] * world.options().tick();
-  EXPECT_GT(moved, 1.5 * ramp) << "moved " << moved << " rad in one tick, a ramp allows " << ramp;
+  // A ramp would hold every joint to its limit x tick; a step lets those whose torque
+  // suffices for a tick (the light ones) go well past it.
+  double most = 0;
+  for (int i : chain_) {
+    const double moved = std::abs(world.joint_state().position[i] - q0[i]);
+    most = std::max(most, moved / (world.velocity_limits()[i] * world.options().tick()));
+  }
+  EXPECT_GT(most, 1.5) << "no joint moved more than " << most << " times what a ramp allows in one tick";
 }
 
 // The servo is made to demand more than the URDF allows (a target step, which it hands
@@ -243,11 +249,12 @@ TEST_P(PhysicsOnModel, RespectsJointLimits) {
     const int i = chain_[k];
     if (std::isfinite(kin_->upper_limits()[i])) beyond[i] = kin_->upper_limits()[i] + 1.0;
   }
-  servo.set_targets(beyond);
-  EXPECT_TRUE((servo.targets().array() <= kin_->upper_limits().array()).all());
+  SteppedGoal goal(world, servo);
+  goal.set(beyond);
   double overshoot = 0;
   for (int tick = 0; tick < 50; ++tick) {
-    step_tick(world, servo);
+    goal.tick(world, servo);
+    EXPECT_TRUE((servo.targets().array() <= kin_->upper_limits().array()).all());
     const JointState s = world.joint_state();
     for (int i = 0; i < world.dof(); ++i) {
       overshoot = std::max({overshoot, s.position[i] - kin_->upper_limits()[i], kin_->lower_limits()[i] - s.position[i]});
@@ -277,10 +284,12 @@ TEST_P(PhysicsOnModel, ArmDoesNotPassThroughTheTable) {
   options.max_iterations = 500;
   const IkResult ik = kin_->solve_position_ik(q0, led_, Eigen::Vector3d::Zero(), through, chain_, options);
   ASSERT_LT(ik.error, 0.05) << "test target not reachable kinematically";
-  servo.set_targets(ik.q);
+  SteppedGoal goal(world, servo);
+  goal.set(ik.q);
   double deepest = 0;
   bool touched = false;
   for (int tick = 0; tick < 75; ++tick) {
+    goal.next(servo);
     for (int k = 0; k < world.options().substeps_per_tick; ++k) {
       step(world, servo);
       deepest = std::max(deepest, world.max_penetration());
@@ -355,11 +364,13 @@ TEST_P(PhysicsOnModel, ArmDrivenFromTheStraightPoseDoesNotPassThroughTheTable) {
   options.max_iterations = 500;
   const IkResult ik = kin_->solve_position_ik(straight, led_, Eigen::Vector3d::Zero(), through, chain_, options);
   ASSERT_LT(ik.error, 0.05) << "test target not reachable kinematically";
-  servo.set_targets(ik.q);
+  SteppedGoal goal(world, servo);
+  goal.set(ik.q);
   const int first = robot_->joints[robot_->movable_joints()[chain_[0]]].child_link;
   double deepest = 0;
   bool touched = false;
   for (int k = 0; k < 75 * world.options().substeps_per_tick; ++k) {
+    if (k % world.options().substeps_per_tick == 0) goal.next(servo);
     step(world, servo);
     for (const ContactPair& c : world.contacts()) {
       if (c.link_a != table && c.link_b != table) continue;
@@ -385,9 +396,10 @@ TEST_P(PhysicsOnModel, SameCommandsGiveBitIdenticalTrajectories) {
     world.set_joint_positions(start);
     servo.hold(start);
     std::vector<JointState> trajectory;
+    SteppedGoal goal(world, servo);
     for (int tick = 0; tick < 100; ++tick) {
-      if (tick % 10 == 0) servo.set_targets(free_pose(rng));
-      step_tick(world, servo);
+      if (tick % 10 == 0) goal.set(free_pose(rng));
+      goal.tick(world, servo);
       trajectory.push_back(world.joint_state());
     }
     return trajectory;

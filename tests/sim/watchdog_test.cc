@@ -3,6 +3,7 @@
 #include "model/robot_model.h"
 #include "sim/physics_world.h"
 #include "sim/position_servo.h"
+#include "tests/sim/stepped_goal.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -53,8 +54,9 @@ TEST(Watchdog, TheExperimentsMotionsNeverTripEvenAgainstTheUrdfVelocity) {
   PhysicsOptions options;
   options.watchdog_velocity_factor = 3;  // the strict check, off by default
   PhysicsWorld world(robot, options);
-  // The experiments' home posture (assets/README.md) and their two joints jumping from
-  // corner to corner of the reaching range, harder than any protocol moves them.
+  // The experiments' home posture (assets/README.md) and their two joints driven from
+  // corner to corner of the reaching range at the URDF velocity (the rig's step limit),
+  // harder than any protocol moves them.
   const auto movable = robot->movable_joints();
   auto q_of = [&](const std::string& joint) {
     return static_cast<int>(std::find(movable.begin(), movable.end(), robot->joint_index(joint)) - movable.begin());
@@ -71,8 +73,9 @@ TEST(Watchdog, TheExperimentsMotionsNeverTripEvenAgainstTheUrdfVelocity) {
     Eigen::VectorXd target = home;
     target[q_of("arm_joint_2")] = c[0] * M_PI / 180;
     target[q_of("arm_joint_4")] = c[1] * M_PI / 180;
-    servo.set_targets(target);
-    EXPECT_NO_THROW(for (int t = 0; t < 50; ++t) step_tick(world, servo)) << c[0] << ", " << c[1] << " deg";
+    testing::SteppedGoal goal(world, servo);  // as the rig sends them
+    goal.set(target);
+    EXPECT_NO_THROW(for (int t = 0; t < 50; ++t) goal.tick(world, servo)) << c[0] << ", " << c[1] << " deg";
   }
 }
 
