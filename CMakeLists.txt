@@ -58,6 +58,10 @@ set(EYEHAND_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 
 # --- libraries, dependencies pointing one way:
 #     tools -> protocols -> (learner, vision, rig) -> (sim, model) ---
+# Headers generated at configure time (rig/build_fingerprint.h), installed with the rest.
+set(EYEHAND_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+include(cmake/rig_plugin.cmake)  # eyehand_rig_plugin(): how every backend plugin is built
+
 add_subdirectory(learner)   # Eigen only
 add_subdirectory(vision)    # OpenCV + Eigen
 add_subdirectory(model)     # robot model, URDF (urdfdom), meshes (assimp), kinematics (Eigen)

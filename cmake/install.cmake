@@ -88,6 +88,12 @@ foreach(folder model sim vision learner rig tools/protocols)
     COMPONENT development FILES_MATCHING PATTERN "*.h")
 endforeach()
 
+install(FILES ${EYEHAND_GENERATED_DIR}/rig/build_fingerprint.h DESTINATION ${EYEHAND_INSTALL_INCLUDEDIR}/rig
+  COMPONENT development)
+# eyehand_rig_plugin() for plugins built against the installed package.
+install(FILES ${CMAKE_CURRENT_LIST_DIR}/rig_plugin.cmake ${CMAKE_CURRENT_LIST_DIR}/rig_plugin_exports.map
+  DESTINATION ${EYEHAND_INSTALL_CMAKEDIR} COMPONENT development)
+
 install(EXPORT eyehandTargets NAMESPACE eyehand:: DESTINATION ${EYEHAND_INSTALL_CMAKEDIR} COMPONENT development)
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/eyehandConfig.cmake.in
   ${CMAKE_BINARY_DIR}/eyehandConfig.cmake INSTALL_DESTINATION ${EYEHAND_INSTALL_CMAKEDIR})

@@ -1,5 +1,7 @@
 #include "rig/backend_registry.h"
 
+#include "rig/plugin_api.h"
+
 #include "rig/backends/dynamixel/dynamixel_backend.h"
 #include "rig/backends/mock/mock_backend.h"
 #include "rig/backends/ptu/ptu_backend.h"
@@ -43,6 +45,21 @@ BackendRegistry::BackendRegistry() : entries_(builtins()) {}
 
 BackendRegistry::BackendRegistry(const std::vector<std::filesystem::path>& search_path) : entries_(builtins()) {
   reports_ = scan_plugins(search_path);
+  add_plugins();
+}
+
+BackendRegistry::BackendRegistry(const std::vector<std::filesystem::path>& search_path,
+                                 const std::vector<std::string>& backends)
+    : entries_(builtins()) {
+  for (const std::string& name : backends) {
+    bool seen = find(name) != nullptr;
+    for (const auto& r : reports_) seen |= r.name == name;
+    if (!seen) reports_.push_back(load_named_plugin(name, search_path));
+  }
+  add_plugins();
+}
+
+void BackendRegistry::add_plugins() {
   for (auto& r : reports_) {
     if (!r.loaded) continue;
     if (const BackendEntry* e = find(r.name)) {

@@ -27,9 +27,13 @@ class BackendRegistry {
  public:
   // Built-ins only.
   BackendRegistry();
-  // Built-ins, then every plugin loadable from `search_path` (see plugin_search_path).
-  // A plugin whose name is already taken is reported as not loaded.
+  // Built-ins, then every plugin loadable from `search_path` (see plugin_search_path),
+  // for listing. A plugin whose name is already taken is reported as not loaded.
   explicit BackendRegistry(const std::vector<std::filesystem::path>& search_path);
+  // Built-ins, then the plugins of those `backends` that are not built in: only the
+  // file libeyehand_<name>_plugin.so of each (load_named_plugin), so a broken or
+  // foreign library elsewhere in the folders is never opened.
+  BackendRegistry(const std::vector<std::filesystem::path>& search_path, const std::vector<std::string>& backends);
 
   const std::vector<BackendEntry>& entries() const { return entries_; }
   const std::vector<PluginReport>& plugin_reports() const { return reports_; }
@@ -46,6 +50,7 @@ class BackendRegistry {
   static std::vector<BackendEntry> builtins();
 
  private:
+  void add_plugins();
   std::vector<BackendEntry> entries_;
   std::vector<PluginReport> reports_;
 };

@@ -41,8 +41,8 @@ Status JointGroup::read(JointGroupState& state) {
   if (!s && s.code() != StatusCode::kStale) return s;
   if (Status bad = check_output(state); !bad) return bad;
   if (history_.empty() || state.stamp.sequence != history_.back().stamp.sequence ||
-      state.stamp.domain != history_.back().stamp.domain) {
-    if (!history_.empty() && (state.stamp.domain != history_.back().stamp.domain || state.stamp.time_ns < history_.back().stamp.time_ns)) {
+      !same_clock(state.stamp, history_.back().stamp)) {
+    if (!history_.empty() && (!same_clock(state.stamp, history_.back().stamp) || state.stamp.time_ns < history_.back().stamp.time_ns)) {
       history_.clear();  // another clock, or time went back (a reconfigured device): start again
     }
     history_.push_back(state);
@@ -52,6 +52,9 @@ Status JointGroup::read(JointGroupState& state) {
 }
 
 Status JointGroup::check_output(const JointGroupState& state) const {
+  if (const std::string bad = check_stamp(state.stamp, "joint group '" + name() + "'"); !bad.empty()) {
+    return {StatusCode::kDeviceError, bad};
+  }
   const std::size_t n = spec_.size();
   for (const auto& [v, what] : {std::pair{&state.position, "positions"}, std::pair{&state.velocity, "velocities"},
                                 std::pair{&state.effort, "efforts"}}) {
@@ -73,7 +76,7 @@ Status JointGroup::check_output(const JointGroupState& state) const {
 
 Status JointGroup::read_at(const SampleStamp& when, JointGroupState& state) {
   const Status s = read(state);
-  if (!s || history_.size() < 2 || state.stamp.domain != when.domain || when.time_ns >= state.stamp.time_ns) return s;
+  if (!s || history_.size() < 2 || !same_clock(state.stamp, when) || when.time_ns >= state.stamp.time_ns) return s;
   for (std::size_t k = history_.size() - 1; k > 0; --k) {
     const JointGroupState& a = history_[k - 1];
     const JointGroupState& b = history_[k];
@@ -88,7 +91,7 @@ Status JointGroup::read_at(const SampleStamp& when, JointGroupState& state) {
       state.velocity[i] = a.velocity[i] + f * (b.velocity[i] - a.velocity[i]);
       state.effort[i] = a.effort[i] + f * (b.effort[i] - a.effort[i]);
     }
-    state.stamp = {when.time_ns, when.domain, b.stamp.sequence};
+    state.stamp = {when.time_ns, when.domain, b.stamp.sequence, b.stamp.device};
     return s;
   }
   state = history_.front();  // older than anything recorded: the caller sees the gap

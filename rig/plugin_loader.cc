@@ -1,9 +1,12 @@
 #include "rig/plugin_loader.h"
 
+#include "rig/plugin_api.h"
+
 #include <dlfcn.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <system_error>
 
@@ -15,7 +18,61 @@ std::string where(const std::filesystem::path& file, const std::filesystem::path
   if (!dir.empty()) s += " (found in search folder '" + dir.string() + "')";
   return s;
 }
+// The parts of a fingerprint, in the order they are reported.
+struct FingerprintPart {
+  const char* name;
+  const char* EyehandRigBuildFingerprint::*field;
+};
+constexpr FingerprintPart kParts[] = {
+    {"rig interface headers (SHA-256)", &EyehandRigBuildFingerprint::interface_headers},
+    {"compiler", &EyehandRigBuildFingerprint::compiler},
+    {"C++ standard library", &EyehandRigBuildFingerprint::standard_library},
+    {"yaml-cpp", &EyehandRigBuildFingerprint::yaml_cpp},
+    {"OpenCV", &EyehandRigBuildFingerprint::opencv},
+    {"Eigen", &EyehandRigBuildFingerprint::eigen},
+};
+
+const char* or_none(const char* s) { return s ? s : "(none)"; }
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
 }  // namespace
+
+const EyehandRigBuildFingerprint& program_build_fingerprint() {
+  static const EyehandRigBuildFingerprint kProgram = EYEHAND_RIG_BUILD_FINGERPRINT;
+  return kProgram;
+}
+
+std::string fingerprint_differences(const EyehandRigBuildFingerprint& plugin) {
+  const EyehandRigBuildFingerprint& program = program_build_fingerprint();
+  std::string out;
+  for (const FingerprintPart& p : kParts) {
+    const char* a = plugin.*p.field;
+    const char* b = program.*p.field;
+    if (a && b && std::strcmp(a, b) == 0) continue;
+    out += (out.empty() ? "" : "; ") + std::string(p.name) + ": plugin '" + or_none(a) + "', this program '" + or_none(b) + "'";
+  }
+  return out;
+}
+
+std::string describe_fingerprint(const EyehandRigBuildFingerprint& fingerprint) {
+  std::string out;
+  for (const FingerprintPart& p : kParts) out += std::string(p.name) + ": " + or_none(fingerprint.*p.field) + "\n";
+  return out;
+}
 
 std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& file,
                                                    const std::filesystem::path& search_dir) {
@@ -47,6 +104,10 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
     throw PluginError(where(file, search_dir) + " was built for rig plugin ABI version " +
                       std::to_string(descriptor->abi_version) + ", this program needs version " +
                       std::to_string(kRigPluginAbiVersion) + ": rebuild it against this eyehand");
+  }
+  if (const std::string diff = fingerprint_differences(descriptor->build); !diff.empty()) {
+    throw PluginError(where(file, search_dir) + " was built differently from this program (" + diff +
+                      "): rebuild it against this eyehand with the same compiler and libraries");
   }
   if (!descriptor->name || !*descriptor->name) throw PluginError(where(file, search_dir) + " has no backend name");
   if (!descriptor->create) throw PluginError(where(file, search_dir) + " has no create function");
@@ -84,6 +145,66 @@ bool looks_like_plugin(const std::filesystem::path& file) {
   const std::string stem = name.substr(0, so);
   const std::string suffix = "_plugin";
   return stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string plugin_file_name(const std::string& backend) { return "libeyehand_" + backend + "_plugin.so"; }
+
+std::vector<std::filesystem::path> near_miss_plugin_files(const std::string& backend,
+                                                          const std::vector<std::filesystem::path>& search_path) {
+  const std::string expected = plugin_file_name(backend);
+  const std::string stem = "libeyehand_" + backend;
+  std::vector<std::filesystem::path> out;
+  for (const auto& dir : search_path) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) continue;
+    std::vector<std::filesystem::path> found;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name == expected || entry.is_directory(ec)) continue;
+      if (name.rfind(stem, 0) == 0 || edit_distance(name, expected) <= 3) found.push_back(entry.path());
+    }
+    std::sort(found.begin(), found.end());
+    out.insert(out.end(), found.begin(), found.end());
+  }
+  return out;
+}
+
+PluginReport load_named_plugin(const std::string& backend, const std::vector<std::filesystem::path>& search_path) {
+  PluginReport r;
+  r.name = backend;
+  const std::string file_name = plugin_file_name(backend);
+  for (const auto& dir : search_path) {
+    std::error_code ec;
+    const std::filesystem::path file = dir / file_name;
+    if (!std::filesystem::exists(file, ec)) continue;
+    r.file = file;
+    r.search_dir = dir;
+    try {
+      r.library = PluginLibrary::open(file, dir);
+    } catch (const PluginError& e) {
+      r.error = e.what();
+      return r;
+    }
+    const std::string named = r.library->descriptor().name;
+    if (named != backend) {
+      r.error = where(file, dir) + " calls its backend '" + named + "', its file name says '" + backend + "'";
+      r.library.reset();
+      return r;
+    }
+    r.loaded = true;
+    r.description = r.library->descriptor().description ? r.library->descriptor().description : "";
+    return r;
+  }
+  std::string folders;
+  for (const auto& dir : search_path) folders += (folders.empty() ? "" : ", ") + dir.string();
+  r.error = "no plugin file " + file_name + " for backend '" + backend + "' in the search folders (" +
+            (folders.empty() ? std::string("none") : folders) + ")";
+  const auto near = near_miss_plugin_files(backend, search_path);
+  if (!near.empty()) {
+    r.error += "; near misses (the loader opens only " + file_name + "):";
+    for (const auto& f : near) r.error += " " + f.string();
+  }
+  return r;
 }
 
 std::vector<PluginReport> scan_plugins(const std::vector<std::filesystem::path>& search_path) {

@@ -44,7 +44,9 @@ std::string frame_name(std::uint64_t index) {
 
 std::string stamp_cells(std::uint64_t index, std::uint64_t tick, const SampleStamp& s, const Status& st) {
   std::ostringstream o;
-  o << index << ',' << tick << ',' << s.time_ns << ',' << clock_domain_name(s.domain) << ',' << s.sequence << ','
+  // A device clock is written "device:NAME" (check_stamp keeps commas out of NAME).
+  o << index << ',' << tick << ',' << s.time_ns << ',' << clock_domain_name(s.domain)
+    << (s.domain == ClockDomain::kDevice ? ":" + s.device : std::string()) << ',' << s.sequence << ','
     << status_code_name(st.code()) << ',' << cell(st.message());
   return o.str();
 }
@@ -299,7 +301,12 @@ RecordingReader::RecordingReader(const std::filesystem::path& dir) : dir_(dir) {
         s.index = parse_cell<std::uint64_t>(cells[0], "index");
         s.tick = parse_cell<std::uint64_t>(cells[1], "tick");
         s.stamp.time_ns = parse_cell<std::int64_t>(cells[2], "time_ns");
-        s.stamp.domain = clock_domain_from_name(cells[3]);
+        const auto colon = cells[3].find(':');
+        s.stamp.domain = clock_domain_from_name(cells[3].substr(0, colon));
+        if (colon != std::string::npos) {
+          if (s.stamp.domain != ClockDomain::kDevice) throw std::invalid_argument("domain: only a device clock names a device");
+          s.stamp.device = cells[3].substr(colon + 1);
+        }
         s.stamp.sequence = parse_cell<std::uint64_t>(cells[4], "sequence");
         s.status = Status(status_code_from_name(cells[5]), cells[6]);
         // Replay walks the rows in order and waits for the next tick: a tick that

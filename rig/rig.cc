@@ -48,7 +48,9 @@ void Rig::configure() {
                            lifecycle_state_name(state_));
   }
   try {
-    registry_ = std::make_unique<BackendRegistry>(plugin_search_path(config_.plugin_path));
+    std::vector<std::string> names;
+    for (const auto& c : config_.components) names.push_back(c.backend);
+    registry_ = std::make_unique<BackendRegistry>(plugin_search_path(config_.plugin_path), names);
     auto backend_for = [&](const ComponentConfig& c) -> std::shared_ptr<Backend> {
       for (const auto& [name, b] : backends_) {
         if (name == c.backend) return b;
@@ -332,12 +334,12 @@ Status Rig::observe(Observation& obs) {
     g.status = obs.has_frame ? groups_[i]->group->read_at(obs.frame.stamp, g.state) : groups_[i]->group->read(g.state);
     if (!g.status && first.is_ok()) first = g.status;
     if (g.status && obs.has_frame && first.is_ok() &&
-        (g.state.stamp.domain != obs.frame.stamp.domain ||
+        (!same_clock(g.state.stamp, obs.frame.stamp) ||
          std::llabs(g.state.stamp.time_ns - obs.frame.stamp.time_ns) > tolerance_ns)) {
       std::ostringstream msg;
       msg << "joint group '" << g.name << "' state at " << g.state.stamp.seconds() << " s ("
-          << clock_domain_name(g.state.stamp.domain) << ") is not at the frame's time " << obs.frame.stamp.seconds()
-          << " s (" << clock_domain_name(obs.frame.stamp.domain) << ")";
+          << clock_name(g.state.stamp) << ") is not at the frame's time " << obs.frame.stamp.seconds()
+          << " s (" << clock_name(obs.frame.stamp) << ")";
       first = Status(StatusCode::kStale, msg.str());
     }
   }

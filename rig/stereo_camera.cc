@@ -8,6 +8,9 @@ Status StereoCamera::read(StereoFrame& frame) {
   }
   const Status s = do_read(frame);
   if (!s && s.code() != StatusCode::kStale) return s;
+  if (const std::string bad = check_stamp(frame.stamp, "stereo camera '" + name() + "'"); !bad.empty()) {
+    return {StatusCode::kDeviceError, bad};
+  }
   // A frame of another size would be read past its end by every consumer that trusts
   // the spec (detectors, the recorder, the learner's pixel coordinates).
   for (const auto& [image, eye] : {std::pair{&frame.left, "left"}, std::pair{&frame.right, "right"}}) {

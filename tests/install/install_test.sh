@@ -34,7 +34,7 @@ grep "INTERFACE_LINK_LIBRARIES" "$scratch/fk_program.configure.log"
 out="$("$prefix/bin/eyehand" backends --plugin-path "$scratch/example_plugin")"
 echo "$out"
 grep -Eq '^  example_hold  ok  ' <<<"$out" || { echo "example plugin not loaded"; exit 1; }
-grep -Eq '^  mock_plugin  ok  ' <<<"$out" || { echo "installed mock plugin not found beside the program"; exit 1; }
+grep -Eq '^  loaded_mock  ok  ' <<<"$out" || { echo "installed mock plugin not found beside the program"; exit 1; }
 # Moved elsewhere, the tree still works (relative RPATH), and the program reads the
 # installed assets, not the source tree's: a link renamed in the installed URDF shows.
 mv "$prefix" "$scratch/moved"

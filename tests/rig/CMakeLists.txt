@@ -2,13 +2,13 @@
 # plugin-loaded mock, replay, and sim.
 # Plugins that must fail to load, in a folder of their own.
 set(EYEHAND_BAD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/tests/rig_bad_plugins)
-foreach(bad no_entry_point wrong_abi)
+foreach(bad no_entry_point wrong_abi wrong_fingerprint)
   add_library(eyehand_${bad}_plugin MODULE bad_plugins/${bad}.cc)
   target_link_libraries(eyehand_${bad}_plugin PRIVATE eyehand_rig_api)
   set_target_properties(eyehand_${bad}_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_BAD_PLUGIN_DIR} PREFIX "lib")
 endforeach()
 
-set(EYEHAND_RIG_TESTS capabilities config mock_faults record_replay recording_csv output_files plugin rig_model joint_history step_limit lifecycle camera_check)
+set(EYEHAND_RIG_TESTS capabilities config mock_faults record_replay recording_csv output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock)
 foreach(name ${EYEHAND_RIG_TESTS})
   eyehand_add_test(rig_${name}_test SOURCES ${name}_test.cc LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
   target_include_directories(rig_${name}_test PRIVATE ${EYEHAND_SOURCE_DIR})
@@ -16,7 +16,7 @@ foreach(name ${EYEHAND_RIG_TESTS})
   target_compile_definitions(rig_${name}_test PRIVATE
     EYEHAND_PLUGIN_DIR="$<TARGET_FILE_DIR:eyehand_mock_plugin>"
     EYEHAND_BAD_PLUGIN_DIR="${EYEHAND_BAD_PLUGIN_DIR}")
-  add_dependencies(rig_${name}_test eyehand_mock_plugin eyehand_no_entry_point_plugin eyehand_wrong_abi_plugin)
+  add_dependencies(rig_${name}_test eyehand_mock_plugin eyehand_no_entry_point_plugin eyehand_wrong_abi_plugin eyehand_wrong_fingerprint_plugin)
 endforeach()
 
 eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend)

@@ -51,7 +51,7 @@ inline std::vector<BackendCase> all_backend_cases() {
   cases.push_back({"mock", [] { return config_from_text(mock_rig_yaml()); }, true, {{"arm", 7}, {"head", 2}, {"gripper", 0}}});
   cases.push_back({"mock_plugin",
                    [] {
-                     return config_from_text(mock_rig_yaml("mock_plugin", std::string("plugin_path: [\"") +
+                     return config_from_text(mock_rig_yaml("loaded_mock", std::string("plugin_path: [\"") +
                                                                               EYEHAND_PLUGIN_DIR + "\"]\n"));
                    },
                    true});

@@ -2,8 +2,12 @@
 // reported with the file, the folder and the reason.
 #include "tests/rig/backend_cases.h"
 
+#include "rig/plugin_api.h"
 #include "rig/plugin_loader.h"
 
+#include <gmock/gmock.h>
+
+#include <cstdio>
 #include <fstream>
 
 namespace eyehand::rig::testing {
@@ -16,12 +20,96 @@ TEST(PluginLoader, FindsTheMockPluginAndChecksItsAbi) {
   const auto reports = scan_plugins({kGood});
   const PluginReport* mock = nullptr;
   for (const auto& r : reports) {
-    if (r.name == "mock_plugin") mock = &r;
+    if (r.name == "loaded_mock") mock = &r;
   }
   ASSERT_NE(mock, nullptr);
   EXPECT_TRUE(mock->loaded) << mock->error;
   EXPECT_EQ(mock->library->descriptor().abi_version, kRigPluginAbiVersion);
   EXPECT_EQ(mock->search_dir, kGood);
+  EXPECT_EQ(fingerprint_differences(mock->library->descriptor().build), "");
+}
+
+TEST(PluginLoader, AFingerprintMismatchNamesThePartAndBothValues) {
+  const auto file = kBad / "libeyehand_wrong_fingerprint_plugin.so";
+  try {
+    PluginLibrary::open(file, kBad);
+    FAIL();
+  } catch (const PluginError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find(std::string("OpenCV: plugin '0.0.0-elsewhere', this program '") + CV_VERSION + "'"), std::string::npos)
+        << what;
+    EXPECT_EQ(what.find("compiler"), std::string::npos) << "only the part that differs: " << what;
+  }
+}
+
+TEST(PluginLoader, TheFingerprintSaysHowThisProgramWasBuilt) {
+  const EyehandRigBuildFingerprint& f = program_build_fingerprint();
+  EXPECT_EQ(std::string(f.opencv), CV_VERSION);
+  EXPECT_EQ(std::string(f.interface_headers).size(), 64u) << "a SHA-256 in hex";
+  EXPECT_NE(std::string(f.standard_library).find("_GLIBCXX_USE_CXX11_ABI=" + std::to_string(_GLIBCXX_USE_CXX11_ABI)),
+            std::string::npos)
+      << f.standard_library;
+  EXPECT_NE(describe_fingerprint(f).find("Eigen: " + std::to_string(EIGEN_WORLD_VERSION) + "."), std::string::npos);
+}
+
+// `nm -D --defined-only`: the symbols a library exports.
+std::vector<std::string> exported_symbols(const std::filesystem::path& library) {
+  const std::string command = "nm -D --defined-only '" + library.string() + "'";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run " + command);
+  std::vector<std::string> symbols;
+  char line[4096];
+  while (std::fgets(line, sizeof line, pipe)) {
+    std::string text(line);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    const auto space = text.rfind(' ');
+    symbols.push_back(space == std::string::npos ? text : text.substr(space + 1));
+  }
+  if (pclose(pipe) != 0) throw std::runtime_error(command + " failed");
+  return symbols;
+}
+
+TEST(PluginLoader, APluginExportsOnlyItsEntryPoint) {
+  const auto symbols = exported_symbols(kGood / "libeyehand_loaded_mock_plugin.so");
+  EXPECT_EQ(symbols, std::vector<std::string>{EYEHAND_RIG_PLUGIN_ENTRY_POINT})
+      << symbols.size() << " symbols exported, the first: " << (symbols.empty() ? "" : symbols.front());
+}
+
+TEST(PluginLoader, ARigOpensOnlyThePluginsOfTheBackendsItNames) {
+  // The folder holds three broken plugins; a rig of built-in backends never opens them.
+  Rig rig(config_from_text(mock_rig_yaml("mock", "plugin_path: [\"" + kBad.string() + "\"]\n")));
+  rig.configure();
+  EXPECT_TRUE(rig.registry()->plugin_reports().empty());
+  // Naming one opens that one file, and its refusal is the configuration error.
+  Rig wrong(config_from_text(mock_rig_yaml("wrong_abi", "plugin_path: [\"" + kBad.string() + "\"]\n")));
+  EXPECT_THAT([&] { wrong.configure(); }, ::testing::ThrowsMessage<ConfigError>(::testing::AllOf(
+                                              ::testing::HasSubstr("libeyehand_wrong_abi_plugin.so"),
+                                              ::testing::HasSubstr("ABI version"))));
+  ASSERT_EQ(wrong.registry(), nullptr) << "released with the failed configure";
+}
+
+TEST(PluginLoader, AMissingPluginIsReportedWithItsNearMisses) {
+  TempDir tmp("near_miss");
+  for (const char* name : {"libeyehand_ghost_plugin.so.1", "libeyehand_ghost.so", "libeyehand_gohst_plugin.so",
+                           "libeyehand_other_plugin.so", "notes.txt"}) {
+    std::ofstream(tmp.path() / name) << "x";
+  }
+  Rig rig(config_from_text(mock_rig_yaml("ghost", "plugin_path: [\"" + tmp.path().string() + "\"]\n")));
+  try {
+    rig.configure();
+    FAIL();
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("unknown backend 'ghost'"), std::string::npos) << what;
+    EXPECT_NE(what.find("no plugin file libeyehand_ghost_plugin.so"), std::string::npos) << what;
+    EXPECT_NE(what.find(tmp.path().string() + ","), std::string::npos) << "the folders searched: " << what;
+    for (const char* near : {"libeyehand_ghost_plugin.so.1", "libeyehand_ghost.so", "libeyehand_gohst_plugin.so"}) {
+      EXPECT_NE(what.find((tmp.path() / near).string()), std::string::npos) << near << ": " << what;
+    }
+    EXPECT_EQ(what.find("libeyehand_other_plugin.so"), std::string::npos) << what;
+    EXPECT_EQ(what.find("notes.txt"), std::string::npos) << what;
+  }
 }
 
 TEST(PluginLoader, MissingEntryPointIsNamed) {
@@ -67,7 +155,7 @@ TEST(PluginLoader, UnloadableFileGivesTheDlerrorText) {
 
 TEST(PluginLoader, ScanReportsEveryBrokenPluginWithoutThrowing) {
   const auto reports = scan_plugins({kBad, "/no/such/folder"});
-  ASSERT_EQ(reports.size(), 2u);
+  ASSERT_EQ(reports.size(), 3u);
   for (const auto& r : reports) {
     EXPECT_FALSE(r.loaded);
     EXPECT_FALSE(r.error.empty());
@@ -87,27 +175,24 @@ TEST(PluginLoader, SearchPathIsConfigThenEnvironmentThenBesideTheProgram) {
 
 TEST(PluginLoader, EnvironmentVariableComesBeforeTheProgramsFolder) {
   // A copy of the plugin in a folder named by the variable wins; the one beside the
-  // program is then reported as a duplicate.
+  // program is not opened at all.
   TempDir tmp("env_plugin");
-  std::filesystem::copy_file(kGood / "libeyehand_mock_plugin.so", tmp.path() / "libeyehand_mock_plugin.so");
+  std::filesystem::copy_file(kGood / "libeyehand_loaded_mock_plugin.so", tmp.path() / "libeyehand_loaded_mock_plugin.so");
   setenv("EYEHAND_PLUGIN_PATH", tmp.path().c_str(), 1);
-  Rig rig(config_from_text(mock_rig_yaml("mock_plugin")));
+  Rig rig(config_from_text(mock_rig_yaml("loaded_mock")));
   EXPECT_NO_THROW(rig.configure());
   unsetenv("EYEHAND_PLUGIN_PATH");
   ASSERT_NE(rig.registry(), nullptr);
-  const BackendEntry* e = rig.registry()->find("mock_plugin");
+  const BackendEntry* e = rig.registry()->find("loaded_mock");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(std::filesystem::path(e->origin).parent_path(), tmp.path());
-  bool duplicate_reported = false;
-  for (const auto& r : rig.registry()->plugin_reports()) {
-    duplicate_reported |= !r.loaded && r.error.find("already provided by") != std::string::npos;
-  }
-  EXPECT_TRUE(duplicate_reported);
+  ASSERT_EQ(rig.registry()->plugin_reports().size(), 1u);
+  EXPECT_TRUE(rig.registry()->plugin_reports()[0].loaded);
   rig.cleanup();
 }
 
 TEST(PluginLoader, NamingPatternSelectsPluginFiles) {
-  EXPECT_TRUE(looks_like_plugin("libeyehand_mock_plugin.so"));
+  EXPECT_TRUE(looks_like_plugin("libeyehand_loaded_mock_plugin.so"));
   EXPECT_TRUE(looks_like_plugin("/x/libeyehand_schunk_plugin.so.1"));
   EXPECT_FALSE(looks_like_plugin("libeyehand_rig.a"));
   EXPECT_FALSE(looks_like_plugin("libeyehand_render.so"));
@@ -117,20 +202,20 @@ TEST(PluginLoader, NamingPatternSelectsPluginFiles) {
 TEST(PluginLoader, PluginBackendMatchesTheBuiltInMock) {
   // The same description through the plugin and built in gives the same run.
   Rig builtin(config_from_text(mock_rig_yaml()));
-  Rig plugin(config_from_text(mock_rig_yaml("mock_plugin", "plugin_path: [\"" + kGood.string() + "\"]\n")));
+  Rig plugin(config_from_text(mock_rig_yaml("loaded_mock", "plugin_path: [\"" + kGood.string() + "\"]\n")));
   builtin.activate();
   plugin.activate();
   EXPECT_EQ(run_and_hash(builtin, 10), run_and_hash(plugin, 10));
   ASSERT_NE(plugin.registry(), nullptr);
-  const BackendEntry* e = plugin.registry()->find("mock_plugin");
+  const BackendEntry* e = plugin.registry()->find("loaded_mock");
   ASSERT_NE(e, nullptr);
-  EXPECT_NE(e->origin.find("libeyehand_mock_plugin.so"), std::string::npos);
+  EXPECT_NE(e->origin.find("libeyehand_loaded_mock_plugin.so"), std::string::npos);
 }
 
 TEST(PluginLoader, LibraryOutlivesTheRigThatUsedIt) {
   // Objects made by a plugin are destroyed before its library is closed: configure
   // and clean up repeatedly without crashing.
-  Rig rig(config_from_text(mock_rig_yaml("mock_plugin", "plugin_path: [\"" + kGood.string() + "\"]\n")));
+  Rig rig(config_from_text(mock_rig_yaml("loaded_mock", "plugin_path: [\"" + kGood.string() + "\"]\n")));
   for (int i = 0; i < 3; ++i) {
     rig.activate();
     ASSERT_TRUE(rig.step());

@@ -1,13 +1,16 @@
 // eyehand backends: the rig backends this program has built in and every plugin on
 // the search path (--rig's plugin_path, then EYEHAND_PLUGIN_PATH), with its status.
+// Listing opens every libeyehand_*_plugin.so found; a rig opens only those it names.
 #include "tools/eyehand/command.h"
 
 #include "rig/backend_registry.h"
 #include "rig/load.h"
+#include "rig/plugin_api.h"
 #include "rig/plugin_loader.h"
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 namespace {
 
@@ -32,7 +35,11 @@ int run_backends(const std::string& rig_arg, const std::vector<std::string>& ext
     std::error_code ec;
     std::cout << "  " << dir.string() << (std::filesystem::is_directory(dir, ec) ? "" : "  (not a folder)") << "\n";
   }
-  std::cout << "plugins (rig plugin ABI version " << kRigPluginAbiVersion << "):\n";
+  std::cout << "build fingerprint (a plugin loads only when built the same way):\n";
+  std::istringstream fingerprint(describe_fingerprint(program_build_fingerprint()));
+  for (std::string line; std::getline(fingerprint, line);) std::cout << "  " << line << "\n";
+  std::cout << "plugins (rig plugin ABI version " << kRigPluginAbiVersion
+            << "; a rig opens only libeyehand_<backend>_plugin.so of the backends it names):\n";
   if (registry.plugin_reports().empty()) std::cout << "  none found (files named libeyehand_*_plugin.so)\n";
   for (const auto& r : registry.plugin_reports()) {
     if (r.loaded) {

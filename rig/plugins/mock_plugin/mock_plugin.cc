@@ -1,5 +1,6 @@
 // The mock backend packaged as a plugin. Everything a plugin needs is here: the
-// descriptor and the exported entry point; the backend itself is ordinary C++
+// descriptor (with the build fingerprint) and the entry point, the one symbol the
+// library exports (eyehand_rig_plugin() in CMake); the backend itself is ordinary C++
 // against the rig headers.
 #include "rig/backends/mock/mock_backend.h"
 #include "rig/plugin_api.h"
@@ -12,9 +13,10 @@ eyehand::rig::Backend* create(const eyehand::rig::BackendContext& context) {
 
 const EyehandRigPluginV1 kDescriptor{
     eyehand::rig::kRigPluginAbiVersion,
-    "mock_plugin",
+    "loaded_mock",
     "the mock backend, loaded as a plugin (first-order joints, synthetic stereo, faults)",
     &create,
+    EYEHAND_RIG_BUILD_FINGERPRINT,
 };
 
 }  // namespace

@@ -53,7 +53,8 @@ class HoldBackend : public Backend {
 Backend* create(const BackendContext&) { return new HoldBackend(); }
 
 const EyehandRigPluginV1 kDescriptor{kRigPluginAbiVersion, "example_hold",
-                                     "out-of-tree example: joints that reach every command at once", &create};
+                                     "out-of-tree example: joints that reach every command at once", &create,
+                                     EYEHAND_RIG_BUILD_FINGERPRINT};
 
 }  // namespace
 
