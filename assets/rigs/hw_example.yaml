@@ -10,7 +10,9 @@
 #
 # On the real rig, point "port:" at the devices (/dev/serial/by-id/... survives
 # replugging) and set each joint's sign and offset so that the joint angles are the
-# URDF's (README.md, "Real hardware").
+# URDF's (README.md, "Real hardware"). Each joint's max_velocity is the device's
+# profile speed and, as no model: or group max_velocity: is given here, also the
+# rig's step limit: no set point moves further than max_velocity x tick per tick.
 name: lab
 seed: 1
 tick: 0.040                          # the camera's 25 Hz frame clock paces the loop
