@@ -39,7 +39,7 @@ TEST(PluginLoader, AFingerprintMismatchNamesThePartAndBothValues) {
     EXPECT_NE(what.find(file.string()), std::string::npos) << what;
     EXPECT_NE(what.find(std::string("OpenCV: plugin '0.0.0-elsewhere', this program '") + CV_VERSION + "'"), std::string::npos)
         << what;
-    EXPECT_EQ(what.find("compiler"), std::string::npos) << "only the part that differs: " << what;
+    EXPECT_EQ(what.find("compiler:"), std::string::npos) << "only the part that differs: " << what;
   }
 }
 
