@@ -125,7 +125,16 @@ void Session::setup(bool first) {
     if (!v) fail("'" + cmd + "' gave no number: '" + printable(r[0].text) + "'");
     return *v;
   };
-  if (converse("V ", 1, r, error) && r[0].kind == Reply::Kind::kOk) info_.version = r[0].text;
+  if (converse("V ", 1, r, error) && r[0].kind == Reply::Kind::kOk) {
+    info_.version = r[0].text;
+  } else {
+    // The version is optional, but a late answer to V would be taken for the answer
+    // to PR below ("'PR ' gave no number: 'Pan-Tilt Controller ...'" on a loaded
+    // machine): drop whatever is still on its way, as the loop does after a failure.
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (port_->is_open()) port_->discard_input();
+    reader_.clear();
+  }
   for (int a = 0; a < 2; ++a) {
     const std::string x(1, axes[a]);
     info_.resolution_arcsec[a] = number(x + "R ");
