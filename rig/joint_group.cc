@@ -41,8 +41,8 @@ Status JointGroup::read(JointGroupState& state) {
   if (!s && s.code() != StatusCode::kStale) return s;
   if (Status bad = check_output(state); !bad) return bad;
   if (history_.empty() || state.stamp.sequence != history_.back().stamp.sequence ||
-      state.stamp.domain != history_.back().stamp.domain) {
-    if (!history_.empty() && (state.stamp.domain != history_.back().stamp.domain || state.stamp.time_ns < history_.back().stamp.time_ns)) {
+      !same_clock(state.stamp, history_.back().stamp)) {
+    if (!history_.empty() && (!same_clock(state.stamp, history_.back().stamp) || state.stamp.time_ns < history_.back().stamp.time_ns)) {
       history_.clear();  // another clock, or time went back (a reconfigured device): start again
     }
     history_.push_back(state);
@@ -52,6 +52,9 @@ Status JointGroup::read(JointGroupState& state) {
 }
 
 Status JointGroup::check_output(const JointGroupState& state) const {
+  if (const std::string bad = check_stamp(state.stamp, "joint group '" + name() + "'"); !bad.empty()) {
+    return {StatusCode::kDeviceError, bad};
+  }
   const std::size_t n = spec_.size();
   for (const auto& [v, what] : {std::pair{&state.position, "positions"}, std::pair{&state.velocity, "velocities"},
                                 std::pair{&state.effort, "efforts"}}) {
@@ -73,7 +76,7 @@ Status JointGroup::check_output(const JointGroupState& state) const {
 
 Status JointGroup::read_at(const SampleStamp& when, JointGroupState& state) {
   const Status s = read(state);
-  if (!s || history_.size() < 2 || state.stamp.domain != when.domain || when.time_ns >= state.stamp.time_ns) return s;
+  if (!s || history_.size() < 2 || !same_clock(state.stamp, when) || when.time_ns >= state.stamp.time_ns) return s;
   for (std::size_t k = history_.size() - 1; k > 0; --k) {
     const JointGroupState& a = history_[k - 1];
     const JointGroupState& b = history_[k];
@@ -88,7 +91,7 @@ Status JointGroup::read_at(const SampleStamp& when, JointGroupState& state) {
       state.velocity[i] = a.velocity[i] + f * (b.velocity[i] - a.velocity[i]);
       state.effort[i] = a.effort[i] + f * (b.effort[i] - a.effort[i]);
     }
-    state.stamp = {when.time_ns, when.domain, b.stamp.sequence};
+    state.stamp = {when.time_ns, when.domain, b.stamp.sequence, b.stamp.device};
     return s;
   }
   state = history_.front();  // older than anything recorded: the caller sees the gap
@@ -99,6 +102,10 @@ Status JointGroup::write(const JointCommand& command) {
   if (!is_active()) {
     return {StatusCode::kNotActive, "joint group '" + name() + "' is " +
                                         lifecycle_state_name(lifecycle_state()) + ", not active"};
+  }
+  if (emergency_stopped()) {
+    return {StatusCode::kEmergencyStop, "joint group '" + name() + "' is in emergency stop (" + stop_reason_ +
+                                            "): it holds its position; deactivate and activate to command it again"};
   }
   if (std::find(spec_.control_modes.begin(), spec_.control_modes.end(), command.mode) ==
       spec_.control_modes.end()) {
@@ -121,8 +128,83 @@ Status JointGroup::write(const JointCommand& command) {
     }
     targets[i] = std::clamp(v, spec_.joints[i].lower, spec_.joints[i].upper);
   }
-  Status s = do_write(targets);
-  if (s) last_command_ = std::move(targets);
+  // Limited against the set point of the tick before, so several writes within one
+  // tick still move it one step at most.
+  std::vector<double> setpoint = step_toward(tick_start_, targets);
+  Status s = do_write(setpoint);
+  if (s) {
+    last_command_ = std::move(setpoint);
+    goal_ = std::move(targets);
+    written_this_tick_ = true;
+  }
+  return s;
+}
+
+std::vector<double> JointGroup::step_toward(const std::vector<double>& from, const std::vector<double>& goal) const {
+  std::vector<double> out = goal;
+  if (max_velocity_.empty() || from.size() != out.size()) return out;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double step = max_velocity_[i] * tick_seconds_;
+    out[i] = from[i] + std::clamp(goal[i] - from[i], -step, step);
+  }
+  return out;
+}
+
+void JointGroup::limit_steps(std::vector<double> max_velocity, double tick_seconds) {
+  if (!(std::isfinite(tick_seconds) && tick_seconds > 0)) {
+    throw std::invalid_argument("joint group '" + name() + "': step limit tick " + std::to_string(tick_seconds) + " s must be > 0");
+  }
+  if (max_velocity.size() != spec_.size()) {
+    throw std::invalid_argument("joint group '" + name() + "': " + std::to_string(max_velocity.size()) +
+                                " velocity limits for " + std::to_string(spec_.size()) + " joints");
+  }
+  for (std::size_t i = 0; i < max_velocity.size(); ++i) {
+    if (!(std::isfinite(max_velocity[i]) && max_velocity[i] > 0)) {
+      std::ostringstream msg;
+      msg << "joint group '" << name() << "': velocity limit of joint '" << spec_.joints[i].name << "' is "
+          << max_velocity[i] << ", expected a finite number > 0";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+  max_velocity_ = std::move(max_velocity);
+  tick_seconds_ = tick_seconds;
+}
+
+Status JointGroup::emergency_stop(const std::string& reason) {
+  if (!is_active()) {
+    return {StatusCode::kNotActive, "joint group '" + name() + "' is " + lifecycle_state_name(lifecycle_state()) + ", not active"};
+  }
+  stop_reason_ = reason.empty() ? std::string("emergency stop") : reason;
+  JointGroupState state;
+  Status s = read(state);
+  std::vector<double> hold = last_command_;
+  if (s) {
+    hold = state.position;
+  } else if (!history_.empty()) {
+    hold = history_.back().position;
+  }
+  for (std::size_t i = 0; i < hold.size() && i < spec_.size(); ++i) {
+    hold[i] = std::clamp(hold[i], spec_.joints[i].lower, spec_.joints[i].upper);
+  }
+  // Sent whole: stopping where the joints are is no jump.
+  const Status w = do_write(hold);
+  if (w) last_command_ = hold;
+  goal_ = last_command_;
+  tick_start_ = last_command_;
+  written_this_tick_ = false;
+  return s ? w : s;
+}
+
+Status JointGroup::advance_tick() {
+  if (!is_active() || emergency_stopped()) return Status::ok();
+  Status s;
+  if (!written_this_tick_ && last_command_ != goal_) {
+    std::vector<double> setpoint = step_toward(last_command_, goal_);
+    s = do_write(setpoint);
+    if (s) last_command_ = std::move(setpoint);
+  }
+  tick_start_ = last_command_;
+  written_this_tick_ = false;
   return s;
 }
 
@@ -136,7 +218,11 @@ void JointGroup::do_activate() {
   }
   const Status w = do_write(hold);
   if (!w) throw std::runtime_error("joint group '" + name() + "': cannot hold the measured position: " + w.to_string());
-  last_command_ = std::move(hold);
+  last_command_ = hold;
+  goal_ = hold;
+  tick_start_ = std::move(hold);
+  written_this_tick_ = false;
+  stop_reason_.clear();
 }
 
 }  // namespace eyehand::rig
