@@ -10,20 +10,8 @@ add_library(eyehand_rig_api STATIC
 add_library(eyehand::rig_api ALIAS eyehand_rig_api)
 target_include_directories(eyehand_rig_api PUBLIC ${EYEHAND_SOURCE_DIR} ${EYEHAND_GENERATED_DIR})
 
-# The build fingerprint's interface part (rig/plugin_api.h): a hash over the headers
-# whose types cross the plugin boundary, recomputed whenever one of them changes.
-set(EYEHAND_RIG_INTERFACE_HEADERS
-  plugin_api.h backend.h joint_group.h stereo_camera.h lifecycle.h status.h stamp.h params.h observation.h
-  sim_clock.h target_placer.h ground_truth.h)
-set(digests "")
-foreach(header ${EYEHAND_RIG_INTERFACE_HEADERS})
-  file(SHA256 ${CMAKE_CURRENT_SOURCE_DIR}/${header} digest)
-  string(APPEND digests "${header} ${digest}\n")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${header})
-endforeach()
-string(SHA256 EYEHAND_RIG_INTERFACE_SHA256 "${digests}")
-list(JOIN EYEHAND_RIG_INTERFACE_HEADERS ", " EYEHAND_RIG_INTERFACE_HEADER_NAMES)
-configure_file(build_fingerprint.h.in ${EYEHAND_GENERATED_DIR}/rig/build_fingerprint.h @ONLY)
+include(${EYEHAND_SOURCE_DIR}/cmake/rig_fingerprint.cmake)
+eyehand_rig_fingerprint_header(${EYEHAND_GENERATED_DIR})
 target_link_libraries(eyehand_rig_api PUBLIC yaml-cpp opencv_core Eigen3::Eigen PRIVATE eyehand::warnings)
 set_target_properties(eyehand_rig_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -34,7 +34,13 @@ export LD_PRELOAD="$build_dir/keep_loaded.so${LD_PRELOAD:+ $LD_PRELOAD}"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:verify_asan_link_order=0"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-# Excluded here only: the two in-the-loop training experiments (thousands of rendered
-# ticks each, minutes in the Release tree and many times that instrumented); every
-# other test, the rendering ones included, runs instrumented.
-"$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 -E 'Stage1InTheLoop|Stage2InTheLoop' "$@"
+# Excluded here only, each covered by the Release tree's run:
+# - the two in-the-loop training experiments (thousands of rendered ticks each, minutes
+#   in the Release tree and many times that instrumented);
+# - the install and Python tests (labels install, python): they load the instrumented
+#   libraries into processes built without the sanitizers (a consumer program compiled
+#   against the installed package, the python3 interpreter), where the ASan runtime cannot
+#   come first; the library code they call is exercised instrumented by the other suites.
+# Every other test, the rendering ones included, runs instrumented.
+"$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 -E 'Stage1InTheLoop|Stage2InTheLoop' \
+  -LE '^(install|python)$' "$@"

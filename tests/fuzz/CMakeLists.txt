@@ -43,6 +43,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Threads REQUIRED)
+# rig/plugin_api.h includes the generated build fingerprint: made here as the main build does.
+include(${EYEHAND_SOURCE_DIR}/cmake/rig_fingerprint.cmake)
+eyehand_rig_fingerprint_header(${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_library(EYEHAND_CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
 
 # Everything is instrumented (coverage for the fuzzer, ASan, UBSan); undefined behaviour aborts
@@ -56,7 +59,7 @@ function(eyehand_fuzz_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PRIVATE_LIBS;OPTIONS" ${ARGN})
   list(TRANSFORM ARG_SOURCES PREPEND ${EYEHAND_SOURCE_DIR}/)
   add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${EYEHAND_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC ${EYEHAND_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
   target_compile_options(${name} PUBLIC ${EYEHAND_FUZZ_SANITIZERS} PRIVATE -fsanitize=fuzzer-no-link ${ARG_OPTIONS})
   target_link_options(${name} PUBLIC ${EYEHAND_FUZZ_SANITIZERS})
   target_link_libraries(${name} PUBLIC ${ARG_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
