@@ -87,6 +87,11 @@ void SerialEmulator::power_cycle() {
 void SerialEmulator::disconnect() {
   std::lock_guard lock(mutex_);
   outbox_.clear();
+  // The path goes with the device, as /dev/ttyUSB0 does when its cable is pulled. Left in
+  // place it would name the closed pty's number, which the kernel hands to the next pty
+  // opened on the machine: a backend reopening it would talk to another process's device.
+  std::error_code ec;
+  std::filesystem::remove(link_, ec);
   pty_.reset();
 }
 

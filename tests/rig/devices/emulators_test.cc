@@ -108,5 +108,21 @@ TEST(DynamixelEmulator, AnswersPingReadAndSyncRead) {
   EXPECT_EQ(refused[0].params[0], 6);
 }
 
+// Unplugged, the device's path is gone (as /dev/ttyUSB0 goes with its cable); plugged back,
+// it names a new, working pty. A path left behind would name a pty number the kernel gives
+// to the next pty opened on the machine, another process's device.
+TEST(SerialEmulator, UnpluggedDevicePathIsGoneUntilReconnected) {
+  auto emu = make_ptu_emulator(PtuConfig{}, {115200, 1, {}});
+  const std::filesystem::path path = emu->device_path();
+  ASSERT_TRUE(std::filesystem::exists(path));
+  emu->disconnect();
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(path))) << path;
+  EXPECT_THROW(serial::SerialPort(path.string(), 115200), std::runtime_error);
+  emu->reconnect();
+  ASSERT_TRUE(std::filesystem::exists(path));
+  serial::SerialPort port(path.string(), 115200);
+  EXPECT_NE(exchange(port, "PP ", 1).find("*"), std::string::npos) << "the reconnected device answers";
+}
+
 }  // namespace
 }  // namespace eyehand::rig::emulators
