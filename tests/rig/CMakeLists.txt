@@ -8,7 +8,7 @@ foreach(bad no_entry_point wrong_abi wrong_fingerprint)
   set_target_properties(eyehand_${bad}_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_BAD_PLUGIN_DIR} PREFIX "lib")
 endforeach()
 
-set(EYEHAND_RIG_TESTS capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock)
+set(EYEHAND_RIG_TESTS edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock)
 foreach(name ${EYEHAND_RIG_TESTS})
   eyehand_add_test(rig_${name}_test SOURCES ${name}_test.cc LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
   target_include_directories(rig_${name}_test PRIVATE ${EYEHAND_SOURCE_DIR})

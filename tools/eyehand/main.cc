@@ -2,6 +2,8 @@
 // that uses the libraries' public headers only.
 #include "tools/eyehand/command.h"
 
+#include "rig/edit_distance.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
@@ -31,32 +33,12 @@ std::string assets_dir() {
   return EYEHAND_ASSETS_DIR;
 }
 
-namespace {
-
-// Levenshtein distance, for suggesting the command a typo meant.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-}  // namespace
-
 std::string unknown_command_message(const std::string& word) {
   std::string nearest, all;
   std::size_t best = std::string::npos;
   for (const auto& c : command_registry()) {
     all += (all.empty() ? "" : ", ") + c.name;
-    const std::size_t d = edit_distance(word, c.name);
+    const std::size_t d = rig::edit_distance(word, c.name);
     if (d < best) best = d, nearest = c.name;
   }
   std::string msg = "unknown command '" + word + "'";
