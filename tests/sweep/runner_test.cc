@@ -2,6 +2,8 @@
 // set (the pointing experiment trained from a collected data set, one restart per learner:
 // seconds a point). Checked against the same subcommand run directly, after a failing
 // point, after kill -9, and on a terminal.
+#include "tests/csv_rows.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -39,23 +41,8 @@ int run(const std::string& args, const fs::path& log) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-// index.csv as rows of column -> field (our fields carry no quotes or commas).
-std::vector<std::map<std::string, std::string>> read_index(const fs::path& dir) {
-  std::ifstream in(dir / "index.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) header.push_back(f);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::stringstream ls(line);
-    std::string f;
-    for (std::size_t i = 0; i < header.size() && std::getline(ls, f, ','); ++i) row[header[i]] = f;
-    rows.push_back(row);
-  }
-  return rows;
+std::vector<eyehand::testing::CsvRow> read_index(const fs::path& dir) {
+  return eyehand::testing::read_csv_rows(dir / "index.csv");
 }
 
 class SweepRunner : public ::testing::Test {

@@ -3,6 +3,7 @@
 // a point folder without `.partial` is always complete and valid, no killed child is
 // recorded as a failed point, finished points are never redone, index.csv lists only
 // what the folders say, and the finished sweep equals one that was never interrupted.
+#include "tests/csv_rows.h"
 #include "tests/tools/kill.h"
 #include "tests/tools/program.h"
 
@@ -21,23 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace eyehand::testing;
 
-// index.csv as rows of column -> field (our fields carry no quotes or commas).
-std::vector<std::map<std::string, std::string>> read_index(const fs::path& dir) {
-  std::istringstream in(read_text(dir / "index.csv"));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) header.push_back(f);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::stringstream ls(line);
-    std::string f;
-    for (std::size_t i = 0; i < header.size() && std::getline(ls, f, ','); ++i) row[header[i]] = f;
-    rows.push_back(row);
-  }
-  return rows;
+std::vector<eyehand::testing::CsvRow> read_index(const fs::path& dir) {
+  return eyehand::testing::read_csv_rows(dir / "index.csv");
 }
 
 bool parses(const fs::path& file) { return !nlohmann::json::parse(read_text(file), nullptr, false).is_discarded(); }
