@@ -1,5 +1,6 @@
 #include "rig/rig.h"
 
+#include "rig/backend_contexts.h"
 #include "rig/plugin_loader.h"
 #include "rig/load.h"
 #include "rig/recording.h"
@@ -59,17 +60,7 @@ void Rig::configure() {
         throw ConfigError(config_.source, c.backend_line, "components." + c.name + ".backend",
                           "unknown backend '" + c.backend + "' (known: " + registry_->known_names() + ")");
       }
-      BackendContext ctx;
-      ctx.backend_name = c.backend;
-      auto it = config_.backends.find(c.backend);
-      ctx.params = it != config_.backends.end()
-                       ? it->second
-                       : Params(YAML::Node(), config_.source, "backends." + c.backend, config_.base_dir);
-      ctx.rig_file = config_.source;
-      ctx.model = config_.model;
-      ctx.seed = derive_seed(config_.seed, "backend:" + c.backend);
-      ctx.tick_seconds = config_.tick_seconds;
-      std::shared_ptr<Backend> b = registry_->create(c.backend, ctx);
+      std::shared_ptr<Backend> b = registry_->create(c.backend, make_backend_context(config_, c.backend));
       backends_.emplace_back(c.backend, b);
       return b;
     };
@@ -83,14 +74,7 @@ void Rig::configure() {
     }
     for (const auto& c : config_.components) {
       std::shared_ptr<Backend> b = backend_for(c);
-      ComponentContext ctx;
-      ctx.name = c.name;
-      ctx.kind = c.kind;
-      ctx.params = c.params;
-      ctx.params.accept("backend");
-      ctx.params.accept("kind");
-      if (c.kind == ComponentKind::kJointGroup) ctx.params.accept("max_velocity");  // the rig's, see below
-      ctx.seed = derive_seed(config_.seed, c.name);
+      const ComponentContext ctx = make_component_context(config_, c);
       if (c.kind == ComponentKind::kJointGroup) {
         auto slot = std::make_unique<GroupSlot>();
         slot->backend = b;

@@ -13,6 +13,7 @@
 // Contract checked: every failure is a std::runtime_error (ConfigError) whose message starts
 // with the label; a description that parses validates; mock joint states after a few ticks have
 // the spec's size. Anything else - a crash, a sanitizer report, another exception - is a finding.
+#include "rig/backend_contexts.h"
 #include "rig/backend_registry.h"
 #include "rig/rig_config.h"
 
@@ -53,25 +54,11 @@ void exercise(const RigConfig& cfg) {
       if (name == c.backend) backend = b;
     }
     if (!backend) {
-      BackendContext ctx;
-      ctx.backend_name = c.backend;
-      const auto it = cfg.backends.find(c.backend);
-      ctx.params = it != cfg.backends.end() ? it->second : Params(YAML::Node(), cfg.source, "backends." + c.backend, cfg.base_dir);
-      ctx.rig_file = cfg.source;
-      ctx.model = cfg.model;
-      ctx.seed = derive_seed(cfg.seed, "backend:" + c.backend);
-      ctx.tick_seconds = cfg.tick_seconds;
-      backend = registry.create(c.backend, ctx);
+      backend = registry.create(c.backend, make_backend_context(cfg, c.backend));
       backends.emplace_back(c.backend, backend);
       if (c.backend == "mock") mock_backends.push_back(backend.get());
     }
-    ComponentContext ctx;
-    ctx.name = c.name;
-    ctx.kind = c.kind;
-    ctx.params = c.params;
-    ctx.params.accept("backend");
-    ctx.params.accept("kind");
-    ctx.seed = derive_seed(cfg.seed, c.name);
+    const ComponentContext ctx = make_component_context(cfg, c);
     if (c.kind == ComponentKind::kJointGroup) {
       auto g = backend->make_joint_group(ctx);
       if (!g) finding("a backend made no joint group", c.name);
