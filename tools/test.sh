@@ -6,8 +6,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/build.sh"
 build_dir="${EYEHAND_BUILD_DIR:-$root/build}"
 "$root/tools/ctest_strict.sh" "$build_dir" --timeout 900 "$@"
-# The same suite under ASan + UBSan + LSan in a second tree: EYEHAND_SANITIZERS=1 runs
-# it. Off by default until a clean run of the whole tree fits CI's time on two cores.
+# The same suite under ASan + UBSan + LSan in a second tree (build-sanitize/):
+# EYEHAND_SANITIZERS=1 runs it, as CI does (.ci/run). It doubles the time of a run, so a
+# developer's default run leaves it out.
 if [[ "${EYEHAND_SANITIZERS:-0}" != 0 ]]; then
   "$root/tools/test_sanitizers.sh" "$@"
 fi

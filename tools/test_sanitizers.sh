@@ -41,6 +41,11 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 #   libraries into processes built without the sanitizers (a consumer program compiled
 #   against the installed package, the python3 interpreter), where the ASan runtime cannot
 #   come first; the library code they call is exercised instrumented by the other suites.
+# - the kill -9 tests of train, reproduce and sweep: they check what a killed run leaves on
+#   disk, a property of the order of writes, not of memory, and they rerun the whole command
+#   a dozen times (half the instrumented suite's time); the dump kill test stays, and the
+#   sweep runner tests run the program's children instrumented.
 # Every other test, the rendering ones included, runs instrumented.
-"$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 -E 'Stage1InTheLoop|Stage2InTheLoop' \
+"$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 \
+  -E 'Stage1InTheLoop|Stage2InTheLoop|KillNine\.(Train|Reproduce|Sweep)' \
   -LE '^(install|python)$' "$@"
