@@ -2,16 +2,25 @@
 include(GoogleTest)
 set(EYEHAND_TEST_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 
-# eyehand_add_test(name SOURCES ... LIBS ...): one GoogleTest binary, discovered by ctest.
+# eyehand_add_test(name SOURCES ... LIBS ... [LABELS ...] [PROPERTIES ...]): one GoogleTest
+# binary, discovered by ctest; PROPERTIES are set on each of its tests (TIMEOUT 60, ...).
+# The labels are set after discovery, on the test names it lists: gtest_discover_tests
+# (CMake 3.25) flattens a list-valued property into its property list, so LABELS "rig;devices"
+# became LABELS rig and garbled every property after it.
 function(eyehand_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock eyehand::warnings)
   target_compile_definitions(${name} PRIVATE
     EYEHAND_TEST_FIXTURES="${EYEHAND_TEST_FIXTURES}"
     EYEHAND_ASSETS_DIR="${EYEHAND_ASSETS_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS PROPERTIES ${ARG_PROPERTIES})
+  if(ARG_LABELS)
+    set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(WRITE ${label_file} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
+  endif()
 endfunction()
 
 # eyehand_add_benchmark(name SOURCES ... LIBS ...): a Google Benchmark program in build/bin.

@@ -231,7 +231,9 @@ TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
   for (int tick = 0; tick < 10; ++tick) {
     step_tick(world, servo);
     for (int i = 0; i < world.dof(); ++i) {
-      if (limit[i] > 0) EXPECT_LE(std::abs(world.joint_state().effort[i]), limit[i] + 1e-9);
+      if (limit[i] > 0) {
+        EXPECT_LE(std::abs(world.joint_state().effort[i]), limit[i] + 1e-9);
+      }
     }
   }
 }

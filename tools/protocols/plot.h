@@ -14,7 +14,7 @@ struct Series {
   std::vector<double> x, y;
   // gnuplot style: "lines", "points", "linespoints", "boxes" (histograms), "impulses".
   std::string style = "lines";
-  std::string color;  // gnuplot colour name or "#rrggbb"; empty: automatic
+  std::string color = {};  // gnuplot colour name or "#rrggbb"; empty: automatic
 };
 
 struct Panel {

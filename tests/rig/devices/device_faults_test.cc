@@ -166,7 +166,7 @@ INSTANTIATE_TEST_SUITE_P(Faults, DeviceFault, ::testing::ValuesIn(fault_cases())
                          [](const auto& info) { return info.param.name; });
 
 TEST(DeviceConfiguration, MissingPortIsAnErrorNamingIt) {
-  for (const std::string yaml : {ptu_rig_yaml("/dev/eyehand_missing_ptu", 9600), dynamixel_rig_yaml("/dev/eyehand_missing_dxl")}) {
+  for (const std::string& yaml : {ptu_rig_yaml("/dev/eyehand_missing_ptu", 9600), dynamixel_rig_yaml("/dev/eyehand_missing_dxl")}) {
     Rig rig(config_from_text(yaml));
     try {
       rig.configure();

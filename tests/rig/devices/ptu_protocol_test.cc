@@ -87,7 +87,9 @@ TEST(PtuReplies, ALineCutAnywhereWaitsForItsEnd) {
   for (std::size_t cut = 0; cut < text.size() - 1; ++cut) {
     ReplyReader r;
     r.feed(text.substr(0, cut + 1));
-    if (cut + 1 < text.size() - 1) EXPECT_FALSE(r.next().has_value()) << cut;
+    if (cut + 1 < text.size() - 1) {
+      EXPECT_FALSE(r.next().has_value()) << cut;
+    }
     r.feed(text.substr(cut + 1));
     auto x = r.next();
     ASSERT_TRUE(x.has_value()) << cut;
