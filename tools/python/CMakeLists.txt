@@ -2,6 +2,12 @@
 # NumPy arrays. Built when Debian's python3-dev and pybind11-dev are present; in the
 # build tree it is build/python/eyehand*.so (PYTHONPATH=build/python), installed
 # into lib/python3/dist-packages beside the package.
+# -DEYEHAND_PYTHON=OFF leaves it out (the sanitizer tree: an instrumented module cannot be
+# loaded into Debian's uninstrumented interpreter, so its tests run in the Release tree).
+option(EYEHAND_PYTHON "build the Python module when pybind11 is found" ON)
+if(NOT EYEHAND_PYTHON)
+  return()
+endif()
 # Debian's interpreter, which the packages above serve, unless one is named: a python3
 # earlier on PATH (a virtual environment) may lack NumPy or the headers.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
