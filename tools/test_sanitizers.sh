@@ -9,19 +9,19 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${EYEHAND_SANITIZER_BUILD_DIR:-$root/build-sanitize}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-# -O0 with minimal debug information (-g1: line tables for the reports): the instrumented
-# tree is compiled cold in CI. -O0 compiles in 55-65 % of -O1's time (three of the heaviest
-# files measured), and the suite's run time is mostly spent in uninstrumented libraries
-# (Bullet, Mesa, OpenCV); full debug information costs compile time that a report, which
-# needs only file:line, does not use.
+# -O1 with minimal debug information (-g1: line tables for the reports): the instrumented
+# tree is compiled cold in CI, and full debug information costs compile time that a
+# report, which needs only file:line, does not use. Not -O0: it compiles the heaviest files
+# in 55-65 % of the time, but Eigen unoptimised makes the learners' tests several times
+# slower (the Slurm sweep test: over 5 min against 95 s), which costs more than it saves.
 # The fuzz targets are instrumented in the Release tree already, benchmarks measure nothing
 # under instrumentation, and the Python module's tests cannot run here (below): all three
 # stay out of this tree.
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DEYEHAND_FUZZ=OFF -DEYEHAND_BENCHMARKS=OFF -DEYEHAND_PYTHON=OFF \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1 -DNDEBUG" \
-    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O0 -g1 -DNDEBUG" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
