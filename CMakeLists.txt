@@ -17,6 +17,16 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# Unity builds: each target's sources compiled in batches of 8 files per translation unit,
+# so that the heavy headers (Eigen, OpenCV, GoogleTest, nlohmann-json) are parsed once per
+# batch instead of once per file. Most of a cold build is spent in those headers, and CI
+# builds two trees cold. A file that needs flags of its own (COMPILE_OPTIONS on the source)
+# is compiled alone, as CMake does for such files. -DEYEHAND_UNITY_BUILD=OFF compiles file
+# by file (a developer editing one file recompiles only that file).
+option(EYEHAND_UNITY_BUILD "compile each target in batches of sources (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${EYEHAND_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})

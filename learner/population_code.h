@@ -27,6 +27,12 @@ struct SparseActivity {
   std::vector<int> index;
   std::vector<double> value;
   std::size_t nonzeros() const { return index.size(); }
+  // The same activity as a dense vector of `size` entries (for reference computations).
+  Eigen::VectorXd dense(int size) const {
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(size);
+    for (std::size_t k = 0; k < index.size(); ++k) d[index[k]] = value[k];
+    return d;
+  }
 };
 
 // exp(-3^2 / 2), the 3-sigma truncation (the double nearest to it; a test checks).

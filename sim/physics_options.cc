@@ -1,4 +1,5 @@
 #include "sim/physics_options.h"
+#include "model/field_check.h"
 
 #include <cmath>
 #include <sstream>
@@ -6,18 +7,8 @@
 #include <string>
 
 namespace eyehand::sim {
-namespace {
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (ok) return;
-  std::ostringstream m;
-  m << "PhysicsOptions." << field << " = " << value << ": " << rule;
-  throw std::invalid_argument(m.str());
-}
-
-}  // namespace
-
 void PhysicsOptions::validate() const {
+  const FieldCheck require("PhysicsOptions");
   require(std::isfinite(time_step) && time_step > 0 && time_step <= 0.05, "time_step", time_step,
           "must be in (0, 0.05] s");
   require(substeps_per_tick >= 1, "substeps_per_tick", substeps_per_tick, "must be at least 1");

@@ -1,4 +1,5 @@
 #include "sim/position_servo.h"
+#include "model/field_check.h"
 
 #include <Eigen/Cholesky>
 
@@ -8,18 +9,8 @@
 #include <string>
 
 namespace eyehand::sim {
-namespace {
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (ok) return;
-  std::ostringstream m;
-  m << "PositionServoOptions." << field << " = " << value << ": " << rule;
-  throw std::invalid_argument(m.str());
-}
-
-}  // namespace
-
 void PositionServoOptions::validate(double time_step) const {
+  const FieldCheck require("PositionServoOptions");
   require(std::isfinite(control_frequency_hz) && control_frequency_hz > 0, "control_frequency_hz",
           control_frequency_hz, "must be positive");
   // Explicit PD is stable while w*dt stays well below 2; keep a wide margin.

@@ -38,15 +38,16 @@ function(eyehand_add_benchmark name)
   target_compile_definitions(${name} PRIVATE EYEHAND_ASSETS_DIR="${EYEHAND_ASSETS_DIR}")
 endfunction()
 
-# eyehand_add_folder_tests(PREFIX p LIBS ... LABELS ...): one test binary p_<name> per
+# eyehand_add_folder_tests(PREFIX p LIBS ... LABELS ...): one test binary p_tests of every
 # <name>_test.cc in the calling folder, one benchmark bench_<name> per <name>_bench.cc.
+# One binary per folder rather than per file: a cold build links a tenth as many test
+# programs, and the unity build parses GoogleTest once per batch of files. ctest still runs
+# each test case in a process of its own (gtest_discover_tests), so the files share nothing
+# at run time.
 function(eyehand_add_folder_tests)
   cmake_parse_arguments(ARG "" "PREFIX" "LIBS;LABELS" ${ARGN})
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-  foreach(src ${tests})
-    get_filename_component(name ${src} NAME_WE)
-    eyehand_add_test(${ARG_PREFIX}_${name} SOURCES ${src} LIBS ${ARG_LIBS} LABELS ${ARG_LABELS})
-  endforeach()
+  eyehand_add_test(${ARG_PREFIX}_tests SOURCES ${tests} LIBS ${ARG_LIBS} LABELS ${ARG_LABELS})
   file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
   foreach(src ${benches})
     get_filename_component(name ${src} NAME_WE)

@@ -1,4 +1,5 @@
 #include "vision/fixation.h"
+#include "model/field_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,18 +10,12 @@
 namespace eyehand::vision {
 namespace {
 
-void require(bool ok, const char* field, double value, const char* what) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("FixationConfig.") + field + " = " + std::to_string(value) +
-                                ": " + what);
-  }
-}
-
 bool is_sign(double s) { return s == 1.0 || s == -1.0; }
 
 }  // namespace
 
 void FixationConfig::validate() const {
+  const FieldCheck require("FixationConfig");
   require(std::isfinite(gain) && gain > 0.0 && gain <= 2.0, "gain", gain, "must be in (0, 2]");
   require(std::isfinite(max_step_rad) && max_step_rad > 0.0, "max_step_rad", max_step_rad,
           "must be positive (rad per tick)");

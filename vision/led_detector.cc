@@ -1,4 +1,5 @@
 #include "vision/led_detector.h"
+#include "model/field_check.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -12,10 +13,6 @@
 
 namespace eyehand::vision {
 namespace {
-
-void require(bool ok, const std::string& field, double value, const char* what) {
-  if (!ok) throw std::invalid_argument(field + " = " + std::to_string(value) + ": " + what);
-}
 
 void check_image(const cv::Mat& image) {
   if (image.empty() || image.type() != CV_8UC3) {
@@ -148,6 +145,7 @@ LedObservation to_observation(const Region& region, bool local) {
 const char* to_string(Led led) { return led == Led::kRed ? "red" : "blue"; }
 
 void LedColorRule::validate(const char* name) const {
+  const FieldCheck require("");
   const std::string prefix = std::string("LedDetectorConfig.") + name + ".";
   require(channel >= 0 && channel <= 2, prefix + "channel", channel, "must be 0 (B), 1 (G) or 2 (R)");
   require(std::isfinite(min_value) && min_value >= 0.0 && min_value <= 255.0, prefix + "min_value", min_value,
@@ -157,6 +155,7 @@ void LedColorRule::validate(const char* name) const {
 }
 
 void LedDetectorConfig::validate() const {
+  const FieldCheck require("");
   red.validate("red");
   blue.validate("blue");
   require(red.channel != blue.channel, "LedDetectorConfig.blue.channel", blue.channel,

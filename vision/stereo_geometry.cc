@@ -1,4 +1,5 @@
 #include "vision/stereo_geometry.h"
+#include "model/field_check.h"
 
 #include <cmath>
 #include <numbers>
@@ -6,18 +7,8 @@
 #include <string>
 
 namespace eyehand::vision {
-namespace {
-
-void require(bool ok, const char* field, double value, const char* what) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("StereoGeometry.") + field + " = " + std::to_string(value) +
-                                ": " + what);
-  }
-}
-
-}  // namespace
-
 void StereoGeometry::validate() const {
+  const FieldCheck require("StereoGeometry");
   require(std::isfinite(f_px) && f_px > 0.0, "f_px", f_px, "must be a positive finite focal length in px");
   require(std::isfinite(cx), "cx", cx, "must be finite");
   require(std::isfinite(cy), "cy", cy, "must be finite");

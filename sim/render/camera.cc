@@ -8,7 +8,7 @@
 namespace eyehand::render {
 namespace {
 
-[[noreturn]] void reject(const std::string& field, double value, const std::string& rule) {
+[[noreturn]] void reject_camera(const std::string& field, double value, const std::string& rule) {
   std::ostringstream msg;
   msg << "PinholeCamera." << field << " = " << value << ": " << rule;
   throw std::invalid_argument(msg.str());
@@ -17,25 +17,25 @@ namespace {
 }  // namespace
 
 void PinholeCamera::validate() const {
-  if (width <= 0) reject("width", width, "must be positive (pixels)");
-  if (height <= 0) reject("height", height, "must be positive (pixels)");
-  if (!std::isfinite(fx) || fx <= 0) reject("fx", fx, "must be positive and finite (pixels)");
-  if (!std::isfinite(fy) || fy <= 0) reject("fy", fy, "must be positive and finite (pixels)");
+  if (width <= 0) reject_camera("width", width, "must be positive (pixels)");
+  if (height <= 0) reject_camera("height", height, "must be positive (pixels)");
+  if (!std::isfinite(fx) || fx <= 0) reject_camera("fx", fx, "must be positive and finite (pixels)");
+  if (!std::isfinite(fy) || fy <= 0) reject_camera("fy", fy, "must be positive and finite (pixels)");
   // Principal point inside the image: within the outer edges of the edge pixels.
   if (!std::isfinite(cx) || cx < -0.5 || cx > width - 0.5) {
-    reject("cx", cx, "must be inside the image [-0.5, width - 0.5] (pixels)");
+    reject_camera("cx", cx, "must be inside the image [-0.5, width - 0.5] (pixels)");
   }
   if (!std::isfinite(cy) || cy < -0.5 || cy > height - 0.5) {
-    reject("cy", cy, "must be inside the image [-0.5, height - 0.5] (pixels)");
+    reject_camera("cy", cy, "must be inside the image [-0.5, height - 0.5] (pixels)");
   }
-  if (!std::isfinite(near_m) || near_m <= 0) reject("near_m", near_m, "must be positive (m)");
+  if (!std::isfinite(near_m) || near_m <= 0) reject_camera("near_m", near_m, "must be positive (m)");
   if (!std::isfinite(far_m) || far_m <= near_m) {
-    reject("far_m", far_m, "must be finite and greater than near_m = " + std::to_string(near_m));
+    reject_camera("far_m", far_m, "must be finite and greater than near_m = " + std::to_string(near_m));
   }
 }
 
 PinholeCamera PinholeCamera::from_hfov(int width, int height, double hfov_rad) {
-  if (!(hfov_rad > 0 && hfov_rad < M_PI)) reject("hfov", hfov_rad, "must be in (0, pi) (rad)");
+  if (!(hfov_rad > 0 && hfov_rad < M_PI)) reject_camera("hfov", hfov_rad, "must be in (0, pi) (rad)");
   PinholeCamera cam;
   cam.width = width;
   cam.height = height;

@@ -8,7 +8,7 @@
 namespace eyehand::render {
 namespace {
 
-[[noreturn]] void reject(const model::Link& link, std::size_t visual, const std::string& what) {
+[[noreturn]] void reject_visual(const model::Link& link, std::size_t visual, const std::string& what) {
   throw std::invalid_argument("link '" + link.name + "' visual " + std::to_string(visual) + ": " +
                               what);
 }
@@ -85,23 +85,23 @@ std::vector<DrawItem> build_scene_geometry(const model::RobotModel& model, GpuMe
       CpuMesh mesh;
       switch (g.kind) {
         case model::Geometry::Kind::kBox:
-          if (!(g.box_size.array() > 0).all()) reject(link, vi, "box size must be positive");
+          if (!(g.box_size.array() > 0).all()) reject_visual(link, vi, "box size must be positive");
           mesh = tessellate_box(g.box_size);
           mesh.set_color(rgba);
           break;
         case model::Geometry::Kind::kCylinder:
-          if (!(g.radius > 0 && g.length > 0)) reject(link, vi, "cylinder radius and length must be positive");
+          if (!(g.radius > 0 && g.length > 0)) reject_visual(link, vi, "cylinder radius and length must be positive");
           mesh = tessellate_cylinder(g.radius, g.length);
           mesh.set_color(rgba);
           break;
         case model::Geometry::Kind::kSphere:
-          if (!(g.radius > 0)) reject(link, vi, "sphere radius must be positive");
+          if (!(g.radius > 0)) reject_visual(link, vi, "sphere radius must be positive");
           mesh = tessellate_sphere(g.radius);
           mesh.set_color(rgba);
           break;
         case model::Geometry::Kind::kMesh:
           if (!g.mesh) {
-            reject(link, vi, "mesh '" + g.mesh_file.string() +
+            reject_visual(link, vi, "mesh '" + g.mesh_file.string() +
                                  "' was not loaded (load the model with load_meshes = true)");
           }
           mesh = from_triangle_mesh(*g.mesh, rgba);

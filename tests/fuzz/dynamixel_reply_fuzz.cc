@@ -9,24 +9,20 @@
 // packets are the same however the stream is cut. A crash, a sanitizer report or a broken
 // contract is a finding.
 #include "rig/backends/dynamixel/dynamixel_protocol.h"
+#include "tests/fuzz/finding.h"
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <span>
 #include <string>
 #include <vector>
 
 namespace {
 
-namespace dxl = eyehand::rig::dynamixel;
+using eyehand::fuzz::finding;
 
-[[noreturn]] void finding(const char* what) {
-  std::fprintf(stderr, "dynamixel_reply fuzz finding: %s\n", what);
-  std::abort();
-}
+namespace dxl = eyehand::rig::dynamixel;
 
 struct Taken {
   std::vector<dxl::Packet> packets;

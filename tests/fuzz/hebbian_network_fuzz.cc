@@ -7,27 +7,24 @@
 // else - a crash, an AddressSanitizer or UndefinedBehaviorSanitizer report, another exception,
 // a hang - is a finding.
 #include "learner/hebbian_io.h"
+#include "tests/fuzz/finding.h"
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace {
 
+using eyehand::fuzz::finding;
+
 using eyehand::learner::HebbianNetwork;
 
 constexpr const char* kSource = "fuzz-input.ehb";
 constexpr std::string_view kTrailerPrefix = "\nchecksum fnv1a64 ";
 constexpr std::size_t kTrailerSize = 18 + 16 + 1;
-
-[[noreturn]] void finding(const char* what, const char* detail) {
-  std::fprintf(stderr, "hebbian_network fuzz finding: %s: %s\n", what, detail);
-  std::abort();
-}
 
 // Recall and one training step on a network that loaded: must not crash.
 void exercise(HebbianNetwork net) {

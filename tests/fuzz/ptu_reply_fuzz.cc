@@ -8,25 +8,21 @@
 // number within +-kMaxCount; the reader holds no more than the bytes not yet given out. A
 // crash, a sanitizer report or a broken contract is a finding.
 #include "rig/backends/ptu/ptu_protocol.h"
+#include "tests/fuzz/finding.h"
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace {
 
+using eyehand::fuzz::finding;
+
 using eyehand::rig::ptu::Reply;
 using eyehand::rig::ptu::ReplyReader;
-
-[[noreturn]] void finding(const char* what) {
-  std::fprintf(stderr, "ptu_reply fuzz finding: %s\n", what);
-  std::abort();
-}
 
 bool same(const Reply& a, const Reply& b) { return a.kind == b.kind && a.text == b.text && a.echo == b.echo; }
 

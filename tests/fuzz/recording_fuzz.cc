@@ -13,12 +13,11 @@
 // increasing ticks, finite values, one of each per joint. Anything else - a crash, a sanitizer
 // report, another exception - is a finding.
 #include "rig/recording.h"
+#include "tests/fuzz/finding.h"
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -26,14 +25,11 @@
 
 namespace {
 
+using eyehand::fuzz::finding;
+
 using namespace eyehand::rig;
 
 constexpr std::string_view kSeparator = "\n~~~~\n";
-
-[[noreturn]] void finding(const char* what, const std::string& detail = "") {
-  std::fprintf(stderr, "recording fuzz finding: %s %s\n", what, detail.c_str());
-  std::abort();
-}
 
 template <typename F>
 void expect_clean(const std::string& label, F&& parse) {

@@ -16,11 +16,10 @@
 #include "rig/backend_contexts.h"
 #include "rig/backend_registry.h"
 #include "rig/rig_config.h"
+#include "tests/fuzz/finding.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -30,15 +29,12 @@
 
 namespace {
 
+using eyehand::fuzz::finding;
+
 namespace fs = std::filesystem;
 using namespace eyehand::rig;
 
 constexpr const char* kLabel = "fuzz-input.yaml";
-
-[[noreturn]] void finding(const char* what, const std::string& detail = "") {
-  std::fprintf(stderr, "rig_yaml fuzz finding: %s %s\n", what, detail.c_str());
-  std::abort();
-}
 
 void exercise(const RigConfig& cfg) {
   cfg.validate();

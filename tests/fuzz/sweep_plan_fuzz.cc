@@ -8,10 +8,10 @@
 // Anything else - a crash, a sanitizer report, another exception, running out of memory on a
 // short plan - is a finding.
 #include "tools/sweep/plan.h"
+#include "tests/fuzz/finding.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,15 +22,12 @@
 
 namespace {
 
+using eyehand::fuzz::finding;
+
 namespace fs = std::filesystem;
 using namespace eyehand::sweep;
 
 constexpr const char* kLabel = "fuzz-input.yaml";
-
-[[noreturn]] void finding(const char* what, const std::string& detail = "") {
-  std::fprintf(stderr, "sweep_plan fuzz finding: %s %s\n", what, detail.c_str());
-  std::abort();
-}
 
 struct PlanFolder {
   fs::path root;

@@ -13,11 +13,11 @@
 // are finite. Anything else - a crash, a sanitizer report, another exception - is a finding.
 #include "model/kinematics.h"
 #include "model/robot_model.h"
+#include "tests/fuzz/finding.h"
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -28,15 +28,12 @@
 
 namespace {
 
+using eyehand::fuzz::finding;
+
 namespace fs = std::filesystem;
 using namespace eyehand::model;
 
 constexpr const char* kLabel = "fuzz-input.urdf";
-
-[[noreturn]] void finding(const char* what, const std::string& detail = "") {
-  std::fprintf(stderr, "urdf fuzz finding: %s %s\n", what, detail.c_str());
-  std::abort();
-}
 
 // The folder mesh references resolve against, made once per process.
 struct MeshFolder {

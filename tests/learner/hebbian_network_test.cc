@@ -58,12 +58,6 @@ Eigen::RowVectorXd rmse_normalised(const HebbianNetwork& net, const Eigen::Matri
   return (e.array().square().colwise().mean().sqrt() / range.array()).matrix();
 }
 
-Eigen::VectorXd densify(const SparseActivity& a, int size) {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(size);
-  for (std::size_t k = 0; k < a.index.size(); ++k) d[a.index[k]] = a.value[k];
-  return d;
-}
-
 // --- config ----------------------------------------------------------------------------------
 
 TEST(HebbianConfig, DefaultsAreValidAndBadFieldsAreNamed) {
@@ -115,7 +109,7 @@ TEST(HebbianWeights, SparseLazyUpdateEqualsDenseReferenceAndRowsSumToOne) {
     const Eigen::Vector3d s(U(rng), U(rng), U(rng));
     const Eigen::Vector2d m(U(rng), U(rng));
     const SparseActivity pv = sensory.encode(s);
-    const Eigen::VectorXd pe = densify(motor.encode(m), 100);
+    const Eigen::VectorXd pe = motor.encode(m).dense(100);
     fast.update(pv, pe, 0.05, 10.0);  // a larger eta than the default, to move W a lot
     dense_reference_update(dense, sensory.encode_dense(s), motor.encode_dense(m), 0.05, 10.0);
     ASSERT_LT((fast.row_sums().array() - 1.0).abs().maxCoeff(), 1e-12) << "after update " << t;
@@ -172,7 +166,7 @@ TEST(HebbianWeights, ScaleFoldingKeepsTheWeights) {
   for (int t = 0; t < 200; ++t) {
     const Eigen::Vector3d s(0.1 + 0.004 * t, 0.5, 0.9 - 0.004 * t);
     const Eigen::Vector2d m(0.2 + 0.003 * t, 0.7);
-    fast.update(sensory.encode(s), densify(motor.encode(m), 9), 1000.0, 10.0);
+    fast.update(sensory.encode(s), motor.encode(m).dense(9), 1000.0, 10.0);
     dense_reference_update(dense, sensory.encode_dense(s), motor.encode_dense(m), 1000.0, 10.0);
   }
   EXPECT_LT((fast.dense() - dense).cwiseAbs().maxCoeff(), 1e-10);

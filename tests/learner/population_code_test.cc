@@ -13,12 +13,6 @@
 namespace eyehand::learner {
 namespace {
 
-Eigen::VectorXd densify(const SparseActivity& a, int size) {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(size);
-  for (std::size_t k = 0; k < a.index.size(); ++k) d[a.index[k]] = a.value[k];
-  return d;
-}
-
 PopulationCode sensory_grid(double sigma) {
   return PopulationCode::isotropic({uniform_centres(10), uniform_centres(10), uniform_centres(10)}, sigma);
 }
@@ -53,7 +47,7 @@ TEST(PopulationCode, SparseEqualsDenseAndSumsToOne) {
       const Eigen::Vector3d x(U(rng), U(rng), U(rng));
       const SparseActivity s = p.encode(x);
       const Eigen::VectorXd dense = p.encode_dense(x);
-      EXPECT_LT((densify(s, p.size()) - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.maxCoeff()) << sigma;
+      EXPECT_LT((s.dense(p.size()) - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.maxCoeff()) << sigma;
       double sum = 0;
       for (double v : s.value) sum += v;
       EXPECT_NEAR(sum, 1.0, 1e-14);
@@ -98,7 +92,7 @@ TEST(PopulationCode, TruncationChangesTheActivitiesByTheDroppedMassOnly) {
   double worst = 0.0;
   for (int t = 0; t < 300; ++t) {
     const Eigen::Vector3d x(U(rng), U(rng), U(rng));
-    const Eigen::VectorXd truncated = densify(p.encode(x), p.size()), full = p.encode_untruncated(x);
+    const Eigen::VectorXd truncated = p.encode(x).dense(p.size()), full = p.encode_untruncated(x);
     double kept_share = 1.0;
     for (int d = 0; d < 3; ++d) {
       const std::vector<double> f = p.factors(d, x[d]);  // untruncated, sums to 1
@@ -160,7 +154,7 @@ TEST(PopulationCode, PerNeuronSigmaMatchesDense) {
   for (double x0 : {0.0, 0.15, 0.4, 0.95})
     for (double x1 : {0.2, 0.55}) {
       const Eigen::Vector2d x(x0, x1);
-      EXPECT_LT((densify(p.encode(x), p.size()) - p.encode_dense(x)).cwiseAbs().maxCoeff(), 1e-13);
+      EXPECT_LT((p.encode(x).dense(p.size()) - p.encode_dense(x)).cwiseAbs().maxCoeff(), 1e-13);
     }
 }
 

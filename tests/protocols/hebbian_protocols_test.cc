@@ -5,6 +5,8 @@
 #include "tools/protocols/hand_eye_protocols.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/metrics.h"
+#include "model/units.h"
+#include "tests/assets.h"
 
 #include <gtest/gtest.h>
 
@@ -18,15 +20,13 @@ namespace eyehand::protocols {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = M_PI / 180.0;
 
-const std::string kRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml";
 
 // Stage 1 with 600 samples: the largest RMSE over the six seeds may not exceed this (per
 // joint). Measured on the default rig: mean 4.79 / 5.55 deg, spread (max - min over the seeds)
 // 0.28 / 0.11 deg, the same with untruncated activities; bound = mean + 3 spreads, rounded up.
 // (The paper's 7,000 samples reach ~3 deg; a broken pipeline is off by tens of degrees.)
-const double kStage1Bound[2] = {5.7 * kDeg, 5.9 * kDeg};
+const double kStage1Bound[2] = {5.7 * kRadPerDeg, 5.9 * kRadPerDeg};
 
 HandEyeConfig rig_config() { return HebbianExperimentConfig::full().hand_eye; }
 
@@ -65,14 +65,14 @@ Eigen::MatrixXd best_affine_map(const Eigen::MatrixXd& sensory, const Eigen::Mat
 }
 
 TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
-  auto rig = rig::open_rig(kRig);
+  auto rig = rig::open_rig(test::kSimRig);
   rig->activate();
   HandEyeLoop loop(*rig, rig_config());
   Stage1Protocol protocol;
   protocol.training_samples = 600;
   protocol.test_poses = 12;
-  protocol.motion.speed0 = 15 * kDeg;  // a faster sweep covers the range in few samples
-  protocol.motion.max_speed1 = 15 * kDeg;
+  protocol.motion.speed0 = 15 * kRadPerDeg;  // a faster sweep covers the range in few samples
+  protocol.motion.max_speed1 = 15 * kRadPerDeg;
   const SampleSet train = collect_stage1_training(loop, protocol);
   ASSERT_EQ(train.size(), protocol.training_samples);
 
@@ -106,7 +106,7 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   const Eigen::RowVectorXd mean = error.colwise().mean();
   const Eigen::RowVectorXd spread = error.colwise().maxCoeff() - error.colwise().minCoeff();
   std::printf("stage 1, 600 samples: network RMSE %.2f / %.2f deg (seed spread %.2f / %.2f), best affine map %.2f / %.2f deg\n",
-              mean[0] / kDeg, mean[1] / kDeg, spread[0] / kDeg, spread[1] / kDeg, affine[0] / kDeg, affine[1] / kDeg);
+              mean[0] / kRadPerDeg, mean[1] / kRadPerDeg, spread[0] / kRadPerDeg, spread[1] / kRadPerDeg, affine[0] / kRadPerDeg, affine[1] / kRadPerDeg);
   for (int j = 0; j < 2; ++j) {
     // Resolution: the read-out interpolates between motor neurons a tenth of the joint range
     // apart; a uniform error across one spacing has an RMSE of spacing / sqrt(12).
@@ -126,7 +126,7 @@ TEST(Stage2InTheLoop, ReplayOfARecordedRunTrainsBitIdenticalWeights) {
 
   SampleSet live;
   {
-    auto rig = rig::open_rig(kRig);
+    auto rig = rig::open_rig(test::kSimRig);
     rig->record_to(recording);
     rig->activate();
     HandEyeLoop loop(*rig, rig_config());
@@ -135,7 +135,7 @@ TEST(Stage2InTheLoop, ReplayOfARecordedRunTrainsBitIdenticalWeights) {
   }
   ASSERT_GE(live.size(), 50);
   // Joint changes stay within the protocol's bound, and the hand's image moves.
-  EXPECT_LE(live.motor.cwiseAbs().maxCoeff(), protocol.motion.max_offset + 0.5 * kDeg);
+  EXPECT_LE(live.motor.cwiseAbs().maxCoeff(), protocol.motion.max_offset + 0.5 * kRadPerDeg);
   EXPECT_GT(live.sensory.cwiseAbs().maxCoeff(), 5.0);
 
   auto replay = rig::open_rig(recording.string());
@@ -147,8 +147,8 @@ TEST(Stage2InTheLoop, ReplayOfARecordedRunTrainsBitIdenticalWeights) {
   EXPECT_TRUE(replayed.motor == live.motor);
 
   learner::HebbianConfig config;
-  const auto range = learner::LinearScaler::from_range(Eigen::Vector2d::Constant(-6 * kDeg),
-                                                       Eigen::Vector2d::Constant(6 * kDeg));
+  const auto range = learner::LinearScaler::from_range(Eigen::Vector2d::Constant(-6 * kRadPerDeg),
+                                                       Eigen::Vector2d::Constant(6 * kRadPerDeg));
   const auto a = learner::fit_hebbian(config, live.sensory, live.motor, range);
   const auto b = learner::fit_hebbian(config, replayed.sensory, replayed.motor, range);
   EXPECT_TRUE(a.weights().dense() == b.weights().dense());

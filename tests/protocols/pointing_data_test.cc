@@ -4,6 +4,7 @@
 
 #include "rig/load.h"
 #include "tools/protocols/pointing_experiment.h"
+#include "tests/assets.h"
 
 #include <gtest/gtest.h>
 
@@ -15,11 +16,9 @@ namespace eyehand::protocols {
 namespace {
 
 namespace fs = std::filesystem;
-const char* kRig = EYEHAND_ASSETS_DIR "/rigs/sim.yaml";
-const char* kUrdf = EYEHAND_ASSETS_DIR "/urdf/eyehand_rig.urdf";
 
 PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64_t seed) {
-  auto rig = rig::open_rig(kRig, seed);
+  auto rig = rig::open_rig(test::kSimRig, seed);
   rig->activate();
   PointingCollectionConfig config;
   config.samples = samples;
@@ -33,7 +32,7 @@ PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64
 class PointingDataTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    teacher_ = new PointingTeacher(kUrdf);
+    teacher_ = new PointingTeacher(test::kRigUrdf);
     data_ = new PointingDataset(collect(*teacher_, 40, 3));
   }
   static void TearDownTestSuite() {
@@ -96,7 +95,7 @@ TEST_F(PointingDataTest, SameSeedSameData) {
 TEST_F(PointingDataTest, CsvRoundTripAndIncompleteManifest) {
   const fs::path dir = fs::temp_directory_path() / ("eyehand_pointing_data_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  write_pointing_data(dir, *data_, {{"rig", kRig}});
+  write_pointing_data(dir, *data_, {{"rig", test::kSimRig}});
   const PointingDataset r = read_pointing_data(dir);
   EXPECT_EQ(r.pixels, data_->pixels);
   EXPECT_EQ(r.ball_triangulated, data_->ball_triangulated);

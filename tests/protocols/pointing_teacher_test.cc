@@ -1,6 +1,7 @@
 #include "tools/protocols/pointing_teacher.h"
 
 #include "tools/protocols/pointing_geometry.h"
+#include "tests/assets.h"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +11,9 @@
 namespace eyehand::protocols {
 namespace {
 
-const char* kUrdf = EYEHAND_ASSETS_DIR "/urdf/eyehand_rig.urdf";
-
 class PointingTeacherTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { teacher_ = new PointingTeacher(kUrdf); }
+  static void SetUpTestSuite() { teacher_ = new PointingTeacher(test::kRigUrdf); }
   static void TearDownTestSuite() {
     delete teacher_;
     teacher_ = nullptr;
@@ -118,7 +117,7 @@ TEST(PointingTeacherConfigTest, RejectsBadConfigs) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   PointingTeacherConfig d;
   d.arm_joints[2] = "no_such_joint";
-  EXPECT_THROW(PointingTeacher(kUrdf, d), std::invalid_argument);
+  EXPECT_THROW(PointingTeacher(test::kRigUrdf, d), std::invalid_argument);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include "rig/load.h"
 #include "tools/protocols/hand_eye_protocols.h"
 #include "tools/protocols/hebbian_experiment.h"
+#include "model/units.h"
+#include "tests/assets.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -17,8 +19,6 @@ namespace eyehand::protocols {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = M_PI / 180.0;
-const std::string kRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml";
 
 struct Networks {
   learner::HebbianNetwork stage1, stage2;
@@ -28,8 +28,8 @@ struct Networks {
 Networks train(HandEyeLoop& loop) {
   Stage1Protocol s1;
   s1.training_samples = 1500;
-  s1.motion.speed0 = 15 * kDeg;
-  s1.motion.max_speed1 = 15 * kDeg;
+  s1.motion.speed0 = 15 * kRadPerDeg;
+  s1.motion.max_speed1 = 15 * kRadPerDeg;
   const SampleSet a = collect_stage1_training(loop, s1);
   Stage2Protocol s2;
   s2.origins = 8;
@@ -45,7 +45,7 @@ Networks train(HandEyeLoop& loop) {
 }
 
 TEST(ReachTarget, RememberedHandReachesAsThePlacedLedDoes) {
-  auto rig = rig::open_rig(kRig);
+  auto rig = rig::open_rig(test::kSimRig);
   rig->activate();
   HandEyeLoop loop(*rig, HebbianExperimentConfig::full().hand_eye);
   const Networks nets = train(loop);
@@ -61,13 +61,13 @@ TEST(ReachTarget, RememberedHandReachesAsThePlacedLedDoes) {
   int placed_ok = 0, remembered_ok = 0;
   for (std::size_t k = 0; k < placed.size(); ++k) {
     // The same seed draws the same target postures; the hand arrives at each alike.
-    EXPECT_LT((placed[k].target_joints - remembered[k].target_joints).cwiseAbs().maxCoeff(), 1.0 * kDeg) << k;
+    EXPECT_LT((placed[k].target_joints - remembered[k].target_joints).cwiseAbs().maxCoeff(), 1.0 * kRadPerDeg) << k;
     EXPECT_TRUE(remembered[k].target_fixated) << "trial " << k;
     placed_ok += placed[k].success;
     remembered_ok += remembered[k].success;
     // Judged by the truth the remembered mode never uses: the joints reached.
     if (remembered[k].success) {
-      EXPECT_LT((remembered[k].final_joints - remembered[k].target_joints).cwiseAbs().maxCoeff(), 3.0 * kDeg) << k;
+      EXPECT_LT((remembered[k].final_joints - remembered[k].target_joints).cwiseAbs().maxCoeff(), 3.0 * kRadPerDeg) << k;
     }
   }
   EXPECT_GE(placed_ok, 2) << "the trained networks should reach most targets";

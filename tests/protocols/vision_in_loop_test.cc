@@ -8,6 +8,8 @@
 #include "tools/protocols/hand_eye_loop.h"
 #include "tools/protocols/tracking.h"
 #include "tools/protocols/trajectories.h"
+#include "model/units.h"
+#include "tests/assets.h"
 
 #include <gtest/gtest.h>
 
@@ -22,26 +24,22 @@
 namespace eyehand::protocols {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-const std::string kRigFile = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml";
-const std::string kUrdfFile = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
-
 // The experiment range (assets/README.md): joint 0 = arm_joint_2, joint 1 = arm_joint_4.
-const Eigen::Vector2d kLower{-40 * kDeg, 45 * kDeg};
-const Eigen::Vector2d kUpper{30 * kDeg, 95 * kDeg};
-const Eigen::Vector2d kMiddle{-5 * kDeg, 70 * kDeg};
+const Eigen::Vector2d kLower{-40 * kRadPerDeg, 45 * kRadPerDeg};
+const Eigen::Vector2d kUpper{30 * kRadPerDeg, 95 * kRadPerDeg};
+const Eigen::Vector2d kMiddle{-5 * kRadPerDeg, 70 * kRadPerDeg};
 // Upper arm straight up, forearm straight: the arm is a vertical pole behind the
 // workspace as the head sees it, so it hides no target placed in the workspace.
-const Eigen::Vector2d kArmParked{-90 * kDeg, 0.0};
+const Eigen::Vector2d kArmParked{-90 * kRadPerDeg, 0.0};
 // Head posture from which every static-target trial starts: the middle of the
 // workspace's tilt range, looking straight ahead in pan.
-const Eigen::Vector2d kStartHead{0.0, -16 * kDeg};
+const Eigen::Vector2d kStartHead{0.0, -16 * kRadPerDeg};
 
 // The hand LED's world position at an experiment joint pair with the other arm joints
 // at home, from the rig URDF's kinematics (independent of the renderer and of vision).
 class HandKinematics {
  public:
-  HandKinematics() : kinematics_(load(kUrdfFile)), model_(kinematics_.model()) {
+  HandKinematics() : kinematics_(load(test::kRigUrdf)), model_(kinematics_.model()) {
     q_home_ = Eigen::VectorXd::Zero(kinematics_.dof());
     for (const auto& [joint, q] : model::home_posture()) set(joint, q);
   }
@@ -68,7 +66,7 @@ class HandKinematics {
 class VisionInLoop : public ::testing::Test {
  protected:
   void SetUp() override {
-    rig_ = rig::open_rig(kRigFile);
+    rig_ = rig::open_rig(test::kSimRig);
     rig_->activate();
     truth_ = rig_->ground_truth();
     target_ = rig_->target_placer();
@@ -294,20 +292,20 @@ TEST_F(VisionInLoop, HeadKeepsTheHandFixatedAlongTheStage1Motion) {
     lo0 = std::min(lo0, sample.arm[0]), hi0 = std::max(hi0, sample.arm[0]);
     lo1 = std::min(lo1, sample.arm[1]), hi1 = std::max(hi1, sample.arm[1]);
   }
-  EXPECT_GT(hi0 - lo0, 20 * kDeg);
-  EXPECT_GT(hi1 - lo1, 20 * kDeg);
+  EXPECT_GT(hi0 - lo0, 20 * kRadPerDeg);
+  EXPECT_GT(hi1 - lo1, 20 * kRadPerDeg);
   std::printf("stage-1 tracking: %ld ticks, RMS %.2f px, max %.2f px, lost %ld; joints swept %.1f and %.1f deg\n",
-              s.ticks, s.rms_error_px, s.max_error_px, s.lost_ticks, (hi0 - lo0) / kDeg, (hi1 - lo1) / kDeg);
+              s.ticks, s.rms_error_px, s.max_error_px, s.lost_ticks, (hi0 - lo0) / kRadPerDeg, (hi1 - lo1) / kRadPerDeg);
 }
 
 TEST_F(VisionInLoop, TriangulationMatchesGroundTruthOverTheWorkingRange) {
   loop_->follow(vision::Led::kRed);
-  loop_->command_head({0.0, -20 * kDeg});
+  loop_->command_head({0.0, -20 * kRadPerDeg});
   double worst = 0.0, nearest = 1e9, farthest = 0.0;
   for (double j0 : {-40.0, -5.0, 30.0}) {
     for (double j1 : {45.0, 70.0, 95.0}) {
       SCOPED_TRACE("joints " + std::to_string(j0) + ", " + std::to_string(j1) + " deg");
-      const Eigen::Vector2d q{j0 * kDeg, j1 * kDeg};
+      const Eigen::Vector2d q{j0 * kRadPerDeg, j1 * kRadPerDeg};
       TickView view = settle(q, std::nullopt, 120);
       ASSERT_TRUE(view.fixation.fixated) << "error " << view.fixation.error_px << " px";
       // One more tick with the head held, so that the frame and the truth agree in time.
@@ -331,8 +329,8 @@ TEST_F(VisionInLoop, TriangulationMatchesGroundTruthOverTheWorkingRange) {
 
 TEST_F(VisionInLoop, LedOutsideTheViewIsNotSeenUntilTheHeadTurnsBack) {
   loop_->follow(std::nullopt);
-  TickView view = settle(kMiddle, Eigen::Vector2d(100 * kDeg, 0.0), 80);
-  ASSERT_NEAR(view.head[0], 100 * kDeg, 0.01);
+  TickView view = settle(kMiddle, Eigen::Vector2d(100 * kRadPerDeg, 0.0), 80);
+  ASSERT_NEAR(view.head[0], 100 * kRadPerDeg, 0.01);
   ASSERT_FALSE(in_both_images(hand_led_world(), 0.0));
   ASSERT_FALSE(in_image(project(truth_->left_camera_frame(), hand_led_world()), -15.0));
   ASSERT_FALSE(in_image(project(truth_->right_camera_frame(), hand_led_world()), -15.0));
@@ -345,10 +343,10 @@ TEST_F(VisionInLoop, LedOutsideTheViewIsNotSeenUntilTheHeadTurnsBack) {
   view = loop_->tick();
   EXPECT_FALSE(view.fixation.valid);
   EXPECT_EQ(view.fixation.d_pan_rad, 0.0);
-  EXPECT_NEAR(loop_->head_command()[0], 100 * kDeg, 0.01);
+  EXPECT_NEAR(loop_->head_command()[0], 100 * kRadPerDeg, 0.01);
 
   // Turning back: the first frame that sees the LED gives where it is, not where it was.
-  loop_->command_head({0.0, -20 * kDeg});
+  loop_->command_head({0.0, -20 * kRadPerDeg});
   int first_seen = -1, fixated_at = -1;
   for (int t = 1; t <= 100 && fixated_at < 0; ++t) {
     view = loop_->tick();

@@ -9,15 +9,14 @@ foreach(bad no_entry_point wrong_abi wrong_fingerprint)
 endforeach()
 
 set(EYEHAND_RIG_TESTS edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock)
-foreach(name ${EYEHAND_RIG_TESTS})
-  eyehand_add_test(rig_${name}_test SOURCES ${name}_test.cc LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
-  target_include_directories(rig_${name}_test PRIVATE ${EYEHAND_SOURCE_DIR})
-  target_link_libraries(rig_${name}_test PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json)
-  target_compile_definitions(rig_${name}_test PRIVATE
-    EYEHAND_PLUGIN_DIR="$<TARGET_FILE_DIR:eyehand_mock_plugin>"
-    EYEHAND_BAD_PLUGIN_DIR="${EYEHAND_BAD_PLUGIN_DIR}")
-  add_dependencies(rig_${name}_test eyehand_mock_plugin eyehand_no_entry_point_plugin eyehand_wrong_abi_plugin eyehand_wrong_fingerprint_plugin)
-endforeach()
+list(TRANSFORM EYEHAND_RIG_TESTS APPEND _test.cc)
+eyehand_add_test(rig_tests SOURCES ${EYEHAND_RIG_TESTS} LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
+target_include_directories(rig_tests PRIVATE ${EYEHAND_SOURCE_DIR})
+target_link_libraries(rig_tests PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json)
+target_compile_definitions(rig_tests PRIVATE
+  EYEHAND_PLUGIN_DIR="$<TARGET_FILE_DIR:eyehand_mock_plugin>"
+  EYEHAND_BAD_PLUGIN_DIR="${EYEHAND_BAD_PLUGIN_DIR}")
+add_dependencies(rig_tests eyehand_mock_plugin eyehand_no_entry_point_plugin eyehand_wrong_abi_plugin eyehand_wrong_fingerprint_plugin)
 
 eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend)
 target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include "sim/physics_world.h"
 #include "sim/position_servo.h"
 #include "tests/sim/stepped_goal.h"
+#include "model/units.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -20,7 +21,6 @@ using model::IkOptions;
 using testing::SteppedGoal;
 using model::IkResult;
 
-constexpr double kDeg = M_PI / 180.0;
 
 std::vector<std::string> test_models() {
   std::vector<std::string> files = {std::string(EYEHAND_TEST_FIXTURES) + "/model/eyehand_test_arm/urdf/test_arm.urdf"};
@@ -127,7 +127,7 @@ TEST_P(PhysicsOnModel, HoldsAPoseAgainstGravityFor10Seconds) {
       const JointState s = world.joint_state();
       for (int i : chain_) worst = std::max(worst, std::abs(s.position[i] - q0[i]));
     }
-    EXPECT_LT(worst, 0.5 * kDeg) << "trial " << trial;
+    EXPECT_LT(worst, 0.5 * kRadPerDeg) << "trial " << trial;
     EXPECT_NEAR(world.time(), 10.0, 1e-9);
   }
 }
@@ -151,11 +151,11 @@ TEST_P(PhysicsOnModel, TracksAStepCommandWithin1DegreeIn1Second) {
     servo.set_targets(target);
     for (int tick = 0; tick < 25; ++tick) step_tick(world, servo);  // 1 s
     const JointState s = world.joint_state();
-    for (int i : chain_) EXPECT_LT(std::abs(s.position[i] - target[i]), 1.0 * kDeg) << "joint " << i << " trial " << trial;
+    for (int i : chain_) EXPECT_LT(std::abs(s.position[i] - target[i]), 1.0 * kRadPerDeg) << "joint " << i << " trial " << trial;
     // ... and stays there.
     for (int tick = 0; tick < 25; ++tick) step_tick(world, servo);
     const JointState later = world.joint_state();
-    for (int i : chain_) EXPECT_LT(std::abs(later.position[i] - target[i]), 1.0 * kDeg);
+    for (int i : chain_) EXPECT_LT(std::abs(later.position[i] - target[i]), 1.0 * kRadPerDeg);
   }
 }
 
@@ -262,7 +262,7 @@ TEST_P(PhysicsOnModel, RespectsJointLimits) {
       overshoot = std::max({overshoot, s.position[i] - kin_->upper_limits()[i], kin_->lower_limits()[i] - s.position[i]});
     }
   }
-  EXPECT_LT(overshoot, 0.5 * kDeg);
+  EXPECT_LT(overshoot, 0.5 * kRadPerDeg);
   // Teleporting beyond a limit clamps too.
   Eigen::VectorXd far = Eigen::VectorXd::Constant(world.dof(), 10.0);
   world.set_joint_positions(far);

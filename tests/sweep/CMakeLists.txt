@@ -1,10 +1,8 @@
 # Sweep tests. The runner tests start the real eyehand program as their points' children.
 eyehand_add_folder_tests(PREFIX sweep LIBS eyehand_sweep LABELS sweep)
-foreach(target sweep_runner_test bench_sweep_scaling)
-  if(TARGET ${target})
-    target_compile_definitions(${target} PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
-    add_dependencies(${target} eyehand)
-  endif()
+foreach(target sweep_tests bench_sweep_scaling)
+  target_compile_definitions(${target} PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
+  add_dependencies(${target} eyehand)
 endforeach()
 
 # The real-Slurm test: a one-node cluster (munged, slurmctld, slurmd) started as root in a

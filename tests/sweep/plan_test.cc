@@ -2,6 +2,7 @@
 // expansion into points and their ids.
 #include "tools/sweep/plan.h"
 #include "tools/sweep/points.h"
+#include "tests/assets.h"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +14,9 @@ namespace eyehand::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml";
 const std::string kNoisy = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_noisy.yaml";
 
-Plan parse(const std::string& text) { return parse_plan(text, "plan.yaml", EYEHAND_ASSETS_DIR, kRig); }
+Plan parse(const std::string& text) { return parse_plan(text, "plan.yaml", EYEHAND_ASSETS_DIR, test::kSimRig); }
 
 // The error's message, which must start with "plan.yaml:LINE: KEY: ".
 std::string error_of(const std::string& text) {
@@ -49,7 +49,7 @@ TEST(SweepPlan, GridListSeedsAndRigsMultiply) {
   EXPECT_EQ(plan.experiment->name, "reproduce");
   EXPECT_EQ(plan.seeds, (std::vector<std::uint64_t>{4, 5, 6}));
   ASSERT_EQ(plan.rigs.size(), 2u);
-  EXPECT_EQ(plan.rigs[0], fs::weakly_canonical(kRig).string());  // relative to the plan's folder
+  EXPECT_EQ(plan.rigs[0], fs::weakly_canonical(test::kSimRig).string());  // relative to the plan's folder
   const auto points = expand(plan);
   EXPECT_EQ(points.size(), 3u * 2u * 3u * 2u);
   std::set<std::string> ids;
@@ -151,13 +151,13 @@ TEST(SweepPlan, ReadPlanNamesTheFile) {
     std::fclose(f);
   }
   try {
-    read_plan(file, kRig);
+    read_plan(file, test::kSimRig);
     FAIL() << "no error";
   } catch (const PlanError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(file.string() + ":4: eta: expected a number, got 'fast'", 0), 0u) << e.what();
   }
   fs::remove(file);
-  EXPECT_THROW(read_plan(file, kRig), PlanError);
+  EXPECT_THROW(read_plan(file, test::kSimRig), PlanError);
 }
 
 }  // namespace

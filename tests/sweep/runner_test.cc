@@ -3,6 +3,7 @@
 // seconds a point). Checked against the same subcommand run directly, after a failing
 // point, after kill -9, and on a terminal.
 #include "tests/csv_rows.h"
+#include "tests/assets.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -25,7 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kProgram = EYEHAND_PROGRAM;
-const std::string kRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml";
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -80,7 +80,7 @@ TEST_F(SweepRunner, LocalSweepGivesWhatTheSubcommandGivesDirectly) {
   ASSERT_EQ(rows.size(), 2u);
   // The same point run by hand, outside any sweep.
   const fs::path direct = root_ / "direct";
-  ASSERT_EQ(run("pointing reproduce --restarts 1 --seed 2 --rig " + fs::weakly_canonical(kRig).string() + " --data " +
+  ASSERT_EQ(run("pointing reproduce --restarts 1 --seed 2 --rig " + fs::weakly_canonical(eyehand::test::kSimRig).string() + " --data " +
                     data_.string() + " --out " + direct.string(),
                 root_ / "direct.log"),
             0)
@@ -207,8 +207,10 @@ TEST_F(SweepRunner, KilledSweepRestartsWhereItStopped) {
   ASSERT_GE(done_before, 1);
   ASSERT_LE(done_before, 2);
   ASSERT_EQ(partial_before, 1) << "the point in flight is left half-written";
-  // Its child died with the sweep: nothing keeps writing into the folder.
-  for (int i = 0; i < 200 && processes_mentioning((dir / "points").string()) > 0; ++i)
+  // Its child died with the sweep: nothing keeps writing into the folder. A killed process
+  // is gone only when the call it is in returns (an fsync on a loaded disk can take
+  // seconds), so it gets up to 10 s; an orphan that carried on would run for longer.
+  for (int i = 0; i < 1000 && processes_mentioning((dir / "points").string()) > 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(processes_mentioning((dir / "points").string()), 0);
 

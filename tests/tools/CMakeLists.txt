@@ -6,12 +6,8 @@ target_include_directories(tools_cli_test PRIVATE ${EYEHAND_SOURCE_DIR})
 
 # kill -9 at seeded moments of dump --record, train, reproduce and a sweep: outputs never
 # claim a completeness they lack, and a rerun finishes (ctest -L kill).
-set(kill_libs_dump eyehand::rig nlohmann_json::nlohmann_json)
-set(kill_libs_hebbian eyehand::learner nlohmann_json::nlohmann_json opencv_imgcodecs)
-set(kill_libs_sweep nlohmann_json::nlohmann_json opencv_imgcodecs)
-foreach(name dump hebbian sweep)
-  eyehand_add_test(tools_kill_${name}_test SOURCES kill_${name}_test.cc LIBS ${kill_libs_${name}} LABELS tools kill)
-  target_compile_definitions(tools_kill_${name}_test PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
-  target_include_directories(tools_kill_${name}_test PRIVATE ${EYEHAND_SOURCE_DIR})
-  add_dependencies(tools_kill_${name}_test eyehand)
-endforeach()
+eyehand_add_test(tools_kill_tests SOURCES kill_dump_test.cc kill_hebbian_test.cc kill_sweep_test.cc
+                 LIBS eyehand::rig eyehand::learner nlohmann_json::nlohmann_json opencv_imgcodecs LABELS tools kill)
+target_compile_definitions(tools_kill_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
+target_include_directories(tools_kill_tests PRIVATE ${EYEHAND_SOURCE_DIR})
+add_dependencies(tools_kill_tests eyehand)

@@ -63,7 +63,7 @@ void expect_valid(const fs::path& file) {
 }
 
 // What an interrupted or finished run of train/reproduce leaves in `out`.
-void expect_honest(const fs::path& out, const fs::path& scratch) {
+void expect_honest_outputs(const fs::path& out, const fs::path& scratch) {
   const auto files = published_files(out);
   for (const auto& f : files) expect_valid(out / f);
   const fs::path manifest = out / "manifest.json";
@@ -107,7 +107,7 @@ void kill_and_rerun(const std::string& command, std::uint64_t seed, int early, i
   };
   const RunTimes whole = time_whole_run(args_for(reference), tmp.path() / "reference.log", reference);
   ASSERT_GE(whole.first_file.count(), 0) << "the reference run wrote nothing";
-  expect_honest(reference, tmp.path());
+  expect_honest_outputs(reference, tmp.path());
   const int files = static_cast<int>(published_files(reference).size());
   std::vector<KillAt> kills;
   for (const auto m : kill_moments(seed, early, whole.total / 20, whole.first_file * 9 / 10)) kills.push_back(KillAt::moment(m));
@@ -125,13 +125,13 @@ void kill_and_rerun(const std::string& command, std::uint64_t seed, int early, i
     killed += k;
     std::printf("%s after %s: %zu files published, manifest %s\n", k ? "killed" : "finished", when.c_str(),
                 published_files(out).size(), fs::exists(out / "manifest.json") ? "present" : "absent");
-    expect_honest(out, tmp.path());
+    expect_honest_outputs(out, tmp.path());
   }
   // A kill on the last few files may come after the run ended; most must not.
   EXPECT_GT(killed, (early + writing) / 2) << "runs finished before their kills";
   // A rerun over the remains finishes, is complete, and trained what an uninterrupted run trained.
   time_whole_run(args_for(out), tmp.path() / "rerun.log");
-  expect_honest(out, tmp.path());
+  expect_honest_outputs(out, tmp.path());
   ASSERT_TRUE(fs::exists(out / "manifest.json"));
   EXPECT_TRUE(networks(out) == networks(reference)) << "the rerun's networks differ from an uninterrupted run's";
 }

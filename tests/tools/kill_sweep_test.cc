@@ -29,7 +29,7 @@ std::vector<eyehand::testing::CsvRow> read_index(const fs::path& dir) {
 bool parses(const fs::path& file) { return !nlohmann::json::parse(read_text(file), nullptr, false).is_discarded(); }
 
 // What a killed (or finished) sweep leaves in `dir`; `done` gets the finished points' ids.
-void expect_honest(const fs::path& dir, std::vector<std::string>& done) {
+void expect_honest_sweep(const fs::path& dir, std::vector<std::string>& done) {
   done.clear();
   if (fs::exists(dir / "sweep.json")) {
     EXPECT_TRUE(parses(dir / "sweep.json"));
@@ -69,7 +69,7 @@ void expect_honest(const fs::path& dir, std::vector<std::string>& done) {
 
 std::size_t finished_points(const fs::path& dir) {
   std::vector<std::string> done;
-  expect_honest(dir, done);
+  expect_honest_sweep(dir, done);
   return done.size();
 }
 
@@ -94,7 +94,7 @@ TEST(KillNine, SweepNeverClaimsWhatItLacksAndResumes) {
     for (const auto& [id, written] : finished)
       EXPECT_EQ(fs::last_write_time(dir / "points" / id / "status.json"), written) << id << " was redone";
     std::vector<std::string> done;
-    expect_honest(dir, done);
+    expect_honest_sweep(dir, done);
     for (const auto& id : done)
       if (!finished.count(id)) finished[id] = fs::last_write_time(dir / "points" / id / "status.json");
   }

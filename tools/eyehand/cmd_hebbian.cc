@@ -8,6 +8,7 @@
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/hebbian_report.h"
 #include "tools/protocols/progress.h"
+#include "model/units.h"
 
 #include <map>
 #include <cmath>
@@ -20,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using protocols::HebbianExperimentConfig;
-constexpr double kDeg = 180.0 / M_PI;
 
 struct CommonOptions {
   std::string rig = default_rig_path();
@@ -34,7 +34,7 @@ struct CommonOptions {
   bool force = false;
 };
 
-void add_common(CLI::App& app, CommonOptions& o, const std::string& out_help) {
+void add_hebbian_options(CLI::App& app, CommonOptions& o, const std::string& out_help) {
   app.add_option("--rig", o.rig, "rig description (YAML), URDF or recording folder")->capture_default_str();
   app.add_option("--out", o.out, out_help)->required();
   app.add_flag("--quick", o.quick, "smaller runs: minutes instead of the paper's sizes");
@@ -146,8 +146,8 @@ int run_evaluate(const CommonOptions& o, const std::string& networks) {
       auto& r = results[stage][a];
       protocols::evaluate_allocation(r, stage == 0 ? test1 : test2, protocols::kWrongDirectionThresholdRad);
       const std::string key = "stage" + std::to_string(stage + 1);
-      metrics[key][tags[a]]["rmse_deg"] = {r.rmse[0] * kDeg, r.rmse[1] * kDeg};
-      print_pair(key + " " + tags[a] + " RMSE", r.rmse, kDeg, "deg");
+      metrics[key][tags[a]]["rmse_deg"] = {r.rmse[0] * kDegPerRad, r.rmse[1] * kDegPerRad};
+      print_pair(key + " " + tags[a] + " RMSE", r.rmse, kDegPerRad, "deg");
       if (stage == 1) {
         metrics[key][tags[a]]["wrong_direction"] = {r.wrong_direction[0], r.wrong_direction[1]};
         print_pair(key + " " + tags[a] + " wrong direction", r.wrong_direction, 100.0, "%");
@@ -178,18 +178,18 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   }
   const Eigen::VectorXd joint_rms = (joint_sq / std::max<std::size_t>(1, trials.size())).cwiseSqrt();
   std::printf("reaching: %d of %zu tests within %.0f px\n", successes, trials.size(), config.reach.success_px);
-  print_pair("final joint error RMS", joint_rms, kDeg, "deg");
+  print_pair("final joint error RMS", joint_rms, kDegPerRad, "deg");
   nlohmann::json metrics;
   metrics["reach"]["tests"] = trials.size();
   metrics["reach"]["target"] = protocols::reach_target_name(target);
   metrics["reach"]["success_rate"] = trials.empty() ? 0.0 : double(successes) / trials.size();
-  metrics["reach"]["joint_error_deg"] = {joint_rms[0] * kDeg, joint_rms[1] * kDeg};
+  metrics["reach"]["joint_error_deg"] = {joint_rms[0] * kDegPerRad, joint_rms[1] * kDegPerRad};
   protocols::write_file_atomically(fs::path(o.out) / "reach.json", metrics.dump(2) + "\n");
   protocols::write_reach_trials_csv(fs::path(o.out) / "trials.csv", trials);
   return 0;
 }
 
-int run_reproduce(const CommonOptions& o) {
+int run_hebbian_reproduce(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
   auto rig = open_active_rig(o);
   const auto result = protocols::run_hebbian_experiment(*rig, config, o.out, o.rig);
@@ -211,7 +211,7 @@ int run_reproduce(const CommonOptions& o) {
 EYEHAND_REGISTER_COMMAND("train", "collect stage-1 and stage-2 training data on a rig and train the networks",
                          [](CLI::App& app) -> std::function<int()> {
                            auto o = std::make_shared<CommonOptions>();
-                           add_common(app, *o, "folder for the networks and their training samples");
+                           add_hebbian_options(app, *o, "folder for the networks and their training samples");
                            add_network_options(app, *o);
                            return [o] { return run_train(*o); };
                          });
@@ -220,7 +220,7 @@ EYEHAND_REGISTER_COMMAND("evaluate", "evaluate trained networks on fresh test da
                          [](CLI::App& app) -> std::function<int()> {
                            auto o = std::make_shared<CommonOptions>();
                            auto networks = std::make_shared<std::string>();
-                           add_common(app, *o, "folder for evaluation.json");
+                           add_hebbian_options(app, *o, "folder for evaluation.json");
                            app.add_option("--networks", *networks, "folder written by eyehand train or reproduce (complete: with its manifest.json)")->required()->check(CLI::ExistingDirectory);
                            return [o, networks] { return run_evaluate(*o, *networks); };
                          });
@@ -230,7 +230,7 @@ EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random targets
                            auto o = std::make_shared<CommonOptions>();
                            auto networks = std::make_shared<std::string>();
                            auto tests = std::make_shared<int>(0);
-                           add_common(app, *o, "folder for reach.json");
+                           add_hebbian_options(app, *o, "folder for reach.json");
                            app.add_option("--networks", *networks, "folder written by eyehand train or reproduce (complete: with its manifest.json)")->required()->check(CLI::ExistingDirectory);
                            app.add_option("--tests", *tests, "number of targets (default: 100, quick: 10)")->check(positive_count());
                            auto target = std::make_shared<protocols::ReachTarget>(protocols::ReachTarget::kAuto);
@@ -248,9 +248,9 @@ EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random targets
 EYEHAND_REGISTER_COMMAND("reproduce", "run the first paper's experiments end to end and write a report",
                          [](CLI::App& app) -> std::function<int()> {
                            auto o = std::make_shared<CommonOptions>();
-                           add_common(app, *o, "folder for report.md, metrics.json, figures and data");
+                           add_hebbian_options(app, *o, "folder for report.md, metrics.json, figures and data");
                            add_network_options(app, *o);
-                           return [o] { return run_reproduce(*o); };
+                           return [o] { return run_hebbian_reproduce(*o); };
                          });
 
 }  // namespace

@@ -16,8 +16,6 @@ namespace {
 
 // The robot of a rig argument (a rig YAML, a bare URDF or a recording, as every command
 // takes it): the URDF its simulated backend loads.
-model::RobotModel load_rig_model(const std::string& rig_arg) { return model::load_urdf(rig::model_urdf(rig_arg)); }
-
 const char* type_name(model::JointType t) {
   switch (t) {
     case model::JointType::kFixed: return "fixed";
@@ -36,7 +34,7 @@ bool is_camera_frame(const std::string& name) {
 nlohmann::json limit_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 int run_info(const std::string& rig, bool json) {
-  const model::RobotModel model = load_rig_model(rig);
+  const model::RobotModel model = model::load_urdf(rig::model_urdf(rig));
   double total_mass = 0;
   for (const auto& l : model.links) total_mass += l.inertial ? l.inertial->mass : 0.0;
 

@@ -42,7 +42,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-protocols::PointingDataset collect(const PointingOptions& o, const protocols::PointingTeacher& teacher, const fs::path& dir) {
+protocols::PointingDataset collect_and_write(const PointingOptions& o, const protocols::PointingTeacher& teacher, const fs::path& dir) {
   protocols::PointingCollectionConfig config;
   config.samples = o.samples;
   // The paper's proportion, 100 of 491.
@@ -67,13 +67,13 @@ int run_collect(const PointingOptions& o) {
   rig::prepare_output_folder(o.out, o.force);  // a data set is never overwritten silently
   const auto t0 = std::chrono::steady_clock::now();
   const protocols::PointingTeacher teacher(rig_urdf(o.rig));
-  const protocols::PointingDataset data = collect(o, teacher, o.out);
+  const protocols::PointingDataset data = collect_and_write(o, teacher, o.out);
   std::printf("pointing: %d samples (%zu train, %zu test) in %s, %.1f s\n", data.size(), data.train_rows().size(),
               data.test_rows().size(), o.out.c_str(), seconds_since(t0));
   return 0;
 }
 
-int run_reproduce(const PointingOptions& o) {
+int run_pointing_reproduce(const PointingOptions& o) {
   rig::prepare_output_folder(o.out, o.force);
   const auto t0 = std::chrono::steady_clock::now();
   const protocols::PointingTeacher teacher(rig_urdf(o.rig));
@@ -87,7 +87,7 @@ int run_reproduce(const PointingOptions& o) {
     data = protocols::read_pointing_data(data_dir);
   } else {
     data_dir = out / "data";
-    data = collect(o, teacher, data_dir);
+    data = collect_and_write(o, teacher, data_dir);
     collect_s = seconds_since(t0);
   }
   protocols::PointingExperimentConfig config =
@@ -122,7 +122,7 @@ int run_reproduce(const PointingOptions& o) {
   return 0;
 }
 
-void add_common(CLI::App& app, PointingOptions& o) {
+void add_pointing_options(CLI::App& app, PointingOptions& o) {
   app.add_option("--rig", o.rig, "rig description (YAML) or URDF of a simulated rig")->capture_default_str();
   app.add_option("--out", o.out, "output folder")->required();
   add_force_flag(app, o.force);
@@ -136,10 +136,10 @@ EYEHAND_REGISTER_COMMAND(
       auto o = std::make_shared<PointingOptions>();
       app.require_subcommand(1);
       CLI::App* c = app.add_subcommand("collect", "show the ball in the cube, record pixels, teacher IK postures and hands");
-      add_common(*c, *o);
+      add_pointing_options(*c, *o);
       c->add_option("--samples", o->samples, "number of samples (100 in 491 of them are the test set)")->capture_default_str()->check(positive_count());
       CLI::App* r = app.add_subcommand("reproduce", "collect (or read --data), train MLP, ELM, SRC and Hebbian, write the report");
-      add_common(*r, *o);
+      add_pointing_options(*r, *o);
       r->add_flag("--quick", o->quick, "5 restarts per learner instead of the paper's 50");
       r->add_option("--restarts", o->restarts, "restarts per learner (overrides --quick)")->check(positive_count());
       r->add_option("--data", o->data, "a data set written by `eyehand pointing collect` (skips collection)");
@@ -151,7 +151,7 @@ EYEHAND_REGISTER_COMMAND(
         if (o->quick) o->command_line += " --quick";
         if (o->restarts) o->command_line += " --restarts " + std::to_string(*o->restarts);
         if (!o->data.empty()) o->command_line += " --data " + o->data;
-        return run_reproduce(*o);
+        return run_pointing_reproduce(*o);
       };
     });
 

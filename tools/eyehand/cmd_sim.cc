@@ -27,8 +27,6 @@ namespace fs = std::filesystem;
 
 // The robot of a rig argument (a rig YAML, a bare URDF or a recording, as every command
 // takes it): the URDF its simulated backend loads.
-model::RobotModel load_rig_model(const std::string& rig_arg) { return model::load_urdf(rig::model_urdf(rig_arg)); }
-
 struct Sinusoid {
   double centre, amplitude, frequency_hz, phase;
 };
@@ -55,7 +53,7 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
     throw std::invalid_argument("--seconds " + std::to_string(seconds) + ": expected seconds in (0, 1e+06] s");
   }
   eyehand::rig::prepare_output_folder(out_dir, force);
-  const auto robot = std::make_shared<const model::RobotModel>(load_rig_model(rig));
+  const auto robot = std::make_shared<const model::RobotModel>(model::load_urdf(rig::model_urdf(rig)));
   const model::RobotModel& model = *robot;
   sim::PhysicsWorld world(robot);
   const auto waves = script(model, seed);

@@ -35,7 +35,7 @@ struct SweepOptions {
 const fs::path kThisProgram = "/proc/self/exe";
 fs::path this_program_path() { return fs::read_symlink(kThisProgram); }
 
-void collect(const fs::path& dir) {
+void collect_results(const fs::path& dir) {
   const auto records = sweep::gather(dir);
   sweep::write_index(dir, records);
   sweep::write_summary(dir, records);
@@ -74,7 +74,7 @@ int run_plan(const SweepOptions& o) {
     const auto tasks = sweep::unfinished_tasks(dir, manifest, o.retry_failed);
     if (tasks.empty()) {
       std::printf("every point is finished; nothing to submit\n");
-      collect(dir);
+      collect_results(dir);
       return 0;
     }
     const std::string id = sweep::submit(dir, sweep::sbatch_script(dir, this_program_path(), manifest, tasks, o.retry_failed));
@@ -95,7 +95,7 @@ int run_plan(const SweepOptions& o) {
   local.retry_failed = o.retry_failed;
   local.progress = ::isatty(STDOUT_FILENO);
   const auto counts = sweep::run_points(dir, *plan.experiment, manifest.points, kThisProgram, local);
-  collect(dir);
+  collect_results(dir);
   std::printf("sweep: %d points, %d done, %d failed, %d run now%s; %s, %s\n", counts.total, counts.done, counts.failed, counts.ran,
               counts.skipped_claimed ? (", " + std::to_string(counts.skipped_claimed) + " held by another process").c_str() : "",
               (dir / "index.csv").c_str(), (dir / "summary.md").c_str());
@@ -149,7 +149,7 @@ EYEHAND_REGISTER_COMMAND(
                        : 3;
           }
           if (collect_cmd->parsed()) {
-            collect(o->dir);
+            collect_results(o->dir);
             const auto records = sweep::gather(o->dir);
             std::cout << sweep::status_text(records) << "index: " << (fs::path(o->dir) / "index.csv").string()
                       << "\nsummary: " << (fs::path(o->dir) / "summary.md").string() << "\n";

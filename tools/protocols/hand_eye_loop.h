@@ -19,6 +19,10 @@
 
 namespace eyehand::protocols {
 
+// The arm is at its commanded posture when every experiment joint is within this (rad,
+// about 0.17 deg) of it: the protocols wait for it before they measure.
+inline constexpr double kArmArrivedRad = 0.003;
+
 // Which arm joints the experiments move (the paper's "joint 0, shoulder" and "joint 1,
 // elbow") and where the others are held. Defaults are our rig's (assets/README.md).
 struct ExperimentJoints {

@@ -1,4 +1,5 @@
 #include "tools/protocols/hand_eye_protocols.h"
+#include "tools/protocols/require.h"
 
 #include <cmath>
 #include <limits>
@@ -7,12 +8,6 @@
 
 namespace eyehand::protocols {
 namespace {
-
-constexpr double kArrivedRad = 0.003;  // ~0.17 deg: the arm is at its target
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
 
 void report(const Progress& progress, long done, long total) {
   if (progress) progress(done, total);
@@ -26,7 +21,7 @@ TickView settle_at(HandEyeLoop& loop, const Eigen::Vector2d& q, int max_ticks, b
   int good = 0;
   for (int t = 0; t < max_ticks; ++t) {
     view = loop.tick();
-    const bool arrived = (view.arm - q).cwiseAbs().maxCoeff() < kArrivedRad;
+    const bool arrived = (view.arm - q).cwiseAbs().maxCoeff() < kArmArrivedRad;
     const bool fixated = !need_fixation || view.fixation.fixated;
     good = arrived && fixated ? good + 1 : 0;
     if (good >= hold) break;

@@ -3,6 +3,7 @@
 #include "tools/protocols/hebbian_report.h"
 #include "tools/protocols/metrics.h"
 #include "tools/protocols/progress.h"
+#include "model/units.h"
 
 #include <sys/resource.h>
 
@@ -11,8 +12,6 @@
 
 namespace eyehand::protocols {
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 Progress bar_for(ProgressBar* bar) {
   if (!bar) return {};
@@ -37,7 +36,7 @@ long peak_rss_kb() {
 
 std::vector<double> in_degrees(const Eigen::VectorXd& v) {
   std::vector<double> out(v.size());
-  for (Eigen::Index i = 0; i < v.size(); ++i) out[i] = v[i] * kDeg;
+  for (Eigen::Index i = 0; i < v.size(); ++i) out[i] = v[i] * kDegPerRad;
   return out;
 }
 

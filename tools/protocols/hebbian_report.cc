@@ -4,6 +4,7 @@
 #include "learner/neuron_allocation.h"
 #include "tools/protocols/completion.h"
 #include "tools/protocols/plot.h"
+#include "model/units.h"
 
 #include <cmath>
 #include <iomanip>
@@ -13,7 +14,6 @@ namespace eyehand::protocols {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = 180.0 / M_PI;
 
 std::vector<double> column(const Eigen::MatrixXd& m, int c, double scale = 1.0) {
   std::vector<double> v(m.rows());
@@ -63,13 +63,13 @@ void trajectory_figure(const HebbianExperimentResult& r, const fs::path& png) {
   f.height_px = 700;
   const auto& s1 = r.stage1.train;
   std::vector<double> t1 = iota(s1.size(), 0.04);
-  Panel p0{"stage 1: joint 0", "time (s)", "joint 0 (deg)", {{"joint 0", t1, column(s1.motor, 0, kDeg)}}};
-  Panel p1{"stage 1: joint 1", "time (s)", "joint 1 (deg)", {{"joint 1", t1, column(s1.motor, 1, kDeg)}}};
+  Panel p0{"stage 1: joint 0", "time (s)", "joint 0 (deg)", {{"joint 0", t1, column(s1.motor, 0, kDegPerRad)}}};
+  Panel p1{"stage 1: joint 1", "time (s)", "joint 1 (deg)", {{"joint 1", t1, column(s1.motor, 1, kDegPerRad)}}};
   Panel p2{"stage 1: joint space covered", "joint 0 (deg)", "joint 1 (deg)",
-           {{"samples", column(s1.motor, 0, kDeg), column(s1.motor, 1, kDeg), "points"}}};
+           {{"samples", column(s1.motor, 0, kDegPerRad), column(s1.motor, 1, kDegPerRad), "points"}}};
   const auto& s2 = r.stage2.train;
   Panel p3{"stage 2: joint changes from the origin", "change of joint 0 (deg)", "change of joint 1 (deg)",
-           {{"samples", column(s2.motor, 0, kDeg), column(s2.motor, 1, kDeg), "points"}}};
+           {{"samples", column(s2.motor, 0, kDegPerRad), column(s2.motor, 1, kDegPerRad), "points"}}};
   p3.equal_axes = true;
   f.panels = {p0, p1, p2, p3};
   save_png(f, png);
@@ -234,7 +234,7 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
     o << "| sigma | eta | C | validation RMSE (deg) | score |\n|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < std::min<std::size_t>(5, rows.size()); ++i)
       o << "| " << rows[i].sigma << " | " << rows[i].eta << " | " << rows[i].training_weight << " | "
-        << fmt(rows[i].rmse_raw[0] * kDeg) << " / " << fmt(rows[i].rmse_raw[1] * kDeg) << " | " << fmt(rows[i].score, 4)
+        << fmt(rows[i].rmse_raw[0] * kDegPerRad) << " / " << fmt(rows[i].rmse_raw[1] * kDegPerRad) << " | " << fmt(rows[i].score, 4)
         << " |\n";
   }
   o << "\n## Timing and memory\n\n";
@@ -294,9 +294,9 @@ void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianE
                    out / "figures" / "stage1_histograms.png");
   histogram_figure(result.stage2, "Stage 2 sensory signals: histograms and neurons (paper Fig. 4)",
                    out / "figures" / "stage2_histograms.png");
-  actual_vs_generated_figure(result.stage1, "Stage 1: actual against generated joints (paper Fig. 7)", kDeg, "(deg)",
+  actual_vs_generated_figure(result.stage1, "Stage 1: actual against generated joints (paper Fig. 7)", kDegPerRad, "(deg)",
                              out / "figures" / "stage1_actual_vs_generated.png");
-  actual_vs_generated_figure(result.stage2, "Stage 2: actual against generated joint changes (paper Fig. 9)", kDeg,
+  actual_vs_generated_figure(result.stage2, "Stage 2: actual against generated joint changes (paper Fig. 9)", kDegPerRad,
                              "(deg)", out / "figures" / "stage2_actual_vs_generated.png");
   reach_figure(result.reach, out / "figures" / "reach_pixels.png");
 

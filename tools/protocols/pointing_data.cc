@@ -1,4 +1,5 @@
 #include "tools/protocols/pointing_data.h"
+#include "tools/protocols/require.h"
 
 #include "learner/regressor.h"
 #include "learner/restarts.h"
@@ -17,10 +18,6 @@
 namespace eyehand::protocols {
 
 namespace {
-
-void require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument("pointing collection: " + message);
-}
 
 void check_status(const rig::Status& s, const std::string& what) {
   if (!s) throw std::runtime_error("pointing collection: " + what + ": " + s.to_string());
@@ -130,10 +127,10 @@ const std::vector<std::pair<std::string, std::string>>& pointing_csv_columns() {
 PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teacher,
                                       const PointingCollectionConfig& config, bool progress) {
   config.validate();
-  require(rig.lifecycle_state() == rig::LifecycleState::kActive, "the rig is not active");
-  require(rig.target_placer() != nullptr, "the rig cannot place the ball (no target placer: use a simulated rig)");
-  require(rig.ground_truth() != nullptr, "the rig has no ground truth (use a simulated rig)");
-  require(rig.has_stereo(), "the rig has no stereo camera");
+  require(rig.lifecycle_state() == rig::LifecycleState::kActive, "pointing collection: the rig is not active");
+  require(rig.target_placer() != nullptr, "pointing collection: the rig cannot place the ball (no target placer: use a simulated rig)");
+  require(rig.ground_truth() != nullptr, "pointing collection: the rig has no ground truth (use a simulated rig)");
+  require(rig.has_stereo(), "pointing collection: the rig has no stereo camera");
   rig::TargetPlacer& placer = *rig.target_placer();
   rig::GroundTruth& truth = *rig.ground_truth();
   const auto wall_start = std::chrono::steady_clock::now();

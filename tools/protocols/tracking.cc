@@ -1,4 +1,5 @@
 #include "tools/protocols/tracking.h"
+#include "tools/protocols/require.h"
 
 #include "model/home_posture.h"
 #include "rig/atomic_file.h"
@@ -17,12 +18,7 @@
 namespace eyehand::protocols {
 namespace {
 
-constexpr double kArrivedRad = 0.003;  // ~0.17 deg: the arm is at its start
 constexpr int kFixatedHold = 3;        // consecutive fixated ticks that end the warm-up
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
 
 double degrees(double rad) { return rad * 180.0 / M_PI; }
 
@@ -94,7 +90,7 @@ TrackingRun run_tracking(HandEyeLoop& loop, const TrackingConfig& config, const 
   int fixated_in_a_row = 0, warmup = 0;
   for (; warmup < config.warmup_ticks && fixated_in_a_row < kFixatedHold; ++warmup) {
     const TickView view = loop.tick();
-    const bool arrived = (view.arm - config.start).cwiseAbs().maxCoeff() < kArrivedRad;
+    const bool arrived = (view.arm - config.start).cwiseAbs().maxCoeff() < kArmArrivedRad;
     fixated_in_a_row = arrived && view.fixation.fixated ? fixated_in_a_row + 1 : 0;
   }
 

@@ -1,16 +1,11 @@
 #include "tools/protocols/trajectories.h"
+#include "tools/protocols/require.h"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace eyehand::protocols {
-namespace {
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
-}  // namespace
-
 void Stage1MotionConfig::validate() const {
   require(lower.allFinite() && upper.allFinite() && (lower.array() < upper.array()).all(),
           "stage1 motion: lower must be below upper for both joints");

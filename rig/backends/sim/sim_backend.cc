@@ -6,6 +6,7 @@
 #include "rig/seed.h"
 
 #include "sim/render/render_info.h"
+#include "model/units.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,13 +18,12 @@ namespace {
 
 using simb::SimShared;
 
-constexpr double kDeg = M_PI / 180.0;
 
 // Where the simulated rig starts: the experiments' home (model/home_posture.h) with the
 // shoulder and elbow mid-range and the head tilted onto the workspace.
 std::vector<std::pair<std::string, double>> start_posture() {
   std::vector<std::pair<std::string, double>> q = model::home_posture();
-  q.insert(q.end(), {{"arm_joint_2", -5 * kDeg}, {"arm_joint_4", 70 * kDeg}, {"head_tilt_joint", -20 * kDeg}});
+  q.insert(q.end(), {{"arm_joint_2", -5 * kRadPerDeg}, {"arm_joint_4", 70 * kRadPerDeg}, {"head_tilt_joint", -20 * kRadPerDeg}});
   return q;
 }
 

@@ -1,19 +1,17 @@
 # Tests and benchmark of eyehand::render (real headless EGL rendering through Mesa).
-eyehand_add_test(render_camera_test SOURCES camera_test.cc LIBS eyehand::render LABELS render)
-eyehand_add_test(render_renderer_test SOURCES renderer_test.cc LIBS eyehand::render LABELS render)
-eyehand_add_test(render_scene_geometry_test SOURCES scene_geometry_test.cc LIBS eyehand::render LABELS render)
-eyehand_add_test(render_led_centroid_test SOURCES led_centroid_test.cc LIBS eyehand::render LABELS render)
+eyehand_add_test(render_tests
+  SOURCES camera_test.cc renderer_test.cc scene_geometry_test.cc led_centroid_test.cc determinism_test.cc
+  LIBS eyehand::render LABELS render)
 
 # The determinism test runs render_hash twice to compare images across processes.
 add_executable(render_hash render_hash.cc)
 target_link_libraries(render_hash PRIVATE eyehand::render eyehand::warnings)
 set_target_properties(render_hash PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-eyehand_add_test(render_determinism_test SOURCES determinism_test.cc LIBS eyehand::render LABELS render)
-target_compile_definitions(render_determinism_test PRIVATE RENDER_HASH_EXE="$<TARGET_FILE:render_hash>")
-add_dependencies(render_determinism_test render_hash)
+target_compile_definitions(render_tests PRIVATE RENDER_HASH_EXE="$<TARGET_FILE:render_hash>")
+add_dependencies(render_tests render_hash)
 
 # The LED test also runs on the real rig, posed by the model's kinematics.
-target_compile_definitions(render_led_centroid_test PRIVATE EYEHAND_RENDER_TEST_RIG)
+target_compile_definitions(render_tests PRIVATE EYEHAND_RENDER_TEST_RIG)
 
 # Stereo render + read-back frames per second, ours and (when installed) MuJoCo's.
 eyehand_add_benchmark(bench_render SOURCES render_bench.cc LIBS eyehand::render opencv_imgcodecs)

@@ -1,0 +1,35 @@
+// Checks a configuration struct's numeric fields. A broken rule throws std::invalid_argument
+// naming the struct, the field and the value: "FixationConfig.gain = 3: must be in (0, 2]".
+// Header-only and free of dependencies, so that every library's validate() uses the same
+// message form (model is the lowest floor of the include graph).
+//
+//   void FixationConfig::validate() const {
+//     const FieldCheck require("FixationConfig");
+//     require(gain > 0.0 && gain <= 2.0, "gain", gain, "must be in (0, 2]");
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace eyehand {
+
+class FieldCheck {
+ public:
+  // `owner` prefixes every field name ("" when the field names carry their own prefix).
+  explicit FieldCheck(std::string owner) : owner_(std::move(owner)) {}
+
+  void operator()(bool ok, std::string_view field, double value, std::string_view rule) const {
+    if (ok) return;
+    std::ostringstream m;
+    if (!owner_.empty()) m << owner_ << '.';
+    m << field << " = " << value << ": " << rule;
+    throw std::invalid_argument(m.str());
+  }
+
+ private:
+  std::string owner_;
+};
+
+}  // namespace eyehand
