@@ -60,6 +60,11 @@ add_library(eyehand::bullet ALIAS eyehand_bullet)
 # Warnings for our own code only.
 add_library(eyehand_warnings INTERFACE)
 target_compile_options(eyehand_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# A unity build includes each .cc into a generated file, and GCC then takes a class that
+# holds a type of the .cc's anonymous namespace (a pimpl's Impl) for a header's class.
+if(EYEHAND_UNITY_BUILD)
+  target_compile_options(eyehand_warnings INTERFACE -Wno-subobject-linkage)
+endif()
 add_library(eyehand::warnings ALIAS eyehand_warnings)
 
 # Where the built program finds the shipped assets by default.

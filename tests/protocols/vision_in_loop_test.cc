@@ -163,7 +163,9 @@ class VisionInLoop : public ::testing::Test {
     }
     std::printf("partly hidden target: %d of %d cases triangulated, %d flagged partly hidden, worst error %.1f %% of depth\n",
                 triangulated, cases, flagged, 100 * worst);
-    if (strict) EXPECT_GT(flagged, 0) << "some of these cases hide part of the target";
+    if (strict) {
+      EXPECT_GT(flagged, 0) << "some of these cases hide part of the target";
+    }
   }
 
   // |triangulated - truth| relative to the truth's depth.

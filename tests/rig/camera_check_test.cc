@@ -30,7 +30,7 @@ class SizedCamera final : public StereoCamera {
   Status do_read(StereoFrame& f) override {
     f.left = cv::Mat(height_, width_, CV_8UC(channels_), cv::Scalar::all(0));
     f.right = cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(0));  // the right eye is always right
-    f.stamp = {0, ClockDomain::kHostSteady, ++sequence_};
+    f.stamp = {0, ClockDomain::kHostSteady, ++sequence_, ""};
     return Status::ok();
   }
 

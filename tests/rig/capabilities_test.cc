@@ -30,7 +30,9 @@ TEST_P(JointGroupContract, SpecHasNamedJointsWithOrderedLimits) {
   EXPECT_EQ(rig_->joint_group_names().size(), GetParam().groups.size());
   for (const auto& [name, size] : GetParam().groups) {
     ASSERT_TRUE(rig_->has_joint_group(name)) << name;
-    if (size > 0) EXPECT_EQ(rig_->joint_group(name).spec().size(), size) << name;
+    if (size > 0) {
+      EXPECT_EQ(rig_->joint_group(name).spec().size(), size) << name;
+    }
     const JointGroupSpec& spec = rig_->joint_group(name).spec();
     ASSERT_GT(spec.size(), 0u) << name;
     std::set<std::string> names;
@@ -200,7 +202,9 @@ TEST_P(StereoCameraContract, FramesHaveTheSpecSizeAndOneStampWithTheJoints) {
       EXPECT_EQ(g.state.stamp.time_ns, obs.frame.stamp.time_ns) << g.name;
       EXPECT_EQ(g.state.stamp.domain, obs.frame.stamp.domain) << g.name;
     }
-    if (t > 0) EXPECT_GT(obs.frame.stamp.sequence, last_sequence);
+    if (t > 0) {
+      EXPECT_GT(obs.frame.stamp.sequence, last_sequence);
+    }
     last_sequence = obs.frame.stamp.sequence;
     EXPECT_EQ(obs.tick, static_cast<std::uint64_t>(t + 1));
   }
@@ -285,8 +289,11 @@ TEST_P(LifecycleContract, FullCycleTwiceGivesTheSameObservations) {
     rig_->activate();
     EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kActive);
     const std::uint64_t h = run_and_hash(*rig_, 6);
-    if (round == 0) first = h;
-    else if (GetParam().deterministic) EXPECT_EQ(h, first) << "configure again must start from the same state";
+    if (round == 0) {
+      first = h;
+    } else if (GetParam().deterministic) {
+      EXPECT_EQ(h, first) << "configure again must start from the same state";
+    }
     rig_->deactivate();
     EXPECT_EQ(rig_->lifecycle_state(), LifecycleState::kInactive);
     rig_->cleanup();

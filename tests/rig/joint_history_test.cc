@@ -29,7 +29,7 @@ class ScriptedGroup : public JointGroup {
     st.position = {1e-9 * static_cast<double>(t_ns), -2e-9 * static_cast<double>(t_ns)};  // 1 rad/s and -2 rad/s
     st.position.resize(sizes);
     st.velocity = {1.0, bad_value != 0.0 ? bad_value : -2.0};
-    st.stamp = {t_ns, ClockDomain::kHostSteady, seq};
+    st.stamp = {t_ns, ClockDomain::kHostSteady, seq, ""};
     return Status::ok();
   }
   Status do_write(const std::vector<double>&) override { return Status::ok(); }

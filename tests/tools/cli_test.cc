@@ -77,7 +77,7 @@ TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {
     std::fputs("from an earlier run", f);
     std::fclose(f);
   }
-  for (const std::string& command : {"sim --seconds 0.1", "view --frames 1", "track", "dump --frames 1",
+  for (const std::string command : {"sim --seconds 0.1", "view --frames 1", "track", "dump --frames 1",
                                      "train --quick", "pointing collect --samples 1"}) {
     const Result r = run(command + " --out " + quoted(out.string()));
     EXPECT_NE(r.exit_code, 0) << command;
