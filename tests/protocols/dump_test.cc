@@ -124,8 +124,8 @@ TEST(Dump, HeadFollowsTheHandWhenGroundTruthIsThere) {
     write_scripted_motion(rig, rig.tick(), home);
     ASSERT_TRUE(rig.step());
   }
-  Eigen::Vector3d hand;
-  Eigen::Isometry3d eye;
+  Eigen::Vector3d hand = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d eye = Eigen::Isometry3d::Identity();
   ASSERT_TRUE(rig.ground_truth()->link_position("hand_led", hand));
   ASSERT_TRUE(rig.ground_truth()->link_pose("camera_optical_frame", eye));
   const Eigen::Vector3d c = eye.inverse() * hand;

@@ -81,7 +81,7 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   const SampleSet test = collect_stage1_test(loop, protocol);
   ASSERT_GE(test.size(), 10);
   ASSERT_EQ(test.group.back(), protocol.test_poses - 1) << "the last pose must be the one the arm is at";
-  Eigen::Vector3d led, eye;
+  Eigen::Vector3d led = Eigen::Vector3d::Zero(), eye = Eigen::Vector3d::Zero();
   ASSERT_TRUE(rig->ground_truth()->link_position("hand_led", led));
   ASSERT_TRUE(rig->ground_truth()->link_position("camera_optical_frame", eye));
   const double true_vergence = 2 * std::atan(0.12 / (2 * (led - eye).norm()));

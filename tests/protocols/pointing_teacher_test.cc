@@ -90,7 +90,9 @@ TEST_F(PointingTeacherTest, SolutionIsAFunctionOfTheTarget) {
       Eigen::Vector3d p = cube.centre();
       p[axis] = cube.lo[axis] + 0.005 * i;
       const Eigen::VectorXd q = t.solve(p).joints;
-      if (previous.size()) EXPECT_LT((q - previous).cwiseAbs().maxCoeff(), 0.05) << "axis " << axis << " at " << p.transpose();
+      if (previous.size()) {
+        EXPECT_LT((q - previous).cwiseAbs().maxCoeff(), 0.05) << "axis " << axis << " at " << p.transpose();
+      }
       previous = q;
     }
   }

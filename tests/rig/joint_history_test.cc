@@ -44,20 +44,20 @@ TEST(JointHistory, StateBetweenTwoSamplesIsInterpolatedAndStampedThere) {
     g.seq = k + 1;
     ASSERT_TRUE(g.read(s));
   }
-  ASSERT_TRUE(g.read_at({15'000'000, ClockDomain::kHostSteady, 0}, s));
+  ASSERT_TRUE(g.read_at({15'000'000, ClockDomain::kHostSteady, 0, ""}, s));
   EXPECT_EQ(s.stamp.time_ns, 15'000'000);
   EXPECT_EQ(s.stamp.sequence, 3u);
   EXPECT_NEAR(s.position[0], 0.015, 1e-12);
   EXPECT_NEAR(s.position[1], -0.030, 1e-12);
   // On a sample: that sample, exactly.
-  ASSERT_TRUE(g.read_at({10'000'000, ClockDomain::kHostSteady, 0}, s));
+  ASSERT_TRUE(g.read_at({10'000'000, ClockDomain::kHostSteady, 0, ""}, s));
   EXPECT_EQ(s.position[0], 0.01);
   EXPECT_EQ(s.stamp.sequence, 2u);
   // After the newest: the newest with its own stamp (the caller sees the gap).
-  ASSERT_TRUE(g.read_at({25'000'000, ClockDomain::kHostSteady, 0}, s));
+  ASSERT_TRUE(g.read_at({25'000'000, ClockDomain::kHostSteady, 0, ""}, s));
   EXPECT_EQ(s.stamp.time_ns, 20'000'000);
   // Another clock: nothing to interpolate on.
-  ASSERT_TRUE(g.read_at({15'000'000, ClockDomain::kSimulation, 0}, s));
+  ASSERT_TRUE(g.read_at({15'000'000, ClockDomain::kSimulation, 0, ""}, s));
   EXPECT_EQ(s.stamp.time_ns, 20'000'000);
 }
 

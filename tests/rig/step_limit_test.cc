@@ -34,7 +34,7 @@ class RecordingGroup : public JointGroup {
     st.position = sent.empty() ? std::vector<double>{0, 0} : sent.back();
     st.velocity = {0, 0};
     st.effort = {0, 0};
-    st.stamp = {0, ClockDomain::kHostSteady, 1};
+    st.stamp = {0, ClockDomain::kHostSteady, 1, ""};
     return Status::ok();
   }
   Status do_write(const std::vector<double>& q) override {

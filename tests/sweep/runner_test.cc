@@ -232,7 +232,9 @@ TEST_F(SweepRunner, KilledSweepRestartsWhereItStopped) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].at("status"), "done");
     for (const auto& [column, value] : a[i]) {
-      if (column.find("_cm") != std::string::npos) EXPECT_EQ(value, b[i].at(column)) << column;
+      if (column.find("_cm") != std::string::npos) {
+        EXPECT_EQ(value, b[i].at(column)) << column;
+      }
     }
   }
 }
