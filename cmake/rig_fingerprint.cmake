@@ -1,7 +1,7 @@
 # eyehand_rig_fingerprint_header(OUT_DIR): writes OUT_DIR/rig/build_fingerprint.h, the build
 # fingerprint's interface part (rig/plugin_api.h): a hash over the rig headers whose types
-# cross the plugin boundary, recomputed whenever one of them changes, and the yaml-cpp
-# version found (call after find_package(yaml-cpp)). Used by the main build and by the fuzz
+# cross the plugin boundary, recomputed whenever one of them changes. (The yaml-cpp part is
+# stated per target: eyehand_rig_state_yaml_cpp in cmake/rig_plugin.cmake.) Used by the main build and by the fuzz
 # project, which compiles rig sources on its own.
 set(EYEHAND_RIG_DIR ${CMAKE_CURRENT_LIST_DIR}/../rig)
 function(eyehand_rig_fingerprint_header out_dir)

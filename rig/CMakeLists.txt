@@ -37,6 +37,7 @@ target_link_libraries(eyehand_rig
   PUBLIC eyehand_rig_api eyehand_rig_mock eyehand::model
   PRIVATE eyehand_rig_ptu eyehand_rig_dynamixel nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
 target_compile_definitions(eyehand_rig PRIVATE EYEHAND_RIG_VERSION="${PROJECT_VERSION}")
+eyehand_rig_state_yaml_cpp(eyehand_rig)  # the program's side of the plugin fingerprint (plugin_loader.cc)
 
 # The sim backend (Bullet + EGL) is a library of its own: a rig that drives only
 # hardware links neither. It registers itself with the backend registry when linked.

@@ -14,7 +14,7 @@
 #pragma once
 
 #include "rig/backend.h"
-#include "rig/build_fingerprint.h"  // generated: interface header hash, yaml-cpp version
+#include "rig/build_fingerprint.h"  // generated: the interface header hash
 
 #include <Eigen/Core>
 #include <opencv2/core/version.hpp>
@@ -47,11 +47,18 @@ inline constexpr std::uint32_t kRigPluginAbiVersion = 4;  // 4: the build finger
 #define EYEHAND_RIG_EIGEN_VERSION                                                    \
   EYEHAND_RIG_STRINGIFY(EIGEN_WORLD_VERSION) "." EYEHAND_RIG_STRINGIFY(EIGEN_MAJOR_VERSION) "." \
       EYEHAND_RIG_STRINGIFY(EIGEN_MINOR_VERSION)
+// yaml-cpp has no version macro: the project that compiles this unit states what it compiles
+// against (eyehand_rig_state_yaml_cpp in cmake/rig_plugin.cmake, called by eyehand_rig_plugin).
+#if defined(EYEHAND_RIG_YAML_CPP)
+#define EYEHAND_RIG_YAML_CPP_FINGERPRINT EYEHAND_RIG_YAML_CPP
+#else
+#define EYEHAND_RIG_YAML_CPP_FINGERPRINT "not stated (build the plugin with eyehand_rig_plugin())"
+#endif
 // The fingerprint of the translation unit that expands it: a plugin's descriptor and
 // the loader both use it, so each side states how it was built.
 #define EYEHAND_RIG_BUILD_FINGERPRINT                                                                     \
   {                                                                                                       \
-    EYEHAND_RIG_INTERFACE_SHA256, EYEHAND_RIG_COMPILER, EYEHAND_RIG_STANDARD_LIBRARY, EYEHAND_RIG_YAML_CPP_VERSION, \
+    EYEHAND_RIG_INTERFACE_SHA256, EYEHAND_RIG_COMPILER, EYEHAND_RIG_STANDARD_LIBRARY, EYEHAND_RIG_YAML_CPP_FINGERPRINT, \
         CV_VERSION, EYEHAND_RIG_EIGEN_VERSION                                                             \
   }
 
@@ -62,7 +69,7 @@ struct EyehandRigBuildFingerprint {
   const char* interface_headers;  // SHA-256 of the rig interface headers
   const char* compiler;           // "gcc 12.2.0"
   const char* standard_library;   // "libstdc++ 12, _GLIBCXX_USE_CXX11_ABI=1"
-  const char* yaml_cpp;           // "0.7.0"
+  const char* yaml_cpp;           // "0.7.0, headers <SHA-256 of its headers>"
   const char* opencv;             // "4.6.0"
   const char* eigen;              // "3.4.0"
 };

@@ -46,6 +46,7 @@ find_package(Threads REQUIRED)
 # rig/plugin_api.h includes the generated build fingerprint: made here as the main build does.
 include(${EYEHAND_SOURCE_DIR}/cmake/rig_fingerprint.cmake)
 eyehand_rig_fingerprint_header(${CMAKE_CURRENT_BINARY_DIR}/generated)
+include(${EYEHAND_SOURCE_DIR}/cmake/rig_plugin.cmake)  # eyehand_rig_state_yaml_cpp
 find_library(EYEHAND_CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
 
 # Everything is instrumented (coverage for the fuzzer, ASan, UBSan); undefined behaviour aborts
@@ -98,6 +99,7 @@ eyehand_fuzz_library(eyehand_fuzz_rig
   LIBS eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol yaml-cpp opencv_core opencv_imgproc Eigen3::Eigen
        Threads::Threads
   PRIVATE_LIBS nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS})
+eyehand_rig_state_yaml_cpp(eyehand_fuzz_rig)  # plugin_loader.cc states the program's fingerprint
 target_compile_definitions(eyehand_fuzz_rig PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 
 # Sweep plans: the plan reader and the experiments it checks settings against.

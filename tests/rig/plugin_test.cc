@@ -7,6 +7,7 @@
 
 #include <gmock/gmock.h>
 
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 
@@ -51,6 +52,45 @@ TEST(PluginLoader, TheFingerprintSaysHowThisProgramWasBuilt) {
             std::string::npos)
       << f.standard_library;
   EXPECT_NE(describe_fingerprint(f).find("Eigen: " + std::to_string(EIGEN_WORLD_VERSION) + "."), std::string::npos);
+}
+
+// The standard output of a shell command.
+std::string shell_output(const std::string& command) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run " + command);
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
+  pclose(pipe);
+  return out;
+}
+
+// yaml-cpp has no version macro: its part of the fingerprint is the version and a hash over
+// the headers the compiler read, here recomputed by coreutils from the same files.
+TEST(PluginLoader, TheYamlCppPartHashesTheHeadersCompiledAgainst) {
+  const std::string include_dir = EYEHAND_YAML_CPP_INCLUDE_DIRS;
+  ASSERT_EQ(include_dir.find(';'), std::string::npos) << "one include directory expected: " << include_dir;
+  const std::string expected = shell_output(
+      "cd '" + include_dir + "' && find yaml-cpp -name '*.h' -type f | LC_ALL=C sort | "
+      "while read -r f; do printf '%s %s\\n' \"$f\" \"$(sha256sum < \"$f\" | cut -c1-64)\"; done | sha256sum | cut -c1-64");
+  ASSERT_EQ(expected.size(), 65u) << expected;
+  const std::string yaml_cpp = program_build_fingerprint().yaml_cpp;
+  EXPECT_NE(yaml_cpp.find(", headers " + expected.substr(0, 64)), std::string::npos) << yaml_cpp;
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(yaml_cpp[0]))) << "starts with the version: " << yaml_cpp;
+}
+
+TEST(PluginLoader, APluginThatDoesNotStateItsYamlCppIsRefused) {
+  const auto file = kBad / "libeyehand_unstated_yaml_cpp_plugin.so";
+  try {
+    PluginLibrary::open(file, kBad);
+    FAIL() << "loaded";
+  } catch (const PluginError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("yaml-cpp: plugin 'not stated (build the plugin with eyehand_rig_plugin())', this program '" +
+                        std::string(program_build_fingerprint().yaml_cpp) + "'"),
+              std::string::npos)
+        << what;
+  }
 }
 
 // `nm -D --defined-only`: the symbols a library exports.
@@ -155,7 +195,7 @@ TEST(PluginLoader, UnloadableFileGivesTheDlerrorText) {
 
 TEST(PluginLoader, ScanReportsEveryBrokenPluginWithoutThrowing) {
   const auto reports = scan_plugins({kBad, "/no/such/folder"});
-  ASSERT_EQ(reports.size(), 3u);
+  ASSERT_EQ(reports.size(), 4u);
   for (const auto& r : reports) {
     EXPECT_FALSE(r.loaded);
     EXPECT_FALSE(r.error.empty());
