@@ -16,6 +16,8 @@
 #include <memory>
 #include <optional>
 
+#include <unistd.h>
+
 namespace eyehand::cli {
 namespace {
 
@@ -29,6 +31,7 @@ struct PointingOptions {
   std::uint64_t seed = 1;
   bool quick = false;
   bool fixate_each = false;
+  std::string ball = "auto";  // auto, placed, presented
   bool force = false;
   std::optional<int> restarts;
   std::string command_line;
@@ -49,6 +52,19 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
   config.test_samples = std::max(1, static_cast<int>(std::lround(o.samples * 100.0 / 491.0)));
   config.seed = o.seed;
   config.fixate_each_ball = o.fixate_each;
+  config.ball_source = o.ball == "placed"      ? protocols::BallSource::kPlaced
+                       : o.ball == "presented" ? protocols::BallSource::kPresented
+                                               : protocols::BallSource::kAuto;
+  // Presented balls: the operator is told when to show the next one (on a terminal only).
+  if (isatty(STDERR_FILENO)) {
+    config.ask_for_ball = [samples = o.samples](int n) {
+      if (n < 0)
+        std::fprintf(stderr, "\npointing: show the ball at the centre of the cube and hold it still\n");
+      else
+        std::fprintf(stderr, "\npointing: ball %d of %d: show it at a new place in the cube and hold it still\n", n + 1,
+                     samples);
+    };
+  }
   auto rig = rig::open_rig(o.rig, o.seed);
   rig->activate();
   protocols::PointingDataset data = protocols::collect_pointing_data(*rig, teacher, config, true);
@@ -129,6 +145,11 @@ void add_pointing_options(CLI::App& app, PointingOptions& o) {
   app.add_option("--seed", o.seed, "seeds the rig, the ball positions, the split and the learners")->capture_default_str();
   app.add_flag("--fixate-each", o.fixate_each,
                "the head fixates every ball before its pixels are read (default: it holds the cube-centre fixation)");
+  app.add_option("--ball", o.ball,
+                 "placed: the simulator puts the ball (needs a target placer and ground truth); presented: someone "
+                 "shows it and only cameras and joint states are used; auto: placed where the rig can")
+      ->check(CLI::IsMember({"auto", "placed", "presented"}))
+      ->capture_default_str();
 }
 
 EYEHAND_REGISTER_COMMAND(
@@ -148,6 +169,7 @@ EYEHAND_REGISTER_COMMAND(
                           " --out " + o->out + " --seed " + std::to_string(o->seed);
         if (c->parsed()) return run_collect(*o);
         if (o->fixate_each) o->command_line += " --fixate-each";
+        if (o->ball != "auto") o->command_line += " --ball " + o->ball;
         if (o->quick) o->command_line += " --quick";
         if (o->restarts) o->command_line += " --restarts " + std::to_string(*o->restarts);
         if (!o->data.empty()) o->command_line += " --data " + o->data;

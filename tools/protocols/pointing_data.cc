@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -50,6 +51,11 @@ void PointingCollectionConfig::validate() const {
   if (drive_max_ticks < 1) bad("drive_max_ticks", drive_max_ticks);
   if (!(drive_tolerance_rad > 0)) bad("drive_tolerance_rad", drive_tolerance_rad);
   if (max_redraws < 1) bad("max_redraws", max_redraws);
+  if (presentation_max_ticks < 1) bad("presentation_max_ticks", presentation_max_ticks);
+  if (presentation_still_ticks < 1) bad("presentation_still_ticks", presentation_still_ticks);
+  if (!(presentation_still_m > 0) || !std::isfinite(presentation_still_m)) bad("presentation_still_m", presentation_still_m);
+  if (!(presentation_min_move_m >= 0) || !std::isfinite(presentation_min_move_m))
+    bad("presentation_min_move_m", presentation_min_move_m);
 }
 
 std::vector<int> PointingDataset::train_rows() const {
@@ -97,7 +103,7 @@ const std::vector<std::pair<std::string, std::string>>& pointing_csv_columns() {
         {"j_L", "ball v in the left image (px, down)"},
         {"i_R", "ball u in the right image (px)"},
         {"j_R", "ball v in the right image (px)"},
-        {"ball_x", "true ball position, where it was placed (world, m)"},
+        {"ball_x", "true ball position, where it was placed (world, m); nan: presented, not known"},
         {"ball_y", "true ball position (world, m)"},
         {"ball_z", "true ball position (world, m)"},
         {"tri_x", "triangulated ball position, the teacher's estimate (world, m)"},
@@ -113,7 +119,7 @@ const std::vector<std::pair<std::string, std::string>>& pointing_csv_columns() {
     for (int j = 1; j <= kPointingArmJoints; ++j)
       c.emplace_back("qm" + std::to_string(j), "measured angle of arm_joint_" + std::to_string(j) + " after driving (rad)");
     for (const char* a : {"x", "y", "z"})
-      c.emplace_back(std::string("hand_") + a, "hand LED after driving, rig ground truth (world, m)");
+      c.emplace_back(std::string("hand_") + a, "hand LED after driving (world, m): rig ground truth, or the forward kinematics of qm1..qm7 for presented balls");
     for (const char* a : {"x", "y", "z"})
       c.emplace_back(std::string("hand_fk_") + a, "forward kinematics of q1..q7 (world, m)");
     c.emplace_back("ik_error", "|triangulated ball - IK hand| (m): the ball's distance beyond reach");
@@ -128,32 +134,76 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
                                       const PointingCollectionConfig& config, bool progress) {
   config.validate();
   require(rig.lifecycle_state() == rig::LifecycleState::kActive, "pointing collection: the rig is not active");
-  require(rig.target_placer() != nullptr, "pointing collection: the rig cannot place the ball (no target placer: use a simulated rig)");
-  require(rig.ground_truth() != nullptr, "pointing collection: the rig has no ground truth (use a simulated rig)");
   require(rig.has_stereo(), "pointing collection: the rig has no stereo camera");
-  rig::TargetPlacer& placer = *rig.target_placer();
-  rig::GroundTruth& truth = *rig.ground_truth();
+  const bool can_place = rig.target_placer() != nullptr && rig.ground_truth() != nullptr;
+  const bool placed = config.ball_source == BallSource::kPlaced || (config.ball_source == BallSource::kAuto && can_place);
+  if (placed) {
+    require(rig.target_placer() != nullptr,
+            "pointing collection: the rig cannot place the ball (no target placer): use ball_source presented");
+    require(rig.ground_truth() != nullptr, "pointing collection: placed balls need the rig's ground truth (it has none): "
+                                           "use ball_source presented");
+  }
+  rig::TargetPlacer* placer = placed ? rig.target_placer() : nullptr;
+  rig::GroundTruth* truth = placed ? rig.ground_truth() : nullptr;
+  auto ask = [&](int sample) {
+    if (!placed && config.ask_for_ball) config.ask_for_ball(sample);
+  };
   const auto wall_start = std::chrono::steady_clock::now();
 
   // Teacher joint i is arm group joint arm_index[i].
   const rig::JointGroupSpec& arm_spec = rig.arm().spec();
   std::vector<std::size_t> arm_index;
   for (const auto& name : teacher.config().arm_joints) arm_index.push_back(arm_spec.index(name));
+  const std::size_t pan = rig.head().spec().index(teacher.config().pan_joint);
+  const std::size_t tilt = rig.head().spec().index(teacher.config().tilt_joint);
   std::vector<double> start = rig.arm().last_command();
   for (int i = 0; i < kPointingArmJoints; ++i) start[arm_index[i]] = teacher.start_posture()[i];
+  // The cyclopean camera's pose at a head posture: ground truth when placed, else the
+  // forward kinematics of the measured pan and tilt.
+  auto camera_pose_at = [&](const Eigen::Vector2d& head) {
+    if (!truth) return teacher.camera_pose(head[0], head[1]);
+    Eigen::Isometry3d pose;
+    check_status(truth->link_pose(teacher.config().camera_frame, pose), "camera pose");
+    return pose;
+  };
+  // A group's state after a step. Presented balls mean a rig like hardware, whose run is
+  // recorded by observations only: every such tick is observed, so that a replay of the
+  // recording decides as the live run did. Placed balls (a simulator) read the group alone
+  // and spare the render.
+  rig::Observation obs;
+  auto state_after_step = [&](rig::JointGroup& group, rig::JointGroupState& state) {
+    if (placed) {
+      check_status(group.read(state), group.name() + " state");
+      return;
+    }
+    const rig::Status observed = rig.observe(obs);
+    if (observed.code() == rig::StatusCode::kDeviceError) check_status(observed, "observe");
+    for (const rig::GroupObservation& g : obs.joints)
+      if (g.name == group.name()) {
+        check_status(g.status, group.name() + " state");
+        state = g.state;
+      }
+  };
+  auto measured_head = [&] {
+    rig::JointGroupState head_state;
+    check_status(rig.head().read(head_state), "head state");
+    return Eigen::Vector2d(head_state.position.at(pan), head_state.position.at(tilt));
+  };
 
   // 1. The head fixates the cube's centre (the ball shown there) and then holds still.
   HandEyeConfig hand_eye = config.hand_eye;
   hand_eye.joints.home = start;
   HandEyeLoop loop(rig, hand_eye);
   loop.command_arm({start[arm_spec.index(hand_eye.joints.joint0)], start[arm_spec.index(hand_eye.joints.joint1)]});
-  check_status(placer.place(config.cube.centre()), "placing the ball");
+  if (placer) check_status(placer->place(config.cube.centre()), "placing the ball");
+  ask(-1);
   // The head turns towards the workspace (the robot knows where it is) until both eyes
   // see the ball, then the fixation loop centres it.
   const Eigen::Vector3d look = teacher.fixating_head_posture(config.cube.centre());
   loop.follow(std::nullopt);
   loop.command_head({look[0], look[1]});
-  for (int t = 0; t < config.fixation_max_ticks; ++t) {
+  const int look_ticks = placed ? config.fixation_max_ticks : config.presentation_max_ticks;
+  for (int t = 0; t < look_ticks; ++t) {
     const TickView v = loop.tick();
     if (v.blue.seen_by_both() && (v.head - Eigen::Vector2d(look[0], look[1])).cwiseAbs().maxCoeff() < 0.02) break;
   }
@@ -162,14 +212,22 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   if (!fixated.fixation.fixated)
     throw std::runtime_error("pointing collection: the head did not fixate the cube centre within " +
                              std::to_string(config.fixation_max_ticks) + " ticks (last error " +
-                             format_double(fixated.fixation.error_px) + " px, status " + fixated.status.to_string() + ")");
+                             format_double(fixated.fixation.error_px) + " px, status " + fixated.status.to_string() + ")" +
+                             (placed ? "" : "; a presented ball must be shown at the cube centre first"));
   const std::vector<double> head_hold = rig.head().last_command();
 
-  // 2. Every corner of the cube must be inside both images at that posture.
+  // 2. Every corner of the cube must be inside both images at that posture (each eye
+  // half the baseline from the cyclopean frame along its x axis).
   const rig::StereoSpec& spec = rig.stereo().spec();
-  Eigen::Isometry3d left_pose, right_pose, camera_pose;
-  check_status(truth.link_pose(truth.left_camera_frame(), left_pose), "left camera pose");
-  check_status(truth.link_pose(truth.right_camera_frame(), right_pose), "right camera pose");
+  Eigen::Isometry3d left_pose, right_pose;
+  if (truth) {
+    check_status(truth->link_pose(truth->left_camera_frame(), left_pose), "left camera pose");
+    check_status(truth->link_pose(truth->right_camera_frame(), right_pose), "right camera pose");
+  } else {
+    const Eigen::Isometry3d cyclopean = camera_pose_at(measured_head());
+    left_pose = cyclopean * Eigen::Translation3d(-spec.baseline / 2, 0, 0);
+    right_pose = cyclopean * Eigen::Translation3d(spec.baseline / 2, 0, 0);
+  }
   double margin = 1e9;
   for (const Eigen::Vector3d& corner : config.cube.corners()) {
     for (const Eigen::Isometry3d* pose : {&left_pose, &right_pose}) {
@@ -198,40 +256,67 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   geometry.validate();
   std::mt19937_64 rng(config.seed);
   std::vector<double> arm_command = start;
-  rig::Observation obs;
   rig::JointGroupState arm_state;
-  long ticks = 0, redraws = 0, drive_timeouts = 0;
+  long ticks = 0, redraws = 0, drive_timeouts = 0, presentation_ticks = 0;
   double max_drive_error = 0;
-  ProgressBar bar("pointing: collecting", config.samples);
-  for (int n = 0; n < config.samples; ++n) {
-    int misses = 0;
-    Eigen::Vector3d ball;
-    vision::StereoLedObservation seen;
-    vision::StereoPoint point;
-    for (;;) {
-      ball = config.cube.draw(rng);
-      check_status(placer.place(ball), "placing the ball");
-      check_status(rig.write("arm", rig::JointCommand::position(arm_command)), "arm command");
-      check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
-      check_status(rig.step(), "step");
-      ++ticks;
-      const rig::Status observed = rig.observe(obs);
-      if (obs.has_frame) {
-        seen.left = detector.detect_full(obs.frame.left, vision::Led::kBlue);
-        seen.right = detector.detect_full(obs.frame.right, vision::Led::kBlue);
-        if (seen.seen_by_both()) point = vision::triangulate(geometry, seen.left.pixel, seen.right.pixel);
-        if (seen.seen_by_both() && point.valid()) break;
-      } else if (observed.code() == rig::StatusCode::kDeviceError) {
-        check_status(observed, "observe");
-      }
-      ++redraws;
-      if (++misses >= config.max_redraws)
-        throw std::runtime_error("pointing collection: the ball was not seen by both cameras in " +
-                                 std::to_string(misses) + " draws in a row (last at " + format_double(ball.x()) + ", " +
-                                 format_double(ball.y()) + ", " + format_double(ball.z()) + " m)");
+  // One control tick holding the arm and the head; the ball in both images, triangulated
+  // (camera frame), or false.
+  vision::StereoLedObservation seen;
+  vision::StereoPoint point;
+  auto look_once = [&] {
+    check_status(rig.write("arm", rig::JointCommand::position(arm_command)), "arm command");
+    check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
+    check_status(rig.step(), "step");
+    ++ticks;
+    const rig::Status observed = rig.observe(obs);
+    if (!obs.has_frame) {
+      if (observed.code() == rig::StatusCode::kDeviceError) check_status(observed, "observe");
+      return false;
     }
-    const std::size_t pan = rig.head().spec().index(teacher.config().pan_joint);
-    const std::size_t tilt = rig.head().spec().index(teacher.config().tilt_joint);
+    seen.left = detector.detect_full(obs.frame.left, vision::Led::kBlue);
+    seen.right = detector.detect_full(obs.frame.right, vision::Led::kBlue);
+    if (seen.seen_by_both()) point = vision::triangulate(geometry, seen.left.pixel, seen.right.pixel);
+    return seen.seen_by_both() && point.valid();
+  };
+  // The previous sample's ball (camera frame at the held posture): the cube centre first.
+  Eigen::Vector3d previous_ball = fixated.blue_point.valid() ? fixated.blue_point.position_m : Eigen::Vector3d::Zero();
+  ProgressBar bar(placed ? "pointing: collecting" : "pointing: collecting presented balls", config.samples);
+  for (int n = 0; n < config.samples; ++n) {
+    Eigen::Vector3d ball = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (placed) {
+      for (int misses = 0;;) {
+        ball = config.cube.draw(rng);
+        check_status(placer->place(ball), "placing the ball");
+        if (look_once()) break;
+        ++redraws;
+        if (++misses >= config.max_redraws)
+          throw std::runtime_error("pointing collection: the ball was not seen by both cameras in " +
+                                   std::to_string(misses) + " draws in a row (last at " + format_double(ball.x()) + ", " +
+                                   format_double(ball.y()) + ", " + format_double(ball.z()) + " m)");
+      }
+    } else {
+      ask(n);
+      Eigen::Vector3d last{0, 0, 0};
+      int still = 0, t = 0;
+      for (;; ++t) {
+        if (t >= config.presentation_max_ticks)
+          throw std::runtime_error("pointing collection: ball " + std::to_string(n) + " was not presented within " +
+                                   std::to_string(config.presentation_max_ticks) +
+                                   " ticks (seen by both cameras, still, at least " +
+                                   format_double(config.presentation_min_move_m) + " m from the previous ball)");
+        if (!look_once()) {
+          still = 0;
+          continue;
+        }
+        still = (still > 0 && (point.position_m - last).norm() < config.presentation_still_m) ? still + 1 : 1;
+        last = point.position_m;
+        if (still >= config.presentation_still_ticks &&
+            (point.position_m - previous_ball).norm() >= config.presentation_min_move_m)
+          break;
+      }
+      presentation_ticks += t + 1;
+      previous_ball = point.position_m;
+    }
     Eigen::Vector2d head_now(obs.joint_state("head").position.at(pan), obs.joint_state("head").position.at(tilt));
     if (config.fixate_each_ball) {
       // The head fixates this ball (the arm meanwhile returns to the start posture), and
@@ -247,8 +332,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
         ++redraws;
       }
     }
-    check_status(truth.link_pose(teacher.config().camera_frame, camera_pose), "camera pose");
-    const Eigen::Vector3d triangulated = camera_pose * point.position_m;
+    const Eigen::Vector3d triangulated = camera_pose_at(head_now) * point.position_m;
     data.pixels.row(n) << seen.left.pixel.x(), seen.left.pixel.y(), seen.right.pixel.x(), seen.right.pixel.y();
     data.ball_true.row(n) = ball.transpose();
     data.ball_triangulated.row(n) = triangulated.transpose();
@@ -266,7 +350,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
       check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
       check_status(rig.step(), "step");
       ++ticks;
-      check_status(rig.arm().read(arm_state), "arm state");
+      state_after_step(rig.arm(), arm_state);
       error = 0;
       for (int i = 0; i < kPointingArmJoints; ++i)
         error = std::max(error, std::abs(arm_state.position[arm_index[i]] - s.joints[i]));
@@ -281,16 +365,21 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
         check_status(rig.step(), "step");
         ++ticks;
         rig::JointGroupState head_state;
-        check_status(rig.head().read(head_state), "head state");
+        state_after_step(rig.head(), head_state);
         if (std::max(std::abs(head_state.position[pan] - head_hold[pan]), std::abs(head_state.position[tilt] - head_hold[tilt])) < 2e-3)
           break;
       }
     }
     max_drive_error = std::max(max_drive_error, error);
+    Eigen::VectorXd measured(kPointingArmJoints);
+    for (int i = 0; i < kPointingArmJoints; ++i) measured[i] = arm_state.position[arm_index[i]];
     Eigen::Vector3d hand;
-    check_status(truth.link_position(teacher.config().hand_link, hand), "hand position");
+    if (truth)
+      check_status(truth->link_position(teacher.config().hand_link, hand), "hand position");
+    else
+      hand = teacher.hand_position(measured);
     data.joints.row(n) = s.joints.transpose();
-    for (int i = 0; i < kPointingArmJoints; ++i) data.joints_measured(n, i) = arm_state.position[arm_index[i]];
+    data.joints_measured.row(n) = measured.transpose();
     data.hand.row(n) = hand.transpose();
     data.hand_fk.row(n) = s.hand.transpose();
     data.ik_error[n] = s.error_m;
@@ -298,7 +387,11 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
     if (progress) bar.update(n + 1);
   }
   if (progress) bar.finish();
-  (void)placer.hide();
+  if (placer) (void)placer->hide();
+  data.info["ball_source"] = placed ? "placed" : "presented";
+  data.info["camera_pose_source"] = truth ? "ground truth" : "forward kinematics of the measured head joints";
+  data.info["hand_source"] = truth ? "ground truth" : "forward kinematics of the measured arm joints";
+  if (!placed) data.info["presentation_ticks"] = presentation_ticks;
 
   // 4. The test samples: a seeded random subset.
   std::vector<int> order(config.samples);
@@ -399,10 +492,12 @@ PointingDataset read_pointing_data(const std::filesystem::path& dir) {
     while (std::getline(ss, cell, ',')) {
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(v))
+      // Only the true ball may be unknown (presented balls).
+      const bool may_be_nan = row.size() >= 6 && row.size() <= 8;
+      if (cell.empty() || end != cell.c_str() + cell.size() || !(std::isfinite(v) || (may_be_nan && std::isnan(v))))
         throw std::runtime_error(csv_file.string() + ":" + std::to_string(line_no) + ": column " +
                                  columns[std::min(row.size(), columns.size() - 1)].first + ": '" + cell +
-                                 "' is not a finite number");
+                                 "' is not a finite number" + (may_be_nan ? " or nan" : ""));
       row.push_back(v);
     }
     if (row.size() != columns.size())

@@ -3,7 +3,10 @@
 // holds that posture, so the whole cube stays in view of both cameras; for each ball, the
 // LED detector finds it in both images, the teacher triangulates it, solves the IK towards
 // it and the arm is driven there. Collected through the rig interface (a simulated rig:
-// it needs the target placer and the ground truth).
+// the simulator places the ball; on a rig without a target placer, ground truth or both, as
+// hardware is, someone presents it and the collection waits until it is seen still at a new
+// place, with the camera pose and the hand taken from the forward kinematics of the
+// measured joints).
 #pragma once
 
 #include "rig/rig.h"
@@ -16,10 +19,19 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace eyehand::protocols {
+
+// Where each sample's ball comes from.
+enum class BallSource {
+  kAuto,       // placed when the rig has a target placer and ground truth, else presented
+  kPlaced,     // the rig's target placer puts it at a seeded random point of the cube; the
+               // rig's ground truth gives the camera pose and the hand (a simulated rig)
+  kPresented,  // someone shows it; nothing but the rig's cameras and joint states is used
+};
 
 struct PointingCollectionConfig {
   int samples = 491;       // the paper's data set size
@@ -36,6 +48,21 @@ struct PointingCollectionConfig {
   // fixates each ball before its pixels are read, so the pixels sit at the image centres
   // and carry little more than the disparity (a demonstration of why the default is off).
   bool fixate_each_ball = false;
+
+  BallSource ball_source = BallSource::kAuto;
+  // kPresented: the ball of a sample is taken once both cameras have seen it within
+  // presentation_still_m of the previous tick for presentation_still_ticks ticks in a row, at
+  // least presentation_min_move_m from the previous sample's ball (so the same presentation
+  // is never taken twice); presentation_max_ticks without that ends the collection.
+  int presentation_max_ticks = 750;  // 30 s at the 40 ms tick
+  int presentation_still_ticks = 3;
+  double presentation_still_m = 0.003;
+  double presentation_min_move_m = 0.02;
+  // kPresented: called when the ball is wanted: sample -1 is the cube centre (shown once,
+  // for the head to fixate), then 0..samples-1 anywhere in the cube. The command line
+  // prompts the operator here; empty: nobody is told (a recording, or a presenter that
+  // moves by itself).
+  std::function<void(int sample)> ask_for_ball;
   // Throws std::invalid_argument naming the bad field and value.
   void validate() const;
 };
@@ -43,13 +70,14 @@ struct PointingCollectionConfig {
 // Rows are samples. Pixels (u, v) with (0, 0) the centre of the top-left pixel.
 struct PointingDataset {
   Eigen::MatrixXd pixels;             // N x 4: i_L, j_L, i_R, j_R (px) of the ball
-  Eigen::MatrixXd ball_true;          // N x 3: where the ball was placed (world, m)
+  Eigen::MatrixXd ball_true;          // N x 3: where the ball was placed (world, m); NaN when presented
   Eigen::MatrixXd ball_triangulated;  // N x 3: the teacher's stereo estimate (world, m)
   Eigen::MatrixXd head_joints;        // N x 2: measured pan, tilt held during the sample (rad)
   Eigen::MatrixXd fixation;           // N x 3: pan, tilt, vergence that would fixate the triangulated ball (rad)
   Eigen::MatrixXd joints;             // N x 7: the teacher's IK posture (rad)
   Eigen::MatrixXd joints_measured;    // N x 7: the arm's measured posture after driving (rad)
-  Eigen::MatrixXd hand;               // N x 3: hand LED after driving, from the rig's ground truth (world, m)
+  Eigen::MatrixXd hand;               // N x 3: hand LED after driving (world, m): the rig's ground truth when
+                                      //   placed, the forward kinematics of joints_measured when presented
   Eigen::MatrixXd hand_fk;            // N x 3: forward kinematics of `joints` (world, m)
   Eigen::VectorXd ik_error;           // N: |triangulated ball - IK hand| (m)
   Eigen::VectorXd stamp_s;            // N: frame time of the stereo pair (s)
@@ -58,6 +86,10 @@ struct PointingDataset {
   nlohmann::ordered_json info;        // how the data were collected (for the manifest)
 
   int size() const { return static_cast<int>(pixels.rows()); }
+  // Whether ball_true is known (placed balls), and the balls evaluation measures against:
+  // ball_true when known, else the teacher's triangulation (all a real rig knows).
+  bool has_ball_truth() const { return ball_true.allFinite(); }
+  const Eigen::MatrixXd& reference_balls() const { return has_ball_truth() ? ball_true : ball_triangulated; }
   std::vector<int> train_rows() const;
   std::vector<int> test_rows() const;
   void resize(int n);
@@ -69,12 +101,13 @@ Eigen::MatrixXd select_rows(const Eigen::MatrixXd& m, const std::vector<int>& ro
 // The column names of samples.csv, in order, and what each means (for the manifest).
 const std::vector<std::pair<std::string, std::string>>& pointing_csv_columns();
 
-// Collects config.samples samples on an active rig with a target placer, ground truth, a
-// stereo camera and "arm"/"head" groups holding the teacher's joints. Shows a progress bar
-// when `progress` (on a terminal only). Throws std::invalid_argument for a bad config or a
-// rig without those capabilities, std::runtime_error when the head cannot fixate the cube
-// centre, a cube corner is outside an image, the ball is not seen max_redraws times in a
-// row, or the rig reports a device error.
+// Collects config.samples samples on an active rig with a stereo camera and "arm"/"head"
+// groups holding the teacher's joints (and, for placed balls, a target placer and ground
+// truth). Shows a progress bar when `progress` (on a terminal only). Throws
+// std::invalid_argument for a bad config or a rig without those capabilities,
+// std::runtime_error when the head cannot fixate the cube centre, a cube corner is outside
+// an image, a placed ball is not seen max_redraws times in a row, a presented one is not
+// taken within presentation_max_ticks, or the rig reports a device error.
 PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teacher,
                                       const PointingCollectionConfig& config, bool progress = true);
 
@@ -85,7 +118,7 @@ void write_pointing_data(const std::filesystem::path& dir, const PointingDataset
                          nlohmann::ordered_json manifest);
 
 // Reads what write_pointing_data wrote. Throws std::runtime_error naming the file (and the
-// line and column for a bad value) when the manifest is missing or not complete, or the
+// line and column for a bad value; NaN is allowed only in ball_x..ball_z) when the manifest is missing or not complete, or the
 // CSV's header or a row is malformed.
 PointingDataset read_pointing_data(const std::filesystem::path& dir);
 

@@ -222,7 +222,7 @@ SampleErrors pointing_task_errors(const std::string& output, const Eigen::Matrix
     throw std::invalid_argument("pointing_task_errors: " + std::to_string(predicted.rows()) + " predictions for " +
                                 std::to_string(rows.size()) + " rows");
   SampleErrors e;
-  const Eigen::MatrixXd balls = select_rows(data.ball_true, rows);
+  const Eigen::MatrixXd balls = select_rows(data.reference_balls(), rows);
   if (output == "joints") {
     const Eigen::MatrixXd teacher_hand = teacher.hand_positions(select_rows(data.joints, rows));
     const Eigen::MatrixXd hand = teacher.hand_positions(predicted);

@@ -67,20 +67,20 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   // Fig. 2 of the paper: depth (distance from the head) reconstructed by pixels -> ball.
   {
     const TaskRun& ball = r.table2.at("pixels.ball");
-    Panel p{"SRC pixels -> ball coordinates: distance from the head", "true distance of the ball from the head (m)",
+    Panel p{"SRC pixels -> ball coordinates: distance from the head", data.has_ball_truth() ? "true distance of the ball from the head (m)" : "triangulated distance of the ball from the head (m)",
             "reconstructed distance (m)", {}, true, true};
     for (const auto& [rows, pred, title, color] :
          {std::tuple{&train, &ball.train_output, "training", "#1f77b4"}, std::tuple{&test, &ball.test_output, "test", "#d62728"}}) {
       Series s{title, {}, {}, "points", color};
       for (std::size_t i = 0; i < rows->size(); ++i) {
-        s.x.push_back(distance_from(head, data.ball_true.row((*rows)[i])));
+        s.x.push_back(distance_from(head, data.reference_balls().row((*rows)[i])));
         s.y.push_back(distance_from(head, pred->row(static_cast<Eigen::Index>(i))));
       }
       p.series.push_back(s);
     }
     Series tri{"teacher's triangulation (test)", {}, {}, "points", "#2ca02c"};
     for (int i : test) {
-      tri.x.push_back(distance_from(head, data.ball_true.row(i)));
+      tri.x.push_back(distance_from(head, data.reference_balls().row(i)));
       tri.y.push_back(distance_from(head, data.ball_triangulated.row(i)));
     }
     p.series.push_back(tri);
@@ -100,7 +100,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
       const SampleErrors e = pointing_task_errors("joints", t.test_output, data, test, teacher);
       Series h{name, {}, {}, "points", color}, q{name, {}, {}, "points", color};
       for (std::size_t i = 0; i < test.size(); ++i) {
-        const double d = distance_from(teacher.shoulder(), data.ball_true.row(test[i]));
+        const double d = distance_from(teacher.shoulder(), data.reference_balls().row(test[i]));
         h.x.push_back(d);
         h.y.push_back(100 * e.error[static_cast<Eigen::Index>(i)]);
         q.x.push_back(d);
@@ -135,8 +135,8 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
     for (std::size_t i = 0; i < test.size(); ++i) {
       const double truth = distance_from(head, data.ball_triangulated.row(test[i]));
       depth_abs += std::abs(distance_from(head, ball.test_output.row(static_cast<Eigen::Index>(i))) - truth);
-      tri_depth_abs += std::abs(distance_from(head, data.ball_true.row(test[i])) - truth);
-      tri_err += (data.ball_true.row(test[i]) - data.ball_triangulated.row(test[i])).norm();
+      tri_depth_abs += std::abs(distance_from(head, data.reference_balls().row(test[i])) - truth);
+      tri_err += (data.reference_balls().row(test[i]) - data.ball_triangulated.row(test[i])).norm();
     }
     depth_abs *= 100.0 / test.size();
     tri_depth_abs *= 100.0 / test.size();
@@ -147,7 +147,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
     const double d = (data.hand.row(i) - data.hand_fk.row(i)).norm();
     hand_vs_fk += d;
     hand_vs_fk_max = std::max(hand_vs_fk_max, d);
-    const double b = distance_from(teacher.shoulder(), data.ball_true.row(i));
+    const double b = distance_from(teacher.shoulder(), data.reference_balls().row(i));
     beyond_min = std::min(beyond_min, b);
     beyond_max = std::max(beyond_max, b);
   }
@@ -187,9 +187,16 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
           "the cube-centre posture after each sample), so the pixel coordinates sit near the image centres.\n";
   md << "- The ball's pixel coordinates are found by our LED detector (full-frame search, sub-pixel centroid); the teacher "
         "triangulates them (vision/stereo_geometry.h) and maps the point to the world with the cyclopean camera's pose "
-        "(rig ground truth of `camera_optical_frame`: the robot knows its head posture). Mean distance between the "
-        "triangulated and the true ball: " << f(tri_err, 2) << " cm (test rows; depth part " << f(tri_depth_abs, 2) << " cm). "
-     << "The rig renders without sensor noise (render noise_stddev in the rig file), so this is the only noise: pixelisation "
+        "(" << (data.info.value("camera_pose_source", std::string("ground truth")) == "ground truth"
+                   ? "rig ground truth of `camera_optical_frame`: the robot knows its head posture"
+                   : "forward kinematics of the measured head joints") << "). ";
+  if (data.has_ball_truth())
+    md << "Mean distance between the triangulated and the true ball: " << f(tri_err, 2) << " cm (test rows; depth part "
+       << f(tri_depth_abs, 2) << " cm). ";
+  else
+    md << "The balls were presented, not placed: where they truly were is not known, so the triangulation is the "
+          "reference of every figure and pointing error, and its own error is not measured. ";
+  md << "The rig renders without sensor noise (render noise_stddev in the rig file), so this is the only noise: pixelisation "
         "of the LED's centroid.\n";
   md << "- Teacher: damped-least-squares IK (model/kinematics.h, all 7 arm joints, the `hand_led` point) towards the "
         "triangulated ball projected onto a sphere of " << f(teacher.config().reach_radius_m, 2) << " m around the shoulder "
@@ -288,7 +295,8 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   else
     md << " So nothing keeps a network from learning depth here: pixels -> ball is a smooth 4 -> 3 map (depth = f B / "
           "disparity), which the reservoir fits to " << f(px_ball, 2) << " cm (depth part " << f(depth_abs, 2) << " cm; the "
-          "teacher's own triangulation is " << f(tri_err, 2) << " cm from the true ball). This is why conclusion 3 does not "
+          "teacher's own triangulation is " << (data.has_ball_truth() ? f(tri_err, 2) + " cm" : std::string("an unknown distance"))
+       << " from the true ball). This is why conclusion 3 does not "
           "hold: in the paper the failure to reconstruct depth came with its noisy data; with clean stereo, depth is "
           "learnable. The ball error is still " << f(px_ball / px_joints, 1) << " times the joint map's hand error; in Fig. 2 the "
           "reconstructed distance follows the true one closely, with a small systematic bend, not the flattening "
@@ -305,7 +313,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
     const SampleErrors e = pointing_task_errors("joints", r.table1.at("src").test_output, data, test, teacher);
     std::vector<std::pair<double, double>> by_distance;
     for (std::size_t i = 0; i < test.size(); ++i)
-      by_distance.emplace_back(distance_from(teacher.shoulder(), data.ball_true.row(test[i])), 100 * e.pointing[static_cast<Eigen::Index>(i)]);
+      by_distance.emplace_back(distance_from(teacher.shoulder(), data.reference_balls().row(test[i])), 100 * e.pointing[static_cast<Eigen::Index>(i)]);
     std::sort(by_distance.begin(), by_distance.end());
     double near = 0, far = 0;
     const std::size_t half = by_distance.size() / 2;

@@ -44,8 +44,9 @@ PointingTeacher::PointingTeacher(const std::filesystem::path& urdf, PointingTeac
                                 urdf.string());
   hand_link_ = model_->link_index(config_.hand_link);
   joint(config_.shoulder_joint, "shoulder_joint");
-  joint(config_.pan_joint, "pan_joint");
-  joint(config_.tilt_joint, "tilt_joint");
+  pan_q_ = joint(config_.pan_joint, "pan_joint");
+  tilt_q_ = joint(config_.tilt_joint, "tilt_joint");
+  camera_link_ = model_->link_index(config_.camera_frame);
 
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(kinematics_->dof());
   const auto poses = kinematics_->link_poses(q0);
@@ -92,6 +93,15 @@ TeacherSolution PointingTeacher::solve(const Eigen::Vector3d& target_world) cons
 
 Eigen::Vector3d PointingTeacher::hand_position(const Eigen::VectorXd& arm_joints) const {
   return kinematics_->point_position(full_q(arm_joints), hand_link_, Eigen::Vector3d::Zero());
+}
+
+Eigen::Isometry3d PointingTeacher::camera_pose(double pan, double tilt) const {
+  if (!std::isfinite(pan) || !std::isfinite(tilt))
+    throw std::invalid_argument("pointing teacher: camera_pose of a non-finite head posture");
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(kinematics_->dof());
+  q[pan_q_] = pan;
+  q[tilt_q_] = tilt;
+  return kinematics_->link_pose(q, camera_link_);
 }
 
 Eigen::MatrixXd PointingTeacher::hand_positions(const Eigen::MatrixXd& rows) const {

@@ -83,6 +83,9 @@ class PointingTeacher {
   // The cyclopean camera centre (m, world): on the pan and tilt axes, so it does not move
   // with the head. Distances "from the head" are measured from here.
   Eigen::Vector3d head_centre() const { return head_base_world_inv_.inverse() * cyclopean_in_base_; }
+  // World pose of the cyclopean optical frame (camera_frame) at head pan and tilt (rad), by
+  // forward kinematics of the URDF: where a rig without ground truth knows its eyes are.
+  Eigen::Isometry3d camera_pose(double pan, double tilt) const;
 
   const model::RobotModel& model() const { return *model_; }
   const model::Kinematics& kinematics() const { return *kinematics_; }
@@ -101,6 +104,8 @@ class PointingTeacher {
   std::unique_ptr<model::Kinematics> kinematics_;
   std::vector<int> arm_q_;  // index into the kinematics' q of each arm joint
   int hand_link_ = -1;
+  int camera_link_ = -1;
+  int pan_q_ = -1, tilt_q_ = -1;  // index into the kinematics' q
   Eigen::Vector3d shoulder_{0, 0, 0};
   Eigen::VectorXd start_;
   Eigen::Isometry3d head_base_world_inv_ = Eigen::Isometry3d::Identity();  // world -> pan parent frame
