@@ -10,6 +10,7 @@ BackendContext make_backend_context(const RigConfig& rig, const std::string& bac
   const auto it = rig.backends.find(backend);
   ctx.params = it != rig.backends.end() ? it->second
                                         : Params(YAML::Node(), rig.source, "backends." + backend, rig.base_dir);
+  ctx.params.accept("step_deadline");  // the rig's (Rig::step), the same for every backend
   ctx.rig_file = rig.source;
   ctx.model = rig.model;
   ctx.seed = derive_seed(rig.seed, "backend:" + backend);

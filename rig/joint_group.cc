@@ -31,6 +31,7 @@ std::size_t JointGroupSpec::index(const std::string& joint) const {
 }
 
 Status JointGroup::read(JointGroupState& state) {
+  if (!unreachable().empty()) return {StatusCode::kDeviceError, unreachable()};
   if (lifecycle_state() == LifecycleState::kUnconfigured) {
     return {StatusCode::kNotActive, "joint group '" + name() + "' is not configured"};
   }
@@ -99,6 +100,7 @@ Status JointGroup::read_at(const SampleStamp& when, JointGroupState& state) {
 }
 
 Status JointGroup::write(const JointCommand& command) {
+  if (!unreachable().empty()) return {StatusCode::kDeviceError, unreachable()};
   if (!is_active()) {
     return {StatusCode::kNotActive, "joint group '" + name() + "' is " +
                                         lifecycle_state_name(lifecycle_state()) + ", not active"};
@@ -171,6 +173,7 @@ void JointGroup::limit_steps(std::vector<double> max_velocity, double tick_secon
 }
 
 Status JointGroup::emergency_stop(const std::string& reason) {
+  if (!unreachable().empty()) return {StatusCode::kDeviceError, unreachable()};
   if (!is_active()) {
     return {StatusCode::kNotActive, "joint group '" + name() + "' is " + lifecycle_state_name(lifecycle_state()) + ", not active"};
   }
@@ -196,6 +199,7 @@ Status JointGroup::emergency_stop(const std::string& reason) {
 }
 
 Status JointGroup::advance_tick() {
+  if (!unreachable().empty()) return {StatusCode::kDeviceError, unreachable()};
   if (!is_active() || emergency_stopped()) return Status::ok();
   Status s;
   if (!written_this_tick_ && last_command_ != goal_) {

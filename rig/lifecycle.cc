@@ -22,26 +22,28 @@ void Component::require(LifecycleState expected, const char* transition) const {
 
 void Component::configure() {
   require(LifecycleState::kUnconfigured, "configure");
+  if (!unreachable_.empty()) throw std::runtime_error(unreachable_);
   do_configure();
   state_ = LifecycleState::kInactive;
 }
 
 void Component::activate() {
   require(LifecycleState::kInactive, "activate");
+  if (!unreachable_.empty()) throw std::runtime_error(unreachable_);
   do_activate();
   state_ = LifecycleState::kActive;
 }
 
 void Component::deactivate() {
   require(LifecycleState::kActive, "deactivate");
-  do_deactivate();
+  if (unreachable_.empty()) do_deactivate();
   state_ = LifecycleState::kInactive;
 }
 
 void Component::cleanup() {
   if (state_ == LifecycleState::kActive) deactivate();
   if (state_ == LifecycleState::kUnconfigured) return;
-  do_cleanup();
+  if (unreachable_.empty()) do_cleanup();
   state_ = LifecycleState::kUnconfigured;
 }
 

@@ -37,6 +37,13 @@ class Component {
   // inactive -> unconfigured: releases the device. From active, deactivates first.
   void cleanup();
 
+  // Set by the rig when the component's backend stopped answering (a step past its
+  // step_deadline, rig/step_deadline.h): every later read or write returns kDeviceError
+  // with `reason` without reaching the backend, and deactivate / cleanup change the
+  // state without calling the do_*() hooks.
+  void mark_unreachable(std::string reason) { unreachable_ = std::move(reason); }
+  const std::string& unreachable() const { return unreachable_; }
+
  protected:
   virtual void do_configure() {}
   virtual void do_activate() {}
@@ -48,6 +55,7 @@ class Component {
 
   std::string name_;
   LifecycleState state_ = LifecycleState::kUnconfigured;
+  std::string unreachable_;
 };
 
 }  // namespace eyehand::rig

@@ -2,6 +2,7 @@
 
 #include "rig/backend_contexts.h"
 #include "rig/plugin_loader.h"
+#include "rig/step_deadline.h"
 #include "rig/load.h"
 #include "rig/recording.h"
 #include "rig/step_limit.h"
@@ -94,6 +95,7 @@ void Rig::configure() {
       if (!target_) target_ = b->target_placer();
       if (!ground_truth_) ground_truth_ = b->ground_truth();
     }
+    make_steppers();
     for (auto& g : groups_) g->group->configure();
     if (camera_) camera_->camera->configure();
     // Every backend gets the same step limit: nothing a protocol writes jumps.
@@ -114,12 +116,47 @@ void Rig::configure() {
   state_ = LifecycleState::kInactive;
 }
 
+void Rig::make_steppers() {
+  steppers_.clear();
+  for (const auto& [name, b] : backends_) {
+    const BackendEntry* entry = registry_->find(name);
+    const double fallback = entry && entry->library ? 1.0 : 0.0;  // plugins: 1 s
+    double deadline = fallback;
+    if (const auto it = config_.backends.find(name); it != config_.backends.end() && it->second.has("step_deadline"))
+      deadline = it->second.get_in<double>("step_deadline", fallback, 1e-3, 600.0, "s");
+    steppers_.push_back(deadline > 0 ? std::make_unique<DeadlineStepper>(b, name, deadline) : nullptr);
+  }
+}
+
+bool Rig::hung(std::size_t backend) const {
+  return backend < steppers_.size() && steppers_[backend] && steppers_[backend]->hung();
+}
+
 void Rig::release() {
   recorder_.reset();
+  // The components of a backend whose late step is still running are left alone: the
+  // step may be inside them.
+  auto of_hung = [&](const std::shared_ptr<Backend>& b) {
+    for (std::size_t i = 0; i < backends_.size(); ++i)
+      if (backends_[i].second == b && hung(i) && steppers_[i]->step_running()) return true;
+    return false;
+  };
   for (auto& g : groups_) {
-    if (g->group) g->group->cleanup();
+    if (!g->group) continue;
+    if (of_hung(g->backend)) {
+      keep_forever(std::shared_ptr<JointGroup>(std::move(g->group)));
+    } else {
+      g->group->cleanup();
+    }
   }
-  if (camera_ && camera_->camera) camera_->camera->cleanup();
+  if (camera_ && camera_->camera) {
+    if (of_hung(camera_->backend)) {
+      keep_forever(std::shared_ptr<StereoCamera>(std::move(camera_->camera)));
+    } else {
+      camera_->camera->cleanup();
+    }
+  }
+  steppers_.clear();  // joins each thread, or leaves a hung one running
   groups_.clear();
   camera_.reset();
   clock_ = nullptr;
@@ -199,7 +236,8 @@ void Rig::record_initial_if_pending() {
 void Rig::deactivate() {
   if (state_ != LifecycleState::kActive) return;
   stop_reason_.clear();
-  for (auto& [name, b] : backends_) b->on_rig_deactivate();
+  for (std::size_t i = 0; i < backends_.size(); ++i)
+    if (!hung(i)) backends_[i].second->on_rig_deactivate();
   for (auto& g : groups_) g->group->deactivate();
   if (camera_) camera_->camera->deactivate();
   if (recorder_) {
@@ -264,9 +302,20 @@ Status Rig::step() {
     Status s = g->group->advance_tick();
     if (!s && first.is_ok()) first = s;
   }
-  for (auto& [name, b] : backends_) {
-    Status s = b->step();
-    if (!s && first.is_ok()) first = Status(s.code(), "backend '" + name + "': " + s.message());
+  for (std::size_t i = 0; i < backends_.size(); ++i) {
+    const auto& [name, b] = backends_[i];
+    const bool was_hung = hung(i);
+    Status s = steppers_[i] ? steppers_[i]->step() : b->step();
+    if (!was_hung && hung(i)) {
+      // Nothing of this backend is called again: its step may still be running.
+      for (auto& g : groups_)
+        if (g->backend == b) g->group->mark_unreachable(s.message());
+      if (camera_ && camera_->backend == b) camera_->camera->mark_unreachable(s.message());
+      if (ground_truth_ == b->ground_truth()) ground_truth_ = nullptr;
+      if (target_ == b->target_placer()) target_ = nullptr;
+      if (clock_ == b->clock()) clock_ = nullptr;
+    }
+    if (!s && first.is_ok()) first = hung(i) ? s : Status(s.code(), "backend '" + name + "': " + s.message());
   }
   // A backend at the end of its data does not advance: the tick count stays honest.
   if (first.code() == StatusCode::kEndOfStream) return first;
@@ -341,7 +390,12 @@ void Rig::record_to(const std::filesystem::path& dir) {
 
 std::string Rig::backend_info_json() const {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (const auto& [name, b] : backends_) {
+  for (std::size_t i = 0; i < backends_.size(); ++i) {
+    const auto& [name, b] = backends_[i];
+    if (hung(i)) {
+      out[name] = {{"hung", "step() missed its step_deadline"}};
+      continue;
+    }
     const std::string info = b->info_json();
     auto parsed = nlohmann::ordered_json::parse(info, nullptr, false);
     if (parsed.is_discarded()) {

@@ -30,6 +30,7 @@ struct RobotModel;
 namespace eyehand::rig {
 
 class Recorder;
+class DeadlineStepper;
 
 class Rig {
  public:
@@ -93,6 +94,11 @@ class Rig {
   // One control tick: every joint group's set point moves one step on toward its
   // goal (JointGroup::advance_tick), then every backend steps once (simulated:
   // physics for one tick; hardware: waits for the next frame). kNotActive unless active.
+  // A backend with a step deadline (`step_deadline: S` in its `backends:` section;
+  // plugins 1 s unless set, built-ins none: their device waits have their own) steps on
+  // a thread of its own; past the deadline step() returns kDeviceError naming it, and
+  // from then on the rig never calls that backend or its components again (their calls
+  // return the same error) until cleanup; a backend that never returns is not destroyed.
   Status step();
   // The stereo frame and every joint group's state at its time. Returns the first
   // problem: the camera's status (kNoData: no frame this tick; kStale: repeated
@@ -117,6 +123,8 @@ class Rig {
   struct GroupSlot;
   struct CameraSlot;
   void release();
+  bool hung(std::size_t backend) const;
+  void make_steppers();
   void record_initial_if_pending();
 
   RigConfig config_;
@@ -124,6 +132,7 @@ class Rig {
   std::filesystem::path record_dir_;
   std::unique_ptr<BackendRegistry> registry_;
   std::vector<std::pair<std::string, std::shared_ptr<Backend>>> backends_;
+  std::vector<std::unique_ptr<DeadlineStepper>> steppers_;  // per backend, null: no deadline
   std::vector<std::unique_ptr<GroupSlot>> groups_;
   std::unique_ptr<CameraSlot> camera_;
   SimClock* clock_ = nullptr;

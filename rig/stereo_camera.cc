@@ -3,6 +3,7 @@
 namespace eyehand::rig {
 
 Status StereoCamera::read(StereoFrame& frame) {
+  if (!unreachable().empty()) return {StatusCode::kDeviceError, unreachable()};
   if (lifecycle_state() == LifecycleState::kUnconfigured) {
     return {StatusCode::kNotActive, "stereo camera '" + name() + "' is not configured"};
   }

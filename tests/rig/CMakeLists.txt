@@ -11,7 +11,14 @@ foreach(bad no_entry_point wrong_abi wrong_fingerprint unstated_yaml_cpp)
   endif()
 endforeach()
 
-set(EYEHAND_RIG_TESTS edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock)
+# A plugin whose step() stops returning, for the rig's step deadline (step_deadline_test.cc).
+set(EYEHAND_STUCK_PLUGIN_DIR ${CMAKE_BINARY_DIR}/tests/rig_stuck_plugins)
+add_library(eyehand_stuck_plugin MODULE stuck_plugin/stuck_plugin.cc)
+target_link_libraries(eyehand_stuck_plugin PRIVATE eyehand_rig_mock)
+set_target_properties(eyehand_stuck_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_STUCK_PLUGIN_DIR})
+eyehand_rig_plugin(eyehand_stuck_plugin stuck)
+
+set(EYEHAND_RIG_TESTS step_deadline edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock)
 list(TRANSFORM EYEHAND_RIG_TESTS APPEND _test.cc)
 eyehand_add_test(rig_tests SOURCES ${EYEHAND_RIG_TESTS} LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
 target_include_directories(rig_tests PRIVATE ${EYEHAND_SOURCE_DIR})
@@ -19,9 +26,10 @@ target_link_libraries(rig_tests PRIVATE opencv_imgcodecs nlohmann_json::nlohmann
 target_compile_definitions(rig_tests PRIVATE
   EYEHAND_PLUGIN_DIR="$<TARGET_FILE_DIR:eyehand_mock_plugin>"
   EYEHAND_BAD_PLUGIN_DIR="${EYEHAND_BAD_PLUGIN_DIR}"
+  EYEHAND_STUCK_PLUGIN_DIR="${EYEHAND_STUCK_PLUGIN_DIR}"
   EYEHAND_YAML_CPP_INCLUDE_DIRS="$<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>")
 add_dependencies(rig_tests eyehand_mock_plugin eyehand_no_entry_point_plugin eyehand_wrong_abi_plugin eyehand_wrong_fingerprint_plugin
-  eyehand_unstated_yaml_cpp_plugin)
+  eyehand_unstated_yaml_cpp_plugin eyehand_stuck_plugin)
 
 eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend)
 target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})
