@@ -1,4 +1,5 @@
 #include "tools/protocols/dump.h"
+#include "tools/protocols/exact_number.h"
 
 #include "rig/atomic_file.h"
 #include "rig/rig.h"
@@ -87,12 +88,6 @@ std::string frame_file(int index) {
   return buf;
 }
 
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 }  // namespace
 
 DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
@@ -160,10 +155,10 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
       ++summary.frames_missing;
     }
     const SampleStamp& stamp = obs.has_frame ? obs.frame.stamp : (obs.joints.empty() ? SampleStamp{} : obs.joints[0].state.stamp);
-    csv << i << ',' << obs.tick << ',' << exact(stamp.seconds()) << ',' << stamp.time_ns << ',' << stamp.sequence << ','
+    csv << i << ',' << obs.tick << ',' << exact_number(stamp.seconds()) << ',' << stamp.time_ns << ',' << stamp.sequence << ','
         << status_code_name(s.code());
     for (const auto& g : obs.joints) {
-      for (double q : g.state.position) csv << ',' << exact(q);
+      for (double q : g.state.position) csv << ',' << exact_number(q);
     }
     csv << '\n';
     if (options.progress) options.progress(i + 1, options.frames);
