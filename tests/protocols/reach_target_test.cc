@@ -7,6 +7,7 @@
 #include "tools/protocols/hebbian_experiment.h"
 #include "model/units.h"
 #include "tests/assets.h"
+#include "tests/protocols/reach_networks.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -20,35 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Networks {
-  learner::HebbianNetwork stage1, stage2;
-};
-
-// Small but working networks, trained in the loop on the simulated rig.
-Networks train(HandEyeLoop& loop) {
-  Stage1Protocol s1;
-  s1.training_samples = 1500;
-  s1.motion.speed0 = 15 * kRadPerDeg;
-  s1.motion.max_speed1 = 15 * kRadPerDeg;
-  const SampleSet a = collect_stage1_training(loop, s1);
-  Stage2Protocol s2;
-  s2.origins = 8;
-  s2.samples_per_origin = 60;
-  const SampleSet b = collect_stage2(loop, s2);
-  learner::HebbianConfig c1;
-  c1.sigma = 0.05;
-  learner::HebbianConfig c2;
-  const auto range2 = learner::LinearScaler::from_range(Eigen::Vector2d::Constant(-s2.motion.max_offset),
-                                                        Eigen::Vector2d::Constant(s2.motion.max_offset));
-  return {learner::fit_hebbian(c1, a.sensory, a.motor, learner::LinearScaler::from_range(s1.motion.lower, s1.motion.upper)),
-          learner::fit_hebbian(c2, b.sensory, b.motor, range2)};
-}
-
 TEST(ReachTarget, RememberedHandReachesAsThePlacedLedDoes) {
   auto rig = rig::open_rig(test::kSimRig);
   rig->activate();
   HandEyeLoop loop(*rig, HebbianExperimentConfig::full().hand_eye);
-  const Networks nets = train(loop);
+  const test::ReachNetworks nets = test::train_reach_networks(loop);
 
   ReachProtocol protocol;
   protocol.tests = 4;

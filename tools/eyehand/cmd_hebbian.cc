@@ -158,10 +158,11 @@ int run_evaluate(const CommonOptions& o, const std::string& networks) {
   return 0;
 }
 
-int run_reach(const CommonOptions& o, const std::string& networks, int tests, protocols::ReachTarget target) {
+int run_reach(const CommonOptions& o, const std::string& networks, int tests, protocols::ReachTarget target, double gain) {
   HebbianExperimentConfig config = experiment_config(o);
   if (tests > 0) config.reach.tests = tests;
   config.reach.target = target;
+  config.reach.stage2_gain = gain;
   const auto stage1 = load_network(networks, 1, "he");
   const auto stage2 = load_network(networks, 2, "he");
   auto rig = open_active_rig(o);
@@ -182,6 +183,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   nlohmann::json metrics;
   metrics["reach"]["tests"] = trials.size();
   metrics["reach"]["target"] = protocols::reach_target_name(target);
+  metrics["reach"]["stage2_gain"] = gain;
   metrics["reach"]["success_rate"] = trials.empty() ? 0.0 : double(successes) / trials.size();
   metrics["reach"]["joint_error_deg"] = {joint_rms[0] * kDegPerRad, joint_rms[1] * kDegPerRad};
   protocols::write_file_atomically(fs::path(o.out) / "reach.json", metrics.dump(2) + "\n");
@@ -204,6 +206,9 @@ int run_hebbian_reproduce(const CommonOptions& o) {
   std::printf("reaching: %.1f %% success over %d tests; %.2fx real time\n",
               100.0 * m["reach"]["success_rate"].get<double>(), m["reach"]["tests"].get<int>(),
               m["timing"]["realtime_factor"].get<double>());
+  if (m.contains("reach_damped"))
+    std::printf("reaching, damped step (ours, gain %.2f): %.1f %% success\n", m["reach_damped"]["stage2_gain"].get<double>(),
+                100.0 * m["reach_damped"]["success_rate"].get<double>());
   std::printf("report: %s\n", (fs::path(o.out) / "report.md").c_str());
   return 0;
 }
@@ -242,7 +247,15 @@ EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random targets
                                           "auto: the blue LED where the rig can place it, else remembered_hand (the "
                                           "head fixates the hand at the target posture and holds still; any rig)")
                                ->transform(CLI::CheckedTransformer(targets, CLI::ignore_case));
-                           return [o, networks, tests, target] { return run_reach(*o, *networks, *tests, *target); };
+                           auto gain = std::make_shared<double>(1.0);
+                           app.add_option("--stage2-gain", *gain,
+                                          "fraction of stage 2's predicted change commanded per tick (1: the paper's "
+                                          "whole step; reproduce's damped run chooses one)")
+                               ->check(CLI::Range(1e-3, 1.0))
+                               ->capture_default_str();
+                           return [o, networks, tests, target, gain] {
+                             return run_reach(*o, *networks, *tests, *target, *gain);
+                           };
                          });
 
 EYEHAND_REGISTER_COMMAND("reproduce", "run the first paper's experiments end to end and write a report",

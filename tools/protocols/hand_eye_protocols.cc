@@ -65,6 +65,7 @@ void ReachProtocol::validate() const {
   require(place_ticks > 0 && start_ticks > 0 && stage1_ticks > 0, "reach: tick budgets must be positive");
   require(stage2_max_ticks >= 0 && stage2_patience > 0, "reach: stage-2 budgets must be positive");
   require(success_px > 0, "reach: success_px must be positive");
+  require(stage2_gain > 0 && stage2_gain <= 1, "reach: stage2_gain must be in (0, 1]");
   require(margin >= 0 && ((upper - lower).array() > 2 * margin).all(), "reach: margin leaves no range");
 }
 
@@ -227,7 +228,7 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
         ++since_best;
       }
       if (t == protocol.stage2_max_ticks) break;
-      loop.command_arm(clamp_to(view.arm + stage2.predict(d), joint_lower, joint_upper));
+      loop.command_arm(clamp_to(view.arm + protocol.stage2_gain * stage2.predict(d), joint_lower, joint_upper));
       view = loop.tick();
       trial.stage2_ticks = t + 1;
     }

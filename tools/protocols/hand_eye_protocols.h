@@ -70,6 +70,11 @@ struct ReachProtocol {
   // have not shrunk for `stage2_patience` ticks, or after `stage2_max_ticks`.
   int stage2_max_ticks = 100;
   int stage2_patience = 8;
+  // The fraction of stage 2's predicted joint change commanded each tick. 1 is the paper's
+  // loop (the whole change); the paper gives no step size ("through on-line control, the
+  // error is expected to converge"), and where stage 2 overestimates, the whole change
+  // overshoots and the pixel differences alternate in sign from tick to tick.
+  double stage2_gain = 1.0;
   double success_px = 10.0;      // all final pixel differences within this
   Eigen::Vector2d lower{-40.0 * M_PI / 180.0, 45.0 * M_PI / 180.0};  // target joint range (rad)
   Eigen::Vector2d upper{30.0 * M_PI / 180.0, 95.0 * M_PI / 180.0};

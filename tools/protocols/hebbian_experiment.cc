@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace eyehand::protocols {
 namespace {
@@ -42,6 +44,34 @@ std::vector<double> in_degrees(const Eigen::VectorXd& v) {
 
 std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
+// Success rate, final pixel and joint errors of a set of reaching trials.
+nlohmann::json reach_metrics(const std::vector<ReachTrial>& trials) {
+  nlohmann::json m;
+  const int tests = static_cast<int>(trials.size());
+  int successes = 0;
+  Eigen::Vector3d pixel_sq = Eigen::Vector3d::Zero();
+  Eigen::Vector2d joint_sq = Eigen::Vector2d::Zero();
+  int measured = 0;
+  for (const ReachTrial& t : trials) {
+    successes += t.success ? 1 : 0;
+    const Eigen::Vector2d joint_error = t.final_joints - t.target_joints;
+    joint_sq += joint_error.cwiseAbs2();
+    if (t.final_pixels.allFinite()) {
+      pixel_sq += t.final_pixels.cwiseAbs2();
+      ++measured;
+    }
+  }
+  m["tests"] = tests;
+  m["success_rate"] = tests ? static_cast<double>(successes) / tests : 0.0;
+  m["hand_seen_tests"] = measured;
+  if (measured > 0) {
+    const Eigen::Vector3d rms = (pixel_sq / measured).cwiseSqrt();
+    m["final_pixel_error_px"] = {{"dy", rms[0]}, {"dx_left", rms[1]}, {"dx_right", rms[2]}};
+  }
+  if (tests > 0) m["joint_error_deg"] = in_degrees((joint_sq / tests).cwiseSqrt());
+  return m;
+}
+
 nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperimentConfig& config) {
   nlohmann::json m;
   m["stage1"]["he"]["rmse_deg"] = in_degrees(r.stage1.he.rmse);
@@ -67,28 +97,18 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
           {"sigma", c.sigma}, {"eta", c.eta}, {"training_weight", c.training_weight}, {"neurons_per_dim", c.neurons_per_dim}};
     }
   }
-  const int tests = static_cast<int>(r.reach.size());
-  int successes = 0;
-  Eigen::Vector3d pixel_sq = Eigen::Vector3d::Zero();
-  Eigen::Vector2d joint_sq = Eigen::Vector2d::Zero();
-  int measured = 0;
-  for (const ReachTrial& t : r.reach) {
-    successes += t.success ? 1 : 0;
-    const Eigen::Vector2d joint_error = t.final_joints - t.target_joints;
-    joint_sq += joint_error.cwiseAbs2();
-    if (t.final_pixels.allFinite()) {
-      pixel_sq += t.final_pixels.cwiseAbs2();
-      ++measured;
-    }
+  m["reach"] = reach_metrics(r.reach);
+  if (!r.reach_gains.empty()) {
+    m["reach_damped"] = reach_metrics(r.reach_damped);
+    m["reach_damped"]["stage2_gain"] = r.reach_gain;
+    nlohmann::json choice = nlohmann::json::array();
+    for (const ReachGainTrial& g : r.reach_gains)
+      choice.push_back({{"gain", g.gain},
+                        {"successes", g.successes},
+                        {"mean_final_px", std::isfinite(g.mean_final_px) ? nlohmann::json(g.mean_final_px) : nlohmann::json()}});
+    m["reach_damped"]["gain_choice"] = choice;
+    m["reach_damped"]["gain_choice_trials"] = config.reach_gain_trials;
   }
-  m["reach"]["tests"] = tests;
-  m["reach"]["success_rate"] = tests ? static_cast<double>(successes) / tests : 0.0;
-  m["reach"]["hand_seen_tests"] = measured;
-  if (measured > 0) {
-    const Eigen::Vector3d rms = (pixel_sq / measured).cwiseSqrt();
-    m["reach"]["final_pixel_error_px"] = {{"dy", rms[0]}, {"dx_left", rms[1]}, {"dx_right", rms[2]}};
-  }
-  if (tests > 0) m["reach"]["joint_error_deg"] = in_degrees((joint_sq / tests).cwiseSqrt());
   m["timing"]["wall_s"] = r.wall_s;
   m["timing"]["control_ticks"] = r.control_ticks;
   m["timing"]["tick_s"] = config.hand_eye.fixation.tick_s;
@@ -113,6 +133,8 @@ HebbianExperimentConfig HebbianExperimentConfig::quick() {
   c.stage2.origins = 15;
   c.stage2.samples_per_origin = 100;
   c.reach.tests = 10;
+  c.reach_gains = {1.0, 0.5};
+  c.reach_gain_trials = 3;
   c.sweep_options.grid.sigma = {0.035, 0.05, 0.075};
   c.sweep_options.grid.eta = {0.01, 0.1};
   c.sweep_options.grid.training_weight = {10.0};
@@ -124,6 +146,9 @@ void HebbianExperimentConfig::validate() const {
   stage1.validate();
   stage2.validate();
   reach.validate();
+  for (double g : reach_gains)
+    if (!(g > 0 && g <= 1)) throw std::invalid_argument("reach_gains: " + std::to_string(g) + " is not in (0, 1]");
+  if (!reach_gains.empty() && reach_gain_trials < 1) throw std::invalid_argument("reach_gain_trials must be positive");
   network.validate();
   sweep_options.validate();
 }
@@ -174,6 +199,42 @@ void fit_and_evaluate(StageResult& stage, const learner::HebbianConfig& base, bo
   evaluate_allocation(stage.uniform, stage.test, wrong_direction_threshold);
 }
 
+std::vector<ReachGainTrial> measure_reach_gains(HandEyeLoop& loop, const learner::HebbianNetwork& stage1,
+                                                const learner::HebbianNetwork& stage2, ReachProtocol protocol,
+                                                const std::vector<double>& gains, int trials) {
+  if (gains.empty()) throw std::invalid_argument("measure_reach_gains: no candidate gains");
+  if (trials < 1) throw std::invalid_argument("measure_reach_gains: trials must be positive");
+  protocol.tests = trials;
+  protocol.seed = protocol.seed + 104729;  // training-side targets: never the test's draw
+  std::vector<ReachGainTrial> out;
+  for (double gain : gains) {
+    protocol.stage2_gain = gain;
+    ReachGainTrial g;
+    g.gain = gain;
+    double sum = 0;
+    int seen = 0;
+    for (const ReachTrial& t : run_reaching(loop, stage1, stage2, protocol)) {
+      g.successes += t.success ? 1 : 0;
+      if (t.final_pixels.allFinite()) {
+        sum += t.final_pixels.norm();
+        ++seen;
+      }
+    }
+    g.mean_final_px = seen ? sum / seen : std::numeric_limits<double>::infinity();
+    out.push_back(g);
+  }
+  return out;
+}
+
+double best_reach_gain(const std::vector<ReachGainTrial>& measured) {
+  if (measured.empty()) throw std::invalid_argument("best_reach_gain: nothing measured");
+  const ReachGainTrial* best = &measured.front();
+  for (const ReachGainTrial& g : measured)
+    if (g.successes > best->successes || (g.successes == best->successes && g.mean_final_px < best->mean_final_px))
+      best = &g;
+  return best->gain;
+}
+
 HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExperimentConfig& config,
                                                const std::filesystem::path& out, const std::string& rig_label) {
   config.validate();
@@ -208,6 +269,19 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
     if (bars) bar.emplace("reaching", config.reach.tests);
     result.reach = run_reaching(loop, *result.stage1.he.network, *result.stage2.he.network, config.reach,
                                 bar_for(bar ? &*bar : nullptr));
+  }
+
+  // Ours: the damped step, its gain chosen on other targets than the test's.
+  if (!config.reach_gains.empty()) {
+    result.reach_gains = measure_reach_gains(loop, *result.stage1.he.network, *result.stage2.he.network, config.reach,
+                                             config.reach_gains, config.reach_gain_trials);
+    result.reach_gain = best_reach_gain(result.reach_gains);
+    ReachProtocol damped = config.reach;
+    damped.stage2_gain = result.reach_gain;
+    std::optional<ProgressBar> bar;
+    if (bars) bar.emplace("reaching, damped step", config.reach.tests);
+    result.reach_damped = run_reaching(loop, *result.stage1.he.network, *result.stage2.he.network, damped,
+                                       bar_for(bar ? &*bar : nullptr));
   }
 
   result.control_ticks = loop.ticks();

@@ -18,7 +18,13 @@ struct HebbianExperimentConfig {
   HandEyeConfig hand_eye;
   Stage1Protocol stage1;
   Stage2Protocol stage2;
-  ReachProtocol reach;
+  ReachProtocol reach;  // the test targets, with the paper's whole step (stage2_gain 1)
+  // Ours beside it: reaching again with a damped stage-2 step, the gain chosen from these
+  // candidates by reaching `reach_gain_trials` targets drawn apart from the test targets
+  // (another seed): most successes, then the smallest final pixel differences. Empty: no
+  // damped run.
+  std::vector<double> reach_gains{1.0, 0.75, 0.5, 0.35, 0.25};
+  int reach_gain_trials = 10;
   learner::HebbianConfig network;  // base for both stages; sigma/eta/C from the sweep when on
   bool sweep = true;
   learner::SweepOptions sweep_options;
@@ -45,9 +51,19 @@ struct StageResult {
   AllocationResult he, uniform;
 };
 
+// One candidate of the damped-step choice, measured on the training-side targets.
+struct ReachGainTrial {
+  double gain = 1.0;
+  int successes = 0;
+  double mean_final_px = 0.0;  // mean over trials of the final |pixel differences| (px)
+};
+
 struct HebbianExperimentResult {
   StageResult stage1, stage2;
-  std::vector<ReachTrial> reach;
+  std::vector<ReachTrial> reach;          // the paper's whole step, test targets
+  std::vector<ReachGainTrial> reach_gains;  // the choice of the damped step
+  double reach_gain = 1.0;                // the gain chosen
+  std::vector<ReachTrial> reach_damped;   // that gain, the same test targets
   long control_ticks = 0;
   double wall_s = 0.0;
   long peak_rss_kb = 0;
@@ -59,6 +75,15 @@ learner::LinearScaler stage1_motor_range(const HebbianExperimentConfig& config);
 learner::LinearScaler stage2_motor_range(const HebbianExperimentConfig& config);
 // Stage 2 is tested at other origins than it was trained at: a quarter as many (at least 3).
 Stage2Protocol stage2_test_protocol(const HebbianExperimentConfig& config);
+
+// Picks the damped step's gain: reaches `trials` targets of `protocol` drawn with another
+// seed than the test's for every candidate gain; the most successes win, ties to the smallest
+// mean final pixel differences (a gain whose trials all lost the hand scores infinity).
+// Throws std::invalid_argument for no candidates or trials < 1.
+std::vector<ReachGainTrial> measure_reach_gains(HandEyeLoop& loop, const learner::HebbianNetwork& stage1,
+                                                const learner::HebbianNetwork& stage2, ReachProtocol protocol,
+                                                const std::vector<double>& gains, int trials);
+double best_reach_gain(const std::vector<ReachGainTrial>& measured);
 
 // Runs everything on an active rig and writes, under `out`: the samples (CSV, raw and
 // normalised), the trained networks, figures/*.png, metrics.json and report.md.

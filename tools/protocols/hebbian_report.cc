@@ -137,9 +137,9 @@ void actual_vs_generated_figure(const StageResult& stage, const std::string& tit
   save_png(f, png);
 }
 
-void reach_figure(const std::vector<ReachTrial>& trials, const fs::path& png) {
+void reach_figure(const std::vector<ReachTrial>& trials, const std::string& title, const fs::path& png) {
   Figure f;
-  f.title = "Merged reaching: target - hand pixel differences during stage 2";
+  f.title = title;
   f.columns = 2;
   f.width_px = 1100;
   f.height_px = 450;
@@ -203,7 +203,16 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   }
   o << "| merged reaching, success (all differences within " << config.reach.success_px << " px) | "
     << fmt(100.0 * m["reach"]["success_rate"].get<double>(), 1) << " % of " << m["reach"]["tests"] << " | "
-    << "\"within 10 pixels\" (2 tests shown) |\n\n";
+    << "\"within 10 pixels\" (2 tests shown) |\n";
+  if (m.contains("reach_damped")) {
+    const auto& d = m["reach_damped"];
+    const std::string label = "merged reaching, damped step (ours, gain " + fmt(d["stage2_gain"].get<double>(), 2) + ")";
+    o << "| " << label << ", success | " << fmt(100.0 * d["success_rate"].get<double>(), 1) << " % of " << d["tests"]
+      << " | - |\n";
+    if (d.contains("joint_error_deg"))
+      o << "| " << label << ", final joint error RMS (deg) | " << pair(d["joint_error_deg"]) << " | - |\n";
+  }
+  o << "\n";
 
   o << "Samples: stage 1 " << m["stage1"]["train_samples"] << " training updates, " << m["stage1"]["test_samples"]
     << " test poses; stage 2 " << m["stage2"]["train_samples"] << " training updates, " << m["stage2"]["test_samples"]
@@ -223,6 +232,22 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   o << "![stage 1 actual against generated](figures/stage1_actual_vs_generated.png)\n\n";
   o << "![stage 2 actual against generated](figures/stage2_actual_vs_generated.png)\n\n";
   o << "![reaching pixel differences](figures/reach_pixels.png)\n\n";
+  if (m.contains("reach_damped")) {
+    o << "![reaching pixel differences, damped step](figures/reach_pixels_damped.png)\n\n";
+    o << "## The damped stage-2 step (ours)\n\n";
+    o << "The paper adds stage 2's whole predicted change every tick and gives no step size. Where stage 2 "
+         "overestimates the change, the whole step overshoots and the pixel differences alternate in sign. Ours commands a "
+         "fraction (the gain) of the predicted change. The gain was chosen on "
+      << m["reach_damped"]["gain_choice_trials"]
+      << " targets drawn apart from the test targets (another seed): most successes, then the smallest mean final "
+         "pixel difference. The test targets were reached with it only afterwards.\n\n";
+    o << "| gain | successes | mean final pixel difference (px) |\n|---|---|---|\n";
+    for (const auto& g : m["reach_damped"]["gain_choice"])
+      o << "| " << fmt(g["gain"].get<double>(), 2) << " | " << g["successes"] << " | "
+        << (g["mean_final_px"].is_number() ? fmt(g["mean_final_px"].get<double>(), 2) : std::string("hand never seen"))
+        << " |\n";
+    o << "\n";
+  }
   o << "## The sweep (training data only)\n\n";
   o << "sigma, eta and C are not given by the paper. Each was chosen per stage and allocation by "
     << config.sweep_options.folds << "-fold cross-validation over blocks of " << config.sweep_options.block_length
@@ -298,7 +323,14 @@ void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianE
                              out / "figures" / "stage1_actual_vs_generated.png");
   actual_vs_generated_figure(result.stage2, "Stage 2: actual against generated joint changes (paper Fig. 9)", kDegPerRad,
                              "(deg)", out / "figures" / "stage2_actual_vs_generated.png");
-  reach_figure(result.reach, out / "figures" / "reach_pixels.png");
+  reach_figure(result.reach, "Merged reaching: target - hand pixel differences during stage 2",
+               out / "figures" / "reach_pixels.png");
+  if (!result.reach_damped.empty()) {
+    write_reach_trials_csv(out / "reach" / "trials_damped.csv", result.reach_damped);
+    reach_figure(result.reach_damped,
+                 "Merged reaching, damped step (gain " + fmt(result.reach_gain, 2) + "): target - hand pixel differences",
+                 out / "figures" / "reach_pixels_damped.png");
+  }
 
   write_file_atomically(out / "metrics.json", result.metrics.dump(2) + "\n");
   write_file_atomically(out / "report.md", report_text(result, config, rig_label));

@@ -52,6 +52,10 @@ std::vector<ExperimentSpec> make_experiments() {
   {
     ExperimentSpec e{"reproduce", {"reproduce"}, hebbian_training_settings(), {}, "metrics.json", stage_metrics(), kHeVsUniform};
     for (auto& m : reach_metrics()) e.key_metrics.push_back(m);
+    // Ours beside the paper's loop: reaching with the damped stage-2 step.
+    e.key_metrics.push_back({"reach_damped_j0_deg", "/reach_damped/joint_error_deg/0", "deg", std::nullopt});
+    e.key_metrics.push_back({"reach_damped_j1_deg", "/reach_damped/joint_error_deg/1", "deg", std::nullopt});
+    e.key_metrics.push_back({"reach_damped_success_rate", "/reach_damped/success_rate", "fraction", std::nullopt});
     list.push_back(e);
   }
   list.push_back({"train", {"train"}, hebbian_training_settings(), {}, "", {}, {}});
