@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -38,8 +39,15 @@ struct Scratch {
   cv::Mat blurred, mask, labels, stats, centroids;
 };
 
+//
+// The centroid's sums are taken in coordinates whose origin is `sums_at` (image
+// coordinates: the full-frame search, whatever window it narrowed to, sums exactly as a
+// search of the whole frame does; the window's corner: the local search, as it always has).
+// The two differ in the last bits of the centroid only.
+enum class SumsAt { kImage, kWindow };
 std::optional<Region> find_region(const cv::Mat& image, const cv::Rect& roi, const LedColorRule& rule,
-                                  const LedDetectorConfig& config, const std::optional<Eigen::Vector2d>& prefer) {
+                                  const LedDetectorConfig& config, const std::optional<Eigen::Vector2d>& prefer,
+                                  SumsAt sums_at = SumsAt::kWindow) {
   thread_local Scratch scratch;
   // Blur a window grown by the kernel radius, clamped to the image, so that inside `roi`
   // the result is the full-frame blur's (the image border is reflected in both cases).
@@ -78,8 +86,10 @@ std::optional<Region> find_region(const cv::Mat& image, const cv::Rect& roi, con
   cv::Mat& stats = scratch.stats;
   cv::Mat& centroids = scratch.centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  // Candidates by preference: nearest to `prefer`, or largest.
-  std::vector<std::pair<double, int>> candidates;
+  // Candidates by preference: nearest to `prefer`, or largest; ties go to the region that
+  // starts higher, then further left, in image coordinates, so that the choice does not
+  // depend on the window searched (label numbers do).
+  std::vector<std::tuple<double, int, int, int>> candidates;
   for (int k = 1; k < count; ++k) {
     const double area = stats.at<int>(k, cv::CC_STAT_AREA);
     if (area < config.min_area_px || area > config.max_area_px) continue;
@@ -89,12 +99,13 @@ std::optional<Region> find_region(const cv::Mat& image, const cv::Rect& roi, con
       const double dy = centroids.at<double>(k, 1) + roi.y - prefer->y();
       score = -(dx * dx + dy * dy);
     }
-    candidates.emplace_back(-score, k);
+    candidates.emplace_back(-score, stats.at<int>(k, cv::CC_STAT_TOP) + roi.y, stats.at<int>(k, cv::CC_STAT_LEFT) + roi.x, k);
   }
   std::sort(candidates.begin(), candidates.end());
 
   const uchar min_value = cv::saturate_cast<uchar>(std::ceil(rule.min_value));
-  for (const auto& [unused, k] : candidates) {
+  const int ox = sums_at == SumsAt::kImage ? roi.x : 0, oy = sums_at == SumsAt::kImage ? roi.y : 0;
+  for (const auto& [score, top, left, k] : candidates) {
     const cv::Rect box(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
                        stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
     double sum_w = 0.0, sum_wx = 0.0, sum_wy = 0.0;
@@ -108,19 +119,60 @@ std::optional<Region> find_region(const cv::Mat& image, const cv::Rect& roi, con
         const double w = weight_of(px);
         peak = std::max(peak, px[dominant]);
         sum_w += w;
-        sum_wx += w * c;
-        sum_wy += w * r;
+        sum_wx += w * (c + ox);
+        sum_wy += w * (r + oy);
       }
     }
     if (peak < min_value) continue;  // coloured but not bright: a lit object, not an LED
     assert(sum_w > 0.0);
     Region region;
-    region.centroid = {sum_wx / sum_w + roi.x, sum_wy / sum_w + roi.y};
+    region.centroid = {sum_wx / sum_w + (roi.x - ox), sum_wy / sum_w + (roi.y - oy)};
     region.area_px = stats.at<int>(k, cv::CC_STAT_AREA);
     region.box = box + roi.tl();
     return region;
   }
   return std::nullopt;
+}
+
+// The smallest window outside which no pixel can pass find_region's colour test, so that a
+// search there finds what a search of the whole frame finds. A blurred pixel passes only if
+// (dominant - other) exceeds min_excess for both other channels, and a blurred difference
+// is a weighted mean of the raw differences within the kernel's radius (up to a unit of
+// rounding): so some raw pixel within that radius has dominant - other_a above
+// min_excess - 2, and one has dominant - other_b above it. The window is the intersection of
+// the two bounding boxes of those raw pixels, each grown by the radius. Empty when there is
+// no such pixel: a full-frame search of an image without the LED costs one pass.
+cv::Rect candidate_window(const cv::Mat& image, const LedColorRule& rule, int radius) {
+  const int dominant = rule.channel, other_a = (dominant + 1) % 3, other_b = (dominant + 2) % 3;
+  const int threshold = static_cast<int>(std::floor(rule.min_excess)) - 2;
+  int a_x0 = image.cols, a_x1 = -1, a_y0 = image.rows, a_y1 = -1;
+  int b_x0 = image.cols, b_x1 = -1, b_y0 = image.rows, b_y1 = -1;
+  for (int r = 0; r < image.rows; ++r) {
+    const uchar* px = image.ptr<uchar>(r);
+    int row_a0 = image.cols, row_a1 = -1, row_b0 = image.cols, row_b1 = -1;
+    for (int c = 0; c < image.cols; ++c, px += 3) {
+      const int d = px[dominant];
+      if (d - px[other_a] > threshold) {
+        row_a0 = std::min(row_a0, c);
+        row_a1 = c;
+      }
+      if (d - px[other_b] > threshold) {
+        row_b0 = std::min(row_b0, c);
+        row_b1 = c;
+      }
+    }
+    if (row_a1 >= 0) {
+      a_x0 = std::min(a_x0, row_a0), a_x1 = std::max(a_x1, row_a1), a_y0 = std::min(a_y0, r), a_y1 = r;
+    }
+    if (row_b1 >= 0) {
+      b_x0 = std::min(b_x0, row_b0), b_x1 = std::max(b_x1, row_b1), b_y0 = std::min(b_y0, r), b_y1 = r;
+    }
+  }
+  if (a_x1 < 0 || b_x1 < 0) return {};
+  const auto grown = [&](int x0, int x1, int y0, int y1) {
+    return cv::Rect(x0 - radius, y0 - radius, x1 - x0 + 1 + 2 * radius, y1 - y0 + 1 + 2 * radius);
+  };
+  return grown(a_x0, a_x1, a_y0, a_y1) & grown(b_x0, b_x1, b_y0, b_y1) & cv::Rect(0, 0, image.cols, image.rows);
 }
 
 // True when the region touches an edge of the window that is not an edge of the image:
@@ -207,8 +259,9 @@ LedObservation LedDetector::detect_local(const cv::Mat& image, Led led, const Ei
 
 LedObservation LedDetector::detect_full(const cv::Mat& image, Led led) const {
   check_image(image);
-  const std::optional<Region> region =
-      find_region(image, cv::Rect(0, 0, image.cols, image.rows), config_.rule(led), config_, std::nullopt);
+  const cv::Rect roi = candidate_window(image, config_.rule(led), config_.blur_kernel_px / 2);
+  if (roi.empty()) return {};  // nothing of the LED's colour anywhere: the usual case for a hidden LED
+  const std::optional<Region> region = find_region(image, roi, config_.rule(led), config_, std::nullopt, SumsAt::kImage);
   if (!region) return {};
   return to_observation(*region, false);
 }

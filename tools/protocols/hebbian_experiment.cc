@@ -112,6 +112,7 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
   m["timing"]["wall_s"] = r.wall_s;
   m["timing"]["control_ticks"] = r.control_ticks;
   m["timing"]["tick_s"] = config.hand_eye.fixation.tick_s;
+  for (const auto& [name, seconds] : r.phase_s) m["timing"]["phases_s"][name] = seconds;
   m["timing"]["realtime_factor"] =
       r.wall_s > 0 ? r.control_ticks * config.hand_eye.fixation.tick_s / r.wall_s : 0.0;
   m["memory"]["peak_rss_mb"] = r.peak_rss_kb / 1024.0;
@@ -242,6 +243,13 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
   HebbianExperimentResult result;
   HandEyeLoop loop(rig, config.hand_eye);
   const bool bars = config.progress;
+  // Wall time per phase, for metrics.json: where a run's time goes.
+  auto phase_start = start;
+  auto phase_done = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    result.phase_s.emplace_back(name, std::chrono::duration<double>(now - phase_start).count());
+    phase_start = now;
+  };
   const double wrong_threshold = kWrongDirectionThresholdRad;
 
   // Stage 1.
@@ -249,8 +257,10 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
                                       [&](const Progress& p) { return collect_stage1_training(loop, config.stage1, p); });
   result.stage1.test = with_progress(bars, "stage 1: test poses", config.stage1.test_poses,
                                      [&](const Progress& p) { return collect_stage1_test(loop, config.stage1, p); });
+  phase_done("stage1_collect");
   fit_and_evaluate(result.stage1, config.network, config.sweep, config.sweep_options, stage1_motor_range(config),
                    wrong_threshold);
+  phase_done("stage1_sweep_and_fit");
 
   // Stage 2: training origins, then other origins for the test.
   const long stage2_total = static_cast<long>(config.stage2.origins) * config.stage2.samples_per_origin;
@@ -260,8 +270,10 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
   result.stage2.test = with_progress(bars, "stage 2: test data",
                                      static_cast<long>(test_protocol.origins) * test_protocol.samples_per_origin,
                                      [&](const Progress& p) { return collect_stage2(loop, test_protocol, p); });
+  phase_done("stage2_collect");
   fit_and_evaluate(result.stage2, config.network, config.sweep, config.sweep_options, stage2_motor_range(config),
                    wrong_threshold);
+  phase_done("stage2_sweep_and_fit");
 
   // Merged closed loop with the histogram-equalised networks.
   {
@@ -270,6 +282,7 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
     result.reach = run_reaching(loop, *result.stage1.he.network, *result.stage2.he.network, config.reach,
                                 bar_for(bar ? &*bar : nullptr));
   }
+  phase_done("reach");
 
   // Ours: the damped step, its gain chosen on other targets than the test's.
   if (!config.reach_gains.empty()) {
@@ -282,6 +295,7 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
     if (bars) bar.emplace("reaching, damped step", config.reach.tests);
     result.reach_damped = run_reaching(loop, *result.stage1.he.network, *result.stage2.he.network, damped,
                                        bar_for(bar ? &*bar : nullptr));
+    phase_done("reach_damped");
   }
 
   result.control_ticks = loop.ticks();

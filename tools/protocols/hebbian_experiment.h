@@ -66,6 +66,7 @@ struct HebbianExperimentResult {
   std::vector<ReachTrial> reach_damped;   // that gain, the same test targets
   long control_ticks = 0;
   double wall_s = 0.0;
+  std::vector<std::pair<std::string, double>> phase_s;  // wall time of each phase, in order
   long peak_rss_kb = 0;
   nlohmann::json metrics;  // what metrics.json holds
 };
