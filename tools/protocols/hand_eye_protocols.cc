@@ -123,6 +123,7 @@ SampleSet collect_stage2(HandEyeLoop& loop, const Stage2Protocol& protocol, cons
     loop.follow(vision::Led::kRed);
     const TickView origin = settle_at(loop, q0, protocol.settle_ticks, true);
     loop.follow(std::nullopt);  // the head stays still from here on
+    samples.origins.push_back(origin.arm);
     if (!origin.red.seen_by_both()) continue;
     Stage2Motion motion(protocol.motion, origin.arm, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
     int collected = 0;

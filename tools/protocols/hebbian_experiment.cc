@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace eyehand::protocols {
@@ -43,6 +44,35 @@ std::vector<double> in_degrees(const Eigen::VectorXd& v) {
 }
 
 std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+// Per origin (joints, samples, RMSE and wrong direction per joint) and the spread over the
+// origins: mean and standard deviation of each per-origin figure.
+nlohmann::json origins_metrics(const std::vector<Stage2OriginResult>& origins) {
+  nlohmann::json m;
+  nlohmann::json rows = nlohmann::json::array();
+  Eigen::Vector4d sum = Eigen::Vector4d::Zero(), sq = Eigen::Vector4d::Zero();
+  for (const Stage2OriginResult& o : origins) {
+    rows.push_back({{"origin", o.origin},
+                    {"joints_deg", in_degrees(o.joints)},
+                    {"samples", o.samples},
+                    {"rmse_deg", in_degrees(o.rmse)},
+                    {"wrong_direction", as_vector(o.wrong_direction)}});
+    const Eigen::Vector4d v(o.rmse[0] * kDegPerRad, o.rmse[1] * kDegPerRad, o.wrong_direction[0], o.wrong_direction[1]);
+    sum += v;
+    sq += v.cwiseAbs2();
+  }
+  m["origins"] = rows;
+  const double n = static_cast<double>(origins.size());
+  if (n > 1) {
+    const Eigen::Vector4d mean = sum / n;
+    const Eigen::Vector4d sd = ((sq - n * mean.cwiseAbs2()) / (n - 1)).cwiseMax(0.0).cwiseSqrt();
+    m["rmse_deg_mean"] = {mean[0], mean[1]};
+    m["rmse_deg_sd"] = {sd[0], sd[1]};
+    m["wrong_direction_mean"] = {mean[2], mean[3]};
+    m["wrong_direction_sd"] = {sd[2], sd[3]};
+  }
+  return m;
+}
 
 // Success rate, final pixel and joint errors of a set of reaching trials.
 nlohmann::json reach_metrics(const std::vector<ReachTrial>& trials) {
@@ -97,6 +127,8 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
           {"sigma", c.sigma}, {"eta", c.eta}, {"training_weight", c.training_weight}, {"neurons_per_dim", c.neurons_per_dim}};
     }
   }
+  m["stage2"]["he"]["per_origin"] = origins_metrics(r.stage2_origins);
+  if (!r.stage2_paper_origins.empty()) m["stage2"]["he"]["paper_protocol"] = origins_metrics(r.stage2_paper_origins);
   m["reach"] = reach_metrics(r.reach);
   if (!r.reach_gains.empty()) {
     m["reach_damped"] = reach_metrics(r.reach_damped);
@@ -135,6 +167,7 @@ HebbianExperimentConfig HebbianExperimentConfig::quick() {
   c.stage2.samples_per_origin = 100;
   c.reach.tests = 10;
   c.reach_gains = {1.0, 0.5};
+  c.stage2_paper_origins = 2;
   c.reach_gain_trials = 3;
   c.sweep_options.grid.sigma = {0.035, 0.05, 0.075};
   c.sweep_options.grid.eta = {0.01, 0.1};
@@ -150,6 +183,7 @@ void HebbianExperimentConfig::validate() const {
   for (double g : reach_gains)
     if (!(g > 0 && g <= 1)) throw std::invalid_argument("reach_gains: " + std::to_string(g) + " is not in (0, 1]");
   if (!reach_gains.empty() && reach_gain_trials < 1) throw std::invalid_argument("reach_gain_trials must be positive");
+  if (stage2_paper_origins < 0) throw std::invalid_argument("stage2_paper_origins must not be negative");
   network.validate();
   sweep_options.validate();
 }
@@ -198,6 +232,30 @@ void fit_and_evaluate(StageResult& stage, const learner::HebbianConfig& base, bo
   stage.uniform = train_allocation(stage.train, base, learner::Allocation::uniform, sweep, sweep_options, motor_range);
   evaluate_allocation(stage.he, stage.test, wrong_direction_threshold);
   evaluate_allocation(stage.uniform, stage.test, wrong_direction_threshold);
+}
+
+std::vector<Stage2OriginResult> per_origin(const SampleSet& test, const Eigen::MatrixXd& predicted, double threshold) {
+  if (predicted.rows() != test.size())
+    throw std::invalid_argument("per_origin: " + std::to_string(predicted.rows()) + " predictions for " +
+                                std::to_string(test.size()) + " samples");
+  std::map<int, std::vector<int>> rows;
+  for (int i = 0; i < test.size(); ++i) rows[test.group[i]].push_back(i);
+  std::vector<Stage2OriginResult> out;
+  for (const auto& [g, r] : rows) {
+    Eigen::MatrixXd p(r.size(), 2), a(r.size(), 2);
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      p.row(k) = predicted.row(r[k]);
+      a.row(k) = test.motor.row(r[k]);
+    }
+    Stage2OriginResult o;
+    o.origin = g;
+    if (g >= 0 && g < static_cast<int>(test.origins.size())) o.joints = test.origins[g];
+    o.samples = static_cast<int>(r.size());
+    o.rmse = rmse(p, a);
+    o.wrong_direction = wrong_direction_ratio(p, a, threshold);
+    out.push_back(o);
+  }
+  return out;
 }
 
 std::vector<ReachGainTrial> measure_reach_gains(HandEyeLoop& loop, const learner::HebbianNetwork& stage1,
@@ -274,6 +332,7 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
   fit_and_evaluate(result.stage2, config.network, config.sweep, config.sweep_options, stage2_motor_range(config),
                    wrong_threshold);
   phase_done("stage2_sweep_and_fit");
+  result.stage2_origins = per_origin(result.stage2.test, result.stage2.he.predicted, wrong_threshold);
 
   // Merged closed loop with the histogram-equalised networks.
   {
@@ -296,6 +355,19 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
     result.reach_damped = run_reaching(loop, *result.stage1.he.network, *result.stage2.he.network, damped,
                                        bar_for(bar ? &*bar : nullptr));
     phase_done("reach_damped");
+  }
+
+  // After the reaching runs, so that they start from where they always did.
+  if (config.stage2_paper_origins > 0) {
+    Stage2Protocol paper = config.stage2;
+    paper.origins = config.stage2_paper_origins;
+    paper.samples_per_origin = 200;
+    paper.seed = config.stage2.seed + 104729;
+    result.stage2_paper_test = with_progress(bars, "stage 2: the paper's test", static_cast<long>(paper.origins) * 200,
+                                             [&](const Progress& p) { return collect_stage2(loop, paper, p); });
+    result.stage2_paper_origins = per_origin(
+        result.stage2_paper_test, result.stage2.he.network->predict_rows(result.stage2_paper_test.sensory), wrong_threshold);
+    phase_done("stage2_paper_test");
   }
 
   result.control_ticks = loop.ticks();

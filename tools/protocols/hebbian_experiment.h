@@ -24,6 +24,8 @@ struct HebbianExperimentConfig {
   // (another seed): most successes, then the smallest final pixel differences. Empty: no
   // damped run.
   std::vector<double> reach_gains{1.0, 0.75, 0.5, 0.35, 0.25};
+  // Stage 2 tested as the paper does: this many random origins, 200 frames each. 0: not run.
+  int stage2_paper_origins = 5;
   int reach_gain_trials = 10;
   learner::HebbianConfig network;  // base for both stages; sigma/eta/C from the sweep when on
   bool sweep = true;
@@ -51,6 +53,18 @@ struct StageResult {
   AllocationResult he, uniform;
 };
 
+// Stage 2 evaluated one origin at a time, as the paper tests it ("after moving the arm
+// randomly to one location"): per origin of a test set, the HE network's errors there.
+struct Stage2OriginResult {
+  int origin = 0;
+  Eigen::Vector2d joints{0, 0};  // the origin posture (rad)
+  int samples = 0;
+  Eigen::Vector2d rmse{0, 0};             // rad, per joint
+  Eigen::Vector2d wrong_direction{0, 0};  // fraction, per joint
+};
+// Splits `test` by origin (group) and scores `predicted` (rows of `test`) on each.
+std::vector<Stage2OriginResult> per_origin(const SampleSet& test, const Eigen::MatrixXd& predicted, double threshold);
+
 // One candidate of the damped-step choice, measured on the training-side targets.
 struct ReachGainTrial {
   double gain = 1.0;
@@ -60,6 +74,10 @@ struct ReachGainTrial {
 
 struct HebbianExperimentResult {
   StageResult stage1, stage2;
+  std::vector<Stage2OriginResult> stage2_origins;  // HE, the all-range test set's origins
+  // The paper's protocol: a few random origins with 200 frames each (another seed), HE.
+  SampleSet stage2_paper_test;
+  std::vector<Stage2OriginResult> stage2_paper_origins;
   std::vector<ReachTrial> reach;          // the paper's whole step, test targets
   std::vector<ReachGainTrial> reach_gains;  // the choice of the damped step
   double reach_gain = 1.0;                // the gain chosen

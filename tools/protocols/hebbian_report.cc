@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <tuple>
 
 namespace eyehand::protocols {
 namespace {
@@ -137,6 +138,30 @@ void actual_vs_generated_figure(const StageResult& stage, const std::string& tit
   save_png(f, png);
 }
 
+// Stage 2's HE error at each origin against where the origin is (paper Fig. 9 tests one).
+void stage2_origins_figure(const HebbianExperimentResult& r, const fs::path& png) {
+  Figure f;
+  f.title = "Stage 2 (histogram equalisation): RMSE at each test origin";
+  f.columns = 2;
+  f.width_px = 1100;
+  f.height_px = 450;
+  for (int j = 0; j < 2; ++j) {
+    Panel p{"joint " + std::to_string(j), "origin joint 0 (deg)", "RMSE (deg)", {}};
+    for (const auto& [set, title, color] :
+         {std::tuple{&r.stage2_origins, "all-range test origins (100 frames)", "#1f77b4"},
+          std::tuple{&r.stage2_paper_origins, "the paper's protocol (200 frames)", "#d62728"}}) {
+      Series s{title, {}, {}, "points", color};
+      for (const Stage2OriginResult& o : *set) {
+        s.x.push_back(o.joints[0] * kDegPerRad);
+        s.y.push_back(o.rmse[j] * kDegPerRad);
+      }
+      if (!s.x.empty()) p.series.push_back(s);
+    }
+    f.panels.push_back(p);
+  }
+  save_png(f, png);
+}
+
 void reach_figure(const std::vector<ReachTrial>& trials, const std::string& title, const fs::path& png) {
   Figure f;
   f.title = title;
@@ -214,6 +239,35 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   }
   o << "\n";
 
+  if (m["stage2"]["he"].contains("per_origin") && m["stage2"]["he"]["per_origin"].contains("rmse_deg_mean")) {
+    const auto& a = m["stage2"]["he"]["per_origin"];
+    o << "## Stage 2 one origin at a time\n\n";
+    o << "The paper tests stage 2 \"after moving the arm randomly to one location\" (its Fig. 9: about 200 frames around "
+         "one origin). The table above averages all test origins over the whole range. One origin at a time, the "
+         "histogram-equalised network's RMSE over the "
+      << a["origins"].size() << " all-range test origins is " << fmt(a["rmse_deg_mean"][0].get<double>()) << " +- "
+      << fmt(a["rmse_deg_sd"][0].get<double>()) << " / " << fmt(a["rmse_deg_mean"][1].get<double>()) << " +- "
+      << fmt(a["rmse_deg_sd"][1].get<double>()) << " deg (mean +- sd over origins)";
+    if (m["stage2"]["he"].contains("paper_protocol") && m["stage2"]["he"]["paper_protocol"].contains("rmse_deg_mean")) {
+      const auto& p = m["stage2"]["he"]["paper_protocol"];
+      o << "; with the paper's protocol (" << p["origins"].size()
+        << " random origins drawn apart, 200 frames each) " << fmt(p["rmse_deg_mean"][0].get<double>()) << " +- "
+        << fmt(p["rmse_deg_sd"][0].get<double>()) << " / " << fmt(p["rmse_deg_mean"][1].get<double>()) << " +- "
+        << fmt(p["rmse_deg_sd"][1].get<double>()) << " deg, wrong direction "
+        << fmt(100 * p["wrong_direction_mean"][0].get<double>(), 2) << " / "
+        << fmt(100 * p["wrong_direction_mean"][1].get<double>(), 2) << " %";
+    }
+    o << ". The paper's single origin is one draw from this spread.\n\n";
+    o << "| set | origin | joints at the origin (deg) | frames | RMSE (deg) | wrong direction (%) |\n|---|---|---|---|---|---|\n";
+    for (const char* set : {"per_origin", "paper_protocol"}) {
+      if (!m["stage2"]["he"].contains(set)) continue;
+      for (const auto& row : m["stage2"]["he"][set]["origins"])
+        o << "| " << (std::string(set) == "per_origin" ? "all-range test" : "paper's protocol") << " | " << row["origin"]
+          << " | " << pair(row["joints_deg"], 1.0, 1) << " | " << row["samples"] << " | " << pair(row["rmse_deg"]) << " | "
+          << pair(row["wrong_direction"], 100, 1) << " |\n";
+    }
+    o << "\n![stage 2 per origin](figures/stage2_per_origin.png)\n\n";
+  }
   o << "Samples: stage 1 " << m["stage1"]["train_samples"] << " training updates, " << m["stage1"]["test_samples"]
     << " test poses; stage 2 " << m["stage2"]["train_samples"] << " training updates, " << m["stage2"]["test_samples"]
     << " test samples.\n\n";
@@ -323,6 +377,8 @@ void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianE
                              out / "figures" / "stage1_actual_vs_generated.png");
   actual_vs_generated_figure(result.stage2, "Stage 2: actual against generated joint changes (paper Fig. 9)", kDegPerRad,
                              "(deg)", out / "figures" / "stage2_actual_vs_generated.png");
+  if (!result.stage2_origins.empty()) stage2_origins_figure(result, out / "figures" / "stage2_per_origin.png");
+  if (result.stage2_paper_test.size() > 0) write_samples_csv(out / "stage2" / "paper_test_raw.csv", result.stage2_paper_test);
   reach_figure(result.reach, "Merged reaching: target - hand pixel differences during stage 2",
                out / "figures" / "reach_pixels.png");
   if (!result.reach_damped.empty()) {

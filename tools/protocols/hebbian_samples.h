@@ -17,6 +17,7 @@ struct SampleSet {
   Eigen::MatrixXd motor;                   // rows = samples
   std::vector<double> stamp_s;             // frame time of each sample
   std::vector<int> group;                  // stage 2: the origin a sample belongs to; else 0
+  std::vector<Eigen::Vector2d> origins;    // stage 2: origins[g], the measured joints (rad) at origin g
 
   int size() const { return static_cast<int>(stamp_s.size()); }
   void reserve(int n);

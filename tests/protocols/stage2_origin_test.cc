@@ -1,0 +1,38 @@
+// Stage 2 scored one origin at a time: rows split by origin, each origin's RMSE and wrong
+// direction computed from its own rows only (checked against sums by hand).
+#include "tools/protocols/hebbian_experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace eyehand::protocols {
+namespace {
+
+TEST(Stage2PerOrigin, EachOriginIsScoredOnItsOwnRows) {
+  SampleSet test;
+  test.origins = {{0.1, 0.2}, {-0.3, 0.4}};
+  // Origin 0: errors (0.01, 0) and (0.03, 0); origin 1: one sample, error (0, -0.02), and
+  // its predicted change goes the wrong way on joint 1 (actual +0.02, predicted 0).
+  test.add({0, 0, 0}, {0.02, 0.0}, 0.0, 0);
+  test.add({0, 0, 0}, {0.02, 0.0}, 0.04, 0);
+  test.add({0, 0, 0}, {0.0, 0.02}, 0.08, 1);
+  test.shrink();
+  Eigen::MatrixXd predicted(3, 2);
+  predicted << 0.03, 0.0, 0.05, 0.0, 0.0, -0.0;
+  predicted(2, 1) = -0.001;
+  const auto origins = per_origin(test, predicted, kWrongDirectionThresholdRad);
+  ASSERT_EQ(origins.size(), 2u);
+  EXPECT_EQ(origins[0].samples, 2);
+  EXPECT_EQ(origins[0].joints, Eigen::Vector2d(0.1, 0.2));
+  EXPECT_NEAR(origins[0].rmse[0], std::sqrt((0.01 * 0.01 + 0.03 * 0.03) / 2), 1e-15);
+  EXPECT_NEAR(origins[0].rmse[1], 0.0, 1e-15);
+  EXPECT_EQ(origins[1].samples, 1);
+  EXPECT_NEAR(origins[1].rmse[1], 0.021, 1e-15);
+  EXPECT_EQ(origins[1].wrong_direction[1], 1.0);
+  EXPECT_EQ(origins[0].wrong_direction[0], 0.0);
+  EXPECT_THROW(per_origin(test, Eigen::MatrixXd(2, 2), kWrongDirectionThresholdRad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace eyehand::protocols
