@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 namespace eyehand::protocols {
 namespace {
 
@@ -58,6 +61,43 @@ TEST(Metrics, AffineResidualIsZeroForAnAffineMapAndSeparatesGroups) {
   EXPECT_LT(r.per_group[0], 1e-10);
   const AffineFitResidual single = affine_fit_residual(x.topRows(20), y.topRows(20));
   EXPECT_LT(single.global[0], 1e-10);
+}
+
+}  // namespace
+}  // namespace eyehand::protocols
+
+namespace eyehand::protocols {
+namespace {
+
+// A clearly better predictor gives an interval away from zero; two predictors with the same
+// errors in another order give an observed 0 inside it; the interval holds the observed value.
+TEST(PairedBootstrap, IntervalsSayWhetherTheDifferenceIsReal) {
+  const int n = 200;
+  Eigen::MatrixXd actual = Eigen::MatrixXd::Zero(n, 2), good(n, 2), bad(n, 2), shuffled(n, 2);
+  for (int i = 0; i < n; ++i) {
+    const double e = 0.1 * std::sin(1.7 * i);
+    good.row(i) << e, e;
+    bad.row(i) << 3 * e, e;
+    shuffled.row(i) << 0.1 * std::sin(1.7 * (n - 1 - i)), 0.1 * std::sin(1.7 * (n - 1 - i));
+  }
+  const PairedDifference d = paired_bootstrap_rmse(good, bad, actual, 500, 7);
+  EXPECT_LT(d.observed[0], 0);
+  EXPECT_TRUE(d.significant(0));
+  EXPECT_LT(d.hi[0], 0);
+  EXPECT_LE(d.lo[0], d.observed[0]);
+  EXPECT_GE(d.hi[0], d.observed[0]);
+  EXPECT_NEAR(d.observed[1], 0.0, 1e-15) << "joint 1 has the same errors in both";
+  const PairedDifference same = paired_bootstrap_rmse(good, shuffled, actual, 500, 7);
+  EXPECT_NEAR(same.observed[0], 0.0, 1e-12);
+  EXPECT_FALSE(same.significant(0));
+  // Whole groups resampled: one group of identical rows behaves as one sample.
+  std::vector<int> groups(n);
+  for (int i = 0; i < n; ++i) groups[i] = i / 20;
+  const PairedDifference clustered = paired_bootstrap_rmse(good, bad, actual, 500, 7, groups);
+  EXPECT_EQ(clustered.observed[0], d.observed[0]);
+  EXPECT_EQ(paired_bootstrap_rmse(good, bad, actual, 500, 7).lo, d.lo) << "the same seed, the same interval";
+  EXPECT_THROW(paired_bootstrap_rmse(good, bad, actual, 5, 7), std::invalid_argument);
+  EXPECT_THROW(paired_bootstrap_rmse(good, bad, actual, 500, 7, {1, 2}), std::invalid_argument);
 }
 
 }  // namespace

@@ -127,6 +127,19 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
           {"sigma", c.sigma}, {"eta", c.eta}, {"training_weight", c.training_weight}, {"neurons_per_dim", c.neurons_per_dim}};
     }
   }
+  // HE against uniform on the same test samples, with a 95 % interval.
+  for (const auto* stage : {&r.stage1, &r.stage2}) {
+    const bool second = stage == &r.stage2;
+    const PairedDifference d =
+        paired_bootstrap_rmse(stage->he.predicted, stage->uniform.predicted, stage->test.motor, config.bootstrap_resamples,
+                              config.bootstrap_seed + (second ? 1 : 0), second ? stage->test.group : std::vector<int>{});
+    auto& j = m[second ? "stage2" : "stage1"]["he_minus_uniform_rmse_deg"];
+    j["observed"] = in_degrees(d.observed);
+    j["ci95_lo"] = in_degrees(d.lo);
+    j["ci95_hi"] = in_degrees(d.hi);
+    j["significant"] = {d.significant(0), d.significant(1)};
+    j["resampled"] = second ? "origins" : "test poses";
+  }
   m["stage2"]["he"]["per_origin"] = origins_metrics(r.stage2_origins);
   if (!r.stage2_paper_origins.empty()) m["stage2"]["he"]["paper_protocol"] = origins_metrics(r.stage2_paper_origins);
   m["reach"] = reach_metrics(r.reach);
@@ -184,6 +197,7 @@ void HebbianExperimentConfig::validate() const {
     if (!(g > 0 && g <= 1)) throw std::invalid_argument("reach_gains: " + std::to_string(g) + " is not in (0, 1]");
   if (!reach_gains.empty() && reach_gain_trials < 1) throw std::invalid_argument("reach_gain_trials must be positive");
   if (stage2_paper_origins < 0) throw std::invalid_argument("stage2_paper_origins must not be negative");
+  if (bootstrap_resamples < 10) throw std::invalid_argument("bootstrap_resamples must be at least 10");
   network.validate();
   sweep_options.validate();
 }

@@ -26,6 +26,10 @@ struct HebbianExperimentConfig {
   std::vector<double> reach_gains{1.0, 0.75, 0.5, 0.35, 0.25};
   // Stage 2 tested as the paper does: this many random origins, 200 frames each. 0: not run.
   int stage2_paper_origins = 5;
+  // HE against uniform: a paired bootstrap of the RMSE difference on each stage's test
+  // samples (stage 2: whole origins resampled), this many resamples from this seed.
+  int bootstrap_resamples = 2000;
+  std::uint64_t bootstrap_seed = 1;
   int reach_gain_trials = 10;
   learner::HebbianConfig network;  // base for both stages; sigma/eta/C from the sweep when on
   bool sweep = true;

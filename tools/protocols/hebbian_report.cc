@@ -239,6 +239,21 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   }
   o << "\n";
 
+  if (m["stage1"].contains("he_minus_uniform_rmse_deg")) {
+    o << "Is histogram equalisation better? The RMSE of HE minus that of uniform neurons on the same test samples, with "
+         "a 95 % paired bootstrap interval ("
+      << config.bootstrap_resamples << " resamples; stage 2 resamples whole origins, whose samples are not independent):\n\n";
+    o << "| stage | joint 0 (deg) | joint 1 (deg) |\n|---|---|---|\n";
+    for (const char* stage : {"stage1", "stage2"}) {
+      const auto& d = m[stage]["he_minus_uniform_rmse_deg"];
+      o << "| " << (std::string(stage) == "stage1" ? "stage 1" : "stage 2");
+      for (int j = 0; j < 2; ++j)
+        o << " | " << fmt(d["observed"][j].get<double>()) << " [" << fmt(d["ci95_lo"][j].get<double>()) << ", "
+          << fmt(d["ci95_hi"][j].get<double>()) << "]" << (d["significant"][j].get<bool>() ? "" : ", not significant");
+      o << " |\n";
+    }
+    o << "\nNegative is HE better. An interval that contains 0 does not show a difference.\n\n";
+  }
   if (m["stage2"]["he"].contains("per_origin") && m["stage2"]["he"]["per_origin"].contains("rmse_deg_mean")) {
     const auto& a = m["stage2"]["he"]["per_origin"];
     o << "## Stage 2 one origin at a time\n\n";

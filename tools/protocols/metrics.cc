@@ -2,7 +2,10 @@
 
 #include <Eigen/QR>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -80,6 +83,59 @@ AffineFitResidual affine_fit_residual(const Eigen::MatrixXd& inputs, const Eigen
   }
   r.per_group = counted > 0 ? Eigen::VectorXd((sum / counted).cwiseSqrt()) : Eigen::VectorXd();
   return r;
+}
+
+PairedDifference paired_bootstrap_rmse(const Eigen::MatrixXd& pred_a, const Eigen::MatrixXd& pred_b,
+                                       const Eigen::MatrixXd& actual, int resamples, std::uint64_t seed,
+                                       const std::vector<int>& groups) {
+  const Eigen::Index n = actual.rows(), cols = actual.cols();
+  if (n == 0 || pred_a.rows() != n || pred_b.rows() != n || pred_a.cols() != cols || pred_b.cols() != cols)
+    throw std::invalid_argument("paired_bootstrap_rmse: predictions and actual values must have the same non-empty shape");
+  if (!groups.empty() && static_cast<Eigen::Index>(groups.size()) != n)
+    throw std::invalid_argument("paired_bootstrap_rmse: " + std::to_string(groups.size()) + " groups for " +
+                                std::to_string(n) + " rows");
+  if (resamples < 10) throw std::invalid_argument("paired_bootstrap_rmse: resamples = " + std::to_string(resamples) + " < 10");
+  // The units resampled: single rows, or the rows of each group.
+  std::vector<std::vector<Eigen::Index>> units;
+  if (groups.empty()) {
+    for (Eigen::Index r = 0; r < n; ++r) units.push_back({r});
+  } else {
+    std::map<int, std::vector<Eigen::Index>> by_group;
+    for (Eigen::Index r = 0; r < n; ++r) by_group[groups[r]].push_back(r);
+    for (auto& [g, rows] : by_group) units.push_back(std::move(rows));
+  }
+  const Eigen::ArrayXXd err_a = (pred_a - actual).array().square(), err_b = (pred_b - actual).array().square();
+  auto difference = [&](const std::vector<std::size_t>& picks) {
+    Eigen::ArrayXd sa = Eigen::ArrayXd::Zero(cols), sb = Eigen::ArrayXd::Zero(cols);
+    double count = 0;
+    for (std::size_t u : picks)
+      for (Eigen::Index r : units[u]) {
+        sa += err_a.row(r).transpose();
+        sb += err_b.row(r).transpose();
+        ++count;
+      }
+    return Eigen::VectorXd((sa / count).sqrt() - (sb / count).sqrt());
+  };
+  std::vector<std::size_t> all(units.size());
+  for (std::size_t u = 0; u < units.size(); ++u) all[u] = u;
+  PairedDifference out;
+  out.observed = difference(all);
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<double>> draws(cols);
+  std::vector<std::size_t> picks(units.size());
+  for (int b = 0; b < resamples; ++b) {
+    for (auto& p : picks) p = static_cast<std::size_t>(rng() % units.size());  // the same on every platform
+    const Eigen::VectorXd d = difference(picks);
+    for (Eigen::Index c = 0; c < cols; ++c) draws[c].push_back(d[c]);
+  }
+  out.lo.resize(cols);
+  out.hi.resize(cols);
+  for (Eigen::Index c = 0; c < cols; ++c) {
+    std::sort(draws[c].begin(), draws[c].end());
+    out.lo[c] = draws[c][static_cast<std::size_t>(std::floor(0.025 * (resamples - 1)))];
+    out.hi[c] = draws[c][static_cast<std::size_t>(std::ceil(0.975 * (resamples - 1)))];
+  }
+  return out;
 }
 
 }  // namespace eyehand::protocols

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <vector>
 
 namespace eyehand::protocols {
@@ -36,5 +37,20 @@ struct AffineFitResidual {
 };
 AffineFitResidual affine_fit_residual(const Eigen::MatrixXd& inputs, const Eigen::MatrixXd& outputs,
                                       const std::vector<int>& groups = {});
+
+// Paired bootstrap of rmse(pred_a) - rmse(pred_b) on the same samples, per column: the
+// observed difference and the 2.5 % and 97.5 % percentiles of `resamples` resampled ones.
+// Without `groups` rows are resampled with replacement; with them whole groups are (a
+// cluster bootstrap: samples of one stage-2 origin are not independent of each other).
+// Draws come from `seed`. Throws std::invalid_argument on shape mismatches, no rows or
+// resamples < 10.
+struct PairedDifference {
+  Eigen::VectorXd observed, lo, hi;
+  // Whether the interval excludes zero, per column.
+  bool significant(Eigen::Index column) const { return lo[column] > 0 || hi[column] < 0; }
+};
+PairedDifference paired_bootstrap_rmse(const Eigen::MatrixXd& pred_a, const Eigen::MatrixXd& pred_b,
+                                       const Eigen::MatrixXd& actual, int resamples, std::uint64_t seed,
+                                       const std::vector<int>& groups = {});
 
 }  // namespace eyehand::protocols
