@@ -21,6 +21,7 @@
 #include <map>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 namespace {
 
@@ -177,17 +178,8 @@ int processes_mentioning(const std::string& needle) {
 }
 
 TEST_F(SweepRunner, KilledSweepRestartsWhereItStopped) {
-  const fs::path dir = root_ / "killed";
+  fs::path dir;
   const fs::path p = plan("killed", data_list() + "seeds: [1, 2, 3]\n");
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    ::dup2(null_fd, STDOUT_FILENO);
-    ::execl(kProgram.c_str(), kProgram.c_str(), "sweep", p.c_str(), "--out", dir.c_str(), "--jobs", "1", nullptr);
-    ::_exit(127);
-  }
-  // Wait for one finished point and the next one under way, then kill -9 the sweep.
   auto finished = [&] {
     int done = 0, partial = 0;
     if (fs::exists(dir / "points"))
@@ -197,13 +189,30 @@ TEST_F(SweepRunner, KilledSweepRestartsWhereItStopped) {
       }
     return std::make_pair(done, partial);
   };
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!(finished().first >= 1 && finished().second >= 1) && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  int st = 0;
-  ::waitpid(pid, &st, 0);
-  const auto [done_before, partial_before] = finished();
+  // Wait for one finished point and the next one under way, then kill -9 the sweep. The
+  // point in flight can finish between the look and the kill (a descheduled test on a busy
+  // machine), leaving none half-written: then the sweep is run again from the start, in a
+  // new folder, up to three times.
+  int done_before = 0, partial_before = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    dir = root_ / ("killed" + std::to_string(attempt));
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int null_fd = ::open("/dev/null", O_WRONLY);
+      ::dup2(null_fd, STDOUT_FILENO);
+      ::execl(kProgram.c_str(), kProgram.c_str(), "sweep", p.c_str(), "--out", dir.c_str(), "--jobs", "1", nullptr);
+      ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!(finished().first >= 1 && finished().second >= 1) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_EQ(::kill(pid, SIGKILL), 0);
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    std::tie(done_before, partial_before) = finished();
+    if (partial_before == 1) break;
+  }
   ASSERT_GE(done_before, 1);
   ASSERT_LE(done_before, 2);
   ASSERT_EQ(partial_before, 1) << "the point in flight is left half-written";
