@@ -20,6 +20,16 @@ inline const std::vector<std::pair<std::string, double>>& home_posture() {
   return home;
 }
 
+// The shipped rig's joint groups, the joints a rig file's arm, head and gripper take
+// when it names none and the URDF has them all.
+inline const std::vector<std::pair<std::string, std::vector<std::string>>>& shipped_joint_groups() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> groups{
+      {"arm", {"arm_joint_1", "arm_joint_2", "arm_joint_3", "arm_joint_4", "arm_joint_5", "arm_joint_6", "arm_joint_7"}},
+      {"head", {"head_pan_joint", "head_tilt_joint"}},
+      {"gripper", {"gripper_finger_left_joint", "gripper_finger_right_joint"}}};
+  return groups;
+}
+
 // Position of `joint` at home (0 when the home does not fix it).
 inline double home_position(const std::string& joint) {
   for (const auto& [name, q] : home_posture()) {

@@ -67,6 +67,7 @@ Eigen::VectorXd Kinematics::clamp(const Eigen::VectorXd& q) const {
 std::vector<Eigen::Isometry3d> Kinematics::link_poses(const Eigen::VectorXd& q) const {
   check_q(q);
   std::vector<Eigen::Isometry3d> poses(model_.links.size(), Eigen::Isometry3d::Identity());
+  poses[model_.root_link] = model_.world_T_root;
   // Parents come before children in the model, so one pass suffices.
   for (std::size_t l = 0; l < model_.links.size(); ++l) {
     const int j = model_.links[l].parent_joint;

@@ -96,6 +96,9 @@ struct RobotModel {
   std::vector<Link> links;            // links[root_link] is the root; parents come before children
   std::vector<Joint> joints;          // joints in the same depth-first order as their child links
   int root_link = 0;
+  // Where the root link is in the world (the rig file's base:; identity for a bare
+  // URDF). Kinematics and the physics world both place the robot by it.
+  Eigen::Isometry3d world_T_root = Eigen::Isometry3d::Identity();
 
   // Index of a link or joint by name; throws std::out_of_range naming it when absent.
   int link_index(const std::string& name) const;

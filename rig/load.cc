@@ -2,6 +2,9 @@
 
 #include "rig/recording.h"
 
+#include "model/home_posture.h"
+#include "model/robot_model.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
@@ -22,6 +25,37 @@ bool looks_like_xml(const std::filesystem::path& file) {
 }
 
 }  // namespace
+
+RigConfig default_sim_rig_config(const std::filesystem::path& urdf) {
+  const std::string abs = std::filesystem::absolute(urdf).lexically_normal().string();
+  const model::RobotModel robot = model::load_urdf(urdf);
+  YAML::Node doc;
+  doc["name"] = "sim";
+  doc["seed"] = 1;
+  doc["backends"]["sim"]["urdf"] = abs;
+  // The shipped rig's groups that this URDF has; a foreign robot gets one group, "arm",
+  // of all its movable joints.
+  YAML::Node components;
+  for (const auto& [group, joints] : model::shipped_joint_groups()) {
+    bool all = true;
+    for (const auto& j : joints) all = all && robot.has_joint(j) && robot.joints[robot.joint_index(j)].movable();
+    if (!all) continue;
+    components[group]["backend"] = "sim";
+    for (const auto& j : joints) components[group]["joints"].push_back(j);
+  }
+  if (components.size() == 0 && !robot.movable_joints().empty()) {
+    components["arm"]["backend"] = "sim";
+    for (int j : robot.movable_joints()) components["arm"]["joints"].push_back(robot.joints[j].name);
+  }
+  // The URDF's optical frames when it has eyehand's, else a pair that sees the robot.
+  components["stereo"]["backend"] = "sim";
+  if (!robot.has_link("camera_left_optical_frame") || !robot.has_link("camera_right_optical_frame")) {
+    components["stereo"]["mount"] = "auto";
+  }
+  doc["components"] = components;
+  return parse_rig_config(emit_yaml(doc), urdf.string() + " (default simulated rig)",
+                          std::filesystem::absolute(urdf).parent_path());
+}
 
 RigConfig replay_rig_config(const std::filesystem::path& recording_dir) {
   RecordingReader reader(recording_dir);  // refuses incomplete recordings, says why
@@ -45,6 +79,7 @@ RigConfig replay_rig_config(const std::filesystem::path& recording_dir) {
   doc["components"] = components;
   RigConfig cfg = parse_rig_config(emit_yaml(doc), recording_dir.string() + " (replay)", recording_dir);
   cfg.model = layout.model;  // the recorded rig's robot, for kinematics and viewers
+  cfg.base = layout.model_base;
   cfg.tick_seconds = layout.tick_seconds;  // exact, whatever the emitter's precision
   return cfg;
 }
@@ -68,6 +103,12 @@ std::filesystem::path model_urdf(const RigConfig& config) {
     throw std::runtime_error((config.source.empty() ? config.name : config.source) +
                              ": the rig names no robot model (a top-level model: with the URDF, or backends: sim: urdf:)");
   return config.model;
+}
+
+model::RobotModel load_model(const RigConfig& config) {
+  model::RobotModel robot = model::load_urdf(model_urdf(config));
+  robot.world_T_root = config.base;
+  return robot;
 }
 
 std::filesystem::path model_urdf(const std::string& rig_arg) { return model_urdf(rig_config_for(rig_arg)); }

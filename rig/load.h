@@ -30,6 +30,15 @@ RigConfig rig_config_for(const std::string& rig_arg);
 // rigs alike. Throws std::runtime_error naming the rig when it names no model.
 std::filesystem::path model_urdf(const RigConfig& config);
 std::filesystem::path model_urdf(const std::string& rig_arg);
+// The default simulated rig around a URDF, all on the sim backend: the shipped rig's
+// arm, head and gripper groups that the URDF has (a foreign robot: one group "arm" of
+// all its movable joints) and a stereo camera on the URDF's camera_left/right_optical_frame,
+// or, without them, `mount: auto` (a pair on the world that sees the whole robot).
+// Throws what model::load_urdf throws for a bad URDF.
+RigConfig default_sim_rig_config(const std::filesystem::path& urdf);
+// The rig's robot: its URDF (model_urdf) placed at the rig's base pose. Throws what
+// model_urdf and model::load_urdf throw.
+model::RobotModel load_model(const RigConfig& config);
 
 // A rig description that replays `recording_dir` with every component it recorded.
 RigConfig replay_rig_config(const std::filesystem::path& recording_dir);

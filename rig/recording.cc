@@ -244,6 +244,14 @@ void Recorder::write_manifest(bool complete) {
   m["seed"] = layout_.seed;
   m["tick_seconds"] = layout_.tick_seconds;
   m["model"] = layout_.model.string();
+  if (!layout_.model_base.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
+    // Row-major 3x4 [R | t]: what the rig's base: pose was (17 digits, exact).
+    ordered_json base = ordered_json::array();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) base.push_back(layout_.model_base.matrix()(r, c));
+    }
+    m["model_base"] = base;
+  }
   ordered_json groups = ordered_json::array();
   for (const auto& [name, spec] : layout_.groups) groups.push_back({{"name", name}, {"joints", spec_json(spec)}});
   m["joint_groups"] = groups;
@@ -379,6 +387,17 @@ RecordingLayout parse_recording_manifest(const std::string& json, const std::str
     if (m.contains("backend_info")) layout.backend_info_json = m.at("backend_info").dump();
     // Recordings made before the model was recorded have none: kinematics then need --rig.
     if (m.contains("model")) layout.model = m.at("model").get<std::string>();
+    if (m.contains("model_base")) {
+      const auto v = m.at("model_base").get<std::vector<double>>();
+      if (v.size() != 12) throw std::invalid_argument("model_base has " + std::to_string(v.size()) + " numbers, expected 12");
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) layout.model_base.matrix()(r, c) = v[static_cast<std::size_t>(4 * r + c)];
+      }
+      if (!layout.model_base.matrix().allFinite() ||
+          !(layout.model_base.linear().transpose() * layout.model_base.linear()).isApprox(Eigen::Matrix3d::Identity(), 1e-9)) {
+        throw std::invalid_argument("model_base is not a finite rigid transform");
+      }
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("recording '" + label + "': " + e.what());
   } catch (const std::invalid_argument& e) {

@@ -18,6 +18,8 @@
 #include "rig/observation.h"
 #include "rig/stereo_camera.h"
 
+#include <Eigen/Geometry>
+
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -42,6 +44,7 @@ struct RecordingLayout {
   std::optional<StereoSpec> stereo;
   std::string backend_info_json = "{}";
   std::filesystem::path model;  // the rig's URDF (absolute), "" when it named none
+  Eigen::Isometry3d model_base = Eigen::Isometry3d::Identity();  // the rig's base: pose
 };
 
 class Recorder {

@@ -177,6 +177,7 @@ void Rig::activate() {
     layout.seed = config_.seed;
     layout.tick_seconds = config_.tick_seconds;
     layout.model = config_.model;
+    layout.model_base = config_.base;
     for (auto& g : groups_) layout.groups.emplace_back(g->group->name(), g->group->spec());
     if (camera_) {
       layout.camera = camera_->camera->name();
@@ -407,7 +408,7 @@ std::string Rig::backend_info_json() const {
 }
 
 std::shared_ptr<const model::RobotModel> Rig::model() const {
-  if (!model_) model_ = std::make_shared<const model::RobotModel>(model::load_urdf(model_urdf(config_)));
+  if (!model_) model_ = std::make_shared<const model::RobotModel>(load_model(config_));
   return model_;
 }
 

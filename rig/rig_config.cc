@@ -1,5 +1,7 @@
 #include "rig/rig_config.h"
 
+#include "model/rpy.h"
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +20,23 @@ bool default_kind(const std::string& name, ComponentKind& kind) {
     return true;
   }
   return false;
+}
+
+// {xyz: [x, y, z], rpy: [r, p, y]}, either key optional (0); URDF's rpy convention.
+Eigen::Isometry3d read_pose(const Params& p) {
+  auto three = [&p](const std::string& key) {
+    const auto v = p.get<std::vector<double>>(key, {0.0, 0.0, 0.0});
+    if (v.size() != 3) p.fail(key, "expected three numbers, got " + std::to_string(v.size()));
+    const Eigen::Vector3d out(v[0], v[1], v[2]);
+    if (!out.allFinite()) p.fail(key, "every item must be finite");
+    return out;
+  };
+  const Eigen::Vector3d xyz = three("xyz"), rpy = three("rpy");
+  p.finish();
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = model::rpy_rotation(rpy);
+  t.translation() = xyz;
+  return t;
 }
 
 }  // namespace
@@ -85,6 +104,8 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
     }
   }
 
+  if (root.has("base")) cfg.base = read_pose(root.section("base"));
+
   if (!root.has("components")) root.fail("components", "missing (a map from component name to its backend section)");
   const Params components = root.section("components");
   if (!components.node().IsMap() || components.node().size() == 0) {
@@ -134,17 +155,6 @@ std::string emit_yaml(const YAML::Node& doc) {
   out << doc;
   if (!out.good()) throw std::logic_error("YAML emitter: " + out.GetLastError());
   return std::string(out.c_str()) + "\n";
-}
-
-RigConfig default_sim_rig_config(const std::filesystem::path& urdf) {
-  const std::string abs = std::filesystem::absolute(urdf).lexically_normal().string();
-  YAML::Node doc;
-  doc["name"] = "sim";
-  doc["seed"] = 1;
-  doc["backends"]["sim"]["urdf"] = abs;
-  for (const char* c : {"arm", "head", "gripper", "stereo"}) doc["components"][c]["backend"] = "sim";
-  return parse_rig_config(emit_yaml(doc), urdf.string() + " (default simulated rig)",
-                          std::filesystem::absolute(urdf).parent_path());
 }
 
 }  // namespace eyehand::rig

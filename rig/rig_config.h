@@ -6,6 +6,8 @@
 //   stale_tolerance: 0.020    # max |joint stamp - frame stamp| in one observation, s
 //   plugin_path: [dir, ...]   # searched for backend plugins before EYEHAND_PLUGIN_PATH
 //   record: DIR               # optional: record every observation into DIR
+//   model: robot.urdf         # the robot (else backends: sim: urdf:)
+//   base: {xyz: [..], rpy: [..]}  # optional: where the robot's root link is in the world
 //   backends:                 # optional per-backend shared settings
 //     sim: {urdf: ../urdf/eyehand_rig.urdf, ...}
 //   components:               # each names its backend; kind from the name or "kind:"
@@ -18,6 +20,8 @@
 #include "rig/backend.h"
 #include "rig/params.h"
 #include "rig/seed.h"
+
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <filesystem>
@@ -53,6 +57,10 @@ struct RigConfig {
   // The robot's URDF, whatever drives it: the top-level `model:`, else the sim
   // backend's `urdf:`; empty when the rig names neither (a mock rig).
   std::filesystem::path model;
+  // Where the model's root link is in the world: the top-level
+  //   base: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}   (m, rad; URDF convention)
+  // identity when absent.
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   std::map<std::string, Params> backends;
   std::vector<ComponentConfig> components;  // in file order
   Params root;
@@ -69,9 +77,6 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
                            const std::filesystem::path& base_dir);
 // Reads and parses a file. Throws ConfigError (std::runtime_error) when unreadable.
 RigConfig load_rig_config(const std::filesystem::path& file);
-// The default simulated rig around a URDF: sim backend for arm, head, gripper and
-// stereo with default settings.
-RigConfig default_sim_rig_config(const std::filesystem::path& urdf);
 // A YAML document as text (block style, doubles with 17 significant digits), for
 // rig descriptions made in code: quoting is the emitter's job, never ours.
 std::string emit_yaml(const YAML::Node& doc);

@@ -3,6 +3,16 @@
 
 namespace eyehand::sim {
 
+// Which parts of the robot collide with each other. The fixed base is the root link and
+// everything fixed to it (eyehand's rig: the table, the column, the head post).
+enum class SelfCollision {
+  kNone,              // no contact between any two parts of the robot (PyBullet's default)
+  kBase,              // the fixed base against every moving body but its direct children
+  kAdjacentExcluded,  // kBase, and bodies against each other except within
+                      // self_collision_skip_joints movable joints up the tree
+  kAll,               // every pair except two bodies joined by a joint (MuJoCo's rule)
+};
+
 struct PhysicsOptions {
   // One physics step (s). 4 ms with 10 substeps makes the 40 ms (25 Hz) control tick.
   double time_step = 0.004;
@@ -10,10 +20,11 @@ struct PhysicsOptions {
   double gravity = -9.81;      // m/s^2 along the world z axis
 
   int solver_iterations = 10;         // Bullet constraint solver iterations per step
-  // Links of the robot collide with each other, except a body with its ancestors up to
+  // With kAdjacentExcluded a body does not collide with its ancestors up to
   // self_collision_skip_joints movable joints up the tree (1: the parent only; 2: the
-  // grandparent too). Off: only the fixed base (table, column) collides with the arm.
-  bool self_collision = true;
+  // grandparent too). Whatever the mode, two shapes that overlap at the first step's
+  // pose are excluded (PhysicsWorld::excluded_overlaps).
+  SelfCollision self_collision = SelfCollision::kAdjacentExcluded;
   int self_collision_skip_joints = 2;
   bool joint_limit_constraints = true;  // hard limits as btMultiBodyJointLimitConstraint
   double collision_margin = 0.004;    // m, Bullet collision margin of every shape

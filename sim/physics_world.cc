@@ -18,8 +18,10 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -73,6 +75,7 @@ struct Body {
 struct PairFilter : btOverlapFilterCallback {
   const btMultiBody* multibody = nullptr;
   std::vector<std::vector<char>> collide;  // [body][body]
+  std::set<std::pair<const void*, const void*>> excluded;  // collider pairs, lower address first
 
   bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override {
     if (!(p0->m_collisionFilterGroup & p1->m_collisionFilterMask) || !(p1->m_collisionFilterGroup & p0->m_collisionFilterMask)) {
@@ -81,7 +84,8 @@ struct PairFilter : btOverlapFilterCallback {
     const auto* a = btMultiBodyLinkCollider::upcast(static_cast<const btCollisionObject*>(p0->m_clientObject));
     const auto* b = btMultiBodyLinkCollider::upcast(static_cast<const btCollisionObject*>(p1->m_clientObject));
     if (!a || !b || a->m_multiBody != multibody || b->m_multiBody != multibody) return true;
-    return collide[a->m_link + 1][b->m_link + 1] != 0;
+    if (collide[a->m_link + 1][b->m_link + 1] == 0) return false;
+    return excluded.empty() || !excluded.count(std::minmax<const void*>(a, b));
   }
 };
 
@@ -99,6 +103,9 @@ struct PhysicsWorld::Impl {
   Eigen::VectorXd lower, upper, effort, damping, velocity_limit;
   Eigen::VectorXd torques;  // motor torques applied at each step, clamped to `effort`
   long long steps = 0;
+  bool overlaps_checked = false;          // exclude_initial_overlaps() has run
+  std::vector<ContactPair> excluded_overlaps;
+  std::vector<std::string> warnings;
   mutable long long transforms_step = -1;  // `steps` at the last refresh_transforms(), -1: stale
 
   PairFilter pair_filter;  // outlives the world that calls it
@@ -266,6 +273,7 @@ void PhysicsWorld::Impl::build_bodies() {
   effort.resize(dof);
   damping.resize(dof);
   velocity_limit.resize(dof);
+  std::string unlimited;  // joints whose URDF states no effort limit
   for (int i = 0; i < dof; ++i) {
     const Joint& joint = model.joints[movable[i]];
     const int b = body_of_link[joint.child_link];
@@ -273,10 +281,15 @@ void PhysicsWorld::Impl::build_bodies() {
     bodies[b].q_index = i;
     lower[i] = joint.lower;
     upper[i] = joint.upper;
-    // URDF effort 0 (typical of a continuous joint without <limit>) means no stated limit.
+    // URDF effort 0 (typical of a continuous joint without <limit>, and of exported
+    // URDFs) means no stated limit: the motor is then unlimited, and the user is told.
     effort[i] = joint.effort > 0 ? joint.effort : std::numeric_limits<double>::infinity();
+    if (!(joint.effort > 0)) unlimited += (unlimited.empty() ? "'" : ", '") + joint.name + "'";
     damping[i] = joint.damping;
     velocity_limit[i] = joint.velocity > 0 ? joint.velocity : std::numeric_limits<double>::infinity();
+  }
+  if (!unlimited.empty()) {
+    warnings.push_back("effort 0 (no limit stated) for joint(s) " + unlimited + ": their motor torques are not limited");
   }
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     for (int a = static_cast<int>(b); a > 0; a = bodies[a].parent) bodies[b].ancestors.push_back(a);
@@ -287,7 +300,7 @@ void PhysicsWorld::Impl::build_multibody() {
   const int n = static_cast<int>(bodies.size()) - 1;
   const Body& base = bodies[0];
   multibody = std::make_unique<btMultiBody>(n, btScalar(base.mass), bt_vec(base.principal_inertia), true, false);
-  multibody->setBaseWorldTransform(bt_transform(base.ref_T_com));  // the root link is the world frame
+  multibody->setBaseWorldTransform(bt_transform(model.world_T_root * base.ref_T_com));  // the rig's base pose
   for (int b = 1; b <= n; ++b) {
     Body& body = bodies[b];
     const Joint& joint = model.joints[body.joint];
@@ -414,13 +427,17 @@ void PhysicsWorld::Impl::build_pair_filter() {
   pair_filter.collide.assign(n, std::vector<char>(n, 0));
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
+      const auto& up = bodies[b].ancestors;  // b itself first, then up the tree
+      const auto it = std::find(up.begin(), up.end(), static_cast<int>(a));
+      const auto joints_up = it - up.begin();  // movable joints from b up to a (past the end: none)
       bool on = false;
-      if (a == 0) {
-        on = bodies[b].parent != 0;
-      } else if (options.self_collision) {
-        const auto& up = bodies[b].ancestors;  // b itself first, then up the tree
-        const auto it = std::find(up.begin(), up.end(), static_cast<int>(a));
-        on = it == up.end() || it - up.begin() > options.self_collision_skip_joints;
+      switch (options.self_collision) {
+        case SelfCollision::kNone: break;
+        case SelfCollision::kBase: on = a == 0 && bodies[b].parent != 0; break;
+        case SelfCollision::kAdjacentExcluded:
+          on = a == 0 ? bodies[b].parent != 0 : it == up.end() || joints_up > options.self_collision_skip_joints;
+          break;
+        case SelfCollision::kAll: on = bodies[b].parent != static_cast<int>(a); break;
       }
       pair_filter.collide[a][b] = pair_filter.collide[b][a] = on;
     }
@@ -524,8 +541,10 @@ PhysicsWorld::PhysicsWorld(std::shared_ptr<const RobotModel> model, const Physic
   s.world->getSolverInfo().m_numIterations = options.solver_iterations;
   s.build_bodies();
   s.build_multibody();
-  s.build_colliders();
+  // The filter first: the broadphase pairs colliders as they are added, and a pair it
+  // makes before the filter is in place would never be filtered.
   s.build_pair_filter();
+  s.build_colliders();
   s.torques = Eigen::VectorXd::Zero(dof());
   set_joint_positions(Eigen::VectorXd::Zero(dof()));
 }
@@ -576,8 +595,46 @@ void PhysicsWorld::set_joint_positions(const Eigen::VectorXd& q) {
   s.multibody->updateCollisionObjectWorldTransforms(s.scratch_rot, s.scratch_vec);
 }
 
+void PhysicsWorld::exclude_initial_overlaps() {
+  Impl& s = *impl_;
+  s.overlaps_checked = true;
+  s.world->performDiscreteCollisionDetection();
+  btDispatcher* dispatcher = s.world->getDispatcher();
+  std::map<std::pair<const btCollisionObject*, const btCollisionObject*>, double> overlapping;
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const auto* a = btMultiBodyLinkCollider::upcast(manifold->getBody0());
+    const auto* b = btMultiBodyLinkCollider::upcast(manifold->getBody1());
+    if (!a || !b || a->m_multiBody != s.multibody.get() || b->m_multiBody != s.multibody.get()) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const double distance = manifold->getContactPoint(p).getDistance();
+      if (distance >= 0) continue;
+      double& depth = overlapping[std::minmax<const btCollisionObject*>(a, b)];
+      depth = std::max(depth, -distance);
+    }
+  }
+  btOverlappingPairCache* cache = s.world->getPairCache();
+  for (const auto& [pair, depth] : overlapping) {
+    s.pair_filter.excluded.insert(pair);
+    // Our own colliders: the pair cache takes them non-const.
+    cache->removeOverlappingPair(const_cast<btCollisionObject*>(pair.first)->getBroadphaseHandle(),
+                                 const_cast<btCollisionObject*>(pair.second)->getBroadphaseHandle(), dispatcher);
+    int la = s.link_of_collider.at(pair.first), lb = s.link_of_collider.at(pair.second);
+    if (la > lb) std::swap(la, lb);
+    s.excluded_overlaps.push_back(ContactPair{la, lb, depth});
+    char mm[32];
+    std::snprintf(mm, sizeof mm, "%.1f", depth * 1e3);
+    s.warnings.push_back("links '" + s.model.links[la].name + "' and '" + s.model.links[lb].name + "' overlap by " + mm +
+                         " mm at the initial pose: contacts between them are excluded");
+  }
+}
+
+const std::vector<ContactPair>& PhysicsWorld::excluded_overlaps() const { return impl_->excluded_overlaps; }
+const std::vector<std::string>& PhysicsWorld::warnings() const { return impl_->warnings; }
+
 void PhysicsWorld::step() {
   Impl& s = *impl_;
+  if (!s.overlaps_checked) exclude_initial_overlaps();
   s.apply_torques();
   s.update_limits();
   s.world->stepSimulation(btScalar(s.options.time_step), 0, btScalar(s.options.time_step));

@@ -10,8 +10,9 @@
 // link_poses() still reports every link. Collision geometry: URDF <collision> boxes,
 // cylinders, spheres, and meshes as convex hulls. The base (root, and everything fixed
 // to it: table, pedestal, posts) collides with every body but its direct children; the
-// bodies collide with each other except with their parent and grandparent
-// (PhysicsOptions::self_collision, self_collision_skip_joints). Gravity along world -z. Joint <dynamics> damping is applied as
+// bodies collide with each other except with their parent and grandparent (by default:
+// PhysicsOptions::self_collision, self_collision_skip_joints); shapes that overlap at the
+// initial pose never collide (exclude_initial_overlaps). Gravity along world -z. Joint <dynamics> damping is applied as
 // a passive torque; <dynamics> friction and <mimic> are ignored. Motor torques are
 // clamped to the URDF effort limits, as an actuator saturates.
 //
@@ -112,6 +113,17 @@ class PhysicsWorld {
   // links of one rigid body and for pairs the collision filter drops. Throws
   // std::invalid_argument for an index out of range.
   bool collides(int link_a, int link_b) const;
+
+  // Shapes that overlap at the current pose would push their joints apart from the first
+  // step on: public URDFs often have collision meshes coarser than the clearance between
+  // their links. This excludes every such pair of colliders for the rest of the run and
+  // reports it (excluded_overlaps, warnings). The first step() calls it when nothing has;
+  // call it after placing the robot at its initial pose to report at once.
+  void exclude_initial_overlaps();
+  const std::vector<ContactPair>& excluded_overlaps() const;  // by link, with the depth (m)
+  // What the plant took differently from what the URDF may have meant, one sentence each
+  // naming the joint or links: efforts of 0 (no limit), overlaps excluded.
+  const std::vector<std::string>& warnings() const;
 
  private:
   struct Impl;

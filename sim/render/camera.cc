@@ -61,6 +61,20 @@ std::optional<Eigen::Vector2d> project(const PinholeCamera& camera,
                          camera.fy * p.y() / p.z() + camera.cy);
 }
 
+Eigen::Isometry3d optical_look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d axis = target - eye;
+  const Eigen::Vector3d right = axis.cross(Eigen::Vector3d::UnitZ());
+  if (!(axis.norm() > 1e-9) || !(right.norm() > 1e-9 * axis.norm())) {
+    throw std::invalid_argument("look-at target is at the eye or straight above or below it: no image up direction");
+  }
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear().col(2) = axis.normalized();           // z forward
+  t.linear().col(0) = right.normalized();          // x right
+  t.linear().col(1) = t.linear().col(2).cross(t.linear().col(0));  // y down
+  t.translation() = eye;
+  return t;
+}
+
 Eigen::Matrix4d gl_projection(const PinholeCamera& c) {
   // x_ndc = 2 (u + 0.5) / W - 1 with u = fx X/Z + cx, and the same for y with v; so
   // clip = (2 fx/W X + (2 (cx + 0.5)/W - 1) Z, ..., A Z + B, Z).

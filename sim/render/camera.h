@@ -40,6 +40,11 @@ std::optional<Eigen::Vector2d> project(const PinholeCamera& camera,
                                        const Eigen::Isometry3d& world_T_optical,
                                        const Eigen::Vector3d& p_world);
 
+// world_T_optical of a camera at `eye` (world, m) whose optical axis passes through
+// `target`, with the image's up toward world +z. Throws std::invalid_argument when
+// target is at eye or straight above or below it (no up direction).
+Eigen::Isometry3d optical_look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
+
 // OpenGL projection matrix for points in the optical frame (clip w = Z), such that
 // rasterising into a framebuffer of camera.width x camera.height agrees with
 // project(): window x = u + 0.5 and window y = v + 0.5, i.e. framebuffer row j is image

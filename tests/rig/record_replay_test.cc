@@ -211,7 +211,10 @@ TEST(RecordReplay, BackendInfoIsOneJsonDocument) {
 }
 
 TEST(RecordReplay, DefaultSimRigKeepsAQuotedUrdfPath) {
-  const std::filesystem::path urdf = "/nonexistent/a \"b\": c/rig.urdf";
+  TempDir tmp("quoted_urdf");
+  const std::filesystem::path assets = tmp.path() / "a \"b\": c";
+  std::filesystem::copy(EYEHAND_ASSETS_DIR, assets, std::filesystem::copy_options::recursive);
+  const std::filesystem::path urdf = assets / "urdf" / "eyehand_rig.urdf";
   const RigConfig cfg = default_sim_rig_config(urdf);
   EXPECT_EQ(model_urdf(cfg), urdf);
   EXPECT_EQ(cfg.components.size(), 4u);

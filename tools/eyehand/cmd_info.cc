@@ -1,4 +1,5 @@
-// eyehand info [--rig FILE] [--json]: what a rig's URDF holds (links, joints, masses, cameras).
+// eyehand info [--rig FILE] [--json]: what a rig's URDF holds (links, joints, masses) and
+// the rig's cameras (intrinsics, baseline, where they are mounted).
 #include "rig/load.h"
 #include "rig/rig_config.h"
 #include "model/robot_model.h"
@@ -33,8 +34,42 @@ bool is_camera_frame(const std::string& name) {
 
 nlohmann::json limit_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+// The rig's stereo cameras: intrinsics and mount as the backend publishes them when the
+// rig runs in software only (simulator, recording, mock); a device's come from the
+// device at configure, so `eyehand info` (which opens no device) names the component only.
+nlohmann::json cameras_json(const rig::RigConfig& config) {
+  nlohmann::json out = nlohmann::json::array();
+  bool software = true;
+  for (const auto& c : config.components) software = software && (c.backend == "sim" || c.backend == "replay" || c.backend == "mock");
+  for (const auto& c : config.components) {
+    if (c.kind != rig::ComponentKind::kStereoCamera) continue;
+    out.push_back({{"name", c.name}, {"backend", c.backend}});
+  }
+  if (!software || out.empty()) return out;
+  rig::Rig rig(config);
+  rig.configure();
+  const rig::StereoSpec spec = rig.stereo().spec();
+  nlohmann::json& cam = out[0];
+  cam["width"] = spec.width;
+  cam["height"] = spec.height;
+  cam["fx"] = spec.fx;
+  cam["fy"] = spec.fy;
+  cam["cx"] = spec.cx;
+  cam["cy"] = spec.cy;
+  cam["baseline_m"] = spec.baseline;
+  const auto info = nlohmann::json::parse(rig.backend_info_json(), nullptr, false);
+  if (info.is_object() && info.contains(cam["backend"].get<std::string>())) {
+    const auto& b = info[cam["backend"].get<std::string>()];
+    if (b.contains("camera")) cam.update(b["camera"]);
+  }
+  rig.cleanup();
+  return out;
+}
+
 int run_info(const std::string& rig, bool json) {
-  const model::RobotModel model = model::load_urdf(rig::model_urdf(rig));
+  const rig::RigConfig config = rig::rig_config_for(rig);
+  const model::RobotModel model = rig::load_model(config);
+  const nlohmann::json cameras = cameras_json(config);
   double total_mass = 0;
   for (const auto& l : model.links) total_mass += l.inertial ? l.inertial->mass : 0.0;
 
@@ -49,7 +84,7 @@ int run_info(const std::string& rig, bool json) {
                               {"mass_kg", l.inertial ? l.inertial->mass : 0.0},
                               {"visuals", l.visuals.size()},
                               {"collisions", l.collisions.size()}});
-      if (is_camera_frame(l.name)) out["cameras"].push_back(l.name);
+      if (is_camera_frame(l.name)) out["optical_frames"].push_back(l.name);
     }
     for (const auto& j : model.joints) {
       const bool prismatic = j.type == model::JointType::kPrismatic;
@@ -64,7 +99,8 @@ int run_info(const std::string& rig, bool json) {
                                {"velocity", j.velocity},
                                {"damping", j.damping}});
     }
-    if (!out.contains("cameras")) out["cameras"] = nlohmann::json::array();
+    if (!out.contains("optical_frames")) out["optical_frames"] = nlohmann::json::array();
+    out["cameras"] = cameras;
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -89,7 +125,7 @@ int run_info(const std::string& rig, bool json) {
     std::printf("%-32s %-10s %-24s %18s %10.1f %10.2f\n", j.name.c_str(), type_name(j.type),
                 model.links[j.child_link].name.c_str(), limits, j.effort, j.velocity);
   }
-  std::printf("\ncameras:");
+  std::printf("\noptical frames in the URDF:");
   bool any = false;
   for (const auto& l : model.links) {
     if (is_camera_frame(l.name)) {
@@ -98,6 +134,19 @@ int run_info(const std::string& rig, bool json) {
     }
   }
   std::printf("%s\n", any ? "" : " none");
+  std::printf("\ncameras of the rig:%s\n", cameras.empty() ? " none" : "");
+  for (const auto& c : cameras) {
+    std::printf("  %s (backend %s)", c["name"].get<std::string>().c_str(), c["backend"].get<std::string>().c_str());
+    if (c.contains("width")) {
+      std::printf(": %dx%d px, fx %.1f fy %.1f, cx %.1f cy %.1f, baseline %.4f m", c["width"].get<int>(), c["height"].get<int>(),
+                  c["fx"].get<double>(), c["fy"].get<double>(), c["cx"].get<double>(), c["cy"].get<double>(),
+                  c["baseline_m"].get<double>());
+    } else {
+      std::printf(": intrinsics come from the device when the rig is configured");
+    }
+    if (c.contains("mount")) std::printf(", %s", c["mount"].get<std::string>().c_str());
+    std::printf("\n");
+  }
   return 0;
 }
 

@@ -53,7 +53,7 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
     throw std::invalid_argument("--seconds " + std::to_string(seconds) + ": expected seconds in (0, 1e+06] s");
   }
   eyehand::rig::prepare_output_folder(out_dir, force);
-  const auto robot = std::make_shared<const model::RobotModel>(model::load_urdf(rig::model_urdf(rig)));
+  const auto robot = std::make_shared<const model::RobotModel>(rig::load_model(rig::rig_config_for(rig)));
   const model::RobotModel& model = *robot;
   sim::PhysicsWorld world(robot);
   const auto waves = script(model, seed);

@@ -2,21 +2,24 @@
 // third-person view of the whole rig with both camera frusta and the LEDs, above the two
 // eye images, one PNG per written frame (and an MP4 when ffmpeg is installed).
 //
-// The arm follows a scripted motion under Bullet physics (PD position control); the
-// head is pointed at the hand LED by a geometric look-at computed from the simulator's
-// ground truth (not by the vision pipeline), as the overlay says.
+// The rig is opened as every command opens it (rig/load.h: a rig file, a bare URDF or a
+// recording of a simulated run is not enough: the viewer needs the simulator's ground
+// truth). The arm follows the scripted motion of `eyehand dump` (on eyehand's own rig a
+// sweep with the hand over the table); a head, when the rig has one, fixates the hand
+// LED by the simulator's ground truth (not by the vision pipeline), as the overlay says.
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 
 #include "rig/atomic_file.h"
+#include "rig/backends/sim/camera_mount.h"
+#include "rig/backends/sim/scene_settings.h"
 #include "rig/load.h"
-#include "rig/rig_config.h"
-#include "model/kinematics.h"
-#include "sim/physics_world.h"
-#include "sim/position_servo.h"
+#include "rig/seed.h"
 #include "sim/render/camera.h"
 #include "sim/render/renderer.h"
+#include "tools/protocols/dump.h"
+#include "model/home_posture.h"
 #include "model/robot_model.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -45,63 +48,6 @@ struct ViewArgs {
   int every = 1;
   bool force = false;
 };
-
-// What the viewer needs from --rig: the model and the stereo camera.
-struct ViewRig {
-  std::shared_ptr<const eyehand::model::RobotModel> model;
-  PinholeCamera eye;
-  std::string left_frame = "camera_left_optical_frame";
-  std::string right_frame = "camera_right_optical_frame";
-  double tick_seconds = 0.040;
-  Eigen::Vector4d target_rgba{0.1, 0.2, 1.0, 1.0};
-  double target_radius = 0.012;
-};
-
-// The one place the viewer reads --rig: a rig description (.yaml/.yml, its sim
-// backend's URDF and stereo component) or a bare URDF with the default Bumblebee2-like
-// camera (640x480, 50 deg horizontal field of view).
-ViewRig load_view_rig(const fs::path& rig_arg) {
-  ViewRig rig;
-  rig.eye = PinholeCamera::from_hfov(640, 480, 50.0 * M_PI / 180.0);
-  const std::string ext = rig_arg.extension().string();
-  if (ext == ".yaml" || ext == ".yml") {
-    const auto config = eyehand::rig::load_rig_config(rig_arg);
-    rig.model = std::make_shared<const eyehand::model::RobotModel>(eyehand::model::load_urdf(eyehand::rig::model_urdf(config)));
-    const auto backend = config.backends.find("sim");
-    const auto target = backend->second.section("target");
-    rig.target_radius = target.get<double>("radius", rig.target_radius);
-    const auto rgba = target.get<std::vector<double>>("rgba", {});
-    if (rgba.size() == 4) rig.target_rgba = Eigen::Vector4d(rgba[0], rgba[1], rgba[2], rgba[3]);
-    rig.tick_seconds = config.tick_seconds;
-    if (const auto* stereo = config.find("stereo")) {
-      const auto& p = stereo->params;
-      rig.eye.width = p.get<int>("width", rig.eye.width);
-      rig.eye.height = p.get<int>("height", rig.eye.height);
-      rig.eye.fx = p.get<double>("fx", rig.eye.fx);
-      rig.eye.fy = p.get<double>("fy", rig.eye.fy);
-      rig.eye.cx = p.get<double>("cx", rig.eye.cx);
-      rig.eye.cy = p.get<double>("cy", rig.eye.cy);
-      rig.left_frame = p.get<std::string>("left_frame", rig.left_frame);
-      rig.right_frame = p.get<std::string>("right_frame", rig.right_frame);
-    }
-    rig.eye.validate();
-  } else {
-    rig.model = std::make_shared<const eyehand::model::RobotModel>(eyehand::model::load_urdf(rig_arg));
-  }
-  return rig;
-}
-
-// world_T_optical of a camera at `eye` looking at `target`, world z up.
-Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear().col(0) = x;
-  t.linear().col(1) = z.cross(x);
-  t.linear().col(2) = z;
-  t.translation() = eye;
-  return t;
-}
 
 // A 3-D segment drawn into an image of `camera`, clipped at its near plane.
 void draw_segment(cv::Mat& image, const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical,
@@ -142,99 +88,134 @@ void label(cv::Mat& image, const std::string& text, cv::Point at, double scale =
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
-// Turns pan and tilt so that the cyclopean optical axis (the frame between the eyes)
-// passes through target_world; the pan/tilt corrections of SPEC section 2, iterated
-// because the pan axis is offset from the cameras.
-void look_at_target(const eyehand::model::Kinematics& kin, int cyclops_link, int pan_q, int tilt_q,
-                    Eigen::VectorXd& q, const Eigen::Vector3d& target_world) {
-  for (int i = 0; i < 20; ++i) {
-    const Eigen::Vector3d p = kin.link_pose(q, cyclops_link).inverse() * target_world;
-    const double d_pan = -std::atan2(p.x(), p.z());
-    const double d_tilt = -std::atan2(p.y(), std::hypot(p.x(), p.z()));
-    q[pan_q] += d_pan;
-    q[tilt_q] += d_tilt;
-    if (std::abs(d_pan) + std::abs(d_tilt) < 1e-9) break;
+// Every link's world pose from the simulator, in model order.
+std::vector<Eigen::Isometry3d> link_poses(const eyehand::rig::GroundTruth& truth, const eyehand::model::RobotModel& model) {
+  std::vector<Eigen::Isometry3d> poses(model.links.size());
+  for (std::size_t l = 0; l < poses.size(); ++l) {
+    if (!truth.link_pose(model.links[l].name, poses[l])) {
+      throw std::runtime_error("view: the simulator has no pose for link '" + model.links[l].name + "'");
+    }
   }
-  q = kin.clamp(q);
+  return poses;
+}
+
+// The viewer's arm script on eyehand's own rig: a sweep around a posture with the hand
+// over the table and the gripper, with the LED between its fingers, turned toward the
+// head; the first two joints sweep (as in the papers' experiments) and the elbow nods.
+bool shipped_arm_motion(eyehand::rig::Rig& rig, double t) {
+  const auto& shipped = eyehand::model::shipped_joint_groups().front();  // "arm"
+  const auto names = rig.joint_group_names();
+  if (std::find(names.begin(), names.end(), shipped.first) == names.end()) return false;
+  eyehand::rig::JointGroup& arm = rig.joint_group(shipped.first);
+  const auto& joints = arm.spec().joints;
+  if (joints.size() != shipped.second.size()) return false;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    if (joints[j].name != shipped.second[j]) return false;
+  }
+  const double base[7] = {-0.12, 1.44, -0.26, -1.01, -0.36, -1.49, -0.56};
+  const double amplitude[7] = {0.25, 0.15, 0.0, 0.15, 0.0, 0.0, 0.0};
+  const double phase[7] = {0.0, 0.5, 0.0, 1.0, 0.0, 0.0, 0.0};
+  const double rate[7] = {1.0, 2.0, 0.0, 1.0, 0.0, 0.0, 0.0};
+  const double w = 2.0 * M_PI / 8.0;  // one sweep in 8 s
+  std::vector<double> q(7);
+  for (int j = 0; j < 7; ++j) q[j] = base[j] + amplitude[j] * std::sin(rate[j] * w * t + phase[j]);
+  (void)arm.write(eyehand::rig::JointCommand::position(q));
+  return true;
+}
+
+// Where the third-person camera stands: on eyehand's rig, beside the table opposite the
+// head; on another robot, in front of it (+x), above and to the side, framing every
+// link of the robot at its initial pose.
+Eigen::Isometry3d overview_pose(const eyehand::model::RobotModel& model, const std::vector<Eigen::Isometry3d>& links) {
+  if (model.has_link("hand_led") && model.has_link("camera_optical_frame")) {
+    return eyehand::render::optical_look_at({0.55, 2.35, 2.1}, {0.2, -0.35, 1.05});
+  }
+  Eigen::AlignedBox3d box;
+  for (const auto& pose : links) box.extend(pose.translation());
+  const double radius = 0.5 * box.diagonal().norm() + 0.3;
+  const Eigen::Vector3d centre = box.center();
+  const double distance = radius / std::sin(0.8 * 31.0 * M_PI / 180.0);
+  const Eigen::Vector3d from = Eigen::Vector3d(0.8, 0.45, 0.4).normalized();
+  return eyehand::render::optical_look_at(centre + distance * from, centre);
 }
 
 int run_view(const ViewArgs& a) {
   using namespace eyehand;
   rig::prepare_output_folder(a.out, a.force);  // a longer earlier run's frames never stay beside these
-  ViewRig rig = load_view_rig(a.rig);
-  const model::RobotModel& model = *rig.model;
-  const model::Kinematics kin(rig.model);
-  sim::PhysicsWorld world(rig.model);
+  auto rig_ptr = rig::open_rig(a.rig);
+  rig::Rig& rig = *rig_ptr;
+  rig.activate();
+  rig::GroundTruth* truth = rig.ground_truth();
+  if (!truth) {
+    throw std::runtime_error("view: rig '" + rig.config().name +
+                             "' has no simulator (ground truth): the viewer draws the simulated scene; "
+                             "use eyehand dump to record a hardware rig's frames");
+  }
+  if (!rig.has_stereo()) throw std::runtime_error("view: rig '" + rig.config().name + "' has no stereo camera");
+  const auto model_ptr = rig.model();
+  const model::RobotModel& model = *model_ptr;
+  const render::PinholeCamera eye = rig::simb::pinhole_camera(rig.stereo().spec());
+  const std::string left_frame = truth->left_camera_frame(), right_frame = truth->right_camera_frame();
 
-  auto q_of = [&](const std::string& joint) { return kin.q_index(model.joint_index(joint)); };
-  const int pan_q = q_of("head_pan_joint"), tilt_q = q_of("head_tilt_joint");
-  const int led_link = model.link_index("hand_led");
-  const int left_link = model.link_index(rig.left_frame), right_link = model.link_index(rig.right_frame);
-  const int cyclops_link =
-      model.has_link("camera_optical_frame") ? model.link_index("camera_optical_frame") : left_link;
-  std::vector<int> arm_q;
-  for (int j = 1; j <= 7; ++j) arm_q.push_back(q_of("arm_joint_" + std::to_string(j)));
-
-  // Scripted motion around a posture with the hand over the table and the gripper, with
-  // the LED between its fingers, turned toward the head: the first two joints sweep (as
-  // in the papers' experiments) and the elbow nods.
-  const double base[7] = {-0.12, 1.44, -0.26, -1.01, -0.36, -1.49, -0.56};
-  const double amplitude[7] = {0.25, 0.15, 0.0, 0.15, 0.0, 0.0, 0.0};
-  const double phase[7] = {0.0, 0.5, 0.0, 1.0, 0.0, 0.0, 0.0};
-  const double rate[7] = {1.0, 2.0, 0.0, 1.0, 0.0, 0.0, 0.0};
-  auto arm_targets = [&](double t, Eigen::VectorXd& q) {
-    const double w = 2.0 * M_PI / 8.0;  // one sweep in 8 s
-    for (int j = 0; j < 7; ++j) q[arm_q[j]] = base[j] + amplitude[j] * std::sin(rate[j] * w * t + phase[j]);
-  };
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(kin.dof());
-  arm_targets(0.0, q);
-  look_at_target(kin, cyclops_link, pan_q, tilt_q, q, kin.link_pose(q, led_link).translation());
-  world.set_joint_positions(q);
-  sim::PositionServo servo(world);
-  servo.hold(q);
-
-  render::Renderer renderer(model);
+  // The third-person view draws the scene the rig's sim backend draws: same settings.
+  const auto sim_section = rig.config().backends.find("sim");
+  const rig::simb::SceneSettings scene =
+      sim_section != rig.config().backends.end()
+          ? rig::simb::read_scene_settings(sim_section->second, rig::derive_seed(rig.config().seed, "backend:sim"))
+          : rig::simb::SceneSettings{};
+  render::RenderOptions overview_options = scene.render;
+  overview_options.noise_stddev = 0.0;  // the person's view is clean; the eyes show the rig's noise
+  render::Renderer renderer(model, overview_options);
   const Eigen::Vector3d target_led(0.3, 0.25, 0.9);  // where a blue target LED sits for the viewer
-  renderer.set_marker("target_led", target_led, rig.target_radius, rig.target_rgba, true);
-  PinholeCamera overview = PinholeCamera::from_hfov(1280, 720, 62.0 * M_PI / 180.0);
+  rig::TargetPlacer* placer = rig.target_placer();
+  if (placer && model.has_link("hand_led")) {
+    (void)placer->place(target_led);
+    renderer.set_marker("target_led", target_led, scene.target_radius, scene.target_rgba, true);
+  }
+  render::PinholeCamera overview = render::PinholeCamera::from_hfov(1280, 720, 62.0 * M_PI / 180.0);
   overview.far_m = 20.0;
-  // From beside the table, opposite the head: the table, the arm on its pedestal and the
-  // head on its post all in view, the head looking toward this camera's side.
-  const Eigen::Isometry3d world_T_overview = look_at({0.55, 2.35, 2.1}, {0.2, -0.35, 1.05});
+  const Eigen::Isometry3d world_T_overview = overview_pose(model, link_poses(*truth, model));
+  const bool has_led = model.has_link("hand_led");
+  const std::string cyclops = model.has_link("camera_optical_frame") ? "camera_optical_frame" : left_frame;
 
+  std::vector<std::pair<std::string, std::vector<double>>> home;
+  for (const auto& name : rig.joint_group_names()) home.emplace_back(name, rig.joint_group(name).last_command());
   const int total_ticks = a.frames * a.every;
-  const double tick = world.options().tick();
+  const double tick = rig.tick_seconds();
   int written = 0;
+  rig::Observation obs;
   for (int tick_index = 0; tick_index < total_ticks; ++tick_index) {
-    const double t = world.time();
-    Eigen::VectorXd targets = world.joint_state().position;
-    arm_targets(t, targets);
-    // Head: geometric look-at of the hand LED where physics has it now.
-    const std::vector<Eigen::Isometry3d> poses_now = world.link_poses();
-    Eigen::VectorXd q_now = world.joint_state().position;
-    look_at_target(kin, cyclops_link, pan_q, tilt_q, q_now, poses_now[led_link].translation());
-    targets[pan_q] = q_now[pan_q];
-    targets[tilt_q] = q_now[tilt_q];
-    servo.set_targets(targets);
-    sim::step_tick(world, servo);
+    const double t = static_cast<double>(rig.tick()) * tick;
+    protocols::write_scripted_motion(rig, rig.tick(), home);
+    const bool shipped = shipped_arm_motion(rig, t);
+    if (const rig::Status s = rig.step(); !s) throw std::runtime_error("view: tick " + std::to_string(rig.tick()) + ": " + s.to_string());
     if ((tick_index + 1) % a.every != 0) continue;
 
-    const std::vector<Eigen::Isometry3d> links = world.link_poses();
-    const render::StereoImages eyes = renderer.render_stereo(rig.eye, links[left_link], links[right_link], links);
+    if (const rig::Status s = rig.observe(obs); !s || !obs.has_frame) {
+      throw std::runtime_error("view: tick " + std::to_string(rig.tick()) + ": no stereo frame: " + obs.frame_status.to_string());
+    }
+    const std::vector<Eigen::Isometry3d> links = link_poses(*truth, model);
+    Eigen::Isometry3d world_T_left, world_T_right, world_T_cyclops;
+    (void)truth->link_pose(left_frame, world_T_left);
+    (void)truth->link_pose(right_frame, world_T_right);
+    (void)truth->link_pose(cyclops, world_T_cyclops);
     cv::Mat top = renderer.render_color(overview, world_T_overview, links);
-    draw_frustum(top, overview, world_T_overview, rig.eye, links[left_link], 0.35, cv::Scalar(60, 220, 60));
-    draw_frustum(top, overview, world_T_overview, rig.eye, links[right_link], 0.35, cv::Scalar(220, 80, 220));
-    // Line of sight: from between the eyes to the hand LED.
-    draw_segment(top, overview, world_T_overview, links[cyclops_link].translation(), links[led_link].translation(),
-                 cv::Scalar(0, 220, 255), 1);
-    char text[160];
-    std::snprintf(text, sizeof text, "eyehand view  t = %.2f s  (third person; eye frusta: left green, right magenta; line of sight: yellow)",
-                  world.time());
+    draw_frustum(top, overview, world_T_overview, eye, world_T_left, 0.35, cv::Scalar(60, 220, 60));
+    draw_frustum(top, overview, world_T_overview, eye, world_T_right, 0.35, cv::Scalar(220, 80, 220));
+    if (has_led) {  // line of sight: from between the eyes to the hand LED
+      draw_segment(top, overview, world_T_overview, world_T_cyclops.translation(),
+                   links[model.link_index("hand_led")].translation(), cv::Scalar(0, 220, 255), 1);
+    }
+    char text[200];
+    std::snprintf(text, sizeof text, "eyehand view  %s  t = %.2f s  (third person; eye frusta: left green, right magenta%s)",
+                  rig.config().name.c_str(), static_cast<double>(rig.tick()) * tick, has_led ? "; line of sight: yellow" : "");
     label(top, text, {16, 32});
-    label(top, "arm: scripted motion under Bullet physics; head: geometric look-at of the red hand LED (ground truth)",
+    label(top, shipped ? "arm: scripted sweep under Bullet physics; head: fixates the red hand LED by ground truth"
+                       : "joints: the scripted motion of eyehand dump under Bullet physics",
           {16, 62}, 0.6);
-    label(top, "blue: target LED", {16, 90}, 0.6);
+    if (has_led) label(top, "blue: target LED", {16, 90}, 0.6);
 
+    const rig::StereoFrame& eyes = obs.frame;
     cv::Mat left = eyes.left.clone(), right = eyes.right.clone();
     for (cv::Mat* eye : {&left, &right}) {
       const cv::Point c(eye->cols / 2, eye->rows / 2);
@@ -257,6 +238,7 @@ int run_view(const ViewArgs& a) {
     if (isatty(2)) std::fprintf(stderr, "\rview: frame %d / %d", written, a.frames);
   }
   if (isatty(2)) std::fprintf(stderr, "\n");
+  rig.cleanup();
   std::cout << "wrote " << written << " frames to " << a.out << "/view_NNNNNN.png\n";
 
   if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {

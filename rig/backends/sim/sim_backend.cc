@@ -2,8 +2,8 @@
 
 #include "model/home_posture.h"
 
+#include "rig/backends/sim/scene_settings.h"
 #include "rig/backends/sim/sim_components.h"
-#include "rig/seed.h"
 
 #include "sim/render/render_info.h"
 #include "model/units.h"
@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <iostream>
 
 namespace eyehand::rig {
 
@@ -25,16 +26,6 @@ std::vector<std::pair<std::string, double>> start_posture() {
   std::vector<std::pair<std::string, double>> q = model::home_posture();
   q.insert(q.end(), {{"arm_joint_2", -5 * kRadPerDeg}, {"arm_joint_4", 70 * kRadPerDeg}, {"head_tilt_joint", -20 * kRadPerDeg}});
   return q;
-}
-
-Eigen::Vector3d read_rgb(const Params& p, const std::string& key, const Eigen::Vector3d& fallback) {
-  if (!p.has(key)) {
-    p.accept(key);
-    return fallback;
-  }
-  const auto v = p.require<std::vector<double>>(key);
-  if (v.size() != 3) p.fail(key, "expected [r, g, b] in [0, 1]");
-  return {v[0], v[1], v[2]};
 }
 
 class SimTargetPlacer final : public TargetPlacer {
@@ -63,6 +54,10 @@ class SimGroundTruth final : public GroundTruth {
  public:
   explicit SimGroundTruth(SimShared& s) : s_(s) {}
   Status link_pose(const std::string& link, Eigen::Isometry3d& world_T_link) const override {
+    if (s_.camera && !s_.model().has_link(link)) {
+      if (link == s_.camera->left_name()) return world_T_link = s_.camera->world_T_left(s_.link_poses()), Status::ok();
+      if (link == s_.camera->right_name()) return world_T_link = s_.camera->world_T_right(s_.link_poses()), Status::ok();
+    }
     if (!s_.model().has_link(link)) return {StatusCode::kInvalidArgument, "the URDF has no link '" + link + "'"};
     world_T_link = s_.link_poses()[s_.model().link_index(link)];
     return Status::ok();
@@ -70,7 +65,17 @@ class SimGroundTruth final : public GroundTruth {
   std::vector<std::string> link_names() const override {
     std::vector<std::string> out;
     for (const auto& l : s_.model().links) out.push_back(l.name);
+    if (s_.camera && !s_.model().has_link(s_.camera->left_name())) {
+      out.push_back(s_.camera->left_name());
+      out.push_back(s_.camera->right_name());
+    }
     return out;
+  }
+  std::string left_camera_frame() const override {
+    return s_.camera ? s_.camera->left_name() : GroundTruth::left_camera_frame();
+  }
+  std::string right_camera_frame() const override {
+    return s_.camera ? s_.camera->right_name() : GroundTruth::right_camera_frame();
   }
 
  private:
@@ -106,7 +111,15 @@ class SimBackend final : public Backend, public SimClock {
     servo.control_damping_ratio = ph.get<double>("control_damping_ratio", servo.control_damping_ratio);
     servo.gravity_compensation = ph.get<bool>("gravity_compensation", servo.gravity_compensation);
     physics.solver_iterations = ph.get<int>("solver_iterations", physics.solver_iterations);
-    physics.self_collision = ph.get<bool>("self_collision", physics.self_collision);
+    if (ph.has("self_collision")) {
+      // true / false: what the key meant before it had modes.
+      const std::string mode = ph.require<std::string>("self_collision");
+      if (mode == "none") physics.self_collision = sim::SelfCollision::kNone;
+      else if (mode == "base" || mode == "false") physics.self_collision = sim::SelfCollision::kBase;
+      else if (mode == "adjacent_excluded" || mode == "true") physics.self_collision = sim::SelfCollision::kAdjacentExcluded;
+      else if (mode == "all") physics.self_collision = sim::SelfCollision::kAll;
+      else ph.fail("self_collision", "unknown mode '" + mode + "' (none, base, adjacent_excluded, all)");
+    }
     ph.finish();
     try {
       physics.validate();
@@ -115,34 +128,10 @@ class SimBackend final : public Backend, public SimClock {
       ph.fail("", e.what());
     }
 
-    const Params r = p.section("render");
-    render::RenderOptions& ro = s_.render_options;
-    ro.noise_stddev = r.get<double>("noise_stddev", ro.noise_stddev);
-    ro.msaa_samples = r.get<int>("msaa_samples", ro.msaa_samples);
-    ro.ground = r.get<bool>("ground", ro.ground);
-    ro.background_rgb = read_rgb(r, "background_rgb", ro.background_rgb);
-    ro.noise_seed = derive_seed(ctx.seed, "render noise");
-    r.finish();
-    try {
-      ro.validate();
-    } catch (const std::invalid_argument& e) {
-      r.fail("", e.what());
-    }
-
-    const Params t = p.section("target");
-    s_.target_radius = t.get<double>("radius", s_.target_radius);
-    if (!(s_.target_radius > 0)) t.fail("radius", "must be > 0 m");
-    if (t.has("rgba")) {
-      const auto v = t.require<std::vector<double>>("rgba");
-      if (v.size() != 4) t.fail("rgba", "expected [r, g, b, a] in [0, 1]");
-      for (std::size_t i = 0; i < 4; ++i) {
-        if (!(v[i] >= 0.0 && v[i] <= 1.0)) {
-          t.fail("rgba", "item " + std::to_string(i) + " = " + std::to_string(v[i]) + " must be in [0, 1]");
-        }
-      }
-      s_.target_rgba = {v[0], v[1], v[2], v[3]};
-    }
-    t.finish();
+    const simb::SceneSettings scene = simb::read_scene_settings(p, ctx.seed);
+    s_.render_options = scene.render;
+    s_.target_radius = scene.target_radius;
+    s_.target_rgba = scene.target_rgba;
 
     std::vector<std::pair<std::string, double>> initial = start_posture();
     const Params init = p.section("initial");
@@ -151,7 +140,9 @@ class SimBackend final : public Backend, public SimClock {
 
     std::shared_ptr<const model::RobotModel> robot;
     try {
-      robot = std::make_shared<const model::RobotModel>(model::load_urdf(urdf));
+      model::RobotModel loaded = model::load_urdf(urdf);
+      loaded.world_T_root = ctx.model_base;
+      robot = std::make_shared<const model::RobotModel>(std::move(loaded));
     } catch (const std::exception& e) {
       p.fail("urdf", e.what());
     }
@@ -170,6 +161,10 @@ class SimBackend final : public Backend, public SimClock {
       }
     }
     s_.world->set_joint_positions(q);
+    s_.world->exclude_initial_overlaps();  // at the rig's initial pose, reported now
+    for (const std::string& w : s_.world->warnings()) {
+      std::cerr << "warning: " << s_.model().source_file.string() << ": " << w << "\n";
+    }
     s_.servo->hold(q);
     s_.targets = s_.servo->targets();
     s_.invalidate();
@@ -205,6 +200,12 @@ class SimBackend final : public Backend, public SimClock {
     j["urdf"] = std::filesystem::absolute(s_.model().source_file).lexically_normal().string();  // usable from any folder
     j["physics_time_step"] = physics_.time_step;
     j["physics_substeps"] = physics_.substeps_per_tick;
+    j["physics_warnings"] = s_.world->warnings();
+    if (s_.camera) {
+      j["camera"] = {{"mount", s_.camera->description()},
+                     {"left_frame", s_.camera->left_name()},
+                     {"right_frame", s_.camera->right_name()}};
+    }
     if (s_.renderer) {
       try {
         j["render"] = render::render_info();

@@ -9,7 +9,8 @@
 //       urdf: ../urdf/eyehand_rig.urdf      # required
 //       physics: {substeps: 10, time_step: 0.004, control_frequency_hz: 6,
 //                 control_damping_ratio: 1, gravity_compensation: true, gravity: -9.81,
-//                 solver_iterations: 10, self_collision: true}   # time_step*substeps = tick
+//                 solver_iterations: 10,          # time_step*substeps = tick
+//                 self_collision: adjacent_excluded}   # none | base | adjacent_excluded | all
 //       render: {noise_stddev: 0, msaa_samples: 0, ground: true}
 //       target: {radius: 0.012, rgba: [0.1, 0.2, 1, 1]}
 //       initial: {arm_joint_2: -0.1, ...}   # rad / m; defaults to the experiment home
@@ -18,6 +19,11 @@
 //     stereo: {backend: sim, left_frame: camera_left_optical_frame,
 //              right_frame: camera_right_optical_frame, width: 640, height: 480,
 //              fx: 686.2, fy: 686.2, cx: 319.5, cy: 239.5, near: 0.05, far: 10}
+//       or, for a camera the URDF does not have (camera_mount.h):
+//              mount: {link: world, xyz: [1.5, 0, 1.2], look_at: [0, 0, 0.5]}, baseline: 0.12
+//
+// The physics world's warnings (efforts of 0, shapes overlapping at the initial pose)
+// go to stderr once, naming the URDF, and into info_json() as physics_warnings.
 #pragma once
 
 #include "rig/backend.h"

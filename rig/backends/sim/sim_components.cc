@@ -1,5 +1,7 @@
 #include "rig/backends/sim/sim_components.h"
 
+#include "model/home_posture.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,28 +34,40 @@ render::Renderer& SimShared::renderer_or_make() {
 
 namespace {
 
-std::vector<std::string> default_joints(const std::string& group) {
-  if (group == "arm") {
-    std::vector<std::string> j;
-    for (int i = 1; i <= 7; ++i) j.push_back("arm_joint_" + std::to_string(i));
-    return j;
+// The shipped rig's joints for a group of that name, when this URDF has them all.
+std::vector<std::string> default_joints(const std::string& group, const model::RobotModel& model) {
+  for (const auto& [name, joints] : model::shipped_joint_groups()) {
+    if (name != group) continue;
+    for (const auto& j : joints) {
+      if (!model.has_joint(j)) return {};
+    }
+    return joints;
   }
-  if (group == "head") return {"head_pan_joint", "head_tilt_joint"};
-  if (group == "gripper") return {"gripper_finger_left_joint", "gripper_finger_right_joint"};
   return {};
+}
+
+std::string movable_joint_list(const model::RobotModel& model) {
+  std::string out;
+  for (int j : model.movable_joints()) out += (out.empty() ? "" : ", ") + model.joints[j].name;
+  return out.empty() ? "none" : out;
 }
 
 }  // namespace
 
 SimJointGroup::SimJointGroup(const ComponentContext& ctx, SimShared& shared) : JointGroup(ctx.name), shared_(shared) {
   const Params& p = ctx.params;
-  std::vector<std::string> names = default_joints(ctx.name);
-  if (p.has("joints") || names.empty()) names = p.require<std::vector<std::string>>("joints");
+  std::vector<std::string> names = default_joints(ctx.name, shared.model());
+  if (!p.has("joints") && names.empty()) {
+    p.fail("joints", "missing: name the joints of this group; the URDF '" + shared.model().source_file.string() +
+                         "' has these movable joints: " + movable_joint_list(shared.model()));
+  }
+  if (p.has("joints")) names = p.require<std::vector<std::string>>("joints");
   if (names.empty()) p.fail("joints", "expected at least one joint name");
   p.finish();
   for (const auto& n : names) {
     if (!shared.model().has_joint(n)) {
-      p.fail("joints", "the URDF '" + shared.model().source_file.string() + "' has no joint '" + n + "'");
+      p.fail("joints", "the URDF '" + shared.model().source_file.string() + "' has no joint '" + n +
+                          "' (its movable joints: " + movable_joint_list(shared.model()) + ")");
     }
     const int model_index = shared.model().joint_index(n);
     const auto it = std::find(shared.movable.begin(), shared.movable.end(), model_index);
@@ -91,13 +105,7 @@ Status SimJointGroup::do_write(const std::vector<double>& targets) {
 
 SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared) : StereoCamera(ctx.name), shared_(shared) {
   const Params& p = ctx.params;
-  const std::string left = p.get<std::string>("left_frame", "camera_left_optical_frame");
-  const std::string right = p.get<std::string>("right_frame", "camera_right_optical_frame");
-  for (const auto& [key, link] : {std::pair{"left_frame", left}, std::pair{"right_frame", right}}) {
-    if (!shared.model().has_link(link)) p.fail(key, "the URDF has no link '" + link + "'");
-  }
-  left_link_ = shared.model().link_index(left);
-  right_link_ = shared.model().link_index(right);
+  shared.camera = StereoMount::read(ctx.name, p, shared.model(), shared.link_poses());
   camera_.width = p.get_in<int>("width", 640, 1, kMaxImageSide, "px");
   camera_.height = p.get_in<int>("height", 480, 1, kMaxImageSide, "px");
   const double f_default = 686.2 * camera_.width / 640.0;
@@ -113,17 +121,12 @@ SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared)
   } catch (const std::invalid_argument& e) {
     p.fail("", e.what());
   }
-  spec_.width = camera_.width;
-  spec_.height = camera_.height;
-  spec_.fx = camera_.fx;
-  spec_.fy = camera_.fy;
-  spec_.cx = camera_.cx;
-  spec_.cy = camera_.cy;
+  spec_ = stereo_spec(camera_, spec_.baseline);
 }
 
 void SimStereoCamera::do_configure() {
   const auto& poses = shared_.link_poses();
-  const Eigen::Isometry3d left_T_right = poses[left_link_].inverse() * poses[right_link_];
+  const Eigen::Isometry3d left_T_right = mount().world_T_left(poses).inverse() * mount().world_T_right(poses);
   spec_.baseline = left_T_right.translation().norm();
   set_spec(spec_);  // throws for a zero baseline
   shared_.renderer_or_make();
@@ -135,7 +138,7 @@ Status SimStereoCamera::do_read(StereoFrame& frame) {
     const auto& poses = shared_.link_poses();
     try {
       render::StereoImages images =
-          shared_.renderer_or_make().render_stereo(camera_, poses[left_link_], poses[right_link_], poses);
+          shared_.renderer_or_make().render_stereo(camera_, mount().world_T_left(poses), mount().world_T_right(poses), poses);
       frame_.left = std::move(images.left);
       frame_.right = std::move(images.right);
     } catch (const std::exception& e) {

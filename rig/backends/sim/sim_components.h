@@ -27,8 +27,8 @@ class SimJointGroup : public JointGroup {
 
 class SimStereoCamera : public StereoCamera {
  public:
-  // Reads left_frame, right_frame, width, height, fx, fy, cx, cy, near, far. Throws
-  // ConfigError for a frame the URDF lacks or invalid intrinsics.
+  // Reads the mount (camera_mount.h), width, height, fx, fy, cx, cy, near, far. Throws
+  // ConfigError for a frame or link the URDF lacks or invalid intrinsics.
   SimStereoCamera(const ComponentContext& ctx, SimShared& shared);
 
  protected:
@@ -37,9 +37,10 @@ class SimStereoCamera : public StereoCamera {
   Status do_read(StereoFrame& frame) override;
 
  private:
+  const StereoMount& mount() const { return *shared_.camera; }
+
   SimShared& shared_;
   render::PinholeCamera camera_;
-  int left_link_ = -1, right_link_ = -1;
   StereoSpec spec_;
   StereoFrame frame_;
   std::uint64_t frame_tick_ = ~0ull;

@@ -2,6 +2,7 @@
 // position servo, the renderer (made when a camera asks for one), the tick counter and per-tick caches.
 #pragma once
 
+#include "rig/backends/sim/camera_mount.h"
 #include "rig/status.h"
 
 #include "model/robot_model.h"
@@ -32,7 +33,8 @@ struct SimShared {
   double target_radius = 0.012;
   Eigen::Vector4d target_rgba{0.1, 0.2, 1.0, 1.0};
   std::optional<Eigen::Vector3d> target;
-  std::uint64_t scene_version = 0;  // bumped when the target moves: cached frames are redrawn
+  std::uint64_t scene_version = 0;
+  std::optional<StereoMount> camera;  // set by the stereo component, for the ground truth  // bumped when the target moves: cached frames are redrawn
 
   const model::RobotModel& model() const { return world->model(); }
   std::int64_t now_ns() const { return static_cast<std::int64_t>(ticks) * tick_ns; }

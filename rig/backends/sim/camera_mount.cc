@@ -1,0 +1,136 @@
+#include "rig/backends/sim/camera_mount.h"
+
+#include "model/rpy.h"
+
+#include "sim/render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace eyehand::rig::simb {
+namespace {
+
+Eigen::Vector3d read_vector3(const Params& p, const std::string& key) {
+  const auto v = p.require<std::vector<double>>(key);
+  if (v.size() != 3) p.fail(key, "expected three numbers [x, y, z], got " + std::to_string(v.size()));
+  const Eigen::Vector3d out(v[0], v[1], v[2]);
+  if (!out.allFinite()) p.fail(key, "every item must be finite");
+  return out;
+}
+
+// A pair on the world that frames every link origin of the robot at rest (plus a margin
+// for the links' extent) in a 50 deg field of view.
+Eigen::Isometry3d auto_placement(const std::vector<Eigen::Isometry3d>& rest) {
+  Eigen::AlignedBox3d box;
+  for (const auto& pose : rest) box.extend(pose.translation());
+  const Eigen::Vector3d centre = box.center();
+  const double radius = 0.5 * box.diagonal().norm() + 0.25;  // m
+  const double distance = radius / std::sin(0.8 * 25.0 * M_PI / 180.0);
+  const double elevation = 30.0 * M_PI / 180.0;
+  const Eigen::Vector3d eye = centre + distance * Eigen::Vector3d(std::cos(elevation), 0.0, std::sin(elevation));
+  return render::optical_look_at(eye, centre);
+}
+
+}  // namespace
+
+StereoMount StereoMount::read(const std::string& component, const Params& p, const model::RobotModel& model, const std::vector<Eigen::Isometry3d>& rest) {
+  StereoMount m;
+  const bool urdf_keys = p.has("left_frame") || p.has("right_frame");
+  if (!p.has("mount")) {
+    if (p.has("baseline")) p.fail("baseline", "only with mount: (URDF optical frames give their own baseline)");
+    m.left_name_ = p.get<std::string>("left_frame", "camera_left_optical_frame");
+    m.right_name_ = p.get<std::string>("right_frame", "camera_right_optical_frame");
+    for (const auto& [key, link] : {std::pair{"left_frame", m.left_name_}, std::pair{"right_frame", m.right_name_}}) {
+      if (!model.has_link(link)) {
+        p.fail(key, "the URDF '" + model.source_file.string() + "' has no link '" + link +
+                        "' (name the optical frames with left_frame/right_frame, or mount the camera with mount: and "
+                        "baseline:, or mount: auto)");
+      }
+    }
+    m.left_link_ = model.link_index(m.left_name_);
+    m.right_link_ = model.link_index(m.right_name_);
+    m.description_ = "URDF links " + m.left_name_ + ", " + m.right_name_;
+    return m;
+  }
+  if (urdf_keys) p.fail("mount", "give either mount: or left_frame/right_frame, not both");
+  m.left_name_ = component + ":left";
+  m.right_name_ = component + ":right";
+
+  Eigen::Isometry3d link_T_centre;
+  double baseline = 0.12;
+  if (p.node()["mount"].IsScalar()) {
+    const std::string how = p.require<std::string>("mount");
+    if (how != "auto") p.fail("mount", "expected auto or a map {link, xyz, rpy or look_at}, got '" + how + "'");
+    if (p.has("baseline")) baseline = p.require<double>("baseline");
+    link_T_centre = auto_placement(rest);
+    m.description_ = "on the world, placed to see the whole robot";
+  } else {
+    const Params mount = p.section("mount");
+    const std::string link = mount.require<std::string>("link");
+    // "world" is the simulation's world even when the URDF names its root link so: a
+    // camera beside the robot stays put when the rig file moves the robot's base.
+    if (link == "world") {
+      m.left_link_ = -1;
+      m.description_ = "on the world";
+    } else if (model.has_link(link)) {
+      m.left_link_ = model.link_index(link);
+      m.description_ = "on link " + link;
+    } else {
+      mount.fail("link", "the URDF '" + model.source_file.string() + "' has no link '" + link + "' (world: fixed in the world)");
+    }
+    const Eigen::Vector3d xyz = read_vector3(mount, "xyz");
+    if (mount.has("rpy") == mount.has("look_at")) mount.fail("", "give the orientation as exactly one of rpy: or look_at:");
+    if (mount.has("rpy")) {
+      link_T_centre = Eigen::Isometry3d::Identity();
+      link_T_centre.linear() = model::rpy_rotation(read_vector3(mount, "rpy"));
+      link_T_centre.translation() = xyz;
+    } else {
+      try {
+        link_T_centre = render::optical_look_at(xyz, read_vector3(mount, "look_at"));
+      } catch (const std::invalid_argument& e) {
+        mount.fail("look_at", e.what());
+      }
+    }
+    mount.finish();
+    baseline = p.require<double>("baseline");
+  }
+  if (!(baseline > 0 && baseline < 10)) p.fail("baseline", "= " + std::to_string(baseline) + " m must be in (0, 10)");
+  m.right_link_ = m.left_link_;
+  m.link_T_left_ = link_T_centre * Eigen::Translation3d(-0.5 * baseline, 0, 0);
+  m.link_T_right_ = link_T_centre * Eigen::Translation3d(0.5 * baseline, 0, 0);
+  return m;
+}
+
+render::PinholeCamera pinhole_camera(const StereoSpec& spec) {
+  render::PinholeCamera eye;
+  eye.width = spec.width;
+  eye.height = spec.height;
+  eye.fx = spec.fx;
+  eye.fy = spec.fy;
+  eye.cx = spec.cx;
+  eye.cy = spec.cy;
+  return eye;
+}
+
+StereoSpec stereo_spec(const render::PinholeCamera& eye, double baseline) {
+  StereoSpec spec;
+  spec.width = eye.width;
+  spec.height = eye.height;
+  spec.fx = eye.fx;
+  spec.fy = eye.fy;
+  spec.cx = eye.cx;
+  spec.cy = eye.cy;
+  spec.baseline = baseline;
+  return spec;
+}
+
+Eigen::Isometry3d StereoMount::world_T_left(const std::vector<Eigen::Isometry3d>& link_poses) const {
+  return left_link_ < 0 ? link_T_left_ : link_poses[left_link_] * link_T_left_;
+}
+
+Eigen::Isometry3d StereoMount::world_T_right(const std::vector<Eigen::Isometry3d>& link_poses) const {
+  return right_link_ < 0 ? link_T_right_ : link_poses[right_link_] * link_T_right_;
+}
+
+}  // namespace eyehand::rig::simb

@@ -1,0 +1,55 @@
+// Where the sim backend's stereo camera sits. Two ways, as labs have them:
+//   - the URDF declares the optical frames (eyehand's rig: left_frame/right_frame);
+//   - the rig file mounts the pair on a link or on the world (`mount:` + `baseline:`),
+//     for a robot whose URDF has no camera, or a camera beside the robot.
+#pragma once
+
+#include "model/robot_model.h"
+#include "rig/params.h"
+#include "rig/stereo_camera.h"
+#include "sim/render/camera.h"
+
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace eyehand::rig::simb {
+
+class StereoMount {
+ public:
+  // Reads from a stereo component's section either left_frame/right_frame (the
+  // defaults: eyehand's camera_left/right_optical_frame) or
+  //   mount: {link: NAME | world (the simulation's, whatever the URDF calls its root), xyz: [x, y, z], rpy: [r, p, y] | look_at: [x, y, z]}
+  //   baseline: B
+  // (xyz: the point midway between the eyes in the link's frame, m; rpy: the optical
+  // frame's orientation, z forward, x right, y down, URDF convention; look_at: a point in
+  // the link's frame on the optical axis, with the image's up toward the link's +z;
+  // baseline: m, the right eye at +x of the left), or `mount: auto`: a pair on the
+  // world that sees the whole robot at `rest` (world poses of its links), from +x
+  // and 30 deg above, 0.12 m baseline. Throws ConfigError naming the key.
+  static StereoMount read(const std::string& component, const Params& params, const model::RobotModel& model,
+                          const std::vector<Eigen::Isometry3d>& rest);
+
+  Eigen::Isometry3d world_T_left(const std::vector<Eigen::Isometry3d>& link_poses) const;
+  Eigen::Isometry3d world_T_right(const std::vector<Eigen::Isometry3d>& link_poses) const;
+  // The names a GroundTruth answers for the two optical frames: the URDF links, or
+  // "<component>:left" / "<component>:right" for a mounted pair.
+  const std::string& left_name() const { return left_name_; }
+  const std::string& right_name() const { return right_name_; }
+  // "URDF links A, B", "on link L" or "on the world", for messages and `eyehand info`.
+  const std::string& description() const { return description_; }
+
+ private:
+  int left_link_ = -1, right_link_ = -1;  // carrying links; -1 is the world
+  Eigen::Isometry3d link_T_left_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d link_T_right_ = Eigen::Isometry3d::Identity();
+  std::string left_name_, right_name_, description_;
+};
+
+// The rig's camera spec as the renderer's pinhole camera and back (one eye; the
+// baseline is the mount's).
+render::PinholeCamera pinhole_camera(const StereoSpec& spec);
+StereoSpec stereo_spec(const render::PinholeCamera& eye, double baseline);
+
+}  // namespace eyehand::rig::simb
