@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <sys/wait.h>
@@ -65,6 +67,40 @@ TEST(Cli, InfoDescribesTheRobotOfARecording) {
   const Result r = run("info --json --rig " + quoted(rec));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(has(r.output, "\"head_pan_joint\"")) << r.output;
+}
+
+// The README's worked example: a public arm with a camera declared only in the rig file.
+TEST(Cli, ViewAndDumpWorkOnAForeignArmWithACameraFromTheRigFile) {
+  TempDir tmp;
+  const std::string rig = quoted(std::string(EYEHAND_ASSETS_DIR) + "/rigs/kr5_example.yaml");
+  const Result view = run("view --rig " + rig + " --frames 2 --every 5 --out " + quoted((tmp.path() / "v").string()));
+  ASSERT_EQ(view.exit_code, 0) << view.output;
+  EXPECT_TRUE(fs::exists(tmp.path() / "v" / "view_000001.png"));
+  const Result dump = run("dump --rig " + rig + " --frames 3 --out " + quoted((tmp.path() / "d").string()));
+  ASSERT_EQ(dump.exit_code, 0) << dump.output;
+  EXPECT_TRUE(fs::exists(tmp.path() / "d" / "left" / "000002.png"));
+  std::ifstream manifest(tmp.path() / "d" / "manifest.json");
+  const std::string text((std::istreambuf_iterator<char>(manifest)), std::istreambuf_iterator<char>());
+  // The rig file's camera, not a default one.
+  EXPECT_TRUE(has(text, "\"fx\": 600.0")) << text;
+  EXPECT_TRUE(has(text, "\"baseline_m\": 0.12")) << text;
+  EXPECT_TRUE(has(text, "\"shoulder_yaw\"")) << text;
+  const Result info = run("info --rig " + rig);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_TRUE(has(info.output, "stereo (backend sim): 640x480 px, fx 600.0 fy 600.0")) << info.output;
+}
+
+TEST(Cli, TheHandEyeCommandsSayWhatAForeignRigLacks) {
+  TempDir tmp;
+  const std::string rig = quoted(std::string(EYEHAND_ASSETS_DIR) + "/rigs/kr5_example.yaml");
+  for (const std::string command : {"train --quick", "track --ticks 5"}) {
+    const Result r = run(command + " --rig " + rig + " --out " + quoted((tmp.path() / "o").string()) + " --force");
+    EXPECT_NE(r.exit_code, 0) << command;
+    EXPECT_TRUE(has(r.output, "cannot run the hand-eye experiments")) << r.output;
+    EXPECT_TRUE(has(r.output, "a joint group 'head' with a pan and a tilt joint")) << r.output;
+    EXPECT_TRUE(has(r.output, "hand_led")) << r.output;
+    EXPECT_TRUE(has(r.output, "The rig has joint groups arm (6 joints) and a stereo camera")) << r.output;
+  }
 }
 
 TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {

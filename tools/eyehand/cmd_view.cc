@@ -125,13 +125,15 @@ bool shipped_arm_motion(eyehand::rig::Rig& rig, double t) {
 
 // Where the third-person camera stands: on eyehand's rig, beside the table opposite the
 // head; on another robot, in front of it (+x), above and to the side, framing every
-// link of the robot at its initial pose.
-Eigen::Isometry3d overview_pose(const eyehand::model::RobotModel& model, const std::vector<Eigen::Isometry3d>& links) {
+// link of the robot at its initial pose and the cameras.
+Eigen::Isometry3d overview_pose(const eyehand::model::RobotModel& model, const std::vector<Eigen::Isometry3d>& links,
+                                const std::vector<Eigen::Vector3d>& eyes) {
   if (model.has_link("hand_led") && model.has_link("camera_optical_frame")) {
     return eyehand::render::optical_look_at({0.55, 2.35, 2.1}, {0.2, -0.35, 1.05});
   }
   Eigen::AlignedBox3d box;
   for (const auto& pose : links) box.extend(pose.translation());
+  for (const auto& eye : eyes) box.extend(eye);
   const double radius = 0.5 * box.diagonal().norm() + 0.3;
   const Eigen::Vector3d centre = box.center();
   const double distance = radius / std::sin(0.8 * 31.0 * M_PI / 180.0);
@@ -174,7 +176,11 @@ int run_view(const ViewArgs& a) {
   }
   render::PinholeCamera overview = render::PinholeCamera::from_hfov(1280, 720, 62.0 * M_PI / 180.0);
   overview.far_m = 20.0;
-  const Eigen::Isometry3d world_T_overview = overview_pose(model, link_poses(*truth, model));
+  Eigen::Isometry3d left_at_start, right_at_start;
+  (void)truth->link_pose(left_frame, left_at_start);
+  (void)truth->link_pose(right_frame, right_at_start);
+  const Eigen::Isometry3d world_T_overview =
+      overview_pose(model, link_poses(*truth, model), {left_at_start.translation(), right_at_start.translation()});
   const bool has_led = model.has_link("hand_led");
   const std::string cyclops = model.has_link("camera_optical_frame") ? "camera_optical_frame" : left_frame;
 

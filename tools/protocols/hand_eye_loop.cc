@@ -1,5 +1,8 @@
 #include "tools/protocols/hand_eye_loop.h"
 
+#include "model/robot_model.h"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -24,9 +27,44 @@ void HandEyeConfig::validate() const {
   fixation.validate();
 }
 
+void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints) {
+  std::vector<std::string> missing;
+  const auto names = rig.joint_group_names();
+  auto group_with = [&](const std::string& group, const std::vector<std::string>& wanted, const std::string& what) {
+    std::string joint_list;
+    for (const auto& j : wanted) joint_list += (joint_list.empty() ? "" : ", ") + j;
+    if (std::find(names.begin(), names.end(), group) == names.end()) {
+      missing.push_back("a joint group '" + group + "' with " + what + " (" + joint_list + ")");
+      return;
+    }
+    for (const auto& j : wanted) {
+      const auto& spec = rig.joint_group(group).spec().joints;
+      if (std::none_of(spec.begin(), spec.end(), [&](const rig::JointSpec& s) { return s.name == j; })) {
+        missing.push_back("joint '" + j + "' in the group '" + group + "' (" + what + ")");
+      }
+    }
+  };
+  group_with("arm", {joints.joint0, joints.joint1}, "the two experiment joints");
+  group_with("head", {joints.pan_joint, joints.tilt_joint}, "a pan and a tilt joint");
+  if (!rig.has_stereo()) missing.push_back("a stereo camera");
+  if (rig.ground_truth() && !rig.config().model.empty() && !rig.model()->has_link("hand_led")) {
+    missing.push_back("a hand LED (a URDF link named hand_led, which the simulator draws as the red LED)");
+  }
+  if (missing.empty()) return;
+  std::string groups;
+  for (const auto& g : names) groups += (groups.empty() ? "" : ", ") + g + " (" + std::to_string(rig.joint_group(g).spec().size()) + " joints)";
+  std::string text = "rig '" + rig.config().name + "' cannot run the hand-eye experiments; they need ";
+  for (std::size_t i = 0; i < missing.size(); ++i) text += (i ? "; " : "") + missing[i];
+  text += ". The rig has joint groups " + (groups.empty() ? std::string("none") : groups) +
+          (rig.has_stereo() ? " and a stereo camera" : " and no stereo camera") +
+          " (eyehand view and eyehand dump work on any simulated rig)";
+  throw std::runtime_error(text);
+}
+
 HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
     : rig_(rig), config_(config), tracker_(config.detector), fixation_(config.fixation) {
   config_.validate();
+  require_hand_eye_rig(rig_, config_.joints);
   const rig::JointGroupSpec& arm = rig_.arm().spec();
   const rig::JointGroupSpec& head = rig_.head().spec();
   joint0_ = arm.index(config_.joints.joint0);

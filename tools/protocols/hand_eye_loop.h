@@ -74,6 +74,12 @@ struct TickView {
   Eigen::Vector3d fixating_posture{0, 0, 0};  // (pan, tilt, vergence) rad
 };
 
+// Throws std::runtime_error listing everything the hand-eye experiments (track, train,
+// evaluate, reach, reproduce) need that `rig` lacks: an arm group with the experiment
+// joints, a head group with pan and tilt, a stereo camera and, in simulation, the hand
+// LED link; and what the rig has instead. The HandEyeLoop checks it first.
+void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints);
+
 class HandEyeLoop {
  public:
   // The rig must be active and have "arm" and "head" joint groups and a stereo camera.

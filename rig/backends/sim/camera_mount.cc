@@ -97,6 +97,7 @@ StereoMount StereoMount::read(const std::string& component, const Params& p, con
   }
   if (!(baseline > 0 && baseline < 10)) p.fail("baseline", "= " + std::to_string(baseline) + " m must be in (0, 10)");
   m.right_link_ = m.left_link_;
+  m.baseline_ = baseline;
   m.link_T_left_ = link_T_centre * Eigen::Translation3d(-0.5 * baseline, 0, 0);
   m.link_T_right_ = link_T_centre * Eigen::Translation3d(0.5 * baseline, 0, 0);
   return m;
@@ -123,6 +124,11 @@ StereoSpec stereo_spec(const render::PinholeCamera& eye, double baseline) {
   spec.cy = eye.cy;
   spec.baseline = baseline;
   return spec;
+}
+
+double StereoMount::baseline(const std::vector<Eigen::Isometry3d>& link_poses) const {
+  if (baseline_ > 0) return baseline_;
+  return (world_T_left(link_poses).inverse() * world_T_right(link_poses)).translation().norm();
 }
 
 Eigen::Isometry3d StereoMount::world_T_left(const std::vector<Eigen::Isometry3d>& link_poses) const {

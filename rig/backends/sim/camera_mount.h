@@ -33,6 +33,9 @@ class StereoMount {
 
   Eigen::Isometry3d world_T_left(const std::vector<Eigen::Isometry3d>& link_poses) const;
   Eigen::Isometry3d world_T_right(const std::vector<Eigen::Isometry3d>& link_poses) const;
+  // Distance between the optical centres (m): the rig file's for a mounted pair, else
+  // measured between the URDF's frames.
+  double baseline(const std::vector<Eigen::Isometry3d>& link_poses) const;
   // The names a GroundTruth answers for the two optical frames: the URDF links, or
   // "<component>:left" / "<component>:right" for a mounted pair.
   const std::string& left_name() const { return left_name_; }
@@ -44,6 +47,7 @@ class StereoMount {
   int left_link_ = -1, right_link_ = -1;  // carrying links; -1 is the world
   Eigen::Isometry3d link_T_left_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d link_T_right_ = Eigen::Isometry3d::Identity();
+  double baseline_ = 0.0;  // m; 0 for URDF frames
   std::string left_name_, right_name_, description_;
 };
 

@@ -125,9 +125,7 @@ SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared)
 }
 
 void SimStereoCamera::do_configure() {
-  const auto& poses = shared_.link_poses();
-  const Eigen::Isometry3d left_T_right = mount().world_T_left(poses).inverse() * mount().world_T_right(poses);
-  spec_.baseline = left_T_right.translation().norm();
+  spec_.baseline = mount().baseline(shared_.link_poses());
   set_spec(spec_);  // throws for a zero baseline
   shared_.renderer_or_make();
   frame_tick_ = ~0ull;
