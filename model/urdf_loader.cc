@@ -12,7 +12,10 @@
 #include <console_bridge/console.h>
 #endif
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -121,6 +124,31 @@ struct Converter {
     return out_g;
   }
 
+  static std::string number(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+  }
+
+  // As Drake checks a rotational inertia: finite, its principal moments non-negative
+  // and each at most the sum of the other two (a rigid body's mass distribution allows
+  // nothing else). A simulator would otherwise "repair" it without a word.
+  void check_inertia(const std::string& link, const Eigen::Matrix3d& inertia) {
+    if (!inertia.allFinite()) fail("link '" + link + "': <inertia> has a value that is not finite");
+    const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();  // ascending
+    const double scale = std::max(std::abs(m[2]), 1e-12);
+    const std::string moments = "(" + number(m[0]) + ", " + number(m[1]) + ", " + number(m[2]) + ") kg m^2";
+    if (m[0] < -1e-9 * scale) {
+      fail("link '" + link + "': <inertia> is not positive semi-definite: principal moments " + moments +
+           " (ixx, iyy, izz and the products must describe a real mass distribution)");
+    }
+    if (m[0] + m[1] < m[2] - 1e-6 * scale) {
+      fail("link '" + link + "': <inertia> breaks the triangle inequality: principal moments " + moments +
+           ", the largest exceeds the sum of the other two");
+    }
+  }
+
   void add_link(const urdf::Link& l, int parent_joint) {
     const int index = static_cast<int>(out.links.size());
     out.links.emplace_back();
@@ -133,7 +161,10 @@ struct Converter {
       inertial.origin = to_isometry(l.inertial->origin);
       const auto& i = *l.inertial;
       inertial.inertia << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
-      if (inertial.mass < 0) fail("link '" + l.name + "': negative mass");
+      if (!(inertial.mass >= 0) || !std::isfinite(inertial.mass)) {
+        fail("link '" + l.name + "': <inertial> mass " + number(inertial.mass) + " must be finite and non-negative (kg)");
+      }
+      check_inertia(l.name, inertial.inertia);
       link.inertial = inertial;
     }
     for (std::size_t k = 0; k < l.visual_array.size(); ++k) {

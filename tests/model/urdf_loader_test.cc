@@ -9,6 +9,7 @@
 namespace eyehand::model {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 const std::string kFixtures = std::string(EYEHAND_TEST_FIXTURES) + "/model/";
@@ -188,6 +189,31 @@ TEST(UrdfLoaderBadInput, MalformedNumbersNameTheElement) {
   EXPECT_THAT([&] { parse_urdf(origin, "/", "inline.urdf"); },
               ::testing::ThrowsMessage<std::runtime_error>(
                   HasSubstr("inline.urdf: joint 'j': <origin> xyz='1 2' is not 3 numbers")));
+}
+
+// A link whose inertia no rigid body can have is refused naming it, not "repaired".
+TEST(UrdfLoaderBadInput, PhysicallyImpossibleInertiaNamesTheLink) {
+  auto robot = [](const std::string& inertia) {
+    return "<robot name='r'><link name='a'/><link name='arm'><inertial><mass value='1'/><inertia " + inertia +
+           "/></inertial></link><joint name='j' type='revolute'><parent link='a'/><child link='arm'/>"
+           "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>";
+  };
+  EXPECT_THAT([&] { parse_urdf(robot("ixx='-0.01' iyy='0.02' izz='0.02' ixy='0' ixz='0' iyz='0'"), "/", "neg.urdf"); },
+              ::testing::ThrowsMessage<std::runtime_error>(AllOf(
+                  HasSubstr("neg.urdf: link 'arm': <inertia> is not positive semi-definite"), HasSubstr("-0.01"))));
+  // Diagonal fine, products too large: a negative principal moment.
+  EXPECT_THAT([&] { parse_urdf(robot("ixx='0.01' iyy='0.01' izz='0.01' ixy='0.02' ixz='0' iyz='0'"), "/", "prod.urdf"); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("prod.urdf: link 'arm': <inertia> is not positive")));
+  EXPECT_THAT([&] { parse_urdf(robot("ixx='0.01' iyy='0.01' izz='0.05' ixy='0' ixz='0' iyz='0'"), "/", "tri.urdf"); },
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  HasSubstr("tri.urdf: link 'arm': <inertia> breaks the triangle inequality")));
+  EXPECT_THAT([&] { parse_urdf(robot("ixx='0.01' iyy='0.01' izz='0.01' ixy='0' ixz='0' iyz='0'").replace(
+                                   robot("").find("value='1'"), 9, "value='-2'"),
+                               "/", "mass.urdf"); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("mass.urdf: link 'arm': <inertial> mass -2")));
+  // A thin rod (one moment 0, the others equal) and a point mass are real bodies.
+  EXPECT_NO_THROW(parse_urdf(robot("ixx='0.01' iyy='0.01' izz='0' ixy='0' ixz='0' iyz='0'"), "/", "rod.urdf"));
+  EXPECT_NO_THROW(parse_urdf(robot("ixx='0' iyy='0' izz='0' ixy='0' ixz='0' iyz='0'"), "/", "point.urdf"));
 }
 
 }  // namespace

@@ -1,0 +1,175 @@
+// The rig file reference (assets/README.md, "Rig file reference") against the parser,
+// both ways: every key the parser knows in a section is in the table, and every key the
+// table lists there is one the parser knows. What the parser knows is what it says
+// itself when it meets a key it does not: "unknown key (known here: ...)".
+#include "tests/rig/rig_test_support.h"
+
+#include "tests/assets.h"
+#include "tests/temp_dir.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace eyehand::rig::testing {
+namespace {
+
+std::vector<std::string> split_dots(const std::string& path) {
+  std::vector<std::string> out;
+  std::stringstream s(path);
+  for (std::string part; std::getline(s, part, '.');) out.push_back(part);
+  return out;
+}
+
+// The table's keys, each as its dotted segments.
+std::vector<std::vector<std::string>> documented_keys() {
+  std::ifstream in(std::string(EYEHAND_ASSETS_DIR) + "/README.md");
+  std::string line;
+  bool inside = false;
+  std::vector<std::vector<std::string>> keys;
+  const std::regex row(R"(^\| `([^`]+)` \|)");
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) inside = line == "## Rig file reference";
+    std::smatch m;
+    if (inside && std::regex_search(line, m, row)) keys.push_back(split_dots(m[1]));
+  }
+  return keys;
+}
+
+// Whether a table segment stands for a section segment: equal, or a placeholder of the
+// right kind (<group> for joint groups, <camera> for cameras, <name> for either or a
+// backend).
+bool segment_matches(const std::string& pattern, const std::string& actual) {
+  if (pattern == actual) return true;
+  if (pattern == "<name>") return true;
+  if (pattern == "<group>") return actual == "arm";
+  if (pattern == "<camera>") return actual == "stereo";
+  return false;
+}
+
+// Keys the table documents directly in `section` (dotted; "" for the top level).
+std::set<std::string> documented_in(const std::string& section) {
+  const std::vector<std::string> s = section.empty() ? std::vector<std::string>{} : split_dots(section);
+  std::set<std::string> out;
+  for (const auto& key : documented_keys()) {
+    if (key.size() <= s.size()) continue;
+    bool match = true;
+    for (std::size_t i = 0; i < s.size() && match; ++i) match = segment_matches(key[i], s[i]);
+    if (match) out.insert(key[s.size()]);  // the key itself, or the section it lies in
+  }
+  return out;
+}
+
+// A simulated rig with every documented key set: the camera on the URDF's frames
+// (variant 0) or mounted, oriented by look_at (1) or by rpy (2).
+YAML::Node full_rig(int variant) {
+  YAML::Node doc = YAML::Load(R"(
+name: reference
+seed: 3
+tick: 0.04
+stale_tolerance: 0.02
+plugin_path: []
+base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+backends:
+  sim:
+    step_deadline: 30
+    physics: {substeps: 10, time_step: 0.004, gravity: -9.81, control_frequency_hz: 10, control_damping_ratio: 1,
+              gravity_compensation: true, solver_iterations: 10, self_collision: adjacent_excluded}
+    render: {noise_stddev: 0, msaa_samples: 0, ground: true, background_rgb: [0.6, 0.7, 0.8]}
+    target: {radius: 0.01, rgba: [0.1, 0.2, 1, 1]}
+    initial: {arm_joint_2: 0.1}
+components:
+  arm:
+    backend: sim
+    kind: joint_group
+    joints: [arm_joint_1, arm_joint_2, arm_joint_3, arm_joint_4, arm_joint_5, arm_joint_6, arm_joint_7]
+    max_velocity: 1.0
+  stereo:
+    backend: sim
+    kind: stereo_camera
+    width: 64
+    height: 48
+    fx: 60
+    fy: 60
+    cx: 31.5
+    cy: 23.5
+    near: 0.05
+    far: 10
+)");
+  static const TempDir recordings("reference_record");
+  doc["record"] = (recordings.path() / "never_written").string();  // configure never records
+  doc["backends"]["sim"]["urdf"] = test::kRigUrdf;
+  doc["model"] = test::kRigUrdf;
+  YAML::Node camera = doc["components"]["stereo"];
+  if (variant > 0) {
+    camera["mount"] = YAML::Load(variant == 1 ? "{link: world, xyz: [1, 0, 1], look_at: [0, 0, 1]}"
+                                              : "{link: world, xyz: [1, 0, 1], rpy: [0, 1.57, 0]}");
+    camera["baseline"] = 0.1;
+  } else {
+    camera["left_frame"] = "camera_left_optical_frame";
+    camera["right_frame"] = "camera_right_optical_frame";
+  }
+  return doc;
+}
+
+// What the parser says it knows in `section` of `doc`: an unknown key is put there and
+// the rig is parsed and configured.
+std::set<std::string> known_in(YAML::Node doc, const std::string& section) {
+  YAML::Node node = doc;
+  for (const auto& part : split_dots(section)) node.reset(node[part]);  // reset: operator= would overwrite
+  node["zz_not_a_key"] = 1;
+  try {
+    Rig rig(parse_rig_config(emit_yaml(doc), "reference.yaml", "."));
+    rig.configure();
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    const std::string expected_key = (section.empty() ? "" : section + ".") + "zz_not_a_key";
+    EXPECT_NE(what.find(expected_key + ": unknown key"), std::string::npos) << what;
+    std::smatch m;
+    const std::regex known(R"(known here: ([^)]*)\))");
+    std::set<std::string> out;
+    if (std::regex_search(what, m, known)) {
+      std::stringstream list(m[1]);
+      for (std::string k; std::getline(list, k, ',');) out.insert(k.substr(k.find_first_not_of(' ')));
+    }
+    return out;
+  }
+  ADD_FAILURE() << "an unknown key in '" << section << "' was accepted";
+  return {};
+}
+
+TEST(RigFileReference, TheTableAndTheParserKnowTheSameKeys) {
+  ASSERT_GT(documented_keys().size(), 40u) << "the table in assets/README.md was not found";
+  const std::vector<std::string> sections = {"",
+                                             "base",
+                                             "backends.sim",
+                                             "backends.sim.physics",
+                                             "backends.sim.render",
+                                             "backends.sim.target",
+                                             "components.arm",
+                                             "components.stereo",
+                                             "components.stereo.mount"};
+  for (const std::string& section : sections) {
+    std::set<std::string> known;
+    for (int variant : {0, 1, 2}) {
+      if (section == "components.stereo.mount" && variant == 0) continue;
+      const std::set<std::string> k = known_in(full_rig(variant), section);
+      known.insert(k.begin(), k.end());
+    }
+    const std::set<std::string> documented = documented_in(section);
+    for (const auto& k : known) EXPECT_TRUE(documented.count(k)) << "'" << section << "." << k << "' is not in the table";
+    for (const auto& k : documented) {
+      EXPECT_TRUE(known.count(k)) << "the table lists '" << section << "." << k << "', which the parser does not know";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace eyehand::rig::testing
