@@ -92,9 +92,9 @@ RigConfig rig_config_for(const std::string& rig_arg) {
     throw ConfigError(rig_arg, 0, "", "a folder given as a rig must be a recording (with manifest.json)");
   }
   if (!std::filesystem::exists(p, ec)) throw ConfigError(rig_arg, 0, "", "no such file");
-  // By content, not extension: a URDF saved as .xml is still XML, and a rig
-  // description, being a YAML map, never starts with '<'.
-  if (looks_like_xml(p)) return default_sim_rig_config(p);
+  // By content, and by extension: a URDF saved as .xml is still XML, a rig description,
+  // being a YAML map, never starts with '<', and a .urdf that is not XML is a broken URDF.
+  if (looks_like_xml(p) || p.extension() == ".urdf") return default_sim_rig_config(p);
   return load_rig_config(p);
 }
 

@@ -11,3 +11,10 @@ eyehand_add_test(tools_kill_tests SOURCES kill_dump_test.cc kill_hebbian_test.cc
 target_compile_definitions(tools_kill_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
 target_include_directories(tools_kill_tests PRIVATE ${EYEHAND_SOURCE_DIR})
 add_dependencies(tools_kill_tests eyehand)
+
+# Public URDFs from Debian's dart-doc as bare --rig arguments: info agrees with an
+# independent parse of the XML and dump runs, or the error names the file and element.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME urdf_corpus COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/urdf_corpus_test.py
+         $<TARGET_FILE:eyehand> /usr/share/doc/dart/data/urdf)
+set_tests_properties(urdf_corpus PROPERTIES LABELS "tools" TIMEOUT 600)

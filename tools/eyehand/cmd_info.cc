@@ -99,7 +99,9 @@ int run_info(const std::string& rig, bool json) {
                                {"velocity", j.velocity},
                                {"damping", j.damping}});
     }
-    if (!out.contains("optical_frames")) out["optical_frames"] = nlohmann::json::array();
+    for (const char* key : {"links", "joints", "optical_frames"}) {
+      if (!out.contains(key)) out[key] = nlohmann::json::array();  // the same keys for every robot
+    }
     out["cameras"] = cameras;
     std::cout << out.dump(2) << "\n";
     return 0;
