@@ -50,11 +50,21 @@ find_package(Threads REQUIRED)
 # no ratio, and tools/deps.txt installs it.
 find_package(mujoco CONFIG REQUIRED)
 
-# Bullet's module gives plain variables; wrap them as one imported target.
+# Bullet's module gives plain variables; wrap them as one imported target. Debian ships
+# a double-precision build beside the single-precision one (libBullet*-float64).
+option(EYEHAND_BULLET_DOUBLE "simulate with Bullet's double-precision build" ON)
+set(EYEHAND_BULLET_LIBRARIES ${BULLET_LIBRARIES})
+if(EYEHAND_BULLET_DOUBLE)
+  set(EYEHAND_BULLET_LIBRARIES)
+  foreach(lib BulletDynamics BulletCollision LinearMath)
+    find_library(EYEHAND_${lib}_FLOAT64 ${lib}-float64 REQUIRED)
+    list(APPEND EYEHAND_BULLET_LIBRARIES ${EYEHAND_${lib}_FLOAT64})
+  endforeach()
+endif()
 add_library(eyehand_bullet INTERFACE)
 target_include_directories(eyehand_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
-target_link_libraries(eyehand_bullet INTERFACE ${BULLET_LIBRARIES})
-target_compile_definitions(eyehand_bullet INTERFACE ${BULLET_DEFINITIONS})
+target_link_libraries(eyehand_bullet INTERFACE ${EYEHAND_BULLET_LIBRARIES})
+target_compile_definitions(eyehand_bullet INTERFACE ${BULLET_DEFINITIONS} $<$<BOOL:${EYEHAND_BULLET_DOUBLE}>:BT_USE_DOUBLE_PRECISION>)
 add_library(eyehand::bullet ALIAS eyehand_bullet)
 
 # Warnings for our own code only.

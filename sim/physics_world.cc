@@ -552,6 +552,7 @@ PhysicsWorld::PhysicsWorld(std::shared_ptr<const RobotModel> model, const Physic
 PhysicsWorld::~PhysicsWorld() = default;
 
 const RobotModel& PhysicsWorld::model() const { return impl_->model; }
+bool PhysicsWorld::double_precision() { return sizeof(btScalar) == sizeof(double); }
 const std::shared_ptr<const RobotModel>& PhysicsWorld::shared_model() const { return impl_->owner; }
 const PhysicsOptions& PhysicsWorld::options() const { return impl_->options; }
 int PhysicsWorld::dof() const { return static_cast<int>(impl_->movable.size()); }

@@ -69,6 +69,8 @@ class PhysicsWorld {
 
   const model::RobotModel& model() const;
   const std::shared_ptr<const model::RobotModel>& shared_model() const;
+  // Whether Bullet computes in double precision (the EYEHAND_BULLET_DOUBLE build).
+  static bool double_precision();
   const PhysicsOptions& options() const;
   int dof() const;  // number of movable joints
 

@@ -8,6 +8,7 @@
 #include "rig/backends/sim/camera_mount.h"
 #include "model/robot_model.h"
 #include "rig/load.h"
+#include "sim/physics_world.h"
 #include "sim/render/camera.h"
 #include "sim/render/render_options.h"
 #include "tests/assets.h"
@@ -200,7 +201,8 @@ TEST(ForeignRobot, TheBasePosePlacesTheRobotForKinematicsAndPhysicsAlike) {
   for (std::size_t l = 0; l < poses.size(); ++l) {
     Eigen::Isometry3d p;
     ASSERT_TRUE(truth->link_pose(model->links[l].name, p));
-    EXPECT_LT((p.translation() - poses[l].translation()).norm(), 1e-4) << model->links[l].name;
+    EXPECT_LT((p.translation() - poses[l].translation()).norm(), sim::PhysicsWorld::double_precision() ? 1e-6 : 1e-4)
+        << model->links[l].name;
   }
   rig.cleanup();
 }

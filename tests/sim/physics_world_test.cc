@@ -91,6 +91,9 @@ TEST_P(PhysicsOnModel, BulletLinkPosesMatchForwardKinematics) {
   PositionServo servo(world);
   std::mt19937_64 rng(3);
   double worst = 0;
+  // Bullet's single-precision build rounds poses to float (1e-7 relative, sub-micrometre
+  // on a metre-sized rig, more through the chain); its double build agrees to rounding.
+  const double tolerance = PhysicsWorld::double_precision() ? 1e-6 : 1e-3;
   for (int trial = 0; trial < 100; ++trial) {
     Eigen::VectorXd q(kin_->dof());
     for (int i = 0; i < kin_->dof(); ++i) {
@@ -104,11 +107,11 @@ TEST_P(PhysicsOnModel, BulletLinkPosesMatchForwardKinematics) {
     const auto fk = kin_->link_poses(q);
     worst = std::max(worst, (bullet[led_].translation() - fk[led_].translation()).norm());
     for (std::size_t l = 0; l < fk.size(); ++l) {
-      EXPECT_LT((bullet[l].translation() - fk[l].translation()).norm(), 1e-3) << robot_->links[l].name;
-      EXPECT_LT(Eigen::AngleAxisd(bullet[l].linear().transpose() * fk[l].linear()).angle(), 1e-3) << robot_->links[l].name;
+      EXPECT_LT((bullet[l].translation() - fk[l].translation()).norm(), tolerance) << robot_->links[l].name;
+      EXPECT_LT(Eigen::AngleAxisd(bullet[l].linear().transpose() * fk[l].linear()).angle(), tolerance) << robot_->links[l].name;
     }
   }
-  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(worst, tolerance);
 }
 
 TEST_P(PhysicsOnModel, HoldsAPoseAgainstGravityFor10Seconds) {
