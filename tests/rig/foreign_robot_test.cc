@@ -153,6 +153,36 @@ TEST(ForeignRobot, ThreePublicRobotsHoldTheirPoseUnderGravityForFiveSeconds) {
   expect_holds(upright, "the KR5 on its base pose");
 }
 
+// Every loadable robot of the corpus (tests/tools/urdf_corpus_test.py has the broken
+// ones): as a bare URDF it holds its pose for 5 s, and a camera declared only in a rig
+// file sees it (without the ground, every pixel that is not the sky is the robot's).
+TEST(ForeignRobot, EveryLoadableCorpusRobotHoldsAndIsSeenByARigFileCamera) {
+  HerbDescriptionRoot herb;
+  const render::RenderOptions defaults;
+  const cv::Vec3b sky(static_cast<unsigned char>(std::lround(255 * defaults.background_rgb.z())),
+                      static_cast<unsigned char>(std::lround(255 * defaults.background_rgb.y())),
+                      static_cast<unsigned char>(std::lround(255 * defaults.background_rgb.x())));
+  for (const std::string& name : {"KR5/KR5 sixx R650.urdf", "KR5/ground.urdf", "wam/wam.urdf", "drchubo/drchubo.urdf",
+                                  "test/primitive_geometry.urdf", "test/joint_properties.urdf", "test/issue838.urdf"}) {
+    const std::string urdf = test::kDartUrdfDir + "/" + name;
+    auto bare = open_rig(urdf);
+    expect_holds(*bare, urdf);
+    Rig seen(config_from_text("model: \"" + urdf +
+                              "\"\nbackends:\n  sim: {render: {ground: false}}\n"
+                              "components:\n  stereo: {backend: sim, mount: auto, width: 160, height: 120}\n"));
+    seen.activate();
+    Observation obs;
+    ASSERT_TRUE(seen.observe(obs)) << urdf;
+    ASSERT_TRUE(obs.has_frame) << urdf;
+    int robot = 0;
+    for (int r = 0; r < obs.frame.left.rows; ++r) {
+      for (int c = 0; c < obs.frame.left.cols; ++c) robot += cv::norm(obs.frame.left.at<cv::Vec3b>(r, c), sky, cv::NORM_INF) > 8;
+    }
+    EXPECT_GT(robot, static_cast<int>(obs.frame.left.total() / 100)) << urdf << ": the robot covers " << robot << " pixels";
+    seen.cleanup();
+  }
+}
+
 TEST(ForeignRobot, ThreePublicRobotsTrackAJointStep) {
   HerbDescriptionRoot herb;
   for (const std::string& urdf : {test::kKr5Urdf, test::kWamUrdf, test::kDrcHuboUrdf}) {

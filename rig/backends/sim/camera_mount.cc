@@ -19,13 +19,37 @@ Eigen::Vector3d read_vector3(const Params& p, const std::string& key) {
   return out;
 }
 
-// A pair on the world that frames every link origin of the robot at rest (plus a margin
-// for the links' extent) in a 50 deg field of view.
-Eigen::Isometry3d auto_placement(const std::vector<Eigen::Isometry3d>& rest) {
+// Where a visual's geometry lies in the world: its own bounding box at its pose.
+void extend_by_visual(Eigen::AlignedBox3d& box, const Eigen::Isometry3d& world_T_link, const model::Visual& v) {
+  const model::Geometry& g = v.geometry;
+  const Eigen::Isometry3d pose = world_T_link * v.origin;
+  Eigen::AlignedBox3d local;
+  switch (g.kind) {
+    case model::Geometry::Kind::kBox: local.extend(-g.box_size / 2).extend(g.box_size / 2); break;
+    case model::Geometry::Kind::kCylinder:
+      local.extend(Eigen::Vector3d(-g.radius, -g.radius, -g.length / 2)).extend(Eigen::Vector3d(g.radius, g.radius, g.length / 2));
+      break;
+    case model::Geometry::Kind::kSphere: local.extend(Eigen::Vector3d::Constant(-g.radius)).extend(Eigen::Vector3d::Constant(g.radius)); break;
+    case model::Geometry::Kind::kMesh:
+      if (g.mesh) {
+        for (const Eigen::Vector3f& p : g.mesh->positions) local.extend(p.cast<double>().cwiseProduct(g.mesh_scale));
+      }
+      break;
+  }
+  if (local.isEmpty()) return;
+  for (int corner = 0; corner < 8; ++corner) box.extend(pose * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+}
+
+// A pair on the world that frames the whole robot at rest (every link origin and every
+// visual's extent, plus a margin) in a 50 deg field of view.
+Eigen::Isometry3d auto_placement(const model::RobotModel& model, const std::vector<Eigen::Isometry3d>& rest) {
   Eigen::AlignedBox3d box;
-  for (const auto& pose : rest) box.extend(pose.translation());
+  for (std::size_t l = 0; l < rest.size(); ++l) {
+    box.extend(rest[l].translation());
+    for (const model::Visual& v : model.links[l].visuals) extend_by_visual(box, rest[l], v);
+  }
   const Eigen::Vector3d centre = box.center();
-  const double radius = 0.5 * box.diagonal().norm() + 0.25;  // m
+  const double radius = 0.5 * box.diagonal().norm() + 0.1;  // m
   const double distance = radius / std::sin(0.8 * 25.0 * M_PI / 180.0);
   const double elevation = 30.0 * M_PI / 180.0;
   const Eigen::Vector3d eye = centre + distance * Eigen::Vector3d(std::cos(elevation), 0.0, std::sin(elevation));
@@ -63,7 +87,7 @@ StereoMount StereoMount::read(const std::string& component, const Params& p, con
     const std::string how = p.require<std::string>("mount");
     if (how != "auto") p.fail("mount", "expected auto or a map {link, xyz, rpy or look_at}, got '" + how + "'");
     if (p.has("baseline")) baseline = p.require<double>("baseline");
-    link_T_centre = auto_placement(rest);
+    link_T_centre = auto_placement(model, rest);
     m.description_ = "on the world, placed to see the whole robot";
   } else {
     const Params mount = p.section("mount");
