@@ -103,7 +103,7 @@ struct PhysicsWorld::Impl {
   Eigen::VectorXd lower, upper, effort, damping, velocity_limit;
   Eigen::VectorXd torques;  // motor torques applied at each step, clamped to `effort`
   long long steps = 0;
-  bool overlaps_checked = false;          // exclude_initial_overlaps() has run
+  bool initial_pose_checked = false;      // check_initial_pose() has run
   std::vector<ContactPair> excluded_overlaps;
   std::vector<std::string> warnings;
   mutable long long transforms_step = -1;  // `steps` at the last refresh_transforms(), -1: stale
@@ -154,7 +154,21 @@ struct PhysicsWorld::Impl {
   void apply_torques();
   void update_limits();
   void check_watchdog() const;
+  void warn_weak_joints();
 };
+
+// Joints whose motor cannot carry the gravity torque of the current pose: the arm sags
+// or falls whatever the controller does (a URDF with placeholder efforts, a wrong mass).
+void PhysicsWorld::Impl::warn_weak_joints() {
+  const Eigen::VectorXd needed = gravity_torques();
+  for (Eigen::Index i = 0; i < needed.size(); ++i) {
+    if (!(std::abs(needed[i]) > effort[i])) continue;
+    char text[160];
+    std::snprintf(text, sizeof text, "needs %.3g to hold the initial pose against gravity, above its effort limit %.3g",
+                  std::abs(needed[i]), effort[i]);
+    warnings.push_back("joint '" + model.joints[movable[i]].name + "' " + text + " (N m or N): it cannot hold the pose");
+  }
+}
 
 void PhysicsWorld::Impl::check_watchdog() const {
   for (std::size_t i = 0; i < movable.size(); ++i) {
@@ -273,7 +287,7 @@ void PhysicsWorld::Impl::build_bodies() {
   effort.resize(dof);
   damping.resize(dof);
   velocity_limit.resize(dof);
-  std::string unlimited;  // joints whose URDF states no effort limit
+  std::string unlimited, no_velocity;  // joints whose URDF states no effort / velocity limit
   for (int i = 0; i < dof; ++i) {
     const Joint& joint = model.joints[movable[i]];
     const int b = body_of_link[joint.child_link];
@@ -287,9 +301,14 @@ void PhysicsWorld::Impl::build_bodies() {
     if (!(joint.effort > 0)) unlimited += (unlimited.empty() ? "'" : ", '") + joint.name + "'";
     damping[i] = joint.damping;
     velocity_limit[i] = joint.velocity > 0 ? joint.velocity : std::numeric_limits<double>::infinity();
+    if (!(joint.velocity > 0)) no_velocity += (no_velocity.empty() ? "'" : ", '") + joint.name + "'";
   }
   if (!unlimited.empty()) {
     warnings.push_back("effort 0 (no limit stated) for joint(s) " + unlimited + ": their motor torques are not limited");
+  }
+  if (!no_velocity.empty()) {
+    warnings.push_back("velocity 0 (no limit stated) for joint(s) " + no_velocity +
+                       ": a position servo moves them at any speed");
   }
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     for (int a = static_cast<int>(b); a > 0; a = bodies[a].parent) bodies[b].ancestors.push_back(a);
@@ -596,9 +615,10 @@ void PhysicsWorld::set_joint_positions(const Eigen::VectorXd& q) {
   s.multibody->updateCollisionObjectWorldTransforms(s.scratch_rot, s.scratch_vec);
 }
 
-void PhysicsWorld::exclude_initial_overlaps() {
+void PhysicsWorld::check_initial_pose() {
   Impl& s = *impl_;
-  s.overlaps_checked = true;
+  s.initial_pose_checked = true;
+  s.warn_weak_joints();
   s.world->performDiscreteCollisionDetection();
   btDispatcher* dispatcher = s.world->getDispatcher();
   std::map<std::pair<const btCollisionObject*, const btCollisionObject*>, double> overlapping;
@@ -635,7 +655,7 @@ const std::vector<std::string>& PhysicsWorld::warnings() const { return impl_->w
 
 void PhysicsWorld::step() {
   Impl& s = *impl_;
-  if (!s.overlaps_checked) exclude_initial_overlaps();
+  if (!s.initial_pose_checked) check_initial_pose();
   s.apply_torques();
   s.update_limits();
   s.world->stepSimulation(btScalar(s.options.time_step), 0, btScalar(s.options.time_step));

@@ -12,7 +12,7 @@
 // to it: table, pedestal, posts) collides with every body but its direct children; the
 // bodies collide with each other except with their parent and grandparent (by default:
 // PhysicsOptions::self_collision, self_collision_skip_joints); shapes that overlap at the
-// initial pose never collide (exclude_initial_overlaps). Gravity along world -z. Joint <dynamics> damping is applied as
+// initial pose never collide (check_initial_pose). Gravity along world -z. Joint <dynamics> damping is applied as
 // a passive torque; <dynamics> friction and <mimic> are ignored. Motor torques are
 // clamped to the URDF effort limits, as an actuator saturates.
 //
@@ -116,15 +116,18 @@ class PhysicsWorld {
   // std::invalid_argument for an index out of range.
   bool collides(int link_a, int link_b) const;
 
-  // Shapes that overlap at the current pose would push their joints apart from the first
-  // step on: public URDFs often have collision meshes coarser than the clearance between
-  // their links. This excludes every such pair of colliders for the rest of the run and
-  // reports it (excluded_overlaps, warnings). The first step() calls it when nothing has;
-  // call it after placing the robot at its initial pose to report at once.
-  void exclude_initial_overlaps();
+  // Checks the current pose as the initial one, reporting what would make it misbehave
+  // (warnings): shapes that overlap would push their joints apart from the first step on
+  // (public URDFs often have collision meshes coarser than the clearance between their
+  // links), so every such pair of colliders is excluded for the rest of the run
+  // (excluded_overlaps); a joint whose effort limit is below the gravity torque it
+  // carries here cannot hold the pose and is named with both torques. The first step()
+  // calls it when nothing has; call it after placing the robot at its initial pose.
+  void check_initial_pose();
   const std::vector<ContactPair>& excluded_overlaps() const;  // by link, with the depth (m)
   // What the plant took differently from what the URDF may have meant, one sentence each
-  // naming the joint or links: efforts of 0 (no limit), overlaps excluded.
+  // naming the joint or links: efforts or velocities of 0 (no limit), overlaps excluded,
+  // efforts below the gravity torque at the initial pose.
   const std::vector<std::string>& warnings() const;
 
  private:

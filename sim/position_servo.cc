@@ -3,7 +3,9 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -27,6 +29,8 @@ PositionServo::PositionServo(const PhysicsWorld& plant, const PositionServoOptio
       damping_(plant.joint_damping()),
       time_step_(plant.options().time_step) {
   options_.validate(time_step_);
+  max_velocity_ = plant.velocity_limits();  // infinite where the URDF states none
+  if (!options_.limit_velocity) max_velocity_.setConstant(std::numeric_limits<double>::infinity());
   hold(plant.joint_state().position);
   compute_gains(plant);
 }
@@ -44,7 +48,10 @@ void PositionServo::set_targets(const Eigen::VectorXd& targets) {
   targets_ = targets.cwiseMax(lower_).cwiseMin(upper_);
 }
 
-void PositionServo::hold(const Eigen::VectorXd& q) { set_targets(q); }
+void PositionServo::hold(const Eigen::VectorXd& q) {
+  set_targets(q);
+  set_points_ = targets_;
+}
 
 void PositionServo::compute_gains(const PhysicsWorld& plant) {
   // Each joint's gains scale with its own diagonal entry M_ii: the inertia of everything
@@ -82,9 +89,18 @@ Eigen::VectorXd PositionServo::torques(const PhysicsWorld& plant) {
   const double dt = time_step_;
   Eigen::VectorXd pd(dof);
   for (Eigen::Index i = 0; i < dof; ++i) {
+    set_points_[i] += std::clamp(targets_[i] - set_points_[i], -max_velocity_[i] * dt, max_velocity_[i] * dt);
     const double q = state.position[i], velocity = state.velocity[i];
     // Damping on the measured velocity alone: a target step gives no derivative kick.
-    pd[i] = kp_[i] * (targets_[i] - q - dt * velocity) - (kd_[i] + damping_[i]) * velocity;
+    // Written as the velocity loop, kp e - D v = D (kp e / D - v), with the demand
+    // kp e / D clamped to the velocity limit.
+    const double damping = kd_[i] + damping_[i];
+    const double stiffness = kp_[i] * (set_points_[i] - q - dt * velocity);
+    if (!(damping > 0)) {  // control_damping_ratio 0 on an undamped joint: no velocity loop
+      pd[i] = stiffness;
+      continue;
+    }
+    pd[i] = damping * (std::clamp(stiffness / damping, -max_velocity_[i], max_velocity_[i]) - velocity);
   }
   // Motor torque = the implicit total minus the passive damping the joint gets anyway.
   Eigen::VectorXd tau = implicit_pd_ * pd + damping_.cwiseProduct(state.velocity);

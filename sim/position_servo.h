@@ -22,9 +22,16 @@ struct PositionServoOptions {
   // Adds the gravity torque of the model's own masses to the PD torque (before the
   // plant's effort clamp), as an arm's servo controller does, so a held pose does not sag.
   bool gravity_compensation = true;
-  // A new target is handed to the PD whole: the servo does not ramp it. Keeping set
-  // points free of jumps is the commander's job (rig::JointGroup limits every step),
-  // so a jump that reaches the plant shows as one.
+  // Velocity limits as a servo drive keeps them: the set point the PD follows moves
+  // towards the target at the joint's URDF velocity (a profile velocity), and the PD
+  // runs as a position loop feeding a velocity loop, the velocity the position error
+  // asks for, kp e / kd, clamped to the same limit before kd (demand - qd) makes it a
+  // torque (below the limit the plain PD). A joint moving alone stays
+  // within its URDF velocity; the servo is one loop per joint, so the reaction torques
+  // of others moving at once can push it some per cent past. Joints with URDF velocity
+  // 0 are not limited. Keeping targets free of jumps is still the commander's job
+  // (rig::JointGroup limits every step).
+  bool limit_velocity = true;
 
   // Throws std::invalid_argument naming the bad field and its value; `time_step` is the
   // plant's (s), which bounds the bandwidth.
@@ -60,8 +67,8 @@ class PositionServo {
   void compute_gains(const PhysicsWorld& plant);
 
   PositionServoOptions options_;
-  Eigen::VectorXd lower_, upper_, damping_;
-  Eigen::VectorXd targets_;
+  Eigen::VectorXd lower_, upper_, damping_, max_velocity_;  // infinite: not limited
+  Eigen::VectorXd targets_, set_points_;
   Eigen::VectorXd kp_, kd_;
   Eigen::MatrixXd implicit_pd_;  // M (M + dt D)^-1, see compute_gains()
   double time_step_ = 0.0;

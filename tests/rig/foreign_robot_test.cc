@@ -162,7 +162,7 @@ TEST(ForeignRobot, EveryLoadableCorpusRobotHoldsAndIsSeenByARigFileCamera) {
   const cv::Vec3b sky(static_cast<unsigned char>(std::lround(255 * defaults.background_rgb.z())),
                       static_cast<unsigned char>(std::lround(255 * defaults.background_rgb.y())),
                       static_cast<unsigned char>(std::lround(255 * defaults.background_rgb.x())));
-  for (const std::string& name : {"KR5/KR5 sixx R650.urdf", "KR5/ground.urdf", "wam/wam.urdf", "drchubo/drchubo.urdf",
+  for (const char* name : {"KR5/KR5 sixx R650.urdf", "KR5/ground.urdf", "wam/wam.urdf", "drchubo/drchubo.urdf",
                                   "test/primitive_geometry.urdf", "test/joint_properties.urdf", "test/issue838.urdf"}) {
     const std::string urdf = test::kDartUrdfDir + "/" + name;
     auto bare = open_rig(urdf);
@@ -205,7 +205,8 @@ TEST(ForeignRobot, ThreePublicRobotsTrackAJointStep) {
     ASSERT_TRUE(arm.read(s));
     EXPECT_NEAR(s.position[0], target[0], 0.01) << urdf << ": " << joint.name;
     for (std::size_t j = 0; j < target.size(); ++j) {
-      if (j != 0) EXPECT_NEAR(s.position[j], target[j], 0.02) << urdf << ": " << arm.spec().joints[j].name;
+      if (j == 0) continue;
+      EXPECT_NEAR(s.position[j], target[j], 0.02) << urdf << ": " << arm.spec().joints[j].name;
     }
     rig->cleanup();
   }

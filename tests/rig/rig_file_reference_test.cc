@@ -81,7 +81,8 @@ backends:
   sim:
     step_deadline: 30
     physics: {substeps: 10, time_step: 0.004, gravity: -9.81, control_frequency_hz: 10, control_damping_ratio: 1,
-              gravity_compensation: true, solver_iterations: 10, self_collision: adjacent_excluded}
+              gravity_compensation: true, limit_velocity: true, solver_iterations: 10,
+              self_collision: adjacent_excluded}
     render: {noise_stddev: 0, msaa_samples: 0, ground: true, background_rgb: [0.6, 0.7, 0.8]}
     target: {radius: 0.01, rgba: [0.1, 0.2, 1, 1]}
     initial: {arm_joint_2: 0.1}

@@ -68,7 +68,7 @@ TEST(CollisionFilter, ShapesOverlappingAtTheInitialPoseAreExcludedAndReported) {
   PhysicsWorld world(robot, options);
   PositionServo servo(world);
   servo.hold(world.joint_state().position);
-  world.exclude_initial_overlaps();
+  world.check_initial_pose();
   ASSERT_EQ(world.excluded_overlaps().size(), 1u);
   const ContactPair& pair = world.excluded_overlaps()[0];
   EXPECT_EQ(pair.link_a, robot->link_index("link1"));
@@ -91,7 +91,7 @@ TEST(CollisionFilter, WithoutTheExclusionTheSameOverlapPushesTheJoints) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(world.dof());
   q[2] = 0.5;  // swung clear at the initial pose: nothing to exclude...
   world.set_joint_positions(q);
-  world.exclude_initial_overlaps();
+  world.check_initial_pose();
   q[2] = 0.0;  // ...then back into link1
   world.set_joint_positions(q);
   world.step();
@@ -109,8 +109,30 @@ TEST(CollisionFilter, AnEffortOfZeroIsReportedNamingTheJoints) {
       "ixy='0' ixz='0' iyz='0'/></inertial></link><joint name='spin' type='continuous'><parent link='a'/><child link='b'/>"
       "<axis xyz='0 0 1'/></joint></robot>";
   PhysicsWorld world(std::make_shared<const model::RobotModel>(model::parse_urdf(xml, ".", "r.urdf")));
-  ASSERT_EQ(world.warnings().size(), 1u);
+  ASSERT_EQ(world.warnings().size(), 2u);
   EXPECT_THAT(world.warnings()[0], AllOf(HasSubstr("'spin'"), HasSubstr("effort 0"), HasSubstr("not limited")));
+  EXPECT_THAT(world.warnings()[1], AllOf(HasSubstr("'spin'"), HasSubstr("velocity 0"), HasSubstr("any speed")));
+}
+
+// A 1 kg point-like mass 0.5 m out on a horizontal arm needs 1 x 9.81 x 0.5 = 4.905 N m
+// at the hinge: an effort limit of 2 N m cannot hold it, one of 10 can.
+std::vector<std::string> hinge_warnings(double effort) {
+  const std::string xml =
+      "<robot name='r'><link name='a'/><link name='b'><inertial><origin xyz='0.5 0 0'/><mass value='1'/>"
+      "<inertia ixx='1e-4' iyy='1e-4' izz='1e-4' ixy='0' ixz='0' iyz='0'/></inertial></link>"
+      "<joint name='shoulder' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 1 0'/>"
+      "<limit lower='-1' upper='1' effort='" + std::to_string(effort) + "' velocity='1'/></joint></robot>";
+  PhysicsWorld world(std::make_shared<const model::RobotModel>(model::parse_urdf(xml, ".", "r.urdf")));
+  world.check_initial_pose();
+  return world.warnings();
+}
+
+TEST(CollisionFilter, AJointTooWeakToHoldItsInitialPoseIsReportedWithBothTorques) {
+  const std::vector<std::string> weak = hinge_warnings(2.0);
+  ASSERT_EQ(weak.size(), 1u);
+  EXPECT_THAT(weak[0], AllOf(HasSubstr("'shoulder'"), HasSubstr("4.9"), HasSubstr("effort limit 2"),
+                             HasSubstr("cannot hold")));
+  EXPECT_TRUE(hinge_warnings(10.0).empty());
 }
 
 }  // namespace

@@ -162,29 +162,49 @@ TEST_P(PhysicsOnModel, TracksAStepCommandWithin1DegreeIn1Second) {
   }
 }
 
-// A target step reaches the plant as a step: the servo does not ramp it at the URDF
-// velocity (that would hide a jump its commander sent). Critically damped at 10 Hz,
-// a step response covers 1 - (1 + w t) e^(-w t) = 72 % of the step in one 40 ms tick
-// while the torque allows; a ramp at the velocity limit would cover limit x 40 ms.
-TEST_P(PhysicsOnModel, ATargetStepIsNotRampedAtTheVelocityLimit) {
-  PhysicsWorld world(robot_);
-  PositionServo servo(world);
+// A target step 0.6 rad away: without the velocity limit the servo hands it to the PD
+// whole, and the light joints, critically damped at 10 Hz, peak at w e^-1 x step, far
+// above their URDF velocity; with it (the default) no joint moving alone goes faster
+// than its URDF velocity, yet every one arrives. Moving all at once, the reaction
+// torques of the others (the servo is decentralised: one PD per joint) push a joint
+// up to about 10 % past it.
+TEST_P(PhysicsOnModel, AServoedJointKeepsItsUrdfVelocityLimit) {
   std::mt19937_64 rng(23);
   const Eigen::VectorXd q0 = free_pose(rng);
-  world.set_joint_positions(q0);
-  servo.hold(q0);
-  Eigen::VectorXd target = q0;
-  for (int i : chain_) target[i] += q0[i] > 0 ? -0.3 : 0.3;
-  servo.set_targets(target);
-  step_tick(world, servo);
-  // A ramp would hold every joint to its limit x tick; a step lets those whose torque
-  // suffices for a tick (the light ones) go well past it.
-  double most = 0;
+  // The largest |velocity| / URDF velocity over the chain in 2 s after a step of the
+  // `moved` joints; their positions at the end in *end.
+  auto fastest = [&](bool limit_velocity, const std::vector<int>& moved, Eigen::VectorXd* end) {
+    PhysicsWorld world(robot_);
+    PositionServoOptions options;
+    options.limit_velocity = limit_velocity;
+    PositionServo servo(world, options);
+    world.set_joint_positions(q0);
+    servo.hold(q0);
+    Eigen::VectorXd target = q0;
+    for (int i : moved) target[i] += q0[i] > 0 ? -0.6 : 0.6;
+    servo.set_targets(target);
+    double most = 0;
+    while (world.time() < 2.0 - 1e-9) {
+      step(world, servo);
+      for (int i : chain_) {
+        most = std::max(most, std::abs(world.joint_state().velocity[i]) / world.velocity_limits()[i]);
+      }
+    }
+    const Eigen::VectorXd q = world.joint_state().position;
+    for (int i : moved) EXPECT_NEAR(q[i], target[i], 1.0 * kRadPerDeg) << "joint " << i;
+    return most;
+  };
+  Eigen::VectorXd end;
+  double alone_unlimited = 0, alone = 0;
   for (int i : chain_) {
-    const double moved = std::abs(world.joint_state().position[i] - q0[i]);
-    most = std::max(most, moved / (world.velocity_limits()[i] * world.options().tick()));
+    alone_unlimited = std::max(alone_unlimited, fastest(false, {i}, &end));
+    alone = std::max(alone, fastest(true, {i}, &end));
   }
-  EXPECT_GT(most, 1.5) << "no joint moved more than " << most << " times what a ramp allows in one tick";
+  EXPECT_GT(alone_unlimited, 1.5) << "a step of 0.6 rad does not exceed the URDF velocity: the checks prove nothing";
+  EXPECT_LT(alone, 1.02) << "a joint moving alone reached " << alone << " times its URDF velocity";
+  EXPECT_GT(fastest(false, chain_, &end), 1.5);
+  const double together = fastest(true, chain_, &end);
+  EXPECT_LT(together, 1.10) << "moving together, a joint reached " << together << " times its URDF velocity";
 }
 
 // The servo is made to demand more than the URDF allows (a target step, which it hands
@@ -198,7 +218,9 @@ TEST_P(PhysicsOnModel, EffortStaysWithinTheUrdfLimits) {
   fine.time_step = 1e-4;
   fine.substeps_per_tick = 400;
   PhysicsWorld world(robot_, fine);
-  PositionServo servo(world);
+  PositionServoOptions whole_steps;  // the target step reaches the PD at once
+  whole_steps.limit_velocity = false;
+  PositionServo servo(world, whole_steps);
   std::mt19937_64 rng(13);
   const Eigen::VectorXd start = free_pose(rng);
   world.set_joint_positions(start);

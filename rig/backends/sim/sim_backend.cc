@@ -110,6 +110,7 @@ class SimBackend final : public Backend, public SimClock {
     servo.control_frequency_hz = ph.get<double>("control_frequency_hz", servo.control_frequency_hz);
     servo.control_damping_ratio = ph.get<double>("control_damping_ratio", servo.control_damping_ratio);
     servo.gravity_compensation = ph.get<bool>("gravity_compensation", servo.gravity_compensation);
+    servo.limit_velocity = ph.get<bool>("limit_velocity", servo.limit_velocity);
     physics.solver_iterations = ph.get<int>("solver_iterations", physics.solver_iterations);
     if (ph.has("self_collision")) {
       // true / false: what the key meant before it had modes.
@@ -161,7 +162,7 @@ class SimBackend final : public Backend, public SimClock {
       }
     }
     s_.world->set_joint_positions(q);
-    s_.world->exclude_initial_overlaps();  // at the rig's initial pose, reported now
+    s_.world->check_initial_pose();  // at the rig's initial pose, reported now
     for (const std::string& w : s_.world->warnings()) {
       std::cerr << "warning: " << s_.model().source_file.string() << ": " << w << "\n";
     }

@@ -9,7 +9,7 @@
 //       urdf: ../urdf/eyehand_rig.urdf      # required
 //       physics: {substeps: 10, time_step: 0.004, control_frequency_hz: 6,
 //                 control_damping_ratio: 1, gravity_compensation: true, gravity: -9.81,
-//                 solver_iterations: 10,          # time_step*substeps = tick
+//                 limit_velocity: true, solver_iterations: 10,   # time_step*substeps = tick
 //                 self_collision: adjacent_excluded}   # none | base | adjacent_excluded | all
 //       render: {noise_stddev: 0, msaa_samples: 0, ground: true}
 //       target: {radius: 0.012, rgba: [0.1, 0.2, 1, 1]}
