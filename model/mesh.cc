@@ -15,6 +15,7 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 namespace eyehand::model {
 namespace fs = std::filesystem;
@@ -28,8 +29,32 @@ Eigen::Matrix4f to_eigen(const aiMatrix4x4& m) {
   return out;
 }
 
+// The diffuse texture of `mat`, resolved against the mesh file's folder; empty when the
+// material has none.
+fs::path diffuse_texture(const aiMaterial& mat, const fs::path& file) {
+  aiString name;
+  if (mat.GetTextureCount(aiTextureType_DIFFUSE) == 0 ||
+      mat.GetTexture(aiTextureType_DIFFUSE, 0, &name) != AI_SUCCESS) {
+    return {};
+  }
+  std::string path = name.C_Str();
+  if (!path.empty() && path[0] == '*') {
+    throw std::runtime_error(file.string() + ": texture '" + path +
+                             "' is embedded in the mesh file; only image files beside it are supported");
+  }
+  if (path.rfind("file://", 0) == 0) path.erase(0, 7);
+  fs::path image = fs::path(path).is_absolute() ? fs::path(path) : file.parent_path() / path;
+  std::error_code ec;
+  if (!fs::is_regular_file(image, ec)) {
+    throw std::runtime_error(file.string() + ": texture image '" + path + "' does not exist (looked for " +
+                             image.lexically_normal().string() + ")");
+  }
+  return image.lexically_normal();
+}
+
 struct Flattener {
   const aiScene& scene;
+  const fs::path& file;
   TriangleMesh& out;
 
   void node(const aiNode& n, const Eigen::Matrix4f& parent) {
@@ -43,8 +68,10 @@ struct Flattener {
     if (!(m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) return;
     Eigen::Vector4f diffuse(0.7f, 0.7f, 0.7f, 1.0f);
     bool colored = false;
+    fs::path texture;
     if (m.mMaterialIndex < scene.mNumMaterials) {
       const aiMaterial& mat = *scene.mMaterials[m.mMaterialIndex];
+      if (m.HasTextureCoords(0)) texture = diffuse_texture(mat, file);
       aiColor4D c;
       if (mat.GetName() != aiString(AI_DEFAULT_MATERIAL_NAME) &&
           mat.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
@@ -54,7 +81,11 @@ struct Flattener {
         colored = true;
       }
     }
-    const bool vertex_colors = m.HasVertexColors(0);
+    if (!texture.empty()) {  // the image is the diffuse colour; keep the opacity
+      diffuse = Eigen::Vector4f(1.0f, 1.0f, 1.0f, diffuse[3]);
+      colored = true;
+    }
+    const bool vertex_colors = m.HasVertexColors(0) && texture.empty();
     out.has_file_colors = out.has_file_colors || colored || vertex_colors;
     const auto base = static_cast<std::uint32_t>(out.positions.size());
     for (unsigned v = 0; v < m.mNumVertices; ++v) {
@@ -67,6 +98,11 @@ struct Flattener {
         if (n.norm() > 1e-12f) n.normalize(); else n.setZero();
       }
       out.normals.push_back(n);
+      if (texture.empty()) {
+        out.uvs.emplace_back(0.0f, 0.0f);
+      } else {
+        out.uvs.emplace_back(m.mTextureCoords[0][v].x, m.mTextureCoords[0][v].y);
+      }
       if (vertex_colors) {
         const aiColor4D& c = m.mColors[0][v];
         out.colors.emplace_back(c.r, c.g, c.b, c.a);
@@ -76,12 +112,22 @@ struct Flattener {
     }
     // A mirroring node transform flips the winding; keep triangles front-facing.
     const bool mirrored = world.topLeftCorner<3, 3>().determinant() < 0;
+    const auto first_index = static_cast<std::uint32_t>(out.indices.size());
     for (unsigned f = 0; f < m.mNumFaces; ++f) {
       const aiFace& face = m.mFaces[f];
       if (face.mNumIndices != 3) continue;
       out.indices.push_back(base + face.mIndices[0]);
       out.indices.push_back(base + face.mIndices[mirrored ? 2 : 1]);
       out.indices.push_back(base + face.mIndices[mirrored ? 1 : 2]);
+    }
+    const auto count = static_cast<std::uint32_t>(out.indices.size()) - first_index;
+    if (!texture.empty() && count > 0) {
+      TexturedRange* last = out.textured.empty() ? nullptr : &out.textured.back();
+      if (last && last->image == texture && last->first_index + last->index_count == first_index) {
+        last->index_count += count;
+      } else {
+        out.textured.push_back(TexturedRange{texture, first_index, count});
+      }
     }
     repair_normals(base);
   }
@@ -117,7 +163,7 @@ std::shared_ptr<const TriangleMesh> read_mesh(const fs::path& file) {
     throw std::runtime_error(file.string() + ": cannot parse the mesh: " + importer.GetErrorString());
   }
   auto mesh = std::make_shared<TriangleMesh>();
-  Flattener{*scene, *mesh}.node(*scene->mRootNode, Eigen::Matrix4f::Identity());
+  Flattener{*scene, file, *mesh}.node(*scene->mRootNode, Eigen::Matrix4f::Identity());
   if (mesh->indices.empty()) throw std::runtime_error(file.string() + ": the mesh holds no triangles");
   return mesh;
 }

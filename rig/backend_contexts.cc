@@ -14,6 +14,7 @@ BackendContext make_backend_context(const RigConfig& rig, const std::string& bac
   ctx.rig_file = rig.source;
   ctx.model = rig.model;
   ctx.model_base = rig.base;
+  ctx.model_package_path = rig.package_path;
   ctx.seed = derive_seed(rig.seed, "backend:" + backend);
   ctx.tick_seconds = rig.tick_seconds;
   return ctx;

@@ -80,6 +80,7 @@ RigConfig replay_rig_config(const std::filesystem::path& recording_dir) {
   RigConfig cfg = parse_rig_config(emit_yaml(doc), recording_dir.string() + " (replay)", recording_dir);
   cfg.model = layout.model;  // the recorded rig's robot, for kinematics and viewers
   cfg.base = layout.model_base;
+  cfg.package_path = layout.model_package_path;
   cfg.tick_seconds = layout.tick_seconds;  // exact, whatever the emitter's precision
   return cfg;
 }
@@ -106,7 +107,9 @@ std::filesystem::path model_urdf(const RigConfig& config) {
 }
 
 model::RobotModel load_model(const RigConfig& config) {
-  model::RobotModel robot = model::load_urdf(model_urdf(config));
+  model::ModelLoadOptions options;
+  options.package_roots = config.package_path;
+  model::RobotModel robot = model::load_urdf(model_urdf(config), options);
   robot.world_T_root = config.base;
   return robot;
 }

@@ -252,6 +252,11 @@ void Recorder::write_manifest(bool complete) {
     }
     m["model_base"] = base;
   }
+  if (!layout_.model_package_path.empty()) {
+    ordered_json roots = ordered_json::array();
+    for (const auto& dir : layout_.model_package_path) roots.push_back(std::filesystem::absolute(dir).string());
+    m["model_package_path"] = roots;
+  }
   ordered_json groups = ordered_json::array();
   for (const auto& [name, spec] : layout_.groups) groups.push_back({{"name", name}, {"joints", spec_json(spec)}});
   m["joint_groups"] = groups;
@@ -387,6 +392,11 @@ RecordingLayout parse_recording_manifest(const std::string& json, const std::str
     if (m.contains("backend_info")) layout.backend_info_json = m.at("backend_info").dump();
     // Recordings made before the model was recorded have none: kinematics then need --rig.
     if (m.contains("model")) layout.model = m.at("model").get<std::string>();
+    if (m.contains("model_package_path")) {
+      for (const auto& dir : m.at("model_package_path").get<std::vector<std::string>>()) {
+        layout.model_package_path.emplace_back(dir);
+      }
+    }
     if (m.contains("model_base")) {
       const auto v = m.at("model_base").get<std::vector<double>>();
       if (v.size() != 12) throw std::invalid_argument("model_base has " + std::to_string(v.size()) + " numbers, expected 12");

@@ -103,6 +103,7 @@ void Rig::configure() {
     if (!robot && !config_.model.empty()) {
       model::ModelLoadOptions light;
       light.load_meshes = false;  // the joint limits are all that is needed here
+      light.package_roots = config_.package_path;
       robot = std::make_shared<const model::RobotModel>(model::load_urdf(config_.model, light));
     }
     for (auto& g : groups_) {
@@ -178,6 +179,7 @@ void Rig::activate() {
     layout.tick_seconds = config_.tick_seconds;
     layout.model = config_.model;
     layout.model_base = config_.base;
+    layout.model_package_path = config_.package_path;
     for (auto& g : groups_) layout.groups.emplace_back(g->group->name(), g->group->spec());
     if (camera_) {
       layout.camera = camera_->camera->name();

@@ -86,6 +86,10 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
     std::filesystem::path dir(p);
     cfg.plugin_path.push_back(dir.is_relative() ? base_dir / dir : dir);
   }
+  for (const auto& p : root.get<std::vector<std::string>>("package_path", {})) {
+    std::filesystem::path dir(p);
+    cfg.package_path.push_back(dir.is_relative() ? base_dir / dir : dir);
+  }
   if (root.has("record")) cfg.record_dir = root.require_path("record");
 
   const Params backends = root.section("backends");

@@ -7,6 +7,7 @@
 //   plugin_path: [dir, ...]   # searched for backend plugins before EYEHAND_PLUGIN_PATH
 //   record: DIR               # optional: record every observation into DIR
 //   model: robot.urdf         # the robot (else backends: sim: urdf:)
+//   package_path: [dir, ...]  # package:// roots, searched before the URDF's folders
 //   base: {xyz: [..], rpy: [..]}  # optional: where the robot's root link is in the world
 //   backends:                 # optional per-backend shared settings
 //     sim: {urdf: ../urdf/eyehand_rig.urdf, ...}
@@ -57,6 +58,9 @@ struct RigConfig {
   // The robot's URDF, whatever drives it: the top-level `model:`, else the sim
   // backend's `urdf:`; empty when the rig names neither (a mock rig).
   std::filesystem::path model;
+  // Roots for the model's package://NAME/... meshes (NAME is a folder in one of them),
+  // searched before the URDF's ancestors and EYEHAND_PACKAGE_PATH; relative to the rig file.
+  std::vector<std::filesystem::path> package_path;
   // Where the model's root link is in the world: the top-level
   //   base: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}   (m, rad; URDF convention)
   // identity when absent.

@@ -42,6 +42,7 @@ inline void framebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 inline void renderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
 inline void program(GLuint id) { glDeleteProgram(id); }
 inline void shader(GLuint id) { glDeleteShader(id); }
+inline void texture(GLuint id) { glDeleteTextures(1, &id); }
 }  // namespace gl_delete
 
 using GlBuffer = GlHandle<gl_delete::buffer>;
@@ -50,6 +51,7 @@ using GlFramebuffer = GlHandle<gl_delete::framebuffer>;
 using GlRenderbuffer = GlHandle<gl_delete::renderbuffer>;
 using GlProgram = GlHandle<gl_delete::program>;
 using GlShader = GlHandle<gl_delete::shader>;
+using GlTexture = GlHandle<gl_delete::texture>;
 
 inline GlBuffer make_buffer() {
   GLuint id = 0;
@@ -65,6 +67,11 @@ inline GlFramebuffer make_framebuffer() {
   GLuint id = 0;
   glGenFramebuffers(1, &id);
   return GlFramebuffer(id);
+}
+inline GlTexture make_texture() {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  return GlTexture(id);
 }
 inline GlRenderbuffer make_renderbuffer() {
   GLuint id = 0;

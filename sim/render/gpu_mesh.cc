@@ -10,8 +10,9 @@ struct Vertex {
   float position[3];
   float normal[3];
   std::uint8_t color[4];
+  float uv[2];
 };
-static_assert(sizeof(Vertex) == 28);
+static_assert(sizeof(Vertex) == 36);
 
 }  // namespace
 
@@ -23,6 +24,8 @@ MeshRange GpuMeshBuilder::add(const CpuMesh& mesh) {
   combined_.positions.insert(combined_.positions.end(), mesh.positions.begin(), mesh.positions.end());
   combined_.normals.insert(combined_.normals.end(), mesh.normals.begin(), mesh.normals.end());
   combined_.colors.insert(combined_.colors.end(), mesh.colors.begin(), mesh.colors.end());
+  if (mesh.uvs.empty()) combined_.uvs.resize(combined_.positions.size(), Eigen::Vector2f::Zero());
+  else combined_.uvs.insert(combined_.uvs.end(), mesh.uvs.begin(), mesh.uvs.end());
   combined_.indices.insert(combined_.indices.end(), mesh.indices.begin(), mesh.indices.end());
   return range;
 }
@@ -35,6 +38,7 @@ GpuMesh::GpuMesh(const GpuMeshBuilder& builder)
     std::memcpy(interleaved[i].position, m.positions[i].data(), sizeof(float) * 3);
     std::memcpy(interleaved[i].normal, m.normals[i].data(), sizeof(float) * 3);
     std::memcpy(interleaved[i].color, m.colors[i].data(), 4);
+    std::memcpy(interleaved[i].uv, m.uvs[i].data(), sizeof(float) * 2);
   }
   glBindVertexArray(vao_.get());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
@@ -53,6 +57,9 @@ GpuMesh::GpuMesh(const GpuMeshBuilder& builder)
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex),
                         reinterpret_cast<const void*>(offsetof(Vertex, color)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(offsetof(Vertex, uv)));
   glBindVertexArray(0);
   check_gl("uploading scene meshes");
 }

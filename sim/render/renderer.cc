@@ -9,9 +9,11 @@
 #include "sim/render/shader_program.h"
 #include "sim/render/tessellate.h"
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
@@ -33,6 +35,30 @@ struct ObjectPose {
   Eigen::Matrix3f normal_matrix;
 };
 
+// An image file as a mipmapped OpenGL texture, repeated beyond [0, 1] as mesh tools
+// expect. OpenCV's first row is the image's top, OpenGL's texture row 0 is v = 0, the
+// bottom: flipped on upload. Throws std::runtime_error naming the file.
+GlTexture load_texture(const std::filesystem::path& image) {
+  cv::Mat bgr = cv::imread(image.string(), cv::IMREAD_COLOR);
+  if (bgr.empty()) throw std::runtime_error(image.string() + ": cannot read the texture image");
+  cv::flip(bgr, bgr, 0);
+  GlTexture texture = make_texture();
+  glBindTexture(GL_TEXTURE_2D, texture.get());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(bgr.step[0] / 3));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, bgr.cols, bgr.rows, 0, GL_BGR, GL_UNSIGNED_BYTE, bgr.data);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  check_gl(("uploading the texture " + image.string()).c_str());
+  return texture;
+}
+
 ObjectPose make_pose(const Eigen::Affine3d& world_T_model) {
   ObjectPose pose;
   pose.world_T_model = world_T_model.matrix().cast<float>();
@@ -46,7 +72,8 @@ struct Renderer::Impl {
   RenderOptions options;
   int link_count = 0;
   std::shared_ptr<EglContext> context;
-  std::optional<ShaderProgram> program, ground_program;
+  std::optional<ShaderProgram> program, textured_program, ground_program;
+  std::vector<GlTexture> textures;  // DrawItem::texture indexes it
   std::optional<GpuMesh> mesh;
   std::vector<DrawItem> items;
   MeshRange ground_range, unit_sphere_range;
@@ -68,7 +95,10 @@ struct Renderer::Impl {
     program.emplace(ShaderKind::kObjects);
     ground_program.emplace(ShaderKind::kGround);
     GpuMeshBuilder builder;
-    items = build_scene_geometry(model, builder);
+    std::vector<std::filesystem::path> images;
+    items = build_scene_geometry(model, builder, images);
+    if (!images.empty()) textured_program.emplace(ShaderKind::kTexturedObjects);
+    for (const auto& image : images) textures.push_back(load_texture(image));
     ground_range = builder.add(tessellate_plane(options.ground_half_extent_m));
     CpuMesh sphere = tessellate_sphere(1.0);
     sphere.set_color(Eigen::Vector4d::Ones());
@@ -84,7 +114,9 @@ struct Renderer::Impl {
     glUseProgram(0);
     framebuffers.clear();
     mesh.reset();
+    textures.clear();
     program.reset();
+    textured_program.reset();
     ground_program.reset();
   }
 
@@ -138,9 +170,12 @@ struct Renderer::Impl {
                                static_cast<float>(options.diffuse) * std::max(to_light.z(), 0.0f);
     ground_program->set_ground(options.ground_rgb_a.cast<float>(), options.ground_rgb_b.cast<float>(),
                                static_cast<float>(options.ground_tile_m), ground_light);
-    program->use();
-    program->set_light(to_light, static_cast<float>(options.ambient),
-                       static_cast<float>(options.diffuse), static_cast<float>(options.specular));
+    for (auto* p : {&program, &textured_program}) {
+      if (!*p) continue;
+      (*p)->use();
+      (*p)->set_light(to_light, static_cast<float>(options.ambient), static_cast<float>(options.diffuse),
+                      static_cast<float>(options.specular));
+    }
     mesh->bind();
   }
 
@@ -159,8 +194,14 @@ struct Renderer::Impl {
     const Eigen::Matrix4f view_proj =
         (gl_projection(camera) * world_T_optical.inverse().matrix()).cast<float>();
     const Eigen::Vector3f eye = world_T_optical.translation().cast<float>();
+    if (textured_program) {
+      textured_program->use();
+      textured_program->set_view(view_proj, eye);
+      glActiveTexture(GL_TEXTURE0);
+    }
     program->use();
     program->set_view(view_proj, eye);
+    const ShaderProgram* in_use = &*program;
     const Eigen::Vector4f white(1, 1, 1, 1);
     bool culling = false;
     auto set_culling = [&culling](bool on) {
@@ -177,10 +218,16 @@ struct Renderer::Impl {
     std::sort(draw_order.begin(), draw_order.end());
     for (const auto& [distance_sq, i] : draw_order) {
       set_culling(items[i].closed);
-      program->set_object(item_poses[i].world_T_model, item_poses[i].normal_matrix, white,
-                          items[i].mode);
+      const ShaderProgram* wanted = items[i].texture >= 0 ? &*textured_program : &*program;
+      if (wanted != in_use) {
+        in_use = wanted;
+        in_use->use();
+      }
+      if (items[i].texture >= 0) glBindTexture(GL_TEXTURE_2D, textures[items[i].texture].get());
+      in_use->set_object(item_poses[i].world_T_model, item_poses[i].normal_matrix, white, items[i].mode);
       GpuMesh::draw(items[i].range);
     }
+    if (in_use != &*program) program->use();
     set_culling(true);
     for (const auto& [name, m] : markers) {
       Eigen::Affine3d t = Eigen::Translation3d(m.position) * Eigen::Scaling(m.radius);

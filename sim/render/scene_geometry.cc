@@ -1,5 +1,6 @@
 #include "sim/render/scene_geometry.h"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,7 @@ CpuMesh from_triangle_mesh(const model::TriangleMesh& tm, const Eigen::Vector4d&
     for (auto& n : m.normals) n = n.norm() > 0 ? n.normalized() : Eigen::Vector3f::UnitZ();
   }
   m.indices = tm.indices;
+  if (!tm.textured.empty()) m.uvs = tm.uvs;
   if (tm.has_file_colors && tm.colors.size() == tm.positions.size()) {
     m.colors.reserve(tm.colors.size());
     for (const auto& c : tm.colors) m.colors.push_back(to_rgba8(c.cast<double>()));
@@ -69,7 +71,34 @@ bool is_closed_outward(const CpuMesh& mesh) {
   return !edges.empty() && volume6 > 0.0;
 }
 
-std::vector<DrawItem> build_scene_geometry(const model::RobotModel& model, GpuMeshBuilder& builder) {
+namespace {
+
+// Splits a mesh's item into its untextured and textured index ranges (one vertex range).
+void add_mesh_items(const DrawItem& whole, const model::TriangleMesh& tm, std::vector<std::filesystem::path>& images,
+                    std::vector<DrawItem>& items) {
+  std::uint32_t next = 0;  // first index not yet in an item
+  auto add = [&](std::uint32_t first, std::uint32_t count, int texture) {
+    if (count == 0) return;
+    DrawItem part = whole;
+    part.range.first_index = whole.range.first_index + first;
+    part.range.index_count = count;
+    part.texture = texture;
+    items.push_back(part);
+  };
+  for (const model::TexturedRange& t : tm.textured) {
+    add(next, t.first_index - next, -1);
+    auto found = std::find(images.begin(), images.end(), t.image);
+    if (found == images.end()) found = images.insert(images.end(), t.image);
+    add(t.first_index, t.index_count, static_cast<int>(found - images.begin()));
+    next = t.first_index + t.index_count;
+  }
+  add(next, whole.range.index_count - next, -1);
+}
+
+}  // namespace
+
+std::vector<DrawItem> build_scene_geometry(const model::RobotModel& model, GpuMeshBuilder& builder,
+                                           std::vector<std::filesystem::path>& images) {
   std::vector<DrawItem> items;
   for (std::size_t li = 0; li < model.links.size(); ++li) {
     const model::Link& link = model.links[li];
@@ -113,7 +142,11 @@ std::vector<DrawItem> build_scene_geometry(const model::RobotModel& model, GpuMe
           break;
       }
       item.range = builder.add(mesh);
-      items.push_back(item);
+      if (g.kind == model::Geometry::Kind::kMesh && !emissive && !g.mesh->textured.empty()) {
+        add_mesh_items(item, *g.mesh, images, items);
+      } else {
+        items.push_back(item);
+      }
     }
   }
   return items;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <filesystem>
 #include <vector>
 
 namespace eyehand::render {
@@ -18,6 +19,7 @@ struct DrawItem {
   MeshRange range;
   ShadeMode mode = ShadeMode::kLit;
   bool closed = true;  // consistently wound closed surface: back faces may be culled
+  int texture = -1;    // index into the images build_scene_geometry lists; -1: none
 };
 
 // True when `mesh` is a closed surface whose triangles all wind counter-clockwise seen
@@ -29,9 +31,12 @@ bool is_closed_outward(const CpuMesh& mesh);
 inline const Eigen::Vector4d kDefaultVisualRgba{0.7, 0.7, 0.7, 1.0};
 
 // Adds every link's visuals to `builder`. Meshes use their per-vertex file colours when
-// the file had them, else the URDF material colour. Throws std::invalid_argument naming
-// the link when a mesh visual was not loaded (ModelLoadOptions::load_meshes = false)
-// or a primitive has a non-positive size.
-std::vector<DrawItem> build_scene_geometry(const model::RobotModel& model, GpuMeshBuilder& builder);
+// the file had them, else the URDF material colour; a mesh's textured triangles become
+// items of their own, drawn with the image `images` lists at their `texture` index
+// (each image once). Throws std::invalid_argument naming the link when a mesh visual
+// was not loaded (ModelLoadOptions::load_meshes = false) or a primitive has a
+// non-positive size.
+std::vector<DrawItem> build_scene_geometry(const model::RobotModel& model, GpuMeshBuilder& builder,
+                                           std::vector<std::filesystem::path>& images);
 
 }  // namespace eyehand::render

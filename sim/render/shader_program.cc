@@ -12,7 +12,8 @@ namespace {
 // work dominates the frame time, and per-pixel Blinn-Phong cost about three times as
 // much as this for no visible gain on the rig's finely tessellated meshes.
 // Vertex attributes: 0 position (model frame, m), 1 normal, 2 colour (RGBA8 normalised).
-constexpr const char* kObjectVertexShader = R"(#version 330 core
+// The textured variant is the same source compiled with TEXTURED defined.
+constexpr const char* kObjectVertexShader = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
@@ -27,9 +28,16 @@ uniform float u_ambient;
 uniform float u_diffuse;
 uniform float u_specular;
 out vec3 v_color;
+#ifdef TEXTURED
+layout(location = 3) in vec2 a_uv;
+out vec2 v_uv;
+#endif
 void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
   gl_Position = u_view_proj * world;
+#ifdef TEXTURED
+  v_uv = a_uv;
+#endif
   vec3 base = a_color.rgb * u_tint.rgb;
   if (u_mode == 1) {  // emissive: the colour itself, unlit
     v_color = base;
@@ -45,13 +53,19 @@ void main() {
 }
 )";
 
-constexpr const char* kObjectFragmentShader = R"(#version 330 core
+constexpr const char* kObjectFragmentShader = R"(
 in vec3 v_color;
 out vec4 frag_color;
+#ifdef TEXTURED
+in vec2 v_uv;
+uniform sampler2D u_texture;
+void main() { frag_color = vec4(v_color * texture(u_texture, v_uv).rgb, 1.0); }
+#else
 void main() { frag_color = vec4(v_color, 1.0); }
+#endif
 )";
 
-constexpr const char* kGroundVertexShader = R"(#version 330 core
+constexpr const char* kGroundVertexShader = R"(
 layout(location = 0) in vec3 a_position;
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
@@ -64,7 +78,7 @@ void main() {
 }
 )";
 
-constexpr const char* kGroundFragmentShader = R"(#version 330 core
+constexpr const char* kGroundFragmentShader = R"(
 in vec2 v_cell;
 uniform vec3 u_ground_a;  // already multiplied by the light factor
 uniform vec3 u_ground_b;
@@ -76,10 +90,12 @@ void main() {
 }
 )";
 
-GlShader compile(GLenum type, const char* source, const char* label) {
+// `source` after `preamble` (the version line, defines).
+GlShader compile(GLenum type, const char* preamble, const char* source, const char* label) {
   GlShader shader(glCreateShader(type));
   const GLuint id = shader.get();
-  glShaderSource(id, 1, &source, nullptr);
+  const char* parts[] = {preamble, source};
+  glShaderSource(id, 2, parts, nullptr);
   glCompileShader(id);
   GLint ok = GL_FALSE;
   glGetShaderiv(id, GL_COMPILE_STATUS, &ok);
@@ -103,9 +119,11 @@ void check_gl(const char* what) {
 
 ShaderProgram::ShaderProgram(ShaderKind kind) : program_(glCreateProgram()) {
   const bool ground = kind == ShaderKind::kGround;
-  const GlShader vs = compile(GL_VERTEX_SHADER, ground ? kGroundVertexShader : kObjectVertexShader,
+  const char* preamble = kind == ShaderKind::kTexturedObjects ? "#version 330 core\n#define TEXTURED\n"
+                                                                : "#version 330 core\n";
+  const GlShader vs = compile(GL_VERTEX_SHADER, preamble, ground ? kGroundVertexShader : kObjectVertexShader,
                               ground ? "ground vertex" : "object vertex");
-  const GlShader fs = compile(GL_FRAGMENT_SHADER, ground ? kGroundFragmentShader : kObjectFragmentShader,
+  const GlShader fs = compile(GL_FRAGMENT_SHADER, preamble, ground ? kGroundFragmentShader : kObjectFragmentShader,
                               ground ? "ground fragment" : "object fragment");
   const GLuint id = program_.get();
   glAttachShader(id, vs.get());
@@ -134,6 +152,12 @@ ShaderProgram::ShaderProgram(ShaderKind kind) : program_(glCreateProgram()) {
   u_ground_a_ = loc("u_ground_a");
   u_ground_b_ = loc("u_ground_b");
   u_tile_ = loc("u_tile");  // -1 where a program lacks a uniform: ignored by glUniform*
+  const GLint u_texture = loc("u_texture");
+  if (u_texture >= 0) {
+    glUseProgram(id);
+    glUniform1i(u_texture, 0);  // texture unit 0
+    glUseProgram(0);
+  }
   check_gl("shader program setup");
 }
 

@@ -1,7 +1,8 @@
-// The renderer's two shader programs. Objects: Lambert + Blinn-Phong from one
-// directional light plus ambient, evaluated per vertex, or their unlit colour when
-// emissive. Ground: a checker of two colours in world x, y, lit by the same light
-// (constant over a plane, so it is a uniform).
+// The renderer's shader programs. Objects: Lambert + Blinn-Phong from one directional
+// light plus ambient, evaluated per vertex, or their unlit colour when emissive.
+// Textured objects: the same, multiplied by an image sampled per pixel (texture unit 0).
+// Ground: a checker of two colours in world x, y, lit by the same light (constant over
+// a plane, so it is a uniform).
 #pragma once
 
 #include "sim/render/gl_handle.h"
@@ -12,7 +13,7 @@ namespace eyehand::render {
 
 enum class ShadeMode : int { kLit = 0, kEmissive = 1 };
 
-enum class ShaderKind { kObjects, kGround };
+enum class ShaderKind { kObjects, kTexturedObjects, kGround };
 
 class ShaderProgram {
  public:

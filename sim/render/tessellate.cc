@@ -18,6 +18,11 @@ void CpuMesh::append(const CpuMesh& other) {
   positions.insert(positions.end(), other.positions.begin(), other.positions.end());
   normals.insert(normals.end(), other.normals.begin(), other.normals.end());
   colors.insert(colors.end(), other.colors.begin(), other.colors.end());
+  if (!uvs.empty() || !other.uvs.empty()) {
+    uvs.resize(base, Eigen::Vector2f::Zero());
+    if (other.uvs.empty()) uvs.resize(positions.size(), Eigen::Vector2f::Zero());
+    else uvs.insert(uvs.end(), other.uvs.begin(), other.uvs.end());
+  }
   for (std::uint32_t i : other.indices) indices.push_back(base + i);
 }
 

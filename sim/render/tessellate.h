@@ -15,6 +15,7 @@ struct CpuMesh {
   std::vector<Eigen::Vector3f> positions;  // m
   std::vector<Eigen::Vector3f> normals;    // unit
   std::vector<std::array<std::uint8_t, 4>> colors;  // RGBA8
+  std::vector<Eigen::Vector2f> uvs;        // texture coordinates; empty: (0, 0) everywhere
   std::vector<std::uint32_t> indices;      // three per triangle
 
   // Appends `other` (indices shifted).

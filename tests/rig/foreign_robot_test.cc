@@ -321,5 +321,44 @@ TEST(ForeignRobot, ABasePoseIsRecordedAndReplayedWithTheRecording) {
   EXPECT_FALSE(replay.base.isApprox(Eigen::Isometry3d::Identity(), 1e-3));
 }
 
+// The WAM's meshes are package://herb_description/...: a rig file's package_path finds
+// them (relative to the rig file, no environment variable), for the sim backend, the
+// rig's model and a recording's replay alike; without it the error names the package.
+TEST(ForeignRobot, ARigFilesPackagePathFindsPackageMeshes) {
+  TempDir tmp("foreign_packages");
+  fs::create_directories(tmp.path() / "packages");
+  fs::create_directory_symlink(fs::path(test::kWamUrdf).parent_path(), tmp.path() / "packages" / "herb_description");
+  auto rig_text = [](const std::string& package_path) {
+    return "name: wam\nmodel: " + test::kWamUrdf + "\n" + package_path +
+           "backends:\n  sim: {render: {ground: false}}\n"
+           "components:\n"
+           "  arm: {backend: sim, joints: [/j1, /j2, /j3, /j4, /j5, /j6, /j7]}\n"
+           "  stereo: {backend: sim, mount: auto, width: 160, height: 120, fx: 150, fy: 150}\n";
+  };
+  std::ofstream(tmp.path() / "wam.yaml") << rig_text("package_path: [packages]\n");
+  std::ofstream(tmp.path() / "bare.yaml") << rig_text("");
+  ASSERT_EQ(getenv("EYEHAND_PACKAGE_PATH"), nullptr);
+  {
+    const RigConfig config = load_rig_config(tmp.path() / "wam.yaml");
+    ASSERT_EQ(config.package_path.size(), 1u);
+    EXPECT_EQ(config.package_path[0], tmp.path() / "packages");
+    EXPECT_GT(load_model(config).links.size(), 7u);
+    Rig rig(config);
+    rig.record_to(tmp.path() / "rec");
+    rig.activate();
+    const auto step = rig.step();
+    ASSERT_TRUE(step) << step.to_string();
+    Observation obs;
+    ASSERT_TRUE(rig.observe(obs));
+    EXPECT_TRUE(obs.has_frame);
+    rig.cleanup();
+  }
+  const RigConfig replay = rig_config_for((tmp.path() / "rec").string());
+  ASSERT_EQ(replay.package_path.size(), 1u);
+  EXPECT_NO_THROW(load_model(replay));
+  EXPECT_THAT([&] { load_model(load_rig_config(tmp.path() / "bare.yaml")); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("herb_description")));
+}
+
 }  // namespace
 }  // namespace eyehand::rig::testing

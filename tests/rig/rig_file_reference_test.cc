@@ -76,6 +76,7 @@ seed: 3
 tick: 0.04
 stale_tolerance: 0.02
 plugin_path: []
+package_path: []
 base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
 backends:
   sim:

@@ -141,7 +141,9 @@ class SimBackend final : public Backend, public SimClock {
 
     std::shared_ptr<const model::RobotModel> robot;
     try {
-      model::RobotModel loaded = model::load_urdf(urdf);
+      model::ModelLoadOptions options;
+      options.package_roots = ctx.model_package_path;
+      model::RobotModel loaded = model::load_urdf(urdf, options);
       loaded.world_T_root = ctx.model_base;
       robot = std::make_shared<const model::RobotModel>(std::move(loaded));
     } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 # Tests and benchmark of eyehand::render (real headless EGL rendering through Mesa).
 eyehand_add_test(render_tests
   SOURCES camera_test.cc renderer_test.cc scene_geometry_test.cc led_centroid_test.cc determinism_test.cc
+          texture_test.cc
   LIBS eyehand::render LABELS render)
 
 # The determinism test runs render_hash twice to compare images across processes.
