@@ -4,6 +4,8 @@
 // there.
 #pragma once
 
+#include "model/robot_model.h"
+
 #include <cmath>
 #include <string>
 #include <utility>
@@ -28,6 +30,19 @@ inline const std::vector<std::pair<std::string, std::vector<std::string>>>& ship
       {"head", {"head_pan_joint", "head_tilt_joint"}},
       {"gripper", {"gripper_finger_left_joint", "gripper_finger_right_joint"}}};
   return groups;
+}
+
+// The joints of the shipped group `group` when `robot` has every one of them, movable;
+// empty otherwise (a foreign robot, or a group name we do not ship).
+inline std::vector<std::string> shipped_group_joints(const std::string& group, const RobotModel& robot) {
+  for (const auto& [name, joints] : shipped_joint_groups()) {
+    if (name != group) continue;
+    for (const auto& j : joints) {
+      if (!robot.has_joint(j) || !robot.joints[robot.joint_index(j)].movable()) return {};
+    }
+    return joints;
+  }
+  return {};
 }
 
 // Position of `joint` at home (0 when the home does not fix it).

@@ -28,7 +28,9 @@ bool looks_like_xml(const std::filesystem::path& file) {
 
 RigConfig default_sim_rig_config(const std::filesystem::path& urdf) {
   const std::string abs = std::filesystem::absolute(urdf).lexically_normal().string();
-  const model::RobotModel robot = model::load_urdf(urdf);
+  model::ModelLoadOptions light;
+  light.load_meshes = false;  // joint and link names are all this needs; the backend loads the meshes
+  const model::RobotModel robot = model::load_urdf(urdf, light);
   YAML::Node doc;
   doc["name"] = "sim";
   doc["seed"] = 1;
@@ -36,10 +38,10 @@ RigConfig default_sim_rig_config(const std::filesystem::path& urdf) {
   // The shipped rig's groups that this URDF has; a foreign robot gets one group, "arm",
   // of all its movable joints.
   YAML::Node components;
-  for (const auto& [group, joints] : model::shipped_joint_groups()) {
-    bool all = true;
-    for (const auto& j : joints) all = all && robot.has_joint(j) && robot.joints[robot.joint_index(j)].movable();
-    if (!all) continue;
+  for (const auto& group_joints : model::shipped_joint_groups()) {
+    const std::string& group = group_joints.first;
+    const std::vector<std::string> joints = model::shipped_group_joints(group, robot);
+    if (joints.empty()) continue;
     components[group]["backend"] = "sim";
     for (const auto& j : joints) components[group]["joints"].push_back(j);
   }
@@ -106,9 +108,10 @@ std::filesystem::path model_urdf(const RigConfig& config) {
   return config.model;
 }
 
-model::RobotModel load_model(const RigConfig& config) {
+model::RobotModel load_model(const RigConfig& config, bool with_meshes) {
   model::ModelLoadOptions options;
   options.package_roots = config.package_path;
+  options.load_meshes = with_meshes;
   model::RobotModel robot = model::load_urdf(model_urdf(config), options);
   robot.world_T_root = config.base;
   return robot;

@@ -36,9 +36,11 @@ std::filesystem::path model_urdf(const std::string& rig_arg);
 // or, without them, `mount: auto` (a pair on the world that sees the whole robot).
 // Throws what model::load_urdf throws for a bad URDF.
 RigConfig default_sim_rig_config(const std::filesystem::path& urdf);
-// The rig's robot: its URDF (model_urdf) placed at the rig's base pose. Throws what
-// model_urdf and model::load_urdf throw.
-model::RobotModel load_model(const RigConfig& config);
+// The rig's robot: its URDF (model_urdf) placed at the rig's base pose, its package://
+// meshes found through the rig's package_path; `with_meshes` false reads the meshes'
+// paths only (kinematics needs no triangles). Throws what model_urdf and
+// model::load_urdf throw.
+model::RobotModel load_model(const RigConfig& config, bool with_meshes = true);
 
 // A rig description that replays `recording_dir` with every component it recorded.
 RigConfig replay_rig_config(const std::filesystem::path& recording_dir);

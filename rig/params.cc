@@ -101,6 +101,22 @@ std::filesystem::path Params::require_path(const std::string& key) const {
   return (p.is_relative() ? base_dir_ / p : p).lexically_normal();
 }
 
+Eigen::Vector3d Params::get_vector3(const std::string& key, const Eigen::Vector3d& fallback) const {
+  if (!has(key)) {
+    used_->insert(key);
+    return fallback;
+  }
+  return require_vector3(key);
+}
+
+Eigen::Vector3d Params::require_vector3(const std::string& key) const {
+  const auto v = require<std::vector<double>>(key);
+  if (v.size() != 3) fail(key, "expected three numbers [x, y, z], got " + std::to_string(v.size()));
+  const Eigen::Vector3d out(v[0], v[1], v[2]);
+  if (!out.allFinite()) fail(key, "every item must be finite");
+  return out;
+}
+
 Params Params::section(const std::string& key) const {
   used_->insert(key);
   if (!has(key)) return Params(YAML::Node(), file_, full_key(key), base_dir_);

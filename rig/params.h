@@ -4,6 +4,7 @@
 // keys nobody asked for (finish()).
 #pragma once
 
+#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -65,6 +66,9 @@ class Params {
   // A path, resolved against base_dir when relative.
   std::filesystem::path get_path(const std::string& key, const std::filesystem::path& fallback) const;
   std::filesystem::path require_path(const std::string& key) const;
+  // Three finite numbers [x, y, z] (a position, an rpy, a point); `fallback` when absent.
+  Eigen::Vector3d get_vector3(const std::string& key, const Eigen::Vector3d& fallback) const;
+  Eigen::Vector3d require_vector3(const std::string& key) const;
   // A nested section (a map; an empty section when absent). Throws ConfigError when
   // the value is not a map.
   Params section(const std::string& key) const;

@@ -24,14 +24,8 @@ bool default_kind(const std::string& name, ComponentKind& kind) {
 
 // {xyz: [x, y, z], rpy: [r, p, y]}, either key optional (0); URDF's rpy convention.
 Eigen::Isometry3d read_pose(const Params& p) {
-  auto three = [&p](const std::string& key) {
-    const auto v = p.get<std::vector<double>>(key, {0.0, 0.0, 0.0});
-    if (v.size() != 3) p.fail(key, "expected three numbers, got " + std::to_string(v.size()));
-    const Eigen::Vector3d out(v[0], v[1], v[2]);
-    if (!out.allFinite()) p.fail(key, "every item must be finite");
-    return out;
-  };
-  const Eigen::Vector3d xyz = three("xyz"), rpy = three("rpy");
+  const Eigen::Vector3d xyz = p.get_vector3("xyz", Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = p.get_vector3("rpy", Eigen::Vector3d::Zero());
   p.finish();
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = model::rpy_rotation(rpy);

@@ -163,10 +163,12 @@ void PhysicsWorld::Impl::warn_weak_joints() {
   const Eigen::VectorXd needed = gravity_torques();
   for (Eigen::Index i = 0; i < needed.size(); ++i) {
     if (!(std::abs(needed[i]) > effort[i])) continue;
+    const Joint& joint = model.joints[movable[i]];
+    const char* unit = joint.type == JointType::kPrismatic ? "N" : "N m";
     char text[160];
-    std::snprintf(text, sizeof text, "needs %.3g to hold the initial pose against gravity, above its effort limit %.3g",
-                  std::abs(needed[i]), effort[i]);
-    warnings.push_back("joint '" + model.joints[movable[i]].name + "' " + text + " (N m or N): it cannot hold the pose");
+    std::snprintf(text, sizeof text, "needs %.3g %s to hold the initial pose against gravity, above its effort limit %.3g %s",
+                  std::abs(needed[i]), unit, effort[i], unit);
+    warnings.push_back("joint '" + joint.name + "' " + text + ": it cannot hold the pose");
   }
 }
 

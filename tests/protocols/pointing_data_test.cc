@@ -5,6 +5,7 @@
 #include "rig/load.h"
 #include "tools/protocols/pointing_experiment.h"
 #include "tests/assets.h"
+#include "tests/protocols/shipped_robot.h"
 
 #include <gtest/gtest.h>
 
@@ -32,7 +33,7 @@ PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64
 class PointingDataTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    teacher_ = new PointingTeacher(test::kRigUrdf);
+    teacher_ = new PointingTeacher(test::shipped_robot());
     data_ = new PointingDataset(collect(*teacher_, 40, 3));
   }
   static void TearDownTestSuite() {

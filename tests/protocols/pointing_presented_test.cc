@@ -7,6 +7,7 @@
 
 #include "rig/load.h"
 #include "tests/assets.h"
+#include "tests/protocols/shipped_robot.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -34,7 +35,7 @@ PointingCollectionConfig presented_config(int samples) {
 TEST(PointingPresented, CollectsFromCamerasAndJointsAloneAndReplaysIdentically) {
   const fs::path dir = fs::temp_directory_path() / ("eyehand_pointing_presented_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const PointingTeacher teacher(test::kRigUrdf);
+  const PointingTeacher teacher(test::shipped_robot());
   const int samples = 5;
 
   PointingDataset live;

@@ -2,8 +2,10 @@
 
 #include "tools/protocols/pointing_geometry.h"
 #include "tests/assets.h"
+#include "tests/protocols/shipped_robot.h"
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <random>
@@ -13,7 +15,7 @@ namespace {
 
 class PointingTeacherTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { teacher_ = new PointingTeacher(test::kRigUrdf); }
+  static void SetUpTestSuite() { teacher_ = new PointingTeacher(test::shipped_robot()); }
   static void TearDownTestSuite() {
     delete teacher_;
     teacher_ = nullptr;
@@ -31,6 +33,25 @@ TEST_F(PointingTeacherTest, ShoulderWhereTheRigSaysAndFixed) {
   q[t.kinematics().q_index(t.model().joint_index("arm_joint_1"))] = 1.1;
   const auto poses = t.kinematics().link_poses(q);
   EXPECT_NEAR((poses[t.model().link_index("arm_link_2")].translation() - t.shoulder()).norm(), 0.0, 1e-12);
+}
+
+// A rig that places the robot elsewhere (base: in the rig file) moves the teacher's
+// shoulder and its solutions with it: the same joints reach the target moved by the base.
+TEST_F(PointingTeacherTest, FollowsTheRigsBasePose) {
+  auto moved = std::make_shared<model::RobotModel>(*test::shipped_robot());
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(0.3, -0.2, 0.1);
+  base.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  moved->world_T_root = base;
+  const PointingTeacher shifted(moved);
+  const PointingTeacher& t = *teacher_;
+  EXPECT_NEAR((shifted.shoulder() - base * t.shoulder()).norm(), 0.0, 1e-12);
+  Eigen::VectorXd q(7);
+  q << 0.2, -0.3, 0.1, 0.9, 0.2, -0.1, 0.3;
+  const Eigen::Vector3d target = t.hand_position(q);
+  const TeacherSolution s = shifted.solve(base * target);
+  ASSERT_TRUE(s.reached);
+  EXPECT_LT((shifted.hand_position(s.joints) - base * target).norm(), 1e-3);
 }
 
 TEST_F(PointingTeacherTest, ReachesReachableTargetsWithinOneMillimetre) {
@@ -119,7 +140,7 @@ TEST(PointingTeacherConfigTest, RejectsBadConfigs) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   PointingTeacherConfig d;
   d.arm_joints[2] = "no_such_joint";
-  EXPECT_THROW(PointingTeacher(test::kRigUrdf, d), std::invalid_argument);
+  EXPECT_THROW(PointingTeacher(test::shipped_robot(), d), std::invalid_argument);
 }
 
 }  // namespace

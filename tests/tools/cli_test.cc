@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace {
@@ -101,6 +104,54 @@ TEST(Cli, TheHandEyeCommandsSayWhatAForeignRigLacks) {
     EXPECT_TRUE(has(r.output, "hand_led")) << r.output;
     EXPECT_TRUE(has(r.output, "The rig has joint groups arm (6 joints) and a stereo camera")) << r.output;
   }
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+// `eyehand sim` runs the rig's own physics settings: without gravity the arm needs no
+// holding torque (the efforts of the first tick are small against those under the
+// default gravity), and a key the physics section does not have is named.
+TEST(Cli, SimRunsTheRigFilesPhysicsSettings) {
+  TempDir tmp;
+  auto write_rig = [&](const std::string& name, const std::string& physics) {
+    std::ofstream(tmp.path() / name) << "name: " << name << "\nbackends:\n  sim:\n    urdf: "
+                                     << std::string(EYEHAND_ASSETS_DIR) << "/urdf/eyehand_rig.urdf\n"
+                                     << "    physics: {" << physics << "}\ncomponents:\n  arm: {backend: sim}\n";
+    return quoted((tmp.path() / name).string());
+  };
+  // The largest |effort| in the first row of joint_states.csv.
+  auto first_efforts = [&](const std::string& rig, const std::string& out) {
+    const Result r = run("sim --seconds 0.2 --rig " + rig + " --out " + quoted((tmp.path() / out).string()));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream csv(tmp.path() / out / "joint_states.csv");
+    std::string header, row;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    const auto names = split_csv_line(header), values = split_csv_line(row);
+    EXPECT_EQ(names.size(), values.size());
+    double most = 0;
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
+      if (has(names[i], ".effort")) most = std::max(most, std::abs(std::stod(values[i])));
+    }
+    return most;
+  };
+  const double with_gravity = first_efforts(write_rig("g.yaml", ""), "g");
+  const double without = first_efforts(write_rig("zero_g.yaml", "gravity: 0"), "zero_g");
+  EXPECT_GT(with_gravity, 10.0);
+  EXPECT_LT(without, 0.2 * with_gravity) << "the rig's gravity: 0 was not used";
+  const Result bad = run("sim --seconds 0.1 --rig " + write_rig("bad.yaml", "gravty: 0") + " --out " +
+                         quoted((tmp.path() / "bad").string()));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_TRUE(has(bad.output, "gravty")) << bad.output;
 }
 
 TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {

@@ -39,7 +39,10 @@ struct PointingOptions {
 
 // The URDF the rig's simulated backend loads: the kinematics of the teacher and the metrics
 // must be those of the robot the rig drives.
-fs::path rig_urdf(const std::string& rig_arg) { return rig::model_urdf(rig_arg); }
+// The rig's robot for the teacher's kinematics, at the rig's base pose.
+std::shared_ptr<const model::RobotModel> rig_robot(const std::string& rig_arg) {
+  return std::make_shared<const model::RobotModel>(rig::load_model(rig::rig_config_for(rig_arg), false));
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -82,7 +85,7 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
 int run_collect(const PointingOptions& o) {
   rig::prepare_output_folder(o.out, o.force);  // a data set is never overwritten silently
   const auto t0 = std::chrono::steady_clock::now();
-  const protocols::PointingTeacher teacher(rig_urdf(o.rig));
+  const protocols::PointingTeacher teacher(rig_robot(o.rig));
   const protocols::PointingDataset data = collect_and_write(o, teacher, o.out);
   std::printf("pointing: %d samples (%zu train, %zu test) in %s, %.1f s\n", data.size(), data.train_rows().size(),
               data.test_rows().size(), o.out.c_str(), seconds_since(t0));
@@ -92,7 +95,7 @@ int run_collect(const PointingOptions& o) {
 int run_pointing_reproduce(const PointingOptions& o) {
   rig::prepare_output_folder(o.out, o.force);
   const auto t0 = std::chrono::steady_clock::now();
-  const protocols::PointingTeacher teacher(rig_urdf(o.rig));
+  const protocols::PointingTeacher teacher(rig_robot(o.rig));
   const fs::path out(o.out);
   fs::create_directories(out);
   protocols::PointingDataset data;

@@ -1,9 +1,11 @@
 // eyehand sim [--rig FILE] --seconds S --out DIR [--seed N]: a scripted smooth joint
 // trajectory on the simulated rig, written as time-stamped joint states. A physics
-// tool: it drives the rig's URDF in PhysicsWorld directly (default physics options),
-// not through the rig's backends, and renders nothing.
+// tool: it drives the rig's URDF in PhysicsWorld directly with the rig's physics settings
+// (backends: sim: physics:), not through the rig's backends, and renders nothing.
 #include "sim/physics_world.h"
 #include "sim/position_servo.h"
+#include "rig/backend_contexts.h"
+#include "rig/backends/sim/physics_settings.h"
 #include "rig/load.h"
 #include "rig/rig_config.h"
 #include "model/robot_model.h"
@@ -53,9 +55,12 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
     throw std::invalid_argument("--seconds " + std::to_string(seconds) + ": expected seconds in (0, 1e+06] s");
   }
   eyehand::rig::prepare_output_folder(out_dir, force);
-  const auto robot = std::make_shared<const model::RobotModel>(rig::load_model(rig::rig_config_for(rig)));
+  const rig::RigConfig config = rig::rig_config_for(rig);
+  const auto robot = std::make_shared<const model::RobotModel>(rig::load_model(config));
   const model::RobotModel& model = *robot;
-  sim::PhysicsWorld world(robot);
+  const rig::simb::PhysicsSettings settings =
+      rig::simb::read_physics_settings(rig::make_backend_context(config, "sim").params, config.tick_seconds);
+  sim::PhysicsWorld world(robot, settings.physics);
   const auto waves = script(model, seed);
   const auto movable = model.movable_joints();
 
@@ -76,7 +81,11 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
     return q;
   };
   world.set_joint_positions(targets_at(0.0));
-  sim::PositionServo servo(world);
+  sim::PositionServo servo(world, settings.servo);
+  world.check_initial_pose();
+  for (const std::string& warning : world.warnings()) {
+    std::fprintf(stderr, "warning: %s: %s\n", model.source_file.c_str(), warning.c_str());
+  }
   servo.hold(targets_at(0.0));
   const int ticks = static_cast<int>(std::ceil(seconds / world.options().tick() - 1e-9));
   const bool progress = isatty(2);
@@ -105,7 +114,7 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
 
 EYEHAND_REGISTER_COMMAND("sim",
                          "run a scripted joint trajectory on the rig's URDF in the physics engine directly "
-                         "(default physics settings, no rig backends, no rendering), write joint states as CSV",
+                         "(the rig's physics settings, no rig backends, no rendering), write joint states as CSV",
                          [](CLI::App& app) -> std::function<int()> {
                            auto rig = std::make_shared<std::string>(default_rig_path());
                            auto seconds = std::make_shared<double>(5.0);

@@ -21,27 +21,25 @@ void PointingTeacherConfig::validate() const {
   ik.validate();
 }
 
-PointingTeacher::PointingTeacher(const std::filesystem::path& urdf, PointingTeacherConfig config)
-    : config_(std::move(config)) {
+PointingTeacher::PointingTeacher(std::shared_ptr<const model::RobotModel> robot, PointingTeacherConfig config)
+    : config_(std::move(config)), model_(std::move(robot)) {
   config_.validate();
-  model::ModelLoadOptions options;
-  options.load_meshes = false;
-  model_ = std::make_shared<const model::RobotModel>(model::load_urdf(urdf, options));
+  if (!model_) throw std::invalid_argument("pointing teacher: the robot model is null");
   kinematics_ = std::make_unique<model::Kinematics>(model_);
   auto joint = [&](const std::string& name, const char* field) {
     if (!model_->has_joint(name))
       throw std::invalid_argument("pointing teacher: " + std::string(field) + " '" + name + "' is not a joint of " +
-                                  urdf.string());
+                                  model_->source_file.string());
     const int q = kinematics_->q_index(model_->joint_index(name));
     if (q < 0) throw std::invalid_argument("pointing teacher: " + std::string(field) + " '" + name + "' is fixed");
     return q;
   };
   for (const auto& name : config_.arm_joints) arm_q_.push_back(joint(name, "arm_joints"));
   if (!model_->has_link(config_.hand_link))
-    throw std::invalid_argument("pointing teacher: hand_link '" + config_.hand_link + "' is not a link of " + urdf.string());
+    throw std::invalid_argument("pointing teacher: hand_link '" + config_.hand_link + "' is not a link of " + model_->source_file.string());
   if (!model_->has_link(config_.camera_frame))
     throw std::invalid_argument("pointing teacher: camera_frame '" + config_.camera_frame + "' is not a link of " +
-                                urdf.string());
+                                model_->source_file.string());
   hand_link_ = model_->link_index(config_.hand_link);
   joint(config_.shoulder_joint, "shoulder_joint");
   pan_q_ = joint(config_.pan_joint, "pan_joint");

@@ -62,9 +62,10 @@ struct TeacherSolution {
 
 class PointingTeacher {
  public:
-  // Loads the URDF (meshes are not needed). Throws std::runtime_error from the loader,
-  // std::invalid_argument for a bad config or a joint/link the URDF does not have.
-  explicit PointingTeacher(const std::filesystem::path& urdf, PointingTeacherConfig config = {});
+  // On the rig's robot (rig::load_model: its base pose included; meshes are not
+  // needed). Throws std::invalid_argument for a null model, a bad config or a joint or
+  // link the model does not have.
+  explicit PointingTeacher(std::shared_ptr<const model::RobotModel> robot, PointingTeacherConfig config = {});
 
   // The IK posture for a world target (m). Throws std::invalid_argument for a non-finite target.
   TeacherSolution solve(const Eigen::Vector3d& target_world) const;

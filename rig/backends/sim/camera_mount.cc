@@ -11,14 +11,6 @@
 namespace eyehand::rig::simb {
 namespace {
 
-Eigen::Vector3d read_vector3(const Params& p, const std::string& key) {
-  const auto v = p.require<std::vector<double>>(key);
-  if (v.size() != 3) p.fail(key, "expected three numbers [x, y, z], got " + std::to_string(v.size()));
-  const Eigen::Vector3d out(v[0], v[1], v[2]);
-  if (!out.allFinite()) p.fail(key, "every item must be finite");
-  return out;
-}
-
 // Where a visual's geometry lies in the world: its own bounding box at its pose.
 void extend_by_visual(Eigen::AlignedBox3d& box, const Eigen::Isometry3d& world_T_link, const model::Visual& v) {
   const model::Geometry& g = v.geometry;
@@ -103,15 +95,15 @@ StereoMount StereoMount::read(const std::string& component, const Params& p, con
     } else {
       mount.fail("link", "the URDF '" + model.source_file.string() + "' has no link '" + link + "' (world: fixed in the world)");
     }
-    const Eigen::Vector3d xyz = read_vector3(mount, "xyz");
+    const Eigen::Vector3d xyz = mount.require_vector3("xyz");
     if (mount.has("rpy") == mount.has("look_at")) mount.fail("", "give the orientation as exactly one of rpy: or look_at:");
     if (mount.has("rpy")) {
       link_T_centre = Eigen::Isometry3d::Identity();
-      link_T_centre.linear() = model::rpy_rotation(read_vector3(mount, "rpy"));
+      link_T_centre.linear() = model::rpy_rotation(mount.require_vector3("rpy"));
       link_T_centre.translation() = xyz;
     } else {
       try {
-        link_T_centre = render::optical_look_at(xyz, read_vector3(mount, "look_at"));
+        link_T_centre = render::optical_look_at(xyz, mount.require_vector3("look_at"));
       } catch (const std::invalid_argument& e) {
         mount.fail("look_at", e.what());
       }

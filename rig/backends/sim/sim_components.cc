@@ -35,17 +35,6 @@ render::Renderer& SimShared::renderer_or_make() {
 namespace {
 
 // The shipped rig's joints for a group of that name, when this URDF has them all.
-std::vector<std::string> default_joints(const std::string& group, const model::RobotModel& model) {
-  for (const auto& [name, joints] : model::shipped_joint_groups()) {
-    if (name != group) continue;
-    for (const auto& j : joints) {
-      if (!model.has_joint(j)) return {};
-    }
-    return joints;
-  }
-  return {};
-}
-
 std::string movable_joint_list(const model::RobotModel& model) {
   std::string out;
   for (int j : model.movable_joints()) out += (out.empty() ? "" : ", ") + model.joints[j].name;
@@ -56,7 +45,7 @@ std::string movable_joint_list(const model::RobotModel& model) {
 
 SimJointGroup::SimJointGroup(const ComponentContext& ctx, SimShared& shared) : JointGroup(ctx.name), shared_(shared) {
   const Params& p = ctx.params;
-  std::vector<std::string> names = default_joints(ctx.name, shared.model());
+  std::vector<std::string> names = model::shipped_group_joints(ctx.name, shared.model());
   if (!p.has("joints") && names.empty()) {
     p.fail("joints", "missing: name the joints of this group; the URDF '" + shared.model().source_file.string() +
                          "' has these movable joints: " + movable_joint_list(shared.model()));

@@ -1,0 +1,22 @@
+// How the sim backend's physics runs: its `physics:` section, read in one place for the
+// backend and for the commands that drive the same physics without it (`eyehand sim`).
+#pragma once
+
+#include "rig/params.h"
+#include "sim/physics_options.h"
+#include "sim/position_servo.h"
+
+namespace eyehand::rig::simb {
+
+struct PhysicsSettings {
+  sim::PhysicsOptions physics;
+  sim::PositionServoOptions servo;
+};
+
+// From the sim backend's section (`backend`: physics: {substeps, time_step, gravity,
+// control_frequency_hz, control_damping_ratio, gravity_compensation, limit_velocity,
+// solver_iterations, self_collision}); time_step x substeps must make `tick_seconds`.
+// Throws ConfigError naming the key and the value.
+PhysicsSettings read_physics_settings(const Params& backend, double tick_seconds);
+
+}  // namespace eyehand::rig::simb
