@@ -18,15 +18,14 @@ void LedSizeCheck::validate() const {
   }
 }
 
-double expected_led_area_px(double f_px, double radius_m, double depth_m) {
-  const double r_px = f_px * radius_m / depth_m;
-  return M_PI * r_px * r_px;
+double expected_led_area_px(double fx, double fy, double radius_m, double depth_m) {
+  return M_PI * (fx * radius_m / depth_m) * (fy * radius_m / depth_m);
 }
 
 double visible_area_fraction(const StereoGeometry& camera, const StereoPoint& point, const StereoLedObservation& seen,
                              const LedSizeCheck& check) {
   if (!point.valid() || !(check.radius_m > 0.0) || !seen.seen_by_both()) return std::numeric_limits<double>::quiet_NaN();
-  const double expected = expected_led_area_px(camera.f_px, check.radius_m, point.position_m.z());
+  const double expected = expected_led_area_px(camera.fx, camera.fy, check.radius_m, point.position_m.z());
   return std::min(seen.left.area_px, seen.right.area_px) / expected;
 }
 

@@ -20,8 +20,9 @@ struct LedSizeCheck {
   void validate() const;
 };
 
-// Area (px^2) of the disc that a sphere of radius_m at depth_m (> 0) images to.
-double expected_led_area_px(double f_px, double radius_m, double depth_m);
+// Area (px^2) of the disc that a sphere of radius_m at depth_m (> 0) images to: an
+// ellipse with semi-axes fx r / z and fy r / z.
+double expected_led_area_px(double fx, double fy, double radius_m, double depth_m);
 
 // The blob area over the expected area in the eye where it is smallest; NaN unless the
 // point is valid and the check enabled.

@@ -9,7 +9,8 @@
 namespace eyehand::vision {
 void StereoGeometry::validate() const {
   const FieldCheck require("StereoGeometry");
-  require(std::isfinite(f_px) && f_px > 0.0, "f_px", f_px, "must be a positive finite focal length in px");
+  require(std::isfinite(fx) && fx > 0.0, "fx", fx, "must be a positive finite focal length in px");
+  require(std::isfinite(fy) && fy > 0.0, "fy", fy, "must be a positive finite focal length in px");
   require(std::isfinite(cx), "cx", cx, "must be finite");
   require(std::isfinite(cy), "cy", cy, "must be finite");
   require(std::isfinite(baseline_m) && baseline_m > 0.0, "baseline_m", baseline_m,
@@ -27,7 +28,8 @@ StereoGeometry StereoGeometry::from_field_of_view(int width_px, int height_px, d
                                 " must be in (0, pi)");
   }
   StereoGeometry camera;
-  camera.f_px = 0.5 * width_px / std::tan(0.5 * hfov_rad);
+  camera.fx = 0.5 * width_px / std::tan(0.5 * hfov_rad);
+  camera.fy = camera.fx;  // square pixels
   camera.cx = 0.5 * (width_px - 1);
   camera.cy = 0.5 * (height_px - 1);
   camera.baseline_m = baseline_m;
@@ -79,8 +81,9 @@ StereoPoint triangulate(const StereoGeometry& camera, const Eigen::Vector2d& lef
     return point;
   }
   const double b_over_d = camera.baseline_m / point.disparity_px;
-  point.position_m = {0.5 * (left.x() + right.x()) * b_over_d, 0.5 * (left.y() + right.y()) * b_over_d,
-                      camera.f_px * b_over_d};
+  // fx / fy is exactly 1 for square pixels: the paper's formulas to the last bit.
+  point.position_m = {0.5 * (left.x() + right.x()) * b_over_d,
+                      0.5 * (left.y() + right.y()) * (camera.fx / camera.fy) * b_over_d, camera.fx * b_over_d};
   point.vergence_rad = vergence_from_depth(point.position_m.z(), camera.baseline_m);
   point.status = TriangulationStatus::kOk;
   return point;

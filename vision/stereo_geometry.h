@@ -15,12 +15,16 @@ namespace eyehand::vision {
 // Intrinsics shared by both (rectified, parallel) cameras and their baseline: the
 // geometry vision computes with (rig::StereoCamera is the device that gives the images).
 struct StereoGeometry {
-  double f_px = 686.2;      // focal length (px): 640 px over a 50 deg horizontal field
+  // Focal lengths (px), horizontal and vertical: 640 px over a 50 deg horizontal field,
+  // square pixels. A real camera's differ (its calibration says by how much): x
+  // positions scale with fx, y positions with fy.
+  double fx = 686.2;
+  double fy = 686.2;
   double cx = 319.5;        // principal point (px), default (w - 1) / 2 for w = 640
   double cy = 239.5;        // principal point (px), default (h - 1) / 2 for h = 480
   double baseline_m = 0.12; // distance between the optical centres (m)
 
-  // Throws std::invalid_argument naming the field when f_px or baseline_m is not a
+  // Throws std::invalid_argument naming the field when fx, fy or baseline_m is not a
   // positive finite number, or cx / cy is not finite.
   void validate() const;
 
@@ -57,7 +61,8 @@ struct StereoPoint {
 };
 
 // Triangulates from the two pixel positions (u, v) of the same point with the paper's
-// formulas: Zc = f B / d, Xc = (xl + xr) B / (2 d), Yc = (yl + yr) B / (2 d). Never
+// formulas: Zc = fx B / d, Xc = (xl + xr) B / (2 d), Yc = (fx / fy) (yl + yr) B / (2 d)
+// (the paper's camera has fx = fy; Y = y Zc / fy on any other). Never
 // divides by a non-positive disparity: that is reported in the status. Does not throw
 // (call camera.validate() once when the camera is configured).
 StereoPoint triangulate(const StereoGeometry& camera, const Eigen::Vector2d& left_px,

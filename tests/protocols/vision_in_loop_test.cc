@@ -10,12 +10,15 @@
 #include "tools/protocols/trajectories.h"
 #include "model/units.h"
 #include "tests/assets.h"
+#include "tests/temp_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <random>
@@ -65,8 +68,9 @@ class HandKinematics {
 
 class VisionInLoop : public ::testing::Test {
  protected:
+  virtual std::string rig_file() { return test::kSimRig; }
   void SetUp() override {
-    rig_ = rig::open_rig(test::kSimRig);
+    rig_ = rig::open_rig(rig_file());
     rig_->activate();
     truth_ = rig_->ground_truth();
     target_ = rig_->target_placer();
@@ -453,6 +457,45 @@ TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedLeavesTheHandRightAndIsEx
 // (depth off by up to ~20 %): vision flags it partly hidden (blob smaller than a whole
 // LED at its depth), so every position it gives is within 2 % of depth.
 TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedIsRightOrNotSeen) { partial_occlusions(true); }
+
+// The default rig with a camera whose pixels are not square (fy = 600 px against fx =
+// 686.2 px, rendered so): the loop must triangulate with both.
+class VisionInLoopNonSquarePixels : public VisionInLoop {
+ protected:
+  std::string rig_file() override {
+    std::ifstream in(test::kSimRig);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    auto replace = [&text](const std::string& from, const std::string& to) {
+      const auto at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    };
+    replace("fy: 686.2", "fy: 600.0");
+    replace("model: ../urdf/eyehand_rig.urdf", "model: " + test::kRigUrdf);
+    const std::string file = (dir_.path() / "non_square.yaml").string();
+    std::ofstream(file) << text;
+    return file;
+  }
+  eyehand::testing::TempDir dir_{"non_square_pixels"};
+};
+
+TEST_F(VisionInLoopNonSquarePixels, TriangulationTakesTheVerticalFocalLength) {
+  ASSERT_DOUBLE_EQ(spec_.fy, 600.0);
+  ASSERT_DOUBLE_EQ(loop_->stereo_geometry().fy, 600.0);
+  // The head held still, tilted above the hand: the LED sits about 130 px below the
+  // image centre, where Y depends on fy.
+  loop_->follow(std::nullopt);
+  const TickView view = settle({-5 * kRadPerDeg, 70 * kRadPerDeg}, Eigen::Vector2d(0.0, -15 * kRadPerDeg), 120);
+  ASSERT_TRUE(view.red_point.valid());
+  const Eigen::Vector3d truth = in_cyclopean(hand_led_world());
+  ASSERT_GT(std::abs(truth.y()), 0.05) << "the LED is too near the image centre to tell fy from fx";
+  EXPECT_LT(relative_error(view.red_point, truth), 0.02)
+      << "truth " << truth.transpose() << ", measured " << view.red_point.position_m.transpose();
+  vision::StereoGeometry one_focal_length = loop_->stereo_geometry();
+  one_focal_length.fy = one_focal_length.fx;
+  const vision::StereoPoint wrong = vision::triangulate(one_focal_length, view.red.left.pixel, view.red.right.pixel);
+  EXPECT_GT(std::abs(wrong.position_m.y() - truth.y()), 0.1 * std::abs(truth.y()));
+}
 
 }  // namespace
 }  // namespace eyehand::protocols

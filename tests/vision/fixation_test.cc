@@ -31,8 +31,8 @@ struct Head {
 StereoPoint observe(const StereoGeometry& cam, const Head& head, const Eigen::Vector3d& target) {
   const Eigen::Vector3d p = head.to_optical(target);
   const double half_b = 0.5 * cam.baseline_m;
-  const Eigen::Vector2d left(cam.cx + cam.f_px * (p.x() + half_b) / p.z(), cam.cy + cam.f_px * p.y() / p.z());
-  const Eigen::Vector2d right(cam.cx + cam.f_px * (p.x() - half_b) / p.z(), cam.cy + cam.f_px * p.y() / p.z());
+  const Eigen::Vector2d left(cam.cx + cam.fx * (p.x() + half_b) / p.z(), cam.cy + cam.fy * p.y() / p.z());
+  const Eigen::Vector2d right(cam.cx + cam.fx * (p.x() - half_b) / p.z(), cam.cy + cam.fy * p.y() / p.z());
   return triangulate(cam, left, right);
 }
 
@@ -162,7 +162,7 @@ TEST(FixationController, FixatedWithinTolerance) {
   EXPECT_NEAR(FixationController::error_px(on_axis), 0.0, 1e-9);
   const StereoPoint off = observe(cam, Head{}, {0.8, -0.01, 0.0});  // 8.6 px right
   EXPECT_FALSE(controller.fixated(off));
-  EXPECT_NEAR(FixationController::error_px(off), cam.f_px * 0.01 / 0.8, 1e-9);
+  EXPECT_NEAR(FixationController::error_px(off), cam.fx * 0.01 / 0.8, 1e-9);
 }
 
 }  // namespace

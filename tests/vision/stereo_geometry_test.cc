@@ -18,15 +18,16 @@ struct Projection {
 };
 Projection project(const StereoGeometry& cam, const Eigen::Vector3d& p) {
   const double half_b = 0.5 * cam.baseline_m;
-  return {{cam.cx + cam.f_px * (p.x() + half_b) / p.z(), cam.cy + cam.f_px * p.y() / p.z()},
-          {cam.cx + cam.f_px * (p.x() - half_b) / p.z(), cam.cy + cam.f_px * p.y() / p.z()}};
+  return {{cam.cx + cam.fx * (p.x() + half_b) / p.z(), cam.cy + cam.fy * p.y() / p.z()},
+          {cam.cx + cam.fx * (p.x() - half_b) / p.z(), cam.cy + cam.fy * p.y() / p.z()}};
 }
 
 TEST(StereoGeometry, DefaultsAreValidAndMatchTheBumblebee) {
   const StereoGeometry cam;
   EXPECT_NO_THROW(cam.validate());
   const StereoGeometry fov = StereoGeometry::from_field_of_view(640, 480, 50.0 * std::numbers::pi / 180.0);
-  EXPECT_NEAR(fov.f_px, cam.f_px, 0.05);
+  EXPECT_NEAR(fov.fx, cam.fx, 0.05);
+  EXPECT_EQ(fov.fy, fov.fx);
   EXPECT_DOUBLE_EQ(fov.cx, cam.cx);
   EXPECT_DOUBLE_EQ(fov.cy, cam.cy);
   EXPECT_DOUBLE_EQ(fov.baseline_m, 0.12);
@@ -42,7 +43,10 @@ TEST(StereoGeometry, BadFieldsThrowNamingTheField) {
     EXPECT_NE(std::string(e.what()).find("baseline_m"), std::string::npos) << e.what();
   }
   cam = {};
-  cam.f_px = -1.0;
+  cam.fx = -1.0;
+  EXPECT_THROW(cam.validate(), std::invalid_argument);
+  cam = {};
+  cam.fy = 0.0;
   EXPECT_THROW(cam.validate(), std::invalid_argument);
   cam = {};
   cam.cx = std::nan("");
@@ -65,7 +69,27 @@ TEST(Triangulate, ExactProjectionsGiveThePoint) {
   const StereoPoint s = triangulate(cam, proj.left, proj.right);
   ASSERT_TRUE(s.valid());
   EXPECT_LT((s.position_m - p).norm(), 1e-12);
-  EXPECT_NEAR(s.disparity_px, cam.f_px * cam.baseline_m / p.z(), 1e-9);
+  EXPECT_NEAR(s.disparity_px, cam.fx * cam.baseline_m / p.z(), 1e-9);
+}
+
+// A real camera's pixels are not square (a calibration gives fx != fy): projected with
+// fx across and fy down, the point comes back in all three coordinates; taking fx for
+// both, as one focal length would, puts Y off by fy / fx.
+TEST(Triangulate, NonSquarePixelsGiveThePointWithFxAndFy) {
+  StereoGeometry cam;
+  cam.fx = 702.0;
+  cam.fy = 655.0;
+  cam.cx = 331.2;
+  cam.cy = 228.7;
+  const Eigen::Vector3d p(0.1, -0.15, 0.8);
+  const Projection proj = project(cam, p);
+  const StereoPoint s = triangulate(cam, proj.left, proj.right);
+  ASSERT_TRUE(s.valid());
+  EXPECT_LT((s.position_m - p).norm(), 1e-12);
+  StereoGeometry one_focal_length = cam;
+  one_focal_length.fy = cam.fx;
+  const StereoPoint wrong = triangulate(one_focal_length, proj.left, proj.right);
+  EXPECT_NEAR(wrong.position_m.y(), p.y() * cam.fy / cam.fx, 1e-12);
 }
 
 TEST(Triangulate, NoisyProjectionsWithinTwoPercentOfDepth) {

@@ -1,4 +1,5 @@
 #include "tools/protocols/hand_eye_loop.h"
+#include "tools/protocols/camera_geometry.h"
 
 #include "model/robot_model.h"
 
@@ -79,11 +80,7 @@ HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
   arm_upper_ = {arm.joints[joint0_].upper, arm.joints[joint1_].upper};
 
   const rig::StereoSpec& spec = rig_.stereo().spec();
-  geometry_.f_px = spec.fx;
-  geometry_.cx = spec.cx;
-  geometry_.cy = spec.cy;
-  geometry_.baseline_m = spec.baseline;
-  geometry_.validate();
+  geometry_ = protocols::stereo_geometry(spec);
 
   // Start from where the joints are: nothing jumps.
   const auto& arm_now = rig_.arm().last_command();

@@ -1,4 +1,5 @@
 #include "tools/protocols/pointing_data.h"
+#include "tools/protocols/camera_geometry.h"
 #include "tools/protocols/require.h"
 #include "tools/protocols/exact_number.h"
 
@@ -207,12 +208,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   PointingDataset data;
   data.resize(config.samples);
   vision::LedDetector detector(config.hand_eye.detector);
-  vision::StereoGeometry geometry;
-  geometry.f_px = spec.fx;
-  geometry.cx = spec.cx;
-  geometry.cy = spec.cy;
-  geometry.baseline_m = spec.baseline;
-  geometry.validate();
+  const vision::StereoGeometry geometry = stereo_geometry(spec);
   std::mt19937_64 rng(config.seed);
   std::vector<double> arm_command = start;
   rig::JointGroupState arm_state;

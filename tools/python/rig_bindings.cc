@@ -4,6 +4,7 @@
 #include "rig/rig.h"
 #include "tools/python/bindings.h"
 #include "tools/python/image_array.h"
+#include "tools/protocols/camera_geometry.h"
 #include "vision/stereo_geometry.h"
 
 #include <pybind11/eigen.h>
@@ -80,8 +81,7 @@ void bind_rig(py::module_& m) {
       .def(
           "stereo_camera",
           [](rig::Rig& r) {
-            const rig::StereoSpec& s = r.stereo().spec();
-            return vision::StereoGeometry{s.fx, s.cx, s.cy, s.baseline};
+            return protocols::stereo_geometry(r.stereo().spec());
           },
           "The stereo camera's intrinsics for eyehand.triangulate / fixation_step")
       .def(

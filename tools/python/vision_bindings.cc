@@ -23,13 +23,20 @@ vision::Led led_from_name(const std::string& name) {
 
 void bind_vision(py::module_& m) {
   py::class_<vision::StereoGeometry>(m, "StereoCamera", "Parallel stereo intrinsics (px) and baseline (m)")
-      .def(py::init([](double f_px, double cx, double cy, double baseline_m) {
-             vision::StereoGeometry c{f_px, cx, cy, baseline_m};
+      .def(py::init([](double fx, std::optional<double> fy, double cx, double cy, double baseline_m) {
+             vision::StereoGeometry c;
+             c.fx = fx;
+             c.fy = fy.value_or(fx);  // square pixels unless told
+             c.cx = cx;
+             c.cy = cy;
+             c.baseline_m = baseline_m;
              c.validate();
              return c;
            }),
-           py::arg("f_px") = 686.2, py::arg("cx") = 319.5, py::arg("cy") = 239.5, py::arg("baseline_m") = 0.12)
-      .def_readonly("f_px", &vision::StereoGeometry::f_px)
+           py::arg("fx") = 686.2, py::arg("fy") = std::nullopt, py::arg("cx") = 319.5, py::arg("cy") = 239.5,
+           py::arg("baseline_m") = 0.12)
+      .def_readonly("fx", &vision::StereoGeometry::fx)
+      .def_readonly("fy", &vision::StereoGeometry::fy)
       .def_readonly("cx", &vision::StereoGeometry::cx)
       .def_readonly("cy", &vision::StereoGeometry::cy)
       .def_readonly("baseline_m", &vision::StereoGeometry::baseline_m);
