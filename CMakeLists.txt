@@ -37,7 +37,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Bullet REQUIRED)  # module mode: absolute include dirs and libraries
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(yaml-cpp REQUIRED)

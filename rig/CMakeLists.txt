@@ -26,6 +26,7 @@ set_target_properties(eyehand_rig_mock PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(serial)
 add_subdirectory(backends/ptu)
 add_subdirectory(backends/dynamixel)
+add_subdirectory(backends/camera)
 add_subdirectory(emulators)
 
 add_library(eyehand_rig
@@ -35,7 +36,7 @@ add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_rig
   PUBLIC eyehand_rig_api eyehand_rig_mock eyehand::model
-  PRIVATE eyehand_rig_ptu eyehand_rig_dynamixel nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
+  PRIVATE eyehand_rig_ptu eyehand_rig_dynamixel eyehand_rig_camera nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
 target_compile_definitions(eyehand_rig PRIVATE EYEHAND_RIG_VERSION="${PROJECT_VERSION}")
 eyehand_rig_state_yaml_cpp(eyehand_rig)  # the program's side of the plugin fingerprint (plugin_loader.cc)
 

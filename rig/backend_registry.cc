@@ -3,6 +3,7 @@
 #include "rig/plugin_api.h"
 
 #include "rig/backends/dynamixel/dynamixel_backend.h"
+#include "rig/backends/camera/opencv_camera_backend.h"
 #include "rig/backends/mock/mock_backend.h"
 #include "rig/backends/ptu/ptu_backend.h"
 #include "rig/backends/replay/replay_backend.h"
@@ -37,6 +38,9 @@ std::vector<BackendEntry> BackendRegistry::builtins() {
                  [](const BackendContext& c) { return make_ptu_backend(c); }, nullptr});
   out.push_back({"dynamixel", "ROBOTIS Dynamixel X-series servos, Protocol 2.0 over a serial bus", "built-in",
                  [](const BackendContext& c) { return make_dynamixel_backend(c); }, nullptr});
+  out.push_back({"opencv", "a stereo camera through OpenCV VideoCapture (devices, video files, image sequences), "
+                 "calibrated and rectified", "built-in",
+                 [](const BackendContext& c) { return make_opencv_camera_backend(c); }, nullptr});
   for (const BackendEntry& e : linked_backends()) out.push_back(e);
   return out;
 }
