@@ -154,6 +154,19 @@ TEST(Cli, SimRunsTheRigFilesPhysicsSettings) {
   EXPECT_TRUE(has(bad.output, "gravty")) << bad.output;
 }
 
+TEST(Cli, CalibrateNamesABadBoardAndAMissingPairFolder) {
+  TempDir tmp;
+  const Result bad_board = run("calibrate --pairs " + quoted(tmp.path().string()) + " --board 9by6 --out " +
+                               quoted((tmp.path() / "o").string()));
+  EXPECT_NE(bad_board.exit_code, 0);
+  EXPECT_TRUE(has(bad_board.output, "--board '9by6'")) << bad_board.output;
+  const Result no_pairs = run("calibrate --pairs " + quoted((tmp.path() / "none").string()) + " --out " +
+                              quoted((tmp.path() / "o").string()));
+  EXPECT_NE(no_pairs.exit_code, 0);
+  EXPECT_TRUE(has(no_pairs.output, "left/ and right/")) << no_pairs.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "o")) << "nothing written";
+}
+
 TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {
   TempDir tmp;
   const fs::path out = tmp.path() / "o";

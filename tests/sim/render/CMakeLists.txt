@@ -1,8 +1,12 @@
 # Tests and benchmark of eyehand::render (real headless EGL rendering through Mesa).
 eyehand_add_test(render_tests
   SOURCES camera_test.cc renderer_test.cc scene_geometry_test.cc led_centroid_test.cc determinism_test.cc
-          texture_test.cc
-  LIBS eyehand::render LABELS render)
+          texture_test.cc chessboard_calibration_test.cc
+  LIBS eyehand::render eyehand::vision LABELS render)
+
+# The calibration test runs `eyehand calibrate` on the pairs it renders.
+target_compile_definitions(render_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
+add_dependencies(render_tests eyehand)
 
 # The determinism test runs render_hash twice to compare images across processes.
 add_executable(render_hash render_hash.cc)
