@@ -1,6 +1,7 @@
 #include "rig/params.h"
 
 #include <cstdio>
+#include <map>
 
 namespace eyehand::rig {
 
@@ -124,6 +125,28 @@ Params Params::section(const std::string& key) const {
   if (!v.IsMap() && !v.IsNull()) fail(key, "expected a map of keys, got " + detail::describe(v));
   return Params(v, file_, full_key(key), base_dir_);
 }
+
+namespace {
+
+void check_unique_keys_in(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> lines;  // key -> 1-based line of its first use
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
+      const int line = it->first.Mark().line + 1;
+      const std::string full = path.empty() ? key : path + "." + key;
+      const auto [first, inserted] = lines.emplace(key, line);
+      if (!inserted) throw ConfigError(file, line, full, "given twice (first on line " + std::to_string(first->second) + ")");
+      check_unique_keys_in(it->second, file, full);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) check_unique_keys_in(node[i], file, path + "[" + std::to_string(i) + "]");
+  }
+}
+
+}  // namespace
+
+void check_unique_keys(const YAML::Node& doc, const std::string& file) { check_unique_keys_in(doc, file, ""); }
 
 void Params::finish() const {
   if (!node_ || !node_.IsMap()) return;

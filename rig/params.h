@@ -93,6 +93,10 @@ class Params {
   std::shared_ptr<std::set<std::string>> used_ = std::make_shared<std::set<std::string>>();
 };
 
+// Throws ConfigError naming the key and both lines when a map anywhere in `doc` has a
+// key twice: YAML forbids it, and yaml-cpp would silently read the first.
+void check_unique_keys(const YAML::Node& doc, const std::string& file);
+
 namespace detail {
 template <typename T>
 struct TypeName;

@@ -64,6 +64,7 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
     throw ConfigError(label, e.mark.line + 1, "", "malformed YAML: " + e.msg);
   }
   if (!doc.IsMap()) throw ConfigError(label, 1, "", "a rig description is a map with a 'components' key");
+  check_unique_keys(doc, label);
 
   RigConfig cfg;
   cfg.source = label;

@@ -104,7 +104,8 @@ eyehand_rig_state_yaml_cpp(eyehand_fuzz_rig)  # plugin_loader.cc states the prog
 target_compile_definitions(eyehand_fuzz_rig PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 
 # Sweep plans: the plan reader and the experiments it checks settings against.
-eyehand_fuzz_library(eyehand_fuzz_sweep SOURCES tools/sweep/plan.cc tools/sweep/experiments.cc LIBS yaml-cpp)
+eyehand_fuzz_library(eyehand_fuzz_sweep SOURCES tools/sweep/plan.cc tools/sweep/experiments.cc rig/params.cc
+  LIBS yaml-cpp Eigen3::Eigen)
 
 enable_testing()
 

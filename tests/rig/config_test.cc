@@ -4,6 +4,8 @@
 #include "rig/params.h"
 #include "rig/stamp.h"
 
+#include <gmock/gmock.h>
+
 #include <cmath>
 #include <limits>
 
@@ -245,6 +247,21 @@ TEST(RigConfig, SimValuesAreCheckedAtConfigure) {
   const std::string key = sim("    initial: {[x]: 1}\n");
   EXPECT_TRUE(has(key, "backends.sim.initial")) << key;
   EXPECT_FALSE(has(key, "bad conversion")) << key;
+}
+
+// YAML forbids a key twice in one map; yaml-cpp would read the first and drop the other.
+TEST(RigConfig, AKeyGivenTwiceIsAnErrorNamingBothLines) {
+  const std::string text = mock_rig_yaml();
+  const std::string twice = text + "    fx: 200\n";  // the stereo section (last) gets a second fx
+  try {
+    config_from_text(twice, "twice.yaml");
+    FAIL() << "accepted a key given twice";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("components.stereo.fx: given twice (first on line"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("twice.yaml:"));
+  }
+  EXPECT_NO_THROW(config_from_text(text));
+  EXPECT_THROW(config_from_text("name: a\nname: b\ncomponents: {arm: {backend: mock}}\n"), ConfigError);
 }
 
 }  // namespace

@@ -302,7 +302,9 @@ TEST(ForeignRobot, BadMountsAreRefusedNamingTheKey) {
     EXPECT_THAT([&] { rig.configure(); }, ::testing::ThrowsMessage<ConfigError>(HasSubstr("components.stereo." + key)))
         << camera;
   }
-  EXPECT_THAT([&] { config_from_text("base: {xyz: [0, 0]}\n" + kr5_rig_yaml("mount: auto")); },
+  std::string bad_base = kr5_rig_yaml("mount: auto");
+  bad_base.replace(bad_base.find("base: {xyz: [0, 0, 0.5]"), std::string("base: {xyz: [0, 0, 0.5]").size(), "base: {xyz: [0, 0]");
+  EXPECT_THAT([&] { config_from_text(bad_base); },
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("base.xyz")));
 }
 

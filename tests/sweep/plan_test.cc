@@ -35,6 +35,12 @@ void expect_error(const std::string& text, int line, const std::string& key, con
   EXPECT_NE(msg.find(words), std::string::npos) << "expected '" << words << "' in: " << msg;
 }
 
+// YAML forbids a key twice in one map; yaml-cpp would have run the first value silently.
+TEST(SweepPlan, AKeyGivenTwiceIsNamedWithBothLines) {
+  expect_error("experiment: reproduce\nsettings: {quick: true}\nseeds: {from: 1, count: 2}\nseeds: {from: 5, count: 1}\n",
+               4, "seeds", "given twice (first on line 3)");
+}
+
 TEST(SweepPlan, GridListSeedsAndRigsMultiply) {
   const Plan plan = parse(
       "experiment: reproduce\n"

@@ -1,5 +1,7 @@
 #include "tools/sweep/plan.h"
 
+#include "rig/params.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -172,6 +174,12 @@ Plan parse_plan(const std::string& text, const std::string& label, const fs::pat
     throw PlanError(label, e.mark.line + 1, "yaml", "malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw PlanError(label, line_of(root), "plan", "expected a map with at least `experiment` and `seeds`");
+  try {
+    rig::check_unique_keys(root, label);  // yaml-cpp would read the first of a key given twice
+  } catch (const rig::ConfigError& e) {
+    const std::string what = e.what();
+    throw PlanError(label, e.line(), e.key(), what.substr(what.find("given twice")));
+  }
   Plan plan;
   plan.file = label;
   const YAML::Node experiment = root["experiment"];
