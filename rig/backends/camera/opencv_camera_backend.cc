@@ -97,6 +97,66 @@ class OpenCvStereoCamera final : public StereoCamera {
     }
   }
 
+  // A tick (the backend's step): the next frame of every stream.
+  void on_step() {
+    grabbed_once_ = true;
+    grab_next();
+  }
+
+ protected:
+  void do_configure() override {
+    set_spec(spec_);
+    captures_.clear();
+    captures_.resize(sources_.size());
+    raw_.assign(sources_.size(), cv::Mat());
+    std::vector<int> params;
+    if (api_ == cv::CAP_FFMPEG || api_ == cv::CAP_GSTREAMER) {
+      params = {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, static_cast<int>(std::lround(open_timeout_s_ * 1e3)),
+                cv::CAP_PROP_READ_TIMEOUT_MSEC, static_cast<int>(std::lround(read_timeout_s_ * 1e3))};
+    }
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+      const Source& s = sources_[i];
+      bool opened = false;
+      try {
+        opened = s.index >= 0 ? captures_[i].open(s.index, api_, params) : captures_[i].open(s.target, api_, params);
+      } catch (const cv::Exception& e) {
+        throw std::runtime_error("camera '" + name() + "': cannot open " + s.label + ": " + e.what());
+      }
+      if (!opened || !captures_[i].isOpened()) {
+        captures_.clear();
+        throw std::runtime_error("camera '" + name() + "': cannot open " + s.label + " (api " + api_name_ + ")");
+      }
+      if (s.index >= 0 || s.target.rfind("/dev/", 0) == 0) {  // a device: ask for the size (it may refuse)
+        captures_[i].set(cv::CAP_PROP_FRAME_WIDTH, sources_.size() == 1 ? 2 * spec_.width : spec_.width);
+        captures_[i].set(cv::CAP_PROP_FRAME_HEIGHT, spec_.height);
+      }
+    }
+    if (calibration_) maps_ = camera::rectification_maps(*calibration_);
+    sequence_ = 0;
+    fresh_ = false;
+    grabbed_once_ = false;
+  }
+
+  void do_cleanup() override {
+    captures_.clear();
+    maps_.reset();
+  }
+
+  Status do_read(StereoFrame& frame) override {
+    if (!grabbed_once_) {  // read before the first step: the first frame now
+      grabbed_once_ = true;
+      grab_next();
+    }
+    if (!pending_) return pending_;
+    frame = frame_;
+    if (!fresh_) {
+      return {StatusCode::kStale, "camera '" + name() + "': no new frame since sequence " + std::to_string(sequence_)};
+    }
+    fresh_ = false;
+    return Status::ok();
+  }
+
+ private:
   // The next frame of every stream, grabbed together; read() hands it over.
   void grab_next() {
     bool grabbed = true;
@@ -159,66 +219,6 @@ class OpenCvStereoCamera final : public StereoCamera {
     fresh_ = true;
   }
 
- protected:
-  void do_configure() override {
-    set_spec(spec_);
-    captures_.clear();
-    captures_.resize(sources_.size());
-    raw_.assign(sources_.size(), cv::Mat());
-    std::vector<int> params;
-    if (api_ == cv::CAP_FFMPEG || api_ == cv::CAP_GSTREAMER) {
-      params = {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, static_cast<int>(std::lround(open_timeout_s_ * 1e3)),
-                cv::CAP_PROP_READ_TIMEOUT_MSEC, static_cast<int>(std::lround(read_timeout_s_ * 1e3))};
-    }
-    for (std::size_t i = 0; i < sources_.size(); ++i) {
-      const Source& s = sources_[i];
-      bool opened = false;
-      try {
-        opened = s.index >= 0 ? captures_[i].open(s.index, api_, params) : captures_[i].open(s.target, api_, params);
-      } catch (const cv::Exception& e) {
-        throw std::runtime_error("camera '" + name() + "': cannot open " + s.label + ": " + e.what());
-      }
-      if (!opened || !captures_[i].isOpened()) {
-        captures_.clear();
-        throw std::runtime_error("camera '" + name() + "': cannot open " + s.label + " (api " + api_name_ + ")");
-      }
-      if (s.index >= 0 || s.target.rfind("/dev/", 0) == 0) {  // a device: ask for the size (it may refuse)
-        captures_[i].set(cv::CAP_PROP_FRAME_WIDTH, sources_.size() == 1 ? 2 * spec_.width : spec_.width);
-        captures_[i].set(cv::CAP_PROP_FRAME_HEIGHT, spec_.height);
-      }
-    }
-    if (calibration_) maps_ = camera::rectification_maps(*calibration_);
-    sequence_ = 0;
-    fresh_ = false;
-    grabbed_once_ = false;
-  }
-
-  void do_cleanup() override {
-    captures_.clear();
-    maps_.reset();
-  }
-
-  Status do_read(StereoFrame& frame) override {
-    if (!grabbed_once_) {  // read before the first step: the first frame now
-      grabbed_once_ = true;
-      grab_next();
-    }
-    if (!pending_) return pending_;
-    frame = frame_;
-    if (!fresh_) {
-      return {StatusCode::kStale, "camera '" + name() + "': no new frame since sequence " + std::to_string(sequence_)};
-    }
-    fresh_ = false;
-    return Status::ok();
-  }
-
- public:
-  void on_step() {
-    grabbed_once_ = true;
-    grab_next();
-  }
-
- private:
   // `calibration:` a FileStorage file, or {left, right} ROS camera_info files.
   void read_calibration(const Params& p, cv::Size size) {
     try {
