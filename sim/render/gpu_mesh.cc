@@ -21,11 +21,7 @@ MeshRange GpuMeshBuilder::add(const CpuMesh& mesh) {
   range.first_index = static_cast<std::uint32_t>(combined_.indices.size());
   range.index_count = static_cast<std::uint32_t>(mesh.indices.size());
   range.base_vertex = static_cast<std::int32_t>(combined_.positions.size());
-  combined_.positions.insert(combined_.positions.end(), mesh.positions.begin(), mesh.positions.end());
-  combined_.normals.insert(combined_.normals.end(), mesh.normals.begin(), mesh.normals.end());
-  combined_.colors.insert(combined_.colors.end(), mesh.colors.begin(), mesh.colors.end());
-  if (mesh.uvs.empty()) combined_.uvs.resize(combined_.positions.size(), Eigen::Vector2f::Zero());
-  else combined_.uvs.insert(combined_.uvs.end(), mesh.uvs.begin(), mesh.uvs.end());
+  combined_.append_vertices(mesh);
   combined_.indices.insert(combined_.indices.end(), mesh.indices.begin(), mesh.indices.end());
   return range;
 }
@@ -38,7 +34,7 @@ GpuMesh::GpuMesh(const GpuMeshBuilder& builder)
     std::memcpy(interleaved[i].position, m.positions[i].data(), sizeof(float) * 3);
     std::memcpy(interleaved[i].normal, m.normals[i].data(), sizeof(float) * 3);
     std::memcpy(interleaved[i].color, m.colors[i].data(), 4);
-    std::memcpy(interleaved[i].uv, m.uvs[i].data(), sizeof(float) * 2);
+    if (!m.uvs.empty()) std::memcpy(interleaved[i].uv, m.uvs[i].data(), sizeof(float) * 2);  // else (0, 0)
   }
   glBindVertexArray(vao_.get());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());

@@ -15,6 +15,12 @@ std::array<std::uint8_t, 4> to_rgba8(const Eigen::Vector4d& rgba) {
 
 void CpuMesh::append(const CpuMesh& other) {
   const auto base = static_cast<std::uint32_t>(positions.size());
+  append_vertices(other);
+  for (std::uint32_t i : other.indices) indices.push_back(base + i);
+}
+
+void CpuMesh::append_vertices(const CpuMesh& other) {
+  const std::size_t base = positions.size();
   positions.insert(positions.end(), other.positions.begin(), other.positions.end());
   normals.insert(normals.end(), other.normals.begin(), other.normals.end());
   colors.insert(colors.end(), other.colors.begin(), other.colors.end());
@@ -23,7 +29,6 @@ void CpuMesh::append(const CpuMesh& other) {
     if (other.uvs.empty()) uvs.resize(positions.size(), Eigen::Vector2f::Zero());
     else uvs.insert(uvs.end(), other.uvs.begin(), other.uvs.end());
   }
-  for (std::uint32_t i : other.indices) indices.push_back(base + i);
 }
 
 void CpuMesh::set_color(const Eigen::Vector4d& rgba) {

@@ -20,6 +20,9 @@ struct CpuMesh {
 
   // Appends `other` (indices shifted).
   void append(const CpuMesh& other);
+  // Appends `other`'s vertices and their attributes only, not its triangles (the one
+  // place a new vertex attribute is concatenated).
+  void append_vertices(const CpuMesh& other);
   void set_color(const Eigen::Vector4d& rgba);  // every vertex, rgba in [0, 1]
 };
 
