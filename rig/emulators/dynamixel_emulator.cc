@@ -80,10 +80,38 @@ bool DynamixelModel::torque_enabled(std::uint8_t id) const {
   return s->table[dxl::kTorqueEnable] != 0;
 }
 
+void DynamixelModel::drive(std::uint8_t id, double position, double velocity, double at_s) {
+  Servo* s = find(id);
+  if (!s) throw std::out_of_range("dynamixel emulator: no servo id " + std::to_string(id));
+  driven_ = true;
+  s->driven_position = position;
+  s->driven_velocity = velocity;
+  s->driven_at_s = at_s;
+  s->position = position;
+  s->velocity = velocity;
+  sync_table(*s);
+}
+
+std::int32_t DynamixelModel::goal_position(std::uint8_t id) const {
+  const Servo* s = find(id);
+  if (!s) throw std::out_of_range("dynamixel emulator: no servo id " + std::to_string(id));
+  return static_cast<std::int32_t>(load_u32(s->table, dxl::kGoalPosition));
+}
+
+bool DynamixelModel::holding(std::uint8_t id) const { return torque_enabled(id) && !find(id)->alert_bits; }
+
 void DynamixelModel::advance(double now_s) {
   if (last_s_ < 0) last_s_ = now_s;
   const double dt = std::max(0.0, now_s - last_s_);
   last_s_ = now_s;
+  if (driven_) {  // the driver's motion, carried on from its last sample
+    for (Servo& s : servos_) {
+      s.position = s.driven_position + s.driven_velocity * std::clamp(now_s - s.driven_at_s, 0.0, 0.1);
+      s.velocity = s.driven_velocity;
+      sync_table(s);
+    }
+    return;
+  }
   for (Servo& s : servos_) {
     if (s.table[dxl::kTorqueEnable] && !s.alert_bits) {
       const double goal = static_cast<std::int32_t>(load_u32(s.table, dxl::kGoalPosition));

@@ -38,12 +38,24 @@ class DynamixelModel : public DeviceModel {
   double position_counts(std::uint8_t id) const;
   bool torque_enabled(std::uint8_t id) const;
 
+  // Driven by something else (the digital twin's physics): from the first call on, the
+  // servos stop following their own profile. Servo `id` was at `position` counts moving
+  // at `velocity` counts/s at `at_s` (steady clock, s); until the next call its present
+  // position is that motion carried on (at most 0.1 s on). Throws std::out_of_range for
+  // an unknown id.
+  void drive(std::uint8_t id, double position, double velocity, double at_s);
+  // The goal position the host wrote, counts.
+  std::int32_t goal_position(std::uint8_t id) const;
+  // True while the servo would move: torque on and no hardware error latched.
+  bool holding(std::uint8_t id) const;
+
  private:
   struct Servo {
     DynamixelServoConfig config;
     std::array<std::uint8_t, 256> table{};
     double position = 0, velocity = 0;  // counts, counts/s
     std::uint8_t alert_bits = 0;
+    double driven_position = 0, driven_velocity = 0, driven_at_s = 0;  // the driver's last sample
   };
   void reset(Servo& s);
   void sync_table(Servo& s);
@@ -55,6 +67,7 @@ class DynamixelModel : public DeviceModel {
   std::vector<Servo> servos_;
   dynamixel::PacketReader reader_;  // keeps a partial packet between reads
   double last_s_ = -1;
+  bool driven_ = false;
 };
 
 std::unique_ptr<SerialEmulator> make_dynamixel_emulator(const std::vector<DynamixelServoConfig>& servos,

@@ -35,10 +35,31 @@ std::string PtuModel::alert(double) {
   return (alert_count_++ % 2 == 0) ? "!P" : "!T";
 }
 
+void PtuModel::drive(const std::array<double, 2>& counts, const std::array<double, 2>& counts_per_s, double at_s) {
+  const bool first = !driven_;
+  driven_ = true;
+  driven_at_s_ = at_s;
+  for (int i = 0; i < 2; ++i) {
+    axes_[i].driven_position = counts[i];
+    axes_[i].driven_velocity = counts_per_s[i];
+    if (first) axes_[i].target = std::lround(counts[i]);  // taken over where it stands, not sent home
+  }
+  advance(at_s);
+}
+
 void PtuModel::advance(double now_s) {
   if (last_s_ < 0) last_s_ = now_s;
   const double dt = std::max(0.0, now_s - last_s_);
   last_s_ = now_s;
+  if (driven_) {  // the driver's motion, carried on from its last sample
+    const double ahead = std::clamp(now_s - driven_at_s_, 0.0, 0.1);
+    for (Axis& a : axes_) {
+      a.position = std::clamp(a.driven_position + a.driven_velocity * ahead, static_cast<double>(a.config.min_counts),
+                              static_cast<double>(a.config.max_counts));
+      a.velocity = a.driven_velocity;
+    }
+    return;
+  }
   for (Axis& a : axes_) {
     // Trapezoidal profile: accelerate up to the speed, brake in time to stop on target.
     const double err = static_cast<double>(a.target) - a.position;

@@ -7,6 +7,7 @@
 #include "rig/emulators/device_model.h"
 #include "rig/emulators/serial_emulator.h"
 
+#include <array>
 #include <memory>
 
 namespace eyehand::rig::emulators {
@@ -39,11 +40,22 @@ class PtuModel : public DeviceModel {
   bool terse() const { return terse_; }
   bool echo() const { return echo_; }
 
+  // Driven by something else (the digital twin's physics): from the first call on, the
+  // axes stop following their own profile. Each was at `counts` (pan, tilt) moving at
+  // `counts_per_s` at `at_s` (steady clock, s); until the next call a query answers
+  // that motion carried on (at most 0.1 s on), clamped to the limits, as a unit moving
+  // between the driver's samples would.
+  void drive(const std::array<double, 2>& counts, const std::array<double, 2>& counts_per_s, double at_s);
+  // The commanded absolute targets, counts (pan, tilt).
+  long pan_target() const { return axes_[0].target; }
+  long tilt_target() const { return axes_[1].target; }
+
  private:
   struct Axis {
     PtuAxisConfig config;
     double position = 0, velocity = 0;
     long target = 0, speed = 0, acceleration = 0;
+    double driven_position = 0, driven_velocity = 0;  // the driver's last sample
   };
   std::string execute(const std::string& token);
   std::string answer(const std::string& verbose_words, const std::string& value) const;
@@ -51,6 +63,8 @@ class PtuModel : public DeviceModel {
   PtuConfig config_;
   Axis axes_[2];
   bool terse_ = false, echo_ = true;
+  bool driven_ = false;
+  double driven_at_s_ = 0;
   double last_s_ = -1;
   std::string pending_;  // a command not yet ended by a space or CR
   unsigned alert_count_ = 0;

@@ -1,6 +1,7 @@
 # eyehand::render — headless OpenGL 3.3 core renderer of a model::RobotModel through EGL
 # (Mesa surfaceless or device platform; no display, no GPU needed).
 add_library(eyehand_render
+  calibration_board.cc
   camera.cc
   egl_context.cc
   framebuffer.cc

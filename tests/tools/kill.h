@@ -85,7 +85,7 @@ inline bool run_and_kill(const std::vector<std::string>& args, const KillAt& at,
   while (since_start() < deadline) {
     if (waitpid(child, &status, WNOHANG) == child) {
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw std::runtime_error("eyehand " + args.front() + " failed by itself (see " + log.string() + ")");
+        { std::ifstream in(log); std::stringstream text; text << in.rdbuf(); std::string s = text.str(); if (s.size() > 3000) s = "..." + s.substr(s.size() - 3000); throw std::runtime_error("eyehand " + args.front() + " failed by itself (status " + std::to_string(status) + "; " + log.string() + " ends:\n" + s + ")"); }
       if (times) times->total = since_start();
       return false;
     }

@@ -31,6 +31,8 @@ struct CommonOptions {
   // narrows the training-data sweep to that one value.
   std::optional<int> neurons;
   std::optional<double> sigma, eta;
+  // Training sizes (train): replace the preset's (--quick or the paper's).
+  std::optional<int> stage1_samples, stage2_origins, stage2_samples;
   bool force = false;
 };
 
@@ -58,6 +60,9 @@ HebbianExperimentConfig experiment_config(const CommonOptions& o) {
     config.network.seed = *o.seed + 3;
     config.sweep_options.seed = *o.seed + 4;
   }
+  if (o.stage1_samples) config.stage1.training_samples = *o.stage1_samples;
+  if (o.stage2_origins) config.stage2.origins = *o.stage2_origins;
+  if (o.stage2_samples) config.stage2.samples_per_origin = *o.stage2_samples;
   if (o.neurons) config.network.neurons_per_dim = *o.neurons;
   if (o.sigma) config.network.sigma = *o.sigma, config.sweep_options.grid.sigma = {*o.sigma};
   if (o.eta) config.network.eta = *o.eta, config.sweep_options.grid.eta = {*o.eta};
@@ -218,6 +223,12 @@ EYEHAND_REGISTER_COMMAND("train", "collect stage-1 and stage-2 training data on 
                            auto o = std::make_shared<CommonOptions>();
                            add_hebbian_options(app, *o, "folder for the networks and their training samples");
                            add_network_options(app, *o);
+                           app.add_option("--stage1-samples", o->stage1_samples, "stage-1 training samples (default 7000, quick 2000)")
+                               ->check(CLI::Range(10, 10000000));
+                           app.add_option("--stage2-origins", o->stage2_origins, "stage-2 origins (default 45, quick 15)")
+                               ->check(CLI::Range(1, 100000));
+                           app.add_option("--stage2-samples", o->stage2_samples, "stage-2 samples per origin (default 100)")
+                               ->check(CLI::Range(2, 1000000));
                            return [o] { return run_train(*o); };
                          });
 

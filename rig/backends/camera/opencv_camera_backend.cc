@@ -1,12 +1,16 @@
 #include "rig/backends/camera/opencv_camera_backend.h"
 
+#include "rig/backends/camera/frame_stamps.h"
 #include "rig/backends/camera/stereo_calibration.h"
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -32,6 +36,13 @@ int api_from_name(const Params& p, const std::string& name) {
   p.fail("api", "unknown '" + name + "' (any, v4l2, ffmpeg, gstreamer, images)");
 }
 
+// "scheme:..." with a scheme of two or more letters (so not a Windows drive, nor a path).
+bool is_url(const std::string& s) {
+  const auto colon = s.find(':');
+  if (colon == std::string::npos || colon < 2) return false;
+  return std::all_of(s.begin(), s.begin() + static_cast<long>(colon), [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; });
+}
+
 Source read_source(const Params& p, const std::string& key, int api) {
   Source s;
   s.label = p.require<std::string>(key);
@@ -40,11 +51,36 @@ Source read_source(const Params& p, const std::string& key, int api) {
     s.index = std::stoi(s.label);
   } else if (api == cv::CAP_GSTREAMER) {
     s.target = s.label;  // a pipeline, not a path
+  } else if (is_url(s.label)) {
+    s.target = s.label;  // rtsp://..., http://..., unix:/path: FFmpeg's protocols, not files
   } else {
     s.target = p.require_path(key).string();
   }
   return s;
 }
+
+// OpenCV 4's FFmpeg capture takes its open options only from this variable
+// ("key;value|key;value", e.g. input_format;mjpeg|probesize;32): set for one open, then
+// put back as it was.
+class ScopedFfmpegOptions {
+ public:
+  explicit ScopedFfmpegOptions(const std::string& options) : active_(!options.empty()) {
+    if (!active_) return;
+    if (const char* old = std::getenv(kName)) old_ = old;
+    ::setenv(kName, options.c_str(), 1);
+  }
+  ~ScopedFfmpegOptions() {
+    if (!active_) return;
+    if (old_) ::setenv(kName, old_->c_str(), 1); else ::unsetenv(kName);
+  }
+  ScopedFfmpegOptions(const ScopedFfmpegOptions&) = delete;
+  ScopedFfmpegOptions& operator=(const ScopedFfmpegOptions&) = delete;
+
+ private:
+  static constexpr const char* kName = "OPENCV_FFMPEG_CAPTURE_OPTIONS";
+  bool active_;
+  std::optional<std::string> old_;
+};
 
 std::int64_t host_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
@@ -65,6 +101,12 @@ class OpenCvStereoCamera final : public StereoCamera {
       sources_ = {read_source(p, "left", api_), read_source(p, "right", api_)};
     } else {
       sources_ = {read_source(p, "source", api_)};
+    }
+    ffmpeg_options_ = p.get<std::string>("ffmpeg_options", "");
+    if (!ffmpeg_options_.empty() && api_ != cv::CAP_FFMPEG) p.fail("ffmpeg_options", "only with api: ffmpeg");
+    if (p.has("stamps")) {
+      if (two) p.fail("stamps", "a stamps file goes with one stream (source:), not with left: and right:");
+      stamps_path_ = p.require_path("stamps");
     }
     open_timeout_s_ = p.get_in<double>("open_timeout", 5.0, 0.01, 600.0, "s");
     read_timeout_s_ = p.get_in<double>("read_timeout", 1.0, 0.01, 600.0, "s");
@@ -118,6 +160,7 @@ class OpenCvStereoCamera final : public StereoCamera {
       const Source& s = sources_[i];
       bool opened = false;
       try {
+        const ScopedFfmpegOptions options(ffmpeg_options_);
         opened = s.index >= 0 ? captures_[i].open(s.index, api_, params) : captures_[i].open(s.target, api_, params);
       } catch (const cv::Exception& e) {
         throw std::runtime_error("camera '" + name() + "': cannot open " + s.label + ": " + e.what());
@@ -132,6 +175,10 @@ class OpenCvStereoCamera final : public StereoCamera {
       }
     }
     if (calibration_) maps_ = camera::rectification_maps(*calibration_);
+    // The producer writes a frame's stamp before the frame, and the open above has read
+    // the first frame: its stamp is in the file by now.
+    stamps_.reset();
+    if (!stamps_path_.empty()) stamps_ = std::make_unique<camera::FrameStampReader>(stamps_path_);
     sequence_ = 0;
     fresh_ = false;
     grabbed_once_ = false;
@@ -139,6 +186,7 @@ class OpenCvStereoCamera final : public StereoCamera {
 
   void do_cleanup() override {
     captures_.clear();
+    stamps_.reset();
     maps_.reset();
   }
 
@@ -161,7 +209,7 @@ class OpenCvStereoCamera final : public StereoCamera {
   void grab_next() {
     bool grabbed = true;
     for (auto& c : captures_) grabbed = c.grab() && grabbed;  // all grabs first: the pair as close as can be
-    const std::int64_t stamp = host_now_ns();
+    std::int64_t stamp = host_now_ns();
     if (!grabbed) {
       pending_ = {StatusCode::kNoData, "camera '" + name() + "': no frame from " + sources_text() +
                                            " (the end of the stream, or nothing within read_timeout)"};
@@ -177,6 +225,13 @@ class OpenCvStereoCamera final : public StereoCamera {
         pending_ = {StatusCode::kDeviceError, "camera '" + name() + "': " + sources_[i].label +
                                                   " gives images of OpenCV type " + std::to_string(raw_[i].type()) +
                                                   ", expected 8-bit BGR or grey"};
+        return;
+      }
+    }
+    if (stamps_) {  // the frame's own stamp, from beside the stream
+      std::string why;
+      if (!stamps_->stamp_of(sequence_, read_timeout_s_, stamp, why)) {
+        pending_ = {StatusCode::kDeviceError, "camera '" + name() + "': " + why};
         return;
       }
     }
@@ -245,6 +300,9 @@ class OpenCvStereoCamera final : public StereoCamera {
   std::vector<Source> sources_;
   std::string api_name_;
   int api_ = cv::CAP_ANY;
+  std::string ffmpeg_options_;
+  fs::path stamps_path_;
+  std::unique_ptr<camera::FrameStampReader> stamps_;
   double open_timeout_s_ = 5.0, read_timeout_s_ = 1.0;
   StereoSpec spec_;
   std::optional<camera::StereoCalibration> calibration_;

@@ -2,6 +2,7 @@
 // textured chessboard in 14 poses before a stereo pair whose intrinsics and baseline
 // are known, because they are the renderer's own camera. Calibration must give them
 // back: fx, fy within 0.5 %, cx, cy within 1 px, the baseline within 1 mm.
+#include "sim/render/calibration_board.h"
 #include "sim/render/renderer.h"
 
 #include "model/robot_model.h"
@@ -11,52 +12,18 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <random>
 #include <string>
 
 namespace eyehand::render {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr int kSquaresX = 10, kSquaresY = 7;  // 9 x 6 inner corners
-constexpr double kSquare = 0.03;              // m
-constexpr int kTexelsPerSquare = 48;
-
-// The board as a textured rectangle in its own x-y plane, one white square of margin
-// round the checker, the first inner corner at the origin (as OpenCV counts them).
-model::RobotModel board_model(const fs::path& dir) {
-  fs::create_directories(dir);
-  const int nx = kSquaresX + 2, ny = kSquaresY + 2;
-  cv::Mat texture(ny * kTexelsPerSquare, nx * kTexelsPerSquare, CV_8UC3, cv::Scalar(255, 255, 255));
-  for (int y = 0; y < kSquaresY; ++y) {
-    for (int x = 0; x < kSquaresX; ++x) {
-      if ((x + y) % 2) continue;
-      texture(cv::Rect((x + 1) * kTexelsPerSquare, (y + 1) * kTexelsPerSquare, kTexelsPerSquare, kTexelsPerSquare))
-          .setTo(cv::Scalar(0, 0, 0));
-    }
-  }
-  // Texture row 0 is the image top, v = 1; board y grows downward in the image like
-  // OpenCV's corner rows, so v = 1 - y.
-  EXPECT_TRUE(cv::imwrite((dir / "board.png").string(), texture));
-  const double x0 = -2 * kSquare, y0 = -2 * kSquare;  // the square margin and the first square
-  const double x1 = x0 + nx * kSquare, y1 = y0 + ny * kSquare;
-  std::ofstream(dir / "board.mtl") << "newmtl board\nKd 1 1 1\nmap_Kd board.png\n";
-  std::ofstream(dir / "board.obj") << "mtllib board.mtl\n"
-                                   << "v " << x0 << " " << y0 << " 0\nv " << x1 << " " << y0 << " 0\n"
-                                   << "v " << x1 << " " << y1 << " 0\nv " << x0 << " " << y1 << " 0\n"
-                                   << "vt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\nvn 0 0 -1\n"
-                                   << "usemtl board\nf 1/1/1 3/3/1 2/2/1\nf 1/1/1 4/4/1 3/3/1\n";
-  const std::string xml = "<robot name='board'><link name='board'><visual><geometry><mesh filename='" +
-                          (dir / "board.obj").string() + "'/></geometry></visual></link></robot>";
-  return model::parse_urdf(xml, dir, "board.urdf");
-}
+constexpr double kSquare = 0.03;  // m (render::CalibrationBoard's default: 9 x 6 inner corners)
 
 TEST(ChessboardCalibration, RecoversTheRenderedStereoCamera) {
   const fs::path dir = fs::temp_directory_path() / "eyehand_chessboard_calibration";
@@ -65,35 +32,18 @@ TEST(ChessboardCalibration, RecoversTheRenderedStereoCamera) {
   options.ground = false;
   options.specular = 0;
   options.ambient = 0.6;
-  Renderer renderer(board_model(dir), options);
+  const CalibrationBoard board;
+  Renderer renderer(calibration_board_model(board, dir), options);
   PinholeCamera camera = PinholeCamera::from_hfov(640, 480, 55.0 * M_PI / 180.0);
   camera.fy = 0.97 * camera.fx;  // not square, so that fx and fy are told apart
   camera.cx = 322.5;
   camera.cy = 236.0;
   const double baseline = 0.1;
-  // The left eye at the origin looking along +z (optical frame = world); the right
-  // eye B along +x.
-  const Eigen::Isometry3d left = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d right = Eigen::Isometry3d::Identity();
-  right.translation().x() = baseline;
-
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> tilt(-0.45, 0.45), shift(-0.06, 0.06), depth(0.55, 0.8);
+  // The left eye at the origin looking along +z (optical frame = world), the right eye
+  // B along +x.
   std::vector<vision::ImagePair> pairs;
-  for (int i = 0; i < 14; ++i) {
-    Eigen::Isometry3d board = Eigen::Isometry3d::Identity();
-    board.linear() = (Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
-                      Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
-                      Eigen::AngleAxisd(0.3 * tilt(rng), Eigen::Vector3d::UnitZ()))
-                         .toRotationMatrix();
-    // The board's centre, not its first corner, before the pair's midpoint.
-    const Eigen::Vector3d centre(0.5 * kSquaresX * kSquare - kSquare, 0.5 * kSquaresY * kSquare - kSquare, 0);
-    board.translation() = Eigen::Vector3d(0.5 * baseline + shift(rng), shift(rng), depth(rng)) - board.linear() * centre;
-    vision::ImagePair p;
-    p.name = std::to_string(i);
-    p.left = renderer.render_color(camera, left, {board});
-    p.right = renderer.render_color(camera, right, {board});
-    pairs.push_back(p);
+  for (const auto& view : render_calibration_views(renderer, board, camera, baseline, 14, 11)) {
+    pairs.push_back({std::to_string(pairs.size()), view.left, view.right});
   }
   const vision::StereoCalibrationResult r = vision::calibrate_stereo(pairs, vision::ChessboardSpec{{9, 6}, kSquare});
   // Some poses put part of the board outside one eye: those pairs are rejected.

@@ -1,0 +1,304 @@
+#include "tools/twin/digital_twin.h"
+
+#include "model/robot_model.h"
+#include "rig/backends/common/device_joints.h"
+#include "rig/backends/common/tick_pacer.h"
+#include "rig/backends/dynamixel/dynamixel_protocol.h"
+#include "rig/backends/ptu/ptu_protocol.h"
+#include "rig/emulators/dynamixel_emulator.h"
+#include "rig/emulators/ptu_emulator.h"
+#include "rig/load.h"
+#include "rig/output_folder.h"
+#include "sim/render/calibration_board.h"
+#include "tools/protocols/calibration_report.h"
+#include "tools/twin/twin_rig_file.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace eyehand::twin {
+namespace fs = std::filesystem;
+namespace dxl = rig::dynamixel;
+using rig::emulators::DynamixelModel;
+using rig::emulators::PtuModel;
+
+namespace {
+constexpr double kDxlRadPerCount = 2.0 * std::numbers::pi / dxl::kCountsPerTurn;
+// A prismatic joint is driven through a gear (a servo turning a pinion): its largest
+// stroke is this many radians of the servo.
+constexpr double kPrismaticServoRad = 2.5;
+
+double ptu_rad_per_count() {
+  static const double r = rig::ptu::arcsec_to_rad(rig::emulators::PtuAxisConfig{}.resolution_arcsec);
+  return r;
+}
+
+double steady_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  const auto k = static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+}  // namespace
+
+struct DigitalTwin::Served {
+  std::string group;
+  bool ptu = false;
+  std::vector<rig::JointSpec> joints;
+  std::vector<std::uint8_t> ids;               // Dynamixel: one servo per joint
+  std::vector<rig::device::JointMapping> maps; // joint = sign * motor / gear_ratio + offset
+  std::vector<double> command;                 // what the simulator was last told
+};
+
+DigitalTwin::DigitalTwin(TwinOptions options) : options_(std::move(options)) {
+  rig::prepare_output_folder(options_.out, true);
+  const rig::RigConfig source = rig::rig_config_for(options_.rig);
+  for (const auto& c : source.components) {
+    if (c.backend != "sim")
+      throw std::runtime_error("twin: component '" + c.name + "' of " + options_.rig + " runs on backend '" + c.backend +
+                               "'; the twin serves a simulated rig (every component on backend sim)");
+  }
+  rig_ = rig::open_rig(options_.rig);
+  if (!rig_->has_stereo()) throw std::runtime_error("twin: " + options_.rig + " has no stereo camera to serve");
+  rig_->activate();
+  start_devices();
+  const fs::path calibration = options_.out / "calibration";
+  fs::create_directories(calibration);
+  calibrate_camera(calibration);
+  stream_ = std::make_unique<FrameStreamServer>(options_.out / "stereo.sock", options_.out / "stereo.stamps",
+                                                options_.stream);
+  TwinRigFile file;
+  file.source = source;
+  file.ptu_port = ptu_ ? options_.out / "ptu" : fs::path();
+  file.ptu_baud = options_.ptu_baud;
+  file.dynamixel_port = dynamixel_ ? options_.out / "dynamixel" : fs::path();
+  file.dynamixel_baud = options_.dynamixel_baud;
+  for (const Served& s : served_) {
+    TwinGroup g{s.group, s.ptu, {}};
+    for (std::size_t i = 0; i < s.joints.size(); ++i) {
+      g.joints.push_back({s.joints[i].name, s.ptu ? 0 : s.ids[i], s.maps[i].gear_ratio,
+                          s.joints[i].kind == rig::JointKind::kPrismatic, s.joints[i].max_velocity});
+    }
+    file.groups.push_back(g);
+  }
+  file.camera = rig_->stereo().name();
+  file.stream = stream_->url();
+  file.stamps = options_.out / "stereo.stamps";
+  file.ffmpeg_options = stream_->ffmpeg_options();
+  file.calibration = calibration / "stereo.yml";
+  rig_file_ = options_.out / "twin.yaml";
+  write_twin_rig_file(file, rig_file_);  // last: the twin is ready
+}
+
+DigitalTwin::~DigitalTwin() {
+  stream_.reset();
+  std::error_code ec;
+  for (const auto& l : links_) fs::remove(l, ec);
+  ptu_.reset();
+  dynamixel_.reset();
+  if (rig_) {
+    try {
+      rig_->cleanup();
+    } catch (...) {  // a destructor reports nothing; the rig's own destructor releases the rest
+    }
+  }
+}
+
+void DigitalTwin::start_devices() {
+  rig::Observation obs;
+  if (const rig::Status s = rig_->observe(obs); !s) throw std::runtime_error("twin: first observation: " + s.message());
+  std::vector<rig::emulators::DynamixelServoConfig> servos;
+  std::uint8_t next_id = 1;
+  for (const std::string& name : rig_->joint_group_names()) {
+    Served s;
+    s.group = name;
+    s.joints = rig_->joint_group(name).spec().joints;
+    const std::vector<double>& q = obs.joint_state(name).position;
+    s.command = q;
+    if (name == "head") {
+      if (s.joints.size() != 2) throw std::runtime_error("twin: the head has " + std::to_string(s.joints.size()) +
+                                                         " joints; a PTU serves two (pan, tilt)");
+      rig::emulators::PtuConfig config;
+      rig::emulators::PtuAxisConfig* axes[2] = {&config.pan, &config.tilt};
+      for (int a = 0; a < 2; ++a) {
+        axes[a]->min_counts = static_cast<long>(std::ceil(s.joints[a].lower / ptu_rad_per_count()));
+        axes[a]->max_counts = static_cast<long>(std::floor(s.joints[a].upper / ptu_rad_per_count()));
+        s.maps.push_back({});
+      }
+      s.ptu = true;
+      ptu_ = rig::emulators::make_ptu_emulator(config, {options_.ptu_baud, rig_->config().seed, {}});
+    } else {
+      for (std::size_t j = 0; j < s.joints.size(); ++j) {
+        const rig::JointSpec& js = s.joints[j];
+        rig::device::JointMapping m;
+        if (js.kind == rig::JointKind::kPrismatic) {
+          m.gear_ratio = kPrismaticServoRad / std::max({std::abs(js.lower), std::abs(js.upper), 1e-6});
+        } else if (js.lower < -std::numbers::pi || js.upper > std::numbers::pi) {
+          throw std::runtime_error("twin: joint '" + js.name + "' turns further than one servo turn");
+        }
+        rig::emulators::DynamixelServoConfig c;
+        c.id = next_id++;
+        const auto counts = [&](double joint) { return m.to_motor(joint) / kDxlRadPerCount + dxl::kCentreCount; };
+        c.initial_position = static_cast<std::int32_t>(std::lround(counts(q[j])));
+        c.min_position = static_cast<std::int32_t>(std::ceil(counts(js.lower)));
+        c.max_position = static_cast<std::int32_t>(std::floor(counts(js.upper)));
+        const double v = js.max_velocity > 0 ? js.max_velocity : 2.0;
+        c.velocity_limit = static_cast<std::uint32_t>(std::ceil(v * m.gear_ratio / dxl::kVelocityUnit));
+        servos.push_back(c);
+        s.ids.push_back(c.id);
+        s.maps.push_back(m);
+      }
+    }
+    served_.push_back(std::move(s));
+  }
+  if (!servos.empty()) {
+    dynamixel_ = rig::emulators::make_dynamixel_emulator(servos, {options_.dynamixel_baud, rig_->config().seed + 1, {}});
+  }
+  // Fixed names in the output folder, as /dev/serial/by-id/ names are.
+  for (auto [emu, name] : {std::pair{ptu_.get(), "ptu"}, std::pair{dynamixel_.get(), "dynamixel"}}) {
+    if (!emu) continue;
+    fs::create_symlink(emu->device_path(), options_.out / name);
+    links_.push_back(options_.out / name);
+  }
+  const double now = steady_s();
+  for (const Served& s : served_) {
+    const std::vector<double>& q = obs.joint_state(s.group).position;
+    if (s.ptu) {
+      const double r = ptu_rad_per_count();
+      ptu_->with_model<PtuModel>([&](PtuModel& m) { m.drive({q[0] / r, q[1] / r}, {0, 0}, now); });
+    }
+  }
+}
+
+void DigitalTwin::calibrate_camera(const fs::path& dir) {
+  const rig::StereoSpec spec = rig_->stereo().spec();
+  if (!options_.calibrate) {
+    // The exact camera, in the same file format: a rectification that changes nothing.
+    vision::StereoCalibrationResult exact;
+    exact.image_size = cv::Size(spec.width, spec.height);
+    exact.M1 = (cv::Mat_<double>(3, 3) << spec.fx, 0, spec.cx, 0, spec.fy, spec.cy, 0, 0, 1);
+    exact.M2 = exact.M1.clone();
+    exact.D1 = cv::Mat::zeros(1, 5, CV_64F);
+    exact.D2 = exact.D1.clone();
+    exact.R = cv::Mat::eye(3, 3, CV_64F);
+    exact.T = (cv::Mat_<double>(3, 1) << -spec.baseline, 0, 0);
+    exact.R1 = exact.R.clone();
+    exact.R2 = exact.R.clone();
+    exact.P1 = (cv::Mat_<double>(3, 4) << spec.fx, 0, spec.cx, 0, 0, spec.fy, spec.cy, 0, 0, 0, 1, 0);
+    exact.P2 = exact.P1.clone();
+    exact.P2.at<double>(0, 3) = -spec.fx * spec.baseline;
+    vision::write_stereo_calibration(exact, dir / "stereo.yml");
+    return;
+  }
+  // The chessboard before the twin's own camera model (intrinsics and baseline of its
+  // stereo component), calibrated as `eyehand calibrate` calibrates a lab's camera.
+  render::RenderOptions ro;
+  ro.ground = false;
+  ro.specular = 0;
+  ro.ambient = 0.6;
+  const render::CalibrationBoard board;
+  render::Renderer renderer(render::calibration_board_model(board, dir / "board"), ro);
+  render::PinholeCamera camera;
+  camera.width = spec.width, camera.height = spec.height;
+  camera.fx = spec.fx, camera.fy = spec.fy, camera.cx = spec.cx, camera.cy = spec.cy;
+  std::vector<vision::ImagePair> pairs;
+  const auto views = render::render_calibration_views(renderer, board, camera, spec.baseline, 20, rig_->config().seed);
+  for (const char* eye : {"left", "right"}) fs::create_directories(dir / "pairs" / eye);
+  for (const auto& v : views) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06zu.png", pairs.size());
+    cv::imwrite((dir / "pairs" / "left" / name).string(), v.left);
+    cv::imwrite((dir / "pairs" / "right" / name).string(), v.right);
+    pairs.push_back({name, v.left, v.right});
+  }
+  const vision::ChessboardSpec spec_board{{board.squares_x - 1, board.squares_y - 1}, board.square_m};
+  stats_.calibration_rms_px = protocols::calibrate_and_report(pairs, spec_board, dir).rms_px;
+}
+
+void DigitalTwin::tick() {
+  // The devices' targets become the simulator's commands.
+  for (Served& s : served_) {
+    if (s.ptu) {
+      ptu_->with_model<PtuModel>([&](PtuModel& m) {
+        const double r = ptu_rad_per_count();
+        s.command = {s.maps[0].to_joint(m.pan_target() * r), s.maps[1].to_joint(m.tilt_target() * r)};
+      });
+    } else {
+      dynamixel_->with_model<DynamixelModel>([&](DynamixelModel& m) {
+        for (std::size_t j = 0; j < s.ids.size(); ++j) {
+          // A servo without torque (or with an error latched) commands nothing: the
+          // simulator holds where it was last told.
+          if (m.holding(s.ids[j]))
+            s.command[j] = s.maps[j].to_joint((m.goal_position(s.ids[j]) - dxl::kCentreCount) * kDxlRadPerCount);
+        }
+      });
+    }
+    if (const rig::Status st = rig_->write(s.group, rig::JointCommand::position(s.command)); !st)
+      throw std::runtime_error("twin: commanding '" + s.group + "': " + st.message());
+  }
+  if (const rig::Status st = rig_->step(); !st) throw std::runtime_error("twin: simulator step: " + st.message());
+  rig::Observation obs;
+  if (const rig::Status st = rig_->observe(obs); !st) throw std::runtime_error("twin: observation: " + st.message());
+  // This instant is what the devices report from now on and when the frame was exposed.
+  const auto now = std::chrono::steady_clock::now();
+  const double now_s = std::chrono::duration<double>(now.time_since_epoch()).count();
+  for (const Served& s : served_) {
+    const rig::JointGroupState& st = obs.joint_state(s.group);
+    if (s.ptu) {
+      const double r = ptu_rad_per_count();
+      ptu_->with_model<PtuModel>([&](PtuModel& m) {
+        m.drive({s.maps[0].to_motor(st.position[0]) / r, s.maps[1].to_motor(st.position[1]) / r},
+                {s.maps[0].to_motor(st.velocity[0]) / r, s.maps[1].to_motor(st.velocity[1]) / r}, now_s);
+      });
+    } else {
+      dynamixel_->with_model<DynamixelModel>([&](DynamixelModel& m) {
+        for (std::size_t j = 0; j < s.ids.size(); ++j) {
+          m.drive(s.ids[j], s.maps[j].to_motor(st.position[j]) / kDxlRadPerCount + dxl::kCentreCount,
+                  s.maps[j].to_motor(st.velocity[j]) / kDxlRadPerCount, now_s);
+        }
+      });
+    }
+  }
+  if (obs.has_frame) {
+    cv::Mat both;
+    cv::hconcat(obs.frame.left, obs.frame.right, both);
+    stream_->publish(both, std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count());
+  }
+}
+
+void DigitalTwin::run(const std::atomic<bool>& stop, const std::function<void(const TwinStats&)>& every_second) {
+  rig::device::TickPacer pacer(rig_->tick_seconds());
+  const double tick_s = rig_->tick_seconds();
+  double next_report = steady_s() + 1.0, expected = 0;
+  while (!stop) {
+    pacer.wait();
+    const double start = steady_s();
+    if (expected > 0 && start > expected + tick_s) ++stats_.late_ticks;
+    expected = std::max(expected + tick_s, start);
+    tick();
+    ++stats_.ticks;
+    step_ms_.push_back((steady_s() - start) * 1e3);
+    if (const std::string e = stream_->error(); !e.empty()) throw std::runtime_error("twin: " + e);
+    if (every_second && steady_s() >= next_report) {
+      next_report += 1.0;
+      every_second(stats());
+    }
+  }
+}
+
+TwinStats DigitalTwin::stats() const {
+  TwinStats s = stats_;
+  s.step_ms_median = percentile(step_ms_, 0.5);
+  s.step_ms_p99 = percentile(step_ms_, 0.99);
+  if (stream_) s.stream = stream_->stats();
+  return s;
+}
+
+}  // namespace eyehand::twin

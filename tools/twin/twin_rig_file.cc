@@ -1,0 +1,95 @@
+#include "tools/twin/twin_rig_file.h"
+
+#include "rig/atomic_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+namespace eyehand::twin {
+namespace fs = std::filesystem;
+
+namespace {
+std::string absolute(const rig::RigConfig& c, const fs::path& p) {
+  return (p.is_absolute() ? p : fs::absolute(c.base_dir / p)).lexically_normal().string();
+}
+}  // namespace
+
+void write_twin_rig_file(const TwinRigFile& t, const fs::path& file) {
+  const rig::RigConfig& c = t.source;
+  YAML::Node root = c.text.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Clone(YAML::Load(c.text));
+  if (c.text.empty()) {
+    root["name"] = c.name;
+    root["seed"] = c.seed;
+    root["tick"] = c.tick_seconds;
+  }
+  root["name"] = c.name + "-twin";
+  if (!c.model.empty()) root["model"] = absolute(c, c.model);
+  if (!c.package_path.empty()) {
+    YAML::Node roots(YAML::NodeType::Sequence);
+    for (const auto& p : c.package_path) roots.push_back(absolute(c, p));
+    root["package_path"] = roots;
+  }
+  if (!c.plugin_path.empty()) {
+    YAML::Node roots(YAML::NodeType::Sequence);
+    for (const auto& p : c.plugin_path) roots.push_back(absolute(c, p));
+    root["plugin_path"] = roots;
+  }
+  if (!c.record_dir.empty()) root["record"] = absolute(c, c.record_dir);
+
+  YAML::Node backends(YAML::NodeType::Map);
+  if (!t.ptu_port.empty()) {
+    YAML::Node ptu;
+    ptu["port"] = t.ptu_port.string();
+    ptu["baud"] = t.ptu_baud;
+    ptu["timeout"] = 0.25;
+    backends["ptu"] = ptu;
+  }
+  if (!t.dynamixel_port.empty()) {
+    YAML::Node dxl;
+    dxl["port"] = t.dynamixel_port.string();
+    dxl["baud"] = t.dynamixel_baud;
+    dxl["timeout"] = 0.05;
+    backends["dynamixel"] = dxl;
+  }
+  root["backends"] = backends;
+
+  YAML::Node components(YAML::NodeType::Map);
+  for (const auto& g : t.groups) {
+    YAML::Node n;
+    n["backend"] = g.ptu ? "ptu" : "dynamixel";
+    YAML::Node joints(YAML::NodeType::Map);
+    for (const auto& j : g.joints) {
+      YAML::Node jn(YAML::NodeType::Map);
+      if (!g.ptu) {
+        jn["id"] = j.id;
+        if (j.gear_ratio != 1.0) jn["gear_ratio"] = j.gear_ratio;
+        if (j.prismatic) jn["prismatic"] = true;
+      }
+      if (j.max_velocity > 0) jn["max_velocity"] = j.max_velocity;
+      joints[j.name] = jn;
+    }
+    n["joints"] = joints;
+    components[g.name] = n;
+  }
+  YAML::Node cam;
+  cam["backend"] = "opencv";
+  cam["source"] = t.stream;
+  cam["api"] = "ffmpeg";
+  cam["ffmpeg_options"] = t.ffmpeg_options;
+  cam["stamps"] = t.stamps.string();
+  cam["calibration"] = t.calibration.string();
+  cam["open_timeout"] = 10.0;
+  cam["read_timeout"] = 1.0;
+  components[t.camera] = cam;
+  // Components the twin does not serve (none today: every one is a joint group or the
+  // camera) would be lost here; the twin refuses such rigs before writing.
+  root["components"] = components;
+
+  YAML::Emitter out;
+  out.SetDoublePrecision(10);
+  out << root;
+  if (!out.good()) throw std::runtime_error(file.string() + ": " + out.GetLastError());
+  rig::write_file_atomic(file, "# Written by eyehand twin: " + (c.source.empty() ? std::string("a simulated rig") : c.source) +
+                                   " served through the PTU, Dynamixel and camera protocols.\n" + out.c_str() + "\n");
+}
+
+}  // namespace eyehand::twin
