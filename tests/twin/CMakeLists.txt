@@ -2,3 +2,8 @@
 # (a child `eyehand twin`) driven through its rig file by the eyehand program.
 eyehand_add_test(twin_tests SOURCES frame_stream_test.cc LIBS eyehand::twin eyehand::rig eyehand::vision LABELS twin)
 target_include_directories(twin_tests PRIVATE ${EYEHAND_SOURCE_DIR})
+
+eyehand_add_test(twin_e2e_tests SOURCES twin_test.cc LIBS nlohmann_json::nlohmann_json LABELS twin)
+target_include_directories(twin_e2e_tests PRIVATE ${EYEHAND_SOURCE_DIR})
+target_compile_definitions(twin_e2e_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
+add_dependencies(twin_e2e_tests eyehand)
