@@ -26,6 +26,7 @@ void HandEyeConfig::validate() const {
   red_size.validate();
   blue_size.validate();
   fixation.validate();
+  if (max_failed_ticks < 1) throw std::invalid_argument("max_failed_ticks: " + std::to_string(max_failed_ticks) + " must be >= 1");
 }
 
 void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints) {
@@ -93,6 +94,12 @@ void HandEyeLoop::command_arm(const Eigen::Vector2d& q) { arm_target_ = q; }
 
 void HandEyeLoop::command_head(const Eigen::Vector2d& pan_tilt) { head_target_ = pan_tilt; }
 
+void HandEyeLoop::count_failure(const rig::Status& s) {
+  if (++failed_in_a_row_ < config_.max_failed_ticks) return;
+  throw std::runtime_error("rig '" + rig_.config().name + "' failed " + std::to_string(failed_in_a_row_) +
+                           " ticks in a row; the last: " + s.message());
+}
+
 TickView HandEyeLoop::tick() {
   TickView view;
   arm_command_[joint0_] = arm_target_[0];
@@ -108,11 +115,13 @@ TickView HandEyeLoop::tick() {
   }
   if (rig::Status s = rig_.step(); !s) {
     view.status = s;
+    count_failure(s);
     return view;
   }
   ++ticks_;
   rig::Status observed = rig_.observe(observation_);
   if (!observed && view.status) view.status = observed;
+  if (observed) failed_in_a_row_ = 0; else count_failure(observed);
   const auto& arm_state = observation_.joint_state("arm");
   const auto& head_state = observation_.joint_state("head");
   view.stamp_s = observation_.frame.stamp.seconds();

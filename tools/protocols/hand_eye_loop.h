@@ -53,6 +53,11 @@ struct HandEyeConfig {
   vision::LedSizeCheck blue_size{.radius_m = 0.006};
   vision::FixationConfig fixation{.gain = 1.2, .max_step_rad = 0.15, .tolerance_px = 2.0,
                                   .tick_s = 0.040, .pan_sign = +1.0, .tilt_sign = +1.0};
+  // A rig whose step or observation fails this many ticks in a row (a device that stopped
+  // answering, a servo in overload, a camera that stopped) ends the run: tick() throws
+  // std::runtime_error with the last status, instead of a protocol skipping ticks until
+  // its budget runs out. 50 ticks: 2 s at the papers' 25 Hz.
+  int max_failed_ticks = 50;
   void validate() const;
 };
 
@@ -113,6 +118,8 @@ class HandEyeLoop {
   Eigen::Vector2d arm_upper() const { return arm_upper_; }
 
  private:
+  void count_failure(const rig::Status& s);  // throws after max_failed_ticks in a row
+
   rig::Rig& rig_;
   HandEyeConfig config_;
   vision::LedTracker tracker_;
@@ -125,6 +132,7 @@ class HandEyeLoop {
   std::optional<vision::Led> follow_;
   rig::Observation observation_;
   long ticks_ = 0;
+  int failed_in_a_row_ = 0;
 };
 
 }  // namespace eyehand::protocols

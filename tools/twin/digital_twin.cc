@@ -266,7 +266,11 @@ void DigitalTwin::tick() {
       });
     }
   }
-  if (obs.has_frame) {
+  if (camera_unplugged_ && stream_) {
+    stats_.stream = stream_->stats();
+    stream_.reset();
+  }
+  if (obs.has_frame && stream_) {
     cv::Mat both;
     cv::hconcat(obs.frame.left, obs.frame.right, both);
     stream_->publish(both, std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count());
@@ -285,7 +289,9 @@ void DigitalTwin::run(const std::atomic<bool>& stop, const std::function<void(co
     tick();
     ++stats_.ticks;
     step_ms_.push_back((steady_s() - start) * 1e3);
-    if (const std::string e = stream_->error(); !e.empty()) throw std::runtime_error("twin: " + e);
+    if (stream_) {
+      if (const std::string e = stream_->error(); !e.empty()) throw std::runtime_error("twin: " + e);
+    }
     if (every_second && steady_s() >= next_report) {
       next_report += 1.0;
       every_second(stats());

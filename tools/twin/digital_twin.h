@@ -68,6 +68,9 @@ class DigitalTwin {
   // The emulators (tests inject faults through them).
   rig::emulators::SerialEmulator* ptu() { return ptu_.get(); }
   rig::emulators::SerialEmulator* dynamixel() { return dynamixel_.get(); }
+  // A camera that stops: from the next tick on the stream is closed (its reader sees the
+  // end of the stream) and nothing more is sent. Safe to call while run() runs.
+  void unplug_camera() { camera_unplugged_ = true; }
 
  private:
   struct Served;  // a joint group and the device serving it
@@ -84,6 +87,7 @@ class DigitalTwin {
   std::filesystem::path rig_file_;
   std::vector<double> step_ms_;
   TwinStats stats_;
+  std::atomic<bool> camera_unplugged_{false};
 };
 
 }  // namespace eyehand::twin
