@@ -39,7 +39,9 @@ export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppres
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # Excluded here only, each covered by the Release tree's run:
 # - the two in-the-loop training experiments (thousands of rendered ticks each, minutes
-#   in the Release tree and many times that instrumented);
+#   in the Release tree and many times that instrumented), and the twin's end-to-end
+#   training (real time: an instrumented twin misses its ticks, which is not what that
+#   test compares); the twin's stream and fault tests stay;
 # - the install and Python tests (labels install, python): they load the instrumented
 #   libraries into processes built without the sanitizers (a consumer program compiled
 #   against the installed package, the python3 interpreter), where the ASan runtime cannot
@@ -50,5 +52,5 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 #   sweep runner tests run the program's children instrumented.
 # Every other test, the rendering ones included, runs instrumented.
 "$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 \
-  -E 'Stage1InTheLoop|Stage2InTheLoop|KillNine\.(Train|Reproduce|Sweep)' \
+  -E 'Stage1InTheLoop|Stage2InTheLoop|Twin\.TrainsAndReaches|KillNine\.(Train|Reproduce|Sweep)' \
   -LE '^(install|python)$' "$@"

@@ -208,6 +208,10 @@ void EglContext::make_current() const {
   }
 }
 
+void EglContext::release() const {
+  if (is_current()) eglMakeCurrent(display_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
 const std::string& EglContext::egl_platform() const { return display_->platform; }
 
 std::shared_ptr<EglContext> EglContext::shared() {

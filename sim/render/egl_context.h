@@ -26,6 +26,9 @@ class EglContext {
   // Makes this context current on the calling thread (no-op when it already is).
   // Throws std::runtime_error with the EGL error code on failure.
   void make_current() const;
+  // Makes no context current on this thread when this one is, so that another thread
+  // can take it (a context is current on one thread at a time).
+  void release() const;
   bool is_current() const;
 
   // GL_RENDERER, GL_VERSION, and which EGL platform gave the display

@@ -118,6 +118,8 @@ struct Renderer::Impl {
     program.reset();
     textured_program.reset();
     ground_program.reset();
+    // The shared context stays alive for the next renderer, which may be on another thread.
+    context->release();
   }
 
   // A pipeline that silently draws nothing must not pass for a dark scene: clear a

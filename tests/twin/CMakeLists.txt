@@ -12,3 +12,6 @@ eyehand_add_test(twin_fault_tests SOURCES twin_faults_test.cc LIBS eyehand::twin
 target_include_directories(twin_fault_tests PRIVATE ${EYEHAND_SOURCE_DIR})
 target_compile_definitions(twin_fault_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
 add_dependencies(twin_fault_tests eyehand)
+
+eyehand_add_benchmark(bench_twin SOURCES twin_bench.cc LIBS eyehand::twin eyehand::sim_backend eyehand::vision)
+target_include_directories(bench_twin PRIVATE ${EYEHAND_SOURCE_DIR})

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <functional>
 #include <future>
+#include <optional>
 #include <thread>
 
 namespace eyehand::twin {
@@ -32,6 +33,8 @@ struct Fault {
   const char* named;  // what the error must name
 };
 
+void PrintTo(const Fault& f, std::ostream* os) { *os << f.name; }
+
 class TwinFault : public ::testing::TestWithParam<Fault> {};
 
 TEST_P(TwinFault, EndsTheRunNamingTheDeviceAndLeavesAnIntactRecording) {
@@ -44,9 +47,15 @@ TEST_P(TwinFault, EndsTheRunNamingTheDeviceAndLeavesAnIntactRecording) {
   std::atomic<bool> stop{false};
   std::promise<DigitalTwin*> ready;
   auto served = std::async(std::launch::async, [&] {
-    DigitalTwin t(options);
-    ready.set_value(&t);
-    t.run(stop);
+    std::optional<DigitalTwin> t;
+    try {
+      t.emplace(options);
+    } catch (...) {
+      ready.set_exception(std::current_exception());  // the test thread sees why
+      return;
+    }
+    ready.set_value(&*t);
+    t->run(stop);
   });
   DigitalTwin& twin = *ready.get_future().get();
 

@@ -108,6 +108,11 @@ void FrameStreamServer::serve() {
     if (::poll(&p, 1, 100) <= 0) continue;
     const int fd = ::accept4(listener_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
     if (fd < 0) continue;  // the caller went away before being accepted
+    // A small send buffer: frames do not queue up in the socket (the reader would get
+    // them late, one tick per queued frame); one that is not taken is replaced by the
+    // next in the mailbox instead, as a camera's own buffer overwrites an unread frame.
+    const int buffer = 16 * 1024;  // the kernel doubles it
+    ::setsockopt(fd, SOL_SOCKET, SO_SNDBUF, &buffer, sizeof buffer);
     {
       std::lock_guard lock(mutex_);
       ++stats_.connections;
