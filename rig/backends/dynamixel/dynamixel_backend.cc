@@ -166,8 +166,10 @@ class DynamixelBackend : public Backend {
         }
         if (((r.error | f.error) & kHardwareAlertBit) && problem.is_ok()) {
           std::ostringstream msg;
+          const std::uint8_t hw = f.data[kHardwareErrorStatus - kTorqueEnable];
+          const std::string names = hardware_error_names(hw);
           msg << bus_.where() << ": servo ID " << int(j.id) << " (" << j.name << ") hardware alert, hardware error status 0x"
-              << std::hex << int(f.data[kHardwareErrorStatus - kTorqueEnable]) << " (reboot the servo to clear it)";
+              << std::hex << int(hw) << (names.empty() ? "" : " (" + names + ")") << "; reboot the servo to clear it";
           problem = Status(StatusCode::kDeviceError, msg.str());
         }
         const auto pos = static_cast<std::int32_t>(get_u32(r.data, 4));

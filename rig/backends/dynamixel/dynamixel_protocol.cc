@@ -173,4 +173,14 @@ ParseResult PacketReader::next(Packet& out, std::string* error) {
   return ParseResult::kPacket;
 }
 
+std::string hardware_error_names(std::uint8_t status) {
+  static constexpr std::pair<std::uint8_t, const char*> kBits[] = {
+      {0x01, "input voltage"}, {0x04, "overheating"}, {0x08, "motor encoder"}, {0x10, "electrical shock"}, {0x20, "overload"}};
+  std::string names;
+  for (const auto& [bit, name] : kBits) {
+    if (status & bit) names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  return names;
+}
+
 }  // namespace eyehand::rig::dynamixel

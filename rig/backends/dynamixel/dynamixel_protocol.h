@@ -56,6 +56,10 @@ inline constexpr double kAccelerationUnit = 214.577 * 2.0 * 3.141592653589793238
 inline constexpr double kCountsPerTurn = 4096.0;
 inline constexpr std::int32_t kCentreCount = 2048;  // 0 rad
 
+// Names of the bits set in a Hardware Error Status byte (X-series e-Manual): "overload",
+// "overheating", ...; empty for 0.
+std::string hardware_error_names(std::uint8_t status);
+
 // Status error byte: bit 7 is the hardware alert (details in kHardwareErrorStatus),
 // bits 0-6 the instruction's result code.
 inline constexpr std::uint8_t kHardwareAlertBit = 0x80;
