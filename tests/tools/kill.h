@@ -33,6 +33,16 @@ inline int files_written_since(const std::filesystem::path& dir, std::filesystem
   return n;
 }
 
+// The last `bytes` of a file: what a run that failed said last (its log is in a temporary
+// folder that the test removes, so the failure message has to carry it).
+inline std::string file_tail(const std::filesystem::path& file, std::size_t bytes) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  return s.size() > bytes ? "..." + s.substr(s.size() - bytes) : s;
+}
+
 struct RunTimes {
   std::chrono::milliseconds total{0};
   std::chrono::milliseconds first_file{-1};  // when the first file appeared under `watch`; -1: never
@@ -85,7 +95,8 @@ inline bool run_and_kill(const std::vector<std::string>& args, const KillAt& at,
   while (since_start() < deadline) {
     if (waitpid(child, &status, WNOHANG) == child) {
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        { std::ifstream in(log); std::stringstream text; text << in.rdbuf(); std::string s = text.str(); if (s.size() > 3000) s = "..." + s.substr(s.size() - 3000); throw std::runtime_error("eyehand " + args.front() + " failed by itself (status " + std::to_string(status) + "; " + log.string() + " ends:\n" + s + ")"); }
+        throw std::runtime_error("eyehand " + args.front() + " failed by itself (status " + std::to_string(status) +
+                                 "); " + log.string() + " ends:\n" + file_tail(log, 3000));
       if (times) times->total = since_start();
       return false;
     }
