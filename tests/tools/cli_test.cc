@@ -178,7 +178,7 @@ TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {
     std::fclose(f);
   }
   for (const std::string command : {"sim --seconds 0.1", "view --frames 1", "track", "dump --frames 1",
-                                     "train --quick", "pointing collect --samples 1"}) {
+                                     "train --quick", "pointing collect --samples 1", "twin"}) {
     const Result r = run(command + " --out " + quoted(out.string()));
     EXPECT_NE(r.exit_code, 0) << command;
     EXPECT_TRUE(has(r.output, "--out '" + out.string() + "': the folder is not empty")) << command << ": " << r.output;

@@ -71,8 +71,9 @@ EYEHAND_REGISTER_COMMAND(
       auto o = std::make_shared<TwinCommandOptions>();
       o->twin.rig = default_rig_path();
       app.add_option("--rig", o->twin.rig, "the simulated rig to serve")->capture_default_str();
-      app.add_option("--out", o->twin.out, "folder for twin.yaml, the device links, the stream and the calibration "
-                                           "(emptied first)")->required();
+      app.add_option("--out", o->twin.out, "folder for twin.yaml, the device links, the stream and the calibration")
+          ->required();
+      add_force_flag(app, o->twin.force);
       app.add_option("--transport", o->transport, "camera stream: mjpeg (lossy, no added latency) or bmp (lossless, "
                                                   "about a frame of added latency)")
           ->capture_default_str()->check(CLI::IsMember({"mjpeg", "bmp"}));

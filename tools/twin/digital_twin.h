@@ -35,6 +35,7 @@ namespace eyehand::twin {
 struct TwinOptions {
   std::string rig;                // a simulated rig (what open_rig takes)
   std::filesystem::path out;      // created; the files above go here
+  bool force = false;             // empty a non-empty `out` first (else it is refused)
   FrameStreamOptions stream;
   unsigned ptu_baud = 115200;     // the serial lines' wire time follows these
   unsigned dynamixel_baud = 1000000;

@@ -8,9 +8,9 @@ namespace eyehand::twin {
 namespace fs = std::filesystem;
 
 namespace {
-std::string absolute(const rig::RigConfig& c, const fs::path& p) {
-  return (p.is_absolute() ? p : fs::absolute(c.base_dir / p)).lexically_normal().string();
-}
+// RigConfig's paths are resolved against the rig file's folder already, but may be
+// relative to the working folder: twin.yaml lives elsewhere.
+std::string absolute_path(const fs::path& p) { return fs::absolute(p).lexically_normal().string(); }
 }  // namespace
 
 void write_twin_rig_file(const TwinRigFile& t, const fs::path& file) {
@@ -22,18 +22,16 @@ void write_twin_rig_file(const TwinRigFile& t, const fs::path& file) {
     root["tick"] = c.tick_seconds;
   }
   root["name"] = c.name + "-twin";
-  if (!c.model.empty()) root["model"] = absolute(c, c.model);
-  if (!c.package_path.empty()) {
+  if (!c.model.empty()) root["model"] = absolute_path(c.model);
+  for (const auto& [key, paths] : {std::pair{"package_path", &c.package_path}, std::pair{"plugin_path", &c.plugin_path}}) {
+    if (paths->empty()) continue;
     YAML::Node roots(YAML::NodeType::Sequence);
-    for (const auto& p : c.package_path) roots.push_back(absolute(c, p));
-    root["package_path"] = roots;
+    for (const auto& p : *paths) roots.push_back(absolute_path(p));
+    root[key] = roots;
   }
-  if (!c.plugin_path.empty()) {
-    YAML::Node roots(YAML::NodeType::Sequence);
-    for (const auto& p : c.plugin_path) roots.push_back(absolute(c, p));
-    root["plugin_path"] = roots;
-  }
-  if (!c.record_dir.empty()) root["record"] = absolute(c, c.record_dir);
+  // The twin's own rig records there when the source says so; one folder takes one
+  // recording, so the rig file for the twin's users records nothing unless they add it.
+  root.remove("record");
 
   YAML::Node backends(YAML::NodeType::Map);
   if (!t.ptu_port.empty()) {

@@ -1,7 +1,8 @@
 // The digital twin's rig file: the simulated rig it serves, with the simulated
 // components moved to the hardware backends (ptu, dynamixel, opencv) at the twin's
-// device paths, and relative paths made absolute. Everything else (name, seed, tick,
-// tolerances, the model, the base pose) is the source's.
+// device paths, relative paths made absolute and no `record:` (the twin's own rig
+// records there). Everything else (name, seed, tick, tolerances, the model, the base
+// pose) is the source's.
 #pragma once
 
 #include "rig/rig_config.h"
