@@ -28,7 +28,6 @@ using rig::emulators::DynamixelModel;
 using rig::emulators::PtuModel;
 
 namespace {
-constexpr double kDxlRadPerCount = 2.0 * std::numbers::pi / dxl::kCountsPerTurn;
 // A prismatic joint is driven through a gear (a servo turning a pinion): its largest
 // stroke is this many radians of the servo.
 constexpr double kPrismaticServoRad = 2.5;
@@ -36,6 +35,14 @@ constexpr double kPrismaticServoRad = 2.5;
 double ptu_rad_per_count() {
   static const double r = rig::ptu::arcsec_to_rad(rig::emulators::PtuAxisConfig{}.resolution_arcsec);
   return r;
+}
+
+// A servo's position in counts for a joint value, and back, through the joint's mapping.
+double servo_counts(const rig::device::JointMapping& m, double joint) {
+  return m.to_motor(joint) / dxl::kRadPerCount + dxl::kCentreCount;
+}
+double servo_joint(const rig::device::JointMapping& m, double counts) {
+  return m.to_joint((counts - dxl::kCentreCount) * dxl::kRadPerCount);
 }
 
 double steady_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
@@ -134,6 +141,9 @@ void DigitalTwin::start_devices() {
       }
       s.ptu = true;
       ptu_ = rig::emulators::make_ptu_emulator(config, {options_.ptu_baud, rig_->config().seed, {}});
+      // Taken over where the simulated head stands (its targets too), not sent home.
+      const double r = ptu_rad_per_count();
+      ptu_->with_model<PtuModel>([&](PtuModel& m) { m.drive({q[0] / r, q[1] / r}, {0, 0}, steady_s()); });
     } else {
       for (std::size_t j = 0; j < s.joints.size(); ++j) {
         const rig::JointSpec& js = s.joints[j];
@@ -145,10 +155,9 @@ void DigitalTwin::start_devices() {
         }
         rig::emulators::DynamixelServoConfig c;
         c.id = next_id++;
-        const auto counts = [&](double joint) { return m.to_motor(joint) / kDxlRadPerCount + dxl::kCentreCount; };
-        c.initial_position = static_cast<std::int32_t>(std::lround(counts(q[j])));
-        c.min_position = static_cast<std::int32_t>(std::ceil(counts(js.lower)));
-        c.max_position = static_cast<std::int32_t>(std::floor(counts(js.upper)));
+        c.initial_position = static_cast<std::int32_t>(std::lround(servo_counts(m, q[j])));
+        c.min_position = static_cast<std::int32_t>(std::ceil(servo_counts(m, js.lower)));
+        c.max_position = static_cast<std::int32_t>(std::floor(servo_counts(m, js.upper)));
         const double v = js.max_velocity > 0 ? js.max_velocity : 2.0;
         c.velocity_limit = static_cast<std::uint32_t>(std::ceil(v * m.gear_ratio / dxl::kVelocityUnit));
         servos.push_back(c);
@@ -166,14 +175,6 @@ void DigitalTwin::start_devices() {
     if (!emu) continue;
     fs::create_symlink(emu->device_path(), options_.out / name);
     links_.push_back(options_.out / name);
-  }
-  const double now = steady_s();
-  for (const Served& s : served_) {
-    const std::vector<double>& q = obs.joint_state(s.group).position;
-    if (s.ptu) {
-      const double r = ptu_rad_per_count();
-      ptu_->with_model<PtuModel>([&](PtuModel& m) { m.drive({q[0] / r, q[1] / r}, {0, 0}, now); });
-    }
   }
 }
 
@@ -236,7 +237,7 @@ void DigitalTwin::tick() {
           // A servo without torque (or with an error latched) commands nothing: the
           // simulator holds where it was last told.
           if (m.holding(s.ids[j]))
-            s.command[j] = s.maps[j].to_joint((m.goal_position(s.ids[j]) - dxl::kCentreCount) * kDxlRadPerCount);
+            s.command[j] = servo_joint(s.maps[j], m.goal_position(s.ids[j]));
         }
       });
     }
@@ -260,8 +261,8 @@ void DigitalTwin::tick() {
     } else {
       dynamixel_->with_model<DynamixelModel>([&](DynamixelModel& m) {
         for (std::size_t j = 0; j < s.ids.size(); ++j) {
-          m.drive(s.ids[j], s.maps[j].to_motor(st.position[j]) / kDxlRadPerCount + dxl::kCentreCount,
-                  s.maps[j].to_motor(st.velocity[j]) / kDxlRadPerCount, now_s);
+          m.drive(s.ids[j], servo_counts(s.maps[j], st.position[j]),
+                  s.maps[j].to_motor(st.velocity[j]) / dxl::kRadPerCount, now_s);
         }
       });
     }

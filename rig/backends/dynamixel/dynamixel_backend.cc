@@ -8,7 +8,6 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 
 namespace eyehand::rig {
@@ -16,7 +15,6 @@ namespace {
 
 using namespace dynamixel;
 using Clock = std::chrono::steady_clock;
-constexpr double kRadPerCount = 2.0 * std::numbers::pi / kCountsPerTurn;
 
 struct ServoJoint {
   std::string name;

@@ -54,6 +54,7 @@ enum Address : std::uint16_t {
 inline constexpr double kVelocityUnit = 0.229 * 2.0 * 3.14159265358979323846 / 60.0;          // rad/s per unit
 inline constexpr double kAccelerationUnit = 214.577 * 2.0 * 3.14159265358979323846 / 3600.0;  // rad/s^2 per unit
 inline constexpr double kCountsPerTurn = 4096.0;
+inline constexpr double kRadPerCount = 2.0 * 3.14159265358979323846 / kCountsPerTurn;  // position resolution
 inline constexpr std::int32_t kCentreCount = 2048;  // 0 rad
 
 // Names of the bits set in a Hardware Error Status byte (X-series e-Manual): "overload",
