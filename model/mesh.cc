@@ -189,7 +189,9 @@ std::shared_ptr<const TriangleMesh> load_mesh(const fs::path& file) {
     auto it = cache.find(key);
     if (it != cache.end() && it->second.stamp == stamp) return it->second.mesh;
   }
-  auto mesh = read_mesh(file);
+  // Read through the canonical path, so that texture images resolve against the real
+  // folder: a cached mesh outlives the symlink (a package root) it was found through.
+  auto mesh = read_mesh(key.empty() ? file : key);
   std::lock_guard lock(mutex);
   cache[key] = Entry{stamp, mesh};
   return mesh;

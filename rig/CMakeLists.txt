@@ -1,12 +1,12 @@
 # eyehand::rig — the one interface every protocol drives: capability interfaces
-# (joint groups, stereo camera, simulated clock, target placer, ground truth), the
+# (joint groups, stereo camera, mono camera, simulated clock, target placer, ground truth), the
 # rig and its YAML description, the plugin loader, and the built-in backends
 # (mock, replay, record). The sim backend is eyehand::sim_backend (backends/sim).
 
 # The part a plugin needs too: interfaces, statuses, lifecycle, YAML parameters.
 # Static and position-independent, so an out-of-process plugin links its own copy.
 add_library(eyehand_rig_api STATIC
-  status.cc stamp.cc seed.cc lifecycle.cc joint_group.cc stereo_camera.cc params.cc backend.cc observation.cc)
+  status.cc stamp.cc seed.cc lifecycle.cc joint_group.cc camera.cc stereo_camera.cc params.cc backend.cc observation.cc)
 add_library(eyehand::rig_api ALIAS eyehand_rig_api)
 target_include_directories(eyehand_rig_api PUBLIC ${EYEHAND_SOURCE_DIR} ${EYEHAND_GENERATED_DIR})
 

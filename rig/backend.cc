@@ -6,6 +6,7 @@ const char* component_kind_name(ComponentKind kind) {
   switch (kind) {
     case ComponentKind::kJointGroup: return "joint_group";
     case ComponentKind::kStereoCamera: return "stereo_camera";
+    case ComponentKind::kCamera: return "camera";
   }
   return "unknown";
 }
@@ -16,6 +17,10 @@ std::unique_ptr<JointGroup> Backend::make_joint_group(const ComponentContext& ct
 
 std::unique_ptr<StereoCamera> Backend::make_stereo_camera(const ComponentContext& ctx) {
   ctx.params.fail("backend", "this backend offers no stereo cameras");
+}
+
+std::unique_ptr<Camera> Backend::make_camera(const ComponentContext& ctx) {
+  ctx.params.fail("backend", "this backend offers no (mono) cameras");
 }
 
 }  // namespace eyehand::rig

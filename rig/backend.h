@@ -4,6 +4,7 @@
 // implement the same class.
 #pragma once
 
+#include "rig/camera.h"
 #include "rig/ground_truth.h"
 #include "rig/joint_group.h"
 #include "rig/params.h"
@@ -19,7 +20,7 @@
 
 namespace eyehand::rig {
 
-enum class ComponentKind { kJointGroup, kStereoCamera };
+enum class ComponentKind { kJointGroup, kStereoCamera, kCamera };
 const char* component_kind_name(ComponentKind kind);
 
 struct BackendContext {
@@ -49,6 +50,7 @@ class Backend {
   // The defaults throw ConfigError saying the backend offers no such component.
   virtual std::unique_ptr<JointGroup> make_joint_group(const ComponentContext& ctx);
   virtual std::unique_ptr<StereoCamera> make_stereo_camera(const ComponentContext& ctx);
+  virtual std::unique_ptr<Camera> make_camera(const ComponentContext& ctx);
 
   // One control tick, called by Rig::step() after the protocol has written its
   // commands: a simulated backend advances its time by one tick, a hardware backend

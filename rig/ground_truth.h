@@ -30,6 +30,12 @@ class GroundTruth {
   // Names of the left/right optical frames of the stereo camera.
   virtual std::string left_camera_frame() const { return "camera_left_optical_frame"; }
   virtual std::string right_camera_frame() const { return "camera_right_optical_frame"; }
+  // Name of the optical frame of the mono camera `component` (rig/camera.h); "" when
+  // there is no such camera.
+  virtual std::string camera_frame(const std::string& component) const {
+    (void)component;
+    return "";
+  }
 };
 
 }  // namespace eyehand::rig

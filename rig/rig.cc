@@ -28,6 +28,10 @@ struct Rig::CameraSlot {
   std::shared_ptr<Backend> backend;
   std::unique_ptr<StereoCamera> camera;
 };
+struct Rig::MonoSlot {
+  std::shared_ptr<Backend> backend;
+  std::unique_ptr<Camera> camera;
+};
 
 Rig::Rig(RigConfig config) : config_(std::move(config)) {
   config_.validate();
@@ -82,6 +86,12 @@ void Rig::configure() {
         slot->group = b->make_joint_group(ctx);
         if (!slot->group) throw std::runtime_error("backend '" + c.backend + "' made no joint group for '" + c.name + "'");
         groups_.push_back(std::move(slot));
+      } else if (c.kind == ComponentKind::kCamera) {
+        auto slot = std::make_unique<MonoSlot>();
+        slot->backend = b;
+        slot->camera = b->make_camera(ctx);
+        if (!slot->camera) throw std::runtime_error("backend '" + c.backend + "' made no camera for '" + c.name + "'");
+        cameras_.push_back(std::move(slot));
       } else {
         camera_ = std::make_unique<CameraSlot>();
         camera_->backend_name = c.backend;
@@ -98,6 +108,7 @@ void Rig::configure() {
     make_steppers();
     for (auto& g : groups_) g->group->configure();
     if (camera_) camera_->camera->configure();
+    for (auto& m : cameras_) m->camera->configure();
     // Every backend gets the same step limit: nothing a protocol writes jumps.
     std::shared_ptr<const model::RobotModel> robot = model_;
     if (!robot && !config_.model.empty()) {
@@ -157,9 +168,18 @@ void Rig::release() {
       camera_->camera->cleanup();
     }
   }
+  for (auto& m : cameras_) {
+    if (!m->camera) continue;
+    if (of_hung(m->backend)) {
+      keep_forever(std::shared_ptr<Camera>(std::move(m->camera)));
+    } else {
+      m->camera->cleanup();
+    }
+  }
   steppers_.clear();  // joins each thread, or leaves a hung one running
   groups_.clear();
   camera_.reset();
+  cameras_.clear();
   clock_ = nullptr;
   target_ = nullptr;
   ground_truth_ = nullptr;
@@ -196,6 +216,10 @@ void Rig::activate() {
     if (camera_) {
       camera_->camera->activate();
       activated.push_back(camera_->camera.get());
+    }
+    for (auto& m : cameras_) {
+      m->camera->activate();
+      activated.push_back(m->camera.get());
     }
     for (auto& g : groups_) {
       g->group->activate();
@@ -243,6 +267,7 @@ void Rig::deactivate() {
     if (!hung(i)) backends_[i].second->on_rig_deactivate();
   for (auto& g : groups_) g->group->deactivate();
   if (camera_) camera_->camera->deactivate();
+  for (auto& m : cameras_) m->camera->deactivate();
   if (recorder_) {
     record_initial_if_pending();
     recorder_->finish();
@@ -290,6 +315,23 @@ StereoCamera& Rig::stereo() {
   return *camera_->camera;
 }
 
+std::vector<std::string> Rig::camera_names() const {
+  std::vector<std::string> out;
+  for (const auto& m : cameras_) out.push_back(m->camera->name());
+  return out;
+}
+
+Camera& Rig::camera(const std::string& name) {
+  for (auto& m : cameras_) {
+    if (m->camera->name() == name) return *m->camera;
+  }
+  std::string known;
+  for (const auto& m : cameras_) known += (known.empty() ? "" : ", ") + m->camera->name();
+  throw std::out_of_range("rig '" + config_.name + "' has no camera '" + name + "' (cameras: " +
+                          (known.empty() ? std::string("none") : known) +
+                          (state_ == LifecycleState::kUnconfigured ? "; the rig is not configured" : "") + ")");
+}
+
 Status Rig::write(const std::string& group, const JointCommand& command) {
   if (!has_joint_group(group)) return {StatusCode::kInvalidArgument, "rig has no joint group '" + group + "'"};
   return joint_group(group).write(command);
@@ -314,6 +356,8 @@ Status Rig::step() {
       for (auto& g : groups_)
         if (g->backend == b) g->group->mark_unreachable(s.message());
       if (camera_ && camera_->backend == b) camera_->camera->mark_unreachable(s.message());
+      for (auto& m : cameras_)
+        if (m->backend == b) m->camera->mark_unreachable(s.message());
       if (ground_truth_ == b->ground_truth()) ground_truth_ = nullptr;
       if (target_ == b->target_placer()) target_ = nullptr;
       if (clock_ == b->clock()) clock_ = nullptr;

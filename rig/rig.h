@@ -83,6 +83,10 @@ class Rig {
   JointGroup& gripper() { return joint_group("gripper"); }
   bool has_stereo() const;
   StereoCamera& stereo();
+  // Mono cameras (kind camera), in file order; any number beside the stereo pair. They
+  // are read on demand (camera(name).read), not by observe(), and not recorded.
+  std::vector<std::string> camera_names() const;
+  Camera& camera(const std::string& name);
 
   // Sim-only capabilities, nullptr on rigs without them (hardware, replay).
   SimClock* clock() { return clock_; }
@@ -122,6 +126,7 @@ class Rig {
  private:
   struct GroupSlot;
   struct CameraSlot;
+  struct MonoSlot;
   void release();
   bool hung(std::size_t backend) const;
   void make_steppers();
@@ -135,6 +140,7 @@ class Rig {
   std::vector<std::unique_ptr<DeadlineStepper>> steppers_;  // per backend, null: no deadline
   std::vector<std::unique_ptr<GroupSlot>> groups_;
   std::unique_ptr<CameraSlot> camera_;
+  std::vector<std::unique_ptr<MonoSlot>> cameras_;
   SimClock* clock_ = nullptr;
   TargetPlacer* target_ = nullptr;
   GroundTruth* ground_truth_ = nullptr;

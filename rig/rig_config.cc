@@ -19,6 +19,10 @@ bool default_kind(const std::string& name, ComponentKind& kind) {
     kind = ComponentKind::kStereoCamera;
     return true;
   }
+  if (name == "camera") {
+    kind = ComponentKind::kCamera;
+    return true;
+  }
   return false;
 }
 
@@ -124,10 +128,12 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
       const std::string kind = c.params.require<std::string>("kind");
       if (kind == "joint_group") c.kind = ComponentKind::kJointGroup;
       else if (kind == "stereo_camera") c.kind = ComponentKind::kStereoCamera;
-      else c.params.fail("kind", "unknown kind '" + kind + "' (joint_group, stereo_camera)");
+      else if (kind == "camera") c.kind = ComponentKind::kCamera;
+      else c.params.fail("kind", "unknown kind '" + kind + "' (joint_group, stereo_camera, camera)");
     } else if (!default_kind(c.name, c.kind)) {
       c.params.fail("kind", "missing: component '" + c.name +
-                                "' is not one of arm, head, gripper, stereo, so it needs kind: joint_group or stereo_camera");
+                                "' is not one of arm, head, gripper, stereo, camera, so it needs kind: joint_group, stereo_camera or "
+                                "camera");
     }
     cfg.components.push_back(std::move(c));
   }

@@ -12,16 +12,10 @@ Status StereoCamera::read(StereoFrame& frame) {
   if (const std::string bad = check_stamp(frame.stamp, "stereo camera '" + name() + "'"); !bad.empty()) {
     return {StatusCode::kDeviceError, bad};
   }
-  // A frame of another size would be read past its end by every consumer that trusts
-  // the spec (detectors, the recorder, the learner's pixel coordinates).
-  for (const auto& [image, eye] : {std::pair{&frame.left, "left"}, std::pair{&frame.right, "right"}}) {
-    if (image->cols != spec_.width || image->rows != spec_.height || image->type() != CV_8UC3) {
-      return {StatusCode::kDeviceError, "stereo camera '" + name() + "': the backend delivered a " + eye + " image of " +
-                                            std::to_string(image->cols) + " x " + std::to_string(image->rows) + " px with " +
-                                            std::to_string(image->channels()) + " channel(s) of " +
-                                            std::to_string(image->elemSize1() * 8) + " bit, the spec says " +
-                                            std::to_string(spec_.width) + " x " + std::to_string(spec_.height) +
-                                            " px, 3 channels of 8 bit (BGR)"};
+  for (const auto& [image, eye] : {std::pair{&frame.left, "a left"}, std::pair{&frame.right, "a right"}}) {
+    if (std::string bad = check_camera_image(*image, spec_.width, spec_.height, "stereo camera '" + name() + "'", eye);
+        !bad.empty()) {
+      return {StatusCode::kDeviceError, bad};
     }
   }
   return s;

@@ -2,6 +2,7 @@
 // Bumblebee2 (two parallel cameras). YARP calls this a frame grabber.
 #pragma once
 
+#include "rig/camera.h"
 #include "rig/lifecycle.h"
 #include "rig/stamp.h"
 #include "rig/status.h"
@@ -13,10 +14,6 @@
 
 namespace eyehand::rig {
 
-// Largest image side accepted anywhere (px): 16384 keeps a stereo pair's 2 * width
-// and width * height * 4 bytes far inside int.
-inline constexpr int kMaxImageSide = 16384;
-
 // Pinhole intrinsics shared by both eyes (rectified, parallel cameras).
 struct StereoSpec {
   int width = 640;         // pixels
@@ -26,6 +23,7 @@ struct StereoSpec {
   double cx = 319.5;       // principal point, pixels (0,0 = centre of the top-left pixel)
   double cy = 239.5;
   double baseline = 0.12;  // distance between the optical centres, m (right eye at +x of the left)
+  CameraSpec eye() const { return {width, height, fx, fy, cx, cy}; }  // either eye's intrinsics
   // Throws std::invalid_argument naming the field and value.
   void validate() const;
 };
@@ -64,16 +62,8 @@ class StereoCamera : public Component {
 };
 
 inline void StereoSpec::validate() const {
-  auto bad = [](const char* field, double v) {
-    throw std::invalid_argument(std::string("stereo spec: ") + field + " = " + std::to_string(v) + " is not valid");
-  };
-  if (width <= 0 || width > kMaxImageSide) bad("width", width);
-  if (height <= 0 || height > kMaxImageSide) bad("height", height);
-  if (!(fx > 0)) bad("fx", fx);
-  if (!(fy > 0)) bad("fy", fy);
-  if (!(cx >= -0.5 && cx <= width - 0.5)) bad("cx", cx);
-  if (!(cy >= -0.5 && cy <= height - 0.5)) bad("cy", cy);
-  if (!(baseline > 0)) bad("baseline", baseline);
+  validate_pinhole("stereo spec", width, height, fx, fy, cx, cy);
+  if (!(baseline > 0)) throw std::invalid_argument("stereo spec: baseline = " + std::to_string(baseline) + " is not valid");
 }
 
 }  // namespace eyehand::rig

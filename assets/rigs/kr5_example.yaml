@@ -1,6 +1,6 @@
 # Someone else's robot on the simulated rig: the KUKA KR5 sixx R650 that Debian's
 # dart-doc ships (tools/deps.txt), with a stereo pair the URDF does not have, declared
-# here on the world beside the arm. README.md, "Bring your own robot", walks through it.
+# here on the world beside the arm, and a mono camera in the hand. README.md, "Bring your own robot", walks through it.
 # Units: SI and radians. Keys: assets/README.md, "Rig file reference".
 name: kr5_example
 seed: 1
@@ -34,3 +34,12 @@ components:
     fy: 600
     cx: 319.5
     cy: 239.5
+  wrist:
+    kind: camera                  # a mono camera; a rig may have any number of them
+    backend: sim
+    mount:
+      link: palm                  # moves with the hand
+      xyz: [0, 0, 0.08]           # the optical centre in the palm's frame, m
+      rpy: [0, 0, 0]              # looking along the palm's +z
+    width: 320
+    height: 240

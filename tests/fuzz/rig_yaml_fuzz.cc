@@ -63,6 +63,8 @@ void exercise(const RigConfig& cfg) {
         g->activate();
       }
       groups.push_back(std::move(g));
+    } else if (c.kind == ComponentKind::kCamera) {
+      if (!backend->make_camera(ctx)) finding("a backend made no mono camera", c.name);
     } else {
       auto camera = backend->make_stereo_camera(ctx);
       if (!camera) finding("a backend made no camera", c.name);

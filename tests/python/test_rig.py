@@ -75,3 +75,23 @@ def test_rig_errors_carry_eyehand_messages(sim_rig, tmp_path, assets):
         eyehand.Rig(str(bad))
     with pytest.raises(ValueError, match="led 'green'"):
         eyehand.detect(np.zeros((4, 4, 3), np.uint8), "green")
+
+
+def test_a_mono_camera_at_the_left_eye_sees_what_the_left_eye_sees(tmp_path, assets):
+    # The shipped rig with a mono camera at the URDF's left optical frame: same
+    # intrinsics (the defaults of both kinds), same pose, so the same pixels.
+    text = (assets / "rigs" / "sim.yaml").read_text().replace("model: ../urdf/", "model: " + str(assets / "urdf") + "/")
+    text += "  left_copy:\n    backend: sim\n    kind: camera\n    frame: camera_left_optical_frame\n"
+    rig_file = tmp_path / "with_mono.yaml"
+    rig_file.write_text(text)
+    rig = eyehand.Rig(str(rig_file))
+    rig.activate()
+    assert rig.camera_names() == ["left_copy"]
+    left, _, stamp = rig.stereo()
+    image, mono_stamp = rig.camera("left_copy")
+    assert image.shape == (480, 640, 3) and image.dtype == np.uint8
+    assert mono_stamp == stamp
+    np.testing.assert_array_equal(image, left)
+    with pytest.raises(IndexError, match="no camera 'elbow'"):
+        rig.camera("elbow")
+    rig.deactivate()

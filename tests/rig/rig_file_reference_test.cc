@@ -44,13 +44,15 @@ std::vector<std::vector<std::string>> documented_keys() {
 }
 
 // Whether a table segment stands for a section segment: equal, or a placeholder of the
-// right kind (<group> for joint groups, <camera> for cameras, <name> for either or a
-// backend).
+// right kind (<group> for joint groups, <stereo> for the stereo camera, <mono> for a mono
+// camera, <camera> for either, <name> for any component or a backend).
 bool segment_matches(const std::string& pattern, const std::string& actual) {
   if (pattern == actual) return true;
   if (pattern == "<name>") return true;
   if (pattern == "<group>") return actual == "arm";
-  if (pattern == "<camera>") return actual == "stereo";
+  if (pattern == "<stereo>") return actual == "stereo";
+  if (pattern == "<mono>") return actual == "wrist";
+  if (pattern == "<camera>") return actual == "stereo" || actual == "wrist";
   return false;
 }
 
@@ -67,7 +69,7 @@ std::set<std::string> documented_in(const std::string& section) {
   return out;
 }
 
-// A simulated rig with every documented key set: the camera on the URDF's frames
+// A simulated rig with every documented key set: the cameras on the URDF's frames
 // (variant 0) or mounted, oriented by look_at (1) or by rpy (2).
 YAML::Node full_rig(int variant) {
   YAML::Node doc = YAML::Load(R"(
@@ -104,19 +106,34 @@ components:
     cy: 23.5
     near: 0.05
     far: 10
+  wrist:
+    backend: sim
+    kind: camera
+    width: 32
+    height: 24
+    fx: 30
+    fy: 30
+    cx: 15.5
+    cy: 11.5
+    near: 0.05
+    far: 10
 )");
   static const TempDir recordings("reference_record");
   doc["record"] = (recordings.path() / "never_written").string();  // configure never records
   doc["backends"]["sim"]["urdf"] = test::kRigUrdf;
   doc["model"] = test::kRigUrdf;
   YAML::Node camera = doc["components"]["stereo"];
+  YAML::Node mono = doc["components"]["wrist"];
   if (variant > 0) {
     camera["mount"] = YAML::Load(variant == 1 ? "{link: world, xyz: [1, 0, 1], look_at: [0, 0, 1]}"
                                               : "{link: world, xyz: [1, 0, 1], rpy: [0, 1.57, 0]}");
     camera["baseline"] = 0.1;
+    mono["mount"] = YAML::Load(variant == 1 ? "{link: hand_led, xyz: [0, 0, 0.1], look_at: [1, 0, 0.1]}"
+                                            : "{link: hand_led, xyz: [0, 0, 0.1], rpy: [0, 0, 0]}");
   } else {
     camera["left_frame"] = "camera_left_optical_frame";
     camera["right_frame"] = "camera_right_optical_frame";
+    mono["frame"] = "camera_optical_frame";
   }
   return doc;
 }
@@ -157,11 +174,13 @@ TEST(RigFileReference, TheTableAndTheParserKnowTheSameKeys) {
                                              "backends.sim.target",
                                              "components.arm",
                                              "components.stereo",
-                                             "components.stereo.mount"};
+                                             "components.stereo.mount",
+                                             "components.wrist",
+                                             "components.wrist.mount"};
   for (const std::string& section : sections) {
     std::set<std::string> known;
     for (int variant : {0, 1, 2}) {
-      if (section == "components.stereo.mount" && variant == 0) continue;
+      if (section.size() > 6 && section.substr(section.size() - 6) == ".mount" && variant == 0) continue;
       const std::set<std::string> k = known_in(full_rig(variant), section);
       known.insert(k.begin(), k.end());
     }

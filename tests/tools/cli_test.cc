@@ -82,6 +82,7 @@ TEST(Cli, ViewAndDumpWorkOnAForeignArmWithACameraFromTheRigFile) {
   const Result dump = run("dump --rig " + rig + " --frames 3 --out " + quoted((tmp.path() / "d").string()));
   ASSERT_EQ(dump.exit_code, 0) << dump.output;
   EXPECT_TRUE(fs::exists(tmp.path() / "d" / "left" / "000002.png"));
+  EXPECT_TRUE(fs::exists(tmp.path() / "d" / "cameras" / "wrist" / "000002.png"));  // the mono camera in the hand
   std::ifstream manifest(tmp.path() / "d" / "manifest.json");
   const std::string text((std::istreambuf_iterator<char>(manifest)), std::istreambuf_iterator<char>());
   // The rig file's camera, not a default one.
@@ -91,6 +92,8 @@ TEST(Cli, ViewAndDumpWorkOnAForeignArmWithACameraFromTheRigFile) {
   const Result info = run("info --rig " + rig);
   ASSERT_EQ(info.exit_code, 0) << info.output;
   EXPECT_TRUE(has(info.output, "stereo (backend sim): 640x480 px, fx 600.0 fy 600.0")) << info.output;
+  EXPECT_TRUE(has(info.output, "wrist (mono camera, backend sim): 320x240 px, fx 343.1 fy 343.1, cx 159.5 cy 119.5, on link palm"))
+      << info.output;
 }
 
 TEST(Cli, TheHandEyeCommandsSayWhatAForeignRigLacks) {
@@ -102,7 +105,7 @@ TEST(Cli, TheHandEyeCommandsSayWhatAForeignRigLacks) {
     EXPECT_TRUE(has(r.output, "cannot run the hand-eye experiments")) << r.output;
     EXPECT_TRUE(has(r.output, "a joint group 'head' with a pan and a tilt joint")) << r.output;
     EXPECT_TRUE(has(r.output, "hand_led")) << r.output;
-    EXPECT_TRUE(has(r.output, "The rig has joint groups arm (6 joints) and a stereo camera")) << r.output;
+    EXPECT_TRUE(has(r.output, "The rig has joint groups arm (6 joints) and a stereo camera (mono cameras: wrist)")) << r.output;
   }
 }
 

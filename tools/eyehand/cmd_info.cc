@@ -34,33 +34,37 @@ bool is_camera_frame(const std::string& name) {
 
 nlohmann::json limit_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-// The rig's stereo cameras: intrinsics and mount as the backend publishes them when the
-// rig runs in software only (simulator, recording, mock); a device's come from the
-// device at configure, so `eyehand info` (which opens no device) names the component only.
+// The rig's cameras (the stereo pair and mono cameras): intrinsics and mount as the
+// backend publishes them when the rig runs in software only (simulator, recording,
+// mock); a device's come from the device at configure, so `eyehand info` (which opens no
+// device) names the component only.
 nlohmann::json cameras_json(const rig::RigConfig& config) {
   nlohmann::json out = nlohmann::json::array();
   bool software = true;
   for (const auto& c : config.components) software = software && (c.backend == "sim" || c.backend == "replay" || c.backend == "mock");
   for (const auto& c : config.components) {
-    if (c.kind != rig::ComponentKind::kStereoCamera) continue;
-    out.push_back({{"name", c.name}, {"backend", c.backend}});
+    if (c.kind == rig::ComponentKind::kJointGroup) continue;
+    out.push_back({{"name", c.name}, {"kind", rig::component_kind_name(c.kind)}, {"backend", c.backend}});
   }
   if (!software || out.empty()) return out;
   rig::Rig rig(config);
   rig.configure();
-  const rig::StereoSpec spec = rig.stereo().spec();
-  nlohmann::json& cam = out[0];
-  cam["width"] = spec.width;
-  cam["height"] = spec.height;
-  cam["fx"] = spec.fx;
-  cam["fy"] = spec.fy;
-  cam["cx"] = spec.cx;
-  cam["cy"] = spec.cy;
-  cam["baseline_m"] = spec.baseline;
   const auto info = nlohmann::json::parse(rig.backend_info_json(), nullptr, false);
-  if (info.is_object() && info.contains(cam["backend"].get<std::string>())) {
-    const auto& b = info[cam["backend"].get<std::string>()];
-    if (b.contains("camera")) cam.update(b["camera"]);
+  for (nlohmann::json& cam : out) {
+    const std::string name = cam["name"], backend = cam["backend"];
+    const bool stereo = cam["kind"] == rig::component_kind_name(rig::ComponentKind::kStereoCamera);
+    const rig::CameraSpec spec = stereo ? rig.stereo().spec().eye() : rig.camera(name).spec();
+    cam["width"] = spec.width;
+    cam["height"] = spec.height;
+    cam["fx"] = spec.fx;
+    cam["fy"] = spec.fy;
+    cam["cx"] = spec.cx;
+    cam["cy"] = spec.cy;
+    if (stereo) cam["baseline_m"] = rig.stereo().spec().baseline;
+    if (!info.is_object() || !info.contains(backend)) continue;
+    const auto& b = info[backend];
+    if (stereo && b.contains("camera")) cam.update(b["camera"]);
+    if (!stereo && b.contains("cameras") && b["cameras"].contains(name)) cam.update(b["cameras"][name]);
   }
   rig.cleanup();
   return out;
@@ -138,11 +142,13 @@ int run_info(const std::string& rig, bool json) {
   std::printf("%s\n", any ? "" : " none");
   std::printf("\ncameras of the rig:%s\n", cameras.empty() ? " none" : "");
   for (const auto& c : cameras) {
-    std::printf("  %s (backend %s)", c["name"].get<std::string>().c_str(), c["backend"].get<std::string>().c_str());
+    const bool stereo = c["kind"] == rig::component_kind_name(rig::ComponentKind::kStereoCamera);
+    std::printf("  %s (%sbackend %s)", c["name"].get<std::string>().c_str(), stereo ? "" : "mono camera, ",
+                c["backend"].get<std::string>().c_str());
     if (c.contains("width")) {
-      std::printf(": %dx%d px, fx %.1f fy %.1f, cx %.1f cy %.1f, baseline %.4f m", c["width"].get<int>(), c["height"].get<int>(),
-                  c["fx"].get<double>(), c["fy"].get<double>(), c["cx"].get<double>(), c["cy"].get<double>(),
-                  c["baseline_m"].get<double>());
+      std::printf(": %dx%d px, fx %.1f fy %.1f, cx %.1f cy %.1f", c["width"].get<int>(), c["height"].get<int>(),
+                  c["fx"].get<double>(), c["fy"].get<double>(), c["cx"].get<double>(), c["cy"].get<double>());
+      if (stereo) std::printf(", baseline %.4f m", c["baseline_m"].get<double>());
     } else {
       std::printf(": intrinsics come from the device when the rig is configured");
     }

@@ -1,6 +1,7 @@
 // eyehand view: renders, for a person to look at, what the simulated rig does: a
-// third-person view of the whole rig with both camera frusta and the LEDs, above the two
-// eye images, one PNG per written frame (and an MP4 when ffmpeg is installed).
+// third-person view of the whole rig with the cameras' frusta and the LEDs, above the
+// cameras' images (both eyes of the stereo pair, every mono camera), one PNG per written
+// frame (and an MP4 when ffmpeg is installed).
 //
 // The rig is opened as every command opens it (rig/load.h: a rig file, a bare URDF or a
 // recording of a simulated run is not enough: the viewer needs the simulator's ground
@@ -99,6 +100,45 @@ std::vector<Eigen::Isometry3d> link_poses(const eyehand::rig::GroundTruth& truth
   return poses;
 }
 
+// One camera (or one eye of the stereo pair) the viewer shows: its frustum in the
+// overview and its image below.
+struct ViewEye {
+  std::string label;        // "left eye", "right eye", or the mono camera's component name
+  std::string component;    // the mono camera's, "" for an eye of the pair
+  int stereo_eye = -1;      // 0 left, 1 right, -1 a mono camera
+  eyehand::render::PinholeCamera camera;
+  std::string frame;        // its optical frame, as the ground truth names it
+  cv::Scalar colour;
+  std::string colour_name;
+};
+
+std::vector<ViewEye> view_eyes(eyehand::rig::Rig& rig, const eyehand::rig::GroundTruth& truth) {
+  using eyehand::rig::simb::pinhole_camera;
+  std::vector<ViewEye> eyes;
+  if (rig.has_stereo()) {
+    const PinholeCamera eye = pinhole_camera(rig.stereo().spec());
+    eyes.push_back({"left eye", "", 0, eye, truth.left_camera_frame(), cv::Scalar(60, 220, 60), "green"});
+    eyes.push_back({"right eye", "", 1, eye, truth.right_camera_frame(), cv::Scalar(220, 80, 220), "magenta"});
+  }
+  const std::pair<cv::Scalar, const char*> colours[] = {
+      {cv::Scalar(255, 200, 0), "cyan"}, {cv::Scalar(0, 140, 255), "orange"}, {cv::Scalar(255, 255, 255), "white"}};
+  std::size_t monos = 0;
+  for (const std::string& name : rig.camera_names()) {
+    const std::string frame = truth.camera_frame(name);
+    if (frame.empty()) throw std::runtime_error("view: the simulator knows no optical frame of camera '" + name + "'");
+    const auto& [colour, colour_name] = colours[std::min<std::size_t>(monos++, 2)];
+    eyes.push_back({name, name, -1, pinhole_camera(rig.camera(name).spec()), frame, colour, colour_name});
+  }
+  if (eyes.empty()) throw std::runtime_error("view: rig '" + rig.config().name + "' has no camera (a stereo camera or kind: camera)");
+  return eyes;
+}
+
+Eigen::Isometry3d frame_pose(const eyehand::rig::GroundTruth& truth, const std::string& frame) {
+  Eigen::Isometry3d pose;
+  if (const auto s = truth.link_pose(frame, pose); !s) throw std::runtime_error("view: " + s.to_string());
+  return pose;
+}
+
 // The viewer's arm script on eyehand's own rig: a sweep around a posture with the hand
 // over the table and the gripper, with the LED between its fingers, turned toward the
 // head; the first two joints sweep (as in the papers' experiments) and the elbow nods.
@@ -153,12 +193,9 @@ int run_view(const ViewArgs& a) {
                              "' has no simulator (ground truth): the viewer draws the simulated scene; "
                              "use eyehand dump to record a hardware rig's frames");
   }
-  if (!rig.has_stereo()) throw std::runtime_error("view: rig '" + rig.config().name + "' has no stereo camera");
   const auto model_ptr = rig.model();
   const model::RobotModel& model = *model_ptr;
-  const render::PinholeCamera eye = rig::simb::pinhole_camera(rig.stereo().spec());
-  const std::string left_frame = truth->left_camera_frame(), right_frame = truth->right_camera_frame();
-
+  const std::vector<ViewEye> eyes = view_eyes(rig, *truth);
   // The third-person view draws the scene the rig's sim backend draws: same settings.
   const auto sim_section = rig.config().backends.find("sim");
   const rig::simb::SceneSettings scene =
@@ -176,13 +213,13 @@ int run_view(const ViewArgs& a) {
   }
   render::PinholeCamera overview = render::PinholeCamera::from_hfov(1280, 720, 62.0 * M_PI / 180.0);
   overview.far_m = 20.0;
-  Eigen::Isometry3d left_at_start, right_at_start;
-  (void)truth->link_pose(left_frame, left_at_start);
-  (void)truth->link_pose(right_frame, right_at_start);
-  const Eigen::Isometry3d world_T_overview =
-      overview_pose(model, link_poses(*truth, model), {left_at_start.translation(), right_at_start.translation()});
+  std::vector<Eigen::Vector3d> eyes_at_start;
+  for (const ViewEye& e : eyes) eyes_at_start.push_back(frame_pose(*truth, e.frame).translation());
+  const Eigen::Isometry3d world_T_overview = overview_pose(model, link_poses(*truth, model), eyes_at_start);
   const bool has_led = model.has_link("hand_led");
-  const std::string cyclops = model.has_link("camera_optical_frame") ? "camera_optical_frame" : left_frame;
+  const std::string cyclops = model.has_link("camera_optical_frame") ? "camera_optical_frame" : eyes.front().frame;
+  std::string legend;
+  for (const ViewEye& e : eyes) legend += (legend.empty() ? "" : ", ") + e.label + " " + e.colour_name;
 
   std::vector<std::pair<std::string, std::vector<double>>> home;
   for (const auto& name : rig.joint_group_names()) home.emplace_back(name, rig.joint_group(name).last_command());
@@ -197,43 +234,46 @@ int run_view(const ViewArgs& a) {
     if (const rig::Status s = rig.step(); !s) throw std::runtime_error("view: tick " + std::to_string(rig.tick()) + ": " + s.to_string());
     if ((tick_index + 1) % a.every != 0) continue;
 
-    if (const rig::Status s = rig.observe(obs); !s || !obs.has_frame) {
-      throw std::runtime_error("view: tick " + std::to_string(rig.tick()) + ": no stereo frame: " + obs.frame_status.to_string());
+    if (const rig::Status s = rig.observe(obs); !s || (rig.has_stereo() && !obs.has_frame)) {
+      throw std::runtime_error("view: tick " + std::to_string(rig.tick()) + ": " + s.to_string());
     }
     const std::vector<Eigen::Isometry3d> links = link_poses(*truth, model);
-    Eigen::Isometry3d world_T_left, world_T_right, world_T_cyclops;
-    (void)truth->link_pose(left_frame, world_T_left);
-    (void)truth->link_pose(right_frame, world_T_right);
-    (void)truth->link_pose(cyclops, world_T_cyclops);
     cv::Mat top = renderer.render_color(overview, world_T_overview, links);
-    draw_frustum(top, overview, world_T_overview, eye, world_T_left, 0.35, cv::Scalar(60, 220, 60));
-    draw_frustum(top, overview, world_T_overview, eye, world_T_right, 0.35, cv::Scalar(220, 80, 220));
+    for (const ViewEye& e : eyes) draw_frustum(top, overview, world_T_overview, e.camera, frame_pose(*truth, e.frame), 0.35, e.colour);
     if (has_led) {  // line of sight: from between the eyes to the hand LED
-      draw_segment(top, overview, world_T_overview, world_T_cyclops.translation(),
+      draw_segment(top, overview, world_T_overview, frame_pose(*truth, cyclops).translation(),
                    links[model.link_index("hand_led")].translation(), cv::Scalar(0, 220, 255), 1);
     }
-    char text[200];
-    std::snprintf(text, sizeof text, "eyehand view  %s  t = %.2f s  (third person; eye frusta: left green, right magenta%s)",
-                  rig.config().name.c_str(), static_cast<double>(rig.tick()) * tick, has_led ? "; line of sight: yellow" : "");
+    char text[300];
+    std::snprintf(text, sizeof text, "eyehand view  %s  t = %.2f s  (third person; frusta: %s%s)", rig.config().name.c_str(),
+                  static_cast<double>(rig.tick()) * tick, legend.c_str(), has_led ? "; line of sight: yellow" : "");
     label(top, text, {16, 32});
     label(top, shipped ? "arm: scripted sweep under Bullet physics; head: fixates the red hand LED by ground truth"
                        : "joints: the scripted motion of eyehand dump under Bullet physics",
           {16, 62}, 0.6);
     if (has_led) label(top, "blue: target LED", {16, 90}, 0.6);
 
-    const rig::StereoFrame& eyes = obs.frame;
-    cv::Mat left = eyes.left.clone(), right = eyes.right.clone();
-    for (cv::Mat* eye : {&left, &right}) {
-      const cv::Point c(eye->cols / 2, eye->rows / 2);
-      cv::line(*eye, c - cv::Point(10, 0), c + cv::Point(10, 0), cv::Scalar(255, 255, 255), 1);
-      cv::line(*eye, c - cv::Point(0, 10), c + cv::Point(0, 10), cv::Scalar(255, 255, 255), 1);
+    // The cameras' images side by side, at the first one's height, then the overview's width.
+    std::vector<cv::Mat> images;
+    for (const ViewEye& e : eyes) {
+      cv::Mat image;
+      if (e.stereo_eye == 0) image = obs.frame.left.clone();
+      else if (e.stereo_eye == 1) image = obs.frame.right.clone();
+      else if (rig::CameraFrame f; rig.camera(e.component).read(f)) image = f.image.clone();
+      else throw std::runtime_error("view: tick " + std::to_string(rig.tick()) + ": camera '" + e.component + "' gave no frame");
+      const cv::Point c(image.cols / 2, image.rows / 2);
+      cv::line(image, c - cv::Point(10, 0), c + cv::Point(10, 0), cv::Scalar(255, 255, 255), 1);
+      cv::line(image, c - cv::Point(0, 10), c + cv::Point(0, 10), cv::Scalar(255, 255, 255), 1);
+      label(image, e.label, {12, 28});
+      if (!images.empty() && image.rows != images.front().rows) {
+        cv::resize(image, image, cv::Size(image.cols * images.front().rows / image.rows, images.front().rows), 0, 0, cv::INTER_AREA);
+      }
+      images.push_back(image);
     }
-    label(left, "left eye", {12, 28});
-    label(right, "right eye", {12, 28});
     cv::Mat bottom;
-    cv::hconcat(left, right, bottom);
+    cv::hconcat(images, bottom);
     if (bottom.cols != top.cols) {
-      cv::resize(bottom, bottom, cv::Size(top.cols, bottom.rows * top.cols / bottom.cols), 0, 0, cv::INTER_AREA);
+      cv::resize(bottom, bottom, cv::Size(top.cols, std::max(1, bottom.rows * top.cols / bottom.cols)), 0, 0, cv::INTER_AREA);
     }
     cv::Mat frame;
     cv::vconcat(top, bottom, frame);
@@ -265,7 +305,7 @@ int run_view(const ViewArgs& a) {
 }  // namespace
 
 EYEHAND_REGISTER_COMMAND(
-    "view", "Render the simulated rig for a person: third-person view with camera frusta above both eye images",
+    "view", "Render the simulated rig for a person: third-person view with camera frusta above every camera's image",
     [](CLI::App& app) -> std::function<int()> {
       auto a = std::make_shared<ViewArgs>();
       a->rig = eyehand::cli::default_rig_path();

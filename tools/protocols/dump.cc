@@ -97,12 +97,19 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   if (std::filesystem::exists(out) && !std::filesystem::is_empty(out, ec)) {
     throw std::runtime_error("dump: output folder '" + out.string() + "' exists and is not empty");
   }
-  std::filesystem::create_directories(out / "left", ec);
-  std::filesystem::create_directories(out / "right", ec);
-  if (ec) throw std::runtime_error("dump: cannot create '" + out.string() + "': " + ec.message());
-
   if (rig.lifecycle_state() != LifecycleState::kActive) rig.activate();
-  if (!rig.has_stereo()) throw std::runtime_error("dump: rig '" + rig.config().name + "' has no stereo camera");
+  const std::vector<std::string> monos = rig.camera_names();
+  if (!rig.has_stereo() && monos.empty()) throw std::runtime_error("dump: rig '" + rig.config().name + "' has no camera");
+  std::vector<std::filesystem::path> folders;
+  if (rig.has_stereo()) folders = {out / "left", out / "right"};
+  for (const auto& name : monos) folders.push_back(out / "cameras" / name);
+  for (const auto& folder : folders) std::filesystem::create_directories(folder, ec);
+  if (ec) throw std::runtime_error("dump: cannot create '" + out.string() + "': " + ec.message());
+  auto write_png = [](const std::filesystem::path& file, const cv::Mat& image) {
+    std::vector<unsigned char> png;
+    if (!cv::imencode(".png", image, png)) throw std::runtime_error("dump: cannot encode a PNG");
+    write_file_atomic(file, png.data(), png.size());
+  };
 
   std::vector<std::pair<std::string, std::vector<double>>> home;
   for (const auto& name : rig.joint_group_names()) home.emplace_back(name, rig.joint_group(name).last_command());
@@ -126,6 +133,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
 
   DumpSummary summary;
   Observation obs;
+  CameraFrame mono;
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < options.frames; ++i) {
     bool ended = false;
@@ -145,16 +153,24 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
     const Status s = rig.observe(obs);
     if (!s) summary.problems.push_back("tick " + std::to_string(rig.tick()) + ": " + s.to_string());
     if (obs.has_frame) {
-      std::vector<unsigned char> png;
-      for (const auto& [sub, img] : {std::pair{"left", &obs.frame.left}, std::pair{"right", &obs.frame.right}}) {
-        if (!cv::imencode(".png", *img, png)) throw std::runtime_error("dump: cannot encode a PNG");
-        write_file_atomic(out / sub / frame_file(i), png.data(), png.size());
-      }
-      ++summary.frames_written;
-    } else {
-      ++summary.frames_missing;
+      write_png(out / "left" / frame_file(i), obs.frame.left);
+      write_png(out / "right" / frame_file(i), obs.frame.right);
     }
-    const SampleStamp& stamp = obs.has_frame ? obs.frame.stamp : (obs.joints.empty() ? SampleStamp{} : obs.joints[0].state.stamp);
+    // Mono cameras are read beside the observation; without a stereo pair the first one
+    // stands for the frame (its stamp in frames.csv, its gaps counted as missing).
+    bool has_frame = obs.has_frame;
+    SampleStamp stamp = obs.has_frame ? obs.frame.stamp : (obs.joints.empty() ? SampleStamp{} : obs.joints[0].state.stamp);
+    for (std::size_t c = 0; c < monos.size(); ++c) {
+      const Status ms = rig.camera(monos[c]).read(mono);
+      const bool got = ms.is_ok() || ms.code() == StatusCode::kStale;
+      if (!ms) summary.problems.push_back("tick " + std::to_string(rig.tick()) + ": " + ms.to_string());
+      if (got) write_png(out / "cameras" / monos[c] / frame_file(i), mono.image);
+      if (c == 0 && !rig.has_stereo()) {
+        has_frame = got;
+        if (got) stamp = mono.stamp;
+      }
+    }
+    ++(has_frame ? summary.frames_written : summary.frames_missing);
     csv << i << ',' << obs.tick << ',' << exact_number(stamp.seconds()) << ',' << stamp.time_ns << ',' << stamp.sequence << ','
         << status_code_name(s.code());
     for (const auto& g : obs.joints) {
@@ -177,10 +193,18 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   m["seed"] = rig.config().seed;
   m["tick_seconds"] = rig.tick_seconds();
   m["every"] = options.every;
-  const StereoSpec& spec = rig.stereo().spec();
-  m["image"] = {{"width", spec.width}, {"height", spec.height}, {"type", "png, 8-bit BGR"}};
-  m["intrinsics"] = {{"fx", spec.fx}, {"fy", spec.fy}, {"cx", spec.cx}, {"cy", spec.cy}};
-  m["baseline_m"] = spec.baseline;
+  if (rig.has_stereo()) {  // left/ and right/
+    const StereoSpec& spec = rig.stereo().spec();
+    m["image"] = {{"width", spec.width}, {"height", spec.height}, {"type", "png, 8-bit BGR"}};
+    m["intrinsics"] = {{"fx", spec.fx}, {"fy", spec.fy}, {"cx", spec.cx}, {"cy", spec.cy}};
+    m["baseline_m"] = spec.baseline;
+  }
+  nlohmann::ordered_json cameras = nlohmann::ordered_json::object();  // cameras/NAME/
+  for (const auto& name : monos) {
+    const CameraSpec& spec = rig.camera(name).spec();
+    cameras[name] = {{"width", spec.width}, {"height", spec.height}, {"fx", spec.fx}, {"fy", spec.fy}, {"cx", spec.cx}, {"cy", spec.cy}};
+  }
+  m["cameras"] = cameras;
   nlohmann::ordered_json joints = nlohmann::ordered_json::array();
   for (const auto& c : columns) joints.push_back(c);
   m["joints"] = joints;

@@ -57,8 +57,11 @@ void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints) {
   for (const auto& g : names) groups += (groups.empty() ? "" : ", ") + g + " (" + std::to_string(rig.joint_group(g).spec().size()) + " joints)";
   std::string text = "rig '" + rig.config().name + "' cannot run the hand-eye experiments; they need ";
   for (std::size_t i = 0; i < missing.size(); ++i) text += (i ? "; " : "") + missing[i];
+  std::string monos;
+  for (const auto& c : rig.camera_names()) monos += (monos.empty() ? "" : ", ") + c;
   text += ". The rig has joint groups " + (groups.empty() ? std::string("none") : groups) +
           (rig.has_stereo() ? " and a stereo camera" : " and no stereo camera") +
+          (monos.empty() ? "" : " (mono cameras: " + monos + ")") +
           " (eyehand view and eyehand dump work on any simulated rig)";
   throw std::runtime_error(text);
 }

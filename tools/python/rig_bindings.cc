@@ -78,6 +78,15 @@ void bind_rig(py::module_& m) {
             return py::make_tuple(mat_to_array(f.left), mat_to_array(f.right), stamp_dict(f.stamp));
           },
           "(left, right, stamp): both eyes as HxWx3 uint8 BGR arrays over the rig's images (no copy)")
+      .def("camera_names", &rig::Rig::camera_names, "The rig's mono cameras (kind camera), in file order")
+      .def(
+          "camera",
+          [](rig::Rig& r, const std::string& name) {
+            rig::CameraFrame f;
+            throw_if_error(r.camera(name).read(f));
+            return py::make_tuple(mat_to_array(f.image), stamp_dict(f.stamp));
+          },
+          py::arg("name"), "(image, stamp): a mono camera's frame as an HxWx3 uint8 BGR array over the rig's image (no copy)")
       .def(
           "stereo_camera",
           [](rig::Rig& r) {

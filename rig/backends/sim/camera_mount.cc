@@ -50,6 +50,49 @@ Eigen::Isometry3d auto_placement(const model::RobotModel& model, const std::vect
 
 }  // namespace
 
+MountPose read_mount_pose(const Params& p, const model::RobotModel& model, const std::vector<Eigen::Isometry3d>& rest) {
+  MountPose m;
+  if (p.node()["mount"].IsScalar()) {
+    const std::string how = p.require<std::string>("mount");
+    if (how != "auto") p.fail("mount", "expected auto or a map {link, xyz, rpy or look_at}, got '" + how + "'");
+    m.link_T_optical = auto_placement(model, rest);
+    m.description = "on the world, placed to see the whole robot";
+    return m;
+  }
+  const Params mount = p.section("mount");
+  const std::string link = mount.require<std::string>("link");
+  // "world" is the simulation's world even when the URDF names its root link so: a
+  // camera beside the robot stays put when the rig file moves the robot's base.
+  if (link == "world") {
+    m.link = -1;
+    m.description = "on the world";
+  } else if (model.has_link(link)) {
+    m.link = model.link_index(link);
+    m.description = "on link " + link;
+  } else {
+    mount.fail("link", "the URDF '" + model.source_file.string() + "' has no link '" + link + "' (world: fixed in the world)");
+  }
+  const Eigen::Vector3d xyz = mount.require_vector3("xyz");
+  if (mount.has("rpy") == mount.has("look_at")) mount.fail("", "give the orientation as exactly one of rpy: or look_at:");
+  if (mount.has("rpy")) {
+    m.link_T_optical = Eigen::Isometry3d::Identity();
+    m.link_T_optical.linear() = model::rpy_rotation(mount.require_vector3("rpy"));
+    m.link_T_optical.translation() = xyz;
+  } else {
+    try {
+      m.link_T_optical = render::optical_look_at(xyz, mount.require_vector3("look_at"));
+    } catch (const std::invalid_argument& e) {
+      mount.fail("look_at", e.what());
+    }
+  }
+  mount.finish();
+  return m;
+}
+
+Eigen::Isometry3d MountPose::world_T_optical(const std::vector<Eigen::Isometry3d>& link_poses) const {
+  return link < 0 ? link_T_optical : link_poses[link] * link_T_optical;
+}
+
 StereoMount StereoMount::read(const std::string& component, const Params& p, const model::RobotModel& model, const std::vector<Eigen::Isometry3d>& rest) {
   StereoMount m;
   const bool urdf_keys = p.has("left_frame") || p.has("right_frame");
@@ -72,54 +115,42 @@ StereoMount StereoMount::read(const std::string& component, const Params& p, con
   if (urdf_keys) p.fail("mount", "give either mount: or left_frame/right_frame, not both");
   m.left_name_ = component + ":left";
   m.right_name_ = component + ":right";
-
-  Eigen::Isometry3d link_T_centre;
-  double baseline = 0.12;
-  if (p.node()["mount"].IsScalar()) {
-    const std::string how = p.require<std::string>("mount");
-    if (how != "auto") p.fail("mount", "expected auto or a map {link, xyz, rpy or look_at}, got '" + how + "'");
-    if (p.has("baseline")) baseline = p.require<double>("baseline");
-    link_T_centre = auto_placement(model, rest);
-    m.description_ = "on the world, placed to see the whole robot";
-  } else {
-    const Params mount = p.section("mount");
-    const std::string link = mount.require<std::string>("link");
-    // "world" is the simulation's world even when the URDF names its root link so: a
-    // camera beside the robot stays put when the rig file moves the robot's base.
-    if (link == "world") {
-      m.left_link_ = -1;
-      m.description_ = "on the world";
-    } else if (model.has_link(link)) {
-      m.left_link_ = model.link_index(link);
-      m.description_ = "on link " + link;
-    } else {
-      mount.fail("link", "the URDF '" + model.source_file.string() + "' has no link '" + link + "' (world: fixed in the world)");
-    }
-    const Eigen::Vector3d xyz = mount.require_vector3("xyz");
-    if (mount.has("rpy") == mount.has("look_at")) mount.fail("", "give the orientation as exactly one of rpy: or look_at:");
-    if (mount.has("rpy")) {
-      link_T_centre = Eigen::Isometry3d::Identity();
-      link_T_centre.linear() = model::rpy_rotation(mount.require_vector3("rpy"));
-      link_T_centre.translation() = xyz;
-    } else {
-      try {
-        link_T_centre = render::optical_look_at(xyz, mount.require_vector3("look_at"));
-      } catch (const std::invalid_argument& e) {
-        mount.fail("look_at", e.what());
-      }
-    }
-    mount.finish();
-    baseline = p.require<double>("baseline");
-  }
+  // mount: auto has a default baseline; a mount at a place of the user's needs its own.
+  const bool automatic = p.node()["mount"].IsScalar();
+  const MountPose centre = read_mount_pose(p, model, rest);
+  const double baseline = automatic && !p.has("baseline") ? 0.12 : p.require<double>("baseline");
   if (!(baseline > 0 && baseline < 10)) p.fail("baseline", "= " + std::to_string(baseline) + " m must be in (0, 10)");
-  m.right_link_ = m.left_link_;
+  m.description_ = centre.description;
+  m.left_link_ = m.right_link_ = centre.link;
   m.baseline_ = baseline;
-  m.link_T_left_ = link_T_centre * Eigen::Translation3d(-0.5 * baseline, 0, 0);
-  m.link_T_right_ = link_T_centre * Eigen::Translation3d(0.5 * baseline, 0, 0);
+  m.link_T_left_ = centre.link_T_optical * Eigen::Translation3d(-0.5 * baseline, 0, 0);
+  m.link_T_right_ = centre.link_T_optical * Eigen::Translation3d(0.5 * baseline, 0, 0);
   return m;
 }
 
-render::PinholeCamera pinhole_camera(const StereoSpec& spec) {
+MonoMount MonoMount::read(const std::string& component, const Params& p, const model::RobotModel& model,
+                          const std::vector<Eigen::Isometry3d>& rest) {
+  MonoMount m;
+  if (p.has("frame") == p.has("mount")) {
+    p.fail(p.has("frame") ? "mount" : "frame",
+           "give exactly one of frame: (a URDF link that is the optical frame) or mount: ({link, xyz, rpy or look_at}, or "
+           "auto)");
+  }
+  if (p.has("frame")) {
+    m.name_ = p.require<std::string>("frame");
+    if (!model.has_link(m.name_)) p.fail("frame", "the URDF '" + model.source_file.string() + "' has no link '" + m.name_ + "'");
+    m.pose_.link = model.link_index(m.name_);
+    m.pose_.description = "URDF link " + m.name_;
+    return m;
+  }
+  m.pose_ = read_mount_pose(p, model, rest);
+  m.name_ = component + ":optical";
+  return m;
+}
+
+render::PinholeCamera pinhole_camera(const StereoSpec& spec) { return pinhole_camera(spec.eye()); }
+
+render::PinholeCamera pinhole_camera(const CameraSpec& spec) {
   render::PinholeCamera eye;
   eye.width = spec.width;
   eye.height = spec.height;

@@ -16,18 +16,28 @@
 
 namespace eyehand::rig::simb {
 
+// One optical frame on a link (or the world, link -1) at a fixed pose: the `mount:` key
+//   mount: {link: NAME | world (the simulation's, whatever the URDF calls its root), xyz: [x, y, z], rpy: [r, p, y] | look_at: [x, y, z]}
+// (xyz: the optical centre in the link's frame, m; rpy: the optical frame's orientation,
+// z forward, x right, y down, URDF convention; look_at: a point in the link's frame on
+// the optical axis, with the image's up toward the link's +z), or `mount: auto`: on the
+// world where it sees the whole robot at `rest` (world poses of its links), from +x and
+// 30 deg above.
+struct MountPose {
+  int link = -1;
+  Eigen::Isometry3d link_T_optical = Eigen::Isometry3d::Identity();
+  std::string description;  // "on link L", "on the world", ...
+  Eigen::Isometry3d world_T_optical(const std::vector<Eigen::Isometry3d>& link_poses) const;
+};
+// Reads `mount:` of a camera section. Throws ConfigError naming the key.
+MountPose read_mount_pose(const Params& params, const model::RobotModel& model, const std::vector<Eigen::Isometry3d>& rest);
+
 class StereoMount {
  public:
   // Reads from a stereo component's section either left_frame/right_frame (the
-  // defaults: eyehand's camera_left/right_optical_frame) or
-  //   mount: {link: NAME | world (the simulation's, whatever the URDF calls its root), xyz: [x, y, z], rpy: [r, p, y] | look_at: [x, y, z]}
-  //   baseline: B
-  // (xyz: the point midway between the eyes in the link's frame, m; rpy: the optical
-  // frame's orientation, z forward, x right, y down, URDF convention; look_at: a point in
-  // the link's frame on the optical axis, with the image's up toward the link's +z;
-  // baseline: m, the right eye at +x of the left), or `mount: auto`: a pair on the
-  // world that sees the whole robot at `rest` (world poses of its links), from +x
-  // and 30 deg above, 0.12 m baseline. Throws ConfigError naming the key.
+  // defaults: eyehand's camera_left/right_optical_frame) or `mount:` (MountPose: its
+  // xyz is the point midway between the eyes) with `baseline: B` (m, the right eye at
+  // +x of the left; 0.12 by default with mount: auto). Throws ConfigError naming the key.
   static StereoMount read(const std::string& component, const Params& params, const model::RobotModel& model,
                           const std::vector<Eigen::Isometry3d>& rest);
 
@@ -51,9 +61,30 @@ class StereoMount {
   std::string left_name_, right_name_, description_;
 };
 
+// Where the sim backend's mono camera sits: `frame: LINK` (a URDF link that is its
+// optical frame) or `mount:` (MountPose).
+class MonoMount {
+ public:
+  // Throws ConfigError naming the key.
+  static MonoMount read(const std::string& component, const Params& params, const model::RobotModel& model,
+                        const std::vector<Eigen::Isometry3d>& rest);
+  Eigen::Isometry3d world_T_optical(const std::vector<Eigen::Isometry3d>& link_poses) const {
+    return pose_.world_T_optical(link_poses);
+  }
+  // The name a GroundTruth answers for the optical frame: the URDF link, or
+  // "<component>:optical" for a mounted camera.
+  const std::string& name() const { return name_; }
+  const std::string& description() const { return pose_.description; }
+
+ private:
+  MountPose pose_;
+  std::string name_;
+};
+
 // The rig's camera spec as the renderer's pinhole camera and back (one eye; the
 // baseline is the mount's).
 render::PinholeCamera pinhole_camera(const StereoSpec& spec);
+render::PinholeCamera pinhole_camera(const CameraSpec& spec);
 StereoSpec stereo_spec(const render::PinholeCamera& eye, double baseline);
 
 }  // namespace eyehand::rig::simb

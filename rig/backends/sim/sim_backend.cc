@@ -59,6 +59,9 @@ class SimGroundTruth final : public GroundTruth {
       if (link == s_.camera->left_name()) return world_T_link = s_.camera->world_T_left(s_.link_poses()), Status::ok();
       if (link == s_.camera->right_name()) return world_T_link = s_.camera->world_T_right(s_.link_poses()), Status::ok();
     }
+    for (const auto& [component, m] : s_.mono_cameras) {
+      if (link == m.name() && !s_.model().has_link(link)) return world_T_link = m.world_T_optical(s_.link_poses()), Status::ok();
+    }
     if (!s_.model().has_link(link)) return {StatusCode::kInvalidArgument, "the URDF has no link '" + link + "'"};
     world_T_link = s_.link_poses()[s_.model().link_index(link)];
     return Status::ok();
@@ -70,6 +73,8 @@ class SimGroundTruth final : public GroundTruth {
       out.push_back(s_.camera->left_name());
       out.push_back(s_.camera->right_name());
     }
+    for (const auto& [component, m] : s_.mono_cameras)
+      if (!s_.model().has_link(m.name())) out.push_back(m.name());
     return out;
   }
   std::string left_camera_frame() const override {
@@ -77,6 +82,11 @@ class SimGroundTruth final : public GroundTruth {
   }
   std::string right_camera_frame() const override {
     return s_.camera ? s_.camera->right_name() : GroundTruth::right_camera_frame();
+  }
+  std::string camera_frame(const std::string& component) const override {
+    for (const auto& [name, m] : s_.mono_cameras)
+      if (name == component) return m.name();
+    return "";
   }
 
  private:
@@ -147,6 +157,9 @@ class SimBackend final : public Backend, public SimClock {
   std::unique_ptr<StereoCamera> make_stereo_camera(const ComponentContext& ctx) override {
     return std::make_unique<simb::SimStereoCamera>(ctx, s_);
   }
+  std::unique_ptr<Camera> make_camera(const ComponentContext& ctx) override {
+    return std::make_unique<simb::SimCamera>(ctx, s_);
+  }
 
   Status step() override {
     try {
@@ -176,6 +189,7 @@ class SimBackend final : public Backend, public SimClock {
                      {"left_frame", s_.camera->left_name()},
                      {"right_frame", s_.camera->right_name()}};
     }
+    for (const auto& [component, m] : s_.mono_cameras) j["cameras"][component] = {{"mount", m.description()}, {"frame", m.name()}};
     if (s_.renderer) {
       try {
         j["render"] = render::render_info();

@@ -41,6 +41,28 @@ std::string movable_joint_list(const model::RobotModel& model) {
   return out.empty() ? "none" : out;
 }
 
+// The intrinsics keys of a camera section (both kinds): a 640-pixel image has the
+// experiments' 686.2 px focal length, scaled with the width.
+render::PinholeCamera read_pinhole(const Params& p) {
+  render::PinholeCamera camera;
+  camera.width = p.get_in<int>("width", 640, 1, kMaxImageSide, "px");
+  camera.height = p.get_in<int>("height", 480, 1, kMaxImageSide, "px");
+  const double f_default = 686.2 * camera.width / 640.0;
+  camera.fx = p.get<double>("fx", f_default);
+  camera.fy = p.get<double>("fy", f_default);
+  camera.cx = p.get<double>("cx", (camera.width - 1) / 2.0);
+  camera.cy = p.get<double>("cy", (camera.height - 1) / 2.0);
+  camera.near_m = p.get<double>("near", camera.near_m);
+  camera.far_m = p.get<double>("far", camera.far_m);
+  p.finish();
+  try {
+    camera.validate();
+  } catch (const std::invalid_argument& e) {
+    p.fail("", e.what());
+  }
+  return camera;
+}
+
 }  // namespace
 
 SimJointGroup::SimJointGroup(const ComponentContext& ctx, SimShared& shared) : JointGroup(ctx.name), shared_(shared) {
@@ -95,21 +117,7 @@ Status SimJointGroup::do_write(const std::vector<double>& targets) {
 SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared) : StereoCamera(ctx.name), shared_(shared) {
   const Params& p = ctx.params;
   shared.camera = StereoMount::read(ctx.name, p, shared.model(), shared.link_poses());
-  camera_.width = p.get_in<int>("width", 640, 1, kMaxImageSide, "px");
-  camera_.height = p.get_in<int>("height", 480, 1, kMaxImageSide, "px");
-  const double f_default = 686.2 * camera_.width / 640.0;
-  camera_.fx = p.get<double>("fx", f_default);
-  camera_.fy = p.get<double>("fy", f_default);
-  camera_.cx = p.get<double>("cx", (camera_.width - 1) / 2.0);
-  camera_.cy = p.get<double>("cy", (camera_.height - 1) / 2.0);
-  camera_.near_m = p.get<double>("near", camera_.near_m);
-  camera_.far_m = p.get<double>("far", camera_.far_m);
-  p.finish();
-  try {
-    camera_.validate();
-  } catch (const std::invalid_argument& e) {
-    p.fail("", e.what());
-  }
+  camera_ = read_pinhole(p);
   spec_ = stereo_spec(camera_, spec_.baseline);
 }
 
@@ -117,11 +125,11 @@ void SimStereoCamera::do_configure() {
   spec_.baseline = mount().baseline(shared_.link_poses());
   set_spec(spec_);  // throws for a zero baseline
   shared_.renderer_or_make();
-  frame_tick_ = ~0ull;
+  drawn_ = {};
 }
 
 Status SimStereoCamera::do_read(StereoFrame& frame) {
-  if (frame_tick_ != shared_.ticks || frame_scene_ != shared_.scene_version) {
+  if (!shared_.is_current(drawn_)) {
     const auto& poses = shared_.link_poses();
     try {
       render::StereoImages images =
@@ -131,11 +139,35 @@ Status SimStereoCamera::do_read(StereoFrame& frame) {
     } catch (const std::exception& e) {
       return {StatusCode::kDeviceError, std::string("sim camera '") + name() + "': " + e.what()};
     }
-    frame_.stamp.time_ns = shared_.now_ns();
-    frame_.stamp.domain = ClockDomain::kSimulation;
-    frame_.stamp.sequence = shared_.ticks;
-    frame_tick_ = shared_.ticks;
-    frame_scene_ = shared_.scene_version;
+    frame_.stamp = shared_.frame_stamp();
+    drawn_ = shared_.frame_age();
+  }
+  frame = frame_;
+  return Status::ok();
+}
+
+SimCamera::SimCamera(const ComponentContext& ctx, SimShared& shared)
+    : Camera(ctx.name), shared_(shared), mount_(MonoMount::read(ctx.name, ctx.params, shared.model(), shared.link_poses())) {
+  camera_ = read_pinhole(ctx.params);
+  shared.mono_cameras.emplace_back(ctx.name, mount_);  // for the ground truth and info
+}
+
+void SimCamera::do_configure() {
+  set_spec({camera_.width, camera_.height, camera_.fx, camera_.fy, camera_.cx, camera_.cy});
+  shared_.renderer_or_make();
+  drawn_ = {};
+}
+
+Status SimCamera::do_read(CameraFrame& frame) {
+  if (!shared_.is_current(drawn_)) {
+    const auto& poses = shared_.link_poses();
+    try {
+      frame_.image = shared_.renderer_or_make().render_color(camera_, mount_.world_T_optical(poses), poses);
+    } catch (const std::exception& e) {
+      return {StatusCode::kDeviceError, std::string("sim camera '") + name() + "': " + e.what()};
+    }
+    frame_.stamp = shared_.frame_stamp();
+    drawn_ = shared_.frame_age();
   }
   frame = frame_;
   return Status::ok();

@@ -1,4 +1,4 @@
-// The sim backend's joint group and stereo camera.
+// The sim backend's joint group, stereo camera and mono camera.
 #pragma once
 
 #include "rig/backend.h"
@@ -43,8 +43,28 @@ class SimStereoCamera : public StereoCamera {
   render::PinholeCamera camera_;
   StereoSpec spec_;
   StereoFrame frame_;
-  std::uint64_t frame_tick_ = ~0ull;
-  std::uint64_t frame_scene_ = 0;
+  SimShared::FrameAge drawn_;
+};
+
+// A mono camera: one eye rendered at its mount (MonoMount) with the stereo camera's
+// intrinsics keys.
+class SimCamera : public Camera {
+ public:
+  // Reads the mount (frame: or mount:), width, height, fx, fy, cx, cy, near, far. Throws
+  // ConfigError for a link the URDF lacks or invalid intrinsics.
+  SimCamera(const ComponentContext& ctx, SimShared& shared);
+
+ protected:
+  void do_configure() override;
+  void do_cleanup() override { frame_ = CameraFrame{}; }
+  Status do_read(CameraFrame& frame) override;
+
+ private:
+  SimShared& shared_;
+  MonoMount mount_;
+  render::PinholeCamera camera_;
+  CameraFrame frame_;
+  SimShared::FrameAge drawn_;
 };
 
 }  // namespace eyehand::rig::simb

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "rig/backends/sim/camera_mount.h"
+#include "rig/stamp.h"
 #include "rig/status.h"
 
 #include "model/robot_model.h"
@@ -33,8 +34,26 @@ struct SimShared {
   double target_radius = 0.012;
   Eigen::Vector4d target_rgba{0.1, 0.2, 1.0, 1.0};
   std::optional<Eigen::Vector3d> target;
-  std::uint64_t scene_version = 0;
-  std::optional<StereoMount> camera;  // set by the stereo component, for the ground truth  // bumped when the target moves: cached frames are redrawn
+  std::uint64_t scene_version = 0;  // bumped when the target moves: cached frames are redrawn
+  std::optional<StereoMount> camera;    // set by the stereo component, for the ground truth
+  std::vector<std::pair<std::string, MonoMount>> mono_cameras;  // component name and mount of each mono camera
+
+  // When a camera's cached frame was drawn: it is redrawn once the tick or the scene
+  // (the target) changed.
+  struct FrameAge {
+    std::uint64_t tick = ~0ull;
+    std::uint64_t scene = 0;
+  };
+  FrameAge frame_age() const { return {ticks, scene_version}; }
+  bool is_current(const FrameAge& drawn) const { return drawn.tick == ticks && drawn.scene == scene_version; }
+  // The stamp of a frame drawn now.
+  SampleStamp frame_stamp() const {
+    SampleStamp stamp;
+    stamp.time_ns = now_ns();
+    stamp.domain = ClockDomain::kSimulation;
+    stamp.sequence = ticks;
+    return stamp;
+  }
 
   const model::RobotModel& model() const { return world->model(); }
   std::int64_t now_ns() const { return static_cast<std::int64_t>(ticks) * tick_ns; }
