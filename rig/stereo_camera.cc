@@ -7,8 +7,14 @@ Status StereoCamera::read(StereoFrame& frame) {
   if (lifecycle_state() == LifecycleState::kUnconfigured) {
     return {StatusCode::kNotActive, "stereo camera '" + name() + "' is not configured"};
   }
+  frame.left_valid = frame.right_valid = cv::Rect();
   const Status s = do_read(frame);
+  requested_left_ = requested_right_ = cv::Rect();  // one read only
   if (!s && s.code() != StatusCode::kStale) return s;
+  // A backend that says nothing delivered whole images.
+  const cv::Rect whole(0, 0, spec_.width, spec_.height);
+  frame.left_valid = frame.left_valid.empty() ? whole : frame.left_valid & whole;
+  frame.right_valid = frame.right_valid.empty() ? whole : frame.right_valid & whole;
   if (const std::string bad = check_stamp(frame.stamp, "stereo camera '" + name() + "'"); !bad.empty()) {
     return {StatusCode::kDeviceError, bad};
   }

@@ -32,6 +32,10 @@ struct StereoFrame {
   cv::Mat left;   // CV_8UC3, BGR, height x width
   cv::Mat right;  // CV_8UC3, BGR
   SampleStamp stamp;  // both eyes were exposed at this instant
+  // The part of each image that holds what the camera saw: the whole image, unless
+  // regions of interest were asked for (StereoCamera::request_regions) and the backend
+  // delivers only those; pixels outside are undefined.
+  cv::Rect left_valid, right_valid;
 };
 
 class StereoCamera : public Component {
@@ -50,7 +54,21 @@ class StereoCamera : public Component {
   // both sizes.
   Status read(StereoFrame& frame);
 
+  // Regions of interest for the next read only (px, each eye's image coordinates), as
+  // industrial cameras read out only an area of interest: a backend that offers them
+  // (supports_regions()) delivers only these parts of each eye and says so in
+  // StereoFrame::left_valid / right_valid. Empty rectangles ask for the whole images.
+  // Every read takes whole images again unless asked before it, so a reader that never
+  // asks is never given part of a frame. A backend without them delivers whole images.
+  void request_regions(const cv::Rect& left, const cv::Rect& right) {
+    requested_left_ = left;
+    requested_right_ = right;
+  }
+  virtual bool supports_regions() const { return false; }
+
  protected:
+  const cv::Rect& requested_left() const { return requested_left_; }
+  const cv::Rect& requested_right() const { return requested_right_; }
   void set_spec(const StereoSpec& spec) {
     spec.validate();
     spec_ = spec;
@@ -59,6 +77,7 @@ class StereoCamera : public Component {
 
  private:
   StereoSpec spec_;
+  cv::Rect requested_left_, requested_right_;
 };
 
 inline void StereoSpec::validate() const {

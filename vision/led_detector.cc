@@ -233,15 +233,36 @@ LedObservation LedDetector::detect(const cv::Mat& image, Led led,
   return detect_full(image, led);
 }
 
+namespace {
+
+// The search window around `around` (px), clamped to the image: empty when outside.
+cv::Rect local_window(const Eigen::Vector2d& around, int h, const cv::Size& size) {
+  // Clamp before converting so that far-off positions cannot overflow int.
+  const double u = std::clamp(std::round(around.x()), -2.0 * h, size.width + 2.0 * h);
+  const double v = std::clamp(std::round(around.y()), -2.0 * h, size.height + 2.0 * h);
+  return cv::Rect(static_cast<int>(u) - h, static_cast<int>(v) - h, 2 * h + 1, 2 * h + 1) & cv::Rect(cv::Point(), size);
+}
+
+// What find_region reads for a window: the blur's padding, and the padding's own
+// border, which OpenCV takes from the image around a sub-image.
+cv::Rect reach_of(const cv::Rect& window, int blur_kernel_px, const cv::Size& size) {
+  const int pad = 2 * (blur_kernel_px / 2) + 1;
+  return cv::Rect(window.x - pad, window.y - pad, window.width + 2 * pad, window.height + 2 * pad) & cv::Rect(cv::Point(), size);
+}
+
+}  // namespace
+
+cv::Rect LedDetector::local_reach(const Eigen::Vector2d& around, const cv::Size& size) const {
+  if (!around.allFinite()) return {};
+  return reach_of(local_window(around, config_.search_half_size_px, size), config_.blur_kernel_px, size);
+}
+
 LedObservation LedDetector::detect_local(const cv::Mat& image, Led led, const Eigen::Vector2d& around) const {
   check_image(image);
   if (!around.allFinite()) return {};
   const cv::Rect frame(0, 0, image.cols, image.rows);
   const int h = config_.search_half_size_px;
-  // Clamp before converting so that far-off positions cannot overflow int.
-  const double u = std::clamp(std::round(around.x()), -2.0 * h, image.cols + 2.0 * h);
-  const double v = std::clamp(std::round(around.y()), -2.0 * h, image.rows + 2.0 * h);
-  cv::Rect roi = cv::Rect(static_cast<int>(u) - h, static_cast<int>(v) - h, 2 * h + 1, 2 * h + 1) & frame;
+  cv::Rect roi = local_window(around, h, image.size());
   if (roi.empty()) return {};
   const LedColorRule& rule = config_.rule(led);
   std::optional<Region> region = find_region(image, roi, rule, config_, around);
@@ -253,17 +274,22 @@ LedObservation LedDetector::detect_local(const cv::Mat& image, Led led, const Ei
     roi = grown & frame;
     region = find_region(image, roi, rule, config_, region->centroid);
   }
-  if (!region) return {};
-  return to_observation(*region, true);
+  LedObservation observation = region ? to_observation(*region, true) : LedObservation{};
+  observation.pixels_read = reach_of(roi, config_.blur_kernel_px, image.size());
+  return observation;
 }
 
 LedObservation LedDetector::detect_full(const cv::Mat& image, Led led) const {
   check_image(image);
+  LedObservation observation;
+  observation.pixels_read = cv::Rect(0, 0, image.cols, image.rows);
   const cv::Rect roi = candidate_window(image, config_.rule(led), config_.blur_kernel_px / 2);
-  if (roi.empty()) return {};  // nothing of the LED's colour anywhere: the usual case for a hidden LED
+  if (roi.empty()) return observation;  // nothing of the LED's colour anywhere: the usual case for a hidden LED
   const std::optional<Region> region = find_region(image, roi, config_.rule(led), config_, std::nullopt, SumsAt::kImage);
-  if (!region) return {};
-  return to_observation(*region, false);
+  if (!region) return observation;
+  observation = to_observation(*region, false);
+  observation.pixels_read = cv::Rect(0, 0, image.cols, image.rows);
+  return observation;
 }
 
 LedTracker::LedTracker(const LedDetectorConfig& config) : detector_(config) {}

@@ -55,6 +55,9 @@ struct LedObservation {
   Eigen::Vector2d pixel = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());  // (u, v) px
   double area_px = 0.0;            // pixel count of the thresholded region (px^2)
   bool local_search_used = false;  // true when found by the local window search
+  // The pixels the result depends on: the search window grown by the blur's reach, or
+  // the whole image after a full-frame search. Other pixels elsewhere give the same result.
+  cv::Rect pixels_read;
 };
 
 // Stateless detector: const, safe to share between threads.
@@ -77,6 +80,11 @@ class LedDetector {
 
   // The whole frame; picks the largest qualifying region. Same throws.
   LedObservation detect_full(const cv::Mat& image, Led led) const;
+
+  // The pixels detect_local(around) reads in an image of `size` when the region it finds
+  // is not cut by its window (else it reads more): what a camera's region of interest
+  // must hold for the local search.
+  cv::Rect local_reach(const Eigen::Vector2d& around, const cv::Size& size) const;
 
   const LedDetectorConfig& config() const { return config_; }
 

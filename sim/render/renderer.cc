@@ -13,11 +13,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 namespace eyehand::render {
 namespace {
@@ -82,7 +84,8 @@ struct Renderer::Impl {
   std::map<std::pair<int, int>, Framebuffer> framebuffers;
   Framebuffer* framebuffer = nullptr;
   SensorNoise noise;
-  cv::Mat rgba;  // read-back scratch
+  cv::Mat rgba;        // read-back scratch
+  cv::Mat background;  // background_image()'s
   std::vector<ObjectPose> item_poses;
   std::vector<std::pair<float, std::size_t>> draw_order;
 
@@ -146,7 +149,9 @@ struct Renderer::Impl {
     }
   }
 
-  void prepare_target(int width, int height) {
+  // Binds a width x height target and clears it, or only `clear_only` (framebuffer
+  // pixels; what a region-of-interest render draws and reads).
+  void prepare_target(int width, int height, const std::vector<cv::Rect>& clear_only = {}) {
     context->make_current();
     auto found = framebuffers.find({width, height});
     if (found == framebuffers.end()) {
@@ -159,7 +164,17 @@ struct Renderer::Impl {
                  static_cast<float>(options.background_rgb.y()),
                  static_cast<float>(options.background_rgb.z()), 1.0f);
     glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (clear_only.empty()) {
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    } else {
+      glEnable(GL_SCISSOR_TEST);
+      for (const cv::Rect& r : clear_only) {
+        if (r.empty()) continue;
+        glScissor(r.x, r.y, r.width, r.height);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      }
+      glDisable(GL_SCISSOR_TEST);
+    }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_BLEND);
@@ -250,6 +265,18 @@ struct Renderer::Impl {
     }
   }
 
+  // A new width x height BGR image of the clear colour, as the framebuffer holds it:
+  // copied from one kept per size (filling a 3-channel image with a colour is several
+  // times slower than copying one).
+  cv::Mat background_image(int width, int height) {
+    if (background.cols != width || background.rows != height) {
+      const auto level = [](double c) { return std::clamp(static_cast<int>(std::lround(c * 255.0)), 0, 255); };
+      const Eigen::Vector3d& bg = options.background_rgb;
+      background = cv::Mat(height, width, CV_8UC3, cv::Scalar(level(bg.z()), level(bg.y()), level(bg.x())));
+    }
+    return background.clone();
+  }
+
   cv::Mat read_color(int x0, int width, int height) {
     cv::Mat bgr;
     cv::cvtColor(rgba(cv::Rect(x0, 0, width, height)), bgr, cv::COLOR_RGBA2BGR);
@@ -306,6 +333,42 @@ StereoImages Renderer::render_stereo(const PinholeCamera& camera, const Eigen::I
   StereoImages out;
   out.left = s.read_color(0, camera.width, camera.height);
   out.right = s.read_color(camera.width, camera.width, camera.height);
+  return out;
+}
+
+StereoImages Renderer::render_stereo(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_left,
+                                     const Eigen::Isometry3d& world_T_right,
+                                     const std::vector<Eigen::Isometry3d>& world_T_links, const StereoRegions& regions) {
+  Impl& s = *impl_;
+  s.check_inputs(camera, world_T_links);
+  const cv::Rect image(0, 0, camera.width, camera.height);
+  const cv::Rect left = regions.left.empty() ? image : regions.left & image;
+  const cv::Rect right = regions.right.empty() ? image : regions.right & image;
+  // The framebuffer's row 0 is the image's top row (gl_projection mirrors v), so a region
+  // is a scissor box at its own coordinates, shifted by the eye's place in the target.
+  s.prepare_target(2 * camera.width, camera.height, {left, right + cv::Point(camera.width, 0)});
+  s.compute_item_poses(world_T_links);
+  // Both eyes are drawn before either is read: a read-back waits for the rasterizer.
+  const std::tuple<cv::Rect, const Eigen::Isometry3d*, int> eyes[2] = {{left, &world_T_left, 0},
+                                                                       {right, &world_T_right, camera.width}};
+  for (const auto& [region, pose, x0] : eyes) {
+    if (region.empty()) continue;  // outside the image: nothing to draw
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0 + region.x, region.y, region.width, region.height);
+    s.draw_view(camera, *pose, x0);
+    glDisable(GL_SCISSOR_TEST);
+  }
+  StereoImages out;
+  for (const auto& [eye, bgr] : {std::pair{0, &out.left}, std::pair{1, &out.right}}) {
+    const auto& [region, pose, x0] = eyes[eye];
+    *bgr = s.background_image(camera.width, camera.height);
+    if (!region.empty()) {
+      s.framebuffer->read_rgba(x0 + region.x, region.y, region.width, region.height, s.rgba);
+      cv::Mat inside = (*bgr)(region);
+      cv::cvtColor(s.rgba, inside, cv::COLOR_RGBA2BGR);
+    }
+    s.noise.apply(*bgr);
+  }
   return out;
 }
 

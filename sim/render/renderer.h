@@ -28,6 +28,13 @@ struct StereoImages {
   cv::Mat right;  // CV_8UC3 BGR
 };
 
+// Parts of each eye's image to draw (px, image coordinates), as a camera's areas of
+// interest. An empty rectangle means the whole image.
+struct StereoRegions {
+  cv::Rect left;
+  cv::Rect right;
+};
+
 class Renderer {
  public:
   // Uploads the model's visuals (meshes as loaded in the model, primitives tessellated)
@@ -58,6 +65,13 @@ class Renderer {
   StereoImages render_stereo(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_left,
                              const Eigen::Isometry3d& world_T_right,
                              const std::vector<Eigen::Isometry3d>& world_T_links);
+  // As above, but only `regions` of each eye are drawn (scissored) and read back; the
+  // rest of each image is the background colour. Inside a region the pixels are those
+  // of the whole image, noise included (the noise is drawn for the whole image). Regions
+  // are clipped to the image. Throws as render_color.
+  StereoImages render_stereo(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_left,
+                             const Eigen::Isometry3d& world_T_right,
+                             const std::vector<Eigen::Isometry3d>& world_T_links, const StereoRegions& regions);
 
   // An extra sphere not in the model (the simulator's target LED, say), centred at
   // position_world (m) with radius_m > 0 and colour rgba in [0, 1]; emissive spheres are

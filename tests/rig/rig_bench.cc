@@ -25,8 +25,10 @@ std::string mock_yaml() {
          "  gripper: {backend: mock}\n  stereo: {backend: mock}\n";
 }
 
-// The loop a protocol runs: write the arm, step, observe (observe=false: no frames).
-void run(benchmark::State& state, const std::string& yaml, bool observe) {
+// The loop a protocol runs: write the arm, step, observe (observe=false: no frames);
+// with `regions`, each observe asks the camera for two 107 px windows at the image
+// centre (what the hand-eye loop asks for while it tracks the hand LED).
+void run(benchmark::State& state, const std::string& yaml, bool observe, bool regions = false) {
   Rig rig(parse_rig_config(yaml, "bench", "."));
   rig.activate();
   Observation obs;
@@ -37,6 +39,10 @@ void run(benchmark::State& state, const std::string& yaml, bool observe) {
     (void)rig.arm().write(JointCommand::position(q));
     if (!rig.step()) state.SkipWithError("step failed");
     if (observe) {
+      if (regions) {
+        const cv::Rect window(320 - 53, 240 - 53, 107, 107);
+        rig.stereo().request_regions(window, window);
+      }
       (void)rig.observe(obs);
       benchmark::DoNotOptimize(obs.frame.left.data);
     }
@@ -50,10 +56,12 @@ BENCHMARK(BM_MockTickObserve640)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_SimTickPhysicsOnly(benchmark::State& s) { run(s, sim_yaml(640, 480), false); }
 void BM_SimTickObserve640(benchmark::State& s) { run(s, sim_yaml(640, 480), true); }
 void BM_SimTickObserve320(benchmark::State& s) { run(s, sim_yaml(320, 240), true); }
+void BM_SimTickObserve640Regions(benchmark::State& s) { run(s, sim_yaml(640, 480), true, true); }
 // Real time: the renderer's work runs on llvmpipe's threads, not this one.
 BENCHMARK(BM_SimTickPhysicsOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SimTickObserve640)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SimTickObserve320)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SimTickObserve640Regions)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

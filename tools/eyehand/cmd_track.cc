@@ -51,7 +51,9 @@ int run_track(const TrackOptions& o) {
 
   auto rig = o.seed ? rig::open_rig(o.rig, *o.seed) : rig::open_rig(o.rig);
   rig->activate();
-  protocols::HandEyeLoop loop(*rig, protocols::experiment_hand_eye_config());
+  protocols::HandEyeConfig hand_eye = protocols::experiment_hand_eye_config();
+  hand_eye.regions_of_interest = false;  // the frames it writes are whole
+  protocols::HandEyeLoop loop(*rig, hand_eye);
 
   long written = 0;
   auto save_frame = [&](const protocols::TrackingSample& sample, const protocols::TickView& view,

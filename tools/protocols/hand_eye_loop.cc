@@ -122,6 +122,7 @@ TickView HandEyeLoop::tick() {
     return view;
   }
   ++ticks_;
+  if (use_regions()) rig_.stereo().request_regions(next_left_, next_right_);
   rig::Status observed = rig_.observe(observation_);
   if (!observed && view.status) view.status = observed;
   if (observed) failed_in_a_row_ = 0; else count_failure(observed);
@@ -134,8 +135,7 @@ TickView HandEyeLoop::tick() {
     view.head = {head_state.position[pan_], head_state.position[tilt_]};
   if (!observation_.has_frame) return view;
 
-  view.red = tracker_.update(observation_.frame.left, observation_.frame.right, vision::Led::kRed);
-  view.blue = tracker_.update(observation_.frame.left, observation_.frame.right, vision::Led::kBlue);
+  detect(view);
   if (view.red.seen_by_both()) {
     view.red_point = vision::triangulate(geometry_, view.red.left.pixel, view.red.right.pixel);
     vision::flag_partly_hidden(geometry_, config_.red_size, view.red, view.red_point);
@@ -159,6 +159,58 @@ TickView HandEyeLoop::tick() {
     }
   }
   return view;
+}
+
+void HandEyeLoop::search_target(bool on) {
+  search_target_ = on;
+  if (on) return;
+  tracker_.forget(vision::Eye::kLeft, vision::Led::kBlue);
+  tracker_.forget(vision::Eye::kRight, vision::Led::kBlue);
+}
+
+bool HandEyeLoop::use_regions() const {
+  return config_.regions_of_interest && rig_.has_stereo() && rig_.stereo().supports_regions() && !rig_.recording();
+}
+
+void HandEyeLoop::detect(TickView& view) {
+  rig::StereoFrame& frame = observation_.frame;
+  const vision::LedTracker before = tracker_;
+  auto search = [&] {
+    view.red = tracker_.update(frame.left, frame.right, vision::Led::kRed);
+    if (search_target_) view.blue = tracker_.update(frame.left, frame.right, vision::Led::kBlue);
+  };
+  search();
+  auto within = [](const vision::LedObservation& o, const cv::Rect& valid) { return (o.pixels_read & valid) == o.pixels_read; };
+  bool enough = within(view.red.left, frame.left_valid) && within(view.red.right, frame.right_valid);
+  if (search_target_) enough = enough && within(view.blue.left, frame.left_valid) && within(view.blue.right, frame.right_valid);
+  const cv::Rect whole(cv::Point(), frame.left.size());
+  const bool partial = frame.left_valid != whole || frame.right_valid != whole;
+  if (partial && enough) ++region_frames_;
+  if (!enough) {
+    ++whole_rereads_;
+    // The same instant in whole images (a simulator redraws it), searched from the same memory.
+    if (const rig::Status s = rig_.stereo().read(frame); !s && s.code() != rig::StatusCode::kStale) {
+      throw std::runtime_error("rig '" + rig_.config().name + "': reading the whole frame again: " + s.to_string());
+    }
+    tracker_ = before;
+    search();
+  }
+  // Next tick's regions: every searched LED's local window, or whole images while one is lost.
+  next_left_ = next_right_ = cv::Rect();
+  const cv::Size size = frame.left.size();
+  cv::Rect regions[2];
+  for (const vision::Eye eye : {vision::Eye::kLeft, vision::Eye::kRight}) {
+    cv::Rect& r = regions[static_cast<int>(eye)];
+    for (const vision::Led led : {vision::Led::kRed, vision::Led::kBlue}) {
+      if (led == vision::Led::kBlue && !search_target_) continue;
+      const std::optional<Eigen::Vector2d> last = tracker_.last_position(eye, led);
+      if (!last) return;
+      const cv::Rect reach = tracker_.detector().local_reach(*last, size);
+      r = r.empty() ? reach : r | reach;
+    }
+  }
+  next_left_ = regions[0];
+  next_right_ = regions[1];
 }
 
 TickView HandEyeLoop::settle(int max_ticks, int hold) {

@@ -58,6 +58,13 @@ struct HandEyeConfig {
   // std::runtime_error with the last status, instead of a protocol skipping ticks until
   // its budget runs out. 50 ticks: 2 s at the papers' 25 Hz.
   int max_failed_ticks = 50;
+  // Ask a camera that offers them (StereoCamera::supports_regions) for the local search
+  // windows only, as an industrial camera reads out an area of interest: the simulator
+  // then renders only those. A tick whose search needs more (an LED lost, a region cut by
+  // its window) reads the whole frame of the same instant and searches again, so every
+  // detection is the one of whole frames, to the bit. Off while the rig records (a
+  // recording keeps whole frames).
+  bool regions_of_interest = true;
   void validate() const;
 };
 
@@ -97,6 +104,10 @@ class HandEyeLoop {
   void command_head(const Eigen::Vector2d& pan_tilt);
   // Which LED the head keeps fixated; none holds the head still.
   void follow(std::optional<vision::Led> led) { follow_ = led; }
+  // Whether tick() looks for the blue target LED (it does unless told): protocols that
+  // never use it turn it off, for an absent LED costs a full-frame search every tick.
+  // Off, TickView::blue stays unseen.
+  void search_target(bool on);
 
   // One tick: write, step, observe, detect, triangulate, fixate. A device problem is the
   // returned view's status; the next tick carries on.
@@ -113,12 +124,20 @@ class HandEyeLoop {
   const rig::Observation& observation() const { return observation_; }
   const vision::StereoGeometry& stereo_geometry() const { return geometry_; }
   long ticks() const { return ticks_; }
+  // Frames read as regions of interest that held everything the search needed, and
+  // those read again whole because they did not.
+  long region_frames() const { return region_frames_; }
+  long whole_rereads() const { return whole_rereads_; }
   // Arm joint limits of the experiment joints (rad).
   Eigen::Vector2d arm_lower() const { return arm_lower_; }
   Eigen::Vector2d arm_upper() const { return arm_upper_; }
 
  private:
   void count_failure(const rig::Status& s);  // throws after max_failed_ticks in a row
+  // The LEDs of this tick's frame into `view`, reading the whole frame again when the
+  // regions it had were not enough; then asks for the next tick's regions.
+  void detect(TickView& view);
+  bool use_regions() const;
 
   rig::Rig& rig_;
   HandEyeConfig config_;
@@ -130,8 +149,11 @@ class HandEyeLoop {
   Eigen::Vector2d arm_target_{0, 0}, head_target_{0, 0};
   Eigen::Vector2d arm_lower_, arm_upper_;
   std::optional<vision::Led> follow_;
+  bool search_target_ = true;
+  cv::Rect next_left_, next_right_;  // regions of interest for the next tick's frame (empty: whole)
   rig::Observation observation_;
   long ticks_ = 0;
+  long region_frames_ = 0, whole_rereads_ = 0;
   int failed_in_a_row_ = 0;
 };
 

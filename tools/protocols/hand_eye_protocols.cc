@@ -78,6 +78,7 @@ Eigen::Vector3d pixel_differences(const Eigen::Vector2d& target_left, const Eige
 
 SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress) {
   protocol.validate();
+  loop.search_target(false);  // the hand LED only
   SampleSet samples = stage1_samples(protocol.training_samples);
 
   Stage1Motion motion(protocol.motion, protocol.motion.lower, protocol.seed);
@@ -97,6 +98,7 @@ SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& proto
 
 SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress) {
   protocol.validate();
+  loop.search_target(false);  // the hand LED only
   SampleSet samples = stage1_samples(protocol.test_poses);
   std::mt19937_64 rng(protocol.seed ^ 0x5eed5eed5eedULL);
   loop.follow(vision::Led::kRed);
@@ -112,6 +114,7 @@ SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol,
 
 SampleSet collect_stage2(HandEyeLoop& loop, const Stage2Protocol& protocol, const Progress& progress) {
   protocol.validate();
+  loop.search_target(false);  // the hand LED only
   SampleSet samples;
   samples.sensory_names = {"dy_px", "dx_left_px", "dx_right_px"};
   samples.motor_names = {"djoint0_rad", "djoint1_rad"};
@@ -165,6 +168,7 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
     ReachTrial trial;
     // The hand at a known joint pair, the head fixating it: that is the target.
     if (place_led) (void)placer->hide();
+    loop.search_target(false);  // until a target is placed
     loop.follow(vision::Led::kRed);
     const Eigen::Vector2d wanted = uniform_in_box(lower, upper, rng);
     const TickView placed = settle_at(loop, wanted, protocol.place_ticks, !place_led);
@@ -178,8 +182,10 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
         trials.push_back(trial);
         continue;
       }
+      loop.search_target(true);
       loop.follow(vision::Led::kBlue);
       const TickView fixated = settle_at(loop, protocol.lower, protocol.start_ticks, true);
+      loop.search_target(false);  // its image positions are the target from here on
       trial.target_fixated = fixated.fixation.fixated;
       if (!fixated.fixation.valid || !fixated.blue.seen_by_both()) {
         trials.push_back(trial);

@@ -156,6 +156,8 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
   }
   m["timing"]["wall_s"] = r.wall_s;
   m["timing"]["control_ticks"] = r.control_ticks;
+  m["timing"]["region_frames"] = r.region_frames;
+  m["timing"]["whole_rereads"] = r.whole_rereads;
   m["timing"]["tick_s"] = config.hand_eye.fixation.tick_s;
   for (const auto& [name, seconds] : r.phase_s) m["timing"]["phases_s"][name] = seconds;
   m["timing"]["realtime_factor"] =
@@ -385,6 +387,8 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
   }
 
   result.control_ticks = loop.ticks();
+  result.region_frames = loop.region_frames();
+  result.whole_rereads = loop.whole_rereads();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.peak_rss_kb = peak_rss_kb();
   result.metrics = metrics_of(result, config);

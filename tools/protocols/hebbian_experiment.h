@@ -87,6 +87,7 @@ struct HebbianExperimentResult {
   double reach_gain = 1.0;                // the gain chosen
   std::vector<ReachTrial> reach_damped;   // that gain, the same test targets
   long control_ticks = 0;
+  long region_frames = 0, whole_rereads = 0;  // HandEyeLoop's regions of interest
   double wall_s = 0.0;
   std::vector<std::pair<std::string, double>> phase_s;  // wall time of each phase, in order
   long peak_rss_kb = 0;

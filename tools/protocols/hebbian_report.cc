@@ -335,7 +335,10 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   o << "- " << m["timing"]["control_ticks"] << " control ticks of " << config.hand_eye.fixation.tick_s * 1000
     << " ms in " << fmt(m["timing"]["wall_s"].get<double>(), 1) << " s wall time: **"
     << fmt(m["timing"]["realtime_factor"].get<double>(), 2) << "x** the robot's real time, rendering (640x480 stereo) "
-       "and vision in the loop every tick.\n";
+       "and vision in the loop every tick. "
+    << m["timing"]["region_frames"] << " frames were rendered as the LED search windows only (the camera's regions of "
+       "interest) and " << m["timing"]["whole_rereads"] << " read again whole because the search needed more; the "
+       "detections are those of whole frames to the bit.\n";
   o << "- Peak resident memory: " << fmt(m["memory"]["peak_rss_mb"].get<double>(), 1) << " MB.\n\n";
   o << "## What differs from the paper, and why\n\n";
   o << "- Simulation is easier than the real robot: the camera is an ideal pinhole with no lens distortion, the LEDs are "

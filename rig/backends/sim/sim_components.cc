@@ -129,18 +129,28 @@ void SimStereoCamera::do_configure() {
 }
 
 Status SimStereoCamera::do_read(StereoFrame& frame) {
-  if (!shared_.is_current(drawn_)) {
+  // Regions clipped to the image; one that misses the image asks for the whole.
+  const cv::Rect whole(0, 0, camera_.width, camera_.height);
+  auto clipped = [&](const cv::Rect& r) { return (r & whole).empty() || (r & whole) == whole ? cv::Rect() : r & whole; };
+  const render::StereoRegions wanted{clipped(requested_left()), clipped(requested_right())};
+  if (!shared_.is_current(drawn_) || wanted.left != drawn_regions_.left || wanted.right != drawn_regions_.right) {
     const auto& poses = shared_.link_poses();
     try {
-      render::StereoImages images =
-          shared_.renderer_or_make().render_stereo(camera_, mount().world_T_left(poses), mount().world_T_right(poses), poses);
+      render::Renderer& renderer = shared_.renderer_or_make();
+      const Eigen::Isometry3d left = mount().world_T_left(poses), right = mount().world_T_right(poses);
+      render::StereoImages images = wanted.left.empty() && wanted.right.empty()
+                                        ? renderer.render_stereo(camera_, left, right, poses)
+                                        : renderer.render_stereo(camera_, left, right, poses, wanted);
       frame_.left = std::move(images.left);
       frame_.right = std::move(images.right);
     } catch (const std::exception& e) {
       return {StatusCode::kDeviceError, std::string("sim camera '") + name() + "': " + e.what()};
     }
     frame_.stamp = shared_.frame_stamp();
+    frame_.left_valid = wanted.left;
+    frame_.right_valid = wanted.right;
     drawn_ = shared_.frame_age();
+    drawn_regions_ = wanted;
   }
   frame = frame_;
   return Status::ok();

@@ -35,6 +35,7 @@ class SimStereoCamera : public StereoCamera {
   void do_configure() override;
   void do_cleanup() override { frame_ = StereoFrame{}; }
   Status do_read(StereoFrame& frame) override;
+  bool supports_regions() const override { return true; }  // scissored rendering
 
  private:
   const StereoMount& mount() const { return *shared_.camera; }
@@ -44,6 +45,7 @@ class SimStereoCamera : public StereoCamera {
   StereoSpec spec_;
   StereoFrame frame_;
   SimShared::FrameAge drawn_;
+  render::StereoRegions drawn_regions_;  // what frame_ holds (clipped; empty: whole)
 };
 
 // A mono camera: one eye rendered at its mount (MonoMount) with the stereo camera's

@@ -108,6 +108,24 @@ void BM_OursStereoNoGround(benchmark::State& state) { run_ours(state, false); }
 BENCHMARK(BM_OursStereo)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OursStereoNoGround)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// What the hand-eye loop asks for while it tracks the hand LED: each eye's local search
+// window (97 px square) with the blur's margin, around the image centre where the head
+// fixates it.
+void BM_OursStereoRegions(benchmark::State& state) {
+  BenchScene& s = scene();
+  Renderer renderer(*s.model, RenderOptions{});
+  const int side = 97 + 2 * 5;
+  const cv::Rect window(s.camera.width / 2 - side / 2, s.camera.height / 2 - side / 2, side, side);
+  StereoImages pair;
+  for (auto _ : state) {
+    pair = renderer.render_stereo(s.camera, s.left, s.right, s.links, {window, window});
+    benchmark::DoNotOptimize(pair.left.data);
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel("two " + std::to_string(side) + " px windows, with the ground");
+}
+BENCHMARK(BM_OursStereoRegions)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 #if defined(EYEHAND_RENDER_BENCH_MUJOCO) && defined(EYEHAND_RENDER_BENCH_RIG)
 void run_mujoco(benchmark::State& state, bool ground) {
   BenchScene& s = scene();

@@ -10,6 +10,8 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <tuple>
+#include <vector>
 #include <string>
 
 namespace eyehand::render {
@@ -155,6 +157,45 @@ TEST(Renderer, StereoPairEqualsTwoSingleRenders) {
   cv::compare(pair.right, rr, differs, cv::CMP_NE);
   EXPECT_LT(cv::countNonZero(differs.reshape(1)), 0.01 * differs.total() * 3);
   EXPECT_GT(cv::norm(pair.left, pair.right, cv::NORM_L1), 0.0);
+}
+
+// A camera's areas of interest: only the regions are drawn, and inside them every pixel
+// is the whole image's, in both eyes, noise included; outside them the background.
+TEST(Renderer, RegionsOfInterestHoldTheWholeImagesPixels) {
+  for (double noise : {0.0, 4.0}) {
+    RenderOptions options;
+    options.noise_stddev = noise;
+    options.noise_seed = 11;
+    Renderer whole(testing::table_scene(), options), regions(testing::table_scene(), options);
+    const auto cam = eye_camera();
+    const Eigen::Isometry3d left = look_at({0.9, -0.9, 1.4}, {0.0, 0.0, 0.8});
+    const Eigen::Isometry3d right = left * Eigen::Translation3d(0.12, 0, 0);
+    const auto links = table_links();
+    const std::vector<StereoRegions> cases = {{cv::Rect(200, 150, 97, 97), cv::Rect(180, 160, 97, 97)},
+                                              {cv::Rect(0, 0, 50, 40), cv::Rect(600, 440, 80, 80)},  // clipped
+                                              {cv::Rect(300, 200, 1, 1), cv::Rect()},                // empty: all
+                                              {cv::Rect(700, 10, 5, 5), cv::Rect(10, 10, 620, 460)}};  // outside
+    for (const StereoRegions& r : cases) {
+      const StereoImages full = whole.render_stereo(cam, left, right, links);
+      const StereoImages part = regions.render_stereo(cam, left, right, links, r);
+      for (const auto& [region, f, p] : {std::tuple{r.left, &full.left, &part.left}, std::tuple{r.right, &full.right, &part.right}}) {
+        const cv::Rect image(0, 0, cam.width, cam.height);
+        const cv::Rect inside = region.empty() ? image : region & image;
+        ASSERT_EQ(p->size(), f->size());
+        if (!inside.empty()) EXPECT_EQ(cv::norm((*f)(inside), (*p)(inside), cv::NORM_INF), 0.0) << inside << " noise " << noise;
+        if (noise == 0 && inside.area() < image.area()) {
+          const cv::Point probe = inside.contains({0, 0}) ? cv::Point(639, 479) : cv::Point(0, 0);
+          const cv::Vec3b background = p->at<cv::Vec3b>(probe);
+          cv::Mat same;
+          cv::inRange(*p, cv::Scalar(background[0], background[1], background[2]),
+                      cv::Scalar(background[0], background[1], background[2]), same);
+          if (!inside.empty()) same(inside).setTo(255);
+          EXPECT_EQ(cv::countNonZero(same), same.rows * same.cols) << "outside " << inside << ": the background only";
+          EXPECT_GT(cv::norm(*f, *p, cv::NORM_L1), 0.0) << "the table is drawn outside " << inside << " in the whole image";
+        }
+      }
+    }
+  }
 }
 
 TEST(Renderer, RejectsInvalidIntrinsicsWithTheFieldName) {
