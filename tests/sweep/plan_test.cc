@@ -166,5 +166,18 @@ TEST(SweepPlan, ReadPlanNamesTheFile) {
   EXPECT_THROW(read_plan(file, test::kSimRig), PlanError);
 }
 
+// The plans README.md tells people to run parse, and name a rig that exists.
+TEST(SweepPlan, EveryShippedPlanReads) {
+  int plans = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(EYEHAND_ASSETS_DIR) / "sweeps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++plans;
+    const Plan plan = read_plan(entry.path(), test::kSimRig);
+    EXPECT_FALSE(plan.seeds.empty()) << entry.path();
+    for (const auto& rig : plan.rigs) EXPECT_TRUE(fs::exists(rig)) << entry.path() << ": " << rig;
+  }
+  EXPECT_GE(plans, 3);
+}
+
 }  // namespace
 }  // namespace eyehand::sweep

@@ -189,10 +189,14 @@ void HandEyeLoop::detect(TickView& view) {
   if (!enough) {
     ++whole_rereads_;
     // The same instant in whole images (a simulator redraws it), searched from the same memory.
-    if (const rig::Status s = rig_.stereo().read(frame); !s && s.code() != rig::StatusCode::kStale) {
-      throw std::runtime_error("rig '" + rig_.config().name + "': reading the whole frame again: " + s.to_string());
-    }
     tracker_ = before;
+    if (const rig::Status s = rig_.stereo().read(frame); !s && s.code() != rig::StatusCode::kStale) {
+      // As a tick without a frame: nothing seen, the status says why.
+      view.status = s;
+      view.red = view.blue = {};
+      count_failure(s);
+      return;
+    }
     search();
   }
   // Next tick's regions: every searched LED's local window, or whole images while one is lost.

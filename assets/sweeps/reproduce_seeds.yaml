@@ -1,0 +1,9 @@
+# The first paper's experiments at full size over ten seeds: every number as mean and
+# standard deviation over the seeds, beside the paper's; histogram-equalised against
+# uniform neurons per seed. About 12 minutes on two cores (README.md, "Batch training").
+#   eyehand sweep assets/sweeps/reproduce_seeds.yaml --out out/sweep_full_seeds --jobs 2
+experiment: reproduce
+settings: {}
+seeds: {from: 1, count: 10}
+rigs: [../rigs/sim.yaml]            # relative to this file
+slurm: {time: "01:00:00", memory: 2G, cpus: 2, points_per_task: 1}
