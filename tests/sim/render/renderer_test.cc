@@ -182,7 +182,9 @@ TEST(Renderer, RegionsOfInterestHoldTheWholeImagesPixels) {
         const cv::Rect image(0, 0, cam.width, cam.height);
         const cv::Rect inside = region.empty() ? image : region & image;
         ASSERT_EQ(p->size(), f->size());
-        if (!inside.empty()) EXPECT_EQ(cv::norm((*f)(inside), (*p)(inside), cv::NORM_INF), 0.0) << inside << " noise " << noise;
+        if (!inside.empty()) {
+          EXPECT_EQ(cv::norm((*f)(inside), (*p)(inside), cv::NORM_INF), 0.0) << inside << " noise " << noise;
+        }
         if (noise == 0 && inside.area() < image.area()) {
           const cv::Point probe = inside.contains({0, 0}) ? cv::Point(639, 479) : cv::Point(0, 0);
           const cv::Vec3b background = p->at<cv::Vec3b>(probe);
