@@ -43,16 +43,9 @@ class HerbDescriptionRoot {
   TempDir dir_;
 };
 
+// The KR5 with a 320x240 stereo camera placed by `camera` (its mount keys).
 std::string kr5_rig_yaml(const std::string& camera) {
-  return "name: kr5\nmodel: \"" + test::kKr5Urdf +
-         "\"\n"
-         // The URDF stands the arm on world +y (DART's convention): turn it upright.
-         "base: {xyz: [0, 0, 0.5], rpy: [1.5707963267948966, 0, 0]}\n"
-         "backends:\n  sim: {render: {ground: false}}\n"
-         "components:\n"
-         "  arm: {backend: sim, joints: [shoulder_yaw, shoulder_pitch, elbow_pitch, elbow_roll, wrist_pitch, wrist_roll]}\n"
-         "  stereo: {backend: sim, width: 320, height: 240, fx: 300, fy: 300, cx: 159.5, cy: 119.5, " +
-         camera + "}\n";
+  return kr5_yaml("  stereo: {backend: sim, width: 320, height: 240, fx: 300, fy: 300, cx: 159.5, cy: 119.5, " + camera + "}\n");
 }
 
 void expect_holds(Rig& rig, const std::string& robot) {

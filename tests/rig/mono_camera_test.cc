@@ -4,7 +4,6 @@
 // the link that carries it.
 #include "tests/rig/rig_test_support.h"
 
-#include "tests/assets.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -17,17 +16,6 @@ namespace eyehand::rig::testing {
 namespace {
 
 using ::testing::HasSubstr;
-
-// The KR5 of dart-doc standing upright, no ground, and the components given.
-std::string kr5_yaml(const std::string& components) {
-  return "name: kr5\nmodel: \"" + test::kKr5Urdf +
-         "\"\n"
-         "base: {xyz: [0, 0, 0.5], rpy: [1.5707963267948966, 0, 0]}\n"
-         "backends:\n  sim: {render: {ground: false}}\n"
-         "components:\n"
-         "  arm: {backend: sim, joints: [shoulder_yaw, shoulder_pitch, elbow_pitch, elbow_roll, wrist_pitch, wrist_roll]}\n" +
-         components;
-}
 
 // Centroid (px) of the blue target LED's pixels.
 cv::Point2d blue_centroid(const cv::Mat& bgr) {

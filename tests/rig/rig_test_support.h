@@ -2,6 +2,7 @@
 // backend, and a hash of observations.
 #pragma once
 
+#include "tests/assets.h"
 #include "tests/temp_dir.h"
 
 #include "rig/load.h"
@@ -24,6 +25,19 @@ using eyehand::testing::TempDir;
 
 inline RigConfig config_from_text(const std::string& yaml, const std::string& label = "test.yaml") {
   return parse_rig_config(yaml, label, std::filesystem::current_path());
+}
+
+// dart-doc's KUKA KR5 standing upright (its URDF lays the arm along world +y, DART's
+// convention), no ground, its six joints as `arm`, then `components` (YAML lines under
+// components:).
+inline std::string kr5_yaml(const std::string& components) {
+  return "name: kr5\nmodel: \"" + test::kKr5Urdf +
+         "\"\n"
+         "base: {xyz: [0, 0, 0.5], rpy: [1.5707963267948966, 0, 0]}\n"
+         "backends:\n  sim: {render: {ground: false}}\n"
+         "components:\n"
+         "  arm: {backend: sim, joints: [shoulder_yaw, shoulder_pitch, elbow_pitch, elbow_roll, wrist_pitch, wrist_roll]}\n" +
+         components;
 }
 
 // A mock rig description; `backend` lets the plugin-loaded mock reuse it.
