@@ -170,6 +170,34 @@ TEST(Cli, CalibrateNamesABadBoardAndAMissingPairFolder) {
   EXPECT_FALSE(fs::exists(tmp.path() / "o")) << "nothing written";
 }
 
+TEST(Cli, GeometryNamesABadHoldAndReportsACheckedChoice) {
+  TempDir tmp;
+  const fs::path out = tmp.path() / "o";
+  for (const char* bad : {"arm_joint_5", "arm_joint_5=", "arm_joint_5=0,x", "=0"}) {
+    const Result r = run(std::string("geometry --quick --hold ") + bad + " --out " + quoted(out.string()));
+    EXPECT_NE(r.exit_code, 0) << bad;
+    EXPECT_TRUE(has(r.output, std::string("--hold '") + bad + "'")) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << "nothing written";
+  }
+  const Result unknown = run("geometry --quick --hold no_such_joint=0 --out " + quoted(out.string()));
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_TRUE(has(unknown.output, "no_such_joint")) << unknown.output;
+  // Two head placements, both postures of arm_joint_5: the rig's own row, the ranking, and
+  // the best drawn by the renderer with the LED looked for in both eyes.
+  const Result r = run("geometry --quick --force --head-x 1.0,1.4 --head-y 1.4 --head-z 1.6 --check 1 --check-frames 8 "
+                       "--out " + quoted(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "this rig   head (1.00, 1.00, 1.55) m")) << r.output;
+  EXPECT_TRUE(has(r.output, "renderer check #0")) << r.output;
+  std::ifstream md(out / "summary.md");
+  const std::string summary((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(has(summary, "## Checked in the renderer")) << summary;
+  EXPECT_TRUE(fs::exists(out / "geometry.png"));
+  std::ifstream csv(out / "candidates.csv");
+  const long lines = std::count(std::istreambuf_iterator<char>(csv), std::istreambuf_iterator<char>(), '\n');
+  EXPECT_EQ(lines, 1 + 1 + 2 * 2) << "header, this rig, 2 placements x 2 holds";
+}
+
 TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {
   TempDir tmp;
   const fs::path out = tmp.path() / "o";
@@ -181,7 +209,7 @@ TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {
     std::fclose(f);
   }
   for (const std::string command : {"sim --seconds 0.1", "view --frames 1", "track", "dump --frames 1",
-                                     "train --quick", "pointing collect --samples 1", "twin"}) {
+                                     "train --quick", "pointing collect --samples 1", "twin", "geometry --quick"}) {
     const Result r = run(command + " --out " + quoted(out.string()));
     EXPECT_NE(r.exit_code, 0) << command;
     EXPECT_TRUE(has(r.output, "--out '" + out.string() + "': the folder is not empty")) << command << ": " << r.output;

@@ -353,8 +353,9 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
          "the hand in the image depends on where the arm is (the elbow angle turns the shoulder's lever arm) and how far "
          "the hand is from the head. On our training samples the best single affine map keeps an RMSE of "
       << pair(a["one_map"]) << " deg, one affine map per origin only " << pair(a["map_per_origin"])
-      << " deg: most of stage 2's error is this ambiguity of its inputs, not the network. Joint 0 (the shoulder) moves "
-         "the hand mostly in depth as seen from the head, which pixels carry only through the small change of disparity.\n";
+      << " deg: most of stage 2's error is this ambiguity of its inputs, not the network. How large it is depends on where "
+         "the head stands and how the arm holds its other joints: `eyehand geometry` measures the floor and this network "
+         "by exact kinematics for other placements, and on some the floor is far lower (README, \"Rig geometry\").\n";
   }
   o << "- The paper does not give sigma, eta or C; they come from the sweep above. Joint 1's random speed is redrawn "
        "once a second in [1, 8] deg/s, joint 0 moves at 5 deg/s (the paper gives neither).\n";

@@ -1,0 +1,395 @@
+#include "tools/protocols/geometry_search.h"
+
+#include "model/kinematics.h"
+#include "model/units.h"
+#include "tools/protocols/hebbian_experiment.h"
+#include "tools/protocols/metrics.h"
+#include "tools/protocols/trajectories.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+namespace eyehand::protocols {
+namespace {
+
+std::string fixed(double v, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+// Indices into q of the joints a candidate poses, checked against the model once.
+struct PoseIndex {
+  std::vector<int> arm;    // the home posture's joints, in the arm group's order
+  int joint0 = -1, joint1 = -1, pan = -1, tilt = -1;
+  int hand = -1, left = -1, right = -1;  // links
+};
+
+int q_of(const model::Kinematics& k, const std::string& name, const char* field) {
+  const model::RobotModel& m = k.model();
+  if (!m.has_joint(name))
+    throw std::invalid_argument("geometry search: " + std::string(field) + " '" + name + "' is not a joint of " +
+                                m.source_file.string());
+  const int q = k.q_index(m.joint_index(name));
+  if (q < 0) throw std::invalid_argument("geometry search: " + std::string(field) + " '" + name + "' is fixed");
+  return q;
+}
+
+int link_of(const model::RobotModel& m, const std::string& name, const char* field) {
+  if (!m.has_link(name))
+    throw std::invalid_argument("geometry search: " + std::string(field) + " '" + name + "' is not a link of " +
+                                m.source_file.string());
+  return m.link_index(name);
+}
+
+// The arm joints' names: arm_joint_1..N of the home posture (the shipped rig's group),
+// since ExperimentJoints::home is in the arm group's order.
+std::vector<std::string> arm_joint_names(std::size_t n) {
+  std::vector<std::string> names;
+  for (std::size_t i = 1; i <= n; ++i) names.push_back("arm_joint_" + std::to_string(i));
+  return names;
+}
+
+PoseIndex pose_index(const model::Kinematics& k, const GeometrySearchConfig& c) {
+  PoseIndex p;
+  for (const auto& name : arm_joint_names(c.joints.home.size())) p.arm.push_back(q_of(k, name, "home"));
+  p.joint0 = q_of(k, c.joints.joint0, "joint0");
+  p.joint1 = q_of(k, c.joints.joint1, "joint1");
+  p.pan = q_of(k, c.joints.pan_joint, "pan_joint");
+  p.tilt = q_of(k, c.joints.tilt_joint, "tilt_joint");
+  p.hand = link_of(k.model(), c.hand_link, "hand_link");
+  p.left = link_of(k.model(), c.left_frame, "left_frame");
+  p.right = link_of(k.model(), c.right_frame, "right_frame");
+  return p;
+}
+
+// q at home with the candidate's held joints; experiment and head joints 0.
+Eigen::VectorXd home_q(const model::Kinematics& k, const PoseIndex& p, const GeometrySearchConfig& c,
+                       const HeldJoints& held) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(k.dof());
+  for (std::size_t i = 0; i < p.arm.size(); ++i) q[p.arm[i]] = c.joints.home[i];
+  for (const auto& [name, angle] : held) q[q_of(k, name, "held joint")] = angle;
+  return q;
+}
+
+struct EyePixels {
+  Eigen::Vector2d left, right;
+  bool in_front = false;  // the point is in front of both eyes
+};
+
+EyePixels project(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam,
+                  const Eigen::VectorXd& q) {
+  const auto poses = k.link_poses(q);
+  const Eigen::Vector3d led = poses[p.hand].translation();
+  EyePixels out;
+  out.in_front = true;
+  for (auto [link, pixel] : {std::pair{p.left, &out.left}, std::pair{p.right, &out.right}}) {
+    const Eigen::Vector3d c = poses[link].inverse() * led;
+    if (!(c.z() > 1e-3)) out.in_front = false;
+    *pixel = {cam.cx + cam.fx * c.x() / c.z(), cam.cy + cam.fy * c.y() / c.z()};
+  }
+  return out;
+}
+
+// The cyclopean image position (mean of both eyes, relative to the principal point) the
+// head's fixation drives to zero.
+Eigen::Vector2d cyclopean(const EyePixels& e, const rig::StereoSpec& cam) {
+  return 0.5 * (e.left + e.right) - Eigen::Vector2d(cam.cx, cam.cy);
+}
+
+// Newton's method on (pan, tilt) with a numerical Jacobian: the exact fixation the
+// head's servo loop approaches. False when it does not converge or leaves the limits.
+bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam, Eigen::VectorXd& q) {
+  const double h = 1e-6;
+  for (int it = 0; it < 30; ++it) {
+    const EyePixels e = project(k, p, cam, q);
+    if (!e.in_front) return false;
+    const Eigen::Vector2d r = cyclopean(e, cam);
+    if (r.norm() < 1e-9) break;
+    Eigen::Matrix2d j;
+    for (int a = 0; a < 2; ++a) {
+      Eigen::VectorXd qh = q;
+      qh[a == 0 ? p.pan : p.tilt] += h;
+      j.col(a) = (cyclopean(project(k, p, cam, qh), cam) - r) / h;
+    }
+    const Eigen::Vector2d step = j.colPivHouseholderQr().solve(-r);
+    if (!step.allFinite()) return false;
+    q[p.pan] += std::clamp(step[0], -0.3, 0.3);
+    q[p.tilt] += std::clamp(step[1], -0.3, 0.3);
+  }
+  const EyePixels e = project(k, p, cam, q);
+  const auto& lo = k.lower_limits();
+  const auto& hi = k.upper_limits();
+  return e.in_front && cyclopean(e, cam).norm() < 1e-6 && q[p.pan] >= lo[p.pan] && q[p.pan] <= hi[p.pan] &&
+         q[p.tilt] >= lo[p.tilt] && q[p.tilt] <= hi[p.tilt];
+}
+
+// Yaw (rad about world z) that turns the head's pan-zero line of sight toward `point`.
+double facing_yaw(const model::RobotModel& model, const std::string& head_post_joint, const Eigen::Vector3d& head,
+                  const Eigen::Vector3d& point, int cyclopean_link) {
+  const model::Kinematics k(std::make_shared<model::RobotModel>(model));
+  const auto poses = k.link_poses(Eigen::VectorXd::Zero(k.dof()));
+  const model::Joint& post = model.joint(head_post_joint);
+  const Eigen::Isometry3d world_T_post = poses[post.child_link];
+  // The line of sight (optical z) at pan = tilt = 0, in the post's frame; its heading.
+  const Eigen::Vector3d sight = world_T_post.linear().transpose() * poses[cyclopean_link].linear().col(2);
+  const Eigen::Vector3d to = point - head;
+  return std::atan2(to.y(), to.x()) - std::atan2(sight.y(), sight.x());
+}
+
+}  // namespace
+
+std::string GeometryCandidate::label() const {
+  std::string s = "head (" + fixed(head.x(), 2) + ", " + fixed(head.y(), 2) + ", " + fixed(head.z(), 2) + ") m";
+  if (std::isfinite(yaw)) s += " yaw " + fixed(yaw * kDegPerRad, 1) + " deg";
+  for (const auto& [name, angle] : held) s += ", " + name + " " + fixed(angle * kDegPerRad, 0) + " deg";
+  return s;
+}
+
+void GeometrySearchConfig::validate() const {
+  if (candidates.empty()) throw std::invalid_argument("geometry search: no candidates");
+  for (const auto& c : candidates) {
+    if (!c.head.allFinite()) throw std::invalid_argument("geometry search: a candidate's head position is not finite");
+    for (const auto& [name, angle] : c.held)
+      if (!std::isfinite(angle)) throw std::invalid_argument("geometry search: held joint " + name + " is not finite");
+  }
+  joints.validate();
+  if (joints.home.empty()) throw std::invalid_argument("geometry search: joints.home is empty");
+  train.validate();
+  test.validate();
+  if (!(led_clearance_m >= 0)) throw std::invalid_argument("geometry search: led_clearance_m must be >= 0");
+  if (!std::isfinite(table_top_m)) throw std::invalid_argument("geometry search: table_top_m is not finite");
+  if (!(table_half_extent_m.array() >= 0).all() || !(post_clearance_m >= 0) || !(min_hand_distance_m >= 0))
+    throw std::invalid_argument("geometry search: the table's extent and the clearances must be >= 0");
+  if (jobs < 1) throw std::invalid_argument("geometry search: jobs must be positive");
+  network.validate();
+  sweep_options.validate();
+}
+
+model::RobotModel place_head(const model::RobotModel& model, const std::string& head_post_joint,
+                             const Eigen::Vector3d& head, double yaw) {
+  if (!model.has_joint(head_post_joint))
+    throw std::invalid_argument("geometry search: head_post_joint '" + head_post_joint + "' is not a joint of " +
+                                model.source_file.string());
+  model::RobotModel placed = model;
+  model::Joint& post = placed.joints[placed.joint_index(head_post_joint)];
+  if (post.movable()) throw std::invalid_argument("geometry search: head_post_joint '" + head_post_joint + "' moves");
+  // The cyclopean centre in the post's frame, from the unchanged model at q = 0; the
+  // post's parent is taken as fixed to the world.
+  const model::Kinematics k(std::make_shared<model::RobotModel>(model));
+  const auto poses = k.link_poses(Eigen::VectorXd::Zero(k.dof()));
+  const Eigen::Isometry3d world_T_parent = poses[post.parent_link];
+  const Eigen::Isometry3d world_T_post = poses[post.child_link];
+  const int optical = model.link_index("camera_optical_frame");
+  const Eigen::Vector3d centre_in_post = world_T_post.inverse() * poses[optical].translation();
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Isometry3d new_world_T_post = Eigen::Isometry3d::Identity();
+  new_world_T_post.linear() = rotation;
+  new_world_T_post.translation() = head - rotation * centre_in_post;
+  post.origin = world_T_parent.inverse() * new_world_T_post;
+  return placed;
+}
+
+GeometrySamples geometry_samples(const model::RobotModel& model, const rig::StereoSpec& camera,
+                                 const GeometryCandidate& candidate, const Stage2Protocol& protocol,
+                                 const GeometrySearchConfig& config) {
+  GeometrySamples out;
+  // The candidate's yaw, or the one facing the hand at the middle of the origin range.
+  double yaw = candidate.yaw;
+  if (!std::isfinite(yaw)) {
+    const model::Kinematics k0(std::make_shared<model::RobotModel>(model));
+    const PoseIndex p0 = pose_index(k0, config);
+    Eigen::VectorXd q = home_q(k0, p0, config, candidate.held);
+    q[p0.joint0] = 0.5 * (protocol.lower[0] + protocol.upper[0]);
+    q[p0.joint1] = 0.5 * (protocol.lower[1] + protocol.upper[1]);
+    const Eigen::Vector3d middle = k0.link_poses(q)[p0.hand].translation();
+    yaw = facing_yaw(model, config.head_post_joint, candidate.head, middle, model.link_index("camera_optical_frame"));
+  }
+  out.head_yaw = yaw;
+  const model::Kinematics k(std::make_shared<model::RobotModel>(place_head(model, config.head_post_joint, candidate.head, yaw)));
+  const PoseIndex p = pose_index(k, config);
+  const Eigen::VectorXd home = home_q(k, p, config, candidate.held);
+
+  SampleSet& s = out.samples;
+  s.sensory_names = {"dy_px", "dx_left_px", "dx_right_px"};
+  s.motor_names = {"djoint0_rad", "djoint1_rad"};
+  s.reserve(protocol.origins * protocol.samples_per_origin);
+  out.min_led_height_m = out.min_hand_distance_m = std::numeric_limits<double>::infinity();
+  auto note = [&out](std::string problem) {
+    if (out.problem.empty()) out.problem = std::move(problem);
+  };
+  const Eigen::Vector2d post = candidate.head.head<2>().cwiseAbs();
+  if ((post.array() < (config.table_half_extent_m.array() + config.post_clearance_m)).all())
+    note("the head's post stands on the table");
+  auto check = [&](const Eigen::VectorXd& q, const EyePixels& e) {
+    const Eigen::Vector3d led = k.link_poses(q)[p.hand].translation();
+    const double distance = (led - candidate.head).norm();
+    out.min_hand_distance_m = std::min(out.min_hand_distance_m, distance);
+    if (distance < config.min_hand_distance_m)
+      note("the hand comes within " + fixed(distance, 2) + " m of the cameras");
+    const double height = led.z() - config.table_top_m;
+    out.min_led_height_m = std::min(out.min_led_height_m, height);
+    if (height < config.led_clearance_m) note("the hand LED comes within " + fixed(height * 100, 1) + " cm of the table top");
+    for (const Eigen::Vector2d& px : {e.left, e.right}) {
+      const Eigen::Vector2d off = px - Eigen::Vector2d(camera.cx, camera.cy);
+      out.max_image_offset_px = std::max(out.max_image_offset_px, off.cwiseAbs().maxCoeff());
+      if (px.x() < 0 || px.y() < 0 || px.x() > camera.width - 1 || px.y() > camera.height - 1)
+        note("the hand LED leaves an image");
+    }
+  };
+  // The same draws as collect_stage2: origins uniform in the box, the bounded random walk.
+  std::mt19937_64 rng(protocol.seed);
+  for (int o = 0; o < protocol.origins; ++o) {
+    const Eigen::Vector2d q0 = uniform_in_box(protocol.lower, protocol.upper, rng);
+    Eigen::VectorXd q = home;
+    q[p.joint0] = q0[0];
+    q[p.joint1] = q0[1];
+    s.origins.push_back(q0);
+    if (!fixate(k, p, camera, q)) {
+      note("the head cannot fixate the hand at origin (" + fixed(q0[0] * kDegPerRad, 1) + ", " + fixed(q0[1] * kDegPerRad, 1) +
+           ") deg within its limits");
+      continue;
+    }
+    out.max_tilt = std::max(out.max_tilt, std::abs(q[p.tilt]));
+    const EyePixels origin = project(k, p, camera, q);
+    check(q, origin);
+    Stage2Motion motion(protocol.motion, q0, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
+    for (int t = 0; t < protocol.samples_per_origin; ++t) {
+      const Eigen::Vector2d qt = motion.next();
+      q[p.joint0] = qt[0];
+      q[p.joint1] = qt[1];
+      const EyePixels e = project(k, p, camera, q);
+      if (!e.in_front) {
+        note("the hand LED goes behind a camera");
+        continue;
+      }
+      check(q, e);
+      s.add(pixel_differences(e.left, e.right, origin.left, origin.right), qt - q0, t, o);
+    }
+  }
+  s.shrink();
+  return out;
+}
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> hand_pixels(const model::RobotModel& placed, const rig::StereoSpec& camera,
+                                                        const GeometrySearchConfig& config, const HeldJoints& held,
+                                                        const Eigen::Vector2d& arm, const Eigen::Vector2d& head) {
+  const model::Kinematics k(std::make_shared<model::RobotModel>(placed));
+  const PoseIndex p = pose_index(k, config);
+  Eigen::VectorXd q = home_q(k, p, config, held);
+  q[p.joint0] = arm[0];
+  q[p.joint1] = arm[1];
+  q[p.pan] = head[0];
+  q[p.tilt] = head[1];
+  const EyePixels e = project(k, p, camera, q);
+  return {e.left, e.right};
+}
+
+GeometryPoses geometry_poses(const model::RobotModel& model, const rig::StereoSpec& camera,
+                             const GeometryCandidate& candidate, const GeometrySearchConfig& config, int count) {
+  const GeometrySamples g = geometry_samples(model, camera, candidate, config.test, config);
+  GeometryPoses out{place_head(model, config.head_post_joint, candidate.head, g.head_yaw), {}};
+  const model::Kinematics k(std::make_shared<model::RobotModel>(out.model));
+  const PoseIndex p = pose_index(k, config);
+  const Eigen::VectorXd home = home_q(k, p, config, candidate.held);
+  const int n = g.samples.size();
+  for (int i = 0; i < count && n > 0; ++i) {
+    const int row = static_cast<int>((static_cast<long>(i) * n) / count);
+    const int o = g.samples.group[row];
+    Eigen::VectorXd q = home;
+    q[p.joint0] = g.samples.origins[o][0];
+    q[p.joint1] = g.samples.origins[o][1];
+    if (!fixate(k, p, camera, q)) continue;
+    // Even poses: the origin itself; odd ones: the sample's offset with the head held.
+    if (i % 2 == 1) {
+      q[p.joint0] += g.samples.motor(row, 0);
+      q[p.joint1] += g.samples.motor(row, 1);
+    }
+    const EyePixels e = project(k, p, camera, q);
+    out.poses.push_back({q, e.left, e.right});
+  }
+  return out;
+}
+
+namespace {
+
+GeometryResult evaluate(const model::RobotModel& model, const rig::StereoSpec& camera,
+                        const GeometryCandidate& candidate, const GeometrySearchConfig& config) {
+  GeometryResult r;
+  r.candidate = candidate;
+  const GeometrySamples train = geometry_samples(model, camera, candidate, config.train, config);
+  const GeometrySamples test = geometry_samples(model, camera, candidate, config.test, config);
+  r.head_yaw = train.head_yaw;
+  r.problem = !train.problem.empty() ? train.problem : test.problem;
+  r.min_led_height_m = std::min(train.min_led_height_m, test.min_led_height_m);
+  r.max_tilt = std::max(train.max_tilt, test.max_tilt);
+  r.max_image_offset_px = std::max(train.max_image_offset_px, test.max_image_offset_px);
+  r.min_hand_distance_m = std::min(train.min_hand_distance_m, test.min_hand_distance_m);
+  if (train.samples.size() < 10 || test.samples.size() < 10) {
+    if (r.problem.empty()) r.problem = "too few samples";
+    return r;
+  }
+  const AffineFitResidual floor = affine_fit_residual(train.samples.sensory, train.samples.motor, train.samples.group);
+  r.floor = floor.global;
+  r.floor_per_origin = floor.per_group;
+  const double offset = config.train.motion.max_offset;
+  const auto range =
+      learner::LinearScaler::from_range(Eigen::Vector2d::Constant(-offset), Eigen::Vector2d::Constant(offset));
+  const AllocationResult net = train_allocation(train.samples, config.network, learner::Allocation::histogram_equalised,
+                                                config.sweep, config.sweep_options, range);
+  const Eigen::MatrixXd predicted = net.network->predict_rows(test.samples.sensory);
+  r.rmse = rmse(predicted, test.samples.motor);
+  r.wrong_direction = wrong_direction_ratio(predicted, test.samples.motor, config.wrong_direction_threshold);
+  const learner::HebbianConfig& used = net.network->shape().config;
+  r.sigma = used.sigma;
+  r.eta = used.eta;
+  r.training_weight = used.training_weight;
+  return r;
+}
+
+}  // namespace
+
+std::vector<GeometryResult> search_geometry(const model::RobotModel& model, const rig::StereoSpec& camera,
+                                            const GeometrySearchConfig& config,
+                                            const std::function<void(long, long)>& progress) {
+  config.validate();
+  camera.validate();
+  const long total = static_cast<long>(config.candidates.size());
+  std::vector<GeometryResult> results(config.candidates.size());
+  std::atomic<long> next{0};
+  long done = 0;
+  std::mutex lock;
+  std::exception_ptr failure;
+  // Each candidate is a pure function of the model and the config: the order in which
+  // workers take them changes nothing in the results.
+  auto work = [&] {
+    for (long i = next++; i < total; i = next++) {
+      try {
+        results[i] = evaluate(model, camera, config.candidates[i], config);
+      } catch (...) {
+        std::lock_guard<std::mutex> guard(lock);
+        if (!failure) failure = std::current_exception();
+        next = total;
+        return;
+      }
+      std::lock_guard<std::mutex> guard(lock);
+      ++done;
+      if (progress) progress(done, total);
+    }
+  };
+  const int workers = static_cast<int>(std::min<long>(config.jobs, total));
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+}  // namespace eyehand::protocols
