@@ -40,4 +40,14 @@ std::vector<int> RobotModel::movable_joints() const {
   return out;
 }
 
+void place_fixed_joints(RobotModel& robot, const FixedJointOrigins& origins) {
+  for (const auto& [name, origin] : origins) {
+    if (!robot.has_joint(name))
+      throw std::invalid_argument("fixed_joints: '" + name + "' is not a joint of " + robot.source_file.string());
+    Joint& joint = robot.joints[robot.joint_index(name)];
+    if (joint.movable()) throw std::invalid_argument("fixed_joints: '" + name + "' is not a fixed joint");
+    joint.origin = origin;
+  }
+}
+
 }  // namespace eyehand::model

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace eyehand::model {
@@ -110,6 +111,14 @@ struct RobotModel {
   // Indices of the movable joints in model order: the layout of every joint vector q.
   std::vector<int> movable_joints() const;
 };
+
+// Fixed joints placed elsewhere than their URDF says (a rig file's fixed_joints:): joint
+// name and the child frame in the parent link's frame, replacing the joint's <origin>.
+using FixedJointOrigins = std::vector<std::pair<std::string, Eigen::Isometry3d>>;
+
+// Moves each named fixed joint of `robot` to its origin. Throws std::invalid_argument
+// naming a joint the model lacks or one that moves.
+void place_fixed_joints(RobotModel& robot, const FixedJointOrigins& origins);
 
 // Loads a URDF file. Throws std::runtime_error whose message names the file and the
 // element at fault: malformed XML, unknown joint type, missing limits on a revolute or

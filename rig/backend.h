@@ -29,6 +29,8 @@ struct BackendContext {
   std::filesystem::path rig_file;  // the rig description ("" when built in code)
   std::filesystem::path model;     // the rig's URDF (RigConfig::model), "" when none
   Eigen::Isometry3d model_base = Eigen::Isometry3d::Identity();  // RigConfig::base
+  std::vector<std::pair<std::string, Eigen::Isometry3d>> model_fixed_joints;  // RigConfig::fixed_joints
+  std::vector<std::pair<std::string, double>> home;                          // RigConfig::home
   std::vector<std::filesystem::path> model_package_path;          // RigConfig::package_path
   std::uint64_t seed = 1;          // derive every random draw from this
   double tick_seconds = 0.040;     // one control tick, s

@@ -14,6 +14,8 @@ BackendContext make_backend_context(const RigConfig& rig, const std::string& bac
   ctx.rig_file = rig.source;
   ctx.model = rig.model;
   ctx.model_base = rig.base;
+  ctx.model_fixed_joints = rig.fixed_joints;
+  ctx.home = rig.home;
   ctx.model_package_path = rig.package_path;
   ctx.seed = derive_seed(rig.seed, "backend:" + backend);
   ctx.tick_seconds = rig.tick_seconds;

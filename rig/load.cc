@@ -82,6 +82,7 @@ RigConfig replay_rig_config(const std::filesystem::path& recording_dir) {
   RigConfig cfg = parse_rig_config(emit_yaml(doc), recording_dir.string() + " (replay)", recording_dir);
   cfg.model = layout.model;  // the recorded rig's robot, for kinematics and viewers
   cfg.base = layout.model_base;
+  cfg.fixed_joints = layout.model_fixed_joints;
   cfg.package_path = layout.model_package_path;
   cfg.tick_seconds = layout.tick_seconds;  // exact, whatever the emitter's precision
   return cfg;
@@ -114,6 +115,7 @@ model::RobotModel load_model(const RigConfig& config, bool with_meshes) {
   options.load_meshes = with_meshes;
   model::RobotModel robot = model::load_urdf(model_urdf(config), options);
   robot.world_T_root = config.base;
+  model::place_fixed_joints(robot, config.fixed_joints);
   return robot;
 }
 

@@ -21,6 +21,27 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
+// A rigid transform as 12 numbers, row-major 3x4 [R | t] (17 digits: exact).
+ordered_json pose_json(const Eigen::Isometry3d& pose) {
+  ordered_json v = ordered_json::array();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) v.push_back(pose.matrix()(r, c));
+  return v;
+}
+
+// Throws std::invalid_argument naming `what` unless it is 12 numbers of a rigid transform.
+Eigen::Isometry3d pose_from_json(const nlohmann::json& j, const std::string& what) {
+  const auto v = j.get<std::vector<double>>();
+  if (v.size() != 12) throw std::invalid_argument(what + " has " + std::to_string(v.size()) + " numbers, expected 12");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) pose.matrix()(r, c) = v[static_cast<std::size_t>(4 * r + c)];
+  if (!pose.matrix().allFinite() ||
+      !(pose.linear().transpose() * pose.linear()).isApprox(Eigen::Matrix3d::Identity(), 1e-9))
+    throw std::invalid_argument(what + " is not a finite rigid transform");
+  return pose;
+}
+
 std::string exact(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -244,14 +265,8 @@ void Recorder::write_manifest(bool complete) {
   m["seed"] = layout_.seed;
   m["tick_seconds"] = layout_.tick_seconds;
   m["model"] = layout_.model.string();
-  if (!layout_.model_base.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
-    // Row-major 3x4 [R | t]: what the rig's base: pose was (17 digits, exact).
-    ordered_json base = ordered_json::array();
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 4; ++c) base.push_back(layout_.model_base.matrix()(r, c));
-    }
-    m["model_base"] = base;
-  }
+  if (!layout_.model_base.isApprox(Eigen::Isometry3d::Identity(), 0.0)) m["model_base"] = pose_json(layout_.model_base);
+  for (const auto& [joint, origin] : layout_.model_fixed_joints) m["model_fixed_joints"][joint] = pose_json(origin);
   if (!layout_.model_package_path.empty()) {
     ordered_json roots = ordered_json::array();
     for (const auto& dir : layout_.model_package_path) roots.push_back(std::filesystem::absolute(dir).string());
@@ -397,16 +412,10 @@ RecordingLayout parse_recording_manifest(const std::string& json, const std::str
         layout.model_package_path.emplace_back(dir);
       }
     }
-    if (m.contains("model_base")) {
-      const auto v = m.at("model_base").get<std::vector<double>>();
-      if (v.size() != 12) throw std::invalid_argument("model_base has " + std::to_string(v.size()) + " numbers, expected 12");
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 4; ++c) layout.model_base.matrix()(r, c) = v[static_cast<std::size_t>(4 * r + c)];
-      }
-      if (!layout.model_base.matrix().allFinite() ||
-          !(layout.model_base.linear().transpose() * layout.model_base.linear()).isApprox(Eigen::Matrix3d::Identity(), 1e-9)) {
-        throw std::invalid_argument("model_base is not a finite rigid transform");
-      }
+    if (m.contains("model_base")) layout.model_base = pose_from_json(m.at("model_base"), "model_base");
+    if (m.contains("model_fixed_joints")) {
+      for (const auto& [joint, pose] : m.at("model_fixed_joints").items())
+        layout.model_fixed_joints.emplace_back(joint, pose_from_json(pose, "model_fixed_joints." + joint));
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error("recording '" + label + "': " + e.what());

@@ -45,6 +45,7 @@ struct RecordingLayout {
   std::string backend_info_json = "{}";
   std::filesystem::path model;  // the rig's URDF (absolute), "" when it named none
   Eigen::Isometry3d model_base = Eigen::Isometry3d::Identity();  // the rig's base: pose
+  std::vector<std::pair<std::string, Eigen::Isometry3d>> model_fixed_joints;  // the rig's fixed_joints:
   std::vector<std::filesystem::path> model_package_path;          // the rig's package_path
 };
 

@@ -199,6 +199,7 @@ void Rig::activate() {
     layout.tick_seconds = config_.tick_seconds;
     layout.model = config_.model;
     layout.model_base = config_.base;
+    layout.model_fixed_joints = config_.fixed_joints;
     layout.model_package_path = config_.package_path;
     for (auto& g : groups_) layout.groups.emplace_back(g->group->name(), g->group->spec());
     if (camera_) {

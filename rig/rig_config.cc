@@ -2,6 +2,7 @@
 
 #include "model/rpy.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -108,6 +109,18 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
   }
 
   if (root.has("base")) cfg.base = read_pose(root.section("base"));
+  if (root.has("fixed_joints")) {
+    const Params fixed = root.section("fixed_joints");
+    for (const std::string& joint : fixed.keys("joint")) cfg.fixed_joints.emplace_back(joint, read_pose(fixed.section(joint)));
+    fixed.finish();
+  }
+  if (root.has("home")) {
+    const Params home = root.section("home");
+    for (const std::string& joint : home.keys("joint")) cfg.home.emplace_back(joint, home.require<double>(joint));
+    home.finish();
+    for (const auto& [joint, q] : cfg.home)
+      if (!std::isfinite(q)) home.fail(joint, "is not a finite angle");
+  }
 
   if (!root.has("components")) root.fail("components", "missing (a map from component name to its backend section)");
   const Params components = root.section("components");

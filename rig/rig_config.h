@@ -18,6 +18,7 @@
 //     stereo:  {backend: sim, ...}
 #pragma once
 
+#include "model/robot_model.h"
 #include "rig/backend.h"
 #include "rig/params.h"
 #include "rig/seed.h"
@@ -65,6 +66,17 @@ struct RigConfig {
   //   base: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}   (m, rad; URDF convention)
   // identity when absent.
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  // Fixed joints of the model placed elsewhere than the URDF puts them, e.g. a camera head
+  // moved without editing the robot's URDF:
+  //   fixed_joints: {head_post_joint: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}}
+  // (the child frame in the parent link's frame, m, rad). Every loader of the rig's model
+  // applies them.
+  model::FixedJointOrigins fixed_joints;
+  // The posture the hand-eye experiments hold the joints they do not move at, and where
+  // the simulated rig starts: joint name -> rad (m for prismatic), replacing the shipped
+  // rig's home (model/home_posture.h) joint by joint.
+  //   home: {arm_joint_5: 0.0}
+  std::vector<std::pair<std::string, double>> home;
   std::map<std::string, Params> backends;
   std::vector<ComponentConfig> components;  // in file order
   Params root;

@@ -36,6 +36,20 @@ GeometrySearchConfig small_config() {
   return c;
 }
 
+TEST(GeometrySearch, TheHandEyeLoopHoldsTheRigFilesHome) {
+  // The chosen geometry's rig file holds arm_joint_5 at 0 (home:); the others stay at
+  // the experiments' home.
+  rig::Rig rig(rig::rig_config_for(std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_chosen_geometry.yaml"));
+  rig.activate();
+  HandEyeLoop loop(rig, experiment_hand_eye_config());
+  loop.tick();
+  const std::vector<double>& command = rig.arm().last_command();
+  ASSERT_EQ(command.size(), 7u);
+  EXPECT_EQ(command[4], 0.0) << "arm_joint_5 from the rig file";
+  EXPECT_EQ(command[2], M_PI / 2) << "arm_joint_3 from the experiments' home";
+  rig.cleanup();
+}
+
 TEST(GeometrySearch, ExactPixelsAreWhereTheSimulatorSeesTheHandLed) {
   // The simulated rig follows the hand through several postures; every frame's detected
   // LED must be where the search's kinematics and pinhole put it for the measured joints.

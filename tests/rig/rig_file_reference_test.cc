@@ -49,6 +49,7 @@ std::vector<std::vector<std::string>> documented_keys() {
 bool segment_matches(const std::string& pattern, const std::string& actual) {
   if (pattern == actual) return true;
   if (pattern == "<name>") return true;
+  if (pattern == "<joint>") return actual == "head_post_joint";
   if (pattern == "<group>") return actual == "arm";
   if (pattern == "<stereo>") return actual == "stereo";
   if (pattern == "<mono>") return actual == "wrist";
@@ -80,6 +81,8 @@ stale_tolerance: 0.02
 plugin_path: []
 package_path: []
 base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+fixed_joints: {head_post_joint: {xyz: [1, 1, 0], rpy: [0, 0, -2.26892803]}}
+home: {arm_joint_5: 1.5707963}
 backends:
   sim:
     step_deadline: 30
@@ -168,6 +171,7 @@ TEST(RigFileReference, TheTableAndTheParserKnowTheSameKeys) {
   ASSERT_GT(documented_keys().size(), 40u) << "the table in assets/README.md was not found";
   const std::vector<std::string> sections = {"",
                                              "base",
+                                             "fixed_joints.head_post_joint",
                                              "backends.sim",
                                              "backends.sim.physics",
                                              "backends.sim.render",

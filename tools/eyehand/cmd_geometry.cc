@@ -2,6 +2,7 @@
 // joints the experiments do not move? Measures stage 2 for a grid of candidates by exact
 // kinematics (tools/protocols/geometry_search.h), then draws the best ones with the
 // simulator's renderer to check that the hand LED is seen, unoccluded, in both eyes.
+#include "model/home_posture.h"
 #include "model/kinematics.h"
 #include "model/units.h"
 #include "rig/backends/sim/camera_mount.h"
@@ -33,7 +34,7 @@ struct GeometryArgs {
   std::string rig = default_rig_path();
   std::string out;
   bool force = false, quick = false, no_sweep = false;
-  std::vector<double> head_x{0.2, 0.6, 1.0, 1.4, 1.8}, head_y{-1.0, -0.6, 0.2, 0.6, 1.0, 1.4, 1.8}, head_z{1.2, 1.6, 2.0};
+  std::vector<double> head_x{0.2, 0.6, 1.0, 1.4, 1.8}, head_y{-1.0, -0.6, 0.2, 0.6, 1.0, 1.4, 1.8}, head_z{1.6, 2.0, 2.4};
   std::vector<std::string> hold{"arm_joint_5=0,90"};
   int jobs = 1, check = 3, check_frames = 40;
   std::uint64_t seed = 2;
@@ -129,6 +130,12 @@ int run_geometry(const GeometryArgs& a) {
 
   protocols::GeometrySearchConfig config;
   config.joints = protocols::experiment_hand_eye_config().joints;
+  // The rig file's home (home:) replaces the experiments' joint by joint, as in the
+  // hand-eye loop; the candidates' held joints replace it again.
+  const auto& arm = model::shipped_joint_groups().front().second;  // the home's order
+  for (const auto& [name, q] : rig->config().home)
+    for (std::size_t i = 0; i < arm.size() && i < config.joints.home.size(); ++i)
+      if (name == arm[i]) config.joints.home[i] = q;
   config.train.seed = a.seed;
   config.test.seed = a.seed + 7919;  // as reproduce's stage-2 test set
   config.test.origins = std::max(3, config.train.origins / 4);

@@ -1,5 +1,6 @@
 #include "tools/protocols/geometry_search.h"
 
+#include "model/home_posture.h"
 #include "model/kinematics.h"
 #include "model/units.h"
 #include "tools/protocols/hebbian_experiment.h"
@@ -48,17 +49,17 @@ int link_of(const model::RobotModel& m, const std::string& name, const char* fie
   return m.link_index(name);
 }
 
-// The arm joints' names: arm_joint_1..N of the home posture (the shipped rig's group),
-// since ExperimentJoints::home is in the arm group's order.
-std::vector<std::string> arm_joint_names(std::size_t n) {
-  std::vector<std::string> names;
-  for (std::size_t i = 1; i <= n; ++i) names.push_back("arm_joint_" + std::to_string(i));
-  return names;
-}
+// The arm joints' names: the shipped rig's arm group, whose order ExperimentJoints::home
+// follows.
+const std::vector<std::string>& arm_joint_names() { return model::shipped_joint_groups().front().second; }
 
 PoseIndex pose_index(const model::Kinematics& k, const GeometrySearchConfig& c) {
   PoseIndex p;
-  for (const auto& name : arm_joint_names(c.joints.home.size())) p.arm.push_back(q_of(k, name, "home"));
+  const auto& names = arm_joint_names();
+  if (c.joints.home.size() != names.size())
+    throw std::invalid_argument("geometry search: joints.home has " + std::to_string(c.joints.home.size()) +
+                                " angles, the arm " + std::to_string(names.size()) + " joints");
+  for (const auto& name : names) p.arm.push_back(q_of(k, name, "home"));
   p.joint0 = q_of(k, c.joints.joint0, "joint0");
   p.joint1 = q_of(k, c.joints.joint1, "joint1");
   p.pan = q_of(k, c.joints.pan_joint, "pan_joint");
@@ -212,7 +213,8 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     yaw = facing_yaw(model, config.head_post_joint, candidate.head, middle, model.link_index("camera_optical_frame"));
   }
   out.head_yaw = yaw;
-  const model::Kinematics k(std::make_shared<model::RobotModel>(place_head(model, config.head_post_joint, candidate.head, yaw)));
+  auto placed = std::make_shared<model::RobotModel>(place_head(model, config.head_post_joint, candidate.head, yaw));
+  const model::Kinematics k(placed);
   const PoseIndex p = pose_index(k, config);
   const Eigen::VectorXd home = home_q(k, p, config, candidate.held);
 
@@ -224,6 +226,10 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
   auto note = [&out](std::string problem) {
     if (out.problem.empty()) out.problem = std::move(problem);
   };
+  // The post's foot: on the floor or above it (a post standing on something), never under it.
+  const double foot =
+      k.link_poses(Eigen::VectorXd::Zero(k.dof()))[placed->joint(config.head_post_joint).child_link].translation().z();
+  if (foot < -1e-9) note("the head's post would reach " + fixed(-foot * 100, 0) + " cm below the floor");
   const Eigen::Vector2d post = candidate.head.head<2>().cwiseAbs();
   if ((post.array() < (config.table_half_extent_m.array() + config.post_clearance_m)).all())
     note("the head's post stands on the table");
@@ -338,6 +344,10 @@ GeometryResult evaluate(const model::RobotModel& model, const rig::StereoSpec& c
   const AffineFitResidual floor = affine_fit_residual(train.samples.sensory, train.samples.motor, train.samples.group);
   r.floor = floor.global;
   r.floor_per_origin = floor.per_group;
+  if (!r.problem.empty()) {  // no network for a geometry a real run could not use
+    r.rmse = r.wrong_direction = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    return r;
+  }
   const double offset = config.train.motion.max_offset;
   const auto range =
       learner::LinearScaler::from_range(Eigen::Vector2d::Constant(-offset), Eigen::Vector2d::Constant(offset));

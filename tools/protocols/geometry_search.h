@@ -80,8 +80,10 @@ struct GeometryResult {
   double max_image_offset_px = 0;  // farthest the hand got from an image centre
   Eigen::Vector2d floor{0, 0};     // RMSE (rad) of the best single affine map, training samples
   Eigen::Vector2d floor_per_origin{0, 0};  // the same with one map per origin
-  Eigen::Vector2d rmse{0, 0};      // the paper's HE network on the test samples (rad)
-  Eigen::Vector2d wrong_direction{0, 0};  // fraction of the test samples
+  // The paper's HE network on the test samples (rad), and the fraction of them with the
+  // wrong direction; NaN for an unusable candidate, which is not trained.
+  Eigen::Vector2d rmse{0, 0};
+  Eigen::Vector2d wrong_direction{0, 0};
   double sigma = 0, eta = 0, training_weight = 0;  // the network's (swept) parameters
   bool usable() const { return problem.empty(); }
 };

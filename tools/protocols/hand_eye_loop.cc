@@ -80,6 +80,12 @@ HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
     throw std::invalid_argument("experiment joints: home has " + std::to_string(config_.joints.home.size()) +
                                 " angles, the arm has " + std::to_string(arm.size()) + " joints");
   arm_command_ = config_.joints.home.empty() ? std::vector<double>(arm.size(), 0.0) : config_.joints.home;
+  // The rig file's home (RigConfig::home) replaces it joint by joint: a rig held
+  // differently is described once, in its file.
+  for (const auto& [name, q] : rig_.config().home)
+    for (std::size_t i = 0; i < arm.joints.size(); ++i)
+      if (arm.joints[i].name == name) arm_command_[i] = q;
+  config_.joints.home = arm_command_;
   arm_lower_ = {arm.joints[joint0_].lower, arm.joints[joint1_].lower};
   arm_upper_ = {arm.joints[joint0_].upper, arm.joints[joint1_].upper};
 

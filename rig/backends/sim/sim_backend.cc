@@ -112,6 +112,7 @@ class SimBackend final : public Backend, public SimClock {
     s_.target_rgba = scene.target_rgba;
 
     std::vector<std::pair<std::string, double>> initial = start_posture();
+    initial.insert(initial.end(), ctx.home.begin(), ctx.home.end());  // the rig file's home: replaces ours
     const Params init = p.section("initial");
     for (const std::string& joint : init.keys("joint")) initial.emplace_back(joint, init.require<double>(joint));
     p.finish();
@@ -122,6 +123,7 @@ class SimBackend final : public Backend, public SimClock {
       options.package_roots = ctx.model_package_path;
       model::RobotModel loaded = model::load_urdf(urdf, options);
       loaded.world_T_root = ctx.model_base;
+      model::place_fixed_joints(loaded, ctx.model_fixed_joints);
       robot = std::make_shared<const model::RobotModel>(std::move(loaded));
     } catch (const std::exception& e) {
       p.fail("urdf", e.what());
@@ -131,6 +133,9 @@ class SimBackend final : public Backend, public SimClock {
     s_.movable = s_.model().movable_joints();
     s_.tick_ns = seconds_to_ns(tick_seconds_);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<int>(s_.movable.size()));
+    for (const auto& [joint, value] : ctx.home)
+      if (!s_.model().has_joint(joint))
+        throw std::invalid_argument(ctx.rig_file.string() + ": home: the URDF has no joint '" + joint + "'");
     for (const auto& [joint, value] : initial) {
       if (!s_.model().has_joint(joint)) {
         if (init.has(joint)) init.fail(joint, "the URDF has no joint '" + joint + "'");
