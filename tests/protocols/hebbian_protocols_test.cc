@@ -73,8 +73,26 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   protocol.test_poses = 12;
   protocol.motion.speed0 = 15 * kRadPerDeg;  // a faster sweep covers the range in few samples
   protocol.motion.max_speed1 = 15 * kRadPerDeg;
-  const SampleSet train = collect_stage1_training(loop, protocol);
+  SampleSet as_read;
+  const SampleSet train = collect_stage1_training(loop, protocol, {}, &as_read);
   ASSERT_EQ(train.size(), protocol.training_samples);
+
+  // The paper's reading, the head as read, is the same ticks a tick behind: closer to the
+  // previous tick's fixating posture than to this one's, and never far from either.
+  ASSERT_EQ(as_read.size(), train.size());
+  EXPECT_EQ(as_read.motor, train.motor);
+  EXPECT_EQ(as_read.sensory.col(2), train.sensory.col(2)) << "the same vergence";
+  double to_now = 0, to_previous = 0;
+  int pairs = 0;
+  for (int i = 1; i < train.size(); ++i) {
+    if (std::abs(train.stamp_s[i] - train.stamp_s[i - 1] - 0.04) > 1e-6) continue;  // consecutive ticks only
+    to_now += (as_read.sensory.row(i).head<2>() - train.sensory.row(i).head<2>()).norm();
+    to_previous += (as_read.sensory.row(i).head<2>() - train.sensory.row(i - 1).head<2>()).norm();
+    ++pairs;
+  }
+  ASSERT_GT(pairs, 500);
+  EXPECT_LT(to_previous, to_now) << "the head lags the hand by about a tick";
+  EXPECT_LT(to_now / pairs, 1.0 * kRadPerDeg) << "mean lag";
 
   // Independent check of the sensory signal: the vergence of the fixating posture against
   // the true distance from the cyclopean centre to the hand LED.

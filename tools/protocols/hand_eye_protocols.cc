@@ -76,10 +76,12 @@ Eigen::Vector3d pixel_differences(const Eigen::Vector2d& target_left, const Eige
   return {0.5 * (left.y() + right.y()), left.x(), right.x()};
 }
 
-SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress) {
+SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress,
+                                  SampleSet* as_read) {
   protocol.validate();
   loop.search_target(false);  // the hand LED only
   SampleSet samples = stage1_samples(protocol.training_samples);
+  if (as_read) *as_read = stage1_samples(protocol.training_samples);
 
   Stage1Motion motion(protocol.motion, protocol.motion.lower, protocol.seed);
   loop.follow(vision::Led::kRed);
@@ -88,11 +90,14 @@ SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& proto
   for (long t = 0; t < max_ticks && samples.size() < protocol.training_samples; ++t) {
     loop.command_arm(motion.next());
     const TickView view = loop.tick();
-    if (view.status && view.fixation.valid && view.fixation.error_px <= protocol.max_fixation_error_px)
+    if (view.status && view.fixation.valid && view.fixation.error_px <= protocol.max_fixation_error_px) {
       samples.add(view.fixating_posture, view.arm, view.stamp_s);
+      if (as_read) as_read->add({view.head[0], view.head[1], view.fixating_posture[2]}, view.arm, view.stamp_s);
+    }
     report(progress, samples.size(), protocol.training_samples);
   }
   samples.shrink();
+  if (as_read) as_read->shrink();
   return samples;
 }
 

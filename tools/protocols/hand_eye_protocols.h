@@ -28,8 +28,12 @@ struct Stage1Protocol {
 };
 
 // Stage-1 training: the hand LED followed by the head while the arm runs the stage-1
-// motion; sensory = fixating posture (pan, tilt, vergence), motor = joints (rad).
-SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {});
+// motion; sensory = fixating posture (pan, tilt, vergence), motor = joints (rad). When
+// `as_read` is given it gets the same ticks with the paper's reading instead: the
+// measured pan and tilt as the head tracks (a tick behind a moving hand), the same
+// vergence.
+SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {},
+                                  SampleSet* as_read = nullptr);
 // Stage-1 evaluation: random static poses in the motion's range, each fixated.
 SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {});
 

@@ -106,6 +106,11 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
   nlohmann::json m;
   m["stage1"]["he"]["rmse_deg"] = in_degrees(r.stage1.he.rmse);
   m["stage1"]["uniform"]["rmse_deg"] = in_degrees(r.stage1.uniform.rmse);
+  if (r.stage1_as_read_he.network) {
+    m["stage1"]["he_as_read"]["rmse_deg"] = in_degrees(r.stage1_as_read_he.rmse);
+    const learner::HebbianConfig& c = r.stage1_as_read_he.network->shape().config;
+    m["stage1"]["he_as_read"]["params"] = {{"sigma", c.sigma}, {"eta", c.eta}, {"training_weight", c.training_weight}};
+  }
   m["stage1"]["train_samples"] = r.stage1.train.size();
   m["stage1"]["test_samples"] = r.stage1.test.size();
   m["stage2"]["he"]["rmse_deg"] = in_degrees(r.stage2.he.rmse);
@@ -328,12 +333,17 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
 
   // Stage 1.
   result.stage1.train = with_progress(bars, "stage 1: training data", config.stage1.training_samples,
-                                      [&](const Progress& p) { return collect_stage1_training(loop, config.stage1, p); });
+                                      [&](const Progress& p) {
+                                        return collect_stage1_training(loop, config.stage1, p, &result.stage1_as_read);
+                                      });
   result.stage1.test = with_progress(bars, "stage 1: test poses", config.stage1.test_poses,
                                      [&](const Progress& p) { return collect_stage1_test(loop, config.stage1, p); });
   phase_done("stage1_collect");
   fit_and_evaluate(result.stage1, config.network, config.sweep, config.sweep_options, stage1_motor_range(config),
                    wrong_threshold);
+  result.stage1_as_read_he = train_allocation(result.stage1_as_read, config.network, learner::Allocation::histogram_equalised,
+                                              config.sweep, config.sweep_options, stage1_motor_range(config));
+  evaluate_allocation(result.stage1_as_read_he, result.stage1.test, wrong_threshold);
   phase_done("stage1_sweep_and_fit");
 
   // Stage 2: training origins, then other origins for the test.

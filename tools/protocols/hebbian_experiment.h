@@ -78,6 +78,10 @@ struct ReachGainTrial {
 
 struct HebbianExperimentResult {
   StageResult stage1, stage2;
+  // Stage 1 trained on the paper's reading (the head as read while it tracks, lagging;
+  // the same ticks as stage1.train) and tested on stage1.test: HE, with the sweep.
+  SampleSet stage1_as_read;
+  AllocationResult stage1_as_read_he;
   std::vector<Stage2OriginResult> stage2_origins;  // HE, the all-range test set's origins
   // The paper's protocol: a few random origins with 200 frames each (another seed), HE.
   SampleSet stage2_paper_test;

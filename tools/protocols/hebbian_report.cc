@@ -212,6 +212,9 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   o << "| experiment | ours | paper (real robot) |\n|---|---|---|\n";
   o << "| stage 1, histogram equalisation, RMSE (deg) | " << pair(m["stage1"]["he"]["rmse_deg"]) << " | 2.8903 / 2.8301 |\n";
   o << "| stage 1, uniform neurons, RMSE (deg) | " << pair(m["stage1"]["uniform"]["rmse_deg"]) << " | 4.1514 / 3.4948 |\n";
+  if (m["stage1"].contains("he_as_read"))
+    o << "| stage 1, histogram equalisation, the head as read (the paper's reading), RMSE (deg) | "
+      << pair(m["stage1"]["he_as_read"]["rmse_deg"]) << " | 2.8903 / 2.8301 |\n";
   o << "| stage 2, histogram equalisation, RMSE (deg) | " << pair(m["stage2"]["he"]["rmse_deg"]) << " | 0.85109 / 1.1784 |\n";
   o << "| stage 2, histogram equalisation, wrong direction (%) | " << pair(m["stage2"]["he"]["wrong_direction"], 100, 2)
     << " | 1.0774 / 1.5391 |\n";
@@ -344,9 +347,14 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   o << "- Simulation is easier than the real robot: the camera is an ideal pinhole with no lens distortion, the LEDs are "
        "perfect emissive spheres with no blur or blooming, joint encoders are exact, and the target sits exactly where the "
        "hand was at a known joint pair, so the joint error is exact rather than estimated.\n";
-  o << "- The sensory signal of stage 1 is the posture that fixates the LED at that tick: the measured pan and tilt plus "
-       "the remaining fixation correction, and the vergence at the LED's range. The paper reads the head while it "
-       "tracks; with the head a tick behind a moving hand, the raw reading lags by up to a few tenths of a degree.\n";
+  o << "- Ours: the sensory signal of stage 1 is the posture that fixates the LED at that tick: the measured pan and "
+       "tilt plus the remaining fixation correction, and the vergence at the LED's range. The paper reads the head while "
+       "it tracks; with the head a tick behind a moving hand, that reading lags by up to a few tenths of a degree.";
+  if (m["stage1"].contains("he_as_read"))
+    o << " Trained on that reading instead (the same ticks, the same sweep) the histogram-equalised network's RMSE is "
+      << pair(m["stage1"]["he_as_read"]["rmse_deg"]) << " deg, against " << pair(m["stage1"]["he"]["rmse_deg"])
+      << " deg with ours (both tested on the same fixated static poses).";
+  o << "\n";
   if (m["stage2"].contains("affine_residual_deg") && m["stage2"]["affine_residual_deg"].contains("map_per_origin")) {
     const auto& a = m["stage2"]["affine_residual_deg"];
     o << "- Stage 2 maps pixel differences to joint changes with one map for every origin, but how a joint change moves "
@@ -384,6 +392,8 @@ void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianE
                            const fs::path& out, const std::string& rig_label) {
   fs::create_directories(out / "figures");
   write_stage_files(result.stage1, out / "stage1");
+  if (result.stage1_as_read.size() > 0)
+    write_samples_csv(out / "stage1" / "train_as_read_raw.csv", result.stage1_as_read);
   write_stage_files(result.stage2, out / "stage2");
   write_reach_trials_csv(out / "reach" / "trials.csv", result.reach);
 
