@@ -132,10 +132,7 @@ int run_geometry(const GeometryArgs& a) {
   config.joints = protocols::experiment_hand_eye_config().joints;
   // The rig file's home (home:) replaces the experiments' joint by joint, as in the
   // hand-eye loop; the candidates' held joints replace it again.
-  const auto& arm = model::shipped_joint_groups().front().second;  // the home's order
-  for (const auto& [name, q] : rig->config().home)
-    for (std::size_t i = 0; i < arm.size() && i < config.joints.home.size(); ++i)
-      if (name == arm[i]) config.joints.home[i] = q;
+  protocols::apply_rig_home(config.joints.home, model::shipped_joint_groups().front().second, rig->config().home);
   config.train.seed = a.seed;
   config.test.seed = a.seed + 7919;  // as reproduce's stage-2 test set
   config.test.origins = std::max(3, config.train.origins / 4);

@@ -66,6 +66,13 @@ void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints) {
   throw std::runtime_error(text);
 }
 
+void apply_rig_home(std::vector<double>& home, const std::vector<std::string>& joints,
+                    const std::vector<std::pair<std::string, double>>& rig_home) {
+  for (const auto& [name, q] : rig_home)
+    for (std::size_t i = 0; i < joints.size() && i < home.size(); ++i)
+      if (joints[i] == name) home[i] = q;
+}
+
 HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
     : rig_(rig), config_(config), tracker_(config.detector), fixation_(config.fixation) {
   config_.validate();
@@ -82,9 +89,9 @@ HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
   arm_command_ = config_.joints.home.empty() ? std::vector<double>(arm.size(), 0.0) : config_.joints.home;
   // The rig file's home (RigConfig::home) replaces it joint by joint: a rig held
   // differently is described once, in its file.
-  for (const auto& [name, q] : rig_.config().home)
-    for (std::size_t i = 0; i < arm.joints.size(); ++i)
-      if (arm.joints[i].name == name) arm_command_[i] = q;
+  std::vector<std::string> arm_names;
+  for (const auto& j : arm.joints) arm_names.push_back(j.name);
+  apply_rig_home(arm_command_, arm_names, rig_.config().home);
   config_.joints.home = arm_command_;
   arm_lower_ = {arm.joints[joint0_].lower, arm.joints[joint1_].lower};
   arm_upper_ = {arm.joints[joint0_].upper, arm.joints[joint1_].upper};

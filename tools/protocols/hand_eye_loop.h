@@ -15,6 +15,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace eyehand::protocols {
@@ -85,6 +86,12 @@ struct TickView {
   // one-tick lag of following a moving LED. Valid when `fixation.valid`.
   Eigen::Vector3d fixating_posture{0, 0, 0};  // (pan, tilt, vergence) rad
 };
+
+// A rig file's home (RigConfig::home, joint name -> position) over `home`, the
+// positions of `joints` in that order: the file's entries replace theirs by name, the
+// others stay.
+void apply_rig_home(std::vector<double>& home, const std::vector<std::string>& joints,
+                    const std::vector<std::pair<std::string, double>>& rig_home);
 
 // Throws std::runtime_error listing everything the hand-eye experiments (track, train,
 // evaluate, reach, reproduce) need that `rig` lacks: an arm group with the experiment
