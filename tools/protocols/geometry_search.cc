@@ -81,17 +81,18 @@ Eigen::VectorXd home_q(const model::Kinematics& k, const PoseIndex& p, const Geo
 
 struct EyePixels {
   Eigen::Vector2d left, right;
+  Eigen::Vector3d led;    // the hand LED's world position (m)
   bool in_front = false;  // the point is in front of both eyes
 };
 
 EyePixels project(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam,
                   const Eigen::VectorXd& q) {
   const auto poses = k.link_poses(q);
-  const Eigen::Vector3d led = poses[p.hand].translation();
   EyePixels out;
+  out.led = poses[p.hand].translation();
   out.in_front = true;
   for (auto [link, pixel] : {std::pair{p.left, &out.left}, std::pair{p.right, &out.right}}) {
-    const Eigen::Vector3d c = poses[link].inverse() * led;
+    const Eigen::Vector3d c = poses[link].inverse() * out.led;
     if (!(c.z() > 1e-3)) out.in_front = false;
     *pixel = {cam.cx + cam.fx * c.x() / c.z(), cam.cy + cam.fy * c.y() / c.z()};
   }
@@ -233,8 +234,9 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
   const Eigen::Vector2d post = candidate.head.head<2>().cwiseAbs();
   if ((post.array() < (config.table_half_extent_m.array() + config.post_clearance_m)).all())
     note("the head's post stands on the table");
-  auto check = [&](const Eigen::VectorXd& q, const EyePixels& e) {
-    const Eigen::Vector3d led = k.link_poses(q)[p.hand].translation();
+  // `e` holds the LED's world position from the same kinematics: no second pass.
+  auto check = [&](const EyePixels& e) {
+    const Eigen::Vector3d& led = e.led;
     const double distance = (led - candidate.head).norm();
     out.min_hand_distance_m = std::min(out.min_hand_distance_m, distance);
     if (distance < config.min_hand_distance_m)
@@ -264,7 +266,7 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     }
     out.max_tilt = std::max(out.max_tilt, std::abs(q[p.tilt]));
     const EyePixels origin = project(k, p, camera, q);
-    check(q, origin);
+    check(origin);
     Stage2Motion motion(protocol.motion, q0, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
     for (int t = 0; t < protocol.samples_per_origin; ++t) {
       const Eigen::Vector2d qt = motion.next();
@@ -275,7 +277,7 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
         note("the hand LED goes behind a camera");
         continue;
       }
-      check(q, e);
+      check(e);
       s.add(pixel_differences(e.left, e.right, origin.left, origin.right), qt - q0, t, o);
     }
   }
