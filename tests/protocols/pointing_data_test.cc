@@ -6,26 +6,34 @@
 #include "tools/protocols/pointing_experiment.h"
 #include "tests/assets.h"
 #include "tests/protocols/shipped_robot.h"
+#include "tools/protocols/camera_geometry.h"
+#include "vision/stereo_geometry.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 
 namespace eyehand::protocols {
 namespace {
 
 namespace fs = std::filesystem;
 
-PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64_t seed) {
+PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64_t seed,
+                        const std::function<void(PointingCollectionConfig&)>& change = {},
+                        rig::StereoSpec* stereo = nullptr) {
   auto rig = rig::open_rig(test::kSimRig, seed);
   rig->activate();
   PointingCollectionConfig config;
   config.samples = samples;
   config.test_samples = std::max(1, samples / 5);
   config.seed = seed;
+  if (change) change(config);
   PointingDataset d = collect_pointing_data(*rig, teacher, config, false);
+  if (stereo) *stereo = rig->stereo().spec();
   rig->deactivate();
   return d;
 }
@@ -93,6 +101,65 @@ TEST_F(PointingDataTest, SameSeedSameData) {
   EXPECT_NE(a.ball_true, data_->ball_true.topRows(8));  // another seed, other balls
 }
 
+// Detection noise moves the recorded pixels by seeded draws of the asked size and nothing
+// else of the collection's randomness (the balls, the split). The teacher triangulates those
+// very pixels, or with teacher_own_detection a detection of its own: checked against the
+// triangulation of the recorded pixels at the camera pose of the measured head.
+TEST_F(PointingDataTest, DetectionNoiseIsSharedWithTheTeacherOrDrawnApart) {
+  const PointingTeacher& t = *teacher_;
+  rig::StereoSpec spec;
+  const PointingDataset clean = collect(t, 12, 11, {}, &spec);
+  const PointingDataset shared = collect(t, 12, 11, [](PointingCollectionConfig& c) { c.detection_noise_px = 1.0; });
+  const PointingDataset own = collect(t, 12, 11, [](PointingCollectionConfig& c) {
+    c.detection_noise_px = 1.0;
+    c.teacher_own_detection = true;
+  });
+  EXPECT_EQ(shared.ball_true, clean.ball_true);
+  EXPECT_EQ(own.ball_true, clean.ball_true);
+  EXPECT_EQ(shared.test, clean.test);
+  EXPECT_EQ(shared.info["detection_noise_px"], 1.0);
+  EXPECT_EQ(own.info["teacher_own_detection"], true);
+  // The recorded noise: the same draws in both modes, zero-mean, about 1 px (48 draws).
+  EXPECT_EQ(own.pixels, shared.pixels);
+  const Eigen::ArrayXXd noise = (shared.pixels - clean.pixels).array();
+  EXPECT_LT(std::abs(noise.mean()), 0.4);
+  const double rms = std::sqrt(noise.square().mean());
+  EXPECT_GT(rms, 0.7);
+  EXPECT_LT(rms, 1.3);
+  const vision::StereoGeometry geometry = stereo_geometry(spec);
+  double own_apart = 0;
+  for (int i = 0; i < shared.size(); ++i) {
+    const Eigen::RowVectorXd px = shared.pixels.row(i);
+    const vision::StereoPoint p = vision::triangulate(geometry, {px[0], px[1]}, {px[2], px[3]});
+    ASSERT_TRUE(p.valid()) << "row " << i;
+    const Eigen::Vector3d of_pixels = t.camera_pose(shared.head_joints(i, 0), shared.head_joints(i, 1)) * p.position_m;
+    EXPECT_LT((of_pixels - shared.ball_triangulated.row(i).transpose()).norm(), 1e-4) << "row " << i;
+    own_apart += (of_pixels - own.ball_triangulated.row(i).transpose()).norm() / own.size();
+    // The teacher's posture still follows its own ball.
+    EXPECT_LT((t.solve(own.ball_triangulated.row(i).transpose()).joints - own.joints.row(i).transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  // Two independent 1 px detections of a ball about 1.5 m away differ by centimetres in depth.
+  EXPECT_GT(own_apart, 0.01);
+}
+
+TEST(PointingCollectionConfig, NamesABadDetectionNoise) {
+  for (const double bad : {-0.5, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    PointingCollectionConfig c;
+    c.detection_noise_px = bad;
+    try {
+      c.validate();
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("detection_noise_px"), std::string::npos) << e.what();
+    }
+  }
+  PointingCollectionConfig own;
+  own.teacher_own_detection = true;
+  EXPECT_THROW(own.validate(), std::invalid_argument);
+  own.detection_noise_px = 0.5;
+  EXPECT_NO_THROW(own.validate());
+}
+
 TEST_F(PointingDataTest, CsvRoundTripAndIncompleteManifest) {
   const fs::path dir = fs::temp_directory_path() / ("eyehand_pointing_data_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -136,6 +203,18 @@ TEST_F(PointingDataTest, ExperimentFillsEveryMetric) {
   for (const char* key : {"joints", "hand", "ball"}) EXPECT_TRUE(r.metrics["table2"]["pixels"][key]["test"]["mean"].is_number());
   for (const char* key : {"joints", "hand"}) EXPECT_TRUE(r.metrics["table2"]["coords"][key]["train"]["var"].is_number());
   EXPECT_FALSE(r.metrics["table2"]["coords"].contains("ball"));
+  // The depth block, recomputed from the predictions: pixels -> ball against the true ball.
+  const auto& depth = r.metrics["depth"]["test"];
+  const std::vector<int> test = data_->test_rows();
+  double vs_true = 0, tri_vs_true = 0;
+  for (std::size_t i = 0; i < test.size(); ++i) {
+    vs_true += (r.table2.at("pixels.ball").test_output.row(static_cast<Eigen::Index>(i)) - data_->ball_true.row(test[i])).norm();
+    tri_vs_true += (data_->ball_triangulated.row(test[i]) - data_->ball_true.row(test[i])).norm();
+  }
+  EXPECT_NEAR(depth["pixels_ball_vs_true_cm"].get<double>(), 100 * vs_true / test.size(), 1e-9);
+  EXPECT_NEAR(depth["triangulation_vs_true_cm"].get<double>(), 100 * tri_vs_true / test.size(), 1e-9);
+  EXPECT_LE(depth["pixels_ball_depth_cm"].get<double>(), r.metrics["table2"]["pixels"]["ball"]["test"]["mean"].get<double>() + 1e-9)
+      << "the depth part of an error is at most the whole";
   // Table 2's pixels -> joints is Table 1's reservoir.
   EXPECT_EQ(r.metrics["table2"]["pixels"]["joints"]["test"]["mean"], r.metrics["table1"]["src"]["test"]["hand"]["mean"]);
 }

@@ -93,6 +93,14 @@ TEST(SweepPlan, PointArgumentsAreTheSubcommandsOwnFlags) {
   const std::vector<std::string> expected{"pointing", "reproduce", "--out", "/tmp/out", "--rig",
                                           fs::weakly_canonical(kNoisy).string(), "--seed", "7", "--quick", "--restarts", "2"};
   EXPECT_EQ(args, expected);  // false booleans pass no flag
+
+  // The detection-noise conditions of pointing_depth_conditions.yaml.
+  const auto noisy = expand(parse(
+      "experiment: pointing reproduce\nlist:\n  - {detection_noise: 1.5, teacher_own_detection: true}\nseeds: [2]\n"));
+  ASSERT_EQ(noisy.size(), 1u);
+  const auto noisy_args = point_arguments(*find_experiment("pointing reproduce"), noisy[0], "/tmp/out");
+  const std::vector<std::string> tail(noisy_args.end() - 3, noisy_args.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"--detection-noise", "1.5", "--teacher-own-detection"}));
 }
 
 TEST(SweepPlan, MistakesNameFileLineAndKey) {

@@ -198,6 +198,20 @@ TEST(Cli, GeometryNamesABadHoldAndReportsACheckedChoice) {
   EXPECT_EQ(lines, 1 + 1 + 2 * 2) << "header, this rig, 2 placements x 2 holds";
 }
 
+TEST(Cli, PointingNamesABadDetectionNoiseAndNoiseOnCollectedData) {
+  TempDir tmp;
+  const Result negative = run("pointing collect --samples 2 --detection-noise -1 --out " + quoted((tmp.path() / "a").string()));
+  EXPECT_NE(negative.exit_code, 0);
+  EXPECT_TRUE(has(negative.output, "--detection-noise")) << negative.output;
+  const Result alone = run("pointing collect --samples 2 --teacher-own-detection --out " + quoted((tmp.path() / "b").string()));
+  EXPECT_NE(alone.exit_code, 0);
+  EXPECT_TRUE(has(alone.output, "teacher_own_detection needs detection_noise_px > 0")) << alone.output;
+  const Result on_data = run("pointing reproduce --data " + quoted(tmp.path().string()) + " --detection-noise 1 --out " +
+                             quoted((tmp.path() / "c").string()));
+  EXPECT_NE(on_data.exit_code, 0);
+  EXPECT_TRUE(has(on_data.output, "--detection-noise excludes --data")) << on_data.output;
+}
+
 TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {
   TempDir tmp;
   const fs::path out = tmp.path() / "o";

@@ -3,6 +3,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/protocols/exact_number.h"
 #include "tools/protocols/pointing_data.h"
 #include "tools/protocols/pointing_experiment.h"
 #include "tools/protocols/pointing_report.h"
@@ -31,6 +32,8 @@ struct PointingOptions {
   std::uint64_t seed = 1;
   bool quick = false;
   bool fixate_each = false;
+  double detection_noise_px = 0.0;
+  bool teacher_own_detection = false;
   std::string ball = "auto";  // auto, placed, presented
   bool force = false;
   std::optional<int> restarts;
@@ -55,6 +58,8 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
   config.test_samples = std::max(1, static_cast<int>(std::lround(o.samples * 100.0 / 491.0)));
   config.seed = o.seed;
   config.fixate_each_ball = o.fixate_each;
+  config.detection_noise_px = o.detection_noise_px;
+  config.teacher_own_detection = o.teacher_own_detection;
   config.ball_source = o.ball == "placed"      ? protocols::BallSource::kPlaced
                        : o.ball == "presented" ? protocols::BallSource::kPresented
                                                : protocols::BallSource::kAuto;
@@ -148,6 +153,14 @@ void add_pointing_options(CLI::App& app, PointingOptions& o) {
   app.add_option("--seed", o.seed, "seeds the rig, the ball positions, the split and the learners")->capture_default_str();
   app.add_flag("--fixate-each", o.fixate_each,
                "the head fixates every ball before its pixels are read (default: it holds the cube-centre fixation)");
+  app.add_option("--detection-noise", o.detection_noise_px,
+                 "Gaussian error (px, standard deviation) added to each sample's detected pixels before the teacher "
+                 "triangulates them")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_flag("--teacher-own-detection", o.teacher_own_detection,
+               "the teacher triangulates a detection of its own, with an independent error of --detection-noise "
+               "(default: the recorded pixels)");
   app.add_option("--ball", o.ball,
                  "placed: the simulator puts the ball (needs a target placer and ground truth); presented: someone "
                  "shows it and only cameras and joint states are used; auto: placed where the rig can")
@@ -166,12 +179,17 @@ EYEHAND_REGISTER_COMMAND(
       add_pointing_options(*r, *o);
       r->add_flag("--quick", o->quick, "5 restarts per learner instead of the paper's 50");
       r->add_option("--restarts", o->restarts, "restarts per learner (overrides --quick)")->check(positive_count());
-      r->add_option("--data", o->data, "a data set written by `eyehand pointing collect` (skips collection)");
+      r->add_option("--data", o->data, "a data set written by `eyehand pointing collect` (skips collection)")
+          ->excludes(r->get_option("--fixate-each"))
+          ->excludes(r->get_option("--detection-noise"))
+          ->excludes(r->get_option("--teacher-own-detection"));
       return [o, c, r] {
         o->command_line = std::string("eyehand pointing ") + (c->parsed() ? "collect" : "reproduce") + " --rig " + o->rig +
                           " --out " + o->out + " --seed " + std::to_string(o->seed);
         if (c->parsed()) return run_collect(*o);
         if (o->fixate_each) o->command_line += " --fixate-each";
+        if (o->detection_noise_px > 0) o->command_line += " --detection-noise " + protocols::exact_number(o->detection_noise_px);
+        if (o->teacher_own_detection) o->command_line += " --teacher-own-detection";
         if (o->ball != "auto") o->command_line += " --ball " + o->ball;
         if (o->quick) o->command_line += " --quick";
         if (o->restarts) o->command_line += " --restarts " + std::to_string(*o->restarts);

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,6 +33,24 @@ Eigen::Vector3d project(const rig::StereoSpec& spec, const Eigen::Isometry3d& wo
   return {spec.cx + spec.fx * c.x() / c.z(), spec.cy + spec.fy * c.y() / c.z(), c.z()};
 }
 
+// Seeded Gaussian pixel errors (u, v). Box-Muller on the raw 64-bit draws rather than
+// std::normal_distribution, whose algorithm differs between standard libraries.
+class DetectionNoise {
+ public:
+  DetectionNoise(double stddev_px, std::uint64_t seed) : stddev_(stddev_px), rng_(seed) {}
+  Eigen::Vector2d draw() {
+    constexpr double kScale = 1.0 / 9007199254740992.0;                     // 2^-53
+    const double u1 = (static_cast<double>(rng_() >> 11) + 1.0) * kScale;  // (0, 1]
+    const double u2 = static_cast<double>(rng_() >> 11) * kScale;          // [0, 1)
+    const double radius = stddev_ * std::sqrt(-2.0 * std::log(u1));
+    return {radius * std::cos(2 * M_PI * u2), radius * std::sin(2 * M_PI * u2)};
+  }
+
+ private:
+  double stddev_;
+  std::mt19937_64 rng_;
+};
+
 }  // namespace
 
 void PointingCollectionConfig::validate() const {
@@ -47,6 +66,10 @@ void PointingCollectionConfig::validate() const {
   if (drive_max_ticks < 1) bad("drive_max_ticks", drive_max_ticks);
   if (!(drive_tolerance_rad > 0)) bad("drive_tolerance_rad", drive_tolerance_rad);
   if (max_redraws < 1) bad("max_redraws", max_redraws);
+  if (!(detection_noise_px >= 0) || !std::isfinite(detection_noise_px)) bad("detection_noise_px", detection_noise_px);
+  if (teacher_own_detection && detection_noise_px == 0)
+    throw std::invalid_argument("pointing collection: teacher_own_detection needs detection_noise_px > 0 (without "
+                                "noise the teacher's detection is the recorded one)");
   if (presentation_max_ticks < 1) bad("presentation_max_ticks", presentation_max_ticks);
   if (presentation_still_ticks < 1) bad("presentation_still_ticks", presentation_still_ticks);
   if (!(presentation_still_m > 0) || !std::isfinite(presentation_still_m)) bad("presentation_still_m", presentation_still_m);
@@ -210,6 +233,10 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   vision::LedDetector detector(config.hand_eye.detector);
   const vision::StereoGeometry geometry = stereo_geometry(spec);
   std::mt19937_64 rng(config.seed);
+  // Generators of their own, so that the balls and the split do not depend on the noise,
+  // nor the recorded pixels on whether the teacher detects apart.
+  DetectionNoise detection_noise(config.detection_noise_px, learner::restart_seed(config.seed, 1 << 21));
+  DetectionNoise teacher_noise(config.detection_noise_px, learner::restart_seed(config.seed, 1 << 22));
   std::vector<double> arm_command = start;
   rig::JointGroupState arm_state;
   long ticks = 0, redraws = 0, drive_timeouts = 0, presentation_ticks = 0;
@@ -287,6 +314,27 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
         ++redraws;
       }
     }
+    if (config.detection_noise_px > 0) {
+      const vision::StereoLedObservation clean = seen;
+      seen.left.pixel = clean.left.pixel + detection_noise.draw();
+      seen.right.pixel = clean.right.pixel + detection_noise.draw();
+      // The teacher's pair: the recorded one, or a detection of its own. Drawn again in the
+      // (never seen) case of a noisy pair that no longer triangulates in front of the cameras.
+      for (int tries = 0;; ++tries) {
+        Eigen::Vector2d left = seen.left.pixel, right = seen.right.pixel;
+        DetectionNoise& noise = config.teacher_own_detection ? teacher_noise : detection_noise;
+        if (config.teacher_own_detection || tries > 0) {
+          left = clean.left.pixel + noise.draw();
+          right = clean.right.pixel + noise.draw();
+        }
+        if (!config.teacher_own_detection) seen.left.pixel = left, seen.right.pixel = right;
+        point = vision::triangulate(geometry, left, right);
+        if (point.valid()) break;
+        if (tries == 100)
+          throw std::runtime_error("pointing collection: detection_noise_px = " + exact_number(config.detection_noise_px) +
+                                   " puts ball " + std::to_string(n) + " behind the cameras in 100 draws");
+      }
+    }
     const Eigen::Vector3d triangulated = camera_pose_at(head_now) * point.position_m;
     data.pixels.row(n) << seen.left.pixel.x(), seen.left.pixel.y(), seen.right.pixel.x(), seen.right.pixel.y();
     data.ball_true.row(n) = ball.transpose();
@@ -358,6 +406,8 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   data.info["seed"] = config.seed;
   data.info["fixate_each_ball"] = config.fixate_each_ball;
+  data.info["detection_noise_px"] = config.detection_noise_px;
+  data.info["teacher_own_detection"] = config.teacher_own_detection;
   data.info["cube_lo_m"] = {config.cube.lo.x(), config.cube.lo.y(), config.cube.lo.z()};
   data.info["cube_hi_m"] = {config.cube.hi.x(), config.cube.hi.y(), config.cube.hi.z()};
   data.info["cube_nearest_to_shoulder_m"] = config.cube.distance_from(teacher.shoulder());

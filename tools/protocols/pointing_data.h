@@ -48,6 +48,15 @@ struct PointingCollectionConfig {
   // fixates each ball before its pixels are read, so the pixels sit at the image centres
   // and carry little more than the disparity (a demonstration of why the default is off).
   bool fixate_each_ball = false;
+  // Detection noise (px, standard deviation): each sample's four pixel coordinates get a
+  // seeded Gaussian error before the teacher triangulates them, as from a detector less
+  // precise than the sub-pixel centroid on a noise-free image. 0: the detections as found.
+  double detection_noise_px = 0.0;
+  // Off: the learners' pixels and the teacher's ball are the same noisy measurement, as on a
+  // rig that triangulates what it detects. On: the teacher triangulates a detection of its
+  // own with an independent error of the same size, as on the iCub, whose stereo module
+  // measured the ball apart from the tracker that gave the recorded pixels.
+  bool teacher_own_detection = false;
 
   BallSource ball_source = BallSource::kAuto;
   // kPresented: the ball of a sample is taken once both cameras have seen it within

@@ -180,6 +180,38 @@ TaskRun run_hebbian_task(const PointingDataset& data, const PointingTeacher& tea
   return run;
 }
 
+// How far the reservoir's pixels -> ball estimates of the test balls are from the ball it
+// was taught (the teacher's triangulation) and from the true ball where it is known, in
+// all and in their distance from the head alone (depth); and how far the teacher's
+// triangulation itself is from the true ball. cm.
+nlohmann::ordered_json depth_metrics(const TaskRun& ball, const PointingDataset& data, const PointingTeacher& teacher) {
+  const std::vector<int> test = data.test_rows();
+  const Eigen::Vector3d head = teacher.head_centre();
+  auto range = [&](const Eigen::RowVectorXd& p) { return (p.transpose() - head).norm(); };
+  double depth_tri = 0, all_true = 0, depth_true = 0, tri_true = 0, tri_depth_true = 0;
+  for (std::size_t i = 0; i < test.size(); ++i) {
+    const Eigen::RowVectorXd predicted = ball.test_output.row(static_cast<Eigen::Index>(i));
+    const Eigen::RowVectorXd tri = data.ball_triangulated.row(test[i]);
+    depth_tri += std::abs(range(predicted) - range(tri));
+    if (!data.has_ball_truth()) continue;
+    const Eigen::RowVectorXd truth = data.ball_true.row(test[i]);
+    all_true += (predicted - truth).norm();
+    depth_true += std::abs(range(predicted) - range(truth));
+    tri_true += (tri - truth).norm();
+    tri_depth_true += std::abs(range(tri) - range(truth));
+  }
+  const double k = 100.0 / static_cast<double>(test.size());
+  nlohmann::ordered_json j;
+  j["pixels_ball_depth_cm"] = depth_tri * k;
+  if (data.has_ball_truth()) {
+    j["pixels_ball_vs_true_cm"] = all_true * k;
+    j["pixels_ball_depth_vs_true_cm"] = depth_true * k;
+    j["triangulation_vs_true_cm"] = tri_true * k;
+    j["triangulation_depth_vs_true_cm"] = tri_depth_true * k;
+  }
+  return j;
+}
+
 }  // namespace
 
 PointingExperimentConfig PointingExperimentConfig::full() { return {}; }
@@ -280,6 +312,7 @@ PointingResults run_pointing_experiment(const PointingDataset& data, const Point
     m["table2"][t.input][t.output]["train"] = mean_var_json(t.error.train);
     m["table2"][t.input][t.output]["test"] = mean_var_json(t.error.test);
   }
+  m["depth"]["test"] = depth_metrics(r.table2.at("pixels.ball"), data, teacher);
   // Beyond the required keys: spread over restarts and what each learner did.
   auto restarts_json = [](const TaskRun& t) {
     nlohmann::ordered_json j;

@@ -128,20 +128,12 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   const double co_joints = r.table2.at("coords.joints").error.test.mean;
   const double co_hand = r.table2.at("coords.hand").error.test.mean;
   const double px_hand = r.table2.at("pixels.hand").error.test.mean;
-  // Depth error of pixels -> ball: the error of the distance from the head.
-  double depth_abs = 0, tri_depth_abs = 0, tri_err = 0;
-  {
-    const TaskRun& ball = r.table2.at("pixels.ball");
-    for (std::size_t i = 0; i < test.size(); ++i) {
-      const double truth = distance_from(head, data.ball_triangulated.row(test[i]));
-      depth_abs += std::abs(distance_from(head, ball.test_output.row(static_cast<Eigen::Index>(i))) - truth);
-      tri_depth_abs += std::abs(distance_from(head, data.reference_balls().row(test[i])) - truth);
-      tri_err += (data.reference_balls().row(test[i]) - data.ball_triangulated.row(test[i])).norm();
-    }
-    depth_abs *= 100.0 / test.size();
-    tri_depth_abs *= 100.0 / test.size();
-    tri_err *= 100.0 / test.size();
-  }
+  // Depth error of pixels -> ball (the error of the distance from the head) and the
+  // triangulation's own error, from the experiment's metrics.
+  const auto& depth = r.metrics.at("depth").at("test");
+  const double depth_abs = depth.at("pixels_ball_depth_cm").get<double>();
+  const double tri_err = depth.value("triangulation_vs_true_cm", NAN);
+  const double tri_depth_abs = depth.value("triangulation_depth_vs_true_cm", NAN);
   double hand_vs_fk = 0, hand_vs_fk_max = 0, beyond_min = 1e9, beyond_max = 0;
   for (int i = 0; i < data.size(); ++i) {
     const double d = (data.hand.row(i) - data.hand_fk.row(i)).norm();
@@ -196,8 +188,20 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   else
     md << "The balls were presented, not placed: where they truly were is not known, so the triangulation is the "
           "reference of every figure and pointing error, and its own error is not measured. ";
-  md << "The rig renders without sensor noise (render noise_stddev in the rig file), so this is the only noise: pixelisation "
-        "of the LED's centroid.\n";
+  {
+    const double noise_px = data.info.value("detection_noise_px", 0.0);
+    if (noise_px > 0)
+      md << "Each sample's four pixel coordinates carry a seeded Gaussian detection error of " << f(noise_px, 2)
+         << " px (standard deviation) before the teacher triangulates them (`--detection-noise`), "
+         << (data.info.value("teacher_own_detection", false)
+                 ? "and the teacher triangulates a detection of its own with an independent error of the same size "
+                   "(`--teacher-own-detection`, as the iCub's stereo module measured the ball apart from its tracker)."
+                 : "so the networks' pixels and the teacher's ball are the same noisy measurement.");
+    else
+      md << "No detection noise was added (`--detection-noise`).";
+    md << " Other noise: the pixelisation of the LED's centroid and the rig's sensor noise (render noise_stddev in the "
+          "rig file, 0 in sim.yaml).\n";
+  }
   md << "- Teacher: damped-least-squares IK (model/kinematics.h, all 7 arm joints, the `hand_led` point) towards the "
         "triangulated ball projected onto a sphere of " << f(teacher.config().reach_radius_m, 2) << " m around the shoulder "
         "(the paper: \"the target hand position is projected to the outer hull of the 3D egosphere\"); the arm then "
@@ -259,7 +263,12 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
     }
   md << "\nPointing accuracy of the hand-position outputs (test, cm): pixels -> hand " << f(r.table2.at("pixels.hand").pointing.test.mean)
      << ", coords -> hand " << f(r.table2.at("coords.hand").pointing.test.mean) << ".\n";
-  md << "Depth part of pixels -> ball (test): mean |reconstructed - triangulated distance from the head| = " << f(depth_abs, 2) << " cm.\n\n";
+  md << "Depth part of pixels -> ball (test): mean |reconstructed - triangulated distance from the head| = " << f(depth_abs, 2) << " cm.";
+  if (data.has_ball_truth())
+    md << " Against the true ball: " << f(depth.at("pixels_ball_vs_true_cm").get<double>(), 2) << " cm (depth part "
+       << f(depth.at("pixels_ball_depth_vs_true_cm").get<double>(), 2) << " cm); the teacher's triangulation is "
+       << f(tri_err, 2) << " cm from it (depth part " << f(tri_depth_abs, 2) << " cm).";
+  md << "\n\n";
 
   md << "## The paper's conclusions in our simulation\n\n";
   md << "1. Reservoir at least as good as the ELM, ELM at least as good as the MLP (test hand position: SRC " << f(src_h)
@@ -285,13 +294,22 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "4. 3-D input does much better (criterion: at least 1.5x lower test error for joints and hand; paper 2.2x and 2.8x): joints "
      << f(co_joints) << " vs " << f(px_joints) << " cm, hand " << f(co_hand) << " vs " << f(px_hand) << " cm, " << holds(coords_better) << ".\n\n";
   md << "### Why\n\n";
-  md << "- In the simulation the teacher's data are a deterministic, smooth function of the very pixels the networks see: "
-        "the triangulated ball is triangulate(pixels) with a fixed head, and the joints are IK(triangulated ball) from a fixed "
-        "start. The iCub's data were noisy (the paper blames the 3-D reconstruction's variance) and its ball coordinates came "
-        "from the iCub's own stereo pipeline, not from the recorded pixel coordinates.";
+  const bool own_detection = data.info.value("teacher_own_detection", false);
+  if (own_detection)
+    md << "- Here the teacher triangulated a detection of its own (`--teacher-own-detection`), as the iCub's stereo pipeline "
+          "measured the ball apart from the recorded pixel coordinates: its ball, and the IK posture from it, carry an error "
+          "that no function of the recorded pixels can predict, and that error is mostly along the line of sight (depth).";
+  else
+    md << "- In the simulation the teacher's data are a deterministic, smooth function of the very pixels the networks see: "
+          "the triangulated ball is triangulate(pixels) with a fixed head, and the joints are IK(triangulated ball) from a fixed "
+          "start. The iCub's data were noisy (the paper blames the 3-D reconstruction's variance) and its ball coordinates came "
+          "from the iCub's own stereo pipeline, not from the recorded pixel coordinates.";
   if (depth_fails)
-    md << " Even so, the reservoir's pixels -> ball error (" << f(px_ball, 2) << " cm) is well above its pointing-posture error: "
-          "depth = f B / disparity is the most nonlinear part of the map, and a 50-neuron reservoir does not represent it well.\n";
+    md << " The reservoir's pixels -> ball error (" << f(px_ball, 2) << " cm) is well above its pointing-posture error"
+       << (own_detection ? ": the teacher's depth error cannot be learnt, and where the cameras look along the pointing rays "
+                           "it barely moves the pointing posture.\n"
+                         : ": depth = f B / disparity is the most nonlinear part of the map, and a 50-neuron reservoir does "
+                           "not represent it well.\n");
   else
     md << " So nothing keeps a network from learning depth here: pixels -> ball is a smooth 4 -> 3 map (depth = f B / "
           "disparity), which the reservoir fits to " << f(px_ball, 2) << " cm (depth part " << f(depth_abs, 2) << " cm; the "
@@ -300,11 +318,17 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
           "hold: in the paper the failure to reconstruct depth came with its noisy data; with clean stereo, depth is "
           "learnable. The ball error is still " << f(px_ball / px_joints, 1) << " times the joint map's hand error; in Fig. 2 the "
           "reconstructed distance follows the true one closely, with a small systematic bend, not the flattening "
-          "(averaging of depth) the paper shows.\n";
-  if (coords_better)
+          "(averaging of depth) the paper shows. README.md (\"Pointing: when pixels do not recover depth\") measures the "
+          "conditions under which it does hold.\n";
+  if (coords_better && own_detection)
+    md << "- 3-D input helps as in the paper: the teacher's own ball is what its postures follow, so it carries the teacher's "
+          "error that the pixels do not, and the map from it to the IK posture is less nonlinear.\n";
+  else if (coords_better)
     md << "- 3-D input helps as in the paper although it adds no information here (the pixels determine the triangulated "
           "ball exactly): the map from the 3-D position to the IK posture is much less nonlinear than the one from pixels, "
           "which must also undo the perspective projection.\n";
+  else if (own_detection)
+    md << "- 3-D input helps less than in the paper, although the teacher's own ball is exactly what its postures follow.\n";
   else
     md << "- 3-D input helps less than in the paper: the pixels already determine the triangulated ball exactly, so the "
           "3-D input adds no information, only a less nonlinear map.\n";
@@ -350,7 +374,8 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "\n## Figures\n\n![reconstructed against true depth](figures/depth_reconstruction.png)\n\n"
         "![error against ball distance](figures/error_vs_distance.png)\n\n";
   md << "## Files\n\n- metrics.json: `table1.<mlp|elm|src|hebbian>.<train|test>.<hand|pointing>.<mean|var>`, "
-        "`table2.<pixels|coords>.<joints|hand|ball>.<train|test>.<mean|var>` (cm, cm^2), `over_restarts`, `run`.\n";
+        "`table2.<pixels|coords>.<joints|hand|ball>.<train|test>.<mean|var>` (cm, cm^2), `depth.test` (pixels -> ball and the "
+        "triangulation against the true ball, in all and in depth, cm), `over_restarts`, `run`.\n";
   if (run.contains("data_dir")) md << "- data: " << run["data_dir"].get<std::string>() << " (samples.csv, manifest.json)\n";
   write_file_atomically(out / "report.md", md.str());
 }

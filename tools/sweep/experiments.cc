@@ -52,6 +52,9 @@ std::vector<ExperimentSpec> make_experiments() {
   {
     ExperimentSpec e{"reproduce", {"reproduce"}, hebbian_training_settings(), {}, "metrics.json", stage_metrics(), kHeVsUniform};
     for (auto& m : reach_metrics()) e.key_metrics.push_back(m);
+    // Stage 1 trained on the head as read while it tracks (the paper's reading).
+    e.key_metrics.push_back({"stage1_he_as_read_j0_deg", "/stage1/he_as_read/rmse_deg/0", "deg", 2.8903});
+    e.key_metrics.push_back({"stage1_he_as_read_j1_deg", "/stage1/he_as_read/rmse_deg/1", "deg", 2.8301});
     // Ours beside the paper's loop: reaching with the damped stage-2 step.
     e.key_metrics.push_back({"reach_damped_j0_deg", "/reach_damped/joint_error_deg/0", "deg", std::nullopt});
     e.key_metrics.push_back({"reach_damped_j1_deg", "/reach_damped/joint_error_deg/1", "deg", std::nullopt});
@@ -83,12 +86,20 @@ std::vector<ExperimentSpec> make_experiments() {
     pointing.push_back({n + "_hand_cm", "/table1/" + n + "/test/hand/mean", "cm", l.hand});
     pointing.push_back({n + "_pointing_cm", "/table1/" + n + "/test/pointing/mean", "cm", l.point});
   }
+  // Table 2's depth row: pixels -> ball against the teacher's ball (the paper's 14.07 cm) and
+  // against the true ball, and the teacher's own triangulation error.
+  pointing.push_back({"pixels_ball_cm", "/table2/pixels/ball/test/mean", "cm", 14.0733});
+  pointing.push_back({"pixels_ball_vs_true_cm", "/depth/test/pixels_ball_vs_true_cm", "cm", {}});
+  pointing.push_back({"triangulation_vs_true_cm", "/depth/test/triangulation_vs_true_cm", "cm", {}});
   list.push_back({"pointing reproduce",
                   {"pointing", "reproduce"},
                   {{"quick", T::boolean, "--quick", "5 restarts per learner"},
                    {"restarts", T::integer, "--restarts", "restarts per learner"},
                    {"data", T::path, "--data", "a data set written by eyehand pointing collect"},
-                   {"fixate_each", T::boolean, "--fixate-each", "the head fixates every ball"}},
+                   {"fixate_each", T::boolean, "--fixate-each", "the head fixates every ball"},
+                   {"detection_noise", T::real, "--detection-noise", "detection error of the ball's pixels (px)"},
+                   {"teacher_own_detection", T::boolean, "--teacher-own-detection",
+                    "the teacher triangulates a detection of its own"}},
                   {},
                   "metrics.json",
                   pointing,
