@@ -103,6 +103,17 @@ class Header {
     return v;
   }
   double real(const std::string& key) { return doubles(key, 1)[0]; }
+  bool has(const std::string& key) const { return fields_.count(key) != 0; }
+  // Token i of a key as an integer in [lo, hi].
+  long long integer_at(const std::string& key, std::size_t i, long long lo, long long hi) {
+    const std::string& s = tokens(key).at(i);
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (end == s.c_str() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+      fail("header field '" + key + "' has a bad integer '" + s + "'");
+    return v;
+  }
   // An integer in [lo, hi]: nothing is narrowed silently (2^32 + 10 neurons is not 10).
   long long integer(const std::string& key, long long lo, long long hi) {
     const long long v = integer(key);
@@ -157,7 +168,14 @@ void save_hebbian(const HebbianNetwork& network, const std::string& path) {
     << "sigma_follows_spacing " << (c.sigma_follows_spacing ? 1 : 0) << '\n'
     << "readout " << to_string(c.readout) << '\n'
     << "local_peak_radius " << c.local_peak_radius << '\n'
-    << "activity_cutoff " << num(c.activity_cutoff) << '\n'
+    << "activity_cutoff " << num(c.activity_cutoff) << '\n';
+  // Only when set, so that every network with N along each dimension keeps its bytes.
+  if (!c.sensory_neurons.empty()) {
+    h << "sensory_neurons";
+    for (int n : c.sensory_neurons) h << ' ' << n;
+    h << '\n';
+  }
+  h
     << "updates " << network.updates() << '\n'
     << "sensory_dims " << shape.sensory.dimensions() << '\n'
     << "motor_dims " << shape.motor.dimensions() << '\n';
@@ -238,6 +256,9 @@ HebbianNetwork parse_hebbian(std::string_view bytes, const std::string& source) 
   c.sigma_follows_spacing = header.integer("sigma_follows_spacing", 0, 1) != 0;
   c.local_peak_radius = static_cast<int>(header.integer("local_peak_radius", 0, kIntMax));
   c.activity_cutoff = header.real("activity_cutoff");
+  if (header.has("sensory_neurons"))
+    for (std::size_t d = 0; d < header.tokens("sensory_neurons").size(); ++d)
+      c.sensory_neurons.push_back(static_cast<int>(header.integer_at("sensory_neurons", d, 0, kIntMax)));
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
@@ -246,6 +267,9 @@ HebbianNetwork parse_hebbian(std::string_view bytes, const std::string& source) 
   const long updates = static_cast<long>(header.integer("updates", 0, std::numeric_limits<long>::max()));
   const long long sensory_dims = header.integer("sensory_dims", 1, 6), motor_dims = header.integer("motor_dims", 1, 6);
   const std::size_t n = static_cast<std::size_t>(c.neurons_per_dim);
+  if (!c.sensory_neurons.empty() && static_cast<long long>(c.sensory_neurons.size()) != sensory_dims)
+    header.fail("header field 'sensory_neurons' has " + std::to_string(c.sensory_neurons.size()) + " values, expected " +
+                std::to_string(sensory_dims));
 
   NetworkShape shape;
   shape.config = c;
@@ -253,8 +277,9 @@ HebbianNetwork parse_hebbian(std::string_view bytes, const std::string& source) 
     auto population = [&](const std::string& name, long long dims) {
       std::vector<std::vector<double>> centres, sigmas;
       for (long long d = 0; d < dims; ++d) {
-        centres.push_back(header.doubles(name + "_centres_" + std::to_string(d), n));
-        sigmas.push_back(header.doubles(name + "_sigmas_" + std::to_string(d), n));
+        const std::size_t nd = name == "sensory" && !c.sensory_neurons.empty() ? c.sensory_neurons[d] : n;
+        centres.push_back(header.doubles(name + "_centres_" + std::to_string(d), nd));
+        sigmas.push_back(header.doubles(name + "_sigmas_" + std::to_string(d), nd));
       }
       return PopulationCode(centres, sigmas, c.activity_cutoff);
     };

@@ -69,6 +69,9 @@ void HebbianConfig::validate() const {
   if (!(std::isfinite(training_weight) && training_weight >= 0.0))
     bad_field("training_weight", str(training_weight), "must be finite and >= 0");
   if (epochs < 1) bad_field("epochs", str(epochs), "must be >= 1");
+  for (std::size_t d = 0; d < sensory_neurons.size(); ++d)
+    if (sensory_neurons[d] < 2 || sensory_neurons[d] > 40)
+      bad_field("sensory_neurons[" + std::to_string(d) + "]", str(sensory_neurons[d]), "must be in [2, 40]");
   if (local_peak_radius < 0) bad_field("local_peak_radius", str(local_peak_radius), "must be >= 0");
   if (!(activity_cutoff > 0.0 && activity_cutoff < 1.0))
     bad_field("activity_cutoff", str(activity_cutoff), "must be in (0, 1)");
@@ -116,11 +119,15 @@ NetworkShape NetworkShape::fit(const HebbianConfig& config, const Eigen::MatrixX
   }
   const Eigen::MatrixXd s01 = shape.sensory_scaler.transform_rows(sensory_raw);
   const Eigen::MatrixXd m01 = shape.motor_scaler.transform_rows(motor_raw);
-  const int n = config.neurons_per_dim;
+  if (!config.sensory_neurons.empty() && static_cast<Eigen::Index>(config.sensory_neurons.size()) != sensory_raw.cols())
+    throw std::invalid_argument("NetworkShape::fit: sensory_neurons names " + std::to_string(config.sensory_neurons.size()) +
+                                " dimensions, the sensory samples have " + std::to_string(sensory_raw.cols()));
 
   auto allocate = [&](const Eigen::MatrixXd& data, Allocation allocation, const char* which) {
+    const bool sensory = std::string(which) == "sensory";
     std::vector<std::vector<double>> centres, sigmas;
     for (Eigen::Index d = 0; d < data.cols(); ++d) {
+      const int n = sensory && !config.sensory_neurons.empty() ? config.sensory_neurons[d] : config.neurons_per_dim;
       std::vector<double> c;
       if (allocation == Allocation::uniform) {
         c = uniform_centres(n);

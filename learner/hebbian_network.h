@@ -56,6 +56,10 @@ struct HebbianConfig {
   // Relative 1-D factor below which a neuron's activity is dropped (see population_code.h):
   // exp(-4.5), the 3-sigma rule. A saved network keeps the cutoff it was trained with.
   double activity_cutoff = kDefaultActivityCutoff;
+  // Ours, off by default: neurons along each sensory dimension, in place of N there (empty:
+  // N along every one). A coarse population can then code a context beside fine signals,
+  // e.g. stage 2's arm posture at the origin beside its pixel differences.
+  std::vector<int> sensory_neurons;
 
   // Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;

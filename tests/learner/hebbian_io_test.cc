@@ -233,5 +233,50 @@ TEST(HebbianIo, TrainingSamplesCsvHasRawAndNormalisedColumns) {
   EXPECT_THROW(write_training_samples_csv(path, shape, s.leftCols(2), m), std::invalid_argument);
 }
 
+// A network with its own count of neurons along a sensory dimension keeps it through a file;
+// one with N along every dimension writes no such line (its bytes are those of before).
+TEST(HebbianIo, PerDimensionSensoryNeuronsRoundTrip) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  Eigen::MatrixXd m(3000, 2), s(3000, 4);
+  for (int r = 0; r < 3000; ++r) {
+    m.row(r) << U(rng), U(rng);
+    const double context = U(rng);
+    s.row(r) << m(r, 0) * context, m(r, 1), m(r, 0) + m(r, 1), context;
+  }
+  HebbianConfig c;
+  c.sensory_neurons = {10, 8, 6, 3};
+  const HebbianNetwork net = fit_hebbian(c, s, m);
+  const std::string path = temp_path("per_dim.ehb");
+  save_hebbian(net, path);
+  const HebbianNetwork back = load_hebbian(path);
+  EXPECT_EQ(back.shape().config.sensory_neurons, c.sensory_neurons);
+  EXPECT_EQ(back.weights().unscaled(), net.weights().unscaled());
+  for (int r = 0; r < 100; ++r) ASSERT_EQ(back.predict(s.row(r).transpose()), net.predict(s.row(r).transpose()));
+  std::string text = read_all(path);
+  EXPECT_NE(text.find("\nsensory_neurons 10 8 6 3\n"), std::string::npos);
+  // A count that disagrees with the stored centres, or with the dimensions, is named (the
+  // checksum fixed, so only the value is wrong).
+  const auto with_counts = [&](const std::string& counts) {
+    std::string bytes = text;
+    bytes.replace(bytes.find("sensory_neurons 10 8 6 3"), 24, "sensory_neurons " + counts);
+    const std::size_t body = bytes.size() - 35;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.data(), body)));
+    bytes.replace(body + 18, 16, hex);
+    return bytes;
+  };
+  write_all(path, with_counts("10 8 6 4"));
+  expect_rejected(path, "'sensory_centres_3' has 3 values, expected 4");
+  write_all(path, with_counts("10 8 6"));
+  expect_rejected(path, "'sensory_neurons' has 3 values, expected 4");
+  write_all(path, with_counts("10 8 6 x"));
+  expect_rejected(path, "'sensory_neurons' has a bad integer 'x'");
+  save_hebbian(trained(), path);
+  text = read_all(path);
+  EXPECT_EQ(text.find("sensory_neurons"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace eyehand::learner

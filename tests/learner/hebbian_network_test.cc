@@ -58,6 +58,62 @@ Eigen::RowVectorXd rmse_normalised(const HebbianNetwork& net, const Eigen::Matri
   return (e.array().square().colwise().mean().sqrt() / range.array()).matrix();
 }
 
+// --- per-dimension sensory neurons (ours) ---------------------------------------------------
+// Stage 2's difficulty in miniature: the same joint change moves the signals differently
+// depending on a context (the arm's posture), here a rotation by up to +-80 deg. Without the
+// context the network must average the maps; a coarse context population separates them.
+struct ContextData {
+  Eigen::MatrixXd signals, with_context, motor;
+};
+ContextData context_dependent(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  ContextData d{Eigen::MatrixXd(n, 3), Eigen::MatrixXd(n, 4), Eigen::MatrixXd(n, 2)};
+  for (int r = 0; r < n; ++r) {
+    const double m0 = U(rng), m1 = U(rng), context = U(rng), a = context * 80.0 * M_PI / 180.0;
+    d.motor.row(r) << m0, m1;
+    d.signals.row(r) << std::cos(a) * m0 - std::sin(a) * m1, std::sin(a) * m0 + std::cos(a) * m1, 0.5 * (m0 + m1);
+    d.with_context.row(r) << d.signals.row(r), context;
+  }
+  return d;
+}
+
+TEST(HebbianNetwork, ACoarseContextPopulationLearnsAMapThatDependsOnIt) {
+  const ContextData train = context_dependent(20000, 5), test = context_dependent(2000, 6);
+  HebbianConfig plain;
+  plain.sigma = 0.05;
+  HebbianConfig with_context = plain;
+  with_context.sensory_neurons = {10, 10, 10, 5};
+  const HebbianNetwork a = fit_hebbian(plain, train.signals, train.motor);
+  const HebbianNetwork b = fit_hebbian(with_context, train.with_context, train.motor);
+  EXPECT_EQ(b.shape().sensory.neurons(3), 5);
+  EXPECT_EQ(b.shape().sensory.size(), 5000);
+  EXPECT_EQ(b.shape().motor.size(), 100);
+  const Eigen::RowVectorXd ea = rmse_normalised(a, test.signals, test.motor);
+  const Eigen::RowVectorXd eb = rmse_normalised(b, test.with_context, test.motor);
+  std::printf("normalised RMSE without context %.3f / %.3f, with %.3f / %.3f\n", ea[0], ea[1], eb[0], eb[1]);
+  EXPECT_LT(eb.maxCoeff(), 0.6 * ea.minCoeff());
+}
+
+TEST(HebbianConfig, SensoryNeuronsAreCheckedPerDimension) {
+  HebbianConfig c;
+  c.sensory_neurons = {10, 1, 10};
+  try {
+    c.validate();
+    ADD_FAILURE() << "1 neuron accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensory_neurons[1]"), std::string::npos) << e.what();
+  }
+  c.sensory_neurons = {10, 10};  // two for three sensory dimensions
+  const ContextData d = context_dependent(200, 1);
+  try {
+    (void)NetworkShape::fit(c, d.signals, d.motor);
+    ADD_FAILURE() << "a mismatched sensory_neurons accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensory_neurons names 2 dimensions"), std::string::npos) << e.what();
+  }
+}
+
 // --- config ----------------------------------------------------------------------------------
 
 TEST(HebbianConfig, DefaultsAreValidAndBadFieldsAreNamed) {

@@ -1,5 +1,6 @@
 // Stage 2 scored one origin at a time: rows split by origin, each origin's RMSE and wrong
-// direction computed from its own rows only (checked against sums by hand).
+// direction computed from its own rows only (checked against sums by hand); and stage 2's
+// samples given the arm's posture at their origin (ours).
 #include "tools/protocols/hebbian_experiment.h"
 
 #include <gtest/gtest.h>
@@ -32,6 +33,31 @@ TEST(Stage2PerOrigin, EachOriginIsScoredOnItsOwnRows) {
   EXPECT_EQ(origins[1].wrong_direction[1], 1.0);
   EXPECT_EQ(origins[0].wrong_direction[0], 0.0);
   EXPECT_THROW(per_origin(test, Eigen::MatrixXd(2, 2), kWrongDirectionThresholdRad), std::invalid_argument);
+}
+
+// Each sample gets its own origin's posture, after the unchanged pixel differences; a
+// sample of an origin the set does not hold is named.
+TEST(Stage2WithOriginPosture, EachSampleCarriesItsOriginsJoints) {
+  SampleSet s;
+  s.sensory_names = {"dy_px", "dx_left_px", "dx_right_px"};
+  s.origins = {{0.1, 0.2}, {-0.3, 0.4}};
+  s.add({1, 2, 3}, {0.02, 0.0}, 0.0, 1);
+  s.add({4, 5, 6}, {0.0, 0.01}, 0.04, 0);
+  s.shrink();
+  const SampleSet c = with_origin_posture(s);
+  ASSERT_EQ(c.sensory.cols(), 5);
+  EXPECT_EQ(c.sensory.row(0), (Eigen::RowVectorXd(5) << 1, 2, 3, -0.3, 0.4).finished());
+  EXPECT_EQ(c.sensory.row(1), (Eigen::RowVectorXd(5) << 4, 5, 6, 0.1, 0.2).finished());
+  EXPECT_EQ(c.motor, s.motor);
+  EXPECT_EQ(c.group, s.group);
+  EXPECT_EQ(c.sensory_names.back(), "origin_joint1_rad");
+  s.group[1] = 2;
+  try {
+    (void)with_origin_posture(s);
+    ADD_FAILURE() << "origin 2 of 2 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 1 belongs to origin 2 of 2"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -33,6 +33,9 @@ struct CommonOptions {
   std::optional<double> sigma, eta;
   // Training sizes (train): replace the preset's (--quick or the paper's).
   std::optional<int> stage1_samples, stage2_origins, stage2_samples;
+  // reproduce: neurons along each arm-posture dimension of stage 2 seeing the origin's
+  // posture (ours); 0: not trained.
+  std::optional<int> context_neurons;
   bool force = false;
 };
 
@@ -64,6 +67,7 @@ HebbianExperimentConfig experiment_config(const CommonOptions& o) {
   if (o.stage2_origins) config.stage2.origins = *o.stage2_origins;
   if (o.stage2_samples) config.stage2.samples_per_origin = *o.stage2_samples;
   if (o.neurons) config.network.neurons_per_dim = *o.neurons;
+  if (o.context_neurons) config.stage2_conditioned_neurons = *o.context_neurons;
   if (o.sigma) config.network.sigma = *o.sigma, config.sweep_options.grid.sigma = {*o.sigma};
   if (o.eta) config.network.eta = *o.eta, config.sweep_options.grid.eta = {*o.eta};
   config.validate();
@@ -274,6 +278,10 @@ EYEHAND_REGISTER_COMMAND("reproduce", "run the first paper's experiments end to 
                            auto o = std::make_shared<CommonOptions>();
                            add_hebbian_options(app, *o, "folder for report.md, metrics.json, figures and data");
                            add_network_options(app, *o);
+                           app.add_option("--context-neurons", o->context_neurons,
+                                          "ours beside the paper's stage 2: a network that also sees the arm's posture "
+                                          "at the origin, with this many neurons along each joint (default 2; 0: off)")
+                               ->check(CLI::Range(0, 0) | CLI::Range(2, 40));
                            return [o] { return run_hebbian_reproduce(*o); };
                          });
 

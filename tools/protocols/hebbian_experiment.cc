@@ -117,6 +117,16 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
   m["stage2"]["he"]["wrong_direction"] = as_vector(r.stage2.he.wrong_direction);
   m["stage2"]["uniform"]["rmse_deg"] = in_degrees(r.stage2.uniform.rmse);
   m["stage2"]["uniform"]["wrong_direction"] = as_vector(r.stage2.uniform.wrong_direction);
+  if (r.stage2_conditioned_he.network) {
+    auto& j = m["stage2"]["he_conditioned"];
+    j["rmse_deg"] = in_degrees(r.stage2_conditioned_he.rmse);
+    j["wrong_direction"] = as_vector(r.stage2_conditioned_he.wrong_direction);
+    const learner::HebbianConfig& c = r.stage2_conditioned_he.network->shape().config;
+    j["params"] = {{"sigma", c.sigma}, {"eta", c.eta}, {"training_weight", c.training_weight},
+                   {"sensory_neurons", c.sensory_neurons}};
+    const learner::SweepResult& sweep = r.stage2_conditioned_he.sweep;
+    if (!sweep.rows.empty()) j["sweep_score"] = sweep.rows[sweep.best].score;  // cross-validated, training samples
+  }
   m["stage2"]["train_samples"] = r.stage2.train.size();
   // How well any single map from pixel differences to joint changes can do on these
   // samples, against one map per origin: the limit of stage 2's design on this rig.
@@ -204,6 +214,9 @@ void HebbianExperimentConfig::validate() const {
     if (!(g > 0 && g <= 1)) throw std::invalid_argument("reach_gains: " + std::to_string(g) + " is not in (0, 1]");
   if (!reach_gains.empty() && reach_gain_trials < 1) throw std::invalid_argument("reach_gain_trials must be positive");
   if (stage2_paper_origins < 0) throw std::invalid_argument("stage2_paper_origins must not be negative");
+  if (stage2_conditioned_neurons != 0 && (stage2_conditioned_neurons < 2 || stage2_conditioned_neurons > 40))
+    throw std::invalid_argument("stage2_conditioned_neurons: " + std::to_string(stage2_conditioned_neurons) +
+                                " is neither 0 (off) nor in [2, 40]");
   if (bootstrap_resamples < 10) throw std::invalid_argument("bootstrap_resamples must be at least 10");
   network.validate();
   sweep_options.validate();
@@ -275,6 +288,21 @@ std::vector<Stage2OriginResult> per_origin(const SampleSet& test, const Eigen::M
     o.rmse = rmse(p, a);
     o.wrong_direction = wrong_direction_ratio(p, a, threshold);
     out.push_back(o);
+  }
+  return out;
+}
+
+SampleSet with_origin_posture(const SampleSet& samples) {
+  SampleSet out = samples;
+  out.sensory_names.push_back("origin_joint0_rad");
+  out.sensory_names.push_back("origin_joint1_rad");
+  out.sensory.conservativeResize(Eigen::NoChange, samples.sensory.cols() + 2);
+  for (int i = 0; i < samples.size(); ++i) {
+    const int g = samples.group.at(i);
+    if (g < 0 || g >= static_cast<int>(samples.origins.size()))
+      throw std::invalid_argument("with_origin_posture: sample " + std::to_string(i) + " belongs to origin " +
+                                  std::to_string(g) + " of " + std::to_string(samples.origins.size()));
+    out.sensory.row(i).tail<2>() = samples.origins[g].transpose();
   }
   return out;
 }
@@ -359,6 +387,16 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
                    wrong_threshold);
   phase_done("stage2_sweep_and_fit");
   result.stage2_origins = per_origin(result.stage2.test, result.stage2.he.predicted, wrong_threshold);
+  if (config.stage2_conditioned_neurons > 0) {
+    learner::HebbianConfig conditioned = config.network;
+    const int n = conditioned.neurons_per_dim, k = config.stage2_conditioned_neurons;
+    conditioned.sensory_neurons = {n, n, n, k, k};
+    result.stage2_conditioned_he =
+        train_allocation(with_origin_posture(result.stage2.train), conditioned, learner::Allocation::histogram_equalised,
+                         config.sweep, config.sweep_options, stage2_motor_range(config));
+    evaluate_allocation(result.stage2_conditioned_he, with_origin_posture(result.stage2.test), wrong_threshold);
+    phase_done("stage2_conditioned");
+  }
 
   // Merged closed loop with the histogram-equalised networks.
   {

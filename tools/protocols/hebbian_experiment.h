@@ -26,6 +26,12 @@ struct HebbianExperimentConfig {
   std::vector<double> reach_gains{1.0, 0.75, 0.5, 0.35, 0.25};
   // Stage 2 tested as the paper does: this many random origins, 200 frames each. 0: not run.
   int stage2_paper_origins = 5;
+  // Ours beside the paper's stage 2: a network that also sees the arm's posture at the
+  // origin, (dy, dx_left, dx_right, joint0, joint1) -> joint changes, with this many neurons
+  // along each posture dimension (N along the pixel differences); histogram-equalised, the
+  // same sweep, samples and test. 0: not trained. 2: the lowest cross-validated sweep score on
+  // the training samples among 2 and 3, on 9 of 10 seeds (README, "Reproducing the papers").
+  int stage2_conditioned_neurons = 2;
   // HE against uniform: a paired bootstrap of the RMSE difference on each stage's test
   // samples (stage 2: whole origins resampled), this many resamples from this seed.
   int bootstrap_resamples = 2000;
@@ -83,6 +89,7 @@ struct HebbianExperimentResult {
   SampleSet stage1_as_read;
   AllocationResult stage1_as_read_he;
   std::vector<Stage2OriginResult> stage2_origins;  // HE, the all-range test set's origins
+  AllocationResult stage2_conditioned_he;          // ours: stage 2 seeing the origin's arm posture
   // The paper's protocol: a few random origins with 200 frames each (another seed), HE.
   SampleSet stage2_paper_test;
   std::vector<Stage2OriginResult> stage2_paper_origins;
@@ -127,6 +134,10 @@ AllocationResult train_allocation(const SampleSet& train, learner::HebbianConfig
                                   const learner::LinearScaler& motor_range);
 // Fills `result`'s predictions, RMSE and wrong-direction ratio on `test`.
 void evaluate_allocation(AllocationResult& result, const SampleSet& test, double wrong_direction_threshold);
+
+// Stage 2's samples with the arm's posture at each sample's origin (samples.origins[group])
+// appended to the sensory signal: what the robot knows of its arm when it plans a step.
+SampleSet with_origin_posture(const SampleSet& stage2_samples);
 
 // The first paper's wrong-direction threshold: an actual change above 0.5 deg.
 inline constexpr double kWrongDirectionThresholdRad = 0.5 * M_PI / 180.0;

@@ -221,6 +221,12 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   o << "| stage 2, uniform neurons, RMSE (deg) | " << pair(m["stage2"]["uniform"]["rmse_deg"]) << " | 0.98199 / 1.4055 |\n";
   o << "| stage 2, uniform neurons, wrong direction (%) | " << pair(m["stage2"]["uniform"]["wrong_direction"], 100, 2)
     << " | 2.5726 / 4.7933 |\n";
+  if (m["stage2"].contains("he_conditioned")) {
+    const auto& c = m["stage2"]["he_conditioned"];
+    o << "| stage 2 seeing the arm's posture at the origin (ours), RMSE (deg) | " << pair(c["rmse_deg"]) << " | - |\n";
+    o << "| stage 2 seeing the arm's posture at the origin (ours), wrong direction (%) | "
+      << pair(c["wrong_direction"], 100, 2) << " | - |\n";
+  }
   if (m["reach"].contains("joint_error_deg"))
     o << "| merged reaching, final joint error RMS (deg) | " << pair(m["reach"]["joint_error_deg"]) << " | 0.98394 / 0.9408 |\n";
   if (m["reach"].contains("final_pixel_error_px")) {
@@ -364,6 +370,16 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
       << " deg: most of stage 2's error is this ambiguity of its inputs, not the network. How large it is depends on where "
          "the head stands and how the arm holds its other joints: `eyehand geometry` measures the floor and this network "
          "by exact kinematics for other placements, and on some the floor is far lower (README, \"Rig geometry\").\n";
+  }
+  if (m["stage2"].contains("he_conditioned")) {
+    const auto& c = m["stage2"]["he_conditioned"];
+    o << "- Ours: the same Hebbian network, learning by the same local rule, with the arm's two joint angles at the "
+         "origin as two more sensory dimensions (" << c["params"]["sensory_neurons"].dump() << " neurons along "
+         "dy, dx_left, dx_right, joint 0, joint 1; histogram-equalised; sigma, eta and C from the same sweep). So it can "
+         "learn a different map for each region of the arm's range, which a single map cannot: RMSE "
+      << pair(c["rmse_deg"]) << " deg against the paper's network's " << pair(m["stage2"]["he"]["rmse_deg"])
+      << " deg, wrong direction " << pair(c["wrong_direction"], 100, 2) << " % against "
+      << pair(m["stage2"]["he"]["wrong_direction"], 100, 2) << " %. The reaching runs use the paper's network.\n";
   }
   o << "- The paper does not give sigma, eta or C; they come from the sweep above. Joint 1's random speed is redrawn "
        "once a second in [1, 8] deg/s, joint 0 moves at 5 deg/s (the paper gives neither).\n";

@@ -51,10 +51,18 @@ std::vector<ExperimentSpec> make_experiments() {
   std::vector<ExperimentSpec> list;
   {
     ExperimentSpec e{"reproduce", {"reproduce"}, hebbian_training_settings(), {}, "metrics.json", stage_metrics(), kHeVsUniform};
+    e.settings.push_back({"context_neurons", T::integer, "--context-neurons",
+                          "neurons along each arm joint of stage 2 seeing the origin's posture (ours; 0: off)"});
     for (auto& m : reach_metrics()) e.key_metrics.push_back(m);
     // Stage 1 trained on the head as read while it tracks (the paper's reading).
     e.key_metrics.push_back({"stage1_he_as_read_j0_deg", "/stage1/he_as_read/rmse_deg/0", "deg", 2.8903});
     e.key_metrics.push_back({"stage1_he_as_read_j1_deg", "/stage1/he_as_read/rmse_deg/1", "deg", 2.8301});
+    // Ours beside the paper's stage 2: the network that also sees the origin's arm posture.
+    e.key_metrics.push_back({"stage2_he_conditioned_j0_deg", "/stage2/he_conditioned/rmse_deg/0", "deg", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_conditioned_j1_deg", "/stage2/he_conditioned/rmse_deg/1", "deg", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_conditioned_wrong_j0", "/stage2/he_conditioned/wrong_direction/0", "fraction", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_conditioned_wrong_j1", "/stage2/he_conditioned/wrong_direction/1", "fraction", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_conditioned_cv", "/stage2/he_conditioned/sweep_score", "normalised", std::nullopt});
     // Ours beside the paper's loop: reaching with the damped stage-2 step.
     e.key_metrics.push_back({"reach_damped_j0_deg", "/reach_damped/joint_error_deg/0", "deg", std::nullopt});
     e.key_metrics.push_back({"reach_damped_j1_deg", "/reach_damped/joint_error_deg/1", "deg", std::nullopt});
