@@ -73,6 +73,7 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
                      samples);
     };
   }
+  config.validate();  // before the rig starts: a refused setting costs no renderer
   auto rig = rig::open_rig(o.rig, o.seed);
   rig->activate();
   protocols::PointingDataset data = protocols::collect_pointing_data(*rig, teacher, config, true);
