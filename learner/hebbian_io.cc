@@ -104,31 +104,12 @@ class Header {
   }
   double real(const std::string& key) { return doubles(key, 1)[0]; }
   bool has(const std::string& key) const { return fields_.count(key) != 0; }
-  // Token i of a key as an integer in [lo, hi].
-  long long integer_at(const std::string& key, std::size_t i, long long lo, long long hi) {
-    const std::string& s = tokens(key).at(i);
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (end == s.c_str() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
-      fail("header field '" + key + "' has a bad integer '" + s + "'");
-    return v;
-  }
   // An integer in [lo, hi]: nothing is narrowed silently (2^32 + 10 neurons is not 10).
-  long long integer(const std::string& key, long long lo, long long hi) {
-    const long long v = integer(key);
-    if (v < lo || v > hi)
-      fail("header field '" + key + "' = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
-           std::to_string(hi) + "]");
-    return v;
-  }
-  long long integer(const std::string& key) {
-    const std::string s = text(key);
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (end == s.c_str() || *end != '\0' || errno == ERANGE) fail("header field '" + key + "' has a bad integer '" + s + "'");
-    return v;
+  long long integer(const std::string& key, long long lo, long long hi) { return in_range(key, integer(key), lo, hi); }
+  long long integer(const std::string& key) { return to_integer(key, text(key)); }
+  // Token i of a key with several values, as an integer in [lo, hi].
+  long long integer_at(const std::string& key, std::size_t i, long long lo, long long hi) {
+    return in_range(key, to_integer(key, tokens(key).at(i)), lo, hi);
   }
   std::uint64_t unsigned_integer(const std::string& key) {
     const std::string s = text(key);
@@ -137,6 +118,19 @@ class Header {
     const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
     if (s.empty() || s[0] == '-' || end == s.c_str() || *end != '\0' || errno == ERANGE)
       fail("header field '" + key + "' has a bad unsigned integer '" + s + "'");
+    return v;
+  }
+  long long to_integer(const std::string& key, const std::string& s) const {
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (end == s.c_str() || *end != '\0' || errno == ERANGE) fail("header field '" + key + "' has a bad integer '" + s + "'");
+    return v;
+  }
+  long long in_range(const std::string& key, long long v, long long lo, long long hi) const {
+    if (v < lo || v > hi)
+      fail("header field '" + key + "' = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]");
     return v;
   }
   void check_all_used() const {
@@ -277,7 +271,7 @@ HebbianNetwork parse_hebbian(std::string_view bytes, const std::string& source) 
     auto population = [&](const std::string& name, long long dims) {
       std::vector<std::vector<double>> centres, sigmas;
       for (long long d = 0; d < dims; ++d) {
-        const std::size_t nd = name == "sensory" && !c.sensory_neurons.empty() ? c.sensory_neurons[d] : n;
+        const std::size_t nd = name == "sensory" ? static_cast<std::size_t>(c.sensory_neurons_along(d)) : n;
         centres.push_back(header.doubles(name + "_centres_" + std::to_string(d), nd));
         sigmas.push_back(header.doubles(name + "_sigmas_" + std::to_string(d), nd));
       }

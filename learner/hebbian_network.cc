@@ -127,7 +127,7 @@ NetworkShape NetworkShape::fit(const HebbianConfig& config, const Eigen::MatrixX
     const bool sensory = std::string(which) == "sensory";
     std::vector<std::vector<double>> centres, sigmas;
     for (Eigen::Index d = 0; d < data.cols(); ++d) {
-      const int n = sensory && !config.sensory_neurons.empty() ? config.sensory_neurons[d] : config.neurons_per_dim;
+      const int n = sensory ? config.sensory_neurons_along(d) : config.neurons_per_dim;
       std::vector<double> c;
       if (allocation == Allocation::uniform) {
         c = uniform_centres(n);

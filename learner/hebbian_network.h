@@ -61,6 +61,8 @@ struct HebbianConfig {
   // e.g. stage 2's arm posture at the origin beside its pixel differences.
   std::vector<int> sensory_neurons;
 
+  // The neurons along sensory dimension d: sensory_neurons[d], or N when that is empty.
+  int sensory_neurons_along(std::size_t d) const { return sensory_neurons.empty() ? neurons_per_dim : sensory_neurons.at(d); }
   // Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;
 };
