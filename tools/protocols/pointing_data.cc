@@ -315,24 +315,27 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
       }
     }
     if (config.detection_noise_px > 0) {
+      // The recorded pair gets its detection error. The teacher triangulates that pair, or
+      // with teacher_own_detection a pair of its own; a pair that no longer triangulates in
+      // front of the cameras (never seen) is drawn again.
       const vision::StereoLedObservation clean = seen;
-      seen.left.pixel = clean.left.pixel + detection_noise.draw();
-      seen.right.pixel = clean.right.pixel + detection_noise.draw();
-      // The teacher's pair: the recorded one, or a detection of its own. Drawn again in the
-      // (never seen) case of a noisy pair that no longer triangulates in front of the cameras.
+      auto noisy = [&](DetectionNoise& noise, Eigen::Vector2d& left, Eigen::Vector2d& right) {
+        left = clean.left.pixel + noise.draw();
+        right = clean.right.pixel + noise.draw();
+      };
+      noisy(detection_noise, seen.left.pixel, seen.right.pixel);
+      Eigen::Vector2d left = seen.left.pixel, right = seen.right.pixel;
       for (int tries = 0;; ++tries) {
-        Eigen::Vector2d left = seen.left.pixel, right = seen.right.pixel;
-        DetectionNoise& noise = config.teacher_own_detection ? teacher_noise : detection_noise;
-        if (config.teacher_own_detection || tries > 0) {
-          left = clean.left.pixel + noise.draw();
-          right = clean.right.pixel + noise.draw();
-        }
-        if (!config.teacher_own_detection) seen.left.pixel = left, seen.right.pixel = right;
+        if (config.teacher_own_detection) noisy(teacher_noise, left, right);
         point = vision::triangulate(geometry, left, right);
         if (point.valid()) break;
         if (tries == 100)
           throw std::runtime_error("pointing collection: detection_noise_px = " + exact_number(config.detection_noise_px) +
                                    " puts ball " + std::to_string(n) + " behind the cameras in 100 draws");
+        if (!config.teacher_own_detection) {
+          noisy(detection_noise, seen.left.pixel, seen.right.pixel);
+          left = seen.left.pixel, right = seen.right.pixel;
+        }
       }
     }
     const Eigen::Vector3d triangulated = camera_pose_at(head_now) * point.position_m;
