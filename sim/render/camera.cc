@@ -61,6 +61,24 @@ std::optional<Eigen::Vector2d> project(const PinholeCamera& camera,
                          camera.fy * p.y() / p.z() + camera.cy);
 }
 
+std::optional<Eigen::AlignedBox2d> sphere_image_bounds(const PinholeCamera& camera,
+                                                       const Eigen::Vector3d& c, double radius) {
+  if (c.z() + radius < camera.near_m || c.z() - radius > camera.far_m) return std::nullopt;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (c.z() <= radius) return Eigen::AlignedBox2d(Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf));
+  // In the plane of each image axis and the optical axis the sphere is a disc wholly at
+  // Z > 0; X / Z over the disc spans the tangents' angles, centre angle +- asin(r / d).
+  Eigen::Vector2d lo, hi;
+  const double f[2] = {camera.fx, camera.fy}, principal[2] = {camera.cx, camera.cy};
+  for (int a = 0; a < 2; ++a) {
+    const double centre_angle = std::atan2(c[a], c.z());
+    const double half_angle = std::asin(radius / std::hypot(c[a], c.z()));
+    lo[a] = f[a] * std::tan(centre_angle - half_angle) + principal[a];
+    hi[a] = f[a] * std::tan(centre_angle + half_angle) + principal[a];
+  }
+  return Eigen::AlignedBox2d(lo, hi);
+}
+
 Eigen::Isometry3d optical_look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   const Eigen::Vector3d axis = target - eye;
   const Eigen::Vector3d right = axis.cross(Eigen::Vector3d::UnitZ());

@@ -40,6 +40,15 @@ std::optional<Eigen::Vector2d> project(const PinholeCamera& camera,
                                        const Eigen::Isometry3d& world_T_optical,
                                        const Eigen::Vector3d& p_world);
 
+// What a sphere can cover in the image: the pixel-coordinate box (u, v, same convention
+// as project()) that holds the projection of every point of the sphere of `radius` (m)
+// centred at `center_optical` (optical frame), from the tangents to the sphere through
+// the camera centre. std::nullopt when the sphere is wholly nearer than near_m or
+// farther than far_m (clipped away: it covers nothing). The whole plane (infinite box)
+// when the sphere reaches the plane Z = 0, where the projection is unbounded.
+std::optional<Eigen::AlignedBox2d> sphere_image_bounds(const PinholeCamera& camera,
+                                                       const Eigen::Vector3d& center_optical, double radius);
+
 // world_T_optical of a camera at `eye` (world, m) whose optical axis passes through
 // `target`, with the image's up toward world +z. Throws std::invalid_argument when
 // target is at eye or straight above or below it (no up direction).

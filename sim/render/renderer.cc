@@ -61,6 +61,37 @@ GlTexture load_texture(const std::filesystem::path& image) {
   return texture;
 }
 
+// A sphere holding every vertex a range's triangles use (model frame): the centre of
+// their bounding box and the farthest of them from it.
+struct BoundingSphere {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+BoundingSphere bound(const CpuMesh& mesh, const MeshRange& range) {
+  Eigen::AlignedBox3d box;
+  auto vertex = [&](std::uint32_t k) {
+    return mesh.positions[range.base_vertex + mesh.indices[range.first_index + k]].cast<double>().eval();
+  };
+  for (std::uint32_t k = 0; k < range.index_count; ++k) box.extend(vertex(k));
+  BoundingSphere b;
+  if (box.isEmpty()) return b;
+  b.centre = box.center();
+  for (std::uint32_t k = 0; k < range.index_count; ++k) b.radius = std::max(b.radius, (vertex(k) - b.centre).norm());
+  return b;
+}
+
+// Whether a sphere (world frame) can cover a pixel of `region` (image pixels) of this
+// view; with a pixel's margin for rounding, so that what is skipped could not have
+// changed a pixel there.
+bool may_cover(const PinholeCamera& camera, const Eigen::Isometry3d& optical_T_world, const BoundingSphere& s,
+               const cv::Rect& region) {
+  const auto box = sphere_image_bounds(camera, optical_T_world * s.centre, s.radius);
+  if (!box) return false;
+  return box->max().x() >= region.x - 1.5 && box->min().x() <= region.x + region.width + 0.5 &&
+         box->max().y() >= region.y - 1.5 && box->min().y() <= region.y + region.height + 0.5;
+}
+
 ObjectPose make_pose(const Eigen::Affine3d& world_T_model) {
   ObjectPose pose;
   pose.world_T_model = world_T_model.matrix().cast<float>();
@@ -87,6 +118,9 @@ struct Renderer::Impl {
   cv::Mat rgba;        // read-back scratch
   cv::Mat background;  // background_image()'s
   std::vector<ObjectPose> item_poses;
+  std::vector<BoundingSphere> item_bounds;        // model frame, per item
+  std::vector<BoundingSphere> item_world_bounds;  // this frame's, per item
+  int objects_drawn = 0;                          // by the last render, over its eyes
   std::vector<std::pair<float, std::size_t>> draw_order;
 
   Impl(const model::RobotModel& model, const RenderOptions& opts)
@@ -106,6 +140,7 @@ struct Renderer::Impl {
     CpuMesh sphere = tessellate_sphere(1.0);
     sphere.set_color(Eigen::Vector4d::Ones());
     unit_sphere_range = builder.add(sphere);
+    for (const DrawItem& item : items) item_bounds.push_back(bound(builder.combined(), item.range));
     mesh.emplace(builder);
     self_test();
   }
@@ -160,6 +195,7 @@ struct Renderer::Impl {
     }
     framebuffer = &found->second;
     framebuffer->bind_for_drawing();
+    objects_drawn = 0;
     glClearColor(static_cast<float>(options.background_rgb.x()),
                  static_cast<float>(options.background_rgb.y()),
                  static_cast<float>(options.background_rgb.z()), 1.0f);
@@ -198,16 +234,24 @@ struct Renderer::Impl {
 
   void compute_item_poses(const std::vector<Eigen::Isometry3d>& links) {
     item_poses.resize(items.size());
+    item_world_bounds.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
       const DrawItem& item = items[i];
       Eigen::Affine3d t = Eigen::Affine3d(links[item.link] * item.link_T_geometry);
       t.scale(item.scale);
       item_poses[i] = make_pose(t);
+      item_world_bounds[i] = {t * item_bounds[i].centre, item_bounds[i].radius * item.scale.cwiseAbs().maxCoeff()};
     }
   }
 
-  void draw_view(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical, int x0) {
+  // One eye at x0 in the target. Only objects that can cover a pixel of `region` (image
+  // pixels: the whole image, or the eye's region of interest) are drawn: the others
+  // could not change a pixel that is kept, and on llvmpipe each draw costs the calling
+  // thread its vertex work whether or not a pixel survives the scissor.
+  void draw_view(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical, int x0,
+                 const cv::Rect& region) {
     glViewport(x0, 0, camera.width, camera.height);
+    const Eigen::Isometry3d optical_T_world = world_T_optical.inverse();
     const Eigen::Matrix4f view_proj =
         (gl_projection(camera) * world_T_optical.inverse().matrix()).cast<float>();
     const Eigen::Vector3f eye = world_T_optical.translation().cast<float>();
@@ -234,6 +278,8 @@ struct Renderer::Impl {
     }
     std::sort(draw_order.begin(), draw_order.end());
     for (const auto& [distance_sq, i] : draw_order) {
+      if (!may_cover(camera, optical_T_world, item_world_bounds[i], region)) continue;
+      ++objects_drawn;
       set_culling(items[i].closed);
       const ShaderProgram* wanted = items[i].texture >= 0 ? &*textured_program : &*program;
       if (wanted != in_use) {
@@ -247,6 +293,8 @@ struct Renderer::Impl {
     if (in_use != &*program) program->use();
     set_culling(true);
     for (const auto& [name, m] : markers) {
+      if (!may_cover(camera, optical_T_world, {m.position, m.radius}, region)) continue;
+      ++objects_drawn;
       Eigen::Affine3d t = Eigen::Translation3d(m.position) * Eigen::Scaling(m.radius);
       const ObjectPose pose = make_pose(t);
       program->set_object(pose.world_T_model, pose.normal_matrix, m.rgba.cast<float>(),
@@ -296,7 +344,7 @@ cv::Mat Renderer::render_color(const PinholeCamera& camera, const Eigen::Isometr
   s.check_inputs(camera, world_T_links);
   s.prepare_target(camera.width, camera.height);
   s.compute_item_poses(world_T_links);
-  s.draw_view(camera, world_T_optical, 0);
+  s.draw_view(camera, world_T_optical, 0, cv::Rect(0, 0, camera.width, camera.height));
   s.framebuffer->read_rgba(0, 0, camera.width, camera.height, s.rgba);
   return s.read_color(0, camera.width, camera.height);
 }
@@ -307,7 +355,7 @@ cv::Mat Renderer::render_depth(const PinholeCamera& camera, const Eigen::Isometr
   s.check_inputs(camera, world_T_links);
   s.prepare_target(camera.width, camera.height);
   s.compute_item_poses(world_T_links);
-  s.draw_view(camera, world_T_optical, 0);
+  s.draw_view(camera, world_T_optical, 0, cv::Rect(0, 0, camera.width, camera.height));
   cv::Mat depth;
   s.framebuffer->read_depth(0, 0, camera.width, camera.height, depth);
   for (int r = 0; r < depth.rows; ++r) {
@@ -327,8 +375,9 @@ StereoImages Renderer::render_stereo(const PinholeCamera& camera, const Eigen::I
   // Both eyes side by side in one framebuffer: one clear, one read-back.
   s.prepare_target(2 * camera.width, camera.height);
   s.compute_item_poses(world_T_links);
-  s.draw_view(camera, world_T_left, 0);
-  s.draw_view(camera, world_T_right, camera.width);
+  const cv::Rect image(0, 0, camera.width, camera.height);
+  s.draw_view(camera, world_T_left, 0, image);
+  s.draw_view(camera, world_T_right, camera.width, image);
   s.framebuffer->read_rgba(0, 0, 2 * camera.width, camera.height, s.rgba);
   StereoImages out;
   out.left = s.read_color(0, camera.width, camera.height);
@@ -355,7 +404,7 @@ StereoImages Renderer::render_stereo(const PinholeCamera& camera, const Eigen::I
     if (region.empty()) continue;  // outside the image: nothing to draw
     glEnable(GL_SCISSOR_TEST);
     glScissor(x0 + region.x, region.y, region.width, region.height);
-    s.draw_view(camera, *pose, x0);
+    s.draw_view(camera, *pose, x0, region);
     glDisable(GL_SCISSOR_TEST);
   }
   StereoImages out;
@@ -392,5 +441,6 @@ void Renderer::remove_marker(const std::string& name) { impl_->markers.erase(nam
 const RenderOptions& Renderer::options() const { return impl_->options; }
 const EglContext& Renderer::context() const { return *impl_->context; }
 int Renderer::link_count() const { return impl_->link_count; }
+int Renderer::objects_drawn() const { return impl_->objects_drawn; }
 
 }  // namespace eyehand::render

@@ -85,6 +85,10 @@ class Renderer {
   const RenderOptions& options() const;
   const EglContext& context() const;
   int link_count() const;
+  // Objects (model parts and markers) the last render drew, summed over its eyes: those
+  // that can cover a pixel of the image or of the region asked for (the ground is not
+  // counted).
+  int objects_drawn() const;
 
  private:
   struct Impl;

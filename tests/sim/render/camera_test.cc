@@ -1,5 +1,6 @@
 // PinholeCamera validation and projection; the GL projection matrix checked against
-// project() as pure maths (the rendered agreement is in led_centroid_test.cc).
+// project() as pure maths (the rendered agreement is in led_centroid_test.cc); a
+// sphere's image bounds against the projections of points sampled on it.
 #include "sim/render/camera.h"
 
 #include <gtest/gtest.h>
@@ -118,6 +119,42 @@ TEST(LinearizeDepth, InvertsTheProjection) {
     EXPECT_NEAR(linearize_depth(c, d), z, 1e-9 * z);
   }
   EXPECT_TRUE(std::isinf(linearize_depth(c, 1.0)));
+}
+
+// Every sampled point of the sphere projects inside the bounds, and the bounds are
+// tight: the sampled extremes come within a fraction of a pixel of them.
+TEST(SphereImageBounds, HoldEveryPointOfTheSphereAndNoMore) {
+  const auto c = good_camera();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> lateral(-1.5, 1.5), depth(0.6, 4.0), size(0.01, 0.4);
+  std::normal_distribution<double> gauss;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Vector3d centre(lateral(rng), lateral(rng), depth(rng));
+    const double r = std::min(size(rng), 0.9 * centre.z());
+    const auto box = sphere_image_bounds(c, centre, r);
+    ASSERT_TRUE(box) << "trial " << trial;
+    Eigen::AlignedBox2d seen;
+    for (int k = 0; k < 20000; ++k) {
+      const Eigen::Vector3d n = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
+      const auto uv = project(c, Eigen::Isometry3d::Identity(), centre + r * n);
+      ASSERT_TRUE(uv);
+      EXPECT_TRUE(box->exteriorDistance(*uv) < 1e-9) << "trial " << trial << ": " << uv->transpose() << " outside";
+      seen.extend(*uv);
+    }
+    const double span = box->sizes().maxCoeff();
+    EXPECT_LT((box->min() - seen.min()).cwiseAbs().maxCoeff(), 0.01 * span + 0.5) << "trial " << trial;
+    EXPECT_LT((box->max() - seen.max()).cwiseAbs().maxCoeff(), 0.01 * span + 0.5) << "trial " << trial;
+  }
+}
+
+TEST(SphereImageBounds, ClippedSpheresCoverNothingAndOnesAtTheCameraEverything) {
+  const auto c = good_camera();
+  EXPECT_FALSE(sphere_image_bounds(c, Eigen::Vector3d(0, 0, -1.0), 0.2));          // behind
+  EXPECT_FALSE(sphere_image_bounds(c, Eigen::Vector3d(0, 0, 0.02), 0.01));         // nearer than near_m
+  EXPECT_FALSE(sphere_image_bounds(c, Eigen::Vector3d(0, 0, c.far_m + 1), 0.5));   // beyond far_m
+  const auto around = sphere_image_bounds(c, Eigen::Vector3d(0.3, 0, 0.1), 0.5);  // reaches Z = 0
+  ASSERT_TRUE(around);
+  EXPECT_TRUE(std::isinf(around->min().x()) && std::isinf(around->max().y()));
 }
 
 }  // namespace

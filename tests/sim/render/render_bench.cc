@@ -98,7 +98,8 @@ void run_ours(benchmark::State& state, bool ground) {
     benchmark::DoNotOptimize(pair.left.data);
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(renderer.context().gl_renderer());
+  state.SetLabel(renderer.context().gl_renderer() + "; " + std::to_string(renderer.objects_drawn()) +
+                 " objects drawn for the pair");
   dump(std::string("ours") + (ground ? "" : "_noground") + "_left", pair.left);
   dump(std::string("ours") + (ground ? "" : "_noground") + "_right", pair.right);
 }
@@ -122,7 +123,8 @@ void BM_OursStereoRegions(benchmark::State& state) {
     benchmark::DoNotOptimize(pair.left.data);
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel("two " + std::to_string(side) + " px windows, with the ground");
+  state.SetLabel("two " + std::to_string(side) + " px windows, with the ground; " +
+                 std::to_string(renderer.objects_drawn()) + " objects drawn for the pair");
 }
 BENCHMARK(BM_OursStereoRegions)->UseRealTime()->Unit(benchmark::kMillisecond);
 

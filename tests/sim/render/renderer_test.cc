@@ -200,6 +200,54 @@ TEST(Renderer, RegionsOfInterestHoldTheWholeImagesPixels) {
   }
 }
 
+// Objects that cannot cover a kept pixel are not drawn, and that changes no pixel: a
+// grid of small boxes (one per part) and a box behind the camera, whole images and
+// windows cutting through the boxes, against a renderer whose every view asks for the
+// whole image.
+TEST(Renderer, ObjectsOutsideTheKeptPixelsAreSkippedWithoutChangingAPixel) {
+  model::Link grid;
+  for (int i = 0; i < 8; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      grid.visuals.push_back(testing::box_visual({0.05, 0.05, 0.05}, {-0.4 + 0.11 * i, -0.4 + 0.11 * j, 0.8},
+                                        {0.1 + 0.1 * i, 0.2, 0.9 - 0.1 * j, 1}));
+    }
+  }
+  grid.visuals.push_back(testing::box_visual({0.3, 0.3, 0.3}, {1.6, -1.6, 1.8}, {1, 0, 0, 1}));  // behind the eyes
+  const model::RobotModel scene = testing::model_with_links({grid});
+  Renderer whole(scene), regions(scene);
+  const auto cam = eye_camera();
+  const Eigen::Isometry3d left = look_at({0.9, -0.9, 1.4}, {0.0, 0.0, 0.8});
+  const Eigen::Isometry3d right = left * Eigen::Translation3d(0.12, 0, 0);
+  const std::vector<Eigen::Isometry3d> links{Eigen::Isometry3d::Identity()};
+  const StereoImages full = whole.render_stereo(cam, left, right, links);
+  // At least every box whose centre is in view, never the one behind the eyes.
+  int centres_in_view = 0;
+  for (const auto& eye : {left, right}) {
+    for (int k = 0; k + 1 < static_cast<int>(scene.links[0].visuals.size()); ++k) {
+      const auto uv = project(cam, eye, scene.links[0].visuals[k].origin.translation());
+      if (uv && uv->x() >= 0 && uv->x() < cam.width && uv->y() >= 0 && uv->y() < cam.height) ++centres_in_view;
+    }
+  }
+  EXPECT_GE(whole.objects_drawn(), centres_in_view);
+  EXPECT_GT(centres_in_view, 64);
+  EXPECT_LE(whole.objects_drawn(), 2 * 64) << "the box behind the eyes is drawn";
+  // Windows through the grid, and windows of ground and sky where no box reaches.
+  for (const auto& [r, boxes_there] : {std::pair{StereoRegions{cv::Rect(300, 200, 60, 60), cv::Rect(250, 230, 107, 107)}, true},
+                                       std::pair{StereoRegions{cv::Rect(101, 77, 33, 21), cv::Rect(0, 0, 640, 1)}, false},
+                                       std::pair{StereoRegions{cv::Rect(500, 300, 140, 180), cv::Rect(7, 400, 9, 80)}, true}}) {
+    const StereoImages part = regions.render_stereo(cam, left, right, links, r);
+    if (boxes_there) {
+      EXPECT_GT(regions.objects_drawn(), 0) << r.left << " " << r.right;
+    } else {
+      EXPECT_EQ(regions.objects_drawn(), 0) << r.left << " " << r.right;
+      EXPECT_GT(cv::norm(full.left, part.left, cv::NORM_L1), 0.0) << "the grid is in the whole image, not in " << r.left;
+    }
+    EXPECT_LT(regions.objects_drawn(), whole.objects_drawn()) << r.left << " " << r.right;
+    EXPECT_EQ(cv::norm(full.left(r.left), part.left(r.left), cv::NORM_INF), 0.0) << r.left;
+    EXPECT_EQ(cv::norm(full.right(r.right), part.right(r.right), cv::NORM_INF), 0.0) << r.right;
+  }
+}
+
 TEST(Renderer, RejectsInvalidIntrinsicsWithTheFieldName) {
   Renderer r(testing::table_scene());
   auto cam = eye_camera();
