@@ -1,6 +1,7 @@
 // Stage 2 scored one origin at a time: rows split by origin, each origin's RMSE and wrong
 // direction computed from its own rows only (checked against sums by hand); and stage 2's
-// samples given the arm's posture at their origin (ours).
+// samples given the arm's posture at their origin (ours); and the network scored on its
+// own training samples, as the paper's text defines the wrong-direction ratio.
 #include "tools/protocols/hebbian_experiment.h"
 
 #include <gtest/gtest.h>
@@ -58,6 +59,44 @@ TEST(Stage2WithOriginPosture, EachSampleCarriesItsOriginsJoints) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("sample 1 belongs to origin 2 of 2"), std::string::npos) << e.what();
   }
+}
+
+// A network trained on one set and tested on another: the training scores are those of
+// its predictions on the training rows (counted here by hand), not the test's.
+TEST(Stage2OnTraining, ScoresTheSamplesTheNetworkWasTrainedOn) {
+  auto make = [](int n, double phase) {
+    SampleSet s;
+    s.sensory_names = {"dy_px", "dx_left_px", "dx_right_px"};
+    for (int i = 0; i < n; ++i) {
+      const double a = std::sin(0.7 * i + phase), b = std::cos(1.3 * i + phase);
+      const Eigen::Vector2d motor(0.08 * a, 0.08 * b);  // within +-6 deg
+      s.add({40 * a + 10 * b, 30 * b, 35 * a}, motor, 0.04 * i, 0);
+    }
+    s.shrink();
+    return s;
+  };
+  const SampleSet train = make(300, 0.0), test = make(80, 0.35);
+  learner::HebbianConfig config;
+  config.neurons_per_dim = 6;
+  AllocationResult r = train_allocation(train, config, learner::Allocation::histogram_equalised, false, {},
+                                        learner::LinearScaler::from_range(Eigen::Vector2d::Constant(-0.105),
+                                                                          Eigen::Vector2d::Constant(0.105)));
+  evaluate_allocation(r, test, kWrongDirectionThresholdRad);
+  evaluate_on_training(r, train, kWrongDirectionThresholdRad);
+  const Eigen::MatrixXd p = r.network->predict_rows(train.sensory);
+  for (int j = 0; j < 2; ++j) {
+    double sq = 0;
+    int wrong = 0;
+    for (int i = 0; i < train.size(); ++i) {
+      const double actual = train.motor(i, j), predicted = p(i, j);
+      sq += (predicted - actual) * (predicted - actual);
+      if (std::abs(actual) > kWrongDirectionThresholdRad && predicted * actual < 0) ++wrong;
+    }
+    EXPECT_NEAR(r.train_rmse[j], std::sqrt(sq / train.size()), 1e-12) << "joint " << j;
+    EXPECT_DOUBLE_EQ(r.train_wrong_direction[j], static_cast<double>(wrong) / train.size()) << "joint " << j;
+    EXPECT_NE(r.train_rmse[j], r.rmse[j]) << "joint " << j << ": the test's score, not the training samples'";
+  }
+  EXPECT_EQ(r.predicted.rows(), test.size());  // the test predictions are left as they were
 }
 
 }  // namespace

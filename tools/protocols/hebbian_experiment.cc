@@ -117,6 +117,11 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
   m["stage2"]["he"]["wrong_direction"] = as_vector(r.stage2.he.wrong_direction);
   m["stage2"]["uniform"]["rmse_deg"] = in_degrees(r.stage2.uniform.rmse);
   m["stage2"]["uniform"]["wrong_direction"] = as_vector(r.stage2.uniform.wrong_direction);
+  for (const auto& [tag, a] : {std::pair{"he", &r.stage2.he}, std::pair{"uniform", &r.stage2.uniform}}) {
+    if (a->train_rmse.size() == 0) continue;
+    m["stage2"][tag]["on_training"] = {{"rmse_deg", in_degrees(a->train_rmse)},
+                                       {"wrong_direction", as_vector(a->train_wrong_direction)}};
+  }
   if (r.stage2_conditioned_he.network) {
     auto& j = m["stage2"]["he_conditioned"];
     j["rmse_deg"] = in_degrees(r.stage2_conditioned_he.rmse);
@@ -240,6 +245,12 @@ void evaluate_allocation(AllocationResult& result, const SampleSet& test, double
   result.predicted = result.network->predict_rows(test.sensory);
   result.rmse = rmse(result.predicted, test.motor);
   result.wrong_direction = wrong_direction_ratio(result.predicted, test.motor, threshold);
+}
+
+void evaluate_on_training(AllocationResult& result, const SampleSet& train, double threshold) {
+  const Eigen::MatrixXd predicted = result.network->predict_rows(train.sensory);
+  result.train_rmse = rmse(predicted, train.motor);
+  result.train_wrong_direction = wrong_direction_ratio(predicted, train.motor, threshold);
 }
 
 learner::LinearScaler stage1_motor_range(const HebbianExperimentConfig& config) {
@@ -385,6 +396,8 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
   phase_done("stage2_collect");
   fit_and_evaluate(result.stage2, config.network, config.sweep, config.sweep_options, stage2_motor_range(config),
                    wrong_threshold);
+  evaluate_on_training(result.stage2.he, result.stage2.train, wrong_threshold);
+  evaluate_on_training(result.stage2.uniform, result.stage2.train, wrong_threshold);
   phase_done("stage2_sweep_and_fit");
   result.stage2_origins = per_origin(result.stage2.test, result.stage2.he.predicted, wrong_threshold);
   if (config.stage2_conditioned_neurons > 0) {

@@ -56,6 +56,9 @@ struct AllocationResult {
   Eigen::MatrixXd predicted;        // on the test samples, raw units
   Eigen::VectorXd rmse;             // per joint, rad
   Eigen::VectorXd wrong_direction;  // per joint, fraction (stage 2)
+  // The same two scores on the network's own training samples (stage 2): the paper
+  // defines its wrong-direction ratio "over total number of training set".
+  Eigen::VectorXd train_rmse, train_wrong_direction;
 };
 
 struct StageResult {
@@ -134,6 +137,9 @@ AllocationResult train_allocation(const SampleSet& train, learner::HebbianConfig
                                   const learner::LinearScaler& motor_range);
 // Fills `result`'s predictions, RMSE and wrong-direction ratio on `test`.
 void evaluate_allocation(AllocationResult& result, const SampleSet& test, double wrong_direction_threshold);
+// Fills `result`'s train_rmse and train_wrong_direction on `train`, the samples it was
+// trained on.
+void evaluate_on_training(AllocationResult& result, const SampleSet& train, double wrong_direction_threshold);
 
 // Stage 2's samples with the arm's posture at each sample's origin (samples.origins[group])
 // appended to the sensory signal: what the robot knows of its arm when it plans a step.

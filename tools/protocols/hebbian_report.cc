@@ -221,6 +221,16 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   o << "| stage 2, uniform neurons, RMSE (deg) | " << pair(m["stage2"]["uniform"]["rmse_deg"]) << " | 0.98199 / 1.4055 |\n";
   o << "| stage 2, uniform neurons, wrong direction (%) | " << pair(m["stage2"]["uniform"]["wrong_direction"], 100, 2)
     << " | 2.5726 / 4.7933 |\n";
+  if (m["stage2"]["he"].contains("on_training")) {
+    const auto& he = m["stage2"]["he"]["on_training"];
+    const auto& uniform = m["stage2"]["uniform"]["on_training"];
+    o << "| stage 2, histogram equalisation, on its training samples: RMSE (deg) | " << pair(he["rmse_deg"])
+      << " | 0.85109 / 1.1784 |\n";
+    o << "| stage 2, histogram equalisation, on its training samples: wrong direction (%) | "
+      << pair(he["wrong_direction"], 100, 2) << " | 1.0774 / 1.5391 |\n";
+    o << "| stage 2, uniform neurons, on its training samples: wrong direction (%) | "
+      << pair(uniform["wrong_direction"], 100, 2) << " | 2.5726 / 4.7933 |\n";
+  }
   if (m["stage2"].contains("he_conditioned")) {
     const auto& c = m["stage2"]["he_conditioned"];
     o << "| stage 2 seeing the arm's posture at the origin (ours), RMSE (deg) | " << pair(c["rmse_deg"]) << " | - |\n";
@@ -247,6 +257,12 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
       o << "| " << label << ", final joint error RMS (deg) | " << pair(d["joint_error_deg"]) << " | - |\n";
   }
   o << "\n";
+  if (m["stage2"]["he"].contains("on_training")) {
+    o << "The stage-2 rows score the network on test origins it was not trained at (SPEC section 4). The paper's text "
+         "defines its wrong-direction ratio \"over total number of training set\"; the rows \"on its training samples\" "
+         "score the same network on the samples it was trained on, as that sentence reads. Both are the paper's method; "
+         "only the samples scored differ.\n\n";
+  }
 
   if (m["stage1"].contains("he_minus_uniform_rmse_deg")) {
     o << "Is histogram equalisation better? The RMSE of HE minus that of uniform neurons on the same test samples, with "
