@@ -1,11 +1,15 @@
 #include "learner/hebbian_sweep.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace eyehand::learner {
 
@@ -33,6 +37,7 @@ void SweepOptions::validate() const {
   if (folds < 2) throw std::invalid_argument("SweepOptions.folds = " + std::to_string(folds) + ": must be >= 2");
   if (block_length < 1)
     throw std::invalid_argument("SweepOptions.block_length = " + std::to_string(block_length) + ": must be >= 1");
+  if (threads < 0) throw std::invalid_argument("SweepOptions.threads = " + std::to_string(threads) + ": must be >= 0");
 }
 
 SweepResult sweep_hebbian(const HebbianConfig& base, const Eigen::MatrixXd& sensory_raw,
@@ -64,45 +69,84 @@ SweepResult sweep_hebbian(const HebbianConfig& base, const Eigen::MatrixXd& sens
   // Normalised error is relative to the whole training set's motor range, the same for every fold.
   const LinearScaler full_motor = motor_scaler ? *motor_scaler : LinearScaler::fit(motor_raw);
   const Eigen::Index outputs = motor_raw.cols();
+  std::vector<Eigen::MatrixXd> s_train(options.folds), m_train(options.folds), s_valid(options.folds),
+      m_valid(options.folds);
+  for (int f = 0; f < options.folds; ++f) {
+    s_train[f] = take_rows(sensory_raw, train_rows[f]);
+    m_train[f] = take_rows(motor_raw, train_rows[f]);
+    s_valid[f] = take_rows(sensory_raw, valid_rows[f]);
+    m_valid[f] = take_rows(motor_raw, valid_rows[f]);
+  }
 
-  SweepResult result;
   const auto& g = options.grid;
-  const std::size_t total = g.sigma.size() * g.eta.size() * g.training_weight.size() * options.folds;
-  std::size_t done = 0;
+  std::vector<SweepRow> rows;
   for (double sigma : g.sigma)
     for (double eta : g.eta)
       for (double c : g.training_weight) {
-        HebbianConfig config = base;
-        config.sigma = sigma;
-        config.eta = eta;
-        config.training_weight = c;
-        config.validate();
-        Eigen::VectorXd squared = Eigen::VectorXd::Zero(outputs);
-        Eigen::Index count = 0;
-        for (int f = 0; f < options.folds; ++f) {
-          const Eigen::MatrixXd s_train = take_rows(sensory_raw, train_rows[f]);
-          const Eigen::MatrixXd m_train = take_rows(motor_raw, train_rows[f]);
-          const HebbianNetwork net = fit_hebbian(config, s_train, m_train, motor_scaler);
-          const Eigen::MatrixXd predicted = net.predict_rows(take_rows(sensory_raw, valid_rows[f]));
-          const Eigen::MatrixXd error = predicted - take_rows(motor_raw, valid_rows[f]);
-          squared += error.array().square().colwise().sum().matrix().transpose();
-          count += error.rows();
-          if (progress) progress(++done, total);
-        }
         SweepRow row;
         row.sigma = sigma;
         row.eta = eta;
         row.training_weight = c;
-        for (Eigen::Index o = 0; o < outputs; ++o) {
-          const double rmse = std::sqrt(squared[o] / static_cast<double>(count));
-          row.rmse_raw.push_back(rmse);
-          const double range = full_motor.in_max()[o] - full_motor.in_min()[o];
-          row.rmse_normalised.push_back(range > 0 ? rmse / range : rmse);
-        }
-        row.score = std::accumulate(row.rmse_normalised.begin(), row.rmse_normalised.end(), 0.0) /
-                    static_cast<double>(outputs);
-        result.rows.push_back(std::move(row));
+        rows.push_back(row);
       }
+  const std::size_t total = rows.size() * static_cast<std::size_t>(options.folds);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+
+  // One grid point: its networks on every fold, scored on the held-out folds. Points are
+  // independent and each is computed alone, so the result does not depend on the threads.
+  auto score = [&](SweepRow& row) {
+    HebbianConfig config = base;
+    config.sigma = row.sigma;
+    config.eta = row.eta;
+    config.training_weight = row.training_weight;
+    config.validate();
+    Eigen::VectorXd squared = Eigen::VectorXd::Zero(outputs);
+    Eigen::Index count = 0;
+    for (int f = 0; f < options.folds; ++f) {
+      const HebbianNetwork net = fit_hebbian(config, s_train[f], m_train[f], motor_scaler);
+      const Eigen::MatrixXd error = net.predict_rows(s_valid[f]) - m_valid[f];
+      squared += error.array().square().colwise().sum().matrix().transpose();
+      count += error.rows();
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(++done, total);
+      }
+    }
+    for (Eigen::Index o = 0; o < outputs; ++o) {
+      const double rmse = std::sqrt(squared[o] / static_cast<double>(count));
+      row.rmse_raw.push_back(rmse);
+      const double range = full_motor.in_max()[o] - full_motor.in_min()[o];
+      row.rmse_normalised.push_back(range > 0 ? rmse / range : rmse);
+    }
+    row.score = std::accumulate(row.rmse_normalised.begin(), row.rmse_normalised.end(), 0.0) /
+                static_cast<double>(outputs);
+  };
+
+  // Workers take the next grid point in turn; the first failure (in grid order) is rethrown.
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers =
+      std::min<std::size_t>(rows.size(), options.threads > 0 ? static_cast<std::size_t>(options.threads) : hardware);
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> failure(rows.size());
+  auto work = [&] {
+    for (std::size_t i = next++; i < rows.size(); i = next++) {
+      try {
+        score(rows[i]);
+      } catch (...) {
+        failure[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : failure)
+    if (e) std::rethrow_exception(e);
+
+  SweepResult result;
+  result.rows = std::move(rows);
   for (std::size_t i = 1; i < result.rows.size(); ++i)
     if (result.rows[i].score < result.rows[result.best].score) result.best = i;
   result.best_config = base;

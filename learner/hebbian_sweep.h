@@ -32,6 +32,9 @@ struct SweepOptions {
   int folds = 3;
   int block_length = 100;
   std::uint64_t seed = 1;
+  // Grid points are trained on this many threads (0: one per hardware thread). The
+  // result is the same for any number.
+  int threads = 0;
   void validate() const;  // throws std::invalid_argument naming the bad field
 };
 
@@ -49,7 +52,8 @@ struct SweepResult {
 };
 
 // Runs the grid (rows * folds trainings) with `base` for every other field. motor_scaler as in
-// NetworkShape::fit. progress(done, total) is called after each training if given. Throws
+// NetworkShape::fit. progress(done, total) is called after each training if given (from
+// the sweep's threads, one call at a time, `done` counting up). Throws
 // std::invalid_argument on a bad config or options, or fewer than 2 blocks per fold.
 SweepResult sweep_hebbian(const HebbianConfig& base, const Eigen::MatrixXd& sensory_raw,
                           const Eigen::MatrixXd& motor_raw, const SweepOptions& options = {},

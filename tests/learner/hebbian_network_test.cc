@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 
@@ -363,6 +364,42 @@ TEST(HebbianSweep, PicksTheBestRowAndUsesOnlyTheGrid) {
   EXPECT_THROW(sweep_hebbian(HebbianConfig{}, s, m, o), std::invalid_argument);
   o.folds = 3;
   o.grid.eta = {};
+  EXPECT_THROW(sweep_hebbian(HebbianConfig{}, s, m, o), std::invalid_argument);
+}
+
+// The grid points run on threads; what comes out is the serial sweep's to the bit, and the
+// progress calls count up one at a time to the total.
+TEST(HebbianSweep, ThreadsGiveTheSerialResultExactly) {
+  const Eigen::MatrixXd m = trajectory(1500, 3), s = linear_map(m);
+  SweepOptions o;
+  o.grid.sigma = {0.035, 0.05, 0.075};
+  o.grid.eta = {0.01, 0.1};
+  o.grid.training_weight = {1.0, 10.0};
+  o.threads = 1;
+  const SweepResult serial = sweep_hebbian(HebbianConfig{}, s, m, o);
+  for (int threads : {2, 5, 0}) {
+    o.threads = threads;
+    std::vector<std::size_t> seen;
+    std::size_t reported_total = 0;
+    const SweepResult r = sweep_hebbian(HebbianConfig{}, s, m, o, std::nullopt, [&](std::size_t done, std::size_t total) {
+      seen.push_back(done);
+      reported_total = total;
+    });
+    ASSERT_EQ(r.rows.size(), serial.rows.size());
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      EXPECT_EQ(r.rows[i].sigma, serial.rows[i].sigma);
+      EXPECT_EQ(r.rows[i].eta, serial.rows[i].eta);
+      EXPECT_EQ(r.rows[i].training_weight, serial.rows[i].training_weight);
+      EXPECT_EQ(r.rows[i].rmse_raw, serial.rows[i].rmse_raw) << "row " << i << ", " << threads << " threads";
+      EXPECT_EQ(r.rows[i].score, serial.rows[i].score) << "row " << i;
+    }
+    EXPECT_EQ(r.best, serial.best);
+    EXPECT_EQ(reported_total, serial.rows.size() * o.folds);
+    std::vector<std::size_t> counting(reported_total);
+    std::iota(counting.begin(), counting.end(), 1);
+    EXPECT_EQ(seen, counting);
+  }
+  o.threads = -1;
   EXPECT_THROW(sweep_hebbian(HebbianConfig{}, s, m, o), std::invalid_argument);
 }
 

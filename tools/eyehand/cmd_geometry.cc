@@ -140,6 +140,9 @@ int run_geometry(const GeometryArgs& a) {
   config.sweep_options.seed = a.seed + 2;
   config.sweep = !a.no_sweep;
   config.jobs = a.jobs;
+  // Candidates already run --jobs at once: with more than one, each sweep stays on its
+  // thread rather than multiplying threads past the cores.
+  if (a.jobs > 1) config.sweep_options.threads = 1;
   if (a.quick) {
     config.train.origins = 15;
     config.test.origins = 4;
