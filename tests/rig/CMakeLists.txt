@@ -31,7 +31,7 @@ target_compile_definitions(rig_tests PRIVATE
 add_dependencies(rig_tests eyehand_mock_plugin eyehand_no_entry_point_plugin eyehand_wrong_abi_plugin eyehand_wrong_fingerprint_plugin
   eyehand_unstated_yaml_cpp_plugin eyehand_stuck_plugin)
 
-eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend)
+eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend eyehand::render eyehand::model)
 target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})
 
 add_subdirectory(devices)

@@ -1,7 +1,10 @@
 // Rig loop throughput: ticks per second of step() + observe() on each backend, with
-// and without rendering (items_per_second is ticks per second).
+// and without rendering (items_per_second is ticks per second); and the tick's own
+// scene rendered alone, so that a tick compares with render + physics like for like.
+#include "model/robot_model.h"
 #include "rig/load.h"
 #include "rig/rig.h"
+#include "sim/render/renderer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -11,6 +14,8 @@
 namespace {
 
 using namespace eyehand::rig;
+namespace model = eyehand::model;
+namespace render = eyehand::render;
 
 std::string sim_yaml(int width, int height) {
   const double f = 686.2 * width / 640.0;
@@ -50,6 +55,36 @@ void run(benchmark::State& state, const std::string& yaml, bool observe, bool re
   state.SetItemsProcessed(state.iterations());
 }
 
+// The stereo pair a 640x480 tick draws, drawn alone: the rig after a few ticks of the
+// loop above, every link where the simulator has it (its ground truth), rendered by a
+// renderer of the same URDF with the camera's intrinsics. Physics only plus this is
+// what a tick would cost with nothing else in it.
+void BM_SimRenderTickScene640(benchmark::State& state) {
+  Rig rig(parse_rig_config(sim_yaml(640, 480), "bench", "."));
+  rig.activate();
+  for (int k = 0; k < 5; ++k) (void)rig.step();
+  const model::RobotModel model = model::load_urdf(std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf");
+  GroundTruth* truth = rig.ground_truth();
+  std::vector<Eigen::Isometry3d> links(model.links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (!truth->link_pose(model.links[i].name, links[i])) state.SkipWithError("no ground truth of a link");
+  }
+  Eigen::Isometry3d left, right;
+  if (!truth->link_pose(truth->left_camera_frame(), left) || !truth->link_pose(truth->right_camera_frame(), right)) {
+    state.SkipWithError("no optical frames");
+  }
+  render::PinholeCamera camera;
+  camera.fx = camera.fy = 686.2;
+  camera.cx = (camera.width - 1) / 2.0;
+  camera.cy = (camera.height - 1) / 2.0;
+  render::Renderer renderer(model);
+  for (auto _ : state) {
+    const render::StereoImages pair = renderer.render_stereo(camera, left, right, links);
+    benchmark::DoNotOptimize(pair.left.data);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_MockTickObserve640(benchmark::State& s) { run(s, mock_yaml(), true); }
 BENCHMARK(BM_MockTickObserve640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -62,6 +97,7 @@ BENCHMARK(BM_SimTickPhysicsOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SimTickObserve640)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SimTickObserve320)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SimTickObserve640Regions)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SimRenderTickScene640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
