@@ -253,7 +253,7 @@ struct Renderer::Impl {
     glViewport(x0, 0, camera.width, camera.height);
     const Eigen::Isometry3d optical_T_world = world_T_optical.inverse();
     const Eigen::Matrix4f view_proj =
-        (gl_projection(camera) * world_T_optical.inverse().matrix()).cast<float>();
+        (gl_projection(camera) * optical_T_world.matrix()).cast<float>();
     const Eigen::Vector3f eye = world_T_optical.translation().cast<float>();
     if (textured_program) {
       textured_program->use();

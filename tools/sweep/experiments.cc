@@ -57,12 +57,13 @@ std::vector<ExperimentSpec> make_experiments() {
     // Stage 1 trained on the head as read while it tracks (the paper's reading).
     e.key_metrics.push_back({"stage1_he_as_read_j0_deg", "/stage1/he_as_read/rmse_deg/0", "deg", 2.8903});
     e.key_metrics.push_back({"stage1_he_as_read_j1_deg", "/stage1/he_as_read/rmse_deg/1", "deg", 2.8301});
-    // Ours beside the paper's stage 2: the network that also sees the origin's arm posture.
-    // The same network scored on its own training samples, as the paper's text defines the ratio.
+    // The paper's stage-2 HE network scored on its own training samples, as the paper's text
+    // defines the wrong-direction ratio.
     e.key_metrics.push_back({"stage2_he_train_j0_deg", "/stage2/he/on_training/rmse_deg/0", "deg", 0.85109});
     e.key_metrics.push_back({"stage2_he_train_j1_deg", "/stage2/he/on_training/rmse_deg/1", "deg", 1.1784});
     e.key_metrics.push_back({"stage2_he_train_wrong_j0", "/stage2/he/on_training/wrong_direction/0", "fraction", 0.010774});
     e.key_metrics.push_back({"stage2_he_train_wrong_j1", "/stage2/he/on_training/wrong_direction/1", "fraction", 0.015391});
+    // Ours beside the paper's stage 2: the network that also sees the origin's arm posture.
     e.key_metrics.push_back({"stage2_he_conditioned_j0_deg", "/stage2/he_conditioned/rmse_deg/0", "deg", std::nullopt});
     e.key_metrics.push_back({"stage2_he_conditioned_j1_deg", "/stage2/he_conditioned/rmse_deg/1", "deg", std::nullopt});
     e.key_metrics.push_back({"stage2_he_conditioned_wrong_j0", "/stage2/he_conditioned/wrong_direction/0", "fraction", std::nullopt});
