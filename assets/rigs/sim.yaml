@@ -1,4 +1,6 @@
-# The default rig: the simulated eyehand rig (Bullet physics + headless EGL renderer).
+# The default rig: the simulated eyehand rig (Bullet physics + headless EGL renderer), with
+# the geometry `eyehand geometry` chose (README, "Rig geometry"): the head stands beside the
+# arm, and the arm holds arm_joint_5 at 0. sim_head_in_front.yaml is the URDF's own placement.
 # Every command's --rig takes a file like this one; a hardware rig differs only in
 # the "backend:" lines and their parameters (see hw_example.yaml).
 # Units: SI and radians. Relative paths resolve against this file's folder.
@@ -8,6 +10,10 @@ tick: 0.040              # control tick, s (25 Hz, as in the papers)
 stale_tolerance: 0.020   # max |joint stamp - frame stamp| within one observation, s
 
 model: ../urdf/eyehand_rig.urdf   # the robot, whatever drives it (kinematics, viewers, the sim backend)
+fixed_joints:
+  head_post_joint: {xyz: [1.0, 1.8, 0.05], rpy: [0, 0, -1.7736]}   # cameras' centre at (1.0, 1.8, 1.6) m
+home:
+  arm_joint_5: 0.0       # rad: the hand's LED side faces the head
 
 backends:
   sim:                   # shared by every component with "backend: sim"

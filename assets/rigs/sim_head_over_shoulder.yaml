@@ -2,7 +2,7 @@
 # humanoid's is, instead of facing the arm from the side: the cameras look at the pointing
 # cube nearly along the arm's pointing rays, so the depth of a ball barely changes the
 # posture that points at it (README, "Pointing: when pixels do not recover depth").
-# Everything else is sim.yaml's.
+# Everything else is sim_head_in_front.yaml's.
 # Units: SI and radians. Relative paths resolve against this file's folder.
 name: sim_head_over_shoulder
 seed: 1                  # every random draw (render noise, ...) derives from it

@@ -1,6 +1,6 @@
 # The simulated eyehand rig with the iCub's camera baseline, 68 mm instead of 120 mm: the
 # two optical frames moved towards the cyclopean one (README, "Pointing: when pixels do
-# not recover depth"). Everything else is sim.yaml's.
+# not recover depth"). Everything else is sim_head_in_front.yaml's.
 # Units: SI and radians. Relative paths resolve against this file's folder.
 name: sim_icub_baseline
 seed: 1                  # every random draw (render noise, ...) derives from it

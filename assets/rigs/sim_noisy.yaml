@@ -1,5 +1,7 @@
-# The default simulated rig with camera sensor noise, for comparisons with the real robot
-# that do not flatter the simulation. Otherwise identical to sim.yaml.
+# The simulated rig with the head in front of the arm (sim_head_in_front.yaml) and camera
+# sensor noise, for comparisons with the real robot that do not flatter the simulation and
+# for the pointing experiment's depth conditions (README, "Pointing: when pixels do not
+# recover depth"). Otherwise identical to sim_head_in_front.yaml.
 # Every command's --rig takes a file like this one; a hardware rig differs only in
 # the "backend:" lines and their parameters (see hw_example.yaml).
 # Units: SI and radians. Relative paths resolve against this file's folder.

@@ -6,4 +6,4 @@ settings: {quick: true}
 grid:
   neurons: [8, 10]
 seeds: [1, 2, 3]
-rigs: [../rigs/sim.yaml, ../rigs/sim_noisy.yaml]
+rigs: [../rigs/sim_head_in_front.yaml, ../rigs/sim_noisy.yaml]   # one geometry, without and with camera noise

@@ -15,4 +15,4 @@ list:
   - {detection_noise: 2.0, teacher_own_detection: true}
   - {fixate_each: true}
 seeds: [1, 2, 3]
-rigs: [../rigs/sim.yaml, ../rigs/sim_noisy.yaml, ../rigs/sim_icub_baseline.yaml, ../rigs/sim_head_over_shoulder.yaml]
+rigs: [../rigs/sim_head_in_front.yaml, ../rigs/sim_noisy.yaml, ../rigs/sim_icub_baseline.yaml, ../rigs/sim_head_over_shoulder.yaml]

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <utility>
 
 namespace eyehand::protocols {
 namespace {
@@ -37,22 +38,26 @@ GeometrySearchConfig small_config() {
 }
 
 TEST(GeometrySearch, TheHandEyeLoopHoldsTheRigFilesHome) {
-  // The chosen geometry's rig file holds arm_joint_5 at 0 (home:); the others stay at
-  // the experiments' home.
-  rig::Rig rig(rig::rig_config_for(std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_chosen_geometry.yaml"));
-  rig.activate();
-  HandEyeLoop loop(rig, experiment_hand_eye_config());
-  loop.tick();
-  const std::vector<double>& command = rig.arm().last_command();
-  ASSERT_EQ(command.size(), 7u);
-  EXPECT_EQ(command[4], 0.0) << "arm_joint_5 from the rig file";
-  EXPECT_EQ(command[2], M_PI / 2) << "arm_joint_3 from the experiments' home";
-  rig.cleanup();
+  // The default rig, on the chosen geometry, holds arm_joint_5 at 0 (home:); the rig of
+  // the head in front keeps the experiments' home, 90 deg.
+  for (const auto& [file, joint_5] : {std::pair<std::string, double>{test::kSimRig, 0.0},
+                                      {std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_head_in_front.yaml", M_PI / 2}}) {
+    rig::Rig rig(rig::rig_config_for(file));
+    rig.activate();
+    HandEyeLoop loop(rig, experiment_hand_eye_config());
+    loop.tick();
+    const std::vector<double>& command = rig.arm().last_command();
+    ASSERT_EQ(command.size(), 7u) << file;
+    EXPECT_EQ(command[4], joint_5) << file << ": arm_joint_5 from the rig file's home";
+    EXPECT_EQ(command[2], M_PI / 2) << file << ": arm_joint_3 from the experiments' home";
+    rig.cleanup();
+  }
 }
 
 TEST(GeometrySearch, ExactPixelsAreWhereTheSimulatorSeesTheHandLed) {
   // The simulated rig follows the hand through several postures; every frame's detected
-  // LED must be where the search's kinematics and pinhole put it for the measured joints.
+  // LED must be where the search's kinematics and pinhole put it for the measured joints,
+  // with the joints the rig file holds (home:) held there too.
   auto rig = rig::open_rig(test::kSimRig);
   rig->activate();
   const GeometrySearchConfig config = small_config();
@@ -70,7 +75,7 @@ TEST(GeometrySearch, ExactPixelsAreWhereTheSimulatorSeesTheHandLed) {
     for (int t = 0; t < 60; ++t) {
       const TickView view = loop.tick();
       if (t < 20 || !view.status || !view.red.seen_by_both()) continue;
-      const auto [left, right] = hand_pixels(model, spec, config, {}, view.arm, view.head);
+      const auto [left, right] = hand_pixels(model, spec, config, rig->config().home, view.arm, view.head);
       worst = std::max({worst, (left - view.red.left.pixel).norm(), (right - view.red.right.pixel).norm()});
       ++compared;
     }

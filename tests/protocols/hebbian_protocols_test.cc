@@ -69,7 +69,7 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   rig->activate();
   HandEyeLoop loop(*rig, rig_config());
   Stage1Protocol protocol;
-  protocol.training_samples = 600;
+  protocol.training_samples = 1500;
   protocol.test_poses = 12;
   protocol.motion.speed0 = 15 * kRadPerDeg;  // a faster sweep covers the range in few samples
   protocol.motion.max_speed1 = 15 * kRadPerDeg;
@@ -108,8 +108,9 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   // A network trained on the samples maps fixating postures back to joints. Two references on
   // the same samples and poses: the best affine map (least squares on the training samples),
   // which a working network may not lose to by more than twice the motor code's resolution
-  // (measured: it beats it on joint 0, 6.46 deg, and loses on joint 1, 3.71 deg, where the
-  // short sweep leaves gaps a global map bridges), and the network's own spread over seeds.
+  // (measured on the default rig: 4.32 / 2.70 deg against the map's 2.31 / 1.29 deg; the
+  // short sweep leaves gaps a global map bridges, and with 600 samples the network lost by
+  // more), and the network's own spread over seeds.
   learner::HebbianConfig config;
   config.sigma = 0.05;
   const auto range = learner::LinearScaler::from_range(protocol.motion.lower, protocol.motion.upper);
@@ -123,7 +124,7 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   const Eigen::VectorXd affine = rmse(best_affine_map(train.sensory, train.motor, test.sensory), test.motor);
   const Eigen::RowVectorXd mean = error.colwise().mean();
   const Eigen::RowVectorXd spread = error.colwise().maxCoeff() - error.colwise().minCoeff();
-  std::printf("stage 1, 600 samples: network RMSE %.2f / %.2f deg (seed spread %.2f / %.2f), best affine map %.2f / %.2f deg\n",
+  std::printf("stage 1, %d samples: network RMSE %.2f / %.2f deg (seed spread %.2f / %.2f), best affine map %.2f / %.2f deg\n", protocol.training_samples,
               mean[0] / kRadPerDeg, mean[1] / kRadPerDeg, spread[0] / kRadPerDeg, spread[1] / kRadPerDeg, affine[0] / kRadPerDeg, affine[1] / kRadPerDeg);
   for (int j = 0; j < 2; ++j) {
     // Resolution: the read-out interpolates between motor neurons a tenth of the joint range

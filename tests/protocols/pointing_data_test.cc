@@ -22,10 +22,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The rig the pointing cube (BallCube's default) was placed for: from its head, no ball of
+// the cube hides behind the pointing arm, which RowsAreFiniteAndConsistent checks. From
+// the default rig's head about a fifth of the draws do and are drawn again.
+const std::string kPointingRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_head_in_front.yaml";
+
 PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64_t seed,
                         const std::function<void(PointingCollectionConfig&)>& change = {},
                         rig::StereoSpec* stereo = nullptr) {
-  auto rig = rig::open_rig(test::kSimRig, seed);
+  auto rig = rig::open_rig(kPointingRig, seed);
   rig->activate();
   PointingCollectionConfig config;
   config.samples = samples;
@@ -41,7 +46,7 @@ PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64
 class PointingDataTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    teacher_ = new PointingTeacher(test::shipped_robot());
+    teacher_ = new PointingTeacher(test::shipped_robot(kPointingRig));
     data_ = new PointingDataset(collect(*teacher_, 40, 3));
   }
   static void TearDownTestSuite() {
@@ -163,7 +168,7 @@ TEST(PointingCollectionConfig, NamesABadDetectionNoise) {
 TEST_F(PointingDataTest, CsvRoundTripAndIncompleteManifest) {
   const fs::path dir = fs::temp_directory_path() / ("eyehand_pointing_data_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  write_pointing_data(dir, *data_, {{"rig", test::kSimRig}});
+  write_pointing_data(dir, *data_, {{"rig", kPointingRig}});
   const PointingDataset r = read_pointing_data(dir);
   EXPECT_EQ(r.pixels, data_->pixels);
   EXPECT_EQ(r.ball_triangulated, data_->ball_triangulated);

@@ -1,18 +1,19 @@
-// The shipped rig's robot, shared and without meshes, as kinematics-only users (the
-// pointing teacher) take it.
+// A rig's robot (the URDF with the rig file's fixed joints: its head where the rig stands
+// it; by default the default rig's), shared and without meshes, as kinematics-only users
+// (the pointing teacher) take it, and as `eyehand pointing` builds it.
 #pragma once
 
 #include "model/robot_model.h"
+#include "rig/load.h"
 #include "tests/assets.h"
 
 #include <memory>
+#include <string>
 
 namespace eyehand::test {
 
-inline std::shared_ptr<const model::RobotModel> shipped_robot() {
-  model::ModelLoadOptions options;
-  options.load_meshes = false;
-  return std::make_shared<const model::RobotModel>(model::load_urdf(kRigUrdf, options));
+inline std::shared_ptr<const model::RobotModel> shipped_robot(const std::string& rig_file = kSimRig) {
+  return std::make_shared<const model::RobotModel>(rig::load_model(rig::rig_config_for(rig_file), false));
 }
 
 }  // namespace eyehand::test

@@ -66,9 +66,15 @@ class HandKinematics {
   Eigen::VectorXd q_home_;
 };
 
+const std::string kHeadInFrontRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_head_in_front.yaml";
+
 class VisionInLoop : public ::testing::Test {
  protected:
-  virtual std::string rig_file() { return test::kSimRig; }
+  // The rig with the head in front of the arm (the URDF's own placement): the targets,
+  // start postures and occlusions below are placed for it, and there the hand passes
+  // within 0.6 m of the cameras, the nearest and largest disparities any rig file gives.
+  // The default rig's head stands 1.3 to 1.7 m from the hand; the protocols' tests run on it.
+  virtual std::string rig_file() { return kHeadInFrontRig; }
   void SetUp() override {
     rig_ = rig::open_rig(rig_file());
     rig_->activate();
@@ -458,12 +464,12 @@ TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedLeavesTheHandRightAndIsEx
 // LED at its depth), so every position it gives is within 2 % of depth.
 TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedIsRightOrNotSeen) { partial_occlusions(true); }
 
-// The default rig with a camera whose pixels are not square (fy = 600 px against fx =
+// The fixture's rig with a camera whose pixels are not square (fy = 600 px against fx =
 // 686.2 px, rendered so): the loop must triangulate with both.
 class VisionInLoopNonSquarePixels : public VisionInLoop {
  protected:
   std::string rig_file() override {
-    std::ifstream in(test::kSimRig);
+    std::ifstream in(kHeadInFrontRig);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     auto replace = [&text](const std::string& from, const std::string& to) {
       const auto at = text.find(from);

@@ -187,7 +187,7 @@ TEST(Cli, GeometryNamesABadHoldAndReportsACheckedChoice) {
   const Result r = run("geometry --quick --force --head-x 1.0,1.4 --head-y 1.4 --head-z 1.6 --check 1 --check-frames 8 "
                        "--out " + quoted(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(has(r.output, "this rig   head (1.00, 1.00, 1.55) m")) << r.output;
+  EXPECT_TRUE(has(r.output, "this rig   head (1.00, 1.80, 1.60) m")) << r.output;
   EXPECT_TRUE(has(r.output, "renderer check #0")) << r.output;
   std::ifstream md(out / "summary.md");
   const std::string summary((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());

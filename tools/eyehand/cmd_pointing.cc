@@ -40,9 +40,8 @@ struct PointingOptions {
   std::string command_line;
 };
 
-// The URDF the rig's simulated backend loads: the kinematics of the teacher and the metrics
-// must be those of the robot the rig drives.
-// The rig's robot for the teacher's kinematics, at the rig's base pose.
+// The rig's robot, at its base pose and with its fixed joints (where it stands the head): the
+// kinematics of the teacher and the metrics must be those of the robot the rig drives.
 std::shared_ptr<const model::RobotModel> rig_robot(const std::string& rig_arg) {
   return std::make_shared<const model::RobotModel>(rig::load_model(rig::rig_config_for(rig_arg), false));
 }

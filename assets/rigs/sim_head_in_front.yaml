@@ -1,17 +1,15 @@
-# The simulated eyehand rig with the geometry `eyehand geometry` chose (README, "Rig
-# geometry"): the head stands beside the arm instead of in front of it, and the arm holds
-# arm_joint_5 at 0 instead of 90 deg. Everything else is sim.yaml's.
+# The simulated eyehand rig with the head in front of the arm and arm_joint_5 at 90 deg, the
+# URDF's own placement and the experiments' home: the rig's first geometry, kept as a
+# documented negative result (README, "Rig geometry"). Stage 2 sees no posture, and from
+# here one map from pixel differences to joint changes cannot fit the whole range.
+# Everything else is sim.yaml's.
 # Units: SI and radians. Relative paths resolve against this file's folder.
-name: sim
+name: sim_head_in_front
 seed: 1                  # every random draw (render noise, ...) derives from it
 tick: 0.040              # control tick, s (25 Hz, as in the papers)
 stale_tolerance: 0.020   # max |joint stamp - frame stamp| within one observation, s
 
 model: ../urdf/eyehand_rig.urdf   # the robot, whatever drives it (kinematics, viewers, the sim backend)
-fixed_joints:
-  head_post_joint: {xyz: [1.0, 1.8, 0.05], rpy: [0, 0, -1.7736]}   # cameras' centre at (1.0, 1.8, 1.6) m
-home:
-  arm_joint_5: 0.0       # rad: the hand's LED side faces the head
 
 backends:
   sim:                   # shared by every component with "backend: sim"
