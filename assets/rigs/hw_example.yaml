@@ -1,5 +1,6 @@
-# A hardware rig: sim.yaml with other "backend:" lines and their parameters;
-# everything else (names, tick, the protocols that use it) stays. The arm and the
+# A hardware rig: sim_head_in_front.yaml (the URDF's head placement; add sim.yaml's
+# fixed_joints: and home: for a head beside the arm) with other "backend:" lines and their
+# parameters; everything else (names, tick, the protocols that use it) stays. The arm and the
 # gripper are ROBOTIS Dynamixel X-series servos on one bus (IDs 1-9), the head a
 # FLIR / Directed Perception PTU-D46, the camera the mock's until a camera backend
 # exists. Without the devices, run their emulators behind the same paths:
