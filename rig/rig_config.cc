@@ -122,6 +122,17 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
       if (!std::isfinite(q)) home.fail(joint, "is not a finite angle");
   }
 
+  if (root.has("pointing_cube")) {
+    const Params cube = root.section("pointing_cube");
+    const RigConfig::Box box{cube.require_vector3("lo"), cube.require_vector3("hi")};
+    cube.finish();
+    for (int axis = 0; axis < 3; ++axis)
+      if (!(box.lo[axis] < box.hi[axis]))
+        cube.fail("hi", std::string("must exceed lo on every axis; on ") + "xyz"[axis] + ", lo " +
+                            std::to_string(box.lo[axis]) + " m and hi " + std::to_string(box.hi[axis]) + " m");
+    cfg.pointing_cube = box;
+  }
+
   if (!root.has("components")) root.fail("components", "missing (a map from component name to its backend section)");
   const Params components = root.section("components");
   if (!components.node().IsMap() || components.node().size() == 0) {

@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,14 @@ struct RigConfig {
   // rig's home (model/home_posture.h) joint by joint.
   //   home: {arm_joint_5: 0.0}
   std::vector<std::pair<std::string, double>> home;
+  // Where the pointing experiment shows its balls on this rig: an axis-aligned box in the
+  // world (m), out of the arm's reach and in view of both cameras from one fixation of its
+  // centre; the experiment's own box (tools/protocols/pointing_geometry.h) when absent.
+  //   pointing_cube: {lo: [x, y, z], hi: [x, y, z]}
+  struct Box {
+    Eigen::Vector3d lo, hi;
+  };
+  std::optional<Box> pointing_cube;
   std::map<std::string, Params> backends;
   std::vector<ComponentConfig> components;  // in file order
   Params root;

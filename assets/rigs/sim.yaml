@@ -14,6 +14,10 @@ fixed_joints:
   head_post_joint: {xyz: [1.0, 1.8, 0.05], rpy: [0, 0, -1.7736]}   # cameras' centre at (1.0, 1.8, 1.6) m
 home:
   arm_joint_5: 0.0       # rad: the hand's LED side faces the head
+# The pointing experiment's balls: straight ahead of the arm, out of its reach (1.11 m and
+# more from the shoulder). Seen from this head, the pointing arm hides none of them (the
+# experiment's own box, placed for the URDF's head, loses a fifth of its draws behind it).
+pointing_cube: {lo: [1.15, -0.35, 1.00], hi: [1.85, 0.35, 1.70]}
 
 backends:
   sim:                   # shared by every component with "backend: sim"

@@ -22,17 +22,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The rig the pointing cube (BallCube's default) was placed for: from its head, no ball of
-// the cube hides behind the pointing arm, which RowsAreFiniteAndConsistent checks. From
-// the default rig's head about a fifth of the draws do and are drawn again.
-const std::string kPointingRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_head_in_front.yaml";
-
 PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64_t seed,
                         const std::function<void(PointingCollectionConfig&)>& change = {},
                         rig::StereoSpec* stereo = nullptr) {
-  auto rig = rig::open_rig(kPointingRig, seed);
+  auto rig = rig::open_rig(test::kSimRig, seed);
   rig->activate();
   PointingCollectionConfig config;
+  config.cube = rig_ball_cube(rig->config());
   config.samples = samples;
   config.test_samples = std::max(1, samples / 5);
   config.seed = seed;
@@ -46,7 +42,7 @@ PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64
 class PointingDataTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    teacher_ = new PointingTeacher(test::shipped_robot(kPointingRig));
+    teacher_ = new PointingTeacher(test::shipped_robot());
     data_ = new PointingDataset(collect(*teacher_, 40, 3));
   }
   static void TearDownTestSuite() {
@@ -66,7 +62,9 @@ TEST_F(PointingDataTest, RowsAreFiniteAndConsistent) {
   const PointingTeacher& t = *teacher_;
   ASSERT_EQ(d.size(), 40);
   EXPECT_EQ(d.test_rows().size(), 8u);
-  const BallCube cube;
+  // The default rig places its own cube, where the pointing arm hides no ball from the head.
+  const BallCube cube = rig_ball_cube(rig::load_rig_config(test::kSimRig));
+  ASSERT_NE(cube.lo, BallCube{}.lo);
   for (int i = 0; i < d.size(); ++i) {
     for (const Eigen::MatrixXd* m : {&d.pixels, &d.ball_true, &d.ball_triangulated, &d.head_joints, &d.fixation, &d.joints,
                                      &d.joints_measured, &d.hand, &d.hand_fk})
@@ -168,7 +166,7 @@ TEST(PointingCollectionConfig, NamesABadDetectionNoise) {
 TEST_F(PointingDataTest, CsvRoundTripAndIncompleteManifest) {
   const fs::path dir = fs::temp_directory_path() / ("eyehand_pointing_data_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  write_pointing_data(dir, *data_, {{"rig", kPointingRig}});
+  write_pointing_data(dir, *data_, {{"rig", test::kSimRig}});
   const PointingDataset r = read_pointing_data(dir);
   EXPECT_EQ(r.pixels, data_->pixels);
   EXPECT_EQ(r.ball_triangulated, data_->ball_triangulated);

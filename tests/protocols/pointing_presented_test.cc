@@ -29,6 +29,7 @@ PointingCollectionConfig presented_config(int samples) {
   config.test_samples = 1;
   config.seed = 5;
   config.ball_source = BallSource::kPresented;
+  config.cube = rig_ball_cube(rig::load_rig_config(test::kSimRig));  // where the default rig shows its balls
   return config;
 }
 

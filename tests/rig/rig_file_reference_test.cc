@@ -83,6 +83,7 @@ package_path: []
 base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
 fixed_joints: {head_post_joint: {xyz: [1, 1, 0], rpy: [0, 0, -2.26892803]}}
 home: {arm_joint_5: 1.5707963}
+pointing_cube: {lo: [1.15, -0.35, 1.0], hi: [1.85, 0.35, 1.7]}
 backends:
   sim:
     step_deadline: 30

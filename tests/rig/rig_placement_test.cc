@@ -15,6 +15,8 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace eyehand::rig::testing {
 namespace {
@@ -97,6 +99,33 @@ TEST(RigPlacement, ABadPlacementNamesItsJoint) {
   EXPECT_NE(bad_home.find("arm_joint_5"), std::string::npos) << bad_home;
   const std::string unknown_home = message(placed_rig_yaml("head_post_joint: {xyz: [1, 1, 0]}", "no_such_joint: 0"));
   EXPECT_NE(unknown_home.find("no_such_joint"), std::string::npos) << unknown_home;
+}
+
+TEST(RigPlacement, APointingCubeIsReadAndABadOneNamesItsField) {
+  const RigConfig placed = config_from_text(placed_rig_yaml() + "pointing_cube: {lo: [1.15, -0.35, 1], hi: [1.85, 0.35, 1.7]}\n");
+  ASSERT_TRUE(placed.pointing_cube.has_value());
+  EXPECT_EQ(placed.pointing_cube->lo, Eigen::Vector3d(1.15, -0.35, 1.0));
+  EXPECT_EQ(placed.pointing_cube->hi, Eigen::Vector3d(1.85, 0.35, 1.7));
+  EXPECT_FALSE(config_from_text(placed_rig_yaml()).pointing_cube.has_value()) << "absent: the experiment's own";
+  auto message = [](const std::string& cube) -> std::string {
+    try {
+      config_from_text(placed_rig_yaml() + "pointing_cube: " + cube + "\n");
+      return "";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  };
+  for (const auto& [cube, names] : std::vector<std::pair<std::string, std::string>>{
+           {"{lo: [1, 0, 1], hi: [2, 1, 1]}", "on z, lo 1.000000 m and hi 1.000000 m"},
+           {"{lo: [2, 0, 1], hi: [1, 1, 2]}", "on x"},
+           {"{lo: [1, 0, 1]}", "hi"},
+           {"{lo: [1, 0, .nan], hi: [2, 1, 2]}", "lo"},
+           {"{lo: [1, 0, 1], hi: [2, 1, 2], size: 3}", "size"},
+           {"[1, 2]", "pointing_cube"}}) {
+    const std::string m = message(cube);
+    EXPECT_NE(m.find(names), std::string::npos) << cube << ": " << m;
+    EXPECT_NE(m.find("pointing_cube"), std::string::npos) << cube << ": " << m;
+  }
 }
 
 }  // namespace

@@ -72,6 +72,7 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
                      samples);
     };
   }
+  config.cube = protocols::rig_ball_cube(rig::rig_config_for(o.rig));
   config.validate();  // before the rig starts: a refused setting costs no renderer
   auto rig = rig::open_rig(o.rig, o.seed);
   rig->activate();

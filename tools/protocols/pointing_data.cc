@@ -21,6 +21,15 @@
 
 namespace eyehand::protocols {
 
+BallCube rig_ball_cube(const rig::RigConfig& rig) {
+  BallCube cube;
+  if (rig.pointing_cube) {
+    cube.lo = rig.pointing_cube->lo;
+    cube.hi = rig.pointing_cube->hi;
+  }
+  return cube;
+}
+
 namespace {
 
 void check_status(const rig::Status& s, const std::string& what) {

@@ -33,11 +33,15 @@ enum class BallSource {
   kPresented,  // someone shows it; nothing but the rig's cameras and joint states is used
 };
 
+// The box a rig file's pointing_cube: places (RigConfig::pointing_cube), else BallCube's
+// default, which was placed for the URDF's own head.
+BallCube rig_ball_cube(const rig::RigConfig& rig);
+
 struct PointingCollectionConfig {
   int samples = 491;       // the paper's data set size
   int test_samples = 100;  // drawn at random from the samples; the rest (391) train
   std::uint64_t seed = 1;  // ball positions and the split
-  BallCube cube;
+  BallCube cube;           // a rig's own: rig_ball_cube(rig.config())
   HandEyeConfig hand_eye;  // detector and fixation for the initial fixation of the cube centre
   int fixation_max_ticks = 200;   // ticks allowed to fixate the cube centre
   double image_margin_px = 8.0;   // every cube corner this far inside both images, or the collection stops

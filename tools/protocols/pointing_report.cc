@@ -155,12 +155,13 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << ".\n\n";
 
   md << "## Data\n\n";
+  const std::vector<double> zero{0, 0, 0};
+  const std::vector<double> lo = data.info.value("cube_lo_m", zero), hi = data.info.value("cube_hi_m", zero);
   md << "- The \"ball\" is the rig's blue target LED sphere (radius 12 mm), shown by the rig's target placer at "
-        "uniformly random positions in an axis-aligned 0.70 m cube, x in [" << f(data.info.value("cube_lo_m", std::vector<double>{0,0,0})[0], 2) << ", "
-     << f(data.info.value("cube_hi_m", std::vector<double>{0,0,0})[0], 2) << "], y in [" << f(data.info.value("cube_lo_m", std::vector<double>{0,0,0})[1], 2)
-     << ", " << f(data.info.value("cube_hi_m", std::vector<double>{0,0,0})[1], 2) << "], z in [" << f(data.info.value("cube_lo_m", std::vector<double>{0,0,0})[2], 2)
-     << ", " << f(data.info.value("cube_hi_m", std::vector<double>{0,0,0})[2], 2) << "] m (world): in front of the arm and to its right, "
-     << "beyond the reach (0.98 m): the balls are " << f(beyond_min, 3) << " to " << f(beyond_max, 3) << " m from the shoulder.\n";
+        "uniformly random positions in an axis-aligned box, x in [" << f(lo[0], 2) << ", " << f(hi[0], 2) << "], y in ["
+     << f(lo[1], 2) << ", " << f(hi[1], 2) << "], z in [" << f(lo[2], 2) << ", " << f(hi[2], 2)
+     << "] m (world; the rig file's `pointing_cube:` or the experiment's own), beyond the arm's reach (0.98 m): the "
+        "balls are " << f(beyond_min, 3) << " to " << f(beyond_max, 3) << " m from the shoulder.\n";
   md << "- " << data.size() << " samples, " << train.size() << " training and " << test.size()
      << " test, drawn at random from the seed " << data.info.value("seed", 0) << ".\n";
   md << "- The head first fixates the cube's centre (the ball shown there, the first paper's fixation loop on the blue "
