@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <memory>
 #include <string>
 #include <utility>
@@ -99,6 +100,29 @@ TEST(RigPlacement, ABadPlacementNamesItsJoint) {
   EXPECT_NE(bad_home.find("arm_joint_5"), std::string::npos) << bad_home;
   const std::string unknown_home = message(placed_rig_yaml("head_post_joint: {xyz: [1, 1, 0]}", "no_such_joint: 0"));
   EXPECT_NE(unknown_home.find("no_such_joint"), std::string::npos) << unknown_home;
+}
+
+TEST(RigPlacement, EveryShippedRigFileReadsAndPlacesItsModel) {
+  // Every rig file under assets/rigs parses, and those that name a model load it with the
+  // file's fixed joints applied: a placement of a joint the URDF lacks, or that is not
+  // fixed, fails here rather than in a user's run.
+  int files = 0;
+  std::set<std::string> placed;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(EYEHAND_ASSETS_DIR) + "/rigs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const RigConfig config = load_rig_config(entry.path());
+    if (config.model.empty() || !std::filesystem::exists(config.model)) continue;
+    placed.insert(entry.path().filename().string());
+    const model::RobotModel robot = load_model(config, false);
+    for (const auto& [joint, origin] : config.fixed_joints) {
+      EXPECT_TRUE(robot.joint(joint).origin.isApprox(origin, 1e-12)) << entry.path() << ": " << joint;
+    }
+  }
+  EXPECT_GE(files, 10);
+  for (const char* rig : {"sim.yaml", "sim_head_in_front.yaml", "sim_head_high.yaml", "sim_noisy.yaml",
+                          "sim_icub_baseline.yaml", "sim_head_over_shoulder.yaml"})
+    EXPECT_EQ(placed.count(rig), 1u) << rig << " was not loaded";
 }
 
 TEST(RigPlacement, APointingCubeIsReadAndABadOneNamesItsField) {
