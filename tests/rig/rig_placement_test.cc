@@ -13,8 +13,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <memory>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>

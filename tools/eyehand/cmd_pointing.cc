@@ -72,9 +72,9 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
                      samples);
     };
   }
-  config.cube = protocols::rig_ball_cube(rig::rig_config_for(o.rig));
   config.validate();  // before the rig starts: a refused setting costs no renderer
   auto rig = rig::open_rig(o.rig, o.seed);
+  config.cube = protocols::rig_ball_cube(rig->config());  // the parser has checked it
   rig->activate();
   protocols::PointingDataset data = protocols::collect_pointing_data(*rig, teacher, config, true);
   rig->deactivate();
