@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace eyehand::protocols {
@@ -24,6 +25,56 @@ TEST(Metrics, WrongDirectionCountsOnlyLargeOppositeChanges) {
   actual << 1.0, 0.2, 1.0, -3.0;
   const Eigen::VectorXd ratio = wrong_direction_ratio(predicted, actual, 0.5);
   EXPECT_DOUBLE_EQ(ratio[0], 0.25);
+}
+
+// Against two independent computations: noise actually added to the changes and counted
+// by wrong_direction_ratio, and the closed form for changes spread evenly over [-M, M],
+// (1/M) [F(M) - F(t)] with F(x) = x Phi(-x/s) - s phi(x/s).
+TEST(Metrics, ChangeIndependentWrongDirectionMatchesNoiseDrawnAndTheClosedForm) {
+  const double threshold = 0.5, max_change = 6.0;
+  const Eigen::Vector2d sd(0.85, 1.2);
+  const int n = 20000;
+  Eigen::MatrixXd even(n, 2);
+  for (int i = 0; i < n; ++i) even.row(i).setConstant(-max_change + 2 * max_change * (i + 0.5) / n);
+  const Eigen::VectorXd expected = change_independent_wrong_direction(even, sd, threshold);
+  for (int c = 0; c < 2; ++c) {
+    const double s = sd[c];
+    const auto phi = [](double z) { return std::exp(-0.5 * z * z) / std::sqrt(2 * M_PI); };
+    const auto upper_tail = [](double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); };
+    const auto f = [&](double x) { return x * upper_tail(x / s) - s * phi(x / s); };
+    // The grid's step (0.0006) moves the threshold by up to half a step: about 1e-5 of ratio.
+    EXPECT_NEAR(expected[c], (f(max_change) - f(threshold)) / max_change, 3e-5);
+  }
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  Eigen::MatrixXd noisy = even;
+  Eigen::VectorXd counted = Eigen::VectorXd::Zero(2);
+  const int draws = 50;  // 50 noise draws of every change: a million samples
+  for (int r = 0; r < draws; ++r) {
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < 2; ++c) noisy(i, c) = even(i, c) + sd[c] * unit(rng);
+    counted += wrong_direction_ratio(noisy, even, threshold) / draws;
+  }
+  // The binomial standard error of a ratio near 3 % over a million samples is 0.00017.
+  EXPECT_NEAR(counted[0], expected[0], 0.0008);
+  EXPECT_NEAR(counted[1], expected[1], 0.0008);
+  EXPECT_GT(expected[1], expected[0]);  // a wider error turns more changes around
+  EXPECT_THROW(change_independent_wrong_direction(even, Eigen::Vector2d(0.0, 1.0), threshold), std::invalid_argument);
+  EXPECT_THROW(change_independent_wrong_direction(even, Eigen::Vector3d(1, 1, 1), threshold), std::invalid_argument);
+}
+
+TEST(Metrics, RmseByMagnitudeBinsRowsByTheKeysSize) {
+  Eigen::MatrixXd predicted(5, 2), actual = Eigen::MatrixXd::Zero(5, 2);
+  predicted << 1, 9, 3, 9, 2, 9, 4, 9, 5, 9;
+  Eigen::VectorXd key(5);
+  key << 0.2, -0.4, 1.0, -2.0, 7.0;  // |key|: bin 0, bin 0, bin 1, bin 1 (closed end), outside
+  const std::vector<double> r = rmse_by_magnitude(predicted, actual, 0, key, {0.0, 0.5, 2.0});
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_DOUBLE_EQ(r[0], std::sqrt((1.0 + 9.0) / 2));
+  EXPECT_DOUBLE_EQ(r[1], std::sqrt((4.0 + 16.0) / 2));
+  EXPECT_TRUE(std::isnan(rmse_by_magnitude(predicted, actual, 0, key, {3.0, 5.0})[0]));
+  EXPECT_THROW(rmse_by_magnitude(predicted, actual, 0, key, {1.0, 0.5}), std::invalid_argument);
+  EXPECT_THROW(rmse_by_magnitude(predicted, actual, 2, key, {0.0, 1.0}), std::invalid_argument);
 }
 
 TEST(Metrics, MeanVarIsPopulationVariance) {

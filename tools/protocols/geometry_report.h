@@ -3,15 +3,13 @@
 #pragma once
 
 #include "tools/protocols/geometry_search.h"
+#include "tools/protocols/paper_figures.h"
 
 #include <filesystem>
 #include <optional>
 #include <vector>
 
 namespace eyehand::protocols {
-
-// The first paper's stage-2 HE figures (deg): what a candidate is ranked against.
-inline constexpr double kPaperStage2RmseDeg[2] = {0.85109, 1.1784};
 
 // How far a usable candidate is from the paper: the larger of its two joints' RMSE over
 // the paper's (<= 1 meets the paper on both); +inf for an unusable one.

@@ -2,6 +2,7 @@
 
 #include "tools/protocols/hebbian_report.h"
 #include "tools/protocols/metrics.h"
+#include "tools/protocols/paper_figures.h"
 #include "tools/protocols/progress.h"
 #include "model/units.h"
 
@@ -121,6 +122,39 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
     if (a->train_rmse.size() == 0) continue;
     m["stage2"][tag]["on_training"] = {{"rmse_deg", in_degrees(a->train_rmse)},
                                        {"wrong_direction", as_vector(a->train_wrong_direction)}};
+  }
+  if (r.stage2.train.size() > 0) {
+    // Can one predictor have both the paper's RMSE and its wrong directions? The ratio a
+    // change-independent error of that RMSE would give on these changes (metrics.h).
+    const Eigen::Vector2d paper_sd = Eigen::Vector2d(kPaperStage2RmseDeg[0], kPaperStage2RmseDeg[1]) * kRadPerDeg;
+    const double offset = config.stage2.motion.max_offset;
+    Eigen::MatrixXd even(2001, 2);  // changes spread evenly over [-max_offset, max_offset]
+    for (Eigen::Index i = 0; i < even.rows(); ++i)
+      even.row(i).setConstant(-offset + 2 * offset * static_cast<double>(i) / static_cast<double>(even.rows() - 1));
+    auto& j = m["stage2"]["change_independent_wrong_direction"];
+    j["paper_rmse_on_training_changes"] =
+        as_vector(change_independent_wrong_direction(r.stage2.train.motor, paper_sd, kWrongDirectionThresholdRad));
+    j["paper_rmse_on_even_changes"] =
+        as_vector(change_independent_wrong_direction(even, paper_sd, kWrongDirectionThresholdRad));
+    if (r.stage2.he.train_rmse.size() == 2)
+      j["our_rmse_on_training_changes"] = as_vector(
+          change_independent_wrong_direction(r.stage2.train.motor, r.stage2.he.train_rmse, kWrongDirectionThresholdRad));
+  }
+  if (r.stage2.he.predicted.rows() == r.stage2.test.size() && r.stage2.test.size() > 0) {
+    // Which change a joint's error grows with: its own, or the other joint's (read as its own).
+    const std::vector<double> edges_deg = {0.0, 0.5, 1.5, 3.0, 4.5, 180.0};
+    std::vector<double> edges;
+    for (double e : edges_deg) edges.push_back(e * kRadPerDeg);
+    auto& j = m["stage2"]["he"]["error_by_change"];
+    j["edges_deg"] = edges_deg;
+    for (int joint = 0; joint < 2; ++joint) {
+      for (const auto& [name, key] : {std::pair{"by_own_change", joint}, std::pair{"by_other_change", 1 - joint}}) {
+        std::vector<double> rms = rmse_by_magnitude(r.stage2.he.predicted, r.stage2.test.motor, joint,
+                                                    r.stage2.test.motor.col(key), edges);
+        for (double& v : rms) v *= kDegPerRad;
+        j[name].push_back(rms);
+      }
+    }
   }
   if (r.stage2_conditioned_he.network) {
     auto& j = m["stage2"]["he_conditioned"];

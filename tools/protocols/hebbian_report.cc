@@ -3,6 +3,7 @@
 #include "learner/hebbian_io.h"
 #include "learner/neuron_allocation.h"
 #include "tools/protocols/completion.h"
+#include "tools/protocols/paper_figures.h"
 #include "tools/protocols/plot.h"
 #include "model/units.h"
 
@@ -261,9 +262,54 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
     o << "The stage-2 rows score the network on test origins it was not trained at (SPEC section 4). The paper's text "
          "defines its wrong-direction ratio \"over total number of training set\"; the rows \"on its training samples\" "
          "score the same network on the samples it was trained on, as that sentence reads. Both are the paper's method; "
-         "only the samples scored differ.\n\n";
+         "only the samples scored differ. All four of the paper's ratios are whole numbers of wrong directions out of "
+      << kPaperStage2ScoredSamples
+      << " samples (1.0774 % is 49, 1.5391 % 70, 2.5726 % 117, 4.7933 % 218; no smaller count fits all four), close to "
+         "its 4500 training updates, which bears that reading out.\n\n";
+  }
+  if (m["stage2"].contains("change_independent_wrong_direction")) {
+    const auto& c = m["stage2"]["change_independent_wrong_direction"];
+    o << "Can one network have both the paper's RMSE and its wrong directions? If a prediction's error had the paper's "
+         "RMSE ("
+      << kPaperStage2RmseDeg[0] << " / " << kPaperStage2RmseDeg[1]
+      << " deg) and did not depend on the change (Gaussian, the same for small and large changes), it would turn "
+      << pair(c["paper_rmse_on_training_changes"], 100, 2) << " % of these training changes around, and "
+      << pair(c["paper_rmse_on_even_changes"], 100, 2)
+      << " % of changes spread evenly over the training range, against the paper's "
+      << 100 * kPaperStage2WrongDirection[0] << " / " << 100 * kPaperStage2WrongDirection[1] << " %.";
+    if (c.contains("our_rmse_on_training_changes") && m["stage2"]["he"].contains("on_training"))
+      o << " At our RMSE on the training samples the same rule gives " << pair(c["our_rmse_on_training_changes"], 100, 2)
+        << " %; we measure " << pair(m["stage2"]["he"]["on_training"]["wrong_direction"], 100, 2) << " %.";
+    o << " So the paper's two figures fit together only if its errors were smaller on small changes than on large "
+         "ones, or its RMSE far lower than it reports: a network whose error does not depend on the change reaches "
+         "the paper's wrong directions only well below the paper's RMSE. This bounds what the wrong-direction rows "
+         "can reach; it does not measure the paper's robot.\n\n";
   }
 
+  if (m["stage2"]["he"].contains("error_by_change")) {
+    const auto& e = m["stage2"]["he"]["error_by_change"];
+    const std::vector<double> edges = e["edges_deg"].get<std::vector<double>>();
+    o << "Where stage 2's error grows: the histogram-equalised network's RMSE (deg) on the test samples, by the size "
+         "of a joint's own change and of the other joint's change:\n\n| error of | by the size of |";
+    for (std::size_t b = 0; b + 1 < edges.size(); ++b)
+      o << ' ' << fmt(edges[b], 1) << (b + 2 < edges.size() ? " to " + fmt(edges[b + 1], 1) + " deg" : " deg and more")
+        << " |";
+    o << "\n|---|---|";
+    for (std::size_t b = 0; b + 1 < edges.size(); ++b) o << "---|";
+    o << "\n";
+    for (int joint = 0; joint < 2; ++joint) {
+      for (const char* by : {"by_own_change", "by_other_change"}) {
+        const bool own = std::string(by) == "by_own_change";
+        o << "| joint " << joint << " | " << (own ? "its own change" : "joint " + std::to_string(1 - joint) + "'s change")
+          << " |";
+        for (const auto& v : e[by][joint]) o << ' ' << (v.is_number() ? fmt(v.get<double>(), 2) : std::string("-")) << " |";
+        o << "\n";
+      }
+    }
+    o << "\nWhere a joint's error grows with the other joint's change more than with its own, part of the other's "
+         "image motion is read as its own: the one map from pixel differences cannot tell them apart everywhere in "
+         "the range.\n\n";
+  }
   if (m["stage1"].contains("he_minus_uniform_rmse_deg")) {
     o << "Is histogram equalisation better? The RMSE of HE minus that of uniform neurons on the same test samples, with "
          "a 95 % paired bootstrap interval ("

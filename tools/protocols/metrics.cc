@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -37,6 +39,56 @@ Eigen::VectorXd wrong_direction_ratio(const Eigen::MatrixXd& predicted, const Ei
     ratio[c] = static_cast<double>(wrong) / static_cast<double>(actual.rows());
   }
   return ratio;
+}
+
+Eigen::VectorXd change_independent_wrong_direction(const Eigen::MatrixXd& actual, const Eigen::VectorXd& error_sd,
+                                                   double threshold) {
+  if (actual.rows() == 0 || error_sd.size() != actual.cols())
+    throw std::invalid_argument("change_independent_wrong_direction: " + std::to_string(actual.rows()) + "x" +
+                                std::to_string(actual.cols()) + " changes against " +
+                                std::to_string(error_sd.size()) + " error spreads");
+  Eigen::VectorXd ratio(actual.cols());
+  for (Eigen::Index c = 0; c < actual.cols(); ++c) {
+    if (!(error_sd[c] > 0) || !std::isfinite(error_sd[c]))
+      throw std::invalid_argument("change_independent_wrong_direction: error spread " + std::to_string(error_sd[c]) +
+                                  " of column " + std::to_string(c) + " must be positive");
+    double sum = 0;
+    for (Eigen::Index r = 0; r < actual.rows(); ++r) {
+      const double change = std::abs(actual(r, c));
+      // Phi(-z) = erfc(z / sqrt 2) / 2: the chance that the error carries the prediction past zero.
+      if (change > threshold) sum += 0.5 * std::erfc(change / (error_sd[c] * std::sqrt(2.0)));
+    }
+    ratio[c] = sum / static_cast<double>(actual.rows());
+  }
+  return ratio;
+}
+
+std::vector<double> rmse_by_magnitude(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& actual,
+                                      Eigen::Index column, const Eigen::VectorXd& key,
+                                      const std::vector<double>& edges) {
+  check_same_shape(predicted, actual, "rmse_by_magnitude");
+  if (key.size() != actual.rows() || column < 0 || column >= actual.cols())
+    throw std::invalid_argument("rmse_by_magnitude: " + std::to_string(key.size()) + " keys for " +
+                                std::to_string(actual.rows()) + " rows, column " + std::to_string(column));
+  if (edges.size() < 2 || !std::is_sorted(edges.begin(), edges.end(), std::less_equal<>()))
+    throw std::invalid_argument("rmse_by_magnitude: the bin edges must be at least two and increasing");
+  const std::size_t bins = edges.size() - 1;
+  std::vector<double> sum_sq(bins, 0.0);
+  std::vector<long> count(bins, 0);
+  for (Eigen::Index r = 0; r < actual.rows(); ++r) {
+    const double k = std::abs(key[r]);
+    if (k < edges.front() || k > edges.back()) continue;
+    const auto upper = std::upper_bound(edges.begin(), edges.end(), k);
+    const std::size_t b = std::min<std::size_t>(static_cast<std::size_t>(upper - edges.begin()) - 1, bins - 1);
+    const double e = predicted(r, column) - actual(r, column);
+    sum_sq[b] += e * e;
+    ++count[b];
+  }
+  std::vector<double> out(bins);
+  for (std::size_t b = 0; b < bins; ++b)
+    out[b] = count[b] > 0 ? std::sqrt(sum_sq[b] / static_cast<double>(count[b]))
+                          : std::numeric_limits<double>::quiet_NaN();
+  return out;
 }
 
 MeanVar mean_var(const Eigen::VectorXd& values) {

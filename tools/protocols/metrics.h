@@ -18,6 +18,23 @@ Eigen::VectorXd rmse(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& ac
 Eigen::VectorXd wrong_direction_ratio(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& actual,
                                       double threshold);
 
+// The wrong-direction ratio a predictor would have on these actual changes if its error
+// on column c were Gaussian with standard deviation error_sd[c] and did not depend on the
+// change: (1/N) sum over |actual| > threshold of Phi(-|actual| / error_sd). It tells
+// whether an RMSE and a wrong-direction ratio can belong to one such predictor: fewer
+// wrong directions than this need errors that shrink with the change. Throws
+// std::invalid_argument on no rows, a size mismatch or an error_sd that is not positive.
+Eigen::VectorXd change_independent_wrong_direction(const Eigen::MatrixXd& actual, const Eigen::VectorXd& error_sd,
+                                                   double threshold);
+
+// RMSE of column `column` over the rows whose |key| falls in [edges[b], edges[b+1]), one
+// value per bin (NaN for an empty bin); the last bin is closed. E.g. stage 2's error on one
+// joint by the size of the other joint's change. Throws std::invalid_argument on a shape
+// mismatch, fewer than two edges or edges not increasing.
+std::vector<double> rmse_by_magnitude(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& actual,
+                                      Eigen::Index column, const Eigen::VectorXd& key,
+                                      const std::vector<double>& edges);
+
 struct MeanVar {
   double mean = 0.0;
   double var = 0.0;  // population variance (divides by n), as the papers' tables
