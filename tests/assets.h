@@ -7,6 +7,7 @@
 namespace eyehand::test {
 
 inline const std::string kSimRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml";          // the default rig
+inline const std::string kCameraNoiseRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_camera_noise.yaml";  // with sensor noise
 inline const std::string kRigUrdf = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";  // its robot
 
 // Public robot descriptions nobody here wrote (Debian's dart-doc, tools/deps.txt).

@@ -115,6 +115,10 @@ struct Renderer::Impl {
   std::map<std::pair<int, int>, Framebuffer> framebuffers;
   Framebuffer* framebuffer = nullptr;
   SensorNoise noise;
+  // The next render's noise: the camera's exposure number (set_noise_exposure), counted
+  // on by one after every render so that renders nobody numbers each get new noise.
+  std::uint64_t noise_exposure = 0;
+  std::uint32_t noise_camera = 0;
   cv::Mat rgba;        // read-back scratch
   cv::Mat background;  // background_image()'s
   std::vector<ObjectPose> item_poses;
@@ -325,12 +329,16 @@ struct Renderer::Impl {
     return background.clone();
   }
 
-  cv::Mat read_color(int x0, int width, int height) {
+  // One eye's image from the read-back, with the noise of this exposure's `eye` (0 or 1).
+  cv::Mat read_color(int x0, int width, int height, std::uint32_t eye) {
     cv::Mat bgr;
     cv::cvtColor(rgba(cv::Rect(x0, 0, width, height)), bgr, cv::COLOR_RGBA2BGR);
-    noise.apply(bgr);
+    noise.apply(bgr, noise_exposure, noise_stream(eye));
     return bgr;
   }
+
+  std::uint32_t noise_stream(std::uint32_t eye) const { return 2 * noise_camera + eye; }
+  void end_exposure() { ++noise_exposure; }
 };
 
 Renderer::Renderer(const model::RobotModel& model, const RenderOptions& options)
@@ -346,7 +354,9 @@ cv::Mat Renderer::render_color(const PinholeCamera& camera, const Eigen::Isometr
   s.compute_item_poses(world_T_links);
   s.draw_view(camera, world_T_optical, 0, cv::Rect(0, 0, camera.width, camera.height));
   s.framebuffer->read_rgba(0, 0, camera.width, camera.height, s.rgba);
-  return s.read_color(0, camera.width, camera.height);
+  cv::Mat bgr = s.read_color(0, camera.width, camera.height, 0);
+  s.end_exposure();
+  return bgr;
 }
 
 cv::Mat Renderer::render_depth(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_optical,
@@ -380,8 +390,9 @@ StereoImages Renderer::render_stereo(const PinholeCamera& camera, const Eigen::I
   s.draw_view(camera, world_T_right, camera.width, image);
   s.framebuffer->read_rgba(0, 0, 2 * camera.width, camera.height, s.rgba);
   StereoImages out;
-  out.left = s.read_color(0, camera.width, camera.height);
-  out.right = s.read_color(camera.width, camera.width, camera.height);
+  out.left = s.read_color(0, camera.width, camera.height, 0);
+  out.right = s.read_color(camera.width, camera.width, camera.height, 1);
+  s.end_exposure();
   return out;
 }
 
@@ -415,10 +426,17 @@ StereoImages Renderer::render_stereo(const PinholeCamera& camera, const Eigen::I
       s.framebuffer->read_rgba(x0 + region.x, region.y, region.width, region.height, s.rgba);
       cv::Mat inside = (*bgr)(region);
       cv::cvtColor(s.rgba, inside, cv::COLOR_RGBA2BGR);
+      // The whole image's noise at these pixels, drawn for these pixels only.
+      s.noise.apply(inside, s.noise_exposure, s.noise_stream(eye), region.tl());
     }
-    s.noise.apply(*bgr);
   }
+  s.end_exposure();
   return out;
+}
+
+void Renderer::set_noise_exposure(std::uint64_t exposure, std::uint32_t camera) {
+  impl_->noise_exposure = exposure;
+  impl_->noise_camera = camera;
 }
 
 void Renderer::set_marker(const std::string& name, const Eigen::Vector3d& position_world,

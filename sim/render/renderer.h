@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,8 +68,9 @@ class Renderer {
                              const std::vector<Eigen::Isometry3d>& world_T_links);
   // As above, but only `regions` of each eye are drawn (scissored) and read back; the
   // rest of each image is the background colour. Inside a region the pixels are those
-  // of the whole image, noise included (the noise is drawn for the whole image). Regions
-  // are clipped to the image. Throws as render_color.
+  // of the whole image of the same exposure, noise included; the noise is drawn for the
+  // regions' pixels only, and the background outside them has none. Regions are clipped
+  // to the image. Throws as render_color.
   StereoImages render_stereo(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_left,
                              const Eigen::Isometry3d& world_T_right,
                              const std::vector<Eigen::Isometry3d>& world_T_links, const StereoRegions& regions);
@@ -81,6 +83,13 @@ class Renderer {
                   const Eigen::Vector4d& rgba, bool emissive);
   // Removes the marker if there is one of that name.
   void remove_marker(const std::string& name);
+
+  // The noise of the next render is that of `camera`'s exposure number `exposure` (a
+  // stereo render's eyes are two streams of it): the same exposure drawn again, whole or
+  // in regions, gets the same noise at every pixel. After each render the number counts
+  // on by one, so renders that nobody numbers each get new noise (from exposure 0,
+  // camera 0).
+  void set_noise_exposure(std::uint64_t exposure, std::uint32_t camera);
 
   const RenderOptions& options() const;
   const EglContext& context() const;

@@ -28,8 +28,12 @@ void expect_same(const vision::LedObservation& a, const vision::LedObservation& 
   EXPECT_TRUE(same_bits(a.area_px, b.area_px)) << what;
 }
 
-TEST(RegionsOfInterest, TheSimulatedCameraDrawsTheRegionsAsInTheWholeFrameForOneReadOnly) {
-  auto rig = rig::open_rig(test::kSimRig);
+// Each test on the default rig and on it with camera noise: a region and the whole frame
+// read again at the same instant carry the same noise.
+class RegionsOfInterest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RegionsOfInterest, TheSimulatedCameraDrawsTheRegionsAsInTheWholeFrameForOneReadOnly) {
+  auto rig = rig::open_rig(GetParam());
   rig->activate();
   rig::StereoCamera& camera = rig->stereo();
   ASSERT_TRUE(camera.supports_regions());
@@ -50,11 +54,11 @@ TEST(RegionsOfInterest, TheSimulatedCameraDrawsTheRegionsAsInTheWholeFrameForOne
   rig->cleanup();
 }
 
-TEST(RegionsOfInterest, TheLoopsDetectionsAreThoseOfWholeFramesToTheBit) {
+TEST_P(RegionsOfInterest, TheLoopsDetectionsAreThoseOfWholeFramesToTheBit) {
   // Two identical simulated rigs, one loop asking for regions, one for whole frames,
   // through the same commands: tracking the hand, a target placed, followed and hidden,
   // the hand lost behind the image edge, the target no longer searched.
-  auto rig_regions = rig::open_rig(test::kSimRig), rig_whole = rig::open_rig(test::kSimRig);
+  auto rig_regions = rig::open_rig(GetParam()), rig_whole = rig::open_rig(GetParam());
   rig_regions->activate();
   rig_whole->activate();
   HandEyeConfig with = experiment_hand_eye_config(), without = with;
@@ -108,6 +112,11 @@ TEST(RegionsOfInterest, TheLoopsDetectionsAreThoseOfWholeFramesToTheBit) {
   EXPECT_GT(a.whole_rereads(), 0) << "a hidden target and a lost hand needed whole frames";
   EXPECT_GT(a.region_frames(), regions_while_tracking) << "the placed target was followed in regions too";
 }
+
+INSTANTIATE_TEST_SUITE_P(Rigs, RegionsOfInterest, ::testing::Values(test::kSimRig, test::kCameraNoiseRig),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param == test::kSimRig ? std::string("clean") : std::string("camera_noise");
+                         });
 
 }  // namespace
 }  // namespace eyehand::protocols

@@ -137,6 +137,9 @@ Status SimStereoCamera::do_read(StereoFrame& frame) {
     const auto& poses = shared_.link_poses();
     try {
       render::Renderer& renderer = shared_.renderer_or_make();
+      // One exposure a tick: a region frame and the whole frame read again at that
+      // instant carry the same sensor noise, as one readout of the sensor would.
+      renderer.set_noise_exposure(shared_.ticks, 0);
       const Eigen::Isometry3d left = mount().world_T_left(poses), right = mount().world_T_right(poses);
       render::StereoImages images = wanted.left.empty() && wanted.right.empty()
                                         ? renderer.render_stereo(camera_, left, right, poses)
@@ -157,7 +160,8 @@ Status SimStereoCamera::do_read(StereoFrame& frame) {
 }
 
 SimCamera::SimCamera(const ComponentContext& ctx, SimShared& shared)
-    : Camera(ctx.name), shared_(shared), mount_(MonoMount::read(ctx.name, ctx.params, shared.model(), shared.link_poses())) {
+    : Camera(ctx.name), shared_(shared), mount_(MonoMount::read(ctx.name, ctx.params, shared.model(), shared.link_poses())),
+      noise_camera_(static_cast<std::uint32_t>(shared.mono_cameras.size() + 1)) {
   camera_ = read_pinhole(ctx.params);
   shared.mono_cameras.emplace_back(ctx.name, mount_);  // for the ground truth and info
 }
@@ -172,7 +176,9 @@ Status SimCamera::do_read(CameraFrame& frame) {
   if (!shared_.is_current(drawn_)) {
     const auto& poses = shared_.link_poses();
     try {
-      frame_.image = shared_.renderer_or_make().render_color(camera_, mount_.world_T_optical(poses), poses);
+      render::Renderer& renderer = shared_.renderer_or_make();
+      renderer.set_noise_exposure(shared_.ticks, noise_camera_);
+      frame_.image = renderer.render_color(camera_, mount_.world_T_optical(poses), poses);
     } catch (const std::exception& e) {
       return {StatusCode::kDeviceError, std::string("sim camera '") + name() + "': " + e.what()};
     }

@@ -64,6 +64,7 @@ class SimCamera : public Camera {
  private:
   SimShared& shared_;
   MonoMount mount_;
+  std::uint32_t noise_camera_;  // the renderer's noise streams: 0 is the stereo camera's
   render::PinholeCamera camera_;
   CameraFrame frame_;
   SimShared::FrameAge drawn_;

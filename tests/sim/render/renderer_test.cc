@@ -409,5 +409,44 @@ TEST(Renderer, NoiseIsSeededAndHasTheRequestedSpread) {
   EXPECT_GT(cv::norm(a, a2, cv::NORM_L1), 0.0);
 }
 
+// A camera's exposure number keys its noise: drawn again, whole or in regions, the same
+// exposure has the same noise at every pixel; another exposure, another camera or the
+// other eye has other noise; without numbers every render is a new exposure.
+TEST(Renderer, TheSameExposureHasTheSameNoiseWholeOrInRegions) {
+  RenderOptions options;
+  options.noise_stddev = 4.0;
+  options.noise_seed = 5;
+  Renderer renderer(testing::table_scene(), options);
+  const auto cam = eye_camera();
+  const Eigen::Isometry3d left = look_at({0.9, -0.9, 1.4}, {0.0, 0.0, 0.8});
+  const Eigen::Isometry3d right = left * Eigen::Translation3d(0.12, 0, 0);
+  const auto links = table_links();
+  auto stereo = [&](std::uint64_t exposure, std::uint32_t camera) {
+    renderer.set_noise_exposure(exposure, camera);
+    return renderer.render_stereo(cam, left, right, links);
+  };
+  const StereoImages a = stereo(7, 0), again = stereo(7, 0), later = stereo(8, 0), other = stereo(7, 1);
+  EXPECT_EQ(cv::norm(a.left, again.left, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.right, again.right, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a.left, later.left, cv::NORM_L1), 0.0);
+  EXPECT_GT(cv::norm(a.left, other.left, cv::NORM_L1), 0.0);
+  // The two eyes' noise differs: their difference is not the noise-free one.
+  Renderer clean(testing::table_scene());
+  const StereoImages c = clean.render_stereo(cam, left, right, links);
+  cv::Mat noise_left, noise_right;
+  cv::subtract(a.left, c.left, noise_left, cv::noArray(), CV_16SC3);
+  cv::subtract(a.right, c.right, noise_right, cv::noArray(), CV_16SC3);
+  EXPECT_GT(cv::norm(noise_left, noise_right, cv::NORM_L1), 0.0);
+  const cv::Rect window(300, 200, 64, 48);
+  renderer.set_noise_exposure(7, 0);
+  const StereoImages part = renderer.render_stereo(cam, left, right, links, {window, window});
+  EXPECT_EQ(cv::norm(a.left(window), part.left(window), cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.right(window), part.right(window), cv::NORM_INF), 0.0);
+  // Unnumbered renders count on from the last number: each is a new exposure.
+  renderer.set_noise_exposure(7, 0);
+  const cv::Mat first = renderer.render_color(cam, left, links), second = renderer.render_color(cam, left, links);
+  EXPECT_GT(cv::norm(first, second, cv::NORM_L1), 0.0);
+}
+
 }  // namespace
 }  // namespace eyehand::render
