@@ -42,10 +42,13 @@ void SensorNoise::apply(cv::Mat& bgr, std::uint64_t exposure, std::uint32_t stre
   };
   for (int r = 0; r < bgr.rows; ++r) {
     std::uint8_t* px = bgr.ptr<std::uint8_t>(r);
-    // A pixel's counter is its place in the image: (row << 32) | column.
-    const std::uint64_t row_counter = frame_key + (static_cast<std::uint64_t>(origin.y + r) << 32);
+    // Each row of each exposure has its own random key and a pixel's counter is that key
+    // plus its column: the counters of two rows overlap only if their keys come within a
+    // row's width of each other (about 2^-54 a pair), where one key plus (row << 32) would
+    // let two exposures' noise be shifted copies of each other (about 2^-22 a pair).
+    const std::uint64_t row_key = mix(frame_key + static_cast<std::uint64_t>(origin.y + r));
     for (int c = 0; c < bgr.cols; ++c, px += 3) {
-      const std::uint64_t bits = mix(row_counter + static_cast<std::uint64_t>(origin.x + c));
+      const std::uint64_t bits = mix(row_key + static_cast<std::uint64_t>(origin.x + c));
       add(px[0], bits);
       add(px[1], bits >> 16);
       add(px[2], bits >> 32);
