@@ -1,6 +1,8 @@
 // Vision with physics in the loop: the simulated rig (Bullet physics, headless EGL
 // renderer) driven through the rig interface and HandEyeLoop, checked against the
-// simulator's ground truth (link poses) and the rig's own kinematics.
+// simulator's ground truth (link poses) and the rig's own kinematics. Most tests run on the
+// head in front of the arm and on the default rig (VisionInLoopOnRigs); those whose
+// targets and occlusions are placed for the head in front run on it alone.
 #include "rig/load.h"
 #include "model/home_posture.h"
 #include "model/kinematics.h"
@@ -68,13 +70,24 @@ class HandKinematics {
 
 const std::string kHeadInFrontRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim_head_in_front.yaml";
 
+// A rig the loop is tested on, with the span of hand depths from its cameras that the
+// triangulation test must cover (nearest below, farthest above; m).
+struct RigCase {
+  std::string name, file;
+  double nearest_below, farthest_above;
+};
+// The head in front of the arm (the URDF's own placement): there the hand passes within
+// 0.6 m of the cameras, the nearest and largest disparities any rig file gives.
+const RigCase kHeadInFront{"head_in_front", kHeadInFrontRig, 0.65, 0.9};
+// The default rig: its head stands 1.3 to 1.7 m from the hand.
+const RigCase kDefaultRig{"default_rig", test::kSimRig, 1.4, 1.6};
+
 class VisionInLoop : public ::testing::Test {
  protected:
-  // The rig with the head in front of the arm (the URDF's own placement): the targets,
-  // start postures and occlusions below are placed for it, and there the hand passes
-  // within 0.6 m of the cameras, the nearest and largest disparities any rig file gives.
-  // The default rig's head stands 1.3 to 1.7 m from the hand; the protocols' tests run on it.
-  virtual std::string rig_file() { return kHeadInFrontRig; }
+  // The tests on this fixture run on the head in front of the arm: their targets, start
+  // postures and occlusions are placed for it. Those on VisionInLoopOnRigs run on each rig.
+  virtual RigCase rig_case() const { return kHeadInFront; }
+  virtual std::string rig_file() { return rig_case().file; }
   void SetUp() override {
     rig_ = rig::open_rig(rig_file());
     rig_->activate();
@@ -229,6 +242,12 @@ bool hidden_by_box(const Eigen::Vector3d& eye, const Eigen::Vector3d& centre, do
   return true;
 }
 
+// The tests that hold on any rig whose head can see the hand's whole range.
+class VisionInLoopOnRigs : public VisionInLoop, public ::testing::WithParamInterface<RigCase> {
+ protected:
+  RigCase rig_case() const override { return GetParam(); }
+};
+
 TEST_F(VisionInLoop, StaticTargetsAreFixatedWithin25Ticks) {
   const HandKinematics kinematics;
   loop_->follow(std::nullopt);
@@ -284,7 +303,7 @@ TEST_F(VisionInLoop, StaticTargetsAreFixatedWithin25Ticks) {
               drawn, worst_ticks, 100 * worst_triangulation);
 }
 
-TEST_F(VisionInLoop, HeadKeepsTheHandFixatedAlongTheStage1Motion) {
+TEST_P(VisionInLoopOnRigs, HeadKeepsTheHandFixatedAlongTheStage1Motion) {
   TrackingConfig config;
   config.ticks = 500;
   config.start = kMiddle;
@@ -310,7 +329,7 @@ TEST_F(VisionInLoop, HeadKeepsTheHandFixatedAlongTheStage1Motion) {
               s.ticks, s.rms_error_px, s.max_error_px, s.lost_ticks, (hi0 - lo0) / kRadPerDeg, (hi1 - lo1) / kRadPerDeg);
 }
 
-TEST_F(VisionInLoop, TriangulationMatchesGroundTruthOverTheWorkingRange) {
+TEST_P(VisionInLoopOnRigs, TriangulationMatchesGroundTruthOverTheWorkingRange) {
   loop_->follow(vision::Led::kRed);
   loop_->command_head({0.0, -20 * kRadPerDeg});
   double worst = 0.0, nearest = 1e9, farthest = 0.0;
@@ -334,12 +353,12 @@ TEST_F(VisionInLoop, TriangulationMatchesGroundTruthOverTheWorkingRange) {
       farthest = std::max(farthest, truth.z());
     }
   }
-  EXPECT_LT(nearest, 0.65);
-  EXPECT_GT(farthest, 0.9);
+  EXPECT_LT(nearest, rig_case().nearest_below);
+  EXPECT_GT(farthest, rig_case().farthest_above);
   std::printf("triangulation: depth %.3f to %.3f m, worst error %.2f %% of depth\n", nearest, farthest, 100 * worst);
 }
 
-TEST_F(VisionInLoop, LedOutsideTheViewIsNotSeenUntilTheHeadTurnsBack) {
+TEST_P(VisionInLoopOnRigs, LedOutsideTheViewIsNotSeenUntilTheHeadTurnsBack) {
   loop_->follow(std::nullopt);
   TickView view = settle(kMiddle, Eigen::Vector2d(100 * kRadPerDeg, 0.0), 80);
   ASSERT_NEAR(view.head[0], 100 * kRadPerDeg, 0.01);
@@ -385,7 +404,7 @@ TEST_F(VisionInLoop, LedOutsideTheViewIsNotSeenUntilTheHeadTurnsBack) {
 
 
 
-TEST_F(VisionInLoop, BothLedsInViewAreEachIdentified) {
+TEST_P(VisionInLoopOnRigs, BothLedsInViewAreEachIdentified) {
   loop_->follow(vision::Led::kRed);
   TickView view = settle(kMiddle, std::nullopt, 120);
   ASSERT_TRUE(view.fixation.fixated);
@@ -423,7 +442,7 @@ TEST_F(VisionInLoop, BothLedsInViewAreEachIdentified) {
               100 * worst_blue);
 }
 
-TEST_F(VisionInLoop, TargetHiddenBehindThePalmIsNotSeenAndLeavesNoStalePosition) {
+TEST_P(VisionInLoopOnRigs, TargetHiddenBehindThePalmIsNotSeenAndLeavesNoStalePosition) {
   loop_->follow(vision::Led::kRed);
   TickView view = settle(kMiddle, std::nullopt, 120);
   ASSERT_TRUE(view.fixation.fixated);
@@ -441,7 +460,7 @@ TEST_F(VisionInLoop, TargetHiddenBehindThePalmIsNotSeenAndLeavesNoStalePosition)
   const Eigen::Vector3d palm_box_centre{0.0, 0.0, 0.03}, palm_half_size{0.04, 0.07, 0.03};  // URDF collision box
   const Eigen::Vector3d centre = palm * palm_box_centre;
   const Eigen::Vector3d behind = centre + 0.06 * (centre - camera.translation()).normalized();
-  const double radius = 0.012;  // assets/rigs/sim.yaml target radius
+  const double radius = 0.012;  // twice the rigs' target radius (0.006 m): hidden with a margin
   for (const std::string& eye : {truth_->left_camera_frame(), truth_->right_camera_frame()})
     ASSERT_TRUE(hidden_by_box(pose(eye).translation(), behind, radius, palm, palm_box_centre, palm_half_size))
         << "the construction does not hide the target from " << eye;
@@ -455,7 +474,7 @@ TEST_F(VisionInLoop, TargetHiddenBehindThePalmIsNotSeenAndLeavesNoStalePosition)
   EXPECT_LT(relative_error(view.red_point, in_cyclopean(hand_led_world())), 0.02);
 }
 
-TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedLeavesTheHandRightAndIsExplicit) {
+TEST_P(VisionInLoopOnRigs, TargetPartlyHiddenBehindTheHandLedLeavesTheHandRightAndIsExplicit) {
   partial_occlusions(false);
 }
 
@@ -463,6 +482,9 @@ TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedLeavesTheHandRightAndIsEx
 // (depth off by up to ~20 %): vision flags it partly hidden (blob smaller than a whole
 // LED at its depth), so every position it gives is within 2 % of depth.
 TEST_F(VisionInLoop, TargetPartlyHiddenBehindTheHandLedIsRightOrNotSeen) { partial_occlusions(true); }
+
+INSTANTIATE_TEST_SUITE_P(Rigs, VisionInLoopOnRigs, ::testing::Values(kHeadInFront, kDefaultRig),
+                         [](const ::testing::TestParamInfo<RigCase>& info) { return info.param.name; });
 
 // The fixture's rig with a camera whose pixels are not square (fy = 600 px against fx =
 // 686.2 px, rendered so): the loop must triangulate with both.
