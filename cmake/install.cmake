@@ -81,6 +81,9 @@ install(TARGETS eyehand_mock_plugin LIBRARY DESTINATION ${EYEHAND_INSTALL_PLUGIN
 # The shipped assets (URDF, meshes, rig descriptions); the program looks for them in
 # ../share/eyehand/assets beside its own folder before the source tree it was built from.
 install(DIRECTORY ${EYEHAND_ASSETS_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/eyehand/assets COMPONENT runtime)
+# The live viewer's page (`eyehand serve`), found the same way (bin/../share/eyehand/serve);
+# three.js is Debian's libjs-three, read from its own installed path.
+install(DIRECTORY ${EYEHAND_SOURCE_DIR}/tools/serve/page/ DESTINATION ${CMAKE_INSTALL_DATADIR}/eyehand/serve COMPONENT runtime)
 
 # Public headers, keeping their source-tree paths (model/..., rig/..., tools/protocols/...).
 foreach(folder model sim vision learner rig tools/protocols)
@@ -117,5 +120,5 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${CMAKE_BINARY_DIR}/lib)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, python3-numpy")  # figures; the Python module
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, python3-numpy, libjs-three")  # figures; the Python module; the viewer
 include(CPack)

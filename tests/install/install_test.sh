@@ -13,7 +13,8 @@ prefix="$scratch/prefix"
 
 cmake --install "$build_dir" --prefix "$prefix" > "$scratch/install.log"
 for f in bin/eyehand lib/cmake/eyehand/eyehandConfig.cmake lib/cmake/eyehand/eyehandConfigVersion.cmake \
-         include/eyehand/model/kinematics.h include/eyehand/rig/plugin_api.h share/eyehand/assets/rigs/sim.yaml; do
+         include/eyehand/model/kinematics.h include/eyehand/rig/plugin_api.h share/eyehand/assets/rigs/sim.yaml \
+         share/eyehand/serve/index.html share/eyehand/serve/viewer.js; do
   [[ -e "$prefix/$f" ]] || { echo "not installed: $f"; exit 1; }
 done
 # The shared libraries carry SONAMEs with the version.

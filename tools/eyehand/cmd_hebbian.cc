@@ -8,6 +8,7 @@
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/hebbian_report.h"
 #include "tools/protocols/progress.h"
+#include "tools/serve/watch_observer.h"
 #include "model/units.h"
 
 #include <map>
@@ -37,6 +38,8 @@ struct CommonOptions {
   // posture (ours); 0: not trained.
   std::optional<int> context_neurons;
   bool force = false;
+  // train: the live viewer's port while the run goes (0: any free port); unset: no viewer.
+  std::optional<int> serve_port;
 };
 
 void add_hebbian_options(CLI::App& app, CommonOptions& o, const std::string& out_help) {
@@ -96,6 +99,14 @@ int run_train(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
   auto rig = open_active_rig(o);
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  std::optional<serve::WatchServer> viewer;
+  if (o.serve_port) {
+    serve::ServerOptions server;
+    server.port = *o.serve_port;
+    viewer.emplace(*rig, "train", server);
+    loop.set_observer(&viewer->observer());
+    std::printf("viewer: %s (while training)\n", viewer->url().c_str());
+  }
   std::optional<protocols::ProgressBar> b1, b2;
   const auto s1 = protocols::collect_stage1_training(loop, config.stage1,
                                                      bar(b1, "stage 1: training data", config.stage1.training_samples));
@@ -233,6 +244,8 @@ EYEHAND_REGISTER_COMMAND("train", "collect stage-1 and stage-2 training data on 
                                ->check(CLI::Range(1, 100000));
                            app.add_option("--stage2-samples", o->stage2_samples, "stage-2 samples per origin (default 100)")
                                ->check(CLI::Range(2, 1000000));
+                           app.add_option("--serve", o->serve_port, "watch the run in a browser: the live viewer on this port of localhost (0: any free port)")
+                               ->check(CLI::Range(0, 65535));
                            return [o] { return run_train(*o); };
                          });
 

@@ -117,6 +117,12 @@ void HandEyeLoop::count_failure(const rig::Status& s) {
 }
 
 TickView HandEyeLoop::tick() {
+  TickView view = measure_tick();
+  if (observer_) observer_->on_tick(rig_, observation_, view);
+  return view;
+}
+
+TickView HandEyeLoop::measure_tick() {
   TickView view;
   arm_command_[joint0_] = arm_target_[0];
   arm_command_[joint1_] = arm_target_[1];

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "rig/rig.h"
+#include "tools/protocols/tick_observer.h"
 #include "vision/fixation.h"
 #include "vision/led_detector.h"
 #include "vision/led_size.h"
@@ -119,6 +120,9 @@ class HandEyeLoop {
   // One tick: write, step, observe, detect, triangulate, fixate. A device problem is the
   // returned view's status; the next tick carries on.
   TickView tick();
+  // Watches every tick from now on (nullptr: none); not owned, it must outlive the loop
+  // or be reset first.
+  void set_observer(TickObserver* observer) { observer_ = observer; }
   // Ticks until the followed LED is fixated for `hold` consecutive ticks or `max_ticks`
   // pass; returns the last view (check view.fixation.fixated).
   TickView settle(int max_ticks, int hold = 3);
@@ -145,6 +149,7 @@ class HandEyeLoop {
   // regions it had were not enough; then asks for the next tick's regions.
   void detect(TickView& view);
   bool use_regions() const;
+  TickView measure_tick();  // tick() without the observer
 
   rig::Rig& rig_;
   HandEyeConfig config_;
@@ -162,6 +167,7 @@ class HandEyeLoop {
   long ticks_ = 0;
   long region_frames_ = 0, whole_rereads_ = 0;
   int failed_in_a_row_ = 0;
+  TickObserver* observer_ = nullptr;
 };
 
 }  // namespace eyehand::protocols

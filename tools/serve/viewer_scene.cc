@@ -1,0 +1,194 @@
+#include "tools/serve/viewer_scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+
+namespace eyehand::serve {
+
+namespace {
+
+using nlohmann::json;
+using model::Geometry;
+
+// Unlit grey for visuals without a material, as the renderer draws them
+// (sim/render/scene_geometry.h), so the page and the rig's cameras agree.
+const Eigen::Vector4d kDefaultRgba{0.7, 0.7, 0.7, 1.0};
+
+std::string visual_name(const model::Link& link, std::size_t index) {
+  return "link '" + link.name + "' visual " + std::to_string(index);
+}
+
+template <typename T>
+void append_bytes(std::string& out, const T* data, std::size_t count) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const std::size_t at = out.size();
+  out.resize(at + count * sizeof(T));
+  std::memcpy(out.data() + at, data, count * sizeof(T));
+}
+
+// The binary body of /api/mesh/N (layout in viewer_scene.h); the page reads it as typed
+// arrays, which take the machine's byte order: little-endian on every machine we build for.
+std::string mesh_bytes(const model::TriangleMesh& mesh, bool colours) {
+  static_assert(sizeof(float) == 4);
+  std::string out;
+  for (const auto& p : mesh.positions) append_bytes(out, p.data(), 3);
+  for (const auto& n : mesh.normals) append_bytes(out, n.data(), 3);
+  if (colours) {
+    for (const auto& c : mesh.colors) append_bytes(out, c.data(), 4);
+  }
+  append_bytes(out, mesh.indices.data(), mesh.indices.size());
+  return out;
+}
+
+json joint_json(const rig::JointSpec& joint) {
+  return {{"name", joint.name},
+          {"kind", joint.kind == rig::JointKind::kPrismatic ? "prismatic" : "revolute"},
+          {"lower", joint.lower},
+          {"upper", joint.upper}};
+}
+
+}  // namespace
+
+const char* viewer_mode_name(ViewerMode mode) {
+  switch (mode) {
+    case ViewerMode::kLive: return "live";
+    case ViewerMode::kPlayback: return "playback";
+    case ViewerMode::kWatch: return "watch";
+  }
+  return "live";
+}
+
+std::vector<double> pose_array(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  const Eigen::Vector3d& t = pose.translation();
+  return {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
+}
+
+ViewerScene describe_scene(const SceneDescription& d) {
+  ViewerScene scene;
+  json groups = json::array();
+  for (const auto& [name, spec] : d.groups) {
+    json joints = json::array();
+    for (const auto& joint : spec.joints) joints.push_back(joint_json(joint));
+    groups.push_back({{"name", name}, {"joints", joints}});
+  }
+  json cameras = json::array();
+  for (const auto& c : d.cameras) {
+    scene.cameras.push_back(c.name);
+    cameras.push_back({{"name", c.name}, {"label", c.label}, {"width", c.width}, {"height", c.height},
+                       {"cx", c.cx}, {"cy", c.cy}, {"stereo_eye", c.stereo_eye},
+                       {"stream", "/stream/" + c.name + ".mjpg"}});
+  }
+  json links = json::array();
+  json meshes = json::array();
+  if (d.model) {
+    std::map<const model::TriangleMesh*, std::size_t> mesh_ids;
+    for (const model::Link& link : d.model->links) {
+      json visuals = json::array();
+      for (std::size_t vi = 0; vi < link.visuals.size(); ++vi) {
+        const model::Visual& visual = link.visuals[vi];
+        const Geometry& g = visual.geometry;
+        const Eigen::Vector4d rgba = visual.material ? visual.material->rgba : kDefaultRgba;
+        json v = {{"origin", pose_array(visual.origin)},
+                  {"rgba", {rgba[0], rgba[1], rgba[2], rgba[3]}},
+                  {"emissive", visual.material && visual.material->emissive}};
+        switch (g.kind) {
+          case Geometry::Kind::kBox:
+            if (!(g.box_size.array() > 0).all()) throw std::invalid_argument("viewer: " + visual_name(link, vi) + ": box size must be positive");
+            v["shape"] = "box";
+            v["size"] = {g.box_size.x(), g.box_size.y(), g.box_size.z()};
+            break;
+          case Geometry::Kind::kCylinder:
+            if (!(g.radius > 0 && g.length > 0)) throw std::invalid_argument("viewer: " + visual_name(link, vi) + ": cylinder radius and length must be positive");
+            v["shape"] = "cylinder";
+            v["radius"] = g.radius;
+            v["length"] = g.length;
+            break;
+          case Geometry::Kind::kSphere:
+            if (!(g.radius > 0)) throw std::invalid_argument("viewer: " + visual_name(link, vi) + ": sphere radius must be positive");
+            v["shape"] = "sphere";
+            v["radius"] = g.radius;
+            break;
+          case Geometry::Kind::kMesh: {
+            if (!g.mesh) {
+              throw std::invalid_argument("viewer: " + visual_name(link, vi) + ": mesh '" + g.mesh_file.string() +
+                                          "' was not loaded (load the model with its meshes)");
+            }
+            const model::TriangleMesh& tm = *g.mesh;
+            auto [it, added] = mesh_ids.emplace(&tm, scene.meshes.size());
+            if (added) {
+              const bool colours = tm.has_file_colors && tm.colors.size() == tm.positions.size();
+              scene.meshes.push_back(mesh_bytes(tm, colours));
+              meshes.push_back({{"url", "/api/mesh/" + std::to_string(it->second)},
+                                {"vertices", tm.positions.size()},
+                                {"triangles", tm.indices.size() / 3},
+                                {"normals", tm.normals.size() == tm.positions.size()},
+                                {"colors", colours},
+                                {"file", g.mesh_file.filename().string()}});
+            }
+            v["shape"] = "mesh";
+            v["mesh"] = it->second;
+            v["scale"] = {g.mesh_scale.x(), g.mesh_scale.y(), g.mesh_scale.z()};
+            break;
+          }
+        }
+        visuals.push_back(std::move(v));
+      }
+      links.push_back({{"name", link.name}, {"visuals", std::move(visuals)}});
+    }
+  }
+  json j = {{"rig", d.rig_name},
+            {"mode", viewer_mode_name(d.mode)},
+            {"tick_seconds", d.tick_seconds},
+            {"last_tick", d.last_tick},
+            {"groups", groups},
+            {"cameras", cameras},
+            {"links", links},
+            {"meshes", meshes},
+            // Scene objects beside the robot (boxes, spheres, other bodies) get their own
+            // entries here once the simulator has them; the page draws each by its pose.
+            {"objects", json::array()},
+            {"view", {{"eye", {d.view.eye.x(), d.view.eye.y(), d.view.eye.z()}},
+                      {"target", {d.view.target.x(), d.view.target.y(), d.view.target.z()}},
+                      {"fov_deg", d.view.fov_deg}}}};
+  scene.json = j.dump();
+  return scene;
+}
+
+ViewerView framing_view(const model::RobotModel& model, const std::vector<Eigen::Isometry3d>& world_T_links) {
+  if (world_T_links.size() != model.links.size()) {
+    throw std::invalid_argument("viewer: " + std::to_string(world_T_links.size()) + " link poses for a model of " +
+                                std::to_string(model.links.size()) + " links");
+  }
+  Eigen::AlignedBox3d box;
+  for (std::size_t l = 0; l < model.links.size(); ++l) {
+    for (const model::Visual& visual : model.links[l].visuals) {
+      const Eigen::Isometry3d world_T_visual = world_T_links[l] * visual.origin;
+      const Geometry& g = visual.geometry;
+      if (g.kind == Geometry::Kind::kMesh && g.mesh) {
+        for (const auto& p : g.mesh->positions) box.extend(world_T_visual * (p.cast<double>().cwiseProduct(g.mesh_scale)));
+      } else {
+        const double r = g.kind == Geometry::Kind::kBox ? 0.5 * g.box_size.norm() : std::max(g.radius, 0.5 * g.length);
+        box.extend(world_T_visual.translation() - Eigen::Vector3d::Constant(r));
+        box.extend(world_T_visual.translation() + Eigen::Vector3d::Constant(r));
+      }
+    }
+  }
+  ViewerView view;
+  if (box.isEmpty()) return view;
+  const Eigen::Vector3d centre = box.center();
+  const double radius = std::max(0.5 * box.diagonal().norm(), 0.05);
+  // Near enough that the robot fills the view: its bounding sphere is wider than what it holds.
+  const double distance = 0.9 * radius / std::sin(0.5 * view.fov_deg * M_PI / 180.0);
+  const Eigen::Vector3d from = Eigen::Vector3d(1.0, -1.2, 0.7).normalized();
+  view.target = centre;
+  view.eye = centre + distance * from;
+  return view;
+}
+
+}  // namespace eyehand::serve
