@@ -13,5 +13,5 @@ eyehand_add_test(serve_browser_tests SOURCES viewer_browser_test.cc headless_bro
   LIBS eyehand::serve eyehand::sim_backend eyehand::render OpenSSL::Crypto nlohmann_json::nlohmann_json opencv_imgcodecs
   LABELS serve PROPERTIES TIMEOUT 120)
 target_include_directories(serve_browser_tests PRIVATE ${EYEHAND_SOURCE_DIR})
-# The screenshot the README shows is written here; tools/serve/README's command copies it.
+# The screenshot the README shows (assets/figures/serve_viewer.png) is written here.
 target_compile_definitions(serve_browser_tests PRIVATE EYEHAND_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")

@@ -120,17 +120,59 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   }
   EXPECT_EQ(shown, 3) << "camera images shown";
 
+  // The page's own script moves a slider as a hand would, and the rig's command follows.
+  const json value = browser.evaluate(R"((() => {
+      const s = document.querySelector('input[data-group="arm"][data-joint="arm_joint_2"]');
+      s.value = Number(s.min) + 0.42 * (Number(s.max) - Number(s.min));
+      s.dispatchEvent(new Event('input'));
+      s.dispatchEvent(new Event('change'));
+      return Number(s.value);
+    })())");
+  ASSERT_TRUE(value.is_number());
+  double goal = NAN;
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_TRUE(driver.run_on_loop([&](rig::Rig& r) {
+      goal = r.arm().goal()[1];
+      return Status::ok();
+    }));
+    if (goal == value.get<double>()) break;
+    std::this_thread::sleep_for(30ms);
+  }
+  EXPECT_EQ(goal, value.get<double>()) << "arm_joint_2's target";
+  json answered;
+  for (int i = 0; i < 100 && answered.is_null(); ++i) {
+    answered = browser.evaluate("eyehand.lastAnswer && eyehand.lastAnswer.status");
+    if (answered.is_null()) std::this_thread::sleep_for(30ms);
+  }
+  EXPECT_EQ(answered, "ok") << "the page's answer to its command";
+
+  // The arm arrives and holds still; the page has drawn a state from after that.
+  std::uint64_t arrived = 0;
+  for (int i = 0; i < 300 && arrived == 0; ++i) {
+    ASSERT_TRUE(driver.run_on_loop([&](rig::Rig& r) {
+      rig::JointGroupState state;
+      if (r.arm().read(state) && std::abs(state.position[1] - goal) < 1e-3 && std::abs(state.velocity[1]) < 1e-3) arrived = r.tick();
+      return Status::ok();
+    }));
+    if (arrived == 0) std::this_thread::sleep_for(30ms);
+  }
+  ASSERT_GT(arrived, 0u) << "arm_joint_2 never reached its target";
+  for (int i = 0; i < 200 && browser.evaluate("eyehand.state.tick").get<std::uint64_t>() < arrived + 2; ++i) {
+    std::this_thread::sleep_for(20ms);
+  }
+  browser.evaluate("new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => done(true))))");
+
   const json rect = browser.evaluate("eyehand.sceneRect()");
   const cv::Mat shot = browser.screenshot();
   std::printf("screenshot after %.1f s\n", seconds());
   ASSERT_EQ(shot.size(), cv::Size(kWidth, kHeight));
-  cv::imwrite(std::string(EYEHAND_SCREENSHOT_DIR) + "/serve_viewer.png", shot);
+  cv::imwrite(std::string(EYEHAND_SCREENSHOT_DIR) + "/serve_viewer.png", shot, {cv::IMWRITE_PNG_COMPRESSION, 9});
   const cv::Rect area(rect["x"].get<int>(), rect["y"].get<int>(), rect["width"].get<int>(), rect["height"].get<int>());
   ASSERT_EQ(area & cv::Rect(0, 0, kWidth, kHeight), area);
 
   // The arm where eyehand's own renderer draws it from the simulator's link poses and the
-  // page's camera: on the rig's loop between ticks (the arm holds still), as the
-  // simulator's GL context is that thread's.
+  // page's camera: on the rig's loop between ticks, as the simulator's GL context is that
+  // thread's.
   cv::Mat expected;
   ASSERT_TRUE(driver.run_on_loop([&](rig::Rig& r) {
     const model::RobotModel& robot = *r.model();
@@ -156,32 +198,6 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   EXPECT_GT(cv::countNonZero(projected), 1000) << "the arm should cover some of the view";
   EXPECT_GT(both / either, 0.7) << "the page's arm is not where the renderer draws it";
   if (HasFailure()) cv::imwrite(std::string(EYEHAND_SCREENSHOT_DIR) + "/serve_viewer_expected.png", expected);
-
-  // The page's own script moves a slider as a hand would, and the rig's command follows.
-  const json value = browser.evaluate(R"((() => {
-      const s = document.querySelector('input[data-group="arm"][data-joint="arm_joint_2"]');
-      s.value = Number(s.min) + 0.3 * (Number(s.max) - Number(s.min));
-      s.dispatchEvent(new Event('input'));
-      s.dispatchEvent(new Event('change'));
-      return Number(s.value);
-    })())");
-  ASSERT_TRUE(value.is_number());
-  double goal = NAN;
-  for (int i = 0; i < 100; ++i) {
-    ASSERT_TRUE(driver.run_on_loop([&](rig::Rig& r) {
-      goal = r.arm().goal()[1];
-      return Status::ok();
-    }));
-    if (goal == value.get<double>()) break;
-    std::this_thread::sleep_for(30ms);
-  }
-  EXPECT_EQ(goal, value.get<double>()) << "arm_joint_2's target";
-  json answered;
-  for (int i = 0; i < 100 && answered.is_null(); ++i) {
-    answered = browser.evaluate("eyehand.lastAnswer && eyehand.lastAnswer.status");
-    if (answered.is_null()) std::this_thread::sleep_for(30ms);
-  }
-  EXPECT_EQ(answered, "ok") << "the page's answer to its command";
 
   // The page holds the state stream and three camera streams; stopping the server closes
   // them and every other connection of its port.

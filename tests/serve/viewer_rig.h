@@ -1,5 +1,5 @@
 // The rig the viewer's tests serve: eyehand's own robot in the simulator with a small
-// stereo pair (160 x 120, the default rig's field of view) and one mono camera beside the
+// stereo pair (320 x 240, the default rig's field of view) and one mono camera beside the
 // arm, so that a tick renders quickly.
 #pragma once
 
@@ -28,8 +28,8 @@ inline std::string viewer_rig_yaml(const std::string& extra = "") {
          "  head: {backend: sim, joints: [head_pan_joint, head_tilt_joint]}\n"
          "  gripper: {backend: sim, joints: [gripper_finger_left_joint, gripper_finger_right_joint]}\n"
          "  stereo: {backend: sim, left_frame: camera_left_optical_frame, right_frame: camera_right_optical_frame,\n"
-         "           width: 160, height: 120, fx: 171.55, fy: 171.55, cx: 79.5, cy: 59.5}\n"
-         "  scene: {backend: sim, kind: camera, width: 160, height: 120, fx: 120, fy: 120, cx: 79.5, cy: 59.5,\n"
+         "           width: 320, height: 240, fx: 343.1, fy: 343.1, cx: 159.5, cy: 119.5}\n"
+         "  scene: {backend: sim, kind: camera, width: 320, height: 240, fx: 240, fy: 240, cx: 159.5, cy: 119.5,\n"
          "          mount: {link: world, xyz: [2.6, -1.6, 1.7], look_at: [0.6, 0.0, 1.0]}}\n";
 }
 

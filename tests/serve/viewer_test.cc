@@ -19,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <cstring>
 #include <thread>
@@ -158,18 +159,18 @@ TEST(ViewerServer, ServesSceneStateAndFramesAndCarriesCommandsToTheRig) {
   ASSERT_EQ(state["links"].size(), model->links.size());
   EXPECT_EQ(state["groups"][0]["name"], "arm");
   EXPECT_EQ(state["groups"][0]["position"].size(), 7u);
-  EXPECT_EQ(state["marks"]["left"]["fixation"], json::array({79.5, 59.5}));
+  EXPECT_EQ(state["marks"]["left"]["fixation"], json::array({159.5, 119.5}));
 
   // The stream shows what the rig's camera sees (JPEG-close), every camera its own size.
   const cv::Mat streamed = first_frame(client, "/stream/left.mjpg");
-  ASSERT_EQ(streamed.size(), cv::Size(160, 120));
+  ASSERT_EQ(streamed.size(), cv::Size(320, 240));
   const cv::Mat seen = viewer.read([](rig::Rig& r) {
     rig::StereoFrame f;
     EXPECT_TRUE(r.stereo().read(f));
     return f.left.clone();
   });
   EXPECT_LT(cv::norm(streamed, seen, cv::NORM_L1) / streamed.total() / 3, 3.0) << "mean difference, levels";
-  EXPECT_EQ(first_frame(client, "/stream/scene.mjpg").size(), cv::Size(160, 120));
+  EXPECT_EQ(first_frame(client, "/stream/scene.mjpg").size(), cv::Size(320, 240));
   auto missing = client.Get("/stream/nothing.mjpg");
   ASSERT_TRUE(missing);
   EXPECT_EQ(missing->status, 404);
@@ -305,6 +306,34 @@ TEST(WatchObserver, PublishesWhatEachHandEyeTickMeasuredAndCarriesOutAStop) {
   EXPECT_FALSE(rig->emergency_stopped());  // not from the viewer's thread: at the end of the next tick
   (void)loop.tick();
   EXPECT_TRUE(rig->emergency_stopped());
+}
+
+TEST(WatchObserver, AWatchedRunIsTheRunItWouldHaveBeen) {
+  // The same ticks on two fresh rigs of one seed, one watched: every measurement is the
+  // same to the bit, so watching a training run cannot change what it learns.
+  auto run = [](bool watched) {
+    auto rig = testing::viewer_rig();
+    rig->activate();
+    protocols::HandEyeLoop loop(*rig, protocols::HandEyeConfig{});
+    LiveFeed feed;
+    WatchObserver observer(*rig, feed, "train");
+    if (watched) loop.set_observer(&observer);
+    loop.follow(vision::Led::kRed);
+    std::vector<double> seen;
+    for (int tick = 0; tick < 6; ++tick) {
+      loop.command_arm(Eigen::Vector2d(-0.05 + 0.02 * tick, 1.2 - 0.03 * tick));
+      const protocols::TickView v = loop.tick();
+      seen.insert(seen.end(), {v.arm.x(), v.arm.y(), v.head.x(), v.head.y(), v.red.left.pixel.x(), v.red.left.pixel.y(),
+                               v.red.right.pixel.x(), v.red.right.pixel.y(), v.fixation.d_pan_rad, v.fixation.d_tilt_rad});
+    }
+    EXPECT_EQ(feed.state().empty(), !watched);
+    return seen;
+  };
+  const std::vector<double> plain = run(false), watched = run(true);
+  ASSERT_EQ(plain.size(), watched.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_TRUE(plain[i] == watched[i] || (std::isnan(plain[i]) && std::isnan(watched[i]))) << "value " << i;
+  }
 }
 
 }  // namespace

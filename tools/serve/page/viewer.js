@@ -230,7 +230,8 @@
 
   function readout(joint, value) {
     if (value === null || value === undefined) return '—';
-    return joint.kind === 'prismatic' ? (value * 1000).toFixed(1) + ' mm' : ((value * 180) / Math.PI).toFixed(1) + '°';
+    const shown = joint.kind === 'prismatic' ? (value * 1000).toFixed(1) : ((value * 180) / Math.PI).toFixed(1);
+    return (shown === '-0.0' ? '0.0' : shown) + (joint.kind === 'prismatic' ? ' mm' : '°');
   }
 
   // Limits that are infinite (a continuous joint) arrive as null: one turn either way.
@@ -323,7 +324,9 @@
     if (hi - lo < 1e-3) (lo -= 0.05), (hi += 0.05);
     const pad = 0.08 * (hi - lo);
     lo -= pad; hi += pad;
-    const x = (t) => ((t - (now - PLOT_SECONDS)) / PLOT_SECONDS) * c.width;
+    // The last PLOT_SECONDS, or what there is of them (at least 2 s) after a start.
+    const span = Math.max(2, Math.min(PLOT_SECONDS, now - entry.history[0].t));
+    const x = (t) => ((t - (now - span)) / span) * c.width;
     const y = (v) => c.height - ((v - lo) / (hi - lo)) * c.height;
     ctx.lineWidth = 1.3;
     entry.joints.forEach((j, i) => {
