@@ -209,6 +209,52 @@ TEST(ViewerServer, ServesSceneStateAndFramesAndCarriesCommandsToTheRig) {
   EXPECT_EQ(client.Post("/api/command", R"({"group": "arm", "joint": "arm_joint_2", "position": 0.3})", "application/json")->status, 200);
 }
 
+// A control for server tests that drive no rig.
+class Refusing final : public ViewerControl {
+ public:
+  Status command_joint(const std::string&, const std::string&, double) override { return no(); }
+  Status emergency_stop(const std::string&) override { return no(); }
+  Status resume() override { return no(); }
+  Status play(bool) override { return no(); }
+  Status seek(std::uint64_t) override { return no(); }
+
+ private:
+  static Status no() { return {StatusCode::kUnsupported, "no rig"}; }
+};
+
+TEST(ViewerServer, RefusesAPortInUseAndMissingFilesNamingThem) {
+  LiveFeed feed;
+  Refusing control;
+  ServerOptions options;
+  options.port = 0;
+  ViewerServer first(ViewerScene{}, feed, control, options);
+  options.port = first.port();
+  try {
+    ViewerServer second(ViewerScene{}, feed, control, options);
+    FAIL() << "a second viewer listens on port " << options.port;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(options.port)), std::string::npos) << e.what();
+  }
+  eyehand::testing::TempDir empty("viewer_files");
+  ServerOptions no_three;
+  no_three.port = 0;
+  no_three.three_dir = empty.path();
+  try {
+    ViewerServer server(ViewerScene{}, feed, control, no_three);
+    FAIL() << "served without three.js";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("libjs-three"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(empty.path().string()), std::string::npos) << e.what();
+  }
+  ServerOptions no_page;
+  no_page.port = 0;
+  no_page.page_dir = empty.path();
+  EXPECT_THROW(ViewerServer(ViewerScene{}, feed, control, no_page), std::runtime_error);
+  ServerOptions bad_port;
+  bad_port.port = 70000;
+  EXPECT_THROW(ViewerServer(ViewerScene{}, feed, control, bad_port), std::invalid_argument);
+}
+
 TEST(ViewerServer, StopEndsEveryOpenStream) {
   LiveViewer viewer([] { return testing::viewer_rig(); });
   std::atomic<int> receiving{0};

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 namespace eyehand::serve {
@@ -111,6 +112,12 @@ ViewerServer::ViewerServer(ViewerScene scene, LiveFeed& feed, ViewerControl& con
   http.new_task_queue = [streams] { return new httplib::ThreadPool(static_cast<std::size_t>(streams) + 8); };
   // One request per connection, and short waits for a request that does not come: no
   // connection outlives its request by more than a second, so stop() closes them all.
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second viewer on
+  // a port in use listens beside the first instead of being told it is taken.
+  http.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   http.set_keep_alive_max_count(1);
   http.set_keep_alive_timeout(1);
   http.set_read_timeout(1, 0);
@@ -223,7 +230,12 @@ ViewerServer::ViewerServer(ViewerScene scene, LiveFeed& feed, ViewerControl& con
           }
           // Each part ends with the next boundary, so that the browser shows the frame at
           // once rather than when the next one begins. A repeated frame is the heartbeat.
-          const std::string& jpeg = cursor->last->jpeg();
+          std::string_view jpeg;
+          try {
+            jpeg = cursor->last->jpeg();
+          } catch (const std::exception&) {
+            return false;  // an image OpenCV cannot encode ends this stream, not the viewer
+          }
           const std::string head = "Content-Type: image/jpeg\r\nContent-Length: " + std::to_string(jpeg.size()) + "\r\n\r\n";
           const std::string tail = std::string("\r\n--") + kBoundary + "\r\n";
           return sink.write(head.data(), head.size()) && sink.write(jpeg.data(), jpeg.size()) &&
