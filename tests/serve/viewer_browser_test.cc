@@ -30,6 +30,9 @@ using rig::Status;
 using namespace std::chrono_literals;
 
 constexpr int kWidth = 1280, kHeight = 900;
+constexpr double kBallRadius = 0.08;
+const Eigen::Vector3d kBallAt{0.35, -0.55, 0.25};
+const Eigen::Vector4d kBallRgba{0.85, 0.12, 0.08, 1.0};
 
 // TCP sockets of this machine whose local port is `port`, by state (the kernel's
 // /proc/net/tcp: "01" established, "08" close-wait, "0A" listening), IPv4 and IPv6.
@@ -80,16 +83,25 @@ render::PinholeCamera page_camera(const ViewerView& view, int width, int height,
 // The arm's blue (assets/urdf/eyehand_rig.urdf, arm_blue 0.2 0.38 0.7) under white light:
 // diffuse shading scales all three channels alike, so blue's share stays ~0.55; the
 // backgrounds, the floor, the table and the grey parts have 0.22 to 0.38.
-cv::Mat arm_mask(const cv::Mat& bgr) {
+// The ball's red the same way: red's share ~0.8, the table's wood 0.45.
+cv::Mat colour_mask(const cv::Mat& bgr, int channel, double share) {
   cv::Mat mask(bgr.size(), CV_8UC1, cv::Scalar(0));
   for (int y = 0; y < bgr.rows; ++y) {
     for (int x = 0; x < bgr.cols; ++x) {
       const cv::Vec3b& p = bgr.at<cv::Vec3b>(y, x);
       const double sum = double(p[0]) + p[1] + p[2];
-      if (sum > 30 && p[0] / sum > 0.45) mask.at<std::uint8_t>(y, x) = 255;
+      if (sum > 30 && p[channel] / sum > share) mask.at<std::uint8_t>(y, x) = 255;
     }
   }
   return mask;
+}
+cv::Mat arm_mask(const cv::Mat& bgr) { return colour_mask(bgr, 0, 0.45); }
+cv::Mat ball_mask(const cv::Mat& bgr) { return colour_mask(bgr, 2, 0.6); }
+
+// Pixels in both masks over pixels in either.
+double overlap(const cv::Mat& a, const cv::Mat& b) {
+  const double either = cv::countNonZero(a | b);
+  return either > 0 ? cv::countNonZero(a & b) / either : 0.0;
 }
 
 TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
@@ -100,7 +112,17 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   RigDriver driver([] { return testing::viewer_rig(); }, feed, options);
   ServerOptions server_options;
   server_options.port = 0;
-  ViewerServer server(describe_scene(driver.scene()), feed, driver, server_options);
+  // A ball beside the robot, as the scene's objects are described (the simulator has none
+  // of its own yet): the page draws it where it starts.
+  SceneDescription scene = driver.scene();
+  ViewerObject ball;
+  ball.name = "ball";
+  ball.visual.geometry.kind = model::Geometry::Kind::kSphere;
+  ball.visual.geometry.radius = kBallRadius;
+  ball.visual.material = model::Material{"ball_red", kBallRgba, false};
+  ball.pose.translation() = kBallAt;
+  scene.objects.push_back(ball);
+  ViewerServer server(describe_scene(scene), feed, driver, server_options);
   const int port = server.port();
   const auto started = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
@@ -188,15 +210,19 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
     plain.ground = false;
     plain.background_rgb = {0.93, 0.93, 0.93};
     render::Renderer renderer(robot, plain);
+    renderer.set_marker("ball", kBallAt, kBallRadius, kBallRgba, false);
     expected = renderer.render_color(camera, world_T_optical, links).clone();
     return Status::ok();
   }, 60s));
   const cv::Mat drawn = arm_mask(shot(area)), projected = arm_mask(expected);
-  const double both = cv::countNonZero(drawn & projected), either = cv::countNonZero(drawn | projected);
-  std::printf("arm pixels: %d in the page, %d by the renderer, overlap %.2f\n", cv::countNonZero(drawn),
-              cv::countNonZero(projected), both / either);
+  const cv::Mat ball_drawn = ball_mask(shot(area)), ball_projected = ball_mask(expected);
+  std::printf("arm pixels: %d in the page, %d by the renderer, overlap %.2f; ball: %d, %d, overlap %.2f\n",
+              cv::countNonZero(drawn), cv::countNonZero(projected), overlap(drawn, projected),
+              cv::countNonZero(ball_drawn), cv::countNonZero(ball_projected), overlap(ball_drawn, ball_projected));
   EXPECT_GT(cv::countNonZero(projected), 1000) << "the arm should cover some of the view";
-  EXPECT_GT(both / either, 0.7) << "the page's arm is not where the renderer draws it";
+  EXPECT_GT(overlap(drawn, projected), 0.7) << "the page's arm is not where the renderer draws it";
+  EXPECT_GT(cv::countNonZero(ball_projected), 300) << "the ball should be in the view";
+  EXPECT_GT(overlap(ball_drawn, ball_projected), 0.7) << "the page's ball is not where the renderer draws it";
   if (HasFailure()) cv::imwrite(std::string(EYEHAND_SCREENSHOT_DIR) + "/serve_viewer_expected.png", expected);
 
   // The page holds the state stream and three camera streams; stopping the server closes

@@ -4,6 +4,7 @@
 #include "tests/serve/viewer_rig.h"
 #include "tests/temp_dir.h"
 
+#include "model/robot_model.h"
 #include "rig/ground_truth.h"
 #include "rig/load.h"
 #include "rig/recording.h"
@@ -114,6 +115,48 @@ TEST(ViewerPoses, JointStatesPoseTheLinksWhereTheSimulatorHasThem) {
     ++compared;
   }
   EXPECT_GT(compared, 20);
+}
+
+TEST(ViewerScene, DescribesTheRobotsVisualsAndObjectsBesideIt) {
+  SceneDescription d;
+  d.rig_name = "objects";
+  d.model = std::make_shared<const model::RobotModel>(model::load_urdf(test::kRigUrdf));
+  ViewerObject box;
+  box.name = "crate";
+  box.visual.geometry.kind = model::Geometry::Kind::kBox;
+  box.visual.geometry.box_size = {0.1, 0.2, 0.3};
+  box.visual.material = model::Material{"crate_red", {0.8, 0.1, 0.1, 1.0}, false};
+  box.pose.translation() = Eigen::Vector3d(1.0, 0.5, 0.15);
+  d.objects.push_back(box);
+  const ViewerScene scene = describe_scene(d);
+  const json j = json::parse(scene.json);
+  ASSERT_EQ(j["objects"].size(), 1u);
+  const json& o = j["objects"][0];
+  EXPECT_EQ(o["name"], "crate");
+  EXPECT_EQ(o["pose"], json::array({1.0, 0.5, 0.15, 0.0, 0.0, 0.0, 1.0}));
+  EXPECT_EQ(o["visuals"][0]["shape"], "box");
+  EXPECT_EQ(o["visuals"][0]["size"], json::array({0.1, 0.2, 0.3}));
+  EXPECT_EQ(o["visuals"][0]["rgba"], json::array({0.8, 0.1, 0.1, 1.0}));
+  // Every link with its visuals, in model order; each mesh file's triangles once.
+  ASSERT_EQ(j["links"].size(), d.model->links.size());
+  std::size_t mesh_visuals = 0;
+  for (std::size_t l = 0; l < d.model->links.size(); ++l) {
+    EXPECT_EQ(j["links"][l]["name"], d.model->links[l].name);
+    ASSERT_EQ(j["links"][l]["visuals"].size(), d.model->links[l].visuals.size());
+    for (const auto& v : d.model->links[l].visuals) mesh_visuals += v.geometry.kind == model::Geometry::Kind::kMesh;
+  }
+  EXPECT_EQ(scene.meshes.size(), j["meshes"].size());
+  EXPECT_GT(scene.meshes.size(), 10u);
+  EXPECT_LE(scene.meshes.size(), mesh_visuals);
+  // A bad object is named.
+  box.visual.geometry.box_size.y() = 0;
+  d.objects = {box};
+  try {
+    describe_scene(d);
+    FAIL() << "a box of no width was described";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("object 'crate': box size must be positive"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ViewerServer, ServesSceneStateAndFramesAndCarriesCommandsToTheRig) {

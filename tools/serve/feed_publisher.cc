@@ -48,8 +48,19 @@ std::vector<Eigen::Isometry3d> FeedPublisher::link_poses(rig::Rig& rig, const ri
   return poser_->from_joint_states(observation.joints, scene_.groups);
 }
 
+std::vector<Eigen::Isometry3d> FeedPublisher::object_poses(rig::Rig& rig) const {
+  std::vector<Eigen::Isometry3d> poses;
+  const rig::GroundTruth* truth = rig.ground_truth();
+  for (const ViewerObject& object : scene_.objects) {
+    Eigen::Isometry3d pose = object.pose;
+    if (truth && !truth->link_pose(object.name, pose)) pose = object.pose;
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
 void FeedPublisher::publish(rig::Rig& rig, const rig::Observation& observation, const StateExtras& extras, bool images) {
-  feed_.publish_state(state_message(rig, observation, link_poses(rig, observation), extras));
+  feed_.publish_state(state_message(rig, observation, link_poses(rig, observation), object_poses(rig), extras));
   if (images && observation.has_frame && rig.has_stereo()) {
     feed_.publish_image("left", seen_part(observation.frame.left, observation.frame.left_valid));
     feed_.publish_image("right", seen_part(observation.frame.right, observation.frame.right_valid));

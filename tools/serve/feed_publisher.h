@@ -23,6 +23,8 @@ class FeedPublisher {
  public:
   // Reads the rig's groups, cameras and robot model (a rig that names no model gets no 3-D
   // scene); the rig must be configured. Throws what Rig::model() throws for a bad URDF.
+  // Scene objects beside the robot go into scene().objects: once the simulator describes
+  // its bodies, this is where they are read.
   FeedPublisher(rig::Rig& rig, LiveFeed& feed, ViewerMode mode);
 
   SceneDescription& scene() { return scene_; }
@@ -36,6 +38,9 @@ class FeedPublisher {
 
  private:
   std::vector<Eigen::Isometry3d> link_poses(rig::Rig& rig, const rig::Observation& observation);
+  // The scene objects' poses: the ground truth's frame of each one's name when it has one
+  // (a body the simulator moves), else where the object starts.
+  std::vector<Eigen::Isometry3d> object_poses(rig::Rig& rig) const;
 
   LiveFeed& feed_;
   SceneDescription scene_;

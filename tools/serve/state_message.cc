@@ -32,7 +32,8 @@ json numbers(const std::vector<double>& values) {
 }  // namespace
 
 std::string state_message(rig::Rig& rig, const rig::Observation& observation,
-                          const std::vector<Eigen::Isometry3d>& links, const StateExtras& extras) {
+                          const std::vector<Eigen::Isometry3d>& links, const std::vector<Eigen::Isometry3d>& objects,
+                          const StateExtras& extras) {
   json groups = json::array();
   for (const rig::GroupObservation& g : observation.joints) {
     json entry = {{"name", g.name}, {"position", numbers(g.state.position)}, {"status", g.status.to_string()}};
@@ -45,6 +46,8 @@ std::string state_message(rig::Rig& rig, const rig::Observation& observation,
   }
   json poses = json::array();
   for (const auto& pose : links) poses.push_back(pose_array(pose));
+  json object_poses = json::array();
+  for (const auto& pose : objects) object_poses.push_back(pose_array(pose));
   // The frame's instant; a rig without a stereo camera has the first group's.
   double time = observation.frame.stamp.seconds();
   if (!observation.has_frame && !observation.joints.empty()) time = observation.joints.front().state.stamp.seconds();
@@ -52,6 +55,7 @@ std::string state_message(rig::Rig& rig, const rig::Observation& observation,
             {"time", time},
             {"groups", std::move(groups)},
             {"links", std::move(poses)},
+            {"objects", std::move(object_poses)},
             {"marks", {{"left", marks_json(extras.left)}, {"right", marks_json(extras.right)}}},
             {"fixation_error_px", extras.fixation_error_px ? json(*extras.fixation_error_px) : json(nullptr)},
             {"status", extras.status},

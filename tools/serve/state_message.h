@@ -37,10 +37,12 @@ struct StateExtras {
 };
 
 // JSON text: {"tick", "time", "groups": [{"name", "position", "command", "goal", "status"}],
-// "links": [[x, y, z, qx, qy, qz, qw], ...], "marks": {"left": {...}, "right": {...}},
-// "status", "stopped", "activity", "playback": {...}}. Reads the commands from `rig`'s
-// joint groups (on the thread that drives the rig). `links` in model order, may be empty.
+// "links": [[x, y, z, qx, qy, qz, qw], ...], "objects": [...], "marks": {"left": {...},
+// "right": {...}}, "status", "stopped", "activity", "playback": {...}}. Reads the commands
+// from `rig`'s joint groups (on the thread that drives the rig). `links` in model order,
+// `objects` in the scene's (viewer_scene.h); either may be empty.
 std::string state_message(rig::Rig& rig, const rig::Observation& observation,
-                          const std::vector<Eigen::Isometry3d>& links, const StateExtras& extras);
+                          const std::vector<Eigen::Isometry3d>& links, const std::vector<Eigen::Isometry3d>& objects,
+                          const StateExtras& extras);
 
 }  // namespace eyehand::serve

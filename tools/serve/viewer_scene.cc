@@ -19,10 +19,6 @@ using model::Geometry;
 // (sim/render/scene_geometry.h), so the page and the rig's cameras agree.
 const Eigen::Vector4d kDefaultRgba{0.7, 0.7, 0.7, 1.0};
 
-std::string visual_name(const model::Link& link, std::size_t index) {
-  return "link '" + link.name + "' visual " + std::to_string(index);
-}
-
 template <typename T>
 void append_bytes(std::string& out, const T* data, std::size_t count) {
   static_assert(std::is_trivially_copyable_v<T>);
@@ -44,6 +40,71 @@ std::string mesh_bytes(const model::TriangleMesh& mesh, bool colours) {
   append_bytes(out, mesh.indices.data(), mesh.indices.size());
   return out;
 }
+
+// Visuals as the page builds them, every mesh once (by its triangles) in the scene's table.
+class Visuals {
+ public:
+  explicit Visuals(ViewerScene& scene) : scene_(scene) {}
+  json meshes = json::array();
+
+  // Throws std::invalid_argument naming `what` for a size that is not positive or a mesh
+  // whose triangles were not loaded.
+  json add(const model::Visual& visual, const std::string& what) {
+    const Geometry& g = visual.geometry;
+    const Eigen::Vector4d rgba = visual.material ? visual.material->rgba : kDefaultRgba;
+    json v = {{"origin", pose_array(visual.origin)},
+              {"rgba", {rgba[0], rgba[1], rgba[2], rgba[3]}},
+              {"emissive", visual.material && visual.material->emissive}};
+    switch (g.kind) {
+      case Geometry::Kind::kBox:
+        if (!(g.box_size.array() > 0).all()) throw std::invalid_argument("viewer: " + what + ": box size must be positive");
+        v["shape"] = "box";
+        v["size"] = {g.box_size.x(), g.box_size.y(), g.box_size.z()};
+        break;
+      case Geometry::Kind::kCylinder:
+        if (!(g.radius > 0 && g.length > 0)) throw std::invalid_argument("viewer: " + what + ": cylinder radius and length must be positive");
+        v["shape"] = "cylinder";
+        v["radius"] = g.radius;
+        v["length"] = g.length;
+        break;
+      case Geometry::Kind::kSphere:
+        if (!(g.radius > 0)) throw std::invalid_argument("viewer: " + what + ": sphere radius must be positive");
+        v["shape"] = "sphere";
+        v["radius"] = g.radius;
+        break;
+      case Geometry::Kind::kMesh: {
+        if (!g.mesh) {
+          throw std::invalid_argument("viewer: " + what + ": mesh '" + g.mesh_file.string() +
+                                      "' was not loaded (load the model with its meshes)");
+        }
+        v["shape"] = "mesh";
+        v["mesh"] = mesh_id(*g.mesh, g.mesh_file);
+        v["scale"] = {g.mesh_scale.x(), g.mesh_scale.y(), g.mesh_scale.z()};
+        break;
+      }
+    }
+    return v;
+  }
+
+ private:
+  std::size_t mesh_id(const model::TriangleMesh& tm, const std::filesystem::path& file) {
+    auto [it, added] = ids_.emplace(&tm, scene_.meshes.size());
+    if (added) {
+      const bool colours = tm.has_file_colors && tm.colors.size() == tm.positions.size();
+      scene_.meshes.push_back(mesh_bytes(tm, colours));
+      meshes.push_back({{"url", "/api/mesh/" + std::to_string(it->second)},
+                        {"vertices", tm.positions.size()},
+                        {"triangles", tm.indices.size() / 3},
+                        {"normals", tm.normals.size() == tm.positions.size()},
+                        {"colors", colours},
+                        {"file", file.filename().string()}});
+    }
+    return it->second;
+  }
+
+  ViewerScene& scene_;
+  std::map<const model::TriangleMesh*, std::size_t> ids_;
+};
 
 json joint_json(const rig::JointSpec& joint) {
   return {{"name", joint.name},
@@ -84,63 +145,22 @@ ViewerScene describe_scene(const SceneDescription& d) {
                        {"cx", c.cx}, {"cy", c.cy}, {"stereo_eye", c.stereo_eye},
                        {"stream", "/stream/" + c.name + ".mjpg"}});
   }
+  Visuals visuals_of(scene);
   json links = json::array();
-  json meshes = json::array();
   if (d.model) {
-    std::map<const model::TriangleMesh*, std::size_t> mesh_ids;
     for (const model::Link& link : d.model->links) {
       json visuals = json::array();
       for (std::size_t vi = 0; vi < link.visuals.size(); ++vi) {
-        const model::Visual& visual = link.visuals[vi];
-        const Geometry& g = visual.geometry;
-        const Eigen::Vector4d rgba = visual.material ? visual.material->rgba : kDefaultRgba;
-        json v = {{"origin", pose_array(visual.origin)},
-                  {"rgba", {rgba[0], rgba[1], rgba[2], rgba[3]}},
-                  {"emissive", visual.material && visual.material->emissive}};
-        switch (g.kind) {
-          case Geometry::Kind::kBox:
-            if (!(g.box_size.array() > 0).all()) throw std::invalid_argument("viewer: " + visual_name(link, vi) + ": box size must be positive");
-            v["shape"] = "box";
-            v["size"] = {g.box_size.x(), g.box_size.y(), g.box_size.z()};
-            break;
-          case Geometry::Kind::kCylinder:
-            if (!(g.radius > 0 && g.length > 0)) throw std::invalid_argument("viewer: " + visual_name(link, vi) + ": cylinder radius and length must be positive");
-            v["shape"] = "cylinder";
-            v["radius"] = g.radius;
-            v["length"] = g.length;
-            break;
-          case Geometry::Kind::kSphere:
-            if (!(g.radius > 0)) throw std::invalid_argument("viewer: " + visual_name(link, vi) + ": sphere radius must be positive");
-            v["shape"] = "sphere";
-            v["radius"] = g.radius;
-            break;
-          case Geometry::Kind::kMesh: {
-            if (!g.mesh) {
-              throw std::invalid_argument("viewer: " + visual_name(link, vi) + ": mesh '" + g.mesh_file.string() +
-                                          "' was not loaded (load the model with its meshes)");
-            }
-            const model::TriangleMesh& tm = *g.mesh;
-            auto [it, added] = mesh_ids.emplace(&tm, scene.meshes.size());
-            if (added) {
-              const bool colours = tm.has_file_colors && tm.colors.size() == tm.positions.size();
-              scene.meshes.push_back(mesh_bytes(tm, colours));
-              meshes.push_back({{"url", "/api/mesh/" + std::to_string(it->second)},
-                                {"vertices", tm.positions.size()},
-                                {"triangles", tm.indices.size() / 3},
-                                {"normals", tm.normals.size() == tm.positions.size()},
-                                {"colors", colours},
-                                {"file", g.mesh_file.filename().string()}});
-            }
-            v["shape"] = "mesh";
-            v["mesh"] = it->second;
-            v["scale"] = {g.mesh_scale.x(), g.mesh_scale.y(), g.mesh_scale.z()};
-            break;
-          }
-        }
-        visuals.push_back(std::move(v));
+        visuals.push_back(visuals_of.add(link.visuals[vi], "link '" + link.name + "' visual " + std::to_string(vi)));
       }
       links.push_back({{"name", link.name}, {"visuals", std::move(visuals)}});
     }
+  }
+  json objects = json::array();
+  for (const ViewerObject& object : d.objects) {
+    objects.push_back({{"name", object.name},
+                       {"pose", pose_array(object.pose)},
+                       {"visuals", json::array({visuals_of.add(object.visual, "object '" + object.name + "'")})}});
   }
   json j = {{"rig", d.rig_name},
             {"mode", viewer_mode_name(d.mode)},
@@ -149,10 +169,8 @@ ViewerScene describe_scene(const SceneDescription& d) {
             {"groups", groups},
             {"cameras", cameras},
             {"links", links},
-            {"meshes", meshes},
-            // Scene objects beside the robot (boxes, spheres, other bodies) get their own
-            // entries here once the simulator has them; the page draws each by its pose.
-            {"objects", json::array()},
+            {"meshes", visuals_of.meshes},
+            {"objects", objects},
             {"view", {{"eye", {d.view.eye.x(), d.view.eye.y(), d.view.eye.z()}},
                       {"target", {d.view.target.x(), d.view.target.y(), d.view.target.z()}},
                       {"fov_deg", d.view.fov_deg}}}};

@@ -42,6 +42,15 @@ struct ViewerView {
   double fov_deg = 45.0;
 };
 
+// A body of the scene beside the robot (a box on the table, a ball): drawn as `visual` at
+// `pose` (world frame); the state moves it when the simulator's ground truth knows a frame
+// of its name (rig/ground_truth.h), else it stays where it starts.
+struct ViewerObject {
+  std::string name;
+  model::Visual visual;  // its origin within the body, geometry and colour
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
 struct SceneDescription {
   std::string rig_name;
   ViewerMode mode = ViewerMode::kLive;
@@ -51,6 +60,7 @@ struct SceneDescription {
   std::vector<ViewerCamera> cameras;
   // The robot; null for a rig that names none (then the page shows no 3-D scene).
   std::shared_ptr<const model::RobotModel> model;
+  std::vector<ViewerObject> objects;
   ViewerView view;
 };
 
@@ -62,8 +72,8 @@ struct ViewerScene {
   std::vector<std::string> cameras; // the stream names, GET /stream/NAME.mjpg
 };
 
-// Throws std::invalid_argument naming the link and the visual for a mesh visual whose
-// triangles were not loaded, or a primitive with a size that is not positive.
+// Throws std::invalid_argument naming the link and the visual (or the object) for a mesh
+// whose triangles were not loaded, or a primitive with a size that is not positive.
 ViewerScene describe_scene(const SceneDescription& description);
 
 // A view that frames the whole robot: every visual's extent at `world_T_links` (model

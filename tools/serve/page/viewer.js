@@ -49,7 +49,8 @@
 
   // ---- 3-D scene ------------------------------------------------------------------------
   let renderer, camera, controls, world;
-  const links = [];  // THREE.Group per link, model order
+  const links = [];    // THREE.Group per link, model order
+  const objects = [];  // THREE.Group per scene object, the scene's order
   let dirty = true;
 
   function material(visual, withVertexColors) {
@@ -110,7 +111,7 @@
 
   async function build3d(scene) {
     const canvas = $('scene');
-    if (!scene.links.length) {
+    if (!scene.links.length && !scene.objects.length) {
       $('noscene').hidden = false;
       return;
     }
@@ -139,10 +140,10 @@
 
     const geometries = await Promise.all(scene.meshes.map(meshGeometry));
     mark('meshes');
-    for (const link of scene.links) {
+    const body = (named) => {
       const group = new THREE.Group();
-      group.name = link.name;
-      for (const visual of link.visuals) {
+      group.name = named.name;
+      for (const visual of named.visuals) {
         const mesh = visual.shape === 'mesh'
           ? new THREE.Mesh(geometries[visual.mesh], material(visual, scene.meshes[visual.mesh].colors))
           : new THREE.Mesh(primitive(visual), material(visual, false));
@@ -153,7 +154,13 @@
         group.add(holder);
       }
       world.add(group);
-      links.push(group);
+      return group;
+    };
+    for (const link of scene.links) links.push(body(link));
+    for (const object of scene.objects) {
+      const group = body(object);
+      setPose(group, object.pose);
+      objects.push(group);
     }
     requestAnimationFrame(draw);
   }
@@ -388,6 +395,7 @@
       state.links.forEach((p, i) => setPose(links[i], p));
       dirty = true;
     }
+    if (state.objects.length === objects.length) state.objects.forEach((p, i) => setPose(objects[i], p));
     drawMarks(state);
     updateGroups(state);
   }
@@ -415,7 +423,7 @@
     await build3d(scene);
     buildCameras(scene);
     connect();
-    if (!scene.links.length) resolveReady();
+    if (!scene.links.length && !scene.objects.length) resolveReady();
   }
 
   main().catch((e) => say('viewer: ' + e));
