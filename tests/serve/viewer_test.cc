@@ -360,6 +360,7 @@ TEST(ViewerPlayback, SeeksARecordingShowingItsStatesAndTakesNoCommands) {
     const auto at = std::find_if(samples.begin(), samples.end(), [&](const auto& s) { return s.tick == tick; });
     ASSERT_NE(at, samples.end());
     EXPECT_EQ(state["groups"][0]["position"].get<std::vector<double>>(), at->state.position) << "tick " << tick;
+    EXPECT_FALSE(state["groups"][0].contains("command")) << "the replaying rig's commands are not the recording's";
   }
   const Status past = driver.seek(9);
   EXPECT_EQ(past.code(), StatusCode::kInvalidArgument);

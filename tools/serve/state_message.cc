@@ -37,7 +37,8 @@ std::string state_message(rig::Rig& rig, const rig::Observation& observation,
   json groups = json::array();
   for (const rig::GroupObservation& g : observation.joints) {
     json entry = {{"name", g.name}, {"position", numbers(g.state.position)}, {"status", g.status.to_string()}};
-    if (rig.has_joint_group(g.name)) {
+    // A recording's commands are not the replaying rig's: it accepts and ignores them.
+    if (!extras.playback && rig.has_joint_group(g.name)) {
       rig::JointGroup& group = rig.joint_group(g.name);
       entry["command"] = numbers(group.last_command());
       entry["goal"] = numbers(group.goal());

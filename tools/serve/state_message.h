@@ -36,7 +36,8 @@ struct StateExtras {
   std::uint64_t last_tick = 0;
 };
 
-// JSON text: {"tick", "time", "groups": [{"name", "position", "command", "goal", "status"}],
+// JSON text: {"tick", "time", "groups": [{"name", "position", "command", "goal", "status"}]
+// (no command or goal when a recording plays back),
 // "links": [[x, y, z, qx, qy, qz, qw], ...], "objects": [...], "marks": {"left": {...},
 // "right": {...}}, "status", "stopped", "activity", "playback": {...}}. Reads the commands
 // from `rig`'s joint groups (on the thread that drives the rig). `links` in model order,

@@ -122,6 +122,7 @@ ViewerServer::ViewerServer(ViewerScene scene, LiveFeed& feed, ViewerControl& con
   http.set_keep_alive_timeout(1);
   http.set_read_timeout(1, 0);
   http.set_write_timeout(2, 0);
+  http.set_payload_max_length(64 * 1024);  // the page's requests are a few dozen bytes
   // Nothing is compressed: Debian's httplib brotli-compresses every text response a browser
   // accepts so, which costs seconds of CPU for three.js on each page load, to save bytes that
   // travel over localhost or an SSH tunnel. The request is httplib's own, non-const object,

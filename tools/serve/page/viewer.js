@@ -308,10 +308,11 @@
       if (entry.history.length > 1 && entry.history[entry.history.length - 2].t > state.time) entry.history = [entry.history.pop()];
       entry.joints.forEach((j, i) => {
         const slider = entry.sliders[i];
-        // A slider follows the rig unless the hand is on it: the command where one is
-        // given, else what the joint measures.
+        // A slider follows the rig unless the hand is on it: on a live rig its command,
+        // else (a recording, a protocol's run) what the joint measures.
         if (!entry.dragging[i] && !entry.inflight[i]) {
-          const shown = g.goal && g.goal[i] !== null ? g.goal[i] : g.position[i];
+          const live = eyehand.scene.mode === 'live' && g.goal && g.goal[i] !== null;
+          const shown = live ? g.goal[i] : g.position[i];
           if (shown !== null) slider.value = shown;
         }
         entry.outputs[i].textContent = readout(j, g.position[i]);
