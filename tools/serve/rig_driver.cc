@@ -20,26 +20,36 @@ RigDriver::RigDriver(RigFactory open, LiveFeed& feed, DriverOptions options)
       last_tick_(options_.recording_last_tick.value_or(0)),
       tracker_(options_.detector),
       playing_(!recording_ || options_.play_on_start) {
-  std::promise<void> opened;
-  std::future<void> ready = opened.get_future();
-  thread_ = std::thread([this, &open, &feed, &opened] {
+  // The thread opens the rig and says so (or what it threw) before it starts ticking.
+  std::exception_ptr failed;
+  bool opened = false;
+  std::mutex opening;
+  std::condition_variable said;
+  thread_ = std::thread([this, open = std::move(open), &feed, &failed, &opened, &opening, &said] {
+    std::exception_ptr error;
     try {
       run(open, feed);
     } catch (...) {
       rig_.reset();  // on this thread, as everything of the rig
-      opened.set_exception(std::current_exception());
-      return;
+      error = std::current_exception();
     }
-    opened.set_value();
+    {
+      std::lock_guard<std::mutex> lock(opening);
+      failed = error;
+      opened = true;
+      said.notify_one();  // under the lock: the waiting constructor may return at once
+    }
+    if (error) return;
     loop();
     if (rig_->lifecycle_state() == rig::LifecycleState::kActive) rig_->deactivate();
     rig_.reset();
   });
-  try {
-    ready.get();
-  } catch (...) {
+  std::unique_lock<std::mutex> lock(opening);
+  said.wait(lock, [&] { return opened; });
+  if (failed) {
+    lock.unlock();
     thread_.join();
-    throw;
+    std::rethrow_exception(failed);
   }
 }
 
