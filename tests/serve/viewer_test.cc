@@ -326,6 +326,18 @@ TEST(ViewerServer, StopEndsEveryOpenStream) {
   EXPECT_FALSE(late.Get("/api/scene"));
 }
 
+TEST(RigDriver, ARigThatCannotBeOpenedIsReportedByTheConstructor) {
+  LiveFeed feed;
+  try {
+    RigDriver driver([] { return rig::open_rig("/nonexistent/viewer.yaml"); }, feed);
+    FAIL() << "a driver without a rig";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/viewer.yaml"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(RigDriver([] { return std::unique_ptr<rig::Rig>(); }, feed), std::invalid_argument);
+  EXPECT_TRUE(feed.state().empty());
+}
+
 TEST(ViewerPlayback, SeeksARecordingShowingItsStatesAndTakesNoCommands) {
   eyehand::testing::TempDir dir("viewer_playback");
   const auto recording = dir.path() / "recording";
