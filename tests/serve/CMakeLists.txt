@@ -15,3 +15,9 @@ eyehand_add_test(serve_browser_tests SOURCES viewer_browser_test.cc headless_bro
 target_include_directories(serve_browser_tests PRIVATE ${EYEHAND_SOURCE_DIR})
 # The screenshot the README shows (assets/figures/serve_viewer.png) is written here.
 target_compile_definitions(serve_browser_tests PRIVATE EYEHAND_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
+
+# The program: `eyehand serve` until Ctrl-C.
+eyehand_add_test(serve_program_tests SOURCES serve_program_test.cc LIBS eyehand::rig PkgConfig::CPP_HTTPLIB LABELS serve)
+target_include_directories(serve_program_tests PRIVATE ${EYEHAND_SOURCE_DIR})
+target_compile_definitions(serve_program_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
+add_dependencies(serve_program_tests eyehand)
