@@ -40,6 +40,14 @@ std::string read_until(int fd, const std::regex& pattern, std::string& output, s
   return m.size() > 1 ? m[1].str() : m[0].str();
 }
 
+// The program started by the test: killed when a failed assertion leaves it running.
+struct Child {
+  pid_t pid = -1;
+  ~Child() {
+    if (pid > 0 && kill(pid, SIGKILL) == 0) waitpid(pid, nullptr, 0);
+  }
+};
+
 TEST(ServeProgram, ServesUntilCtrlCThenClosesEveryStreamAndExitsCleanly) {
   eyehand::testing::TempDir dir("serve_program");
   const std::string rig = (dir.path() / "viewer.yaml").string();
@@ -50,7 +58,8 @@ TEST(ServeProgram, ServesUntilCtrlCThenClosesEveryStreamAndExitsCleanly) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const pid_t pid = fork();
+  Child child;
+  const pid_t pid = child.pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     dup2(out[1], 1);
@@ -70,21 +79,23 @@ TEST(ServeProgram, ServesUntilCtrlCThenClosesEveryStreamAndExitsCleanly) {
   EXPECT_EQ(scene->status, 200);
   EXPECT_NE(scene->body.find("\"rig\":\"viewer_test\""), std::string::npos);
   std::atomic<bool> streaming{false};
-  std::thread follower([&] {
+  std::thread follower([&, port] {
     httplib::Client stream("127.0.0.1", std::stoi(port));
     stream.set_read_timeout(30, 0);
     stream.Get("/api/state", [&](const char*, std::size_t) { return streaming = true; });
   });
   for (int i = 0; i < 500 && !streaming; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_TRUE(streaming);
+  EXPECT_TRUE(streaming);
 
   ASSERT_EQ(kill(pid, SIGINT), 0);
   const std::string stopped = read_until(out[0], std::regex("viewer stopped \\(Ctrl-C\\) after [0-9]+ ticks"), output, std::chrono::seconds(10));
   EXPECT_FALSE(stopped.empty()) << output;
   int status = -1;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  const pid_t ended = waitpid(pid, &status, 0);
+  if (ended == pid) child.pid = -1;
   follower.join();  // its stream ended with the program
+  ASSERT_EQ(ended, pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
   close(out[0]);
 }
 
