@@ -112,6 +112,8 @@ void RigDriver::run_jobs() {
       s = job.run(*rig_);
     } catch (const std::exception& e) {
       s = {StatusCode::kDeviceError, e.what()};
+    } catch (...) {
+      s = {StatusCode::kDeviceError, "the request threw something that is not an exception"};
     }
     job.done.set_value(s);
   }
@@ -125,6 +127,7 @@ void RigDriver::loop() {
     run_jobs();
     if (stop_) break;
     if (playing_) {
+      last_error_.clear();
       try {
         tick_once();
       } catch (const std::exception& e) {
