@@ -38,7 +38,8 @@ struct CommonOptions {
   // posture (ours); 0: not trained.
   std::optional<int> context_neurons;
   bool force = false;
-  // train: the live viewer's port while the run goes (0: any free port); unset: no viewer.
+  // train, evaluate, reach: the live viewer's port while the run goes (0: any free port);
+  // unset: no viewer.
   std::optional<int> serve_port;
 };
 
@@ -95,18 +96,30 @@ void print_pair(const std::string& label, const Eigen::VectorXd& v, double scale
   std::printf("%-44s %8.3f %8.3f %s\n", label.c_str(), v[0] * scale, v[1] * scale, unit);
 }
 
+// --serve PORT: the live viewer watches `loop` while `command` runs (tools/serve/); null
+// without the option. Keep it beside the loop: it stops when it goes out of scope.
+std::unique_ptr<serve::WatchServer> watch(const CommonOptions& o, rig::Rig& rig, protocols::HandEyeLoop& loop,
+                                          const char* command) {
+  if (!o.serve_port) return nullptr;
+  serve::ServerOptions server;
+  server.port = *o.serve_port;
+  auto viewer = std::make_unique<serve::WatchServer>(rig, command, server);
+  loop.set_observer(&viewer->observer());
+  std::printf("viewer: %s (while %s runs)\n", viewer->url().c_str(), command);
+  std::fflush(stdout);
+  return viewer;
+}
+
+void add_serve_option(CLI::App& app, CommonOptions& o) {
+  app.add_option("--serve", o.serve_port, "watch the run in a browser: the live viewer on this port of localhost (0: any free port)")
+      ->check(CLI::Range(0, 65535));
+}
+
 int run_train(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
   auto rig = open_active_rig(o);
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
-  std::optional<serve::WatchServer> viewer;
-  if (o.serve_port) {
-    serve::ServerOptions server;
-    server.port = *o.serve_port;
-    viewer.emplace(*rig, "train", server);
-    loop.set_observer(&viewer->observer());
-    std::printf("viewer: %s (while training)\n", viewer->url().c_str());
-  }
+  const auto viewer = watch(o, *rig, loop, "train");
   std::optional<protocols::ProgressBar> b1, b2;
   const auto s1 = protocols::collect_stage1_training(loop, config.stage1,
                                                      bar(b1, "stage 1: training data", config.stage1.training_samples));
@@ -152,6 +165,7 @@ int run_evaluate(const CommonOptions& o, const std::string& networks) {
     for (int a = 0; a < 2; ++a) results[stage][a].network.emplace(load_network(networks, stage + 1, tags[a]));
   auto rig = open_active_rig(o);
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  const auto viewer = watch(o, *rig, loop, "evaluate");
   std::optional<protocols::ProgressBar> b1, b2;
   const auto test1 = protocols::collect_stage1_test(loop, config.stage1, bar(b1, "stage 1: test poses", config.stage1.test_poses));
   b1->finish();
@@ -187,6 +201,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   const auto stage2 = load_network(networks, 2, "he");
   auto rig = open_active_rig(o);
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  const auto viewer = watch(o, *rig, loop, "reach");
   std::optional<protocols::ProgressBar> b;
   const auto trials = protocols::run_reaching(loop, stage1, stage2, config.reach, bar(b, "reaching", config.reach.tests));
   b->finish();
@@ -244,8 +259,7 @@ EYEHAND_REGISTER_COMMAND("train", "collect stage-1 and stage-2 training data on 
                                ->check(CLI::Range(1, 100000));
                            app.add_option("--stage2-samples", o->stage2_samples, "stage-2 samples per origin (default 100)")
                                ->check(CLI::Range(2, 1000000));
-                           app.add_option("--serve", o->serve_port, "watch the run in a browser: the live viewer on this port of localhost (0: any free port)")
-                               ->check(CLI::Range(0, 65535));
+                           add_serve_option(app, *o);
                            return [o] { return run_train(*o); };
                          });
 
@@ -255,6 +269,7 @@ EYEHAND_REGISTER_COMMAND("evaluate", "evaluate trained networks on fresh test da
                            auto networks = std::make_shared<std::string>();
                            add_hebbian_options(app, *o, "folder for evaluation.json");
                            app.add_option("--networks", *networks, "folder written by eyehand train or reproduce (complete: with its manifest.json)")->required()->check(CLI::ExistingDirectory);
+                           add_serve_option(app, *o);
                            return [o, networks] { return run_evaluate(*o, *networks); };
                          });
 
@@ -266,6 +281,7 @@ EYEHAND_REGISTER_COMMAND("reach", "merged closed-loop reaching to random targets
                            add_hebbian_options(app, *o, "folder for reach.json");
                            app.add_option("--networks", *networks, "folder written by eyehand train or reproduce (complete: with its manifest.json)")->required()->check(CLI::ExistingDirectory);
                            app.add_option("--tests", *tests, "number of targets (default: 100, quick: 10)")->check(positive_count());
+                           add_serve_option(app, *o);
                            auto target = std::make_shared<protocols::ReachTarget>(protocols::ReachTarget::kAuto);
                            const std::map<std::string, protocols::ReachTarget> targets{
                                {"auto", protocols::ReachTarget::kAuto},
