@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
@@ -37,6 +38,9 @@ std::string base64_decode(const std::string& text) {
 }  // namespace
 
 HeadlessBrowser::HeadlessBrowser(const std::filesystem::path& profile_dir, int width, int height) {
+  if (std::system("command -v chromium > /dev/null 2>&1") != 0) {
+    throw std::runtime_error("browser: chromium is not installed (Debian package chromium, in tools/deps.txt)");
+  }
   int to[2], from[2];
   if (pipe2(to, O_CLOEXEC) != 0 || pipe2(from, O_CLOEXEC) != 0) throw std::runtime_error("browser: pipe failed");
   std::filesystem::create_directories(profile_dir);
