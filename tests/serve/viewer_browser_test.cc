@@ -117,9 +117,10 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   SceneDescription scene = driver.scene();
   ViewerObject ball;
   ball.name = "ball";
-  ball.visual.geometry.kind = model::Geometry::Kind::kSphere;
-  ball.visual.geometry.radius = kBallRadius;
-  ball.visual.material = model::Material{"ball_red", kBallRgba, false};
+  ball.visuals.resize(1);
+  ball.visuals[0].geometry.kind = model::Geometry::Kind::kSphere;
+  ball.visuals[0].geometry.radius = kBallRadius;
+  ball.visuals[0].material = model::Material{"ball_red", kBallRgba, false};
   ball.pose.translation() = kBallAt;
   scene.objects.push_back(ball);
   ViewerServer server(describe_scene(scene), feed, driver, server_options);

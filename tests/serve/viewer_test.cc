@@ -123,9 +123,10 @@ TEST(ViewerScene, DescribesTheRobotsVisualsAndObjectsBesideIt) {
   d.model = std::make_shared<const model::RobotModel>(model::load_urdf(test::kRigUrdf));
   ViewerObject box;
   box.name = "crate";
-  box.visual.geometry.kind = model::Geometry::Kind::kBox;
-  box.visual.geometry.box_size = {0.1, 0.2, 0.3};
-  box.visual.material = model::Material{"crate_red", {0.8, 0.1, 0.1, 1.0}, false};
+  box.visuals.resize(1);
+  box.visuals[0].geometry.kind = model::Geometry::Kind::kBox;
+  box.visuals[0].geometry.box_size = {0.1, 0.2, 0.3};
+  box.visuals[0].material = model::Material{"crate_red", {0.8, 0.1, 0.1, 1.0}, false};
   box.pose.translation() = Eigen::Vector3d(1.0, 0.5, 0.15);
   d.objects.push_back(box);
   const ViewerScene scene = describe_scene(d);
@@ -149,7 +150,7 @@ TEST(ViewerScene, DescribesTheRobotsVisualsAndObjectsBesideIt) {
   EXPECT_GT(scene.meshes.size(), 10u);
   EXPECT_LE(scene.meshes.size(), mesh_visuals);
   // A bad object is named.
-  box.visual.geometry.box_size.y() = 0;
+  box.visuals[0].geometry.box_size.y() = 0;
   d.objects = {box};
   try {
     describe_scene(d);

@@ -158,9 +158,12 @@ ViewerScene describe_scene(const SceneDescription& d) {
   }
   json objects = json::array();
   for (const ViewerObject& object : d.objects) {
-    objects.push_back({{"name", object.name},
-                       {"pose", pose_array(object.pose)},
-                       {"visuals", json::array({visuals_of.add(object.visual, "object '" + object.name + "'")})}});
+    json visuals = json::array();
+    for (std::size_t vi = 0; vi < object.visuals.size(); ++vi) {
+      visuals.push_back(visuals_of.add(object.visuals[vi], "object '" + object.name + "'" +
+                                                                 (object.visuals.size() > 1 ? " visual " + std::to_string(vi) : "")));
+    }
+    objects.push_back({{"name", object.name}, {"pose", pose_array(object.pose)}, {"visuals", std::move(visuals)}});
   }
   json j = {{"rig", d.rig_name},
             {"mode", viewer_mode_name(d.mode)},

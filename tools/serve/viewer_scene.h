@@ -42,12 +42,13 @@ struct ViewerView {
   double fov_deg = 45.0;
 };
 
-// A body of the scene beside the robot (a box on the table, a ball): drawn as `visual` at
-// `pose` (world frame); the state moves it when the simulator's ground truth knows a frame
-// of its name (rig/ground_truth.h), else it stays where it starts.
+// A body of the scene beside the robot (a box on the table, a ball, another robot held
+// rigid): drawn as its visuals at `pose` (world frame); the state moves it when the
+// simulator's ground truth knows a frame of its name (rig/ground_truth.h), else it stays
+// where it starts.
 struct ViewerObject {
   std::string name;
-  model::Visual visual;  // its origin within the body, geometry and colour
+  std::vector<model::Visual> visuals;  // each with its origin in the body, geometry and colour
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
 
