@@ -74,6 +74,12 @@ HeadlessBrowser::HeadlessBrowser(const std::filesystem::path& profile_dir, int w
   to_browser_ = to[1];
   from_browser_ = from[0];
 
+  width_ = width;
+  height_ = height;
+}
+
+void HeadlessBrowser::attach() {
+  if (!session_.empty()) return;
   // The page chromium opened: attach to it (flat sessions: its messages carry sessionId).
   const json targets = call("Target.getTargets", json::object(), std::chrono::seconds(30), false);
   std::string page;
@@ -85,26 +91,15 @@ HeadlessBrowser::HeadlessBrowser(const std::filesystem::path& profile_dir, int w
   call("Page.enable", json::object(), std::chrono::seconds(10));
   call("Runtime.enable", json::object(), std::chrono::seconds(10));
   call("Emulation.setDeviceMetricsOverride",
-       {{"width", width}, {"height", height}, {"deviceScaleFactor", 1}, {"mobile", false}}, std::chrono::seconds(10));
+       {{"width", width_}, {"height", height_}, {"deviceScaleFactor", 1}, {"mobile", false}}, std::chrono::seconds(10));
 }
 
 HeadlessBrowser::~HeadlessBrowser() {
   if (pid_ <= 0) return;
-  try {
-    call("Browser.close", json::object(), std::chrono::seconds(3), false);
-  } catch (const std::exception&) {
-  }
-  const auto deadline = clock_type::now() + std::chrono::seconds(5);
-  int status = 0;
-  while (waitpid(pid_, &status, WNOHANG) == 0) {
-    if (clock_type::now() > deadline) {
-      kill(-pid_, SIGKILL);
-      waitpid(pid_, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  kill(-pid_, SIGKILL);  // helpers left in its group, if any
+  // Nothing of the profile is kept, so the browser need not shut down in order: its whole
+  // process group goes at once.
+  kill(-pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
   close(to_browser_);
   close(from_browser_);
 }
@@ -167,6 +162,7 @@ void HeadlessBrowser::wait_event(const std::string& method, std::chrono::millise
 }
 
 void HeadlessBrowser::navigate(const std::string& url, std::chrono::milliseconds timeout) {
+  attach();
   events_.clear();
   const json result = call("Page.navigate", {{"url", url}}, timeout);
   if (result.contains("errorText")) throw std::runtime_error("browser: cannot load " + url + ": " + result["errorText"].dump());
@@ -174,6 +170,7 @@ void HeadlessBrowser::navigate(const std::string& url, std::chrono::milliseconds
 }
 
 json HeadlessBrowser::evaluate(const std::string& expression, std::chrono::milliseconds timeout) {
+  attach();
   const json result = call("Runtime.evaluate",
                            {{"expression", expression}, {"awaitPromise", true}, {"returnByValue", true},
                             {"timeout", timeout.count()}},
@@ -185,6 +182,7 @@ json HeadlessBrowser::evaluate(const std::string& expression, std::chrono::milli
 }
 
 cv::Mat HeadlessBrowser::screenshot() {
+  attach();
   const json result = call("Page.captureScreenshot", {{"format", "png"}}, std::chrono::seconds(20));
   const std::string png = base64_decode(result["data"].get<std::string>());
   cv::Mat image = cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<char*>(png.data())), cv::IMREAD_COLOR);

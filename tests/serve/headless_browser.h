@@ -17,10 +17,11 @@ namespace eyehand::testing {
 class HeadlessBrowser {
  public:
   // Starts `chromium` (Debian's, software WebGL) with a fresh profile in `profile_dir` and a
-  // `width` x `height` viewport, and attaches to its page. Throws std::runtime_error when it
-  // cannot be started or does not answer within 30 s.
+  // `width` x `height` viewport, and returns while it starts up: the first call attaches
+  // to its page. Throws std::runtime_error when it cannot be started; a call throws when it
+  // does not answer within 30 s.
   HeadlessBrowser(const std::filesystem::path& profile_dir, int width, int height);
-  // Closes the browser; kills its process group when it does not exit within 5 s.
+  // Kills the browser's process group.
   ~HeadlessBrowser();
   HeadlessBrowser(const HeadlessBrowser&) = delete;
   HeadlessBrowser& operator=(const HeadlessBrowser&) = delete;
@@ -39,10 +40,12 @@ class HeadlessBrowser {
   // The next message; throws on a timeout or when the browser went away.
   nlohmann::json receive(std::chrono::steady_clock::time_point deadline);
   void wait_event(const std::string& method, std::chrono::milliseconds timeout);
+  void attach();  // once: to the page chromium opened
 
   pid_t pid_ = -1;
   int to_browser_ = -1, from_browser_ = -1;
   int next_id_ = 1;
+  int width_ = 0, height_ = 0;
   std::string session_;
   std::string pending_;                 // bytes read past the last message
   std::vector<nlohmann::json> events_;  // events read while waiting for a reply

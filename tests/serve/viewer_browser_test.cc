@@ -106,6 +106,10 @@ double overlap(const cv::Mat& a, const cv::Mat& b) {
 
 TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   eyehand::testing::TempDir dir("viewer_browser");
+  const auto started = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  // Chromium starts up while the rig and the server do.
+  eyehand::testing::HeadlessBrowser browser(dir.path() / "profile", kWidth, kHeight);
   LiveFeed feed;
   DriverOptions options;
   options.detector = protocols::HandEyeConfig{}.detector;
@@ -125,10 +129,7 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   scene.objects.push_back(ball);
   ViewerServer server(describe_scene(scene), feed, driver, server_options);
   const int port = server.port();
-  const auto started = std::chrono::steady_clock::now();
-  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
 
-  eyehand::testing::HeadlessBrowser browser(dir.path() / "profile", kWidth, kHeight);
   browser.navigate(server.url(), 20s);
   std::printf("page loaded after %.1f s\n", seconds());
   ASSERT_EQ(browser.evaluate("eyehand.ready.then(() => eyehand.rendered > 0)", 30s), true);
@@ -235,6 +236,7 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   for (int i = 0; i < 100 && browser.evaluate("eyehand.source.readyState") == 1; ++i) std::this_thread::sleep_for(30ms);
   EXPECT_NE(browser.evaluate("eyehand.source.readyState"), 1) << "the page's state stream is still open";
   driver.stop();
+  std::printf("done after %.1f s\n", seconds());
 }
 
 }  // namespace
