@@ -6,6 +6,7 @@
 #include "tests/temp_dir.h"
 
 #include "rig/ground_truth.h"
+#include "sim/render/camera.h"
 #include "sim/render/renderer.h"
 #include "tools/protocols/hand_eye_loop.h"
 #include "tools/serve/rig_driver.h"
@@ -13,6 +14,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cstdio>
 
@@ -33,6 +35,8 @@ constexpr int kWidth = 1280, kHeight = 900;
 constexpr double kBallRadius = 0.08;
 const Eigen::Vector3d kBallAt{0.35, -0.55, 0.25};
 const Eigen::Vector4d kBallRgba{0.85, 0.12, 0.08, 1.0};
+constexpr double kBoardSide = 0.5;
+const Eigen::Vector3d kBoardAt{0.95, 0.55, 0.005};
 
 // TCP sockets of this machine whose local port is `port`, by state (the kernel's
 // /proc/net/tcp: "01" established, "08" close-wait, "0A" listening), IPv4 and IPv6.
@@ -127,6 +131,11 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   ball.visuals[0].material = model::Material{"ball_red", kBallRgba, false};
   ball.pose.translation() = kBallAt;
   scene.objects.push_back(ball);
+  // And a textured board flat on the floor, its quadrants' colours telling its image's
+  // orientation.
+  Eigen::Isometry3d board_pose = Eigen::Isometry3d::Identity();
+  board_pose.translation() = kBoardAt;
+  scene.objects.push_back(testing::textured_board(dir.path() / "board", kBoardSide, board_pose));
   ViewerServer server(describe_scene(scene), feed, driver, server_options);
   const int port = server.port();
 
@@ -197,6 +206,8 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   // The arm where eyehand's own renderer draws it from the simulator's link poses and the
   // page's camera: on the rig's loop between ticks, as the simulator's GL context is that
   // thread's.
+  Eigen::Isometry3d world_T_optical;
+  const render::PinholeCamera camera = page_camera(driver.scene().view, area.width, area.height, world_T_optical);
   cv::Mat expected;
   ASSERT_TRUE(driver.run_on_loop([&](rig::Rig& r) {
     const model::RobotModel& robot = *r.model();
@@ -206,8 +217,6 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
       if (!r.ground_truth()->link_pose(link.name, pose)) return Status{rig::StatusCode::kInvalidArgument, link.name};
       links.push_back(pose);
     }
-    Eigen::Isometry3d world_T_optical;
-    const render::PinholeCamera camera = page_camera(driver.scene().view, area.width, area.height, world_T_optical);
     render::RenderOptions plain;
     plain.ground = false;
     plain.background_rgb = {0.93, 0.93, 0.93};
@@ -216,8 +225,21 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
     expected = renderer.render_color(camera, world_T_optical, links).clone();
     return Status::ok();
   }, 60s));
-  const cv::Mat drawn = arm_mask(shot(area)), projected = arm_mask(expected);
-  const cv::Mat ball_drawn = ball_mask(shot(area)), ball_projected = ball_mask(expected);
+  // The board is the page's only (the renderer draws the robot and the ball): its
+  // quadrants' blue and red are left out of both images' masks.
+  cv::Mat beside_board(area.size(), CV_8UC1, cv::Scalar(255));
+  {
+    std::vector<cv::Point> corners;
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1)}) {
+      const auto uv = render::project(camera, world_T_optical, kBoardAt + Eigen::Vector3d(c.x(), c.y(), 0) * 0.5 * kBoardSide);
+      ASSERT_TRUE(uv);
+      corners.emplace_back(static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y())));
+    }
+    cv::fillConvexPoly(beside_board, corners, cv::Scalar(0));
+    cv::erode(beside_board, beside_board, cv::Mat(), cv::Point(-1, -1), 4);  // and its edges' blend
+  }
+  const cv::Mat drawn = arm_mask(shot(area)) & beside_board, projected = arm_mask(expected) & beside_board;
+  const cv::Mat ball_drawn = ball_mask(shot(area)) & beside_board, ball_projected = ball_mask(expected) & beside_board;
   std::printf("arm pixels: %d in the page, %d by the renderer, overlap %.2f; ball: %d, %d, overlap %.2f\n",
               cv::countNonZero(drawn), cv::countNonZero(projected), overlap(drawn, projected),
               cv::countNonZero(ball_drawn), cv::countNonZero(ball_projected), overlap(ball_drawn, ball_projected));
@@ -226,6 +248,25 @@ TEST(ViewerInTheBrowser, ShowsTheRobotTakesASliderAndClosesEveryConnection) {
   EXPECT_GT(cv::countNonZero(ball_projected), 300) << "the ball should be in the view";
   EXPECT_GT(overlap(ball_drawn, ball_projected), 0.7) << "the page's ball is not where the renderer draws it";
   if (HasFailure()) cv::imwrite(std::string(EYEHAND_SCREENSHOT_DIR) + "/serve_viewer_expected.png", expected);
+
+  // The board's quadrants where the pinhole projection of their centres puts them, each in
+  // its image's colour: the texture is drawn, and the right way round.
+  {
+    const std::pair<Eigen::Vector2d, const char*> quadrants[] = {
+        {{-1, +1}, "red"}, {{+1, +1}, "green"}, {{-1, -1}, "blue"}, {{+1, -1}, "white"}};
+    for (const auto& [corner, colour] : quadrants) {
+      const Eigen::Vector3d at = kBoardAt + Eigen::Vector3d(corner.x(), corner.y(), 0) * 0.25 * kBoardSide;
+      const auto uv = render::project(camera, world_T_optical, at);
+      ASSERT_TRUE(uv) << colour << " quadrant behind the camera";
+      const cv::Point p(static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y())));
+      ASSERT_TRUE(cv::Rect(1, 1, area.width - 2, area.height - 2).contains(p)) << colour << " quadrant out of view";
+      const cv::Scalar mean = cv::mean(shot(area)(cv::Rect(p.x - 1, p.y - 1, 3, 3)));
+      const double b = mean[0], g = mean[1], r = mean[2], sum = b + g + r;
+      const std::string seen = sum < 60 ? "dark" : r / sum > 0.6 ? "red" : g / sum > 0.6 ? "green" : b / sum > 0.6 ? "blue"
+                             : std::min({r, g, b}) / std::max({r, g, b}) > 0.8 && sum > 400 ? "white" : "other";
+      EXPECT_EQ(seen, colour) << "at (" << p.x << ", " << p.y << ") BGR " << b << " " << g << " " << r;
+    }
+  }
 
   // The page holds the state stream and three camera streams; stopping the server closes
   // them and every other connection of its port.

@@ -23,6 +23,8 @@
 #include <cmath>
 #include <chrono>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 namespace eyehand::serve {
@@ -55,6 +57,19 @@ struct LiveViewer {
     EXPECT_TRUE(s) << s;
     return value;
   }
+};
+
+// A control for server tests that drive no rig.
+class Refusing final : public ViewerControl {
+ public:
+  Status command_joint(const std::string&, const std::string&, double) override { return no(); }
+  Status emergency_stop(const std::string&) override { return no(); }
+  Status resume() override { return no(); }
+  Status play(bool) override { return no(); }
+  Status seek(std::uint64_t) override { return no(); }
+
+ private:
+  static Status no() { return {StatusCode::kUnsupported, "no rig"}; }
 };
 
 // The first server-sent event of /api/state, parsed.
@@ -160,6 +175,45 @@ TEST(ViewerScene, DescribesTheRobotsVisualsAndObjectsBesideIt) {
   }
 }
 
+TEST(ViewerScene, ServesATexturedMeshWithItsImage) {
+  eyehand::testing::TempDir dir("viewer_texture");
+  SceneDescription d;
+  d.objects.push_back(testing::textured_board(dir.path(), 0.5, Eigen::Isometry3d::Identity()));
+  const model::TriangleMesh& mesh = *d.objects[0].visuals[0].geometry.mesh;
+  ASSERT_EQ(mesh.textured.size(), 1u);
+  ViewerScene scene = describe_scene(d);
+  const json j = json::parse(scene.json);
+  ASSERT_EQ(j["meshes"].size(), 1u);
+  const json& m = j["meshes"][0];
+  EXPECT_EQ(m["uvs"], true);
+  ASSERT_EQ(m["textures"].size(), 1u);
+  EXPECT_EQ(m["textures"][0]["first"], 0);
+  EXPECT_EQ(m["textures"][0]["count"], 6);
+  const std::size_t per_vertex = 12 + 12 + (m["colors"].get<bool>() ? 16 : 0) + 8;
+  ASSERT_EQ(scene.meshes[0].size(), mesh.positions.size() * per_vertex + mesh.indices.size() * 4);
+  // The texture coordinates sit before the indices, as the page reads them.
+  float uv[2];
+  std::memcpy(uv, scene.meshes[0].data() + mesh.positions.size() * (per_vertex - 8), sizeof uv);
+  EXPECT_EQ(Eigen::Vector2f(uv[0], uv[1]), mesh.uvs[0]);
+
+  // The image, as the file has it, from the server.
+  std::ifstream in(dir.path() / "quadrants.png", std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(m["textures"][0]["url"], "/api/texture/0");
+  LiveFeed feed;
+  Refusing control;
+  ServerOptions options;
+  options.port = 0;
+  ViewerServer server(std::move(scene), feed, control, options);
+  httplib::Client client("127.0.0.1", server.port());
+  auto res = client.Get("/api/texture/0");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  EXPECT_EQ(res->get_header_value("Content-Type"), "image/png");
+  EXPECT_EQ(res->body, png);
+  EXPECT_EQ(client.Get("/api/texture/1")->status, 404);
+}
+
 TEST(ViewerServer, ServesSceneStateAndFramesAndCarriesCommandsToTheRig) {
   LiveViewer viewer([] { return testing::viewer_rig(); });
   httplib::Client client("127.0.0.1", viewer.server.port());
@@ -252,19 +306,6 @@ TEST(ViewerServer, ServesSceneStateAndFramesAndCarriesCommandsToTheRig) {
   EXPECT_FALSE(viewer.read([](rig::Rig& r) { return r.emergency_stopped(); }));
   EXPECT_EQ(client.Post("/api/command", R"({"group": "arm", "joint": "arm_joint_2", "position": 0.3})", "application/json")->status, 200);
 }
-
-// A control for server tests that drive no rig.
-class Refusing final : public ViewerControl {
- public:
-  Status command_joint(const std::string&, const std::string&, double) override { return no(); }
-  Status emergency_stop(const std::string&) override { return no(); }
-  Status resume() override { return no(); }
-  Status play(bool) override { return no(); }
-  Status seek(std::uint64_t) override { return no(); }
-
- private:
-  static Status no() { return {StatusCode::kUnsupported, "no rig"}; }
-};
 
 TEST(ViewerServer, RefusesAPortInUseAndMissingFilesNamingThem) {
   LiveFeed feed;

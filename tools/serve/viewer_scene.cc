@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstring>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace eyehand::serve {
@@ -29,7 +32,7 @@ void append_bytes(std::string& out, const T* data, std::size_t count) {
 
 // The binary body of /api/mesh/N (layout in viewer_scene.h); the page reads it as typed
 // arrays, which take the machine's byte order: little-endian on every machine we build for.
-std::string mesh_bytes(const model::TriangleMesh& mesh, bool colours) {
+std::string mesh_bytes(const model::TriangleMesh& mesh, bool colours, bool uvs) {
   static_assert(sizeof(float) == 4);
   std::string out;
   for (const auto& p : mesh.positions) append_bytes(out, p.data(), 3);
@@ -37,8 +40,25 @@ std::string mesh_bytes(const model::TriangleMesh& mesh, bool colours) {
   if (colours) {
     for (const auto& c : mesh.colors) append_bytes(out, c.data(), 4);
   }
+  if (uvs) {
+    for (const auto& t : mesh.uvs) append_bytes(out, t.data(), 2);
+  }
   append_bytes(out, mesh.indices.data(), mesh.indices.size());
   return out;
+}
+
+// An image file's bytes and the type a browser takes it as. Throws std::runtime_error
+// naming the file when it cannot be read.
+ViewerScene::File texture_file(const std::filesystem::path& image) {
+  std::ifstream in(image, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in) throw std::runtime_error("viewer: cannot read the texture " + image.string());
+  std::string ext = image.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const char* type = ext == ".png" ? "image/png" : ext == ".jpg" || ext == ".jpeg" ? "image/jpeg"
+                   : ext == ".bmp" ? "image/bmp" : ext == ".gif" ? "image/gif" : "application/octet-stream";
+  return {type, bytes.str()};
 }
 
 // Visuals as the page builds them, every mesh once (by its triangles) in the scene's table.
@@ -91,12 +111,26 @@ class Visuals {
     auto [it, added] = ids_.emplace(&tm, scene_.meshes.size());
     if (added) {
       const bool colours = tm.has_file_colors && tm.colors.size() == tm.positions.size();
-      scene_.meshes.push_back(mesh_bytes(tm, colours));
+      const bool uvs = !tm.textured.empty() && tm.uvs.size() == tm.positions.size();
+      scene_.meshes.push_back(mesh_bytes(tm, colours, uvs));
+      // Each textured range of triangles with its image, every image file once.
+      json textures = json::array();
+      if (uvs) {
+        for (const model::TexturedRange& range : tm.textured) {
+          auto [image, fresh] = images_.emplace(range.image, scene_.textures.size());
+          if (fresh) scene_.textures.push_back(texture_file(range.image));
+          textures.push_back({{"url", "/api/texture/" + std::to_string(image->second)},
+                              {"first", range.first_index},
+                              {"count", range.index_count}});
+        }
+      }
       meshes.push_back({{"url", "/api/mesh/" + std::to_string(it->second)},
                         {"vertices", tm.positions.size()},
                         {"triangles", tm.indices.size() / 3},
                         {"normals", tm.normals.size() == tm.positions.size()},
                         {"colors", colours},
+                        {"uvs", uvs},
+                        {"textures", std::move(textures)},
                         {"file", file.filename().string()}});
     }
     return it->second;
@@ -104,6 +138,7 @@ class Visuals {
 
   ViewerScene& scene_;
   std::map<const model::TriangleMesh*, std::size_t> ids_;
+  std::map<std::filesystem::path, std::size_t> images_;
 };
 
 json joint_json(const rig::JointSpec& joint) {

@@ -66,15 +66,22 @@ struct SceneDescription {
 };
 
 struct ViewerScene {
+  struct File {
+    std::string content_type;
+    std::string bytes;
+  };
   std::string json;                 // the page's GET /api/scene
   std::vector<std::string> meshes;  // GET /api/mesh/N: little-endian float32 positions (xyz),
                                     // normals (xyz), colours (rgba, when the file had them),
-                                    // then uint32 triangle indices; counts in the JSON
+                                    // texture coordinates (uv, when it has textures), then
+                                    // uint32 triangle indices; counts and flags in the JSON
+  std::vector<File> textures;       // GET /api/texture/N: the image files textured meshes name
   std::vector<std::string> cameras; // the stream names, GET /stream/NAME.mjpg
 };
 
 // Throws std::invalid_argument naming the link and the visual (or the object) for a mesh
-// whose triangles were not loaded, or a primitive with a size that is not positive.
+// whose triangles were not loaded, or a primitive with a size that is not positive, and
+// std::runtime_error naming a texture image that cannot be read.
 ViewerScene describe_scene(const SceneDescription& description);
 
 // A view that frames the whole robot: every visual's extent at `world_T_links` (model

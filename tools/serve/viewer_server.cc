@@ -160,6 +160,17 @@ ViewerServer::ViewerServer(ViewerScene scene, LiveFeed& feed, ViewerControl& con
     }
     res.set_content(impl_->scene.meshes[index], "application/octet-stream");
   });
+  http.Get(R"(/api/texture/(\d+))", [this](const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.matches[1];
+    const unsigned long index = id.size() > 9 ? impl_->scene.textures.size() : std::stoul(id);
+    if (index >= impl_->scene.textures.size()) {
+      res.status = 404;
+      res.set_content(json{{"status", "not_found"}, {"message", "no texture " + id}}.dump(), "application/json");
+      return;
+    }
+    const ViewerScene::File& file = impl_->scene.textures[index];
+    res.set_content(file.bytes, file.content_type.c_str());
+  });
   http.Get("/api/snapshot", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(feed_.state(), "application/json");
   });

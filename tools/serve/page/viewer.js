@@ -86,9 +86,32 @@
       for (let i = 0; i < n; ++i) for (let k = 0; k < 3; ++k) rgb[3 * i + k] = rgba[4 * i + k];
       g.setAttribute('color', new THREE.BufferAttribute(rgb, 3));
     }
+    if (info.uvs) g.setAttribute('uv', new THREE.BufferAttribute(floats(2 * n), 2));
     g.setIndex(new THREE.BufferAttribute(new Uint32Array(buffer, offset, 3 * info.triangles), 1));
     if (!info.normals) g.computeVertexNormals();
+    // Textured triangles draw with their image (material 1 + k), the rest with the
+    // visual's colours (material 0): groups cover every triangle once, in index order.
+    if (info.textures.length) {
+      let next = 0;
+      info.textures.forEach((t, k) => {
+        if (t.first > next) g.addGroup(next, t.first - next, 0);
+        g.addGroup(t.first, t.count, 1 + k);
+        next = t.first + t.count;
+      });
+      if (next < 3 * info.triangles) g.addGroup(next, 3 * info.triangles - next, 0);
+    }
     return g;
+  }
+
+  // A textured mesh's materials: `base` for its plain triangles, then one per image (the
+  // image is the diffuse colour, as the rig's renderer draws it).
+  const textureLoader = new THREE.TextureLoader();
+  function meshMaterials(base, info) {
+    if (!info.textures.length) return base;
+    return [base].concat(info.textures.map((t) => new THREE.MeshLambertMaterial({
+      map: textureLoader.load(t.url, () => (dirty = true)),
+      side: THREE.DoubleSide,
+    })));
   }
 
   function primitive(visual) {
@@ -144,8 +167,9 @@
       const group = new THREE.Group();
       group.name = named.name;
       for (const visual of named.visuals) {
-        const mesh = visual.shape === 'mesh'
-          ? new THREE.Mesh(geometries[visual.mesh], material(visual, scene.meshes[visual.mesh].colors))
+        const info = visual.shape === 'mesh' ? scene.meshes[visual.mesh] : null;
+        const mesh = info
+          ? new THREE.Mesh(geometries[visual.mesh], meshMaterials(material(visual, info.colors), info))
           : new THREE.Mesh(primitive(visual), material(visual, false));
         if (visual.shape === 'mesh') mesh.scale.set(visual.scale[0], visual.scale[1], visual.scale[2]);
         const holder = new THREE.Group();  // the visual's origin in the link, then the mesh's scale
