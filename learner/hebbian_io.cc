@@ -50,16 +50,21 @@ std::string hex64(std::uint64_t h) {
 
 void write_atomically(const std::string& path, const std::string& bytes) {
   const std::string tmp = path + ".tmp";
+  std::error_code ec;
+  // On every failure the temporary goes too: a full disk leaves no NAME.tmp behind.
+  const auto fail = [&](const std::string& what) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(what);
+  };
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(tmp + ": cannot open for writing: " + std::strerror(errno));
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
-    if (!out) throw std::runtime_error(tmp + ": write failed");
+    if (!out) fail(tmp + ": write failed");
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot rename " + tmp + " into place: " + ec.message());
+  if (ec) fail(path + ": cannot rename " + tmp + " into place: " + ec.message());
 }
 
 // The parsed header: each key's whitespace-separated tokens.

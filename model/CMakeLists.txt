@@ -7,6 +7,7 @@ find_package(tinyxml2 CONFIG REQUIRED)  # pre-parses URDF XML for precise error 
 add_library(eyehand_model
   robot_model.cc
   package_path.cc
+  input_file.cc
   urdf_checks.cc
   urdf_loader.cc
   mesh.cc

@@ -1,8 +1,12 @@
 #include "model/urdf_checks.h"
 
+#include "model/input_file.h"
+
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -45,41 +49,78 @@ void check_meshes(const tinyxml2::XMLElement* link, const std::string& link_name
   }
 }
 
-// Numeric attributes and how many numbers each holds. urdfdom reads a malformed number
-// as a silent default in several places; here it is an error naming the element.
-const std::map<std::string, std::map<std::string, int>>& numeric_attributes() {
-  static const std::map<std::string, std::map<std::string, int>> table = {
-      {"origin", {{"xyz", 3}, {"rpy", 3}}},
-      {"axis", {{"xyz", 3}}},
-      {"mass", {{"value", 1}}},
-      {"inertia", {{"ixx", 1}, {"ixy", 1}, {"ixz", 1}, {"iyy", 1}, {"iyz", 1}, {"izz", 1}}},
-      {"limit", {{"lower", 1}, {"upper", 1}, {"effort", 1}, {"velocity", 1}}},
-      {"dynamics", {{"damping", 1}, {"friction", 1}}},
-      {"box", {{"size", 3}}},
-      {"cylinder", {{"radius", 1}, {"length", 1}}},
-      {"sphere", {{"radius", 1}}},
-      {"mesh", {{"scale", 3}}},
-      {"color", {{"rgba", 4}}},
+// What a numeric attribute must hold: how many numbers, and which. urdfdom reads a
+// malformed number as a silent default in several places, and drops the element (a
+// link's inertial, visual or collision) whose number it cannot use, NaN included; here
+// each is an error naming the element.
+enum class Rule { kFinite, kNonNegative, kPositive };
+struct NumericAttribute {
+  int count;
+  Rule rule;
+};
+
+const std::map<std::string, std::map<std::string, NumericAttribute>>& numeric_attributes() {
+  using R = Rule;
+  static const std::map<std::string, std::map<std::string, NumericAttribute>> table = {
+      {"origin", {{"xyz", {3, R::kFinite}}, {"rpy", {3, R::kFinite}}}},
+      {"axis", {{"xyz", {3, R::kFinite}}}},
+      {"mass", {{"value", {1, R::kNonNegative}}}},
+      {"inertia",
+       {{"ixx", {1, R::kFinite}}, {"ixy", {1, R::kFinite}}, {"ixz", {1, R::kFinite}},
+        {"iyy", {1, R::kFinite}}, {"iyz", {1, R::kFinite}}, {"izz", {1, R::kFinite}}}},
+      {"limit",
+       {{"lower", {1, R::kFinite}}, {"upper", {1, R::kFinite}}, {"effort", {1, R::kNonNegative}},
+        {"velocity", {1, R::kNonNegative}}}},
+      {"dynamics", {{"damping", {1, R::kNonNegative}}, {"friction", {1, R::kNonNegative}}}},
+      {"box", {{"size", {3, R::kPositive}}}},
+      {"cylinder", {{"radius", {1, R::kPositive}}, {"length", {1, R::kPositive}}}},
+      {"sphere", {{"radius", {1, R::kPositive}}}},
+      {"mesh", {{"scale", {3, R::kFinite}}}},
+      {"color", {{"rgba", {4, R::kFinite}}}},
   };
   return table;
 }
 
-bool holds_numbers(const char* text, int count) {
+const char* rule_text(Rule rule) {
+  switch (rule) {
+    case Rule::kFinite: return "finite";
+    case Rule::kNonNegative: return "finite and non-negative";
+    case Rule::kPositive: return "finite and positive";
+  }
+  return "";
+}
+
+// "" when `text` holds `count` numbers obeying `rule`, else what is wrong.
+std::string number_problem(const char* text, const NumericAttribute& expected) {
   int found = 0;
+  bool obeys = true;
   const char* p = text;
   while (true) {
     while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
     if (*p == '\0') break;
     char* end = nullptr;
     errno = 0;
-    std::strtod(p, &end);
-    if (end == p || errno == ERANGE) return false;
+    const double v = std::strtod(p, &end);
+    if (end == p || errno == ERANGE) {
+      obeys = false, found = -1;
+      break;
+    }
+    switch (expected.rule) {
+      case Rule::kFinite: obeys = obeys && std::isfinite(v); break;
+      case Rule::kNonNegative: obeys = obeys && std::isfinite(v) && v >= 0; break;
+      case Rule::kPositive: obeys = obeys && std::isfinite(v) && v > 0; break;
+    }
     p = end;
     ++found;
   }
-  return found == count;
+  if (found != expected.count) {
+    return expected.count == 1 ? std::string("is not a number") : "is not " + std::to_string(expected.count) + " numbers";
+  }
+  if (!obeys) return std::string("must be ") + (expected.count == 1 ? "" : "all ") + rule_text(expected.rule);
+  return "";
 }
 
+// Element depth is bounded by tinyxml2 (TINYXML2_MAX_ELEMENT_DEPTH), so recursing here is too.
 void check_numbers(const tinyxml2::XMLElement* e, const std::string& context, const std::string& label) {
   const auto& table = numeric_attributes();
   for (; e; e = e->NextSiblingElement()) {
@@ -88,11 +129,12 @@ void check_numbers(const tinyxml2::XMLElement* e, const std::string& context, co
     if (name == "link" || name == "joint" || name == "material") here = name + " '" + attribute(e, "name") + "'";
     auto it = table.find(name);
     if (it != table.end()) {
-      for (const auto& [attr, count] : it->second) {
+      for (const auto& [attr, expected] : it->second) {
         const char* value = e->Attribute(attr.c_str());
-        if (value && !holds_numbers(value, count)) {
-          fail(label, here + ": <" + name + "> " + attr + "='" + value + "' is not " +
-                          (count == 1 ? std::string("a number") : std::to_string(count) + " numbers"));
+        if (!value) continue;
+        const std::string problem = number_problem(value, expected);
+        if (!problem.empty()) {
+          fail(label, here + ": <" + name + "> " + attr + "='" + quote_for_message(value) + "' " + problem);
         }
       }
     }
@@ -126,6 +168,10 @@ UrdfOutline check_urdf_structure(const std::string& xml, const std::string& labe
     check_meshes(l, name, label);
   }
   if (links.empty()) fail(label, "<robot> has no <link>");
+  if (links.size() > kMaxUrdfLinks) {
+    fail(label, "<robot> has " + std::to_string(links.size()) + " links, more than the " + std::to_string(kMaxUrdfLinks) +
+                    " a model may have");
+  }
 
   static const std::set<std::string> kSupported = {"revolute", "continuous", "prismatic", "fixed"};
   static const std::set<std::string> kUnsupported = {"floating", "planar"};
@@ -169,18 +215,30 @@ UrdfOutline check_urdf_structure(const std::string& xml, const std::string& labe
     outline.joint_names.push_back(info.name);
   }
 
-  // Walk up from every link; with one parent per link, revisiting a link is a cycle.
+  // Walk up from every link until a link already known to reach the root; with one
+  // parent per link, meeting a link of the walk itself is a cycle. Each link is walked
+  // once, so a long chain costs its length, not its square.
   std::map<std::string, const JointInfo*> by_child;
   for (const auto& j : joints) by_child[j.child] = &j;
+  std::map<std::string, int> walked;  // 1: on the current walk, 2: reaches a root
   for (const std::string& start : links) {
-    std::set<std::string> seen;
-    std::string path;
-    for (std::string link = start; by_child.count(link); link = by_child[link]->parent) {
-      if (!seen.insert(link).second) {
-        fail(label, "joint '" + by_child[link]->name + "': closes a cycle (" + path + link + ")");
+    std::vector<std::string> path;
+    std::string link = start;
+    for (;;) {
+      const auto w = walked.find(link);
+      if (w != walked.end() && w->second == 2) break;
+      if (w != walked.end()) {
+        std::string cycle;
+        for (auto p = std::find(path.begin(), path.end(), link); p != path.end(); ++p) cycle += *p + " <- ";
+        fail(label, "joint '" + by_child[link]->name + "': closes a cycle (" + quote_for_message(cycle + link, 400) + ")");
       }
-      path += link + " <- ";
+      walked[link] = 1;
+      path.push_back(link);
+      const auto parent = by_child.find(link);
+      if (parent == by_child.end()) break;
+      link = parent->second->parent;
     }
+    for (const auto& l : path) walked[l] = 2;
   }
   std::vector<std::string> roots;
   for (const std::string& l : links) {

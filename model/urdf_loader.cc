@@ -3,6 +3,7 @@
 //
 // Mimic joints: the <mimic> element is ignored; a mimicking joint is an ordinary
 // independent joint of its own type (the controller may command it to follow).
+#include "model/input_file.h"
 #include "model/package_path.h"
 #include "model/robot_model.h"
 #include "model/urdf_checks.h"
@@ -16,7 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -73,6 +73,18 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const s
   }
   return model;
 }
+
+// urdfdom's links own their children (Link::child_links), so the last owner of a
+// chain's root would free the chain one nested destructor per link: thousands of
+// frames deep. Dropping those references first frees each link from the map alone.
+struct ChildLinksReleaser {
+  urdf::ModelInterface& model;
+  ~ChildLinksReleaser() {
+    for (auto& entry : model.links_) {
+      if (entry.second) entry.second->child_links.clear();
+    }
+  }
+};
 
 struct Converter {
   const urdf::ModelInterface& in;
@@ -149,9 +161,39 @@ struct Converter {
     }
   }
 
-  void add_link(const urdf::Link& l, int parent_joint) {
-    const int index = static_cast<int>(out.links.size());
-    out.links.emplace_back();
+  // Links and joints in document order, depth first, as a recursion would visit them,
+  // but with a stack of its own: a URDF's chain may be thousands of links long.
+  void add_tree(const urdf::Link& root) {
+    std::map<std::string, std::size_t> doc_index;
+    for (std::size_t i = 0; i < outline.joint_names.size(); ++i) doc_index.emplace(outline.joint_names[i], i);
+    struct Pending {
+      const urdf::Link* link;
+      const urdf::Joint* parent_joint;  // null for the root
+      int parent_link;
+    };
+    std::vector<Pending> stack{{&root, nullptr, -1}};
+    while (!stack.empty()) {
+      const Pending next = stack.back();
+      stack.pop_back();
+      int joint_index = -1;
+      if (next.parent_joint) {
+        joint_index = add_joint(*next.parent_joint, next.parent_link);
+        out.links[next.parent_link].child_joints.push_back(joint_index);
+        out.joints[joint_index].child_link = static_cast<int>(out.links.size());
+      }
+      const int index = add_link(*next.link, joint_index);
+      std::vector<urdf::JointSharedPtr> children = next.link->child_joints;
+      std::sort(children.begin(), children.end(),
+                [&](const auto& a, const auto& b) { return doc_index[a->name] < doc_index[b->name]; });
+      for (auto j = children.rbegin(); j != children.rend(); ++j) {  // the first child on top
+        const auto child = in.getLink((*j)->child_link_name);
+        if (!child) fail("joint '" + (*j)->name + "': child link '" + (*j)->child_link_name + "' does not exist");
+        stack.push_back({child.get(), j->get(), index});
+      }
+    }
+  }
+
+  int add_link(const urdf::Link& l, int parent_joint) {
     Link link;
     link.name = l.name;
     link.parent_joint = parent_joint;
@@ -191,24 +233,8 @@ struct Converter {
       collision.geometry = geometry(*c.geometry, "link '" + l.name + "': collision " + std::to_string(k));
       link.collisions.push_back(std::move(collision));
     }
-    out.links[index] = std::move(link);
-
-    // Children in document order, depth first.
-    std::vector<urdf::JointSharedPtr> children = l.child_joints;
-    auto doc_index = [&](const urdf::JointSharedPtr& j) {
-      return std::find(outline.joint_names.begin(), outline.joint_names.end(), j->name) -
-             outline.joint_names.begin();
-    };
-    std::sort(children.begin(), children.end(),
-              [&](const auto& a, const auto& b) { return doc_index(a) < doc_index(b); });
-    for (const auto& j : children) {
-      const int joint_index = add_joint(*j, index);
-      out.links[index].child_joints.push_back(joint_index);
-      const auto child = in.getLink(j->child_link_name);
-      if (!child) fail("joint '" + j->name + "': child link '" + j->child_link_name + "' does not exist");
-      out.joints[joint_index].child_link = static_cast<int>(out.links.size());
-      add_link(*child, joint_index);
-    }
+    out.links.push_back(std::move(link));
+    return static_cast<int>(out.links.size()) - 1;
   }
 
   int add_joint(const urdf::Joint& j, int parent_link) {
@@ -253,26 +279,19 @@ struct Converter {
   }
 };
 
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 }  // namespace
 
 RobotModel parse_urdf(const std::string& xml, const fs::path& base_dir, const std::string& label,
                       const ModelLoadOptions& options) {
   const UrdfOutline outline = check_urdf_structure(xml, label);
   const urdf::ModelInterfaceSharedPtr parsed = parse_with_urdfdom(xml, label);
+  const ChildLinksReleaser release_first{*parsed};
   const auto root = parsed->getRoot();
   if (!root) throw std::runtime_error(label + ": no root link");
 
   Converter converter{*parsed, outline, base_dir, label, options, {}};
   converter.out.name = parsed->getName();
-  converter.add_link(*root, -1);
+  converter.add_tree(*root);
   converter.out.root_link = 0;
   if (converter.out.links.size() != outline.link_names.size()) {
     throw std::runtime_error(label + ": some links are not connected to root link '" + root->name + "'");
@@ -281,7 +300,7 @@ RobotModel parse_urdf(const std::string& xml, const fs::path& base_dir, const st
 }
 
 RobotModel load_urdf(const fs::path& file, const ModelLoadOptions& options) {
-  const std::string xml = read_file(file);
+  const std::string xml = read_input_file(file, InputKind::kUrdf);
   RobotModel model = parse_urdf(xml, file.parent_path(), file.string(), options);
   std::error_code ec;
   model.source_file = fs::absolute(file, ec);

@@ -3,6 +3,7 @@
 #include "rig/recording.h"
 
 #include "model/home_posture.h"
+#include "model/input_file.h"
 #include "model/robot_model.h"
 
 #include <yaml-cpp/yaml.h>
@@ -96,6 +97,11 @@ RigConfig rig_config_for(const std::string& rig_arg) {
     throw ConfigError(rig_arg, 0, "", "a folder given as a rig must be a recording (with manifest.json)");
   }
   if (!std::filesystem::exists(p, ec)) throw ConfigError(rig_arg, 0, "", "no such file");
+  try {
+    model::check_input_file(p, model::InputKind::kUrdf);  // the larger of a URDF's and a rig file's limits
+  } catch (const model::InputError& e) {
+    throw ConfigError(rig_arg, 0, "", e.problem());
+  }
   // By content, and by extension: a URDF saved as .xml is still XML, a rig description,
   // being a YAML map, never starts with '<', and a .urdf that is not XML is a broken URDF.
   if (looks_like_xml(p) || p.extension() == ".urdf") return default_sim_rig_config(p);

@@ -1,5 +1,7 @@
 #include "rig/params.h"
 
+#include "model/input_file.h"
+
 #include <cstdio>
 #include <map>
 
@@ -16,7 +18,7 @@ namespace detail {
 std::string describe(const YAML::Node& value) {
   switch (value.Type()) {
     case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + value.Scalar() + "'";
+    case YAML::NodeType::Scalar: return "'" + model::quote_for_message(value.Scalar()) + "'";
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a map";
     default: return "an undefined value";
@@ -128,7 +130,14 @@ Params Params::section(const std::string& key) const {
 
 namespace {
 
-void check_unique_keys_in(const YAML::Node& node, const std::string& file, const std::string& path) {
+// Aliases let a few lines name a tree of billions of nodes, each walk over it as long:
+// the walk counts what it visits and stops at the limit.
+void check_unique_keys_in(const YAML::Node& node, const std::string& file, const std::string& path, long& budget) {
+  if (--budget < 0) {
+    throw ConfigError(file, node.Mark().line + 1, path,
+                      "the document holds more than " + std::to_string(kMaxYamlNodes) +
+                          " values (counting each use of an alias): too large for a configuration");
+  }
   if (node.IsMap()) {
     std::map<std::string, int> lines;  // key -> 1-based line of its first use
     for (auto it = node.begin(); it != node.end(); ++it) {
@@ -137,16 +146,19 @@ void check_unique_keys_in(const YAML::Node& node, const std::string& file, const
       const std::string full = path.empty() ? key : path + "." + key;
       const auto [first, inserted] = lines.emplace(key, line);
       if (!inserted) throw ConfigError(file, line, full, "given twice (first on line " + std::to_string(first->second) + ")");
-      check_unique_keys_in(it->second, file, full);
+      check_unique_keys_in(it->second, file, full, budget);
     }
   } else if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) check_unique_keys_in(node[i], file, path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < node.size(); ++i) check_unique_keys_in(node[i], file, path + "[" + std::to_string(i) + "]", budget);
   }
 }
 
 }  // namespace
 
-void check_unique_keys(const YAML::Node& doc, const std::string& file) { check_unique_keys_in(doc, file, ""); }
+void check_unique_keys(const YAML::Node& doc, const std::string& file) {
+  long budget = kMaxYamlNodes;
+  check_unique_keys_in(doc, file, "", budget);
+}
 
 void Params::finish() const {
   if (!node_ || !node_.IsMap()) return;

@@ -93,8 +93,12 @@ class Params {
   std::shared_ptr<std::set<std::string>> used_ = std::make_shared<std::set<std::string>>();
 };
 
+// Most values a configuration may hold, each use of an alias counted: a YAML alias bomb
+// (a few lines that name billions of values) is refused before anything walks it.
+inline constexpr long kMaxYamlNodes = 100'000;
 // Throws ConfigError naming the key and both lines when a map anywhere in `doc` has a
-// key twice: YAML forbids it, and yaml-cpp would silently read the first.
+// key twice (YAML forbids it, and yaml-cpp would silently read the first), and when
+// `doc` holds more than kMaxYamlNodes values.
 void check_unique_keys(const YAML::Node& doc, const std::string& file);
 
 namespace detail {

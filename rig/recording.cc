@@ -3,6 +3,8 @@
 #include "rig/atomic_file.h"
 #include "rig/rig_config.h"
 
+#include "model/input_file.h"
+
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -162,6 +164,22 @@ T parse_cell(const std::string& text, const char* column) {
   return value;
 }
 
+constexpr const char* kStampHeader = "index,tick,time_ns,domain,sequence,status,message";
+
+// The header of a group's CSV: the stamp columns, then each joint's position, velocity
+// and effort, named by the joint.
+std::string joint_rows_header(const JointGroupSpec& spec) {
+  std::string header = kStampHeader;
+  for (const char* prefix : {"pos_", "vel_", "eff_"}) {
+    for (const auto& j : spec.joints) {
+      header += ',';
+      header += prefix;
+      header += j.name;
+    }
+  }
+  return header;
+}
+
 }  // namespace
 
 Recorder::Recorder(const std::filesystem::path& dir, RecordingLayout layout, const std::string& rig_yaml)
@@ -175,13 +193,9 @@ Recorder::Recorder(const std::filesystem::path& dir, RecordingLayout layout, con
   if (ec) throw std::runtime_error("cannot create recording folder '" + dir_.string() + "': " + ec.message());
   write_file_atomic(dir_ / "rig.yaml", rig_yaml);
   write_manifest(false);
-  csv("frames.csv", "index,tick,time_ns,domain,sequence,status,message");
+  csv("frames.csv", kStampHeader);
   for (const auto& [name, spec] : layout_.groups) {
-    std::string header = "index,tick,time_ns,domain,sequence,status,message";
-    for (const char* prefix : {"pos_", "vel_", "eff_"}) {
-      for (const auto& j : spec.joints) header += "," + std::string(prefix) + j.name;
-    }
-    csv("joints_" + name + ".csv", header);
+    csv("joints_" + name + ".csv", joint_rows_header(spec));
     std::string cmd_header = "tick";
     for (const auto& j : spec.joints) cmd_header += "," + j.name;
     csv("commands_" + name + ".csv", cmd_header);
@@ -289,9 +303,13 @@ void Recorder::write_manifest(bool complete) {
 }
 
 bool recording_is_complete(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "manifest.json");
-  if (!in) return false;
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  std::string text;
+  try {
+    text = model::read_input_file(dir / "manifest.json", model::InputKind::kManifest);
+  } catch (const model::InputError&) {
+    return false;
+  }
+  const nlohmann::json m = nlohmann::json::parse(text, nullptr, false);
   if (m.is_discarded() || !m.is_object()) return false;
   const auto complete = m.find("complete");
   return complete != m.end() && *complete == true;  // a comparison: a non-boolean is "not complete", not a throw
@@ -299,21 +317,29 @@ bool recording_is_complete(const std::filesystem::path& dir) {
 
 namespace {
 
-std::string read_text(const std::filesystem::path& file, const std::string& what_if_missing) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(what_if_missing);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+std::string read_text(const std::filesystem::path& file, model::InputKind kind, const std::string& what_if_missing) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw std::runtime_error(what_if_missing);
+  return model::read_input_file(file, kind);
 }
 
+
+
 // Walks the data rows of a recording CSV (`extra` columns after the seven stamp columns),
-// checking each and handing it to `on_row`; errors name `label` and the line.
+// checking each and handing it to `on_row`; errors name `label` and the line. The header
+// must be `header` when that is given: columns are read by position, so a file of
+// another group or another joint order would otherwise be read as this one.
 template <typename OnRow>
-void parse_rows(const std::string& csv, const std::string& label, std::size_t extra, OnRow&& on_row) {
+void parse_rows(const std::string& csv, const std::string& label, std::size_t extra, OnRow&& on_row,
+                const std::string& header = "") {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);  // header
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (!header.empty() && line != header) {
+    throw std::runtime_error(label + ":1: the header is '" + model::quote_for_message(line) + "', expected '" +
+                             model::quote_for_message(header) + "'");
+  }
   int lineno = 1;
   std::optional<std::uint64_t> previous_tick;
   while (std::getline(in, line)) {
@@ -405,6 +431,11 @@ RecordingLayout parse_recording_manifest(const std::string& json, const std::str
       if (layout.camera.empty()) throw std::invalid_argument("stereo.name is empty");
     }
     if (m.contains("backend_info")) layout.backend_info_json = m.at("backend_info").dump();
+    for (const auto& [key, count] : {std::pair{"observations", &layout.observations}, std::pair{"frames", &layout.frames}}) {
+      if (!m.contains(key)) continue;
+      if (!m.at(key).is_number_unsigned()) throw std::invalid_argument(std::string(key) + " = " + m.at(key).dump() + " is not a count");
+      *count = m.at(key).get<std::uint64_t>();
+    }
     // Recordings made before the model was recorded have none: kinematics then need --rig.
     if (m.contains("model")) layout.model = m.at("model").get<std::string>();
     if (m.contains("model_package_path")) {
@@ -427,8 +458,18 @@ RecordingLayout parse_recording_manifest(const std::string& json, const std::str
 
 std::vector<RecordedSample> parse_frame_rows(const std::string& csv, const std::string& label) {
   std::vector<RecordedSample> rows;
-  parse_rows(csv, label, 0, [&](RecordedSample& s, const auto&) { rows.push_back(s); });
+  parse_rows(csv, label, 0, [&](RecordedSample& s, const auto&) { rows.push_back(s); }, kStampHeader);
   return rows;
+}
+
+std::vector<RecordedGroupSample> parse_joint_rows(const std::string& csv, const std::string& label, const JointGroupSpec& spec) {
+  std::string header = csv.substr(0, csv.find('\n'));
+  if (!header.empty() && header.back() == '\r') header.pop_back();
+  if (header != joint_rows_header(spec)) {
+    throw std::runtime_error(label + ":1: the header is '" + model::quote_for_message(header) + "', expected '" +
+                             model::quote_for_message(joint_rows_header(spec)) + "'");
+  }
+  return parse_joint_rows(csv, label, spec.size());
 }
 
 std::vector<RecordedGroupSample> parse_joint_rows(const std::string& csv, const std::string& label, std::size_t joints) {
@@ -453,17 +494,41 @@ std::vector<RecordedGroupSample> parse_joint_rows(const std::string& csv, const 
 
 RecordingReader::RecordingReader(const std::filesystem::path& dir) : dir_(dir) {
   const std::filesystem::path manifest = dir_ / "manifest.json";
-  const std::string text = read_text(manifest, "recording '" + dir_.string() + "': no manifest.json (not a recording)");
+  const std::string text = read_text(manifest, model::InputKind::kManifest,
+                                     "recording '" + dir_.string() + "': no manifest.json (not a recording)");
   layout_ = parse_recording_manifest(text, manifest.string());
   auto read_csv = [&](const std::string& file) {
-    return read_text(dir_ / file, "recording '" + dir_.string() + "': cannot read " + file);
+    return read_text(dir_ / file, model::InputKind::kCsv, "recording '" + dir_.string() + "': cannot read " + file);
   };
-  if (!layout_.camera.empty()) frames_ = parse_frame_rows(read_csv("frames.csv"), (dir_ / "frames.csv").string());
+  // A file cut at a row boundary parses; only the manifest's count tells it is short.
+  auto check_rows = [&](const std::string& file, std::size_t rows) {
+    if (layout_.observations && rows != *layout_.observations) {
+      throw std::runtime_error("recording '" + dir_.string() + "': " + file + " has " + std::to_string(rows) +
+                               " rows, the manifest says " + std::to_string(*layout_.observations) + " observations");
+    }
+  };
+  if (!layout_.camera.empty()) {
+    frames_ = parse_frame_rows(read_csv("frames.csv"), (dir_ / "frames.csv").string());
+    check_rows("frames.csv", frames_.size());
+    if (layout_.frames) {
+      std::uint64_t images = 0;
+      std::error_code ec;
+      for (auto it = std::filesystem::directory_iterator(dir_ / "left", ec); !ec && it != std::filesystem::directory_iterator();
+           it.increment(ec)) {
+        images += it->path().extension() == ".png";
+      }
+      if (images < *layout_.frames) {
+        throw std::runtime_error("recording '" + dir_.string() + "': left/ holds " + std::to_string(images) +
+                                 " images, the manifest says " + std::to_string(*layout_.frames) + " frames");
+      }
+    }
+  }
   for (const auto& s : frames_) last_tick_ = std::max(last_tick_, s.tick);
   for (const auto& [name, spec] : layout_.groups) {
     const std::string file = "joints_" + name + ".csv";
     auto& rows = groups_[name];
-    rows = parse_joint_rows(read_csv(file), (dir_ / file).string(), spec.size());
+    rows = parse_joint_rows(read_csv(file), (dir_ / file).string(), spec);
+    check_rows(file, rows.size());
     for (const auto& s : rows) last_tick_ = std::max(last_tick_, s.tick);
   }
 }
@@ -477,6 +542,8 @@ const std::vector<RecordedGroupSample>& RecordingReader::group(const std::string
 void RecordingReader::load_frame(std::uint64_t index, StereoFrame& frame) const {
   const auto left = dir_ / "left" / frame_name(index);
   const auto right = dir_ / "right" / frame_name(index);
+  // Checked first: imread would block on a FIFO and read a device whole.
+  for (const auto* file : {&left, &right}) model::check_input_file(*file, model::InputKind::kImage);
   frame.left = cv::imread(left.string(), cv::IMREAD_COLOR);
   frame.right = cv::imread(right.string(), cv::IMREAD_COLOR);
   if (frame.left.empty()) throw std::runtime_error("recording: cannot read '" + left.string() + "'");

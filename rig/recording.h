@@ -47,6 +47,9 @@ struct RecordingLayout {
   Eigen::Isometry3d model_base = Eigen::Isometry3d::Identity();  // the rig's base: pose
   std::vector<std::pair<std::string, Eigen::Isometry3d>> model_fixed_joints;  // the rig's fixed_joints:
   std::vector<std::filesystem::path> model_package_path;          // the rig's package_path
+  // What a finished recording's manifest counts: rows of each CSV (one per observation)
+  // and frames with images; a reader checks the files against them.
+  std::optional<std::uint64_t> observations, frames;
 };
 
 class Recorder {
@@ -100,7 +103,10 @@ class RecordingReader {
  public:
   // Throws std::runtime_error naming the folder and file: missing or incomplete
   // manifest ("complete": true absent: the recording was interrupted), wrong format,
-  // a malformed CSV row (file and line).
+  // a CSV whose header is not the expected one or whose row count differs from the
+  // manifest's observations (a file cut at a row boundary), fewer left images than the
+  // manifest's frames, a malformed CSV row (file and line), a file that is not a regular
+  // file or is above its kind's size limit (model/input_file.h).
   explicit RecordingReader(const std::filesystem::path& dir);
 
   const std::filesystem::path& dir() const { return dir_; }
@@ -131,6 +137,8 @@ class RecordingReader {
 RecordingLayout parse_recording_manifest(const std::string& json, const std::string& label);
 std::vector<RecordedSample> parse_frame_rows(const std::string& csv, const std::string& label);
 std::vector<RecordedGroupSample> parse_joint_rows(const std::string& csv, const std::string& label, std::size_t joints);
+// The same, the header checked against the group's joint names too.
+std::vector<RecordedGroupSample> parse_joint_rows(const std::string& csv, const std::string& label, const JointGroupSpec& spec);
 
 // Reads "complete" from DIR/manifest.json: true only for a finished recording.
 bool recording_is_complete(const std::filesystem::path& dir);

@@ -1,10 +1,10 @@
 #include "rig/rig_config.h"
 
+#include "model/input_file.h"
 #include "model/rpy.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <map>
 #include <stdexcept>
 
 namespace eyehand::rig {
@@ -38,11 +38,39 @@ Eigen::Isometry3d read_pose(const Params& p) {
   return t;
 }
 
+// A name that may become part of a file or folder name (recordings name their files by
+// group) and is echoed in messages: printable, no path separator, not "." or "..".
+std::string name_problem(const std::string& name) {
+  if (name.empty()) return "is empty";
+  if (name.size() > 100) return "is longer than 100 characters";
+  if (name == "." || name == ".." || name.find('/') != std::string::npos || name.find('\\') != std::string::npos)
+    return "'" + model::quote_for_message(name) + "' cannot be a name: no '/', '\\', '.' or '..'";
+  for (const unsigned char c : name)
+    if (c < 0x20 || c == 0x7f) return "'" + model::quote_for_message(name) + "' holds a control character";
+  return "";
+}
+
+// The joints a component lists itself (`joints:` as a list, or as a map keyed by joint
+// as the device backends take it); empty when it leaves them to its backend.
+std::vector<std::string> listed_joints(const Params& component) {
+  std::vector<std::string> out;
+  if (!component.has("joints")) return out;
+  const YAML::Node joints = component.node()["joints"];
+  if (joints.IsSequence()) {
+    for (const auto& j : joints)
+      if (j.IsScalar()) out.push_back(j.Scalar());
+  } else if (joints.IsMap()) {
+    for (const auto& j : joints)
+      if (j.first.IsScalar()) out.push_back(j.first.Scalar());
+  }
+  return out;
+}
+
 }  // namespace
 
 void RigConfig::validate() const {
-  if (!(tick_seconds > 0.0 && tick_seconds <= kMaxTickSeconds)) {
-    throw std::invalid_argument("rig tick = " + std::to_string(tick_seconds) + " s must be in (0, 10]");
+  if (!(tick_seconds >= kMinTickSeconds && tick_seconds <= kMaxTickSeconds)) {
+    throw std::invalid_argument("rig tick = " + std::to_string(tick_seconds) + " s must be in [1e-06, 10]");
   }
   if (!(stale_tolerance >= 0.0 && stale_tolerance <= kMaxStaleToleranceSeconds)) {
     throw std::invalid_argument("rig stale_tolerance = " + std::to_string(stale_tolerance) + " s must be in [0, " +
@@ -78,9 +106,9 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
   cfg.root = Params(doc, label, "", base_dir);
   const Params& root = cfg.root;
   cfg.name = root.get<std::string>("name", cfg.name);
+  if (const std::string problem = name_problem(cfg.name); !problem.empty()) root.fail("name", problem);
   cfg.seed = root.get<std::uint64_t>("seed", cfg.seed);
-  cfg.tick_seconds = root.get_in<double>("tick", cfg.tick_seconds, 0.0, kMaxTickSeconds, "s");
-  if (!(cfg.tick_seconds > 0.0)) root.fail("tick", "must be in (0, 10] s, got " + std::to_string(cfg.tick_seconds));
+  cfg.tick_seconds = root.get_in<double>("tick", cfg.tick_seconds, kMinTickSeconds, kMaxTickSeconds, "s");
   cfg.stale_tolerance = root.get_in<double>("stale_tolerance", cfg.tick_seconds / 2, 0.0, kMaxStaleToleranceSeconds, "s");
   for (const auto& p : root.get<std::vector<std::string>>("plugin_path", {})) {
     std::filesystem::path dir(p);
@@ -138,9 +166,11 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
   if (!components.node().IsMap() || components.node().size() == 0) {
     root.fail("components", "expected a map with at least one component");
   }
+  std::map<std::string, std::string> group_of_joint;  // joint -> the group that listed it first
   for (const std::string& name : components.keys("component")) {
     ComponentConfig c;
     c.name = name;
+    if (const std::string problem = name_problem(name); !problem.empty()) components.fail(name, "component name " + problem);
     c.params = components.section(c.name);
     if (!c.params.node().IsMap()) components.fail(c.name, "expected a map with a 'backend' key");
     c.backend = c.params.require<std::string>("backend");
@@ -159,6 +189,16 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
                                 "' is not one of arm, head, gripper, stereo, camera, so it needs kind: joint_group, stereo_camera or "
                                 "camera");
     }
+    if (c.kind == ComponentKind::kJointGroup) {
+      // One joint, one group: a second listing would command it twice per tick.
+      for (const std::string& joint : listed_joints(c.params)) {
+        const auto [first, inserted] = group_of_joint.emplace(joint, c.name);
+        if (inserted) continue;
+        c.params.fail("joints", "'" + model::quote_for_message(joint) + "' is listed " +
+                                    (first->second == c.name ? "twice in this group" : "in group '" + first->second + "' too") +
+                                    ": each joint belongs to one group, once");
+      }
+    }
     cfg.components.push_back(std::move(c));
   }
   root.finish();
@@ -171,11 +211,13 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
 }
 
 RigConfig load_rig_config(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(file.string(), 0, "", "cannot read the rig description");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_rig_config(text.str(), file.string(), file.parent_path());
+  std::string text;
+  try {
+    text = model::read_input_file(file, model::InputKind::kRigDescription);
+  } catch (const model::InputError& e) {
+    throw ConfigError(file.string(), 0, "", e.problem());
+  }
+  return parse_rig_config(text, file.string(), file.parent_path());
 }
 
 std::string emit_yaml(const YAML::Node& doc) {

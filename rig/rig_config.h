@@ -42,8 +42,10 @@ struct ComponentConfig {
   Params params;         // the whole section; "backend" and "kind" are marked read
 };
 
-// Upper bounds checked at parse time: a tick of more than 10 s is no control loop, and
-// a tolerance of an hour already accepts any pairing a rig can produce.
+// Bounds checked at parse time: a tick of more than 10 s is no control loop, one under a
+// microsecond makes every nanosecond stamp the same few values, and a tolerance of an
+// hour already accepts any pairing a rig can produce.
+inline constexpr double kMinTickSeconds = 1e-6;
 inline constexpr double kMaxTickSeconds = 10.0;
 inline constexpr double kMaxStaleToleranceSeconds = 3600.0;
 

@@ -459,6 +459,15 @@ void Renderer::remove_marker(const std::string& name) { impl_->markers.erase(nam
 const RenderOptions& Renderer::options() const { return impl_->options; }
 const EglContext& Renderer::context() const { return *impl_->context; }
 int Renderer::link_count() const { return impl_->link_count; }
+
+int Renderer::max_target_side() const {
+  impl_->context->make_current();
+  GLint renderbuffer = 0, texture = 0, viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  return std::min({renderbuffer, texture, viewport[0], viewport[1]});
+}
 int Renderer::objects_drawn() const { return impl_->objects_drawn; }
 
 }  // namespace eyehand::render

@@ -94,6 +94,9 @@ class Renderer {
   const RenderOptions& options() const;
   const EglContext& context() const;
   int link_count() const;
+  // The widest and tallest target this OpenGL can draw (px): the least of its renderbuffer,
+  // texture and viewport limits. A stereo pair is drawn side by side, 2 x width wide.
+  int max_target_side() const;
   // Objects (model parts and markers) the last render drew, summed over its eyes: those
   // that can cover a pixel of the image or of the region asked for (the ground is not
   // counted).

@@ -75,8 +75,8 @@ eyehand_fuzz_library(eyehand_fuzz_learner
 # The robot model: URDF checks, urdfdom, conversion, kinematics (meshes are never read: the
 # URDF target resolves mesh paths only).
 eyehand_fuzz_library(eyehand_fuzz_model
-  SOURCES model/robot_model.cc model/package_path.cc model/urdf_checks.cc model/urdf_loader.cc model/mesh.cc
-          model/kinematics.cc
+  SOURCES model/input_file.cc model/robot_model.cc model/package_path.cc model/urdf_checks.cc model/urdf_loader.cc
+          model/mesh.cc model/kinematics.cc
   LIBS Eigen3::Eigen PRIVATE_LIBS urdfdom::urdfdom_model tinyxml2::tinyxml2 assimp::assimp ${EYEHAND_CONSOLE_BRIDGE_LIBRARY})
 target_compile_definitions(eyehand_fuzz_model PRIVATE EYEHAND_HAVE_CONSOLE_BRIDGE)
 
@@ -88,7 +88,7 @@ eyehand_fuzz_library(eyehand_fuzz_dynamixel_protocol SOURCES rig/backends/dynami
 # registry with the built-in backends (their parameter checks; devices are opened only by
 # configure, which the fuzz targets call for the mock alone), recordings.
 eyehand_fuzz_library(eyehand_fuzz_rig
-  SOURCES rig/status.cc rig/stamp.cc rig/seed.cc rig/lifecycle.cc rig/joint_group.cc rig/camera.cc rig/params.cc
+  SOURCES model/input_file.cc rig/status.cc rig/stamp.cc rig/seed.cc rig/lifecycle.cc rig/joint_group.cc rig/camera.cc rig/params.cc
           rig/backend.cc rig/observation.cc rig/rig_config.cc rig/backend_contexts.cc rig/backend_registry.cc rig/plugin_loader.cc
           rig/recording.cc rig/atomic_file.cc rig/backends/replay/replay_backend.cc
           rig/backends/mock/mock_backend.cc rig/backends/mock/mock_joint_group.cc
@@ -104,8 +104,25 @@ eyehand_rig_state_yaml_cpp(eyehand_fuzz_rig)  # plugin_loader.cc states the prog
 target_compile_definitions(eyehand_fuzz_rig PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 
 # Sweep plans: the plan reader and the experiments it checks settings against.
-eyehand_fuzz_library(eyehand_fuzz_sweep SOURCES tools/sweep/plan.cc tools/sweep/experiments.cc rig/params.cc
+eyehand_fuzz_library(eyehand_fuzz_sweep SOURCES tools/sweep/plan.cc tools/sweep/experiments.cc rig/params.cc model/input_file.cc
   LIBS yaml-cpp Eigen3::Eigen)
+
+# The protocols' readers of folders a later command takes: completion manifests and
+# pointing data sets (the table alone, not the experiment).
+eyehand_fuzz_library(eyehand_fuzz_protocols
+  SOURCES model/input_file.cc tools/protocols/completion.cc tools/protocols/pointing_table.cc rig/atomic_file.cc
+  LIBS nlohmann_json::nlohmann_json opencv_core Eigen3::Eigen PRIVATE_LIBS opencv_imgcodecs)
+
+# The emulated PTU and Dynamixel chain, their command parsers driven without a terminal.
+eyehand_fuzz_library(eyehand_fuzz_emulators
+  SOURCES rig/emulators/ptu_emulator.cc rig/emulators/dynamixel_emulator.cc rig/emulators/serial_emulator.cc
+          rig/emulators/pseudo_terminal.cc
+  LIBS eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol util Threads::Threads)
+
+# The command line's number validators: header-only on CLI11, and the message quoting.
+find_path(EYEHAND_CLI11_INCLUDE CLI/CLI.hpp REQUIRED)
+eyehand_fuzz_library(eyehand_fuzz_cli SOURCES model/input_file.cc)
+target_include_directories(eyehand_fuzz_cli PUBLIC ${EYEHAND_CLI11_INCLUDE})
 
 enable_testing()
 
@@ -132,3 +149,9 @@ eyehand_add_fuzzer(recording SOURCES recording_fuzz.cc LIBS eyehand_fuzz_rig)
 eyehand_add_fuzzer(ptu_reply SOURCES ptu_reply_fuzz.cc LIBS eyehand_fuzz_ptu_protocol)
 eyehand_add_fuzzer(dynamixel_reply SOURCES dynamixel_reply_fuzz.cc LIBS eyehand_fuzz_dynamixel_protocol)
 eyehand_add_fuzzer(sweep_plan SOURCES sweep_plan_fuzz.cc LIBS eyehand_fuzz_sweep)
+eyehand_add_fuzzer(calibration SOURCES calibration_fuzz.cc LIBS eyehand_fuzz_rig)
+eyehand_add_fuzzer(frame_stamps SOURCES frame_stamps_fuzz.cc LIBS eyehand_fuzz_rig)
+eyehand_add_fuzzer(completion_manifest SOURCES completion_manifest_fuzz.cc LIBS eyehand_fuzz_protocols)
+eyehand_add_fuzzer(pointing_table SOURCES pointing_table_fuzz.cc LIBS eyehand_fuzz_protocols)
+eyehand_add_fuzzer(cli_numbers SOURCES cli_numbers_fuzz.cc LIBS eyehand_fuzz_cli)
+eyehand_add_fuzzer(emulator_commands SOURCES emulator_commands_fuzz.cc LIBS eyehand_fuzz_emulators)

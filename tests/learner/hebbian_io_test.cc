@@ -278,5 +278,15 @@ TEST(HebbianIo, PerDimensionSensoryNeuronsRoundTrip) {
   std::filesystem::remove(path);
 }
 
+TEST(HebbianIo, AFailedSaveLeavesNoTemporaryBehind) {
+  const HebbianNetwork net = trained();
+  // The network's name is taken by a folder that is not empty: the rename into place fails.
+  const std::filesystem::path dir = temp_path("taken.ehn");
+  std::filesystem::create_directories(dir / "inside");
+  EXPECT_THROW(save_hebbian(net, dir.string()), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir.string() + ".tmp")) << "the temporary was left behind";
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace eyehand::learner

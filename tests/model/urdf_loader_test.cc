@@ -210,7 +210,8 @@ TEST(UrdfLoaderBadInput, PhysicallyImpossibleInertiaNamesTheLink) {
   EXPECT_THAT([&] { parse_urdf(robot("ixx='0.01' iyy='0.01' izz='0.01' ixy='0' ixz='0' iyz='0'").replace(
                                    robot("").find("value='1'"), 9, "value='-2'"),
                                "/", "mass.urdf"); },
-              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("mass.urdf: link 'arm': <inertial> mass -2")));
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  HasSubstr("mass.urdf: link 'arm': <mass> value='-2' must be finite and non-negative")));
   // A thin rod (one moment 0, the others equal) and a point mass are real bodies.
   EXPECT_NO_THROW(parse_urdf(robot("ixx='0.01' iyy='0.01' izz='0' ixy='0' ixz='0' iyz='0'"), "/", "rod.urdf"));
   EXPECT_NO_THROW(parse_urdf(robot("ixx='0' iyy='0' izz='0' ixy='0' ixz='0' iyz='0'"), "/", "point.urdf"));

@@ -76,9 +76,13 @@ TEST(OutputFiles, PngAndCopyArePublishedWhole) {
 
 TEST(OutputFolder, CreatedWhenAbsentUsedWhenEmpty) {
   TempDir tmp("folder");
-  prepare_output_folder(tmp.path() / "new" / "deeper", false);
-  EXPECT_TRUE(fs::is_directory(tmp.path() / "new" / "deeper"));
-  prepare_output_folder(tmp.path() / "new" / "deeper", false);  // empty: fine
+  {
+    const OutputFolder folder = prepare_output_folder(tmp.path() / "new" / "deeper", false);
+    EXPECT_TRUE(fs::is_directory(tmp.path() / "new" / "deeper"));
+    std::ofstream(tmp.path() / "new" / "deeper" / "written") << "x";  // the run wrote something
+  }
+  fs::remove(tmp.path() / "new" / "deeper" / "written");
+  const OutputFolder again = prepare_output_folder(tmp.path() / "new" / "deeper", false);  // empty: fine
 }
 
 TEST(OutputFolder, NonEmptyIsRefusedUnlessForcedAndForceLeavesNoStaleFile) {
@@ -87,7 +91,7 @@ TEST(OutputFolder, NonEmptyIsRefusedUnlessForcedAndForceLeavesNoStaleFile) {
   fs::create_directories(dir / "frames");
   std::ofstream(dir / "frames" / "000099.png") << "stale";
   try {
-    prepare_output_folder(dir, false);
+    (void)prepare_output_folder(dir, false);
     FAIL() << "a non-empty folder was accepted";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
@@ -95,7 +99,7 @@ TEST(OutputFolder, NonEmptyIsRefusedUnlessForcedAndForceLeavesNoStaleFile) {
     EXPECT_NE(what.find("--force"), std::string::npos) << "says how to go on: " << what;
   }
   EXPECT_TRUE(fs::exists(dir / "frames" / "000099.png")) << "nothing removed without --force";
-  prepare_output_folder(dir, true);
+  const OutputFolder forced = prepare_output_folder(dir, true);
   EXPECT_TRUE(fs::is_directory(dir));
   EXPECT_EQ(entries(dir), 0u);
 }
@@ -103,10 +107,10 @@ TEST(OutputFolder, NonEmptyIsRefusedUnlessForcedAndForceLeavesNoStaleFile) {
 TEST(OutputFolder, AFileOrTheCurrentFolderIsRefused) {
   TempDir tmp("file");
   std::ofstream(tmp.path() / "plain") << "x";
-  EXPECT_THROW(prepare_output_folder(tmp.path() / "plain", true), std::runtime_error);
+  EXPECT_THROW((void)prepare_output_folder(tmp.path() / "plain", true), std::runtime_error);
   const fs::path here = fs::current_path();
   fs::current_path(tmp.path());
-  EXPECT_THROW(prepare_output_folder(tmp.path(), true), std::runtime_error);
+  EXPECT_THROW((void)prepare_output_folder(tmp.path(), true), std::runtime_error);
   EXPECT_TRUE(fs::exists(tmp.path() / "plain")) << "the current folder is never emptied";
   fs::current_path(here);
 }

@@ -4,6 +4,7 @@
 // file the opencv camera backend reads), OUT/report.md (RMS and per-pair errors, the
 // intrinsics and the baseline), OUT/rectified.png (a pair rectified, with epipolar
 // lines) and OUT/per_pair_error.png.
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 
 #include "rig/output_folder.h"
@@ -69,7 +70,7 @@ int run_calibrate(const std::string& pairs_dir, const std::string& board_text, d
   board.square_m = square_m;
   board.validate();
   const std::vector<vision::ImagePair> pairs = read_pairs(pairs_dir);
-  rig::prepare_output_folder(out, force);
+  const rig::OutputFolder out_folder = rig::prepare_output_folder(out, force, "--out", {pairs_dir});
   if (isatty(2)) std::fprintf(stderr, "calibrating from %zu pairs...\n", pairs.size());
   const fs::path dir(out);
   const vision::StereoCalibrationResult r = protocols::calibrate_and_report(pairs, board, dir);
@@ -91,7 +92,7 @@ EYEHAND_REGISTER_COMMAND("calibrate",
                            auto force = std::make_shared<bool>(false);
                            app.add_option("--pairs", *pairs, "folder with left/ and right/ images of the board")->required();
                            app.add_option("--board", *board, "inner corners of the chessboard, WxH")->capture_default_str();
-                           app.add_option("--square", *square, "side of one square, m")->capture_default_str()->check(CLI::PositiveNumber);
+                           app.add_option("--square", *square, "side of one square, m")->capture_default_str()->check(eyehand::cli::positive_up_to(10, "m"));
                            app.add_option("--out", *out, "output folder")->required();
                            add_force_flag(app, *force);
                            return [=] { return run_calibrate(*pairs, *board, *square, *out, *force); };

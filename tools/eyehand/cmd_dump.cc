@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <optional>
 #include <iostream>
 
 namespace {
@@ -27,8 +28,15 @@ struct DumpArgs {
 int run_dump_command(const DumpArgs& a) {
   using namespace eyehand::rig;
   using namespace eyehand::protocols;
-  prepare_output_folder(a.out, a.force);
-  if (!a.record.empty()) prepare_output_folder(a.record, a.force, "--record");
+  const OutputFolder out = prepare_output_folder(a.out, a.force, "--out", {a.rig});
+  std::optional<OutputFolder> record;
+  if (!a.record.empty()) {
+    if (is_within(a.record, a.out) || is_within(a.out, a.record)) {
+      throw std::runtime_error("--record '" + a.record + "': must be a folder apart from --out '" + a.out +
+                               "' (a dump's files would break the recording)");
+    }
+    record.emplace(prepare_output_folder(a.record, a.force, "--record", {a.rig}));
+  }
   auto rig = open_rig(a.rig);
   if (!a.record.empty()) rig->record_to(a.record);
   DumpOptions options;
@@ -53,6 +61,13 @@ int run_dump_command(const DumpArgs& a) {
   for (std::size_t i = 0; i < s.problems.size() && i < 10; ++i) std::cerr << "dump: " << s.problems[i] << "\n";
   if (s.problems.size() > 10) std::cerr << "dump: ... " << s.problems.size() - 10 << " more\n";
   if (!a.record.empty()) std::cout << "recorded to " << a.record << "\n";
+  if (!s.whole()) {
+    std::cerr << "eyehand: error: dump: wrote " << s.frames_written << " of " << s.frames_requested << " frames";
+    if (s.ended_early) std::cerr << ", the rig's data ended early";
+    if (s.failed_steps) std::cerr << ", " << s.failed_steps << " rig steps failed";
+    std::cerr << "; the manifest says \"complete\": false\n";
+    return 1;
+  }
   return 0;
 }
 
@@ -67,7 +82,7 @@ EYEHAND_REGISTER_COMMAND(
       app.add_option("--out", a->out, "Output folder (created; must be empty unless --force)")->required();
       eyehand::cli::add_force_flag(app, a->force);
       app.add_option("--frames", a->frames, "Frames to write")->capture_default_str()->check(eyehand::cli::positive_count());
-      app.add_option("--every", a->every, "Write one frame every K ticks")->capture_default_str()->check(eyehand::cli::positive_count());
+      app.add_option("--every", a->every, "Write one frame every K ticks")->capture_default_str()->check(eyehand::cli::integer_in(1, eyehand::cli::kMaxEvery));
       app.add_option("--record", a->record, "Also record the run into this folder (replay it with --rig FOLDER)");
       return [a] { return run_dump_command(*a); };
     });

@@ -1,6 +1,7 @@
 // eyehand emulate ptu|dynamixel: an emulated device on a pseudo-terminal for people
 // without the hardware. Prints the device path a rig file's "port:" takes and serves
 // the real protocol until interrupted (Ctrl-C, SIGTERM).
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 
 #include "rig/emulators/dynamixel_emulator.h"
@@ -88,14 +89,15 @@ EYEHAND_REGISTER_COMMAND(
     [](CLI::App& app) -> std::function<int()> {
       auto o = std::make_shared<EmulateOptions>();
       app.add_option("device", o->device, "ptu or dynamixel")->required()->check(CLI::IsMember({"ptu", "dynamixel"}));
-      app.add_option("--baud", o->baud, "Baud rate the emulator's wire time follows (default 9600 PTU, 1000000 Dynamixel)");
-      app.add_option("--seed", o->seed, "Seed of the fault draws");
+      app.add_option("--baud", o->baud, "Baud rate the emulator's wire time follows (default 9600 PTU, 1000000 Dynamixel)")
+          ->check(eyehand::cli::integer_in(50, 4'000'000));
+      app.add_option("--seed", o->seed, "Seed of the fault draws")->check(eyehand::cli::seed_value());
       app.add_option("--ids", o->ids, "Dynamixel servo IDs on the chain")->delimiter(',');
       app.add_option("--link", o->link, "Also make this path a symbolic link to the device (e.g. /tmp/eyehand_ptu)");
       app.add_option("--drop", o->faults.drop_probability, "Probability that a reply byte is lost")->check(CLI::Range(0.0, 1.0));
       app.add_option("--garble", o->faults.garble_probability, "Probability that a reply byte is corrupted")->check(CLI::Range(0.0, 1.0));
-      app.add_option("--late", o->faults.late_reply_s, "Extra delay before every reply, s")->check(CLI::NonNegativeNumber);
+      app.add_option("--late", o->faults.late_reply_s, "Extra delay before every reply, s")->check(eyehand::cli::number_in(0, 60, "s"));
       app.add_flag("--no-reply", o->faults.no_reply, "Read commands and never answer");
-      app.add_option("--alert-period", o->faults.alert_period_s, "Send an unsolicited alert this often, s")->check(CLI::NonNegativeNumber);
+      app.add_option("--alert-period", o->faults.alert_period_s, "Send an unsolicited alert this often, s")->check(eyehand::cli::number_in(0, 3600, "s"));
       return [o] { return run_emulate(*o); };
     });

@@ -122,7 +122,7 @@ protocols::VisibilityCheck check_in_renderer(const model::RobotModel& model, con
 
 int run_geometry(const GeometryArgs& a) {
   const std::vector<protocols::HeldJoints> holds = hold_sets(a.hold);  // a bad --hold costs nothing
-  rig::prepare_output_folder(a.out, a.force);
+  const rig::OutputFolder out_folder = rig::prepare_output_folder(a.out, a.force, "--out", {a.rig});
   auto rig = rig::open_rig(a.rig);
   if (!rig->has_stereo()) throw std::invalid_argument(a.rig + ": the geometry search needs a stereo camera");
   const rig::StereoSpec spec = rig->stereo().spec();
@@ -213,7 +213,7 @@ EYEHAND_REGISTER_COMMAND(
           ->check(integer_in(0, 100))->capture_default_str();
       app.add_option("--check-frames", a->check_frames, "frames drawn per checked candidate")
           ->check(integer_in(1, 10000))->capture_default_str();
-      app.add_option("--seed", a->seed, "seed of the origins, walks, network and sweep")->capture_default_str();
+      app.add_option("--seed", a->seed, "seed of the origins, walks, network and sweep")->capture_default_str()->check(seed_value());
       app.add_flag("--quick", a->quick, "15 training origins and a small sweep: seconds per candidate instead of more");
       app.add_flag("--no-sweep", a->no_sweep, "the network's default sigma, eta and C instead of the training-data sweep");
       return [a] { return run_geometry(*a); };

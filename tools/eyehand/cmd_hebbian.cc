@@ -43,15 +43,15 @@ void add_hebbian_options(CLI::App& app, CommonOptions& o, const std::string& out
   app.add_option("--rig", o.rig, "rig description (YAML), URDF or recording folder")->capture_default_str();
   app.add_option("--out", o.out, out_help)->required();
   app.add_flag("--quick", o.quick, "smaller runs: minutes instead of the paper's sizes");
-  app.add_option("--seed", o.seed, "replaces the rig's seed and seeds the protocols");
+  app.add_option("--seed", o.seed, "replaces the rig's seed and seeds the protocols")->check(seed_value());
   add_force_flag(app, o.force);
 }
 
 void add_network_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--neurons", o.neurons, "neurons per dimension N of both networks (default 10)")->check(CLI::Range(2, 40));
   app.add_option("--sigma", o.sigma, "tuning width in normalised units (fixes it; default: swept on training data)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--eta", o.eta, "learning rate (fixes it; default: swept on training data)")->check(CLI::PositiveNumber);
+      ->check(positive_up_to(100, ""));
+  app.add_option("--eta", o.eta, "learning rate (fixes it; default: swept on training data)")->check(positive_up_to(100, ""));
 }
 
 HebbianExperimentConfig experiment_config(const CommonOptions& o) {
@@ -74,10 +74,14 @@ HebbianExperimentConfig experiment_config(const CommonOptions& o) {
   return config;
 }
 
-// Every command here opens its rig through this, after the output folder is checked
-// (a refused folder costs no simulation time).
+// Every command here locks its output folder first (a refused folder costs no simulation
+// time) and keeps it locked to the end; `networks` is read by the run, so --force may not
+// empty a folder that holds it.
+rig::OutputFolder prepare_out(const CommonOptions& o, const std::string& networks = "") {
+  return rig::prepare_output_folder(o.out, o.force, "--out", {o.rig, networks});
+}
+
 std::unique_ptr<rig::Rig> open_active_rig(const CommonOptions& o) {
-  rig::prepare_output_folder(o.out, o.force);
   auto rig = o.seed ? rig::open_rig(o.rig, *o.seed) : rig::open_rig(o.rig);
   rig->activate();
   return rig;
@@ -94,6 +98,7 @@ void print_pair(const std::string& label, const Eigen::VectorXd& v, double scale
 
 int run_train(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
+  const rig::OutputFolder out_folder = prepare_out(o);
   auto rig = open_active_rig(o);
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
   std::optional<protocols::ProgressBar> b1, b2;
@@ -134,7 +139,8 @@ learner::HebbianNetwork load_network(const fs::path& dir, int stage, const std::
 
 int run_evaluate(const CommonOptions& o, const std::string& networks) {
   const HebbianExperimentConfig config = experiment_config(o);
-  // Load first: a corrupt network file fails before any robot time is spent.
+  const rig::OutputFolder out_folder = prepare_out(o, networks);
+  // Load before the rig: a corrupt network file fails before any robot time is spent.
   protocols::AllocationResult results[2][2];
   const char* tags[] = {"he", "uniform"};
   for (int stage = 0; stage < 2; ++stage)
@@ -172,6 +178,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   if (tests > 0) config.reach.tests = tests;
   config.reach.target = target;
   config.reach.stage2_gain = gain;
+  const rig::OutputFolder out_folder = prepare_out(o, networks);
   const auto stage1 = load_network(networks, 1, "he");
   const auto stage2 = load_network(networks, 2, "he");
   auto rig = open_active_rig(o);
@@ -202,6 +209,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
 
 int run_hebbian_reproduce(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
+  const rig::OutputFolder out_folder = prepare_out(o);
   auto rig = open_active_rig(o);
   const auto result = protocols::run_hebbian_experiment(*rig, config, o.out, o.rig);
   rig->deactivate();

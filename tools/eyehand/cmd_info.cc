@@ -1,5 +1,6 @@
 // eyehand info [--rig FILE] [--json]: what a rig's URDF holds (links, joints, masses) and
 // the rig's cameras (intrinsics, baseline, where they are mounted).
+#include "rig/backends/sim/sim_backend.h"
 #include "rig/load.h"
 #include "rig/rig_config.h"
 #include "model/robot_model.h"
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 
 namespace eyehand::cli {
@@ -37,16 +39,42 @@ nlohmann::json limit_json(double v) { return std::isfinite(v) ? nlohmann::json(v
 // The rig's cameras (the stereo pair and mono cameras): intrinsics and mount as the
 // backend publishes them when the rig runs in software only (simulator, recording,
 // mock); a device's come from the device at configure, so `eyehand info` (which opens no
-// device) names the component only.
-nlohmann::json cameras_json(const rig::RigConfig& config) {
+// device) names the component only. A simulated rig's are read from the description
+// and the model (rig::describe_sim_cameras): info builds no physics world or renderer.
+nlohmann::json cameras_json(const rig::RigConfig& config, const std::shared_ptr<const model::RobotModel>& model) {
   nlohmann::json out = nlohmann::json::array();
-  bool software = true;
-  for (const auto& c : config.components) software = software && (c.backend == "sim" || c.backend == "replay" || c.backend == "mock");
+  bool software = true, simulated = true;
+  for (const auto& c : config.components) {
+    software = software && (c.backend == "sim" || c.backend == "replay" || c.backend == "mock");
+    simulated = simulated && c.backend == "sim";
+  }
   for (const auto& c : config.components) {
     if (c.kind == rig::ComponentKind::kJointGroup) continue;
     out.push_back({{"name", c.name}, {"kind", rig::component_kind_name(c.kind)}, {"backend", c.backend}});
   }
   if (!software || out.empty()) return out;
+  if (simulated) {
+    const auto described = rig::describe_sim_cameras(config, model);
+    for (std::size_t i = 0; i < out.size() && i < described.size(); ++i) {
+      const rig::SimCameraDescription& d = described[i];
+      nlohmann::json& cam = out[i];
+      cam["width"] = d.eye.width;
+      cam["height"] = d.eye.height;
+      cam["fx"] = d.eye.fx;
+      cam["fy"] = d.eye.fy;
+      cam["cx"] = d.eye.cx;
+      cam["cy"] = d.eye.cy;
+      cam["mount"] = d.mount;
+      if (d.stereo) {
+        cam["baseline_m"] = d.baseline;
+        cam["left_frame"] = d.left_frame;
+        cam["right_frame"] = d.right_frame;
+      } else {
+        cam["frame"] = d.frame;
+      }
+    }
+    return out;
+  }
   rig::Rig rig(config);
   rig.configure();
   const auto info = nlohmann::json::parse(rig.backend_info_json(), nullptr, false);
@@ -72,8 +100,9 @@ nlohmann::json cameras_json(const rig::RigConfig& config) {
 
 int run_info(const std::string& rig, bool json) {
   const rig::RigConfig config = rig::rig_config_for(rig);
-  const model::RobotModel model = rig::load_model(config);
-  const nlohmann::json cameras = cameras_json(config);
+  const auto shared_model = std::make_shared<const model::RobotModel>(rig::load_model(config));
+  const model::RobotModel& model = *shared_model;
+  const nlohmann::json cameras = cameras_json(config, shared_model);
   double total_mass = 0;
   for (const auto& l : model.links) total_mass += l.inertial ? l.inertial->mass : 0.0;
 

@@ -89,7 +89,7 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
 }
 
 int run_collect(const PointingOptions& o) {
-  rig::prepare_output_folder(o.out, o.force);  // a data set is never overwritten silently
+  const rig::OutputFolder out_folder = rig::prepare_output_folder(o.out, o.force, "--out", {o.rig});  // a data set is never overwritten silently
   const auto t0 = std::chrono::steady_clock::now();
   const protocols::PointingTeacher teacher(rig_robot(o.rig));
   const protocols::PointingDataset data = collect_and_write(o, teacher, o.out);
@@ -99,7 +99,7 @@ int run_collect(const PointingOptions& o) {
 }
 
 int run_pointing_reproduce(const PointingOptions& o) {
-  rig::prepare_output_folder(o.out, o.force);
+  const rig::OutputFolder out_folder = rig::prepare_output_folder(o.out, o.force, "--out", {o.rig, o.data});
   const auto t0 = std::chrono::steady_clock::now();
   const protocols::PointingTeacher teacher(rig_robot(o.rig));
   const fs::path out(o.out);
@@ -151,13 +151,13 @@ void add_pointing_options(CLI::App& app, PointingOptions& o) {
   app.add_option("--rig", o.rig, "rig description (YAML) or URDF of a simulated rig")->capture_default_str();
   app.add_option("--out", o.out, "output folder")->required();
   add_force_flag(app, o.force);
-  app.add_option("--seed", o.seed, "seeds the rig, the ball positions, the split and the learners")->capture_default_str();
+  app.add_option("--seed", o.seed, "seeds the rig, the ball positions, the split and the learners")->capture_default_str()->check(seed_value());
   app.add_flag("--fixate-each", o.fixate_each,
                "the head fixates every ball before its pixels are read (default: it holds the cube-centre fixation)");
   app.add_option("--detection-noise", o.detection_noise_px,
                  "Gaussian error (px, standard deviation) added to each sample's detected pixels before the teacher "
                  "triangulates them")
-      ->check(CLI::NonNegativeNumber)
+      ->check(number_in(0, 100, "px"))
       ->capture_default_str();
   app.add_flag("--teacher-own-detection", o.teacher_own_detection,
                "the teacher triangulates a detection of its own, with an independent error of --detection-noise "

@@ -54,7 +54,7 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
   if (!(seconds > 0 && seconds <= kMaxSeconds)) {
     throw std::invalid_argument("--seconds " + std::to_string(seconds) + ": expected seconds in (0, 1e+06] s");
   }
-  eyehand::rig::prepare_output_folder(out_dir, force);
+  const eyehand::rig::OutputFolder out_folder = eyehand::rig::prepare_output_folder(out_dir, force, "--out", {rig});
   const rig::RigConfig config = rig::rig_config_for(rig);
   const auto robot = std::make_shared<const model::RobotModel>(rig::load_model(config));
   const model::RobotModel& model = *robot;
@@ -127,7 +127,7 @@ EYEHAND_REGISTER_COMMAND("sim",
                            app.add_option("--seconds", *seconds, "simulated seconds")->required()->check(seconds_up_to(kMaxSeconds));
                            app.add_option("--out", *out, "output folder")->required();
                            add_force_flag(app, *force);
-                           app.add_option("--seed", *seed, "seed of the scripted trajectory");
+                           app.add_option("--seed", *seed, "seed of the scripted trajectory")->check(seed_value());
                            return [=] { return run_sim(*rig, *seconds, *out, *seed, *force); };
                          });
 

@@ -1,6 +1,7 @@
 // eyehand sweep: batch training. A plan (YAML) expands into points, each run as a child
 // `eyehand` process, locally with --jobs workers or as a Slurm job array; status and
 // collect read the sweep folder from any machine that shares it.
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 #include "tools/sweep/collect.h"
 #include "tools/sweep/local_runner.h"
@@ -50,11 +51,19 @@ int run_plan(const SweepOptions& o) {
   if (o.points_per_task) plan.slurm.points_per_task = *o.points_per_task;
   sweep::SweepManifest manifest{plan.experiment->name, fs::absolute(o.plan).string(), sweep::expand(plan), plan.slurm};
   const fs::path dir = fs::absolute(o.out);
+  std::error_code ec;
   if (fs::exists(dir / "sweep.json")) {
     const auto previous = sweep::read_manifest(dir);
     if (previous.experiment != manifest.experiment)
       throw std::runtime_error((dir / "sweep.json").string() + ": this folder holds a sweep of experiment '" +
                                previous.experiment + "', the plan runs '" + manifest.experiment + "': use another --out");
+    if (previous.plan_file != manifest.plan_file)
+      throw std::runtime_error((dir / "sweep.json").string() + ": this folder holds a sweep of the plan '" + previous.plan_file +
+                               "', not of '" + manifest.plan_file + "': use another --out");
+  } else if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+    // Resuming is for a sweep's own folder; anything else would be mixed with its points.
+    throw std::runtime_error("--out '" + dir.string() + "': the folder is not empty and holds no sweep (no sweep.json): choose "
+                             "a new or empty folder, or the folder of a sweep of this plan to resume it");
   }
   if (o.slurm && o.dry_run) {
     // Nothing is written: the script as it would be submitted for a fresh folder or what is left.
@@ -121,22 +130,22 @@ EYEHAND_REGISTER_COMMAND(
       app.add_option("plan", o->plan, "sweep plan (YAML): experiment, settings, grid, list, seeds, rigs, slurm")
           ->check(CLI::ExistingFile);
       app.add_option("--out", o->out, "sweep folder: points/, sweep.json, index.csv, summary.md, figures/");
-      app.add_option("--jobs", o->jobs, "points run at once on this machine")->check(CLI::PositiveNumber)->capture_default_str();
+      app.add_option("--jobs", o->jobs, "points run at once on this machine")->check(integer_in(1, 1024))->capture_default_str();
       app.add_flag("--retry-failed", o->retry_failed, "run failed points again (finished points are always kept)");
       app.add_flag("--slurm", o->slurm, "submit an sbatch job array instead of running here");
       app.add_flag("--dry-run", o->dry_run, "print the sbatch script (with --slurm) or each point's command; write nothing");
       app.add_option("--partition", o->partition, "Slurm partition (overrides the plan's slurm.partition)");
       app.add_option("--time", o->time, "Slurm time limit per array task, e.g. 00:30:00");
       app.add_option("--mem", o->memory, "Slurm memory per array task, e.g. 2G");
-      app.add_option("--cpus", o->cpus, "Slurm CPUs per array task")->check(CLI::PositiveNumber);
-      app.add_option("--points-per-task", o->points_per_task, "points one array task runs in turn")->check(CLI::PositiveNumber);
+      app.add_option("--cpus", o->cpus, "Slurm CPUs per array task")->check(integer_in(1, 1024));
+      app.add_option("--points-per-task", o->points_per_task, "points one array task runs in turn")->check(integer_in(1, 1'000'000));
       CLI::App* status = app.add_subcommand("status", "points done, running, failed and pending in a sweep folder");
       status->add_option("dir", o->dir, "sweep folder")->required()->check(CLI::ExistingDirectory);
       CLI::App* collect_cmd = app.add_subcommand("collect", "write index.csv, summary.md and figures of a sweep folder");
       collect_cmd->add_option("dir", o->dir, "sweep folder")->required()->check(CLI::ExistingDirectory);
       CLI::App* task = app.add_subcommand("run-point", "run one array task's points (what --slurm submits)");
       task->add_option("dir", o->dir, "sweep folder")->required()->check(CLI::ExistingDirectory);
-      task->add_option("--task", o->task, "array task index (SLURM_ARRAY_TASK_ID)")->required()->check(CLI::NonNegativeNumber);
+      task->add_option("--task", o->task, "array task index (SLURM_ARRAY_TASK_ID)")->required()->check(integer_in(0, 100'000'000));
       task->add_flag("--retry-failed", o->retry_failed, "run failed points again");
       return [o, status, collect_cmd, task]() -> int {
         try {

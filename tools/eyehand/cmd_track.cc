@@ -45,7 +45,7 @@ int run_track(const TrackOptions& o) {
   config.validate();
 
   const fs::path out(o.out);
-  rig::prepare_output_folder(out, o.force);
+  const rig::OutputFolder out_folder = rig::prepare_output_folder(out, o.force, "--out", {o.rig});
   const fs::path frames = out / "frames";
   fs::create_directories(frames);
 
@@ -94,8 +94,8 @@ EYEHAND_REGISTER_COMMAND(
       app.add_option("--ticks", o->ticks, "ticks of the stage-1 motion to follow (25 per second)")
           ->capture_default_str()
           ->check(positive_count());
-      app.add_option("--every", o->every, "write every K-th tick's stereo frame")->capture_default_str()->check(positive_count());
-      app.add_option("--seed", o->seed, "replaces the rig's seed and seeds the motion");
+      app.add_option("--every", o->every, "write every K-th tick's stereo frame")->capture_default_str()->check(integer_in(1, kMaxEvery));
+      app.add_option("--seed", o->seed, "replaces the rig's seed and seeds the motion")->check(seed_value());
       return [o] { return run_track(*o); };
     });
 

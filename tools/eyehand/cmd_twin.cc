@@ -1,6 +1,7 @@
 // eyehand twin --rig RIG --out DIR: the simulated rig served through the real device
 // protocols (tools/twin/digital_twin.h) until interrupted (Ctrl-C, SIGTERM). Point any
 // command at DIR/twin.yaml to run it through the PTU, Dynamixel and camera backends.
+#include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 
 #include "tools/twin/digital_twin.h"
@@ -20,6 +21,7 @@ struct TwinCommandOptions {
   twin::TwinOptions twin;
   std::string transport = "mjpeg";
   int seconds = 0;  // 0: until interrupted
+  bool no_calibrate = false;
 };
 
 int run_twin(TwinCommandOptions o) {
@@ -37,6 +39,7 @@ int run_twin(TwinCommandOptions o) {
   }).detach();
 
   o.twin.stream.format = twin::stream_format_from_name(o.transport);
+  o.twin.calibrate = !o.no_calibrate;
   const bool tty = isatty(2);
   if (tty) std::fprintf(stderr, "twin: starting (devices, camera stream, self-calibration)...\n");
   twin::DigitalTwin t(o.twin);
@@ -80,8 +83,9 @@ EYEHAND_REGISTER_COMMAND(
       app.add_option("--jpeg-quality", o->twin.stream.jpeg_quality, "JPEG quality of the mjpeg transport")
           ->capture_default_str()->check(CLI::Range(1, 100));
       app.add_option("--ptu-baud", o->twin.ptu_baud, "the PTU line's baud rate")->capture_default_str();
-      app.add_flag("!--no-calibrate", o->twin.calibrate, "write the exact camera instead of calibrating from rendered chessboards");
-      app.add_option("--seconds", o->seconds, "stop after this long (default: until interrupted)")->check(CLI::NonNegativeNumber);
+      // A flag of its own: a negated flag ("!--no-calibrate") shows a raw "{false}" in --help.
+      app.add_flag("--no-calibrate", o->no_calibrate, "write the exact camera instead of calibrating from rendered chessboards");
+      app.add_option("--seconds", o->seconds, "stop after this long (default: until interrupted)")->check(eyehand::cli::integer_in(1, 1'000'000));
       return [o] { return run_twin(*o); };
     });
 

@@ -183,7 +183,7 @@ Eigen::Isometry3d overview_pose(const eyehand::model::RobotModel& model, const s
 
 int run_view(const ViewArgs& a) {
   using namespace eyehand;
-  rig::prepare_output_folder(a.out, a.force);  // a longer earlier run's frames never stay beside these
+  const rig::OutputFolder out_folder = rig::prepare_output_folder(a.out, a.force, "--out", {a.rig});  // a longer earlier run's frames never stay beside these
   auto rig_ptr = rig::open_rig(a.rig);
   rig::Rig& rig = *rig_ptr;
   rig.activate();

@@ -26,6 +26,9 @@ struct CommandRegistrar {
 
 // "unknown command 'infos' (did you mean 'info'?); the commands are: ...".
 std::string unknown_command_message(const std::string& word);
+// "unknown option '--rgi' for 'dump' (did you mean '--rig'?); ...", for the first option
+// of the command line that its command does not have; "" when every option is known.
+std::string unknown_option_message(CLI::App& app, int argc, char** argv);
 
 // The --force flag of every command that writes a folder (rig/output_folder.h).
 inline void add_force_flag(CLI::App& app, bool& force) {

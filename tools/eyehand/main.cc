@@ -2,6 +2,7 @@
 // that uses the libraries' public headers only.
 #include "tools/eyehand/command.h"
 
+#include "model/input_file.h"
 #include "rig/edit_distance.h"
 
 #include <algorithm>
@@ -46,6 +47,51 @@ std::string unknown_command_message(const std::string& word) {
   return msg + "; the commands are: " + all;
 }
 
+namespace {
+
+// The subcommand the leading words of the command line name ("pointing collect").
+CLI::App* named_subcommand(CLI::App& app, int argc, char** argv, int& next) {
+  CLI::App* current = &app;
+  next = 1;
+  while (next < argc && argv[next][0] != '-') {
+    const std::string word = argv[next];
+    const auto found = current->get_subcommands([&](CLI::App* a) { return a->get_name() == word; });
+    if (found.empty()) break;
+    current = found.front();
+    ++next;
+  }
+  return current;
+}
+
+}  // namespace
+
+// CLI11 reports a misspelt option as an unexpected argument and names nothing it might
+// have meant; this finds the nearest option of the command, or returns "".
+std::string unknown_option_message(CLI::App& app, int argc, char** argv) {
+  int next = 1;
+  CLI::App* command = named_subcommand(app, argc, argv, next);
+  if (command == &app) return "";
+  for (int i = next; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) continue;
+    const std::string name = arg.substr(0, arg.find('='));
+    if (command->get_option_no_throw(name) || app.get_option_no_throw(name)) continue;
+    std::string nearest;
+    std::size_t best = std::string::npos;
+    for (const CLI::Option* option : command->get_options()) {
+      for (const std::string& long_name : option->get_lnames()) {
+        const std::size_t d = rig::edit_distance(name.substr(2), long_name);
+        if (d < best) best = d, nearest = "--" + long_name;
+      }
+    }
+    std::string msg = "unknown option '" + model::quote_for_message(name) + "' for '" + command->get_name() + "'";
+    if (best <= std::max<std::size_t>(2, name.size() / 3)) msg += " (did you mean '" + nearest + "'?)";
+    return msg + "; `eyehand " + command->get_name() + " --help` lists its options";
+  }
+  return "";
+}
+
 std::string default_rig_path() {
   if (const char* env = std::getenv("EYEHAND_RIG")) return env;
   return assets_dir() + "/rigs/sim.yaml";
@@ -76,6 +122,10 @@ int main(int argc, char** argv) {
       std::cerr << "eyehand: error: " << eyehand::cli::unknown_command_message(word) << "\n";
       return 2;
     }
+  }
+  if (const std::string msg = eyehand::cli::unknown_option_message(app, argc, argv); !msg.empty()) {
+    std::cerr << "eyehand: error: " << msg << "\n";
+    return 2;
   }
   try {
     app.parse(argc, argv);

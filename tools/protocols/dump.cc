@@ -132,6 +132,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   csv << '\n';
 
   DumpSummary summary;
+  summary.frames_requested = options.frames;
   Observation obs;
   CameraFrame mono;
   const auto start = std::chrono::steady_clock::now();
@@ -144,7 +145,10 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
         ended = true;
         break;
       }
-      if (!s) summary.problems.push_back("tick " + std::to_string(rig.tick()) + ": " + s.to_string());
+      if (!s) {
+        summary.problems.push_back("tick " + std::to_string(rig.tick()) + ": " + s.to_string());
+        ++summary.failed_steps;
+      }
     }
     if (ended) {
       summary.ended_early = true;
@@ -217,10 +221,14 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
     }
   }
   m["renderer"] = renderer;
+  m["frames_requested"] = summary.frames_requested;
   m["frames"] = summary.frames_written;
   m["frames_missing"] = summary.frames_missing;
   m["ended_early"] = summary.ended_early;
-  m["complete"] = true;  // last: written after every image and the CSV are in place
+  m["failed_steps"] = summary.failed_steps;
+  // Last: written after every image and the CSV are in place; true only for a dump that
+  // holds every frame asked for, so that a short one is never taken for a whole one.
+  m["complete"] = summary.whole();
   write_file_atomic(out / "manifest.json", m.dump(2) + "\n");
   return summary;
 }

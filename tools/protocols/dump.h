@@ -24,12 +24,18 @@ struct DumpOptions {
 };
 
 struct DumpSummary {
+  int frames_requested = 0;  // DumpOptions::frames
   int frames_written = 0;   // frames with images
   int frames_missing = 0;   // ticks whose observation had no frame (dropped, ...)
   std::uint64_t ticks = 0;  // rig ticks stepped
   double seconds = 0.0;     // wall time of the loop
   std::vector<std::string> problems;  // non-ok statuses seen, "tick N: ..."
   bool ended_early = false;  // a replay ran out of data (kEndOfStream)
+  int failed_steps = 0;      // rig.step() calls that returned an error (a device fault, a missed deadline)
+
+  // Every frame asked for was written and the rig never failed: what the manifest's
+  // "complete" says and `eyehand dump` exits 0 on.
+  bool whole() const { return frames_written == frames_requested && !ended_early && failed_steps == 0; }
 };
 
 // The scripted motion, one command per joint group for `tick` (rad / m): smooth
@@ -40,7 +46,8 @@ struct DumpSummary {
 void write_scripted_motion(rig::Rig& rig, std::uint64_t tick,
                            const std::vector<std::pair<std::string, std::vector<double>>>& home);
 
-// Activates the rig when needed, runs the loop, writes the dump. Throws
+// Activates the rig when needed, runs the loop, writes the dump; its manifest says
+// "complete": true only when the summary is whole(). Throws
 // std::runtime_error for an output folder that cannot be written, the rig's
 // configure errors; statuses in the loop are collected in the summary.
 DumpSummary run_dump(rig::Rig& rig, const DumpOptions& options);

@@ -12,6 +12,7 @@
 #include "rig/rig.h"
 #include "tools/protocols/hand_eye_loop.h"
 #include "tools/protocols/pointing_geometry.h"
+#include "tools/protocols/pointing_table.h"
 #include "tools/protocols/pointing_teacher.h"
 
 #include <Eigen/Core>
@@ -111,8 +112,6 @@ struct PointingDataset {
 // Rows `rows` of `m`, in that order.
 Eigen::MatrixXd select_rows(const Eigen::MatrixXd& m, const std::vector<int>& rows);
 
-// The column names of samples.csv, in order, and what each means (for the manifest).
-const std::vector<std::pair<std::string, std::string>>& pointing_csv_columns();
 
 // Collects config.samples samples on an active rig with a stereo camera and "arm"/"head"
 // groups holding the teacher's joints (and, for placed balls, a target placer and ground
@@ -131,8 +130,13 @@ void write_pointing_data(const std::filesystem::path& dir, const PointingDataset
                          nlohmann::ordered_json manifest);
 
 // Reads what write_pointing_data wrote. Throws std::runtime_error naming the file (and the
-// line and column for a bad value; NaN is allowed only in ball_x..ball_z) when the manifest is missing or not complete, or the
-// CSV's header or a row is malformed.
+// line and column for a bad value; NaN is allowed only in ball_x..ball_z) when the manifest is missing or not complete, the
+// CSV's header or a row is malformed, its rows are not the manifest's samples (train and
+// test counted apart: a file cut at a row boundary), or a file is not a regular file or
+// above its size limit (model/input_file.h).
 PointingDataset read_pointing_data(const std::filesystem::path& dir);
+// The same on the files' text (what the fuzz target drives); labels start the messages.
+PointingDataset parse_pointing_data(const std::string& manifest_text, const std::string& csv_text,
+                                    const std::string& manifest_label, const std::string& csv_label);
 
 }  // namespace eyehand::protocols

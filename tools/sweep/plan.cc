@@ -1,5 +1,6 @@
 #include "tools/sweep/plan.h"
 
+#include "model/input_file.h"
 #include "rig/params.h"
 
 #include <yaml-cpp/yaml.h>
@@ -248,15 +249,26 @@ Plan parse_plan(const std::string& text, const std::string& label, const fs::pat
     if (!everywhere && !in_every_entry)
       c.fail(root, required, "required by experiment '" + plan.experiment->name + "' and missing from some points");
   }
+  // Counted before anything is expanded: a 1000-value grid times 100,000 seeds would fill
+  // memory long before the first point runs.
+  std::uint64_t points = plan.list.size() * plan.seeds.size() * plan.rigs.size();
+  for (const auto& [name, values] : plan.grid) {
+    points = points > kMaxPoints ? points : points * values.size();
+  }
+  if (points > kMaxPoints)
+    c.fail(root["grid"] ? root["grid"] : root, "grid", "the plan has more than " + std::to_string(kMaxPoints) +
+                                                           " points (grid values x list entries x seeds x rigs)");
   return plan;
 }
 
 Plan read_plan(const fs::path& file, const std::string& default_rig) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw PlanError(file.string(), 0, "plan", "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_plan(text.str(), file.string(), fs::absolute(file).parent_path(), default_rig);
+  std::string text;
+  try {
+    text = model::read_input_file(file, model::InputKind::kRigDescription);  // a plan is as small as a rig file
+  } catch (const model::InputError& e) {
+    throw PlanError(file.string(), 0, "plan", e.problem());
+  }
+  return parse_plan(text, file.string(), fs::absolute(file).parent_path(), default_rig);
 }
 
 }  // namespace eyehand::sweep

@@ -45,6 +45,8 @@ using Settings = std::map<std::string, Value>;
 // The seeds one plan may list or count: more is a slip of the keyboard, not a sweep (and
 // would fill memory before anything runs).
 inline constexpr int kMaxSeeds = 100000;
+// The points one plan may expand into, all its axes multiplied.
+inline constexpr std::uint64_t kMaxPoints = 100000;
 
 struct SlurmOptions {
   std::string partition;   // empty: the cluster's default partition

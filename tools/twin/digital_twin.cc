@@ -65,7 +65,7 @@ struct DigitalTwin::Served {
 };
 
 DigitalTwin::DigitalTwin(TwinOptions options) : options_(std::move(options)) {
-  rig::prepare_output_folder(options_.out, options_.force);
+  out_.emplace(rig::prepare_output_folder(options_.out, options_.force, "--out", {options_.rig}));
   const rig::RigConfig source = rig::rig_config_for(options_.rig);
   for (const auto& c : source.components) {
     if (c.backend != "sim")

@@ -19,6 +19,7 @@
 #pragma once
 
 #include "rig/emulators/serial_emulator.h"
+#include "rig/output_folder.h"
 #include "rig/rig.h"
 #include "tools/twin/frame_stream.h"
 
@@ -27,6 +28,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +82,7 @@ class DigitalTwin {
   void tick();
 
   TwinOptions options_;
+  std::optional<rig::OutputFolder> out_;  // locked for the twin's life
   std::unique_ptr<rig::Rig> rig_;
   std::vector<Served> served_;
   std::unique_ptr<rig::emulators::SerialEmulator> ptu_, dynamixel_;

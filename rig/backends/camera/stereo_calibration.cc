@@ -3,6 +3,8 @@
 #include <opencv2/calib3d.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "model/input_file.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,6 +15,16 @@ namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const fs::path& file, const std::string& key, const std::string& problem) {
   throw std::runtime_error(file.string() + (key.empty() ? "" : ": " + key) + ": " + problem);
+}
+
+// A calibration file's text, checked before a parser sees it: a regular file within the
+// size limit, nested no deeper than a calibration needs. OpenCV's FileStorage parsers
+// recurse once per level, and a file nested 100,000 levels deep overflows the stack.
+std::string check_calibration_text(const fs::path& file) {
+  if (file.extension() == ".gz") fail(file, "", "a compressed calibration file cannot be checked before it is parsed: unpack it");
+  const std::string text = model::read_input_file(file, model::InputKind::kCalibration);
+  model::check_nesting_depth(text, file.string(), kMaxCalibrationNesting);
+  return text;
 }
 
 // `m` as CV_64F, checked to be rows x cols (cols 0: a row or column vector of any length).
@@ -81,7 +93,8 @@ StereoSpec StereoCalibration::rectified() const {
 
 StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size fallback_size) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) fail(file, "", "calibration file does not exist");
+  if (!fs::exists(file, ec)) fail(file, "", "calibration file does not exist");
+  check_calibration_text(file);
   cv::FileStorage fsr;
   try {
     fsr.open(file.string(), cv::FileStorage::READ);
@@ -89,6 +102,8 @@ StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size 
     fail(file, "", std::string("not an OpenCV FileStorage file (YAML or XML): ") + e.what());
   }
   if (!fsr.isOpened()) fail(file, "", "not an OpenCV FileStorage file (YAML or XML)");
+  // FileStorage asserts (cv::Exception) when a key is looked up in anything but a map.
+  if (!fsr.root().isMap()) fail(file, "", "not an OpenCV FileStorage file: its top level is not a map of keys");
   auto mat = [&](const char* key) {
     cv::Mat m;
     try {
@@ -107,6 +122,10 @@ StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size 
     if (size.total() != 2) fail(file, "imageSize", "expected [width, height]");
     cv::Mat d;
     size.convertTo(d, CV_64F);
+    for (int k = 0; k < 2; ++k) {
+      // Checked before the cast: a double beyond int's range does not convert.
+      if (!(d.at<double>(k) >= 1 && d.at<double>(k) <= kMaxImageSide)) fail(file, "imageSize", "is not an image size");
+    }
     c.image_size = {static_cast<int>(d.at<double>(0)), static_cast<int>(d.at<double>(1))};
   }
   check_size(c.image_size, file);
@@ -134,10 +153,10 @@ StereoCalibration read_ros_camera_info_pair(const fs::path& left, const fs::path
   for (int eye = 0; eye < 2; ++eye) {
     const fs::path& file = files[eye];
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) fail(file, "", "camera_info file does not exist");
+    if (!fs::exists(file, ec)) fail(file, "", "camera_info file does not exist");
     YAML::Node doc;
     try {
-      doc = YAML::LoadFile(file.string());
+      doc = YAML::Load(check_calibration_text(file));
     } catch (const YAML::Exception& e) {
       fail(file, "", std::string("not YAML: ") + e.what());
     }

@@ -28,8 +28,13 @@ struct StereoCalibration {
   StereoSpec rectified() const;  // the pinhole of the rectified pair
 };
 
-// Throws std::runtime_error naming the file and the key: unreadable file, missing
-// key, a matrix of the wrong size or with a non-finite entry, a right projection
+// Deepest nesting a calibration file may have (its matrices nest three levels): the
+// text is measured before OpenCV's or yaml-cpp's parser sees it.
+inline constexpr int kMaxCalibrationNesting = 64;
+
+// Throws std::runtime_error naming the file and the key: unreadable file, not a regular
+// file, larger than model::InputKind::kCalibration's limit, nested deeper than
+// kMaxCalibrationNesting, a compressed (.gz) file, missing key, a matrix of the wrong size or with a non-finite entry, a right projection
 // whose baseline is not positive, image sizes that differ between the two files.
 StereoCalibration read_opencv_stereo_calibration(const std::filesystem::path& file, cv::Size fallback_size);
 StereoCalibration read_ros_camera_info_pair(const std::filesystem::path& left, const std::filesystem::path& right);

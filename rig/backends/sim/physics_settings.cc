@@ -11,9 +11,10 @@ PhysicsSettings read_physics_settings(const Params& backend, double tick_seconds
   sim::PhysicsOptions& physics = out.physics;
   const Params ph = backend.section("physics");
   const bool has_step = ph.has("time_step"), has_substeps = ph.has("substeps");
-  physics.substeps_per_tick = ph.get<int>("substeps", physics.substeps_per_tick);
-  if (physics.substeps_per_tick < 1) ph.fail("substeps", "must be >= 1");
-  physics.time_step = ph.get<double>("time_step", tick_seconds / physics.substeps_per_tick);
+  // Bounded above as well: a billion substeps is hours per tick with no sign of progress.
+  physics.substeps_per_tick = ph.get_in<int>("substeps", physics.substeps_per_tick, 1, kMaxSubsteps);
+  physics.time_step = ph.get_in<double>("time_step", tick_seconds / physics.substeps_per_tick,
+                                        tick_seconds / kMaxSubsteps, tick_seconds, "s");
   if (has_step && !has_substeps) {
     physics.substeps_per_tick = static_cast<int>(std::lround(tick_seconds / physics.time_step));
   }
@@ -28,7 +29,7 @@ PhysicsSettings read_physics_settings(const Params& backend, double tick_seconds
   servo.control_damping_ratio = ph.get<double>("control_damping_ratio", servo.control_damping_ratio);
   servo.gravity_compensation = ph.get<bool>("gravity_compensation", servo.gravity_compensation);
   servo.limit_velocity = ph.get<bool>("limit_velocity", servo.limit_velocity);
-  physics.solver_iterations = ph.get<int>("solver_iterations", physics.solver_iterations);
+  physics.solver_iterations = ph.get_in<int>("solver_iterations", physics.solver_iterations, 1, kMaxSolverIterations);
   if (ph.has("self_collision")) {
     // true / false: what the key meant before it had modes.
     const std::string mode = ph.require<std::string>("self_collision");

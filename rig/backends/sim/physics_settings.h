@@ -8,6 +8,11 @@
 
 namespace eyehand::rig::simb {
 
+// Upper bounds of the physics keys: 10,000 substeps is 24 us steps at the default tick,
+// far finer than any robot needs, and still seconds per tick at worst.
+inline constexpr int kMaxSubsteps = 10'000;
+inline constexpr int kMaxSolverIterations = 1'000;
+
 struct PhysicsSettings {
   sim::PhysicsOptions physics;
   sim::PositionServoOptions servo;

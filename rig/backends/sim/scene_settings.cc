@@ -24,8 +24,8 @@ SceneSettings read_scene_settings(const Params& backend, std::uint64_t backend_s
   SceneSettings s;
   const Params r = backend.section("render");
   render::RenderOptions& ro = s.render;
-  ro.noise_stddev = r.get<double>("noise_stddev", ro.noise_stddev);
-  ro.msaa_samples = r.get<int>("msaa_samples", ro.msaa_samples);
+  ro.noise_stddev = r.get_in<double>("noise_stddev", ro.noise_stddev, 0.0, 255.0, "grey levels");
+  ro.msaa_samples = r.get_in<int>("msaa_samples", ro.msaa_samples, 0, 64);
   ro.ground = r.get<bool>("ground", ro.ground);
   ro.background_rgb = read_rgb(r, "background_rgb", ro.background_rgb);
   ro.noise_seed = derive_seed(backend_seed, "render noise");

@@ -26,12 +26,36 @@
 // go to stderr once, naming the URDF, and into info_json() as physics_warnings.
 #pragma once
 
+#include "model/robot_model.h"
 #include "rig/backend.h"
 #include "rig/backend_registry.h"
+#include "rig/camera.h"
+#include "rig/rig_config.h"
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace eyehand::rig {
+
+// A camera of the sim backend as it would publish it, read from the rig description and
+// the robot model alone: no physics world and no renderer are built, so a robot of
+// thousands of links is described in the time its URDF takes to read. What `eyehand
+// info` lists.
+struct SimCameraDescription {
+  std::string component;
+  bool stereo = false;
+  CameraSpec eye;          // one eye's intrinsics (px)
+  double baseline = 0.0;   // m, stereo pairs only
+  std::string mount;       // "URDF links A, B", "on link L", "on the world", ...
+  std::string left_frame, right_frame;  // stereo pairs
+  std::string frame;                    // mono cameras
+};
+// Every camera component on backend sim, in rig order, with the link poses of the
+// model's home posture (mount: auto is placed from them). Throws ConfigError naming the
+// key, as configuring the backend would.
+std::vector<SimCameraDescription> describe_sim_cameras(const RigConfig& config,
+                                                       const std::shared_ptr<const model::RobotModel>& model);
 
 // Loads the URDF and builds the physics world. Throws ConfigError for a bad section
 // (naming file, line, key), std::runtime_error for a URDF the simulator cannot take.

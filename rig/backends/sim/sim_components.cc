@@ -1,6 +1,9 @@
 #include "rig/backends/sim/sim_components.h"
 
 #include "model/home_posture.h"
+#include "model/kinematics.h"
+#include "rig/backends/sim/camera_mount.h"
+#include "rig/backends/sim/sim_backend.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,8 +44,8 @@ std::string movable_joint_list(const model::RobotModel& model) {
   return out.empty() ? "none" : out;
 }
 
-// The intrinsics keys of a camera section (both kinds): a 640-pixel image has the
-// experiments' 686.2 px focal length, scaled with the width.
+}  // namespace
+
 render::PinholeCamera read_pinhole(const Params& p) {
   render::PinholeCamera camera;
   camera.width = p.get_in<int>("width", 640, 1, kMaxImageSide, "px");
@@ -62,8 +65,6 @@ render::PinholeCamera read_pinhole(const Params& p) {
   }
   return camera;
 }
-
-}  // namespace
 
 SimJointGroup::SimJointGroup(const ComponentContext& ctx, SimShared& shared) : JointGroup(ctx.name), shared_(shared) {
   const Params& p = ctx.params;
@@ -114,7 +115,8 @@ Status SimJointGroup::do_write(const std::vector<double>& targets) {
   return Status::ok();
 }
 
-SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared) : StereoCamera(ctx.name), shared_(shared) {
+SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared)
+    : StereoCamera(ctx.name), shared_(shared), params_(ctx.params) {
   const Params& p = ctx.params;
   shared.camera = StereoMount::read(ctx.name, p, shared.model(), shared.link_poses());
   camera_ = read_pinhole(p);
@@ -124,7 +126,18 @@ SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared)
 void SimStereoCamera::do_configure() {
   spec_.baseline = mount().baseline(shared_.link_poses());
   set_spec(spec_);  // throws for a zero baseline
-  shared_.renderer_or_make();
+  // Refused here, naming the key: a pair beyond the GL limit would render nothing and a
+  // dump of it would hold no frame.
+  const int max_side = shared_.renderer_or_make().max_target_side();
+  if (2 * camera_.width > max_side) {
+    params_.fail("width", std::to_string(camera_.width) + " px per eye: the pair is drawn side by side, " +
+                              std::to_string(2 * camera_.width) + " px wide, beyond this OpenGL's limit of " +
+                              std::to_string(max_side) + " px (at most " + std::to_string(max_side / 2) + " per eye)");
+  }
+  if (camera_.height > max_side) {
+    params_.fail("height", std::to_string(camera_.height) + " px is beyond this OpenGL's limit of " +
+                               std::to_string(max_side) + " px");
+  }
   drawn_ = {};
 }
 
@@ -190,3 +203,43 @@ Status SimCamera::do_read(CameraFrame& frame) {
 }
 
 }  // namespace eyehand::rig::simb
+
+namespace eyehand::rig {
+
+std::vector<SimCameraDescription> describe_sim_cameras(const RigConfig& config,
+                                                       const std::shared_ptr<const model::RobotModel>& model) {
+  const model::Kinematics kinematics(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(kinematics.dof());
+  auto set = [&](const std::string& joint, double value) {
+    if (!model->has_joint(joint)) return;
+    const int j = model->joint_index(joint);
+    if (model->joints[j].movable()) q[kinematics.q_index(j)] = value;
+  };
+  for (const auto& [joint, value] : model::home_posture()) set(joint, value);
+  for (const auto& [joint, value] : config.home) set(joint, value);
+  const std::vector<Eigen::Isometry3d> rest = kinematics.link_poses(kinematics.clamp(q));
+  std::vector<SimCameraDescription> out;
+  for (const auto& c : config.components) {
+    if (c.backend != "sim" || c.kind == ComponentKind::kJointGroup) continue;
+    SimCameraDescription d;
+    d.component = c.name;
+    d.stereo = c.kind == ComponentKind::kStereoCamera;
+    if (d.stereo) {
+      const simb::StereoMount mount = simb::StereoMount::read(c.name, c.params, *model, rest);
+      d.baseline = mount.baseline(rest);
+      d.mount = mount.description();
+      d.left_frame = mount.left_name();
+      d.right_frame = mount.right_name();
+    } else {
+      const simb::MonoMount mount = simb::MonoMount::read(c.name, c.params, *model, rest);
+      d.mount = mount.description();
+      d.frame = mount.name();
+    }
+    const render::PinholeCamera pinhole = simb::read_pinhole(c.params);
+    d.eye = {pinhole.width, pinhole.height, pinhole.fx, pinhole.fy, pinhole.cx, pinhole.cy};
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace eyehand::rig

@@ -8,6 +8,11 @@
 
 namespace eyehand::rig::simb {
 
+// The intrinsics keys of a camera section (both kinds): a 640-pixel image has the
+// experiments' 686.2 px focal length, scaled with the width. Throws ConfigError naming
+// the key.
+render::PinholeCamera read_pinhole(const Params& p);
+
 class SimJointGroup : public JointGroup {
  public:
   // Reads "joints" (defaults for arm, head, gripper). Throws ConfigError naming a
@@ -41,6 +46,7 @@ class SimStereoCamera : public StereoCamera {
   const StereoMount& mount() const { return *shared_.camera; }
 
   SimShared& shared_;
+  Params params_;  // for messages naming the section's keys
   render::PinholeCamera camera_;
   StereoSpec spec_;
   StereoFrame frame_;
