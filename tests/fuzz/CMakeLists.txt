@@ -106,6 +106,9 @@ target_compile_definitions(eyehand_fuzz_rig PRIVATE ASIO_STANDALONE ASIO_NO_DEPR
 # Sweep plans: the plan reader and the experiments it checks settings against.
 eyehand_fuzz_library(eyehand_fuzz_sweep SOURCES tools/sweep/plan.cc tools/sweep/experiments.cc rig/params.cc model/input_file.cc
   LIBS yaml-cpp Eigen3::Eigen)
+# The sweep folder's own files: sweep.json and each point's status.json.
+eyehand_fuzz_library(eyehand_fuzz_sweep_files SOURCES tools/sweep/points.cc tools/sweep/point_run.cc rig/atomic_file.cc rig/seed.cc
+  LIBS eyehand_fuzz_sweep nlohmann_json::nlohmann_json opencv_core PRIVATE_LIBS opencv_imgcodecs)
 
 # The protocols' readers of folders a later command takes: completion manifests and
 # pointing data sets (the table alone, not the experiment).
@@ -155,3 +158,4 @@ eyehand_add_fuzzer(completion_manifest SOURCES completion_manifest_fuzz.cc LIBS 
 eyehand_add_fuzzer(pointing_table SOURCES pointing_table_fuzz.cc LIBS eyehand_fuzz_protocols)
 eyehand_add_fuzzer(cli_numbers SOURCES cli_numbers_fuzz.cc LIBS eyehand_fuzz_cli)
 eyehand_add_fuzzer(emulator_commands SOURCES emulator_commands_fuzz.cc LIBS eyehand_fuzz_emulators)
+eyehand_add_fuzzer(sweep_files SOURCES sweep_files_fuzz.cc LIBS eyehand_fuzz_sweep_files)

@@ -37,7 +37,8 @@ bool whole_number(const std::string& s, double& v) {
   char* end = nullptr;
   errno = 0;
   v = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && s.find('\0') == std::string::npos && errno != ERANGE;
+  // ERANGE with a non-zero result is an underflow to a subnormal number, which is a number.
+  return end == s.c_str() + s.size() && s.find('\0') == std::string::npos && (errno != ERANGE || (v != 0 && std::isfinite(v)));
 }
 
 void check_message(const std::string& message, const std::string& range) {

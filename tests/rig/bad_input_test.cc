@@ -108,6 +108,14 @@ TEST(BadInput, ACalibrationNested100000LevelsDeepIsRefusedNotACrash) {
   const std::string not_map = error_of([&] { camera::read_opencv_stereo_calibration(list, {640, 480}); });
   EXPECT_NE(not_map.find(list.string() + ": not an OpenCV FileStorage file: its top level is not a map"), std::string::npos)
       << not_map;
+  // Found by fuzz_calibration: a matrix declaring a billion rows made OpenCV allocate 50 GB.
+  const fs::path huge = tmp.path() / "huge.yml";
+  write(huge, "%YAML:1.0\n---\nM1: !!opencv-matrix\n   rows: 1000000000\n   cols: 12\n   dt: d\n   data: [ 1. ]\n");
+  const std::string too_big = error_of([&] { camera::read_opencv_stereo_calibration(huge, {640, 480}); });
+  EXPECT_NE(too_big.find(huge.string() + ": M1: rows must be an integer in [0, 64]"), std::string::npos) << too_big;
+  write(huge, "%YAML:1.0\n---\nM1: !!opencv-matrix\n   rows: 3\n   cols: q\n   dt: d\n   data: [ 1. ]\n");
+  const std::string garbled = error_of([&] { camera::read_opencv_stereo_calibration(huge, {640, 480}); });
+  EXPECT_NE(garbled.find(huge.string() + ": M1: cols must be an integer in [0, 64]"), std::string::npos) << garbled;
   const fs::path fifo = tmp.path() / "cal.yml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_NE(error_of([&] { camera::read_opencv_stereo_calibration(fifo, {640, 480}); }).find("named pipe"), std::string::npos);

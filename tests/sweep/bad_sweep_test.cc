@@ -1,6 +1,7 @@
 // Sweeps refused before they run: a plan of more points than memory holds, and a folder
 // that holds something other than a sweep of the same plan.
 #include "tools/sweep/plan.h"
+#include "tools/sweep/point_run.h"
 #include "tools/sweep/points.h"
 #include "tests/assets.h"
 #include "tests/temp_dir.h"
@@ -61,6 +62,25 @@ TEST(BadSweep, AFolderThatIsNotASweepOfThisPlanIsRefused) {
   EXPECT_EQ(mixed.rfind("0: ", 0), std::string::npos) << mixed;
   const std::string same = run_program("sweep " + other.string() + " --dry-run --out " + out.string());
   EXPECT_EQ(same.rfind("0: ", 0), 0u) << "its own plan resumes: " << same;
+}
+
+TEST(BadSweep, HugeNumbersInASweepsFilesAreErrorsNamingTheFile) {
+  // nlohmann's get<int> would cast 1e300 into an int, which C++ leaves undefined.
+  try {
+    parse_point_status(R"({"status": "failed", "exit_status": 1e300, "signal": 0, "error": "", "wall_s": 1, "host": "h"})",
+                       "points/p1/status.json");
+    FAIL() << "1e300 was taken as an exit status";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "points/p1/status.json: exit_status is not a small integer");
+  }
+  try {
+    parse_manifest(R"({"format": "eyehand-sweep v1", "experiment": "reproduce", "plan": "p", "slurm": {"partition": "",
+                       "time": "", "memory": "", "cpus": 1e300, "points_per_task": 1}, "points": []})",
+                   "sweep.json");
+    FAIL() << "1e300 was taken as a CPU count";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("sweep.json: cpus = 1e+300 is not an integer in range", 0), 0u) << e.what();
+  }
 }
 
 }  // namespace

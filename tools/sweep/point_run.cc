@@ -1,5 +1,6 @@
 #include "tools/sweep/point_run.h"
 
+#include "model/input_file.h"
 #include "rig/atomic_file.h"
 
 #include <nlohmann/json.hpp>
@@ -123,22 +124,31 @@ PointState point_state(const fs::path& dir, const std::string& id) {
 
 PointStatus read_point_status(const fs::path& dir, const std::string& id) {
   const fs::path file = points_dir(dir) / id / "status.json";
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open");
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw std::runtime_error(file.string() + ": cannot open");
+  return parse_point_status(model::read_input_file(file, model::InputKind::kManifest), file.string());
+}
+
+PointStatus parse_point_status(const std::string& text, const std::string& label) {
   try {
-    const auto j = nlohmann::json::parse(in);
+    const auto j = nlohmann::json::parse(text);
     PointStatus s;
     const std::string status = j.at("status").get<std::string>();
     if (status != "done" && status != "failed") throw std::runtime_error("status is '" + status + "', not done or failed");
     s.done = status == "done";
-    s.exit_status = j.at("exit_status").get<int>();
-    s.signal = j.at("signal").get<int>();
+    for (const auto& [key, field] : {std::pair{"exit_status", &s.exit_status}, std::pair{"signal", &s.signal}}) {
+      // Checked before get<int>: nlohmann would cast 1e300 into an int, which C++ leaves undefined.
+      const auto& v = j.at(key);
+      if (!v.is_number_integer() || v.get<std::int64_t>() < -1'000'000 || v.get<std::int64_t>() > 1'000'000)
+        throw std::runtime_error(std::string(key) + " is not a small integer");
+      *field = static_cast<int>(v.get<std::int64_t>());
+    }
     s.error = j.at("error").get<std::string>();
     s.wall_s = j.at("wall_s").get<double>();
     s.host = j.at("host").get<std::string>();
     return s;
   } catch (const std::exception& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
+    throw std::runtime_error(label + ": " + e.what());
   }
 }
 

@@ -39,6 +39,8 @@ struct PointStatus {
 };
 // Reads DIR/points/<id>/status.json; throws std::runtime_error naming the file.
 PointStatus read_point_status(const std::filesystem::path& dir, const std::string& id);
+// The same on status.json's text; `label` starts every message (std::runtime_error).
+PointStatus parse_point_status(const std::string& text, const std::string& label);
 
 // One point in flight. Owns the point's lock and the child: destroying a run that was not
 // finished kills the child (SIGKILL) and reaps it, leaving the `.partial` folder to be redone.

@@ -1,5 +1,6 @@
 #include "tools/sweep/points.h"
 
+#include "model/input_file.h"
 #include "rig/atomic_file.h"
 #include "rig/seed.h"
 
@@ -9,7 +10,9 @@
 #include <cinttypes>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <set>
+#include <type_traits>
 
 namespace eyehand::sweep {
 namespace {
@@ -134,30 +137,55 @@ void write_manifest(const fs::path& dir, const SweepManifest& m) {
 
 SweepManifest read_manifest(const fs::path& dir) {
   const fs::path file = dir / "sweep.json";
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open (not a sweep folder, or the sweep never started)");
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw std::runtime_error(file.string() + ": cannot open (not a sweep folder, or the sweep never started)");
+  return parse_manifest(model::read_input_file(file, model::InputKind::kManifest), file.string());
+}
+
+namespace {
+
+// An integer field read as `T` only when it is an integer in T's range: nlohmann's get
+// would convert 1e300 into an int by a cast that C++ leaves undefined.
+template <typename T>
+T integer_field(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  bool fits = false;
+  if (v.is_number_unsigned()) {
+    fits = v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+  } else if (v.is_number_integer()) {
+    const std::int64_t i = v.get<std::int64_t>();
+    if constexpr (std::is_signed_v<T>) fits = i >= std::numeric_limits<T>::min() && i <= std::numeric_limits<T>::max();
+    else fits = i >= 0;
+  }
+  if (!fits) throw std::runtime_error(std::string(key) + " = " + model::quote_for_message(v.dump()) + " is not an integer in range");
+  return v.get<T>();
+}
+
+}  // namespace
+
+SweepManifest parse_manifest(const std::string& text, const std::string& label) {
   SweepManifest m;
   try {
-    const auto j = nlohmann::json::parse(in);
+    const auto j = nlohmann::json::parse(text);
     if (j.at("format") != "eyehand-sweep v1") throw std::runtime_error("format is not 'eyehand-sweep v1'");
     m.experiment = j.at("experiment").get<std::string>();
     if (!find_experiment(m.experiment)) throw std::runtime_error("unknown experiment '" + m.experiment + "'");
     m.plan_file = j.at("plan").get<std::string>();
     const auto& s = j.at("slurm");
-    m.slurm = {s.at("partition"), s.at("time"), s.at("memory"), s.at("cpus"), s.at("points_per_task")};
+    m.slurm = {s.at("partition"), s.at("time"), s.at("memory"), integer_field<int>(s, "cpus"), integer_field<int>(s, "points_per_task")};
     for (const auto& jp : j.at("points")) {
       Point p;
       p.id = jp.at("id").get<std::string>();
-      p.seed = jp.at("seed").get<std::uint64_t>();
+      p.seed = integer_field<std::uint64_t>(jp, "seed");
       p.rig = jp.at("rig").get<std::string>();
       for (const auto& [k, v] : jp.at("settings").items())
-        p.settings[k] = Value{type_from_key(v.at("type").get<std::string>(), file), v.at("value").get<std::string>()};
+        p.settings[k] = Value{type_from_key(v.at("type").get<std::string>(), label), v.at("value").get<std::string>()};
       m.points.push_back(std::move(p));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
+    throw std::runtime_error(label + ": " + e.what());
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
+    throw std::runtime_error(label + ": " + e.what());
   }
   return m;
 }

@@ -41,5 +41,7 @@ struct SweepManifest {
 void write_manifest(const std::filesystem::path& dir, const SweepManifest& manifest);
 // Throws std::runtime_error naming the file and what is wrong with it.
 SweepManifest read_manifest(const std::filesystem::path& dir);
+// The same on sweep.json's text; `label` starts every message (std::runtime_error).
+SweepManifest parse_manifest(const std::string& text, const std::string& label);
 
 }  // namespace eyehand::sweep

@@ -27,6 +27,32 @@ std::string check_calibration_text(const fs::path& file) {
   return text;
 }
 
+// A calibration's matrices are at most 3 x 4 (distortion: 1 x 14): a matrix node that
+// declares more is refused before OpenCV allocates rows x cols of it (a flipped bit in
+// "rows" asked for 50 GB).
+void check_matrix_size(const cv::FileNode& n, const fs::path& file, const std::string& key) {
+  if (!n.isMap()) return;
+  for (const char* side : {"rows", "cols"}) {
+    const cv::FileNode v = n[side];
+    if (v.empty()) continue;
+    if (!v.isInt() || static_cast<int>(v) < 0 || static_cast<int>(v) > 64) {
+      fail(file, key, std::string(side) + " must be an integer in [0, 64], a calibration matrix's size");
+    }
+  }
+  // "dt" may carry a channel count ("3d"), which multiplies what is allocated.
+  const cv::FileNode dt = n["dt"];
+  if (!dt.empty()) {
+    const std::string type = dt.isString() ? static_cast<std::string>(dt) : std::string();
+    if (type.empty() || type.size() > 2 || (type.size() == 2 && (type[0] < '1' || type[0] > '4')))
+      fail(file, key, "dt must be an element type such as d, f or 3d");
+  }
+    const cv::FileNode sizes = n["sizes"];  // an n-dimensional matrix
+  if (!sizes.empty() && (!sizes.isSeq() || sizes.size() > 2)) fail(file, key, "sizes: a calibration matrix has two dimensions");
+  for (const auto& v : sizes) {
+    if (!v.isInt() || static_cast<int>(v) < 0 || static_cast<int>(v) > 64) fail(file, key, "sizes must be integers in [0, 64]");
+  }
+}
+
 // `m` as CV_64F, checked to be rows x cols (cols 0: a row or column vector of any length).
 cv::Mat checked(const cv::Mat& m, int rows, int cols, const fs::path& file, const std::string& key) {
   if (m.empty()) fail(file, key, "missing");
@@ -107,6 +133,7 @@ StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size 
   auto mat = [&](const char* key) {
     cv::Mat m;
     try {
+      check_matrix_size(fsr[key], file, key);
       fsr[key] >> m;
     } catch (const cv::Exception& e) {
       fail(file, key, std::string("not a matrix: ") + e.what());
