@@ -80,8 +80,8 @@ TEST(CliBadInput, AMisspeltOptionIsNamedWithTheNearestOne) {
 }
 
 TEST(CliBadInput, HelpShowsNoRawDefaults) {
-  // The commands with flags (a negated flag showed "{false}"), the others alike in how they are declared.
-  for (const char* command : {"twin", "dump", "train", "pointing collect", "sweep"}) {
+  // twin's negated flag showed "{false}"; pointing collect has flags and defaults of every kind.
+  for (const char* command : {"twin", "pointing collect"}) {
     const Result r = run(std::string(command) + " --help");
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_FALSE(has(r.output, "{false}") || has(r.output, "{true}")) << command << ":\n" << r.output;
