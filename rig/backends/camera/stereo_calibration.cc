@@ -3,6 +3,8 @@
 #include <opencv2/calib3d.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "model/input_file.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,6 +15,42 @@ namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const fs::path& file, const std::string& key, const std::string& problem) {
   throw std::runtime_error(file.string() + (key.empty() ? "" : ": " + key) + ": " + problem);
+}
+
+// A calibration file's text, checked before a parser sees it: a regular file within the
+// size limit, nested no deeper than a calibration needs. OpenCV's FileStorage parsers
+// recurse once per level, and a file nested 100,000 levels deep overflows the stack.
+std::string check_calibration_text(const fs::path& file) {
+  if (file.extension() == ".gz") fail(file, "", "a compressed calibration file cannot be checked before it is parsed: unpack it");
+  const std::string text = model::read_input_file(file, model::InputKind::kCalibration);
+  model::check_nesting_depth(text, file.string(), kMaxCalibrationNesting);
+  return text;
+}
+
+// A calibration's matrices are at most 3 x 4 (distortion: 1 x 14): a matrix node that
+// declares more is refused before OpenCV allocates rows x cols of it (a flipped bit in
+// "rows" asked for 50 GB).
+void check_matrix_size(const cv::FileNode& n, const fs::path& file, const std::string& key) {
+  if (!n.isMap()) return;
+  for (const char* side : {"rows", "cols"}) {
+    const cv::FileNode v = n[side];
+    if (v.empty()) continue;
+    if (!v.isInt() || static_cast<int>(v) < 0 || static_cast<int>(v) > 64) {
+      fail(file, key, std::string(side) + " must be an integer in [0, 64], a calibration matrix's size");
+    }
+  }
+  // "dt" may carry a channel count ("3d"), which multiplies what is allocated.
+  const cv::FileNode dt = n["dt"];
+  if (!dt.empty()) {
+    const std::string type = dt.isString() ? static_cast<std::string>(dt) : std::string();
+    if (type.empty() || type.size() > 2 || (type.size() == 2 && (type[0] < '1' || type[0] > '4')))
+      fail(file, key, "dt must be an element type such as d, f or 3d");
+  }
+    const cv::FileNode sizes = n["sizes"];  // an n-dimensional matrix
+  if (!sizes.empty() && (!sizes.isSeq() || sizes.size() > 2)) fail(file, key, "sizes: a calibration matrix has two dimensions");
+  for (const auto& v : sizes) {
+    if (!v.isInt() || static_cast<int>(v) < 0 || static_cast<int>(v) > 64) fail(file, key, "sizes must be integers in [0, 64]");
+  }
 }
 
 // `m` as CV_64F, checked to be rows x cols (cols 0: a row or column vector of any length).
@@ -81,7 +119,8 @@ StereoSpec StereoCalibration::rectified() const {
 
 StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size fallback_size) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) fail(file, "", "calibration file does not exist");
+  if (!fs::exists(file, ec)) fail(file, "", "calibration file does not exist");
+  check_calibration_text(file);
   cv::FileStorage fsr;
   try {
     fsr.open(file.string(), cv::FileStorage::READ);
@@ -89,9 +128,12 @@ StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size 
     fail(file, "", std::string("not an OpenCV FileStorage file (YAML or XML): ") + e.what());
   }
   if (!fsr.isOpened()) fail(file, "", "not an OpenCV FileStorage file (YAML or XML)");
+  // FileStorage asserts (cv::Exception) when a key is looked up in anything but a map.
+  if (!fsr.root().isMap()) fail(file, "", "not an OpenCV FileStorage file: its top level is not a map of keys");
   auto mat = [&](const char* key) {
     cv::Mat m;
     try {
+      check_matrix_size(fsr[key], file, key);
       fsr[key] >> m;
     } catch (const cv::Exception& e) {
       fail(file, key, std::string("not a matrix: ") + e.what());
@@ -107,6 +149,10 @@ StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size 
     if (size.total() != 2) fail(file, "imageSize", "expected [width, height]");
     cv::Mat d;
     size.convertTo(d, CV_64F);
+    for (int k = 0; k < 2; ++k) {
+      // Checked before the cast: a double beyond int's range does not convert.
+      if (!(d.at<double>(k) >= 1 && d.at<double>(k) <= kMaxImageSide)) fail(file, "imageSize", "is not an image size");
+    }
     c.image_size = {static_cast<int>(d.at<double>(0)), static_cast<int>(d.at<double>(1))};
   }
   check_size(c.image_size, file);
@@ -134,10 +180,10 @@ StereoCalibration read_ros_camera_info_pair(const fs::path& left, const fs::path
   for (int eye = 0; eye < 2; ++eye) {
     const fs::path& file = files[eye];
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) fail(file, "", "camera_info file does not exist");
+    if (!fs::exists(file, ec)) fail(file, "", "camera_info file does not exist");
     YAML::Node doc;
     try {
-      doc = YAML::LoadFile(file.string());
+      doc = YAML::Load(check_calibration_text(file));
     } catch (const YAML::Exception& e) {
       fail(file, "", std::string("not YAML: ") + e.what());
     }
