@@ -64,6 +64,11 @@ class Backend {
   virtual void on_rig_activate() {}
   virtual void on_rig_deactivate() {}
 
+  // Lets go of every device at once (a second Ctrl-C): servos' torque off. Called from a
+  // thread other than the control loop's, possibly while a step() runs, so a backend
+  // that implements it must serialise it with its own device I/O. Never throws.
+  virtual void release_now() noexcept {}
+
   // Sim-only capabilities, nullptr when the backend has none.
   virtual SimClock* clock() { return nullptr; }
   virtual TargetPlacer* target_placer() { return nullptr; }

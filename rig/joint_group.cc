@@ -190,7 +190,7 @@ Status JointGroup::emergency_stop(const std::string& reason) {
     hold[i] = std::clamp(hold[i], spec_.joints[i].lower, spec_.joints[i].upper);
   }
   // Sent whole: stopping where the joints are is no jump.
-  const Status w = do_write(hold);
+  const Status w = do_halt(hold);
   if (w) last_command_ = hold;
   goal_ = last_command_;
   tick_start_ = last_command_;

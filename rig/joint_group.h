@@ -114,6 +114,10 @@ class JointGroup : public Component {
   virtual Status do_read(JointGroupState& state) = 0;
   // Receives a checked, clamped position command of the right size.
   virtual Status do_write(const std::vector<double>& targets) = 0;
+  // An emergency stop: stop at once and hold `hold` (the last measured position, clamped).
+  // The default sends it as a set point; a device with a halt of its own (the PTU's H)
+  // uses that, so that it stops where it is rather than where it was last measured.
+  virtual Status do_halt(const std::vector<double>& hold) { return do_write(hold); }
   // Holds the measured position: every backend starts from where the joints are.
   // Clears an emergency stop. Throws std::runtime_error when the state cannot be read.
   void do_activate() override;

@@ -66,6 +66,7 @@ void Rig::configure() {
                           "unknown backend '" + c.backend + "' (known: " + registry_->known_names() + ")");
       }
       std::shared_ptr<Backend> b = registry_->create(c.backend, make_backend_context(config_, c.backend));
+      std::lock_guard lock(devices_mutex_);
       backends_.emplace_back(c.backend, b);
       return b;
     };
@@ -145,6 +146,7 @@ bool Rig::hung(std::size_t backend) const {
 }
 
 void Rig::release() {
+  std::lock_guard lock(devices_mutex_);
   recorder_.reset();
   // The components of a backend whose late step is still running are left alone: the
   // step may be inside them.
@@ -263,7 +265,9 @@ void Rig::record_initial_if_pending() {
 
 void Rig::deactivate() {
   if (state_ != LifecycleState::kActive) return;
+  const bool stopped = emergency_stopped();
   stop_reason_.clear();
+  stop_requested_ = false;
   for (std::size_t i = 0; i < backends_.size(); ++i)
     if (!hung(i)) backends_[i].second->on_rig_deactivate();
   for (auto& g : groups_) g->group->deactivate();
@@ -271,7 +275,7 @@ void Rig::deactivate() {
   for (auto& m : cameras_) m->camera->deactivate();
   if (recorder_) {
     record_initial_if_pending();
-    recorder_->finish();
+    if (!stopped) recorder_->finish();  // an emergency stop is no normal end: left incomplete
     recorder_.reset();
     record_dir_.clear();  // a second activate must not overwrite the finished recording
   }
@@ -343,6 +347,7 @@ Status Rig::step() {
     return {StatusCode::kNotActive, std::string("rig is ") + lifecycle_state_name(state_) + ", not active"};
   }
   record_initial_if_pending();
+  serve_stop_request();
   Status first;
   for (auto& g : groups_) {
     Status s = g->group->advance_tick();
@@ -371,7 +376,8 @@ Status Rig::step() {
   if (recorder_) {
     for (auto& g : groups_) recorder_->record_commands(tick_, g->group->name(), g->group->last_command());
   }
-  if (!stop_reason_.empty() && first.is_ok()) {
+  // A stop asked for while the backends stepped acts now, not a tick later.
+  if (serve_stop_request() || (!stop_reason_.empty() && first.is_ok())) {
     return {StatusCode::kEmergencyStop, "rig '" + config_.name + "' is in emergency stop (" + stop_reason_ +
                                             "): joints hold their position; deactivate and activate to resume"};
   }

@@ -18,8 +18,10 @@
 #include "rig/observation.h"
 #include "rig/rig_config.h"
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -72,6 +74,14 @@ class Rig {
   // to read or hold its position; kNotActive unless active.
   Status emergency_stop(const std::string& reason);
   bool emergency_stopped() const { return !stop_reason_.empty(); }
+  // Thread-safe (a signal's watcher calls it): asks for emergency_stop(reason), which the
+  // control loop's thread carries out at the end of the step() it is in, or at the next
+  // (within a tick); that step() returns kEmergencyStop. A recording is then left
+  // incomplete, even by deactivate(). False, and nothing asked, unless active.
+  bool request_stop(const std::string& reason);
+  // Thread-safe: every backend lets go of its devices at once (Backend::release_now: the
+  // servos' torque off), whatever the control loop is doing. Never throws.
+  void release_now() noexcept;
 
   // Components (valid between configure and cleanup). Throw std::out_of_range naming
   // the missing component and the rig's components.
@@ -131,9 +141,10 @@ class Rig {
   bool hung(std::size_t backend) const;
   void make_steppers();
   void record_initial_if_pending();
+  bool serve_stop_request();  // true when it stopped the rig now
 
   RigConfig config_;
-  LifecycleState state_ = LifecycleState::kUnconfigured;
+  std::atomic<LifecycleState> state_{LifecycleState::kUnconfigured};  // atomic: request_stop reads it
   std::filesystem::path record_dir_;
   std::unique_ptr<BackendRegistry> registry_;
   std::vector<std::pair<std::string, std::shared_ptr<Backend>>> backends_;
@@ -148,6 +159,10 @@ class Rig {
   mutable std::shared_ptr<const model::RobotModel> model_;  // loaded by model()
   bool initial_record_pending_ = false;  // tick 0 not recorded yet
   std::string stop_reason_;              // non-empty: emergency stop
+  std::atomic<bool> stop_requested_{false};
+  std::mutex stop_mutex_;                // guards requested_reason_
+  std::string requested_reason_;
+  std::mutex devices_mutex_;             // backends_ while release_now() walks it
   std::uint64_t tick_ = 0;
 };
 

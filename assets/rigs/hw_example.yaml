@@ -2,18 +2,22 @@
 # fixed_joints: and home: for a head beside the arm) with other "backend:" lines and their
 # parameters; everything else (names, tick, the protocols that use it) stays. The arm and the
 # gripper are ROBOTIS Dynamixel X-series servos on one bus (IDs 1-9), the head a
-# FLIR / Directed Perception PTU-D46, the camera the mock's until a camera backend
-# exists. Without the devices, run their emulators behind the same paths:
+# FLIR / Directed Perception PTU-D46. The camera here is the mock's, so that the file runs
+# against the emulators alone; on the rig replace it with the opencv backend (README.md,
+# "Real hardware": source, calibration). Without the devices, run their emulators behind the
+# same paths:
 #
 #   build/bin/eyehand emulate dynamixel --link /tmp/eyehand_dynamixel &
-#   build/bin/eyehand emulate ptu --baud 9600 --link /tmp/eyehand_ptu &
+#   build/bin/eyehand emulate ptu --baud 115200 --link /tmp/eyehand_ptu &
 #   build/bin/eyehand probe --rig assets/rigs/hw_example.yaml
+#   build/bin/eyehand probe --rig assets/rigs/hw_example.yaml --move arm_joint_2 3
 #
-# On the real rig, point "port:" at the devices (/dev/serial/by-id/... survives
-# replugging) and set each joint's sign and offset so that the joint angles are the
-# URDF's (README.md, "Real hardware"). Each joint's max_velocity is the device's
-# profile speed and, as no model: or group max_velocity: is given here, also the
-# rig's step limit: no set point moves further than max_velocity x tick per tick.
+# On the real rig follow README.md, "Bringing up real hardware": point "port:" at the devices
+# (/dev/serial/by-id/... survives replugging), find IDs and rates with eyehand scan, set the
+# servos' return delay to 0 and the PTU to 115200 baud, and set each joint's sign and offset
+# so that the joint angles are the URDF's. Each joint's max_velocity is the device's profile
+# speed and, as no model: or group max_velocity: is given here, also the rig's step limit:
+# no set point moves further than max_velocity x tick per tick.
 name: lab
 seed: 1
 tick: 0.040                          # the camera's 25 Hz frame clock paces the loop
@@ -22,12 +26,14 @@ stale_tolerance: 0.020               # s: joint states within 20 ms of the frame
 backends:
   dynamixel:
     port: /tmp/eyehand_dynamixel     # e.g. /dev/serial/by-id/usb-FTDI_..._U2D2-if00-port0
-    baud: 1000000
+    baud: 1000000                    # the servos' (factory: 57600); eyehand scan finds it
     timeout: 0.05                    # s per transaction; expiry is a device_error naming the bus
     retries: 1
+    release: false                   # true: torque off at the end (the arm falls); default: hold
+    rearm: false                     # true: re-arm a servo that lost power without asking
   ptu:
-    port: /tmp/eyehand_ptu           # e.g. /dev/ttyUSB1
-    baud: 9600                       # the unit's default; 19200, 38400, 57600 or 115200 if set so
+    port: /tmp/eyehand_ptu           # e.g. /dev/serial/by-id/usb-FTDI_..._-if00-port0
+    baud: 115200                     # set with @(115200,0,T); the factory's 9600 cannot keep a 40 ms tick
     timeout: 0.25                    # s per reply
 
 components:
@@ -48,11 +54,13 @@ components:
       head_tilt_joint: {sign: 1, offset: 0.0, lower: -0.8, upper: 0.5, max_velocity: 2.0}
   gripper:
     backend: dynamixel               # the fingers hang off the arm's bus
-    joints:                          # linear fingers: gear_ratio is servo rad per finger m
-      gripper_finger_left_joint: {id: 8, prismatic: true, gear_ratio: 50.0, offset: 0.02, lower: 0.0, upper: 0.04, max_velocity: 0.1}
-      gripper_finger_right_joint: {id: 9, prismatic: true, gear_ratio: 50.0, offset: 0.02, lower: 0.0, upper: 0.04, max_velocity: 0.1}
+    joints:                          # linear fingers: gear_ratio is servo rad per finger m;
+                                     # goal_current (A): current-based position mode, so that
+                                     # closing on an object holds it instead of overloading
+      gripper_finger_left_joint: {id: 8, prismatic: true, gear_ratio: 50.0, offset: 0.02, lower: 0.0, upper: 0.04, max_velocity: 0.1, goal_current: 0.3}
+      gripper_finger_right_joint: {id: 9, prismatic: true, gear_ratio: 50.0, offset: 0.02, lower: 0.0, upper: 0.04, max_velocity: 0.1, goal_current: 0.3}
   stereo:
-    backend: mock                    # was: sim; a camera backend is part 2
+    backend: mock                    # was: sim; on the rig: opencv (README.md, "Real hardware")
     clock: host_steady               # stamps on the devices' clock ...
     latency: 0.06                    # s: ... a frame's exposure this long before delivery
     width: 640

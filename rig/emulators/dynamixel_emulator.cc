@@ -1,84 +1,107 @@
 #include "rig/emulators/dynamixel_emulator.h"
 
-#include "rig/backends/dynamixel/dynamixel_protocol.h"
-
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace eyehand::rig::emulators {
 
-namespace dxl = eyehand::rig::dynamixel;
+namespace x = dxl_wire::xm430;
+using namespace dxl_wire;
 
 namespace {
-void store_u32(std::array<std::uint8_t, 256>& t, std::uint16_t at, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) t[at + i] = (v >> (8 * i)) & 0xFF;
+void store(std::array<std::uint8_t, 256>& t, std::uint16_t at, std::uint32_t v, int bytes) {
+  for (int i = 0; i < bytes; ++i) t[at + i] = static_cast<std::uint8_t>((v >> (8 * i)) & 0xFF);
 }
-std::uint32_t load_u32(const std::array<std::uint8_t, 256>& t, std::uint16_t at) {
-  return dxl::get_u32(std::span(t), at);
+std::uint32_t load(const std::array<std::uint8_t, 256>& t, std::uint16_t at, int bytes) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < bytes; ++i) v |= static_cast<std::uint32_t>(t[at + i]) << (8 * i);
+  return v;
 }
-// rev/min units to counts/s, rev/min^2 units to counts/s^2.
-double velocity_counts(std::uint32_t units) { return units * 0.229 / 60.0 * dxl::kCountsPerTurn; }
-double acceleration_counts(std::uint32_t units) { return units * 214.577 / 3600.0 * dxl::kCountsPerTurn; }
-constexpr std::uint8_t kOverload = 0x20;  // hardware error status bit 5
+std::uint16_t u16(const std::vector<std::uint8_t>& p, std::size_t at) { return static_cast<std::uint16_t>(p[at] | (p[at + 1] << 8)); }
+// Velocity units (0.229 rev/min) to counts/s, acceleration units (214.577 rev/min^2) to counts/s^2.
+constexpr double kCountsPerRev = 4096.0;
+double velocity_counts(double units) { return units * 0.229 / 60.0 * kCountsPerRev; }
+double acceleration_counts(double units) { return units * 214.577 / 3600.0 * kCountsPerRev; }
+constexpr std::uint8_t kModes[] = {0, 1, 3, 4, 5, 16};
 }  // namespace
 
-DynamixelModel::DynamixelModel(std::vector<DynamixelServoConfig> servos) {
+DynamixelModel::DynamixelModel(std::vector<DynamixelServoConfig> servos, unsigned line_baud) {
   for (auto& c : servos) {
     if (find(c.id)) throw std::invalid_argument("dynamixel emulator: servo id " + std::to_string(c.id) + " given twice");
     Servo s;
     s.config = c;
     s.position = c.initial_position;
+    factory(s, line_baud);
     servos_.push_back(s);
-    reset(servos_.back());
   }
 }
 
-void DynamixelModel::reset(Servo& s) {
+void DynamixelModel::factory(Servo& s, unsigned line_baud) {
+  const DynamixelServoConfig& c = s.config;
+  const unsigned baud = c.baud ? c.baud : line_baud;
+  const std::uint8_t index = index_of_baud(baud);
+  if (index == 0xFF) throw std::invalid_argument("dynamixel emulator: servo id " + std::to_string(c.id) + ": the X series has no " +
+                                                 std::to_string(baud) + " baud");
   s.table.fill(0);
-  s.table[dxl::kModelNumber] = s.config.model_number & 0xFF;
-  s.table[dxl::kModelNumber + 1] = s.config.model_number >> 8;
-  s.table[dxl::kFirmwareVersion] = s.config.firmware;
-  s.table[dxl::kId] = s.config.id;
-  s.table[dxl::kBaudRate] = 3;  // 1 Mbps
-  s.table[dxl::kOperatingMode] = 3;
-  store_u32(s.table, dxl::kVelocityLimit, s.config.velocity_limit);
-  store_u32(s.table, dxl::kMaxPositionLimit, static_cast<std::uint32_t>(s.config.max_position));
-  store_u32(s.table, dxl::kMinPositionLimit, static_cast<std::uint32_t>(s.config.min_position));
-  s.velocity = 0;
-  s.alert_bits = 0;
-  store_u32(s.table, dxl::kGoalPosition, static_cast<std::uint32_t>(std::lround(s.position)));
-  sync_table(s);
+  store(s.table, x::kModelNumber, c.model_number, 2);
+  s.table[x::kFirmwareVersion] = c.firmware;
+  s.table[x::kId] = c.id;
+  s.table[x::kBaudRate] = index;
+  s.table[x::kReturnDelayTime] = c.return_delay;
+  s.table[x::kOperatingMode] = c.operating_mode;
+  store(s.table, x::kCurrentLimit, 1193, 2);
+  store(s.table, x::kVelocityLimit, c.velocity_limit, 4);
+  store(s.table, x::kMaxPositionLimit, static_cast<std::uint32_t>(c.max_position), 4);
+  store(s.table, x::kMinPositionLimit, static_cast<std::uint32_t>(c.min_position), 4);
+  s.table[x::kShutdown] = 0x34;
+  restart(s);
 }
 
-void DynamixelModel::sync_table(Servo& s) {
-  store_u32(s.table, dxl::kPresentPosition, static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(s.position))));
-  store_u32(s.table, dxl::kPresentVelocity,
-            static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(s.velocity / velocity_counts(1)))));
-  s.table[dxl::kMoving] = s.velocity != 0 ? 1 : 0;
-  s.table[dxl::kHardwareErrorStatus] = s.alert_bits;
+void DynamixelModel::restart(Servo& s) {
+  // The EEPROM area (below Torque Enable) is kept; RAM takes its power-up values.
+  std::fill(s.table.begin() + x::kTorqueEnable, s.table.end(), 0);
+  s.table[x::kStatusReturnLevel] = s.config.status_return_level;
+  store(s.table, x::kGoalCurrent, load(s.table, x::kCurrentLimit, 2), 2);
+  store(s.table, x::kGoalPosition, static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(s.position))), 4);
+  s.velocity = 0;
+  s.pushing_s = 0;
+  sync_table(s, 0);
+}
+
+void DynamixelModel::sync_table(Servo& s, double current_units) {
+  store(s.table, x::kPresentPosition, static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(s.position))), 4);
+  store(s.table, x::kPresentVelocity, static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(s.velocity / velocity_counts(1)))), 4);
+  store(s.table, x::kPresentCurrent, static_cast<std::uint16_t>(static_cast<std::int16_t>(std::lround(current_units))), 2);
+  s.table[x::kMoving] = s.velocity != 0 ? 1 : 0;
 }
 
 DynamixelModel::Servo* DynamixelModel::find(std::uint8_t id) {
-  for (auto& s : servos_) if (s.config.id == id) return &s;
+  for (auto& s : servos_)
+    if (s.table[x::kId] == id) return &s;
   return nullptr;
 }
 const DynamixelModel::Servo* DynamixelModel::find(std::uint8_t id) const {
-  for (const auto& s : servos_) if (s.config.id == id) return &s;
+  for (const auto& s : servos_)
+    if (s.table[x::kId] == id) return &s;
   return nullptr;
 }
-
-double DynamixelModel::position_counts(std::uint8_t id) const {
+const DynamixelModel::Servo& DynamixelModel::get(std::uint8_t id) const {
   const Servo* s = find(id);
   if (!s) throw std::out_of_range("dynamixel emulator: no servo id " + std::to_string(id));
-  return s->position;
+  return *s;
 }
 
-bool DynamixelModel::torque_enabled(std::uint8_t id) const {
-  const Servo* s = find(id);
-  if (!s) throw std::out_of_range("dynamixel emulator: no servo id " + std::to_string(id));
-  return s->table[dxl::kTorqueEnable] != 0;
+double DynamixelModel::position_counts(std::uint8_t id) const { return get(id).position; }
+bool DynamixelModel::torque_enabled(std::uint8_t id) const { return get(id).table[x::kTorqueEnable] != 0; }
+std::uint8_t DynamixelModel::operating_mode(std::uint8_t id) const { return get(id).table[x::kOperatingMode]; }
+std::uint8_t DynamixelModel::hardware_error(std::uint8_t id) const { return get(id).table[x::kHardwareErrorStatus]; }
+double DynamixelModel::present_current_a(std::uint8_t id) const {
+  return static_cast<std::int16_t>(load(get(id).table, x::kPresentCurrent, 2)) * kAmpsPerUnit;
 }
+std::int32_t DynamixelModel::goal_position(std::uint8_t id) const {
+  return static_cast<std::int32_t>(load(get(id).table, x::kGoalPosition, 4));
+}
+bool DynamixelModel::holding(std::uint8_t id) const { return torque_enabled(id) && !hardware_error(id); }
 
 void DynamixelModel::drive(std::uint8_t id, double position, double velocity, double at_s) {
   Servo* s = find(id);
@@ -89,156 +112,206 @@ void DynamixelModel::drive(std::uint8_t id, double position, double velocity, do
   s->driven_at_s = at_s;
   s->position = position;
   s->velocity = velocity;
-  sync_table(*s);
+  sync_table(*s, 0);
 }
 
-std::int32_t DynamixelModel::goal_position(std::uint8_t id) const {
-  const Servo* s = find(id);
-  if (!s) throw std::out_of_range("dynamixel emulator: no servo id " + std::to_string(id));
-  return static_cast<std::int32_t>(load_u32(s->table, dxl::kGoalPosition));
+void DynamixelModel::move(Servo& s, double dt) {
+  if (!s.table[x::kTorqueEnable] || s.table[x::kHardwareErrorStatus]) {
+    s.velocity = 0;
+    s.pushing_s = 0;
+    sync_table(s, 0);
+    return;
+  }
+  const double goal = static_cast<std::int32_t>(load(s.table, x::kGoalPosition, 4));
+  std::uint32_t pv = load(s.table, x::kProfileVelocity, 4);
+  const std::uint32_t limit = load(s.table, x::kVelocityLimit, 4);
+  if (pv == 0 || pv > limit) pv = limit;  // 0: as fast as the limit allows
+  const std::uint32_t pa = load(s.table, x::kProfileAcceleration, 4);
+  const double vmax = velocity_counts(pv);
+  const double acc = pa == 0 ? 1e9 : acceleration_counts(pa);  // 0: no ramp
+  const double err = goal - s.position;
+  const double want = std::copysign(std::min(vmax, std::sqrt(2.0 * acc * std::abs(err))), err);
+  s.velocity += std::clamp(want - s.velocity, -acc * dt, acc * dt);
+  const double step = s.velocity * dt;
+  if (std::abs(step) >= std::abs(err) || std::abs(err) < 0.5) {
+    s.position = goal;
+    s.velocity = 0;
+  } else {
+    s.position += step;
+  }
+  double current = 0;
+  if (s.config.object_at) {
+    // The object lies on the far side of object_at from where the servo started.
+    const double at = *s.config.object_at;
+    const bool below = s.config.initial_position > at;
+    const bool past = below ? s.position < at : s.position > at;
+    const bool goal_past = below ? goal < at : goal > at;
+    if (past) {
+      s.position = at;
+      s.velocity = 0;
+    }
+    if ((past || s.position == at) && goal_past) {
+      const double limit_units = load(s.table, x::kCurrentLimit, 2);
+      const double goal_units = load(s.table, x::kGoalCurrent, 2);
+      // Position mode pushes with all it has; current-based position with its goal current.
+      current = s.table[x::kOperatingMode] == 5 ? std::min(goal_units, limit_units) : limit_units;
+      current = below ? -current : current;
+      s.pushing_s = std::abs(current) >= limit_units ? s.pushing_s + dt : 0;
+      if (s.pushing_s >= s.config.overload_after_s && (s.table[x::kShutdown] & x::kOverloadBit)) {
+        s.table[x::kHardwareErrorStatus] |= x::kOverloadBit;
+        s.table[x::kTorqueEnable] = 0;  // the shutdown
+      }
+    } else {
+      s.pushing_s = 0;
+    }
+  }
+  sync_table(s, current);
 }
-
-bool DynamixelModel::holding(std::uint8_t id) const { return torque_enabled(id) && !find(id)->alert_bits; }
 
 void DynamixelModel::advance(double now_s) {
   if (last_s_ < 0) last_s_ = now_s;
   const double dt = std::max(0.0, now_s - last_s_);
   last_s_ = now_s;
-  if (driven_) {  // the driver's motion, carried on from its last sample
-    for (Servo& s : servos_) {
+  for (Servo& s : servos_) {
+    if (driven_) {  // the driver's motion, carried on from its last sample
       s.position = s.driven_position + s.driven_velocity * std::clamp(now_s - s.driven_at_s, 0.0, 0.1);
       s.velocity = s.driven_velocity;
-      sync_table(s);
-    }
-    return;
-  }
-  for (Servo& s : servos_) {
-    if (s.table[dxl::kTorqueEnable] && !s.alert_bits) {
-      const double goal = static_cast<std::int32_t>(load_u32(s.table, dxl::kGoalPosition));
-      std::uint32_t pv = load_u32(s.table, dxl::kProfileVelocity);
-      const std::uint32_t limit = load_u32(s.table, dxl::kVelocityLimit);
-      if (pv == 0 || pv > limit) pv = limit;
-      const std::uint32_t pa = load_u32(s.table, dxl::kProfileAcceleration);
-      const double vmax_c = velocity_counts(pv);
-      const double acc = pa == 0 ? 1e9 : acceleration_counts(pa);  // 0: infinite, as on the servo
-      const double err = goal - s.position;
-      const double want = std::copysign(std::min(vmax_c, std::sqrt(2.0 * acc * std::abs(err))), err);
-      s.velocity += std::clamp(want - s.velocity, -acc * dt, acc * dt);
-      const double step = s.velocity * dt;
-      if (std::abs(step) >= std::abs(err) || std::abs(err) < 0.5) {
-        s.position = goal;
-        s.velocity = 0;
-      } else {
-        s.position += step;
-      }
+      sync_table(s, 0);
     } else {
-      s.velocity = 0;
+      move(s, dt);
     }
-    sync_table(s);
   }
 }
 
 std::string DynamixelModel::power_up(double now_s) {
-  for (Servo& s : servos_) reset(s);  // torque off, settings back to the defaults
-  reader_.clear();
+  for (Servo& s : servos_) restart(s);  // torque off, RAM back to its power-up values
+  parser_.reset();
   last_s_ = now_s;
   return "";
 }
 
 std::string DynamixelModel::alert(double) {
-  if (!servos_.empty()) servos_.front().alert_bits |= kOverload;
+  if (!servos_.empty()) {
+    servos_.front().table[x::kHardwareErrorStatus] |= x::kOverloadBit;
+    servos_.front().table[x::kTorqueEnable] = 0;  // the shutdown the alert triggers
+  }
   return "";
 }
 
-std::string DynamixelModel::status_bytes(const Servo& s, std::uint8_t error, const std::uint8_t* data, std::size_t n) const {
-  if (s.alert_bits) error |= dxl::kHardwareAlertBit;
-  const dxl::Bytes b = dxl::encode(dxl::status(s.config.id, error, std::span(data, n)));
-  return std::string(b.begin(), b.end());
+std::string DynamixelModel::status(Servo& s, std::uint8_t error, const std::uint8_t* data, std::size_t n) {
+  if (s.table[x::kHardwareErrorStatus]) error |= kAlert;
+  reply_delay_s_ += s.table[x::kReturnDelayTime] * 2e-6;
+  return status_packet(s.table[x::kId], error, data, n);
 }
 
-std::string DynamixelModel::handle(const std::vector<std::uint8_t>& p, std::uint8_t id, std::uint8_t inst) {
+std::uint8_t DynamixelModel::apply_write(Servo& s, std::uint16_t address, const std::uint8_t* data, std::size_t n, double now_s) {
+  if (n == 0) return kDataLengthError;
+  if (address + n > x::kTableSize) return kAccessError;
+  // Read-only: model and firmware, the hardware error status, everything from Realtime Tick on.
+  const std::size_t end = address + n;
+  if (address < x::kId || (address <= x::kHardwareErrorStatus && end > x::kHardwareErrorStatus) || end > 120) return kAccessError;
+  if (address < x::kTorqueEnable && s.table[x::kTorqueEnable]) return kAccessError;  // EEPROM locked while torque is on
+  auto covers = [&](std::uint16_t a) { return address <= a && end > a; };
+  if (covers(x::kOperatingMode) && std::find(std::begin(kModes), std::end(kModes), data[x::kOperatingMode - address]) == std::end(kModes))
+    return kDataRangeError;
+  if (covers(x::kBaudRate) && baud_of_index(data[x::kBaudRate - address]) == 0) return kDataRangeError;
+  if (covers(x::kStatusReturnLevel) && data[x::kStatusReturnLevel - address] > 2) return kDataRangeError;
+  if (address <= x::kGoalPosition && end >= x::kGoalPosition + 4u) {
+    std::int32_t goal = 0;
+    for (int i = 0; i < 4; ++i) goal |= static_cast<std::int32_t>(data[x::kGoalPosition - address + i]) << (8 * i);
+    const auto lo = static_cast<std::int32_t>(load(s.table, x::kMinPositionLimit, 4));
+    const auto hi = static_cast<std::int32_t>(load(s.table, x::kMaxPositionLimit, 4));
+    if (goal < lo || goal > hi) return kDataLimitError;
+  }
+  std::copy(data, data + n, s.table.begin() + address);
+  writes_.push_back({now_s, s.table[x::kId], address, std::vector<std::uint8_t>(data, data + n)});
+  if (writes_.size() > kLogLength) writes_.pop_front();
+  return 0;
+}
+
+std::string DynamixelModel::handle(const Instruction& in, unsigned line_baud, double now_s) {
+  auto listening = [&](const Servo& s) { return baud_of_index(s.table[x::kBaudRate]) == line_baud; };
   std::string out;
-  if (inst == dxl::kSyncRead || inst == dxl::kSyncWrite) {
-    if (id != dxl::kBroadcastId || p.size() < 4) return out;
-    const std::uint16_t addr = dxl::get_u16(p, 0), len = dxl::get_u16(p, 2);
-    if (addr + len > 256) return out;
-    if (inst == dxl::kSyncRead) {
+  const auto& p = in.parameters;
+  if (in.code == kSyncRead || in.code == kSyncWrite) {
+    if (in.id != kBroadcast || p.size() < 4) return out;
+    const std::uint16_t address = u16(p, 0), length = u16(p, 2);
+    if (address + length > 256) return out;
+    if (in.code == kSyncRead) {
       for (std::size_t i = 4; i < p.size(); ++i) {
-        if (const Servo* s = find(p[i])) out += status_bytes(*s, 0, s->table.data() + addr, len);
+        Servo* s = find(p[i]);
+        if (s && listening(*s) && s->table[x::kStatusReturnLevel] >= 1) out += status(*s, 0, s->table.data() + address, length);
       }
     } else {
-      for (std::size_t i = 4; i + len < p.size() + 1; i += 1 + len) {
-        if (Servo* s = find(p[i])) std::copy(p.begin() + i + 1, p.begin() + i + 1 + len, s->table.begin() + addr);
+      for (std::size_t i = 4; i + length < p.size() + 1; i += 1u + length) {
+        Servo* s = find(p[i]);
+        if (s && listening(*s)) (void)apply_write(*s, address, p.data() + i + 1, length, now_s);
       }
     }
     return out;
   }
-  auto each = [&](auto&& fn) {
-    for (Servo& s : servos_) if (id == dxl::kBroadcastId || s.config.id == id) fn(s);
-  };
-  each([&](Servo& s) {
+  for (Servo& s : servos_) {
+    if (!listening(s) || (in.id != kBroadcast && s.table[x::kId] != in.id)) continue;
+    const std::uint8_t level = s.table[x::kStatusReturnLevel];
     std::string reply;
-    switch (inst) {
-      case dxl::kPing: {
-        const std::uint8_t data[3] = {static_cast<std::uint8_t>(s.config.model_number & 0xFF),
-                                      static_cast<std::uint8_t>(s.config.model_number >> 8), s.config.firmware};
-        reply = status_bytes(s, 0, data, 3);
+    bool answers = level >= 2;  // WRITE, REBOOT: only at level 2
+    switch (in.code) {
+      case kPing: {
+        const std::uint8_t data[3] = {s.table[x::kModelNumber], s.table[x::kModelNumber + 1], s.table[x::kFirmwareVersion]};
+        reply = status(s, 0, data, 3);
+        answers = true;  // whatever the level
         break;
       }
-      case dxl::kRead: {
-        if (p.size() != 4) { reply = status_bytes(s, 5, nullptr, 0); break; }
-        const std::uint16_t addr = dxl::get_u16(p, 0), len = dxl::get_u16(p, 2);
-        if (addr + len > 256) { reply = status_bytes(s, 7, nullptr, 0); break; }
-        reply = status_bytes(s, 0, s.table.data() + addr, len);
+      case kRead: {
+        answers = level >= 1;
+        if (p.size() != 4) { reply = status(s, kDataLengthError, nullptr, 0); break; }
+        const std::uint16_t address = u16(p, 0), length = u16(p, 2);
+        if (address + length > 256) { reply = status(s, kAccessError, nullptr, 0); break; }
+        reply = status(s, 0, s.table.data() + address, length);
         break;
       }
-      case dxl::kWrite: {
-        if (p.size() < 3) { reply = status_bytes(s, 5, nullptr, 0); break; }
-        const std::uint16_t addr = dxl::get_u16(p, 0);
-        const std::size_t len = p.size() - 2;
-        if (addr + len > 256) { reply = status_bytes(s, 7, nullptr, 0); break; }
-        // EEPROM area (below 64) is locked while torque is on, as on the servo.
-        if (addr < dxl::kTorqueEnable && s.table[dxl::kTorqueEnable]) { reply = status_bytes(s, 7, nullptr, 0); break; }
-        if (addr <= dxl::kGoalPosition && addr + len >= dxl::kGoalPosition + 4u) {
-          const auto goal = static_cast<std::int32_t>(dxl::get_u32(p, 2 + dxl::kGoalPosition - addr));
-          if (goal < s.config.min_position || goal > s.config.max_position) { reply = status_bytes(s, 6, nullptr, 0); break; }
-        }
-        std::copy(p.begin() + 2, p.end(), s.table.begin() + addr);
-        reply = status_bytes(s, 0, nullptr, 0);
+      case kWrite: {
+        if (p.size() < 3) { reply = status(s, kDataLengthError, nullptr, 0); break; }
+        const std::uint8_t error = apply_write(s, u16(p, 0), p.data() + 2, p.size() - 2, now_s);
+        reply = status(s, error, nullptr, 0);
         break;
       }
-      case dxl::kReboot:
-        s.table[dxl::kTorqueEnable] = 0;
-        s.alert_bits = 0;
-        reply = status_bytes(s, 0, nullptr, 0);
+      case kReboot:
+        s.table[x::kHardwareErrorStatus] = 0;
+        restart(s);
+        reply = status(s, 0, nullptr, 0);
         break;
       default:
-        reply = status_bytes(s, 2, nullptr, 0);  // instruction error
+        reply = status(s, kInstructionError, nullptr, 0);
     }
-    // A broadcast is answered only by PING (each servo in turn).
-    if (id != dxl::kBroadcastId || inst == dxl::kPing) out += reply;
-  });
+    // A broadcast is answered by PING only (each servo in turn).
+    if (answers && (in.id != kBroadcast || in.code == kPing)) out += reply;
+  }
   return out;
 }
 
-std::string DynamixelModel::receive(std::string_view bytes, double now_s) {
+std::string DynamixelModel::receive(std::string_view bytes, double now_s, unsigned line_baud) {
   advance(now_s);
-  reader_.feed(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+  reply_delay_s_ = 0;
   std::string out;
-  for (;;) {
-    dxl::Packet pkt;
-    const dxl::ParseResult r = reader_.next(pkt);
-    if (r == dxl::ParseResult::kNeedMore) break;
-    if (r != dxl::ParseResult::kPacket) continue;  // a servo ignores a packet with a bad CRC
-    if (pkt.instruction == dxl::kStatus) continue;
-    out += handle(pkt.params, pkt.id, pkt.instruction);
+  for (char c : bytes) {
+    Instruction in;
+    const auto r = parser_.feed(static_cast<std::uint8_t>(c), in);
+    if (r == InstructionParser::Result::kInstruction) {
+      if (in.code != kStatus) out += handle(in, line_baud, now_s);
+    } else if (r == InstructionParser::Result::kCrcError && in.id != kBroadcast) {
+      // The manual's CRC error status, from the servo the packet names (if it hears it).
+      Servo* s = find(in.id);
+      if (s && baud_of_index(s->table[x::kBaudRate]) == line_baud && s->table[x::kStatusReturnLevel] >= 2)
+        out += status(*s, kCrcError, nullptr, 0);
+    }
   }
   return out;
 }
 
 std::unique_ptr<SerialEmulator> make_dynamixel_emulator(const std::vector<DynamixelServoConfig>& servos,
                                                         const EmulatorOptions& options) {
-  return std::make_unique<SerialEmulator>(std::make_unique<DynamixelModel>(servos), options);
+  return std::make_unique<SerialEmulator>(std::make_unique<DynamixelModel>(servos, options.baud), options);
 }
 
 }  // namespace eyehand::rig::emulators

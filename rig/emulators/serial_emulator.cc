@@ -6,9 +6,28 @@
 #include <cstring>
 #include <poll.h>
 #include <stdexcept>
+#include <termios.h>
 #include <unistd.h>
 
 namespace eyehand::rig::emulators {
+
+namespace {
+// The rate the host set on its side of the pseudo-terminal (a pty pair shares one
+// termios); `fallback` when it cannot be read.
+unsigned line_baud(int master, unsigned fallback) {
+  termios t{};
+  if (::tcgetattr(master, &t) != 0) return fallback;
+  static constexpr std::pair<speed_t, unsigned> kRates[] = {
+      {B300, 300},         {B600, 600},         {B1200, 1200},       {B2400, 2400},       {B4800, 4800},
+      {B9600, 9600},       {B19200, 19200},     {B38400, 38400},     {B57600, 57600},     {B115200, 115200},
+      {B230400, 230400},   {B460800, 460800},   {B500000, 500000},   {B576000, 576000},   {B921600, 921600},
+      {B1000000, 1000000}, {B2000000, 2000000}, {B3000000, 3000000}, {B4000000, 4000000}};
+  const speed_t s = ::cfgetospeed(&t);
+  for (const auto& [code, rate] : kRates)
+    if (code == s) return rate;
+  return fallback;
+}
+}  // namespace
 
 void EmulatorFaults::validate() const {
   auto prob = [](double p, const char* name) {
@@ -24,6 +43,7 @@ SerialEmulator::SerialEmulator(std::unique_ptr<DeviceModel> model, EmulatorOptio
     : model_(std::move(model)), options_(std::move(options)), rng_(options_.seed) {
   options_.faults.validate();
   if (options_.baud == 0) throw std::invalid_argument("emulator baud rate 0: expected bit/s > 0");
+  line_baud_ = options_.baud;
   std::string templ = (std::filesystem::temp_directory_path() / "eyehand_emulator_XXXXXX").string();
   if (!::mkdtemp(templ.data())) throw std::runtime_error(std::string("emulator: mkdtemp failed: ") + std::strerror(errno));
   dir_ = templ;
@@ -81,7 +101,7 @@ void SerialEmulator::power_cycle() {
   outbox_.clear();
   const double t = now_s();
   line_free_s_ = t;
-  queue_reply(model_->power_up(t), t);
+  queue_reply(model_->power_up(t), t, line_baud_);
 }
 
 void SerialEmulator::disconnect() {
@@ -107,7 +127,7 @@ bool SerialEmulator::connected() const {
   return pty_ != nullptr;
 }
 
-void SerialEmulator::queue_reply(std::string bytes, double earliest_s) {
+void SerialEmulator::queue_reply(std::string bytes, double earliest_s, unsigned baud) {
   if (bytes.empty()) return;
   const EmulatorFaults& f = options_.faults;
   std::string sent;
@@ -118,7 +138,7 @@ void SerialEmulator::queue_reply(std::string bytes, double earliest_s) {
     if (f.garble_probability > 0 && u(rng_) < f.garble_probability) c = static_cast<char>(c ^ byte(rng_));
     sent.push_back(c);
   }
-  const double byte_s = 10.0 / options_.baud;
+  const double byte_s = 10.0 / baud;
   // A late unit answers late, but its lateness does not pile up from one command to the next.
   const double start = std::max(earliest_s + f.late_reply_s, line_free_s_);
   const double due = start + byte_s * static_cast<double>(bytes.size());
@@ -127,7 +147,6 @@ void SerialEmulator::queue_reply(std::string bytes, double earliest_s) {
 }
 
 void SerialEmulator::serve() {
-  const double byte_s = 10.0 / options_.baud;
   char buf[512];
   while (!stop_) {
     int fd = -1;
@@ -154,12 +173,14 @@ void SerialEmulator::serve() {
     }
     if (!in.empty()) {
       received_ += in.size();
-      std::string reply = model_->receive(in, t);
-      if (!options_.faults.no_reply) queue_reply(std::move(reply), t + byte_s * static_cast<double>(in.size()));
+      line_baud_ = line_baud(fd, options_.baud);
+      std::string reply = model_->receive(in, t, line_baud_);
+      const double arrived = t + 10.0 / line_baud_ * static_cast<double>(in.size());
+      if (!options_.faults.no_reply) queue_reply(std::move(reply), arrived + model_->reply_delay_s(), line_baud_);
     }
     if (options_.faults.alert_period_s > 0 && t >= next_alert_s_) {
       next_alert_s_ = t + options_.faults.alert_period_s;
-      queue_reply(model_->alert(t), t);
+      queue_reply(model_->alert(t), t, line_baud_);
     }
     while (!outbox_.empty() && outbox_.front().due_s <= t) {
       std::string& out = outbox_.front().bytes;

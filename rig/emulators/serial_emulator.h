@@ -33,7 +33,9 @@ struct EmulatorFaults {
 };
 
 struct EmulatorOptions {
-  unsigned baud = 9600;  // bit/s; a byte takes 10 bits on the wire (8N1)
+  // bit/s: the device's own rate (a host at another rate reaches nothing); a byte takes
+  // 10 bits on the wire (8N1)
+  unsigned baud = 9600;
   std::uint64_t seed = 1;  // drives every fault draw
   EmulatorFaults faults;
 };
@@ -77,7 +79,7 @@ class SerialEmulator {
     std::string bytes;
   };
   void serve();
-  void queue_reply(std::string bytes, double earliest_s);  // under the lock
+  void queue_reply(std::string bytes, double earliest_s, unsigned baud);  // under the lock
   void relink();                                           // under the lock
   double now_s() const;
 
@@ -88,6 +90,7 @@ class SerialEmulator {
   std::unique_ptr<PseudoTerminal> pty_;
   std::deque<Pending> outbox_;
   double line_free_s_ = 0.0;  // when the unit's transmitter is idle again
+  unsigned line_baud_ = 0;    // the rate the host's side was last set to
   double next_alert_s_ = 0.0;
   std::mt19937_64 rng_;
   std::atomic<std::uint64_t> received_{0};

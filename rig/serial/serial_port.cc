@@ -3,6 +3,10 @@
 #include <asio.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <sys/file.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 
 namespace eyehand::rig::serial {
@@ -56,6 +60,17 @@ void SerialPort::open() {
   if (!ec) impl->port.set_option(base::stop_bits(base::stop_bits::one), ec);
   if (!ec) impl->port.set_option(base::flow_control(base::flow_control::none), ec);
   if (ec) throw SerialError("serial port '" + path_ + "': cannot set " + std::to_string(baud_) + " 8N1: " + ec.message());
+  // One program per port: a second one's bytes would interleave with ours on the wire.
+  // The lock goes with the descriptor (also when the program dies); TIOCEXCL also keeps
+  // out programs that take no lock (for users other than root).
+  const int fd = impl->port.native_handle();
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    throw SerialError("serial port '" + path_ + "': in use by another program" +
+                      (err == EWOULDBLOCK ? std::string(" (it holds the port's lock); fuser -v ") + path_ + " names it"
+                                          : std::string(": ") + std::strerror(err)));
+  }
+  (void)::ioctl(fd, TIOCEXCL);
   impl_ = std::move(impl);
   last_error_.clear();
 }
@@ -67,6 +82,8 @@ void SerialPort::reopen() {
 
 void SerialPort::close() {
   if (!impl_) return;
+  // Exclusive mode outlives the descriptor while another one is open (an emulator's).
+  (void)::ioctl(impl_->port.native_handle(), TIOCNXCL);
   asio::error_code ec;
   impl_->port.close(ec);
   impl_.reset();

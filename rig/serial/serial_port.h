@@ -42,8 +42,9 @@ const char* io_result_name(IoResult r);
 
 class SerialPort {
  public:
-  // Opens `path` at `baud` bit/s, raw 8N1, no flow control. Throws SerialError
-  // naming the path (missing device, permission, not a tty) and
+  // Opens `path` at `baud` bit/s, raw 8N1, no flow control, and locks it for this port
+  // alone (flock, TIOCEXCL). Throws SerialError naming the path (missing device,
+  // permission, not a tty, in use by another program) and
   // std::invalid_argument for a baud rate that is not standard.
   SerialPort(std::string path, unsigned baud);
   ~SerialPort();

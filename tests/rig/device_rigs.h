@@ -22,6 +22,7 @@ inline std::unique_ptr<emulators::SerialEmulator> make_test_dynamixel_chain(std:
     emulators::DynamixelServoConfig c;
     c.id = id;
     c.initial_position = 2048 + 60 * (id - 5);
+    c.return_delay = 0;  // as a lab sets them up (README.md, "Bringing up real hardware")
     servos.push_back(c);
   }
   return emulators::make_dynamixel_emulator(servos, {1000000, seed, {}});
@@ -34,9 +35,11 @@ inline std::string ptu_rig_yaml(const std::string& port, unsigned baud, double t
          "      head_tilt_joint: {sign: -1}\n";
 }
 
-inline std::string dynamixel_rig_yaml(const std::string& port, double timeout = 0.05, double tick = 0.04) {
+// `backend_keys`: more keys of the dynamixel section (", rearm: true").
+inline std::string dynamixel_rig_yaml(const std::string& port, double timeout = 0.05, double tick = 0.04, const std::string& backend_keys = "") {
   std::string y = "name: test-dynamixel\nseed: 6\ntick: " + std::to_string(tick) + "\nbackends:\n  dynamixel: {port: \"" + port +
-                  "\", baud: 1000000, timeout: " + std::to_string(timeout) + "}\ncomponents:\n  arm:\n    backend: dynamixel\n    joints:\n";
+                  "\", baud: 1000000, timeout: " + std::to_string(timeout) + backend_keys +
+                  "}\ncomponents:\n  arm:\n    backend: dynamixel\n    joints:\n";
   for (int i = 1; i <= 7; ++i) {
     y += "      arm_joint_" + std::to_string(i) + ": {id: " + std::to_string(i) + (i == 3 ? ", sign: -1, offset: 0.1" : "") +
          (i == 4 ? ", gear_ratio: 2.0" : "") + "}\n";

@@ -18,3 +18,10 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME urdf_corpus COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/urdf_corpus_test.py
          $<TARGET_FILE:eyehand> /usr/share/doc/dart/data/urdf)
 set_tests_properties(urdf_corpus PROPERTIES LABELS "tools" TIMEOUT 600)
+
+# The bring-up commands (probe, info, scan) against emulated devices in the test process:
+# what they write to the devices, read from the emulators' own logs.
+eyehand_add_test(tools_hardware_tests SOURCES hardware_cli_test.cc LIBS eyehand::rig_emulators LABELS tools devices)
+target_compile_definitions(tools_hardware_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
+target_include_directories(tools_hardware_tests PRIVATE ${EYEHAND_SOURCE_DIR})
+add_dependencies(tools_hardware_tests eyehand)

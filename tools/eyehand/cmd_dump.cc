@@ -4,6 +4,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/eyehand/stop_on_signal.h"
 
 #include "tools/protocols/dump.h"
 #include "rig/load.h"
@@ -29,7 +30,7 @@ int run_dump_command(const DumpArgs& a) {
   using namespace eyehand::protocols;
   prepare_output_folder(a.out, a.force);
   if (!a.record.empty()) prepare_output_folder(a.record, a.force, "--record");
-  auto rig = open_rig(a.rig);
+  eyehand::cli::StoppableRig rig(open_rig(a.rig));  // Ctrl-C stops it
   if (!a.record.empty()) rig->record_to(a.record);
   DumpOptions options;
   options.out_dir = a.out;

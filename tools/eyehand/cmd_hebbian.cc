@@ -4,6 +4,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/eyehand/stop_on_signal.h"
 #include "tools/protocols/completion.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/hebbian_report.h"
@@ -94,7 +95,7 @@ void print_pair(const std::string& label, const Eigen::VectorXd& v, double scale
 
 int run_train(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
-  auto rig = open_active_rig(o);
+  StoppableRig rig(open_active_rig(o));  // Ctrl-C stops it (tools/eyehand/stop_on_signal.h)
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
   std::optional<protocols::ProgressBar> b1, b2;
   const auto s1 = protocols::collect_stage1_training(loop, config.stage1,
@@ -139,7 +140,7 @@ int run_evaluate(const CommonOptions& o, const std::string& networks) {
   const char* tags[] = {"he", "uniform"};
   for (int stage = 0; stage < 2; ++stage)
     for (int a = 0; a < 2; ++a) results[stage][a].network.emplace(load_network(networks, stage + 1, tags[a]));
-  auto rig = open_active_rig(o);
+  StoppableRig rig(open_active_rig(o));  // Ctrl-C stops it (tools/eyehand/stop_on_signal.h)
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
   std::optional<protocols::ProgressBar> b1, b2;
   const auto test1 = protocols::collect_stage1_test(loop, config.stage1, bar(b1, "stage 1: test poses", config.stage1.test_poses));
@@ -174,7 +175,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   config.reach.stage2_gain = gain;
   const auto stage1 = load_network(networks, 1, "he");
   const auto stage2 = load_network(networks, 2, "he");
-  auto rig = open_active_rig(o);
+  StoppableRig rig(open_active_rig(o));  // Ctrl-C stops it (tools/eyehand/stop_on_signal.h)
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
   std::optional<protocols::ProgressBar> b;
   const auto trials = protocols::run_reaching(loop, stage1, stage2, config.reach, bar(b, "reaching", config.reach.tests));
@@ -202,7 +203,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
 
 int run_hebbian_reproduce(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
-  auto rig = open_active_rig(o);
+  StoppableRig rig(open_active_rig(o));  // Ctrl-C stops it (tools/eyehand/stop_on_signal.h)
   const auto result = protocols::run_hebbian_experiment(*rig, config, o.out, o.rig);
   rig->deactivate();
   const auto& m = result.metrics;

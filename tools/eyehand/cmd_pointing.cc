@@ -3,6 +3,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/eyehand/stop_on_signal.h"
 #include "tools/protocols/exact_number.h"
 #include "tools/protocols/pointing_data.h"
 #include "tools/protocols/pointing_experiment.h"
@@ -73,7 +74,7 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
     };
   }
   config.validate();  // before the rig starts: a refused setting costs no renderer
-  auto rig = rig::open_rig(o.rig, o.seed);
+  StoppableRig rig(rig::open_rig(o.rig, o.seed));  // Ctrl-C stops it
   config.cube = protocols::rig_ball_cube(rig->config());  // the parser has checked it
   rig->activate();
   protocols::PointingDataset data = protocols::collect_pointing_data(*rig, teacher, config, true);

@@ -5,6 +5,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/eyehand/stop_on_signal.h"
 #include "tools/protocols/progress.h"
 #include "tools/protocols/tracking.h"
 
@@ -49,7 +50,7 @@ int run_track(const TrackOptions& o) {
   const fs::path frames = out / "frames";
   fs::create_directories(frames);
 
-  auto rig = o.seed ? rig::open_rig(o.rig, *o.seed) : rig::open_rig(o.rig);
+  StoppableRig rig(o.seed ? rig::open_rig(o.rig, *o.seed) : rig::open_rig(o.rig));  // Ctrl-C stops it
   rig->activate();
   protocols::HandEyeConfig hand_eye = protocols::experiment_hand_eye_config();
   hand_eye.regions_of_interest = false;  // the frames it writes are whole

@@ -11,6 +11,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/eyehand/stop_on_signal.h"
 
 #include "rig/atomic_file.h"
 #include "rig/backends/sim/camera_mount.h"
@@ -184,7 +185,7 @@ Eigen::Isometry3d overview_pose(const eyehand::model::RobotModel& model, const s
 int run_view(const ViewArgs& a) {
   using namespace eyehand;
   rig::prepare_output_folder(a.out, a.force);  // a longer earlier run's frames never stay beside these
-  auto rig_ptr = rig::open_rig(a.rig);
+  cli::StoppableRig rig_ptr(rig::open_rig(a.rig));  // Ctrl-C stops it
   rig::Rig& rig = *rig_ptr;
   rig.activate();
   rig::GroundTruth* truth = rig.ground_truth();

@@ -3,6 +3,7 @@
 #include "tools/eyehand/command.h"
 
 #include "rig/edit_distance.h"
+#include "tools/eyehand/stop_on_signal.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -84,11 +85,11 @@ int main(int argc, char** argv) {
   }
   try {
     for (auto& [sub, run] : runners) {
-      if (sub->parsed()) return run();
+      if (sub->parsed()) return eyehand::cli::exit_code_after_signals(run());
     }
   } catch (const std::exception& e) {
     std::cerr << "eyehand: error: " << e.what() << "\n";
-    return 1;
+    return eyehand::cli::exit_code_after_signals(1);
   }
   return 1;
 }

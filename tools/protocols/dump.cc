@@ -144,6 +144,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
         ended = true;
         break;
       }
+      if (s.code() == StatusCode::kEmergencyStop) throw std::runtime_error("dump: tick " + std::to_string(rig.tick()) + ": " + s.message());
       if (!s) summary.problems.push_back("tick " + std::to_string(rig.tick()) + ": " + s.to_string());
     }
     if (ended) {

@@ -111,6 +111,8 @@ void HandEyeLoop::command_arm(const Eigen::Vector2d& q) { arm_target_ = q; }
 void HandEyeLoop::command_head(const Eigen::Vector2d& pan_tilt) { head_target_ = pan_tilt; }
 
 void HandEyeLoop::count_failure(const rig::Status& s) {
+  // An emergency stop ends the run at once: no tick more.
+  if (s.code() == rig::StatusCode::kEmergencyStop) throw std::runtime_error("rig '" + rig_.config().name + "': " + s.message());
   if (++failed_in_a_row_ < config_.max_failed_ticks) return;
   throw std::runtime_error("rig '" + rig_.config().name + "' failed " + std::to_string(failed_in_a_row_) +
                            " ticks in a row; the last: " + s.message());

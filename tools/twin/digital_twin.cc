@@ -155,6 +155,7 @@ void DigitalTwin::start_devices() {
         }
         rig::emulators::DynamixelServoConfig c;
         c.id = next_id++;
+        c.return_delay = 0;  // as a lab sets them up ("Bringing up real hardware" in README.md)
         c.initial_position = static_cast<std::int32_t>(std::lround(servo_counts(m, q[j])));
         c.min_position = static_cast<std::int32_t>(std::ceil(servo_counts(m, js.lower)));
         c.max_position = static_cast<std::int32_t>(std::floor(servo_counts(m, js.upper)));
@@ -228,8 +229,11 @@ void DigitalTwin::tick() {
   for (Served& s : served_) {
     if (s.ptu) {
       ptu_->with_model<PtuModel>([&](PtuModel& m) {
+        // The unit's own profile toward its target: its PS/TS speeds and PA/TA
+        // accelerations shape the simulated head's motion as they would the real one's.
         const double r = ptu_rad_per_count();
-        s.command = {s.maps[0].to_joint(m.pan_target() * r), s.maps[1].to_joint(m.tilt_target() * r)};
+        const std::array<double, 2> c = m.profile_counts();
+        s.command = {s.maps[0].to_joint(c[0] * r), s.maps[1].to_joint(c[1] * r)};
       });
     } else {
       dynamixel_->with_model<DynamixelModel>([&](DynamixelModel& m) {

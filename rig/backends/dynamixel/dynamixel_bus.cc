@@ -136,7 +136,29 @@ Status Bus::read(std::uint8_t id, std::uint16_t address, std::uint16_t length, S
 
 Status Bus::write(std::uint8_t id, std::uint16_t address, const Bytes& data) {
   std::map<std::uint8_t, ServoReply> replies;
+  if (status_return_level(id) < 2) return transact(dynamixel::write(id, address, data), {}, replies);
   if (Status s = transact(dynamixel::write(id, address, data), {id}, replies); !s) return s;
+  return check_error(*this, id, replies[id]);
+}
+
+Status Bus::ping(std::uint8_t id, std::uint16_t& model_number, std::uint8_t& firmware) {
+  std::map<std::uint8_t, ServoReply> replies;
+  if (Status s = transact(dynamixel::ping(id), {id}, replies); !s) return s;
+  const ServoReply& r = replies[id];
+  if (r.data.size() != 3) {
+    return {StatusCode::kDeviceError, where() + ": servo ID " + std::to_string(id) + " sent " + std::to_string(r.data.size()) +
+                                          " bytes for PING, expected 3"};
+  }
+  model_number = get_u16(r.data, 0);
+  firmware = r.data[2];
+  return Status::ok();
+}
+
+Status Bus::reboot(std::uint8_t id) {
+  std::map<std::uint8_t, ServoReply> replies;
+  const Packet p{id, kReboot, {}};
+  if (status_return_level(id) < 2) return transact(p, {}, replies);
+  if (Status s = transact(p, {id}, replies); !s) return s;
   return check_error(*this, id, replies[id]);
 }
 

@@ -50,6 +50,18 @@ class Bus {
   Status write_u32(std::uint8_t id, std::uint16_t address, std::uint32_t v);
   // Fire-and-forget SYNC WRITE (no status packets come back).
   Status sync_write(std::uint16_t address, std::uint16_t length, const std::vector<std::uint8_t>& ids, const Bytes& data);
+  // PING: the servo's model number and firmware (answered at every status return level).
+  Status ping(std::uint8_t id, std::uint16_t& model_number, std::uint8_t& firmware);
+  // REBOOT: clears a latched hardware error; the servo comes back with torque off.
+  Status reboot(std::uint8_t id);
+
+  // A servo below Status Return Level 2 sends no status for WRITE: its writes go out
+  // without waiting for one (they are then unconfirmed). 2 unless told.
+  void set_status_return_level(std::uint8_t id, std::uint8_t level) { status_level_[id] = level; }
+  std::uint8_t status_return_level(std::uint8_t id) const {
+    const auto it = status_level_.find(id);
+    return it == status_level_.end() ? 2 : it->second;
+  }
 
   std::string where() const { return "dynamixel bus '" + options_.port + "'"; }
 
@@ -60,6 +72,7 @@ class Bus {
   BusOptions options_;
   std::unique_ptr<serial::SerialPort> port_;
   PacketReader reader_;
+  std::map<std::uint8_t, std::uint8_t> status_level_;
 };
 
 }  // namespace eyehand::rig::dynamixel

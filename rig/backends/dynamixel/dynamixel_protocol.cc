@@ -183,4 +183,33 @@ std::string hardware_error_names(std::uint8_t status) {
   return names;
 }
 
+unsigned baud_of_index(std::uint8_t index) {
+  static constexpr unsigned kRates[] = {9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000};
+  return index < 8 ? kRates[index] : 0;
+}
+
+const char* operating_mode_name(std::uint8_t mode) {
+  switch (mode) {
+    case 0: return "current";
+    case 1: return "velocity";
+    case 3: return "position";
+    case 4: return "extended position";
+    case 5: return "current-based position";
+    case 16: return "PWM";
+  }
+  return "unknown";
+}
+
+double tick_bus_seconds(std::size_t servos, unsigned baud, double return_delay_s, double usb_latency_s) {
+  const double n = static_cast<double>(servos);
+  // Header 4, ID 1, LEN 2, INST 1, CRC 2 = 10 bytes around every packet; a status adds the
+  // error byte. SYNC WRITE: address, length, then ID + 4 bytes per servo. SYNC READ:
+  // address, length, then an ID per servo; each servo answers with its bytes.
+  const double sync_write = 10 + 4 + 5 * n;
+  const double sync_read = 10 + 4 + n;
+  const double replies = n * (11 + 8) + n * (11 + 7);
+  const double bytes = sync_write + 2 * sync_read + replies;
+  return bytes * 10.0 / baud + 2 * n * return_delay_s + 2 * usb_latency_s;
+}
+
 }  // namespace eyehand::rig::dynamixel

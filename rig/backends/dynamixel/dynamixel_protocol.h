@@ -36,17 +36,22 @@ enum Address : std::uint16_t {
   kModelNumber = 0,        // 2
   kFirmwareVersion = 6,    // 1
   kId = 7,                 // 1
-  kBaudRate = 8,           // 1
-  kOperatingMode = 11,     // 1 (3: position control)
+  kBaudRate = 8,           // 1 (0 9600, 1 57600, 2 115200, 3 1M, 4 2M, 5 3M, 6 4M, 7 4.5M)
+  kReturnDelayTime = 9,    // 1, 2 us
+  kOperatingMode = 11,     // 1 (3: position control, 5: current-based position)
+  kCurrentLimit = 38,      // 2, 2.69 mA
   kVelocityLimit = 44,     // 4, 0.229 rev/min
   kMaxPositionLimit = 48,  // 4
   kMinPositionLimit = 52,  // 4
   kTorqueEnable = 64,      // 1
+  kStatusReturnLevel = 68,  // 1 (0: PING only, 1: PING and READ, 2: all)
   kHardwareErrorStatus = 70,  // 1
+  kGoalCurrent = 102,      // 2, 2.69 mA
   kProfileAcceleration = 108,  // 4, 214.577 rev/min^2
   kProfileVelocity = 112,  // 4, 0.229 rev/min
   kGoalPosition = 116,     // 4
   kMoving = 122,           // 1
+  kPresentCurrent = 126,   // 2, signed, 2.69 mA
   kPresentVelocity = 128,  // 4
   kPresentPosition = 132,  // 4
 };
@@ -56,6 +61,19 @@ inline constexpr double kAccelerationUnit = 214.577 * 2.0 * 3.141592653589793238
 inline constexpr double kCountsPerTurn = 4096.0;
 inline constexpr double kRadPerCount = 2.0 * 3.14159265358979323846 / kCountsPerTurn;  // position resolution
 inline constexpr std::int32_t kCentreCount = 2048;  // 0 rad
+inline constexpr double kCurrentUnit = 2.69e-3;    // A per Goal / Present Current unit (XM430)
+inline constexpr std::uint8_t kPositionMode = 3, kCurrentBasedPositionMode = 5;
+
+// The bit rate of a Baud Rate (address 8) value; 0 for one the X series does not have.
+unsigned baud_of_index(std::uint8_t index);
+// "position", "current-based position", ... for an Operating Mode value.
+const char* operating_mode_name(std::uint8_t mode);
+
+// One tick of the backend's bus traffic for `servos` servos (a SYNC WRITE of goals and
+// two SYNC READs, 8 and 7 bytes each), s: the bytes at `baud`, each servo's return delay
+// twice, and `usb_latency_s` for each of the two reads (an FTDI adapter holds a short
+// reply up to its latency timer).
+double tick_bus_seconds(std::size_t servos, unsigned baud, double return_delay_s, double usb_latency_s);
 
 // Names of the bits set in a Hardware Error Status byte (X-series e-Manual): "overload",
 // "overheating", ...; empty for 0.

@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 namespace eyehand::rig {
@@ -33,6 +35,7 @@ class PtuHead : public JointGroup {
   void do_cleanup() override;
   Status do_read(JointGroupState& state) override;
   Status do_write(const std::vector<double>& targets) override;
+  Status do_halt(const std::vector<double>& hold) override;
 
  private:
   double rad_per_count(int axis) const { return arcsec_to_rad(session_->info().resolution_arcsec[axis]); }
@@ -43,7 +46,7 @@ class PtuHead : public JointGroup {
 
 class PtuBackend : public Backend {
  public:
-  explicit PtuBackend(const BackendContext& ctx) : pacer_(ctx.tick_seconds) {
+  explicit PtuBackend(const BackendContext& ctx) : pacer_(ctx.tick_seconds), tick_s_(ctx.tick_seconds) {
     const Params& p = ctx.params;
     pace_ = p.get<bool>("pace", true);
     options_.port = p.require<std::string>("port");
@@ -58,6 +61,16 @@ class PtuBackend : public Backend {
       p.fail("timeout", "expected a deadline in (0, 10] s, got " + std::to_string(options_.timeout_s));
     }
     p.finish();
+    // The loop's tick against the wire: a goal and a measurement of both axes per tick.
+    const double wire = tick_wire_seconds(options_.baud, 0.0);
+    if (wire > tick_s_) {
+      char ms[64];
+      std::snprintf(ms, sizeof ms, "%.1f ms at %u baud, longer than the %.1f ms tick", wire * 1e3, options_.baud, tick_s_ * 1e3);
+      warnings_.push_back("PTU on '" + options_.port + "': a tick's commands and position query take " + ms +
+                          ": every position is a tick old; set the unit's host port to 115200 with @(115200,0,T) "
+                          "(PTU manual 4.7.1) and baud: 115200 here");
+      std::cerr << "eyehand: warning: " << warnings_.back() << "\n";
+    }
   }
 
   std::unique_ptr<JointGroup> make_joint_group(const ComponentContext& ctx) override {
@@ -83,6 +96,9 @@ class PtuBackend : public Backend {
 
   std::string info_json() const override {
     nlohmann::json j{{"port", options_.port}, {"baud", options_.baud}};
+    j["tick_wire_ms"] = tick_wire_seconds(options_.baud, 0.0) * 1e3;
+    j["tick_ms"] = tick_s_ * 1e3;
+    j["warnings"] = warnings_;
     if (head_ && head_->session()) {
       const UnitInfo& u = head_->session()->info();
       j["firmware"] = u.version;
@@ -104,6 +120,8 @@ class PtuBackend : public Backend {
   SessionOptions options_;
   PtuHead* head_ = nullptr;
   device::TickPacer pacer_;
+  double tick_s_;
+  std::vector<std::string> warnings_;
   bool pace_ = true;
 };
 
@@ -190,6 +208,12 @@ Status PtuHead::do_write(const std::vector<double>& targets) {
   }
   session_->set_goal(c[0], c[1]);
   return Status::ok();
+}
+
+Status PtuHead::do_halt(const std::vector<double>&) {
+  // H stops the axes where they are now; a goal at the last measured position would
+  // send them back by up to a tick's motion.
+  return session_->halt(backend_.options().timeout_s * 2);
 }
 
 }  // namespace

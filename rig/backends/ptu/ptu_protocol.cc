@@ -32,16 +32,30 @@ const char* reply_kind_name(Reply::Kind kind) {
 
 std::optional<double> reply_number(const Reply& reply) {
   if (reply.kind != Reply::Kind::kOk) return std::nullopt;
+  // The first word that is a number: last in "Current Pan position is 1200", first in
+  // "185.1428 seconds arc per Pan position", alone in terse feedback.
   const std::string& t = reply.text;
-  std::size_t end = t.find_last_not_of(" \t");
-  if (end == std::string::npos) return std::nullopt;
-  std::size_t begin = t.find_last_of(" \t", end);
-  begin = begin == std::string::npos ? 0 : begin + 1;
-  const std::string word = t.substr(begin, end + 1 - begin);
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
-  if (ec != std::errc() || ptr != word.data() + word.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
+  std::size_t at = 0;
+  while (at < t.size()) {
+    const std::size_t begin = t.find_first_not_of(" \t", at);
+    if (begin == std::string::npos) break;
+    std::size_t end = t.find_first_of(" \t", begin);
+    if (end == std::string::npos) end = t.size();
+    double v = 0;
+    const char* first = t.data() + begin;
+    if (*first == '+') ++first;
+    const auto [ptr, ec] = std::from_chars(first, t.data() + end, v);
+    if (ec == std::errc() && ptr == t.data() + end) return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+    at = end;
+  }
+  return std::nullopt;
+}
+
+double tick_wire_seconds(unsigned baud, double usb_latency_s) {
+  // "PP-1234 TP-567 " and its "*\r\n*\r\n", then "PP TP " and "* -1234\r\n* -567\r\n":
+  // a goal and a measurement of both axes, with five-digit counts.
+  const double bytes = 15 + 6 + 6 + 18;
+  return bytes * 10.0 / baud + 2 * usb_latency_s;
 }
 
 std::optional<long> reply_count(const Reply& reply) {

@@ -43,13 +43,19 @@ struct Reply {
 };
 const char* reply_kind_name(Reply::Kind kind);
 
-// The number at the end of a query's answer, terse ("1200") or verbose
-// ("Current Pan position is 1200"). nullopt when there is none or it is not a number.
+// The number in a query's answer, terse ("1200") or verbose ("Current Pan position is
+// 1200", "185.1428 seconds arc per Pan position"): its first word that is a number.
+// nullopt when there is none or it is not finite.
 std::optional<double> reply_number(const Reply& reply);
 // The same number as a count (positions, limits, speeds): nullopt unless it is a whole
 // number within +-kMaxCount, so that a garbled "* 1e300" never reaches an integer cast.
 inline constexpr long kMaxCount = 2147483647;
 std::optional<long> reply_count(const Reply& reply);
+
+// One tick of the backend's traffic with the unit (a goal for both axes and a position
+// query, with their replies), s, at `baud`, plus `usb_latency_s` for each of its two
+// waits for a reply (a USB adapter's latency timer).
+double tick_wire_seconds(unsigned baud, double usb_latency_s);
 
 // Splits the unit's byte stream into replies. Alerts are taken out wherever they
 // appear (also glued to the front of a reply: "!P*").

@@ -113,6 +113,9 @@ void Session::setup(bool first) {
   ok("FT ");
   ok("ED ");
   ok("CI ");
+  // Immediate position execution: a unit left in slaved mode (S) would hold every goal
+  // until an A, and the head would not move.
+  ok("I ");
   const char axes[2] = {'P', 'T'};
   for (int a = 0; a < 2; ++a) {
     if (options_.speed[a] > 0) ok(command(std::string(1, axes[a]) + "S", options_.speed[a]));
@@ -169,6 +172,25 @@ void Session::fault(const std::string& message, bool lasting) {
 void Session::set_goal(long pan, long tilt) {
   std::lock_guard lock(mutex_);
   goal_ = std::array<long, 2>{pan, tilt};
+}
+
+Status Session::halt(double timeout_s) {
+  std::unique_lock lock(mutex_);
+  const std::uint64_t before = halts_sent_;
+  halt_requested_ = true;
+  goal_.reset();
+  if (!thread_.joinable()) {
+    lock.unlock();
+    std::vector<Reply> r;
+    std::string error;
+    const bool sent = converse("H ", 1, r, error);
+    return sent ? Status::ok() : Status(StatusCode::kDeviceError, "PTU on '" + options_.port + "': halt: " + error);
+  }
+  if (!cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return halts_sent_ > before || stop_; })) {
+    return {StatusCode::kDeviceError, "PTU on '" + options_.port + "': halt (H) not acknowledged within " + std::to_string(timeout_s) + " s"};
+  }
+  if (!halt_error_.empty()) return {StatusCode::kDeviceError, "PTU on '" + options_.port + "': halt: " + halt_error_};
+  return Status::ok();
 }
 
 Status Session::latest(Sample& out) {
@@ -230,6 +252,23 @@ void Session::run() {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
         continue;
       }
+    }
+    bool halt = false;
+    {
+      std::lock_guard lock(mutex_);
+      halt = halt_requested_;
+    }
+    if (halt) {
+      // Before anything else: the unit decelerates and stays where it stops.
+      const bool sent = converse("H ", 1, r, error);
+      {
+        std::lock_guard lock(mutex_);
+        halt_requested_ = false;
+        halt_error_ = sent ? (r[0].kind == Reply::Kind::kOk ? "" : "refused: " + r[0].text) : error;
+        sent_goal_.reset();
+        ++halts_sent_;
+      }
+      cv_.notify_all();
     }
     std::optional<std::array<long, 2>> goal;
     {

@@ -48,7 +48,7 @@ struct Sample {
 
 class Session {
  public:
-  // Opens the port and runs the set-up (ft ed ci, speeds, then pr tr pn px tn tx pu
+  // Opens the port and runs the set-up (ft ed ci i, speeds, then pr tr pn px tn tx pu
   // tu). Throws std::runtime_error naming the port and what failed.
   explicit Session(SessionOptions options);
   ~Session();  // stops the thread, closes the port
@@ -60,6 +60,9 @@ class Session {
 
   void start();  // the I/O thread
   void set_goal(long pan_counts, long tilt_counts);
+  // Halts both axes (H) before anything else is sent, and forgets the goal so that it is
+  // not sent again; waits until the unit acknowledged it or `timeout_s` passed.
+  Status halt(double timeout_s);
   // The newest sample; kDeviceError (once per event, or while it lasts) for faults.
   Status latest(Sample& out);
   // Waits until an exchange that began at or after `since_ns` has ended, or the
@@ -87,6 +90,9 @@ class Session {
   std::string event_;    // a one-shot fault to report at the next read
   std::string lasting_;  // a fault that lasts until the next good sample
   bool banner_seen_ = false;
+  bool halt_requested_ = false;  // under mutex_
+  std::uint64_t halts_sent_ = 0;  // under mutex_
+  std::string halt_error_;        // under mutex_: why the last H failed
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

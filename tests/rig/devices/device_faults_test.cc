@@ -81,7 +81,9 @@ class DeviceFault : public ::testing::TestWithParam<FaultCase> {
       group_ = "head";
     } else {
       emu_ = make_test_dynamixel_chain(22);
-      rig_ = std::make_unique<Rig>(config_from_text(dynamixel_rig_yaml(emu_->device_path().string(), 0.2, 0.02)));
+      // rearm: recovery after a power cycle is what these cases test (without it a servo
+      // that lost torque stays limp: TorqueAndModes in torque_test.cc).
+      rig_ = std::make_unique<Rig>(config_from_text(dynamixel_rig_yaml(emu_->device_path().string(), 0.2, 0.02, ", rearm: true")));
       device_ = "dynamixel bus '" + emu_->device_path().string() + "'";
       group_ = "arm";
     }

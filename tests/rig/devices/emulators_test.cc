@@ -34,7 +34,7 @@ TEST(PtuEmulator, SetUpAsTheRosDriverDoesThenMovesAtTheConfiguredSpeed) {
   EXPECT_EQ(exchange(port, "CI ", 1), "*\r\n");
   EXPECT_EQ(exchange(port, "PR ", 1), "* 185.1428\r\n");
   EXPECT_EQ(exchange(port, "PX TN ", 2), "* 3090\r\n* -907\r\n");
-  EXPECT_EQ(exchange(port, "PP4000 ", 1), "! Maximum allowable Pan position exceeded\r\n");
+  EXPECT_EQ(exchange(port, "PP4000 ", 1), "! Maximum allowable Pan position is 3090\r\n");
   EXPECT_EQ(exchange(port, "PS500 PA100000 PP500 ", 3), "*\r\n*\r\n*\r\n");
   // 500 counts at 500 counts/s: about a second; half-way after ~0.5 s.
   std::this_thread::sleep_for(400ms);

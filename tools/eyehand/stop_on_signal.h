@@ -1,0 +1,56 @@
+// Ctrl-C and SIGTERM for the commands that move a rig. The first signal asks the rig for
+// an emergency stop (Rig::request_stop), which its control loop carries out at the end of
+// the step it is in: the PTU halts (H), the servos hold where they are, the loop ends with
+// an error, the recording stays incomplete and the program exits non-zero. A second
+// signal lets go at once (Rig::release_now: the servos' torque off) and ends the process.
+// A signal while the rig is not active (before activation, or while a command computes
+// after it) ends the program as it would without this. Should the loop not end within a
+// grace period (a computation between ticks), the program exits anyway: the devices keep
+// holding their last goal.
+#pragma once
+
+#include "rig/rig.h"
+
+#include <memory>
+#include <thread>
+
+namespace eyehand::cli {
+
+class StopOnSignal {
+ public:
+  // Installs the handlers (SIGINT, SIGTERM); the rig must outlive this object.
+  explicit StopOnSignal(rig::Rig& rig);
+  // Restores the previous handlers.
+  ~StopOnSignal();
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+  // The first stop signal this process received (0: none): main() exits with 128 + it.
+  static int signal_received();
+
+ private:
+  void watch();
+  rig::Rig& rig_;
+  std::thread watcher_;
+};
+
+// A rig with its stop: the watch goes before the rig does.
+class StoppableRig {
+ public:
+  explicit StoppableRig(std::unique_ptr<rig::Rig> rig) : rig_(std::move(rig)), stop_(*rig_) {}
+  rig::Rig& operator*() { return *rig_; }
+  rig::Rig* operator->() { return rig_.get(); }
+  rig::Rig& get() { return *rig_; }
+
+ private:
+  std::unique_ptr<rig::Rig> rig_;
+  StopOnSignal stop_;
+};
+
+// A command's exit code, or 128 + the stop signal when one came (the shell's convention).
+inline int exit_code_after_signals(int code) {
+  const int sig = StopOnSignal::signal_received();
+  return sig ? 128 + sig : code;
+}
+
+}  // namespace eyehand::cli
