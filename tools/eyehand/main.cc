@@ -85,11 +85,15 @@ int main(int argc, char** argv) {
   }
   try {
     for (auto& [sub, run] : runners) {
-      if (sub->parsed()) return eyehand::cli::exit_code_after_signals(run());
+      if (!sub->parsed()) continue;
+      const int code = run();
+      if (eyehand::cli::StopOnSignal::signal_received()) eyehand::cli::exit_after_signal(eyehand::cli::exit_code_after_signals(code));
+      return code;
     }
   } catch (const std::exception& e) {
-    std::cerr << "eyehand: error: " << e.what() << "\n";
-    return eyehand::cli::exit_code_after_signals(1);
+    std::cerr << "eyehand: error: " << e.what() << std::endl;
+    if (eyehand::cli::StopOnSignal::signal_received()) eyehand::cli::exit_after_signal(eyehand::cli::exit_code_after_signals(1));
+    return 1;
   }
   return 1;
 }

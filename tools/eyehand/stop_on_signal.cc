@@ -42,6 +42,11 @@ std::string signal_name(int sig) { return sig == SIGINT ? "SIGINT (Ctrl-C)" : si
 
 int StopOnSignal::signal_received() { return g_first_signal.load(); }
 
+void exit_after_signal(int code) {
+  std::fflush(nullptr);
+  ::_exit(code);
+}
+
 StopOnSignal::StopOnSignal(rig::Rig& rig) : rig_(rig) {
   if (g_installed.exchange(true)) throw std::logic_error("StopOnSignal: one at a time");
   if (::pipe2(g_pipe, O_CLOEXEC) != 0) {

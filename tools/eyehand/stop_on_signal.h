@@ -53,4 +53,9 @@ inline int exit_code_after_signals(int code) {
   return sig ? 128 + sig : code;
 }
 
+// After a stop signal the rig is already stopped and released by its owner's scope:
+// what is left (static destructors, unloading libraries) only delays the exit a user is
+// waiting for, so the output is flushed and the process ends here.
+[[noreturn]] void exit_after_signal(int code);
+
 }  // namespace eyehand::cli

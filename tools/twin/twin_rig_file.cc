@@ -63,6 +63,10 @@ void write_twin_rig_file(const TwinRigFile& t, const fs::path& file) {
         if (j.prismatic) jn["prismatic"] = true;
       }
       if (j.max_velocity > 0) jn["max_velocity"] = j.max_velocity;
+      // The unit's own ramp (PA/TA) shapes the twin's head: up to full speed within a
+      // tick, as the simulated rig's step limit allows, rather than the unit's power-up
+      // 2000 positions/s^2 (~1.8 rad/s^2), which a lab's rig file would raise too.
+      if (g.ptu && j.max_velocity > 0) jn["acceleration"] = j.max_velocity / c.tick_seconds;
       joints[j.name] = jn;
     }
     n["joints"] = joints;
