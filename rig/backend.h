@@ -64,6 +64,14 @@ class Backend {
   virtual void on_rig_activate() {}
   virtual void on_rig_deactivate() {}
 
+  // Stops every device at once where it is (Ctrl-C): the PTU halts, servos take their last
+  // measured position as goal, and no further goal goes out until the backend's components
+  // are activated again, whatever the control loop still writes. Called from a thread
+  // other than the control loop's (Rig::request_stop), so a backend that implements it
+  // must serialise it with its own device I/O; the loop's emergency_stop() follows. Never
+  // throws; the default does nothing (a simulator stops in the loop's emergency_stop).
+  virtual void halt_now() noexcept {}
+
   // Lets go of every device at once (a second Ctrl-C): servos' torque off. Called from a
   // thread other than the control loop's, possibly while a step() runs, so a backend
   // that implements it must serialise it with its own device I/O. Never throws.

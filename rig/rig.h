@@ -74,9 +74,10 @@ class Rig {
   // to read or hold its position; kNotActive unless active.
   Status emergency_stop(const std::string& reason);
   bool emergency_stopped() const { return !stop_reason_.empty(); }
-  // Thread-safe (a signal's watcher calls it): asks for emergency_stop(reason), which the
-  // control loop's thread carries out at the end of the step() it is in, or at the next
-  // (within a tick); that step() returns kEmergencyStop. A recording is then left
+  // Thread-safe (a signal's watcher calls it): every backend stops its devices at once
+  // (Backend::halt_now: the PTU halts, servos hold their measured position), and
+  // emergency_stop(reason) follows on the control loop's thread at the end of the step()
+  // it is in, or at the next; that step() returns kEmergencyStop. A recording is then left
   // incomplete, even by deactivate(). False, and nothing asked, unless active.
   bool request_stop(const std::string& reason);
   // Thread-safe: every backend lets go of its devices at once (Backend::release_now: the

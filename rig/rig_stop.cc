@@ -1,7 +1,7 @@
-// The rig's stop from outside its control loop (a signal's watcher thread): asked for
-// here, carried out by the loop's own thread in step(), so that no device is talked to
-// from two threads; only release_now() reaches into the backends from another thread,
-// and each backend serialises that with its own I/O.
+// The rig's stop from outside its control loop (a signal's watcher thread): the devices
+// stop at once (Backend::halt_now, which each backend serialises with its own I/O), and
+// the loop's own thread carries out the rest in step() (refusing commands, holding the
+// groups, the status that ends the run). release_now() lets go the same way.
 #include "rig/rig.h"
 
 namespace eyehand::rig {
@@ -13,6 +13,12 @@ bool Rig::request_stop(const std::string& reason) {
     requested_reason_ = reason.empty() ? std::string("stop requested") : reason;
   }
   stop_requested_ = true;
+  // The devices stop now, not at the loop's next step: a loop that is slow this tick (a
+  // long observation, a loaded machine) must not delay a stop.
+  std::lock_guard lock(devices_mutex_);
+  for (std::size_t i = 0; i < backends_.size(); ++i) {
+    if (!hung(i)) backends_[i].second->halt_now();
+  }
   return true;
 }
 

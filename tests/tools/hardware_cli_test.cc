@@ -108,7 +108,7 @@ TEST(HardwareCli, ProbeRefusesMovesThatAreNotAFirstMove) {
   EXPECT_TRUE(lab.writes().empty()) << "a refused move wrote to a servo";
 }
 
-TEST(HardwareCli, ProbeNamesTheLatencyTimerAndARebootClearsAnAlert) {
+TEST(HardwareCli, ProbeNamesTheLatencyTimerARebootClearsAnAlertAndReleaseLetsGo) {
   Lab lab;
   TempDir sys("hardware_cli_sysfs");
   const auto name = std::filesystem::canonical(lab.chain->device_path()).filename();
@@ -121,9 +121,25 @@ TEST(HardwareCli, ProbeNamesTheLatencyTimerAndARebootClearsAnAlert) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("--reboot 1"), std::string::npos) << r.output;
-  const Result reboot = run("probe --rig " + lab.rig() + " --reboot 1");
+  // The servos hold from another program's run; --release lets them go at the end.
+  lab.chain->with_model<DynamixelModel>([](DynamixelModel& m) {
+    for (std::uint8_t id = 2; id <= 7; ++id) {
+      const std::string on = std::string("\xFF\xFF\xFD\x00", 4) + char(id) + std::string("\x06\x00\x03\x40\x00\x01", 6);
+      std::vector<std::uint8_t> b(on.begin(), on.end());
+      std::uint16_t crc = 0;  // CRC-16 (0x8005), bit by bit
+      for (std::uint8_t x : b) {
+        crc ^= static_cast<std::uint16_t>(x << 8);
+        for (int k = 0; k < 8; ++k) crc = (crc & 0x8000) ? static_cast<std::uint16_t>((crc << 1) ^ 0x8005) : static_cast<std::uint16_t>(crc << 1);
+      }
+      m.receive(on + char(crc & 0xFF) + char(crc >> 8), 0.0, 1000000);  // WRITE 1 to Torque Enable
+    }
+  });
+  ASSERT_TRUE(lab.chain->with_model<DynamixelModel>([](auto& m) { return m.torque_enabled(2); }));
+  const Result reboot = run("probe --rig " + lab.rig() + " --reboot 1 --release");
   ASSERT_EQ(reboot.exit_code, 0) << reboot.output;
   EXPECT_EQ(lab.chain->with_model<DynamixelModel>([](auto& m) { return m.hardware_error(1); }), 0) << reboot.output;
+  for (std::uint8_t id = 1; id <= 7; ++id)
+    EXPECT_FALSE(lab.chain->with_model<DynamixelModel>([&](auto& m) { return m.torque_enabled(id); })) << "servo " << int(id) << " held";
 }
 
 TEST(HardwareCli, ScanFindsTheServos) {

@@ -101,6 +101,29 @@ class DynamixelBackend : public Backend {
     return cycle(true);
   }
 
+  void halt_now() noexcept override {
+    try {
+      std::lock_guard lock(mutex_);
+      halted_ = true;
+      std::vector<std::uint8_t> ids;
+      Bytes data;
+      // Only what the bus mutex guards is touched here: the groups' goals belong to the
+      // loop's thread, whose emergency_stop() sets them to the same hold later.
+      for (DynamixelGroup* g : groups_) {
+        for (std::size_t i = 0; i < g->joints().size(); ++i) {
+          const auto it = present_.find(g->joints()[i].id);
+          if (it == present_.end() || g->disarmed(i)) continue;
+          ids.push_back(g->joints()[i].id);
+          put_u32(data, static_cast<std::uint32_t>(it->second));
+        }
+      }
+      if (!ids.empty()) (void)bus_.sync_write(kGoalPosition, 4, ids, data);
+    } catch (...) {
+    }
+  }
+  // Goals go out again (a new activation after a halt).
+  void resume() { halted_ = false; }
+
   void release_now() noexcept override {
     try {
       std::lock_guard lock(mutex_);
@@ -115,8 +138,14 @@ class DynamixelBackend : public Backend {
     }
   }
 
-  void add(DynamixelGroup* g) { groups_.push_back(g); }
-  void remove(DynamixelGroup* g) { groups_.erase(std::remove(groups_.begin(), groups_.end(), g), groups_.end()); }
+  void add(DynamixelGroup* g) {
+    std::lock_guard lock(mutex_);
+    groups_.push_back(g);
+  }
+  void remove(DynamixelGroup* g) {
+    std::lock_guard lock(mutex_);
+    groups_.erase(std::remove(groups_.begin(), groups_.end(), g), groups_.end());
+  }
   Bus& bus() { return bus_; }
   // Every use of the bus holds it: release_now() comes from another thread.
   std::recursive_mutex& mutex() { return mutex_; }
@@ -210,7 +239,7 @@ class DynamixelBackend : public Backend {
 
   Status exchange(const std::vector<DynamixelGroup*>& live, bool write_goals) {
     read_everything_ = false;
-    if (write_goals) {
+    if (write_goals && !halted_) {  // halted: the servos hold where halt_now() put them
       std::vector<std::uint8_t> ids;
       Bytes data;
       for (DynamixelGroup* g : live) {
@@ -260,6 +289,7 @@ class DynamixelBackend : public Backend {
           problem = Status(StatusCode::kDeviceError, msg.str());
         }
         const auto pos = static_cast<std::int32_t>(get_u32(r.data, 4));
+        present_[j.id] = pos;
         if (g->is_active() && f.data[0] == 0 && !released_ && !(f.data[kHardwareErrorStatus - kTorqueEnable])) {
           Status lost = lost_torque(*g, i, pos);
           if (problem.is_ok()) problem = lost;
@@ -279,7 +309,9 @@ class DynamixelBackend : public Backend {
   double tick_s_;
   bool pace_ = true, release_ = false, rearm_ = false;
   bool released_ = false;
+  bool halted_ = false;  // by halt_now(): no goals until an activation
   bool read_everything_ = false;
+  std::map<std::uint8_t, std::int32_t> present_;  // counts, the last measured
   std::recursive_mutex mutex_;
   std::vector<DynamixelGroup*> groups_;
   std::map<std::uint8_t, nlohmann::json> found_;
@@ -459,6 +491,7 @@ void DynamixelGroup::arm(std::size_t index, const ServoFound& f, std::int32_t pr
 
 void DynamixelGroup::do_activate() {
   std::lock_guard lock(backend_.mutex());
+  backend_.resume();
   if (Status s = backend_.cycle(false); !s) throw std::runtime_error("joint group '" + name() + "': " + s.message());
   JointGroup::do_activate();  // goal = measured position
   disarmed_.assign(joints_.size(), false);

@@ -32,6 +32,7 @@ class PtuHead : public JointGroup {
 
  protected:
   void do_configure() override;
+  void do_activate() override;
   void do_cleanup() override;
   Status do_read(JointGroupState& state) override;
   Status do_write(const std::vector<double>& targets) override;
@@ -111,6 +112,13 @@ class PtuBackend : public Backend {
     return j.dump();
   }
 
+  void halt_now() noexcept override {
+    try {
+      if (head_ && head_->session()) (void)head_->session()->halt(options_.timeout_s * 2);
+    } catch (...) {
+    }
+  }
+
   void forget(PtuHead* g) {
     if (head_ == g) head_ = nullptr;
   }
@@ -181,6 +189,11 @@ void PtuHead::do_configure() {
   }
   set_spec(std::move(spec));
   session_->start();
+}
+
+void PtuHead::do_activate() {
+  session_->resume();  // goals again after a halt
+  JointGroup::do_activate();
 }
 
 void PtuHead::do_cleanup() { session_.reset(); }

@@ -171,13 +171,19 @@ void Session::fault(const std::string& message, bool lasting) {
 
 void Session::set_goal(long pan, long tilt) {
   std::lock_guard lock(mutex_);
-  goal_ = std::array<long, 2>{pan, tilt};
+  if (!halted_) goal_ = std::array<long, 2>{pan, tilt};
+}
+
+void Session::resume() {
+  std::lock_guard lock(mutex_);
+  halted_ = false;
 }
 
 Status Session::halt(double timeout_s) {
   std::unique_lock lock(mutex_);
   const std::uint64_t before = halts_sent_;
   halt_requested_ = true;
+  halted_ = true;
   goal_.reset();
   if (!thread_.joinable()) {
     lock.unlock();

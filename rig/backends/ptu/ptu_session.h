@@ -60,9 +60,12 @@ class Session {
 
   void start();  // the I/O thread
   void set_goal(long pan_counts, long tilt_counts);
-  // Halts both axes (H) before anything else is sent, and forgets the goal so that it is
-  // not sent again; waits until the unit acknowledged it or `timeout_s` passed.
+  // Halts both axes (H) before anything else is sent, forgets the goal and ignores new
+  // ones until resume(); waits until the unit acknowledged it or `timeout_s` passed.
+  // Thread-safe.
   Status halt(double timeout_s);
+  // Takes goals again (a new activation).
+  void resume();
   // The newest sample; kDeviceError (once per event, or while it lasts) for faults.
   Status latest(Sample& out);
   // Waits until an exchange that began at or after `since_ns` has ended, or the
@@ -91,6 +94,7 @@ class Session {
   std::string lasting_;  // a fault that lasts until the next good sample
   bool banner_seen_ = false;
   bool halt_requested_ = false;  // under mutex_
+  bool halted_ = false;           // under mutex_: goals are ignored
   std::uint64_t halts_sent_ = 0;  // under mutex_
   std::string halt_error_;        // under mutex_: why the last H failed
   std::atomic<bool> stop_{false};
