@@ -55,11 +55,26 @@ struct Lab {
   std::string rig() const { return quoted(rig_file.string()); }
 };
 
-TEST(HardwareCli, ProbeAndInfoWriteNothingToTheDevices) {
+// A fake sysfs under the test's folder: the chain's port is an FTDI adapter whose latency
+// timer is the factory's 16 ms.
+std::filesystem::path fake_sysfs(const Lab& lab) {
+  const auto name = std::filesystem::canonical(lab.chain->device_path()).filename();
+  const auto sys = lab.dir.path() / "sys";
+  std::filesystem::create_directories(sys / "bus/usb-serial/devices" / name);
+  std::ofstream(sys / "bus/usb-serial/devices" / name / "latency_timer") << "16\n";
+  return sys;
+}
+
+TEST(HardwareCli, ProbeAndInfoWriteNothingToTheDevicesAndProbeNamesWhatIsWrong) {
   Lab lab;
-  const Result probe = run("probe --rig " + lab.rig());
+  lab.chain->with_model<DynamixelModel>([](DynamixelModel& m) { m.alert(0); });  // servo 1 latches an overload
+  const Result probe = run("probe --rig " + lab.rig() + " --sysfs-root " + quoted(fake_sysfs(lab).string()));
   ASSERT_EQ(probe.exit_code, 0) << probe.output;
   EXPECT_NE(probe.output.find("arm_joint_7"), std::string::npos) << probe.output;
+  EXPECT_NE(probe.output.find("warning: dynamixel: port '" + lab.chain->device_path().string() + "': the USB adapter's latency timer is 16 ms"),
+            std::string::npos)
+      << probe.output;
+  EXPECT_NE(probe.output.find("--reboot 1"), std::string::npos) << probe.output;
   const Result info = run("info --rig " + lab.rig());
   ASSERT_EQ(info.exit_code, 0) << info.output;
   EXPECT_TRUE(lab.writes().empty()) << "probe or info wrote " << lab.writes().size() << " times to a servo, first to address "
@@ -108,19 +123,9 @@ TEST(HardwareCli, ProbeRefusesMovesThatAreNotAFirstMove) {
   EXPECT_TRUE(lab.writes().empty()) << "a refused move wrote to a servo";
 }
 
-TEST(HardwareCli, ProbeNamesTheLatencyTimerARebootClearsAnAlertAndReleaseLetsGo) {
+TEST(HardwareCli, ARebootClearsAnAlertAndReleaseLetsGo) {
   Lab lab;
-  TempDir sys("hardware_cli_sysfs");
-  const auto name = std::filesystem::canonical(lab.chain->device_path()).filename();
-  std::filesystem::create_directories(sys.path() / "bus/usb-serial/devices" / name);
-  std::ofstream(sys.path() / "bus/usb-serial/devices" / name / "latency_timer") << "16\n";
   lab.chain->with_model<DynamixelModel>([](DynamixelModel& m) { m.alert(0); });  // servo 1 latches an overload
-  const Result r = run("probe --rig " + lab.rig() + " --sysfs-root " + quoted(sys.path().string()));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("warning: dynamixel: port '" + lab.chain->device_path().string() + "': the USB adapter's latency timer is 16 ms"),
-            std::string::npos)
-      << r.output;
-  EXPECT_NE(r.output.find("--reboot 1"), std::string::npos) << r.output;
   // The servos hold from another program's run; --release lets them go at the end.
   lab.chain->with_model<DynamixelModel>([](DynamixelModel& m) {
     for (std::uint8_t id = 2; id <= 7; ++id) {

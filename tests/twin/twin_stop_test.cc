@@ -30,19 +30,22 @@ using Clock = std::chrono::steady_clock;
 double steady_now_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
 // `eyehand ARGS` in a process group of its own, output to `log`.
+// The arguments are made before fork(): the twin's threads run in this process, and the
+// child may call only async-signal-safe functions until it execs.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<std::string> all{EYEHAND_PROGRAM};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string log_path = log.string();
   const pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) _exit(126);
     dup2(fd, 1);
     dup2(fd, 2);
-    std::vector<std::string> all{EYEHAND_PROGRAM};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
     execv(EYEHAND_PROGRAM, argv.data());
     _exit(127);
   }

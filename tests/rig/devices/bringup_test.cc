@@ -37,6 +37,8 @@ TEST(Scan, FindsEveryServoAtItsOwnBaudRateAndThePtuAtItsRate) {
   bringup::ScanOptions o;
   o.port = chain->device_path().string();
   o.quiet_s = 0.03;
+  const std::vector<unsigned> ptu_bauds = o.ptu_bauds, dynamixel_bauds = o.dynamixel_bauds;
+  o.ptu_bauds = {};  // the PTU's rates are tried on the PTUs below (time: each rate waits)
   const bringup::ScanResult r = bringup::scan_port(o);
   std::vector<std::pair<int, unsigned>> found;
   for (const auto& s : r.servos) found.emplace_back(s.id, s.baud);
@@ -50,6 +52,8 @@ TEST(Scan, FindsEveryServoAtItsOwnBaudRateAndThePtuAtItsRate) {
     pc.baud = baud;
     auto ptu = emulators::make_ptu_emulator(pc, {baud, 1, {}});
     o.port = ptu->device_path().string();
+    o.ptu_bauds = ptu_bauds;
+    o.dynamixel_bauds = {1000000};  // a PING the unit must take in its stride
     const bringup::ScanResult p = bringup::scan_port(o);
     ASSERT_EQ(p.ptus.size(), 1u) << baud;
     EXPECT_EQ(p.ptus[0].baud, baud);

@@ -164,7 +164,7 @@ TEST(Gripper, CurrentBasedPositionHoldsAnObjectWithoutAnOverload) {
       c.return_delay = 0;
       c.initial_position = 2548;
       c.object_at = 2448;
-      c.overload_after_s = 0.3;
+      c.overload_after_s = 0.2;
       servos.push_back(c);
     }
     auto chain = emulators::make_dynamixel_emulator(servos, {1000000, 1, {}});
@@ -176,7 +176,7 @@ TEST(Gripper, CurrentBasedPositionHoldsAnObjectWithoutAnOverload) {
     JointGroup& g = rig.gripper();
     ASSERT_TRUE(g.write(JointCommand::position({0.0, 0.0})));  // closed: 500 counts in, past the object
     std::string said;
-    for (int t = 0; t < 40; ++t) {  // 0.8 s
+    for (int t = 0; t < 25; ++t) {  // 0.5 s
       const Status s = rig.step();
       if (!s) said += s.message() + "\n";
     }
