@@ -4,6 +4,7 @@
 #include "rig/emulators/dynamixel_emulator.h"
 #include "rig/emulators/ptu_emulator.h"
 #include "tests/temp_dir.h"
+#include "tools/eyehand/first_move.h"
 #include "tests/tools/program.h"
 
 #include <gtest/gtest.h>
@@ -113,14 +114,32 @@ TEST(HardwareCli, ProbeMovesOneJointAndBackAndReleasesNothing) {
 TEST(HardwareCli, ProbeRefusesMovesThatAreNotAFirstMove) {
   Lab lab;
   for (const auto& [move, named] : std::vector<std::pair<std::string, std::string>>{
-           {"arm_joint_2 1e300", "1e300 deg is not a move"},
-           {"arm_joint_2 nan", "nan deg is not a move"},
+           {"arm_joint_2 1e300", "1e300 deg is not a move"},  // refused before a device opens
            {"arm_joint_2 20", "confirm it on a terminal or give --large-move"}}) {
     const Result r = run("probe --rig " + lab.rig() + " --move " + move);
     EXPECT_NE(r.exit_code, 0) << move << ":\n" << r.output;
     EXPECT_NE(r.output.find(named), std::string::npos) << move << ":\n" << r.output;
   }
   EXPECT_TRUE(lab.writes().empty()) << "a refused move wrote to a servo";
+}
+
+TEST(FirstMove, ValuesThatAreNoMoveAreRefusedNamingThemAndLargeOnesNeedAConfirmation) {
+  for (const auto& [text, named] : std::vector<std::pair<std::string, std::string>>{
+           {"1e300", "1e300 deg is not a move"}, {"nan", "nan deg is not a move"}, {"-inf", "-inf deg is not a move"},
+           {"181", "181 deg is not a move"}, {"five", "'five' is not a number"}, {"3x", "'3x' is not a number"},
+           {"0", "0 deg moves nothing"}}) {
+    try {
+      cli::parse_move_degrees(text);
+      ADD_FAILURE() << text << " was taken for a move";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(cli::parse_move_degrees("-3.5"), -3.5);
+  EXPECT_EQ(cli::first_move_refusal(5.0, "deg", false, false), "");
+  EXPECT_NE(cli::first_move_refusal(-5.5, "deg", false, false), "");
+  EXPECT_EQ(cli::first_move_refusal(20, "mm", true, false), "") << "a terminal asks instead";
+  EXPECT_EQ(cli::first_move_refusal(20, "deg", false, true), "") << "--large-move";
 }
 
 TEST(HardwareCli, ARebootClearsAnAlertAndReleaseLetsGo) {

@@ -10,6 +10,7 @@
 #include "rig/backends/dynamixel/dynamixel_bus.h"
 #include "rig/load.h"
 #include "rig/serial/port_checks.h"
+#include "tools/eyehand/first_move.h"
 #include "tools/eyehand/stop_on_signal.h"
 
 #include <cerrno>
@@ -35,23 +36,7 @@ struct ProbeArgs {
   std::string sysfs_root = "/sys";
 };
 
-// Without a confirmation on a terminal or --large-move, a first move is at most this.
-constexpr double kSmallMoveDeg = 5.0;
-
 double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
-
-// The move asked for, checked before anything opens: a finite number of degrees that is a
-// move of a joint, not a typo (1e300, nan).
-double parse_move_degrees(const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0') throw std::invalid_argument("--move: '" + text + "' is not a number of degrees");
-  if (!std::isfinite(v) || std::abs(v) > 180.0)
-    throw std::invalid_argument("--move: " + text + " deg is not a move of one joint (expected a finite number within +-180)");
-  if (v == 0.0) throw std::invalid_argument("--move: 0 deg moves nothing");
-  return v;
-}
 
 // The ports of the rig's device backends (a `port:` in their section).
 std::map<std::string, std::string> device_ports(const RigConfig& config) {
@@ -167,14 +152,12 @@ int move_one_joint(StoppableRig& rig, const std::string& joint, double degrees, 
                                 std::to_string(degrees) + " " + unit + " leaves its limits");
   }
   const std::string what = "move '" + joint + "' by " + std::to_string(degrees) + " " + unit + " and back";
-  if (device::operator_terminal()) {
-    if (!device::operator_confirms("probe: " + what + "? Keep a hand on the stop (Ctrl-C stops, twice lets go)")) {
-      std::cout << "not moved\n";
-      return 1;
-    }
-  } else if (std::abs(degrees) > kSmallMoveDeg && !large_move) {
-    throw std::invalid_argument("--move: " + std::to_string(degrees) + " " + unit + " is more than a first move of " +
-                                std::to_string(kSmallMoveDeg) + ": confirm it on a terminal or give --large-move");
+  if (const std::string refused = first_move_refusal(degrees, unit, device::operator_terminal(), large_move); !refused.empty())
+    throw std::invalid_argument(refused);
+  if (device::operator_terminal() &&
+      !device::operator_confirms("probe: " + what + "? Keep a hand on the stop (Ctrl-C stops, twice lets go)")) {
+    std::cout << "not moved\n";
+    return 1;
   }
   rig->activate();
   int failures = 0;
