@@ -124,7 +124,7 @@ int reboot_servo(const RigConfig& config, int id) {
   return 0;
 }
 
-// One joint by `degrees` (a prismatic one by as many millimetres) and back, a second each.
+// One joint by `degrees` (a prismatic one by as many millimetres) and back.
 int move_one_joint(StoppableRig& rig, const std::string& joint, double degrees, bool large_move) {
   std::string group;
   std::size_t index = 0;
@@ -160,12 +160,17 @@ int move_one_joint(StoppableRig& rig, const std::string& joint, double degrees, 
     return 1;
   }
   rig->activate();
+  // Long enough for the slowest of the rig's step limit and the device's speed to get
+  // there, and a moment to settle.
+  double speed = spec.max_velocity > 0 ? spec.max_velocity : 1e9;
+  if (g.step_velocity_limit().size() > index) speed = std::min(speed, g.step_velocity_limit()[index]);
+  const double each_s = std::min(10.0, std::abs(step) / speed + 0.3);
+  const int ticks = static_cast<int>(std::ceil(each_s / rig->tick_seconds()));
   int failures = 0;
   for (double target : {to, from}) {
     std::vector<double> q = g.last_command();
     q[index] = target;
     if (Status w = g.write(JointCommand::position(q)); !w) throw std::runtime_error("--move: " + w.to_string());
-    const int ticks = static_cast<int>(std::ceil(1.0 / rig->tick_seconds()));
     for (int t = 0; t < ticks; ++t) {
       const Status s = rig->step();
       if (s.code() == StatusCode::kEmergencyStop) throw std::runtime_error("--move: " + s.message());
