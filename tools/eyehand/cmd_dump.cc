@@ -4,6 +4,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/eyehand/stop_on_signal.h"
 
 #include "tools/protocols/dump.h"
 #include "rig/load.h"
@@ -37,7 +38,7 @@ int run_dump_command(const DumpArgs& a) {
     }
     record.emplace(prepare_output_folder(a.record, a.force, "--record", {a.rig}));
   }
-  auto rig = open_rig(a.rig);
+  eyehand::cli::StoppableRig rig(open_rig(a.rig));  // Ctrl-C stops it
   if (!a.record.empty()) rig->record_to(a.record);
   DumpOptions options;
   options.out_dir = a.out;

@@ -4,6 +4,7 @@
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/eyehand/stop_on_signal.h"
 #include "tools/protocols/completion.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/hebbian_report.h"
@@ -122,7 +123,7 @@ void add_serve_option(CLI::App& app, CommonOptions& o) {
 int run_train(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
   const rig::OutputFolder out_folder = prepare_out(o);
-  auto rig = open_active_rig(o);
+  StoppableRig rig(open_active_rig(o));  // Ctrl-C stops it (tools/eyehand/stop_on_signal.h)
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
   const auto viewer = watch(o, *rig, loop, "train");
   std::optional<protocols::ProgressBar> b1, b2;
@@ -169,7 +170,7 @@ int run_evaluate(const CommonOptions& o, const std::string& networks) {
   const char* tags[] = {"he", "uniform"};
   for (int stage = 0; stage < 2; ++stage)
     for (int a = 0; a < 2; ++a) results[stage][a].network.emplace(load_network(networks, stage + 1, tags[a]));
-  auto rig = open_active_rig(o);
+  StoppableRig rig(open_active_rig(o));  // Ctrl-C stops it (tools/eyehand/stop_on_signal.h)
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
   const auto viewer = watch(o, *rig, loop, "evaluate");
   std::optional<protocols::ProgressBar> b1, b2;
@@ -206,7 +207,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   const rig::OutputFolder out_folder = prepare_out(o, networks);
   const auto stage1 = load_network(networks, 1, "he");
   const auto stage2 = load_network(networks, 2, "he");
-  auto rig = open_active_rig(o);
+  StoppableRig rig(open_active_rig(o));  // Ctrl-C stops it (tools/eyehand/stop_on_signal.h)
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
   const auto viewer = watch(o, *rig, loop, "reach");
   std::optional<protocols::ProgressBar> b;
@@ -236,7 +237,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
 int run_hebbian_reproduce(const CommonOptions& o) {
   const HebbianExperimentConfig config = experiment_config(o);
   const rig::OutputFolder out_folder = prepare_out(o);
-  auto rig = open_active_rig(o);
+  StoppableRig rig(open_active_rig(o));  // Ctrl-C stops it (tools/eyehand/stop_on_signal.h)
   const auto result = protocols::run_hebbian_experiment(*rig, config, o.out, o.rig);
   rig->deactivate();
   const auto& m = result.metrics;

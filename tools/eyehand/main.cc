@@ -4,6 +4,7 @@
 
 #include "model/input_file.h"
 #include "rig/edit_distance.h"
+#include "tools/eyehand/stop_on_signal.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -134,10 +135,14 @@ int main(int argc, char** argv) {
   }
   try {
     for (auto& [sub, run] : runners) {
-      if (sub->parsed()) return run();
+      if (!sub->parsed()) continue;
+      const int code = run();
+      if (eyehand::cli::StopOnSignal::signal_received()) eyehand::cli::exit_after_signal(eyehand::cli::exit_code_after_signals(code));
+      return code;
     }
   } catch (const std::exception& e) {
-    std::cerr << "eyehand: error: " << e.what() << "\n";
+    std::cerr << "eyehand: error: " << e.what() << std::endl;
+    if (eyehand::cli::StopOnSignal::signal_received()) eyehand::cli::exit_after_signal(eyehand::cli::exit_code_after_signals(1));
     return 1;
   }
   return 1;
