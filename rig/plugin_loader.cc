@@ -64,7 +64,11 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
                                                    const std::filesystem::path& search_dir) {
   dlerror();
   // RTLD_LOCAL: two plugins may define the same internal symbols without clashing.
-  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // RTLD_NODELETE: the code stays mapped after the last dlclose. An exception a plugin
+  // threw (its ConfigError's vtable and what() are the plugin's own copies) may still be
+  // propagating, or a late call still running on a backend's thread, when the rig lets go
+  // of the library: unmapping it then would pull the code out from under them.
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (!handle) {
     const char* err = dlerror();
     throw PluginError(where(file, search_dir) + " cannot be loaded: " + (err ? err : "unknown dlopen error"));

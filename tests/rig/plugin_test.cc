@@ -252,6 +252,30 @@ TEST(PluginLoader, PluginBackendMatchesTheBuiltInMock) {
   EXPECT_NE(e->origin.find("libeyehand_loaded_mock_plugin.so"), std::string::npos);
 }
 
+// A plugin's own ConfigError (thrown by the Params inside the plugin, from code the
+// plugin carries) reaches the caller as the message it wrote: the library is not
+// unloaded under the exception while it propagates.
+TEST(PluginLoader, APluginsConfigErrorsReachTheCallerWithTheirMessages) {
+  const std::string plugin_path = "plugin_path: [\"" + kGood.string() + "\"]\n";
+  const struct {
+    std::string arm;       // the arm's section, after "backend: loaded_mock"
+    std::string expected;  // in the message
+  } cases[] = {
+      {"    time_constnt: 0.08\n", "test.yaml:10: components.arm.time_constnt: unknown key"},
+      {"    time_constant: fast\n", "test.yaml:10: components.arm.time_constant: expected a number, got 'fast'"},
+      {"    initial: [1, 2]\n", "test.yaml:10: components.arm.initial: expected 7 numbers (one per joint), got 2"},
+  };
+  for (const auto& c : cases) {
+    const std::string yaml = "name: t\nseed: 1\ntick: 0.04\n" + plugin_path +
+                             "components:\n  head: {backend: loaded_mock}\n  stereo: {backend: loaded_mock}\n"
+                             "  arm:\n    backend: loaded_mock\n" + c.arm;
+    Rig rig(config_from_text(yaml));
+    EXPECT_THAT([&] { rig.configure(); }, ::testing::ThrowsMessage<ConfigError>(::testing::HasSubstr(c.expected)))
+        << c.arm;
+    EXPECT_EQ(rig.lifecycle_state(), LifecycleState::kUnconfigured);
+  }
+}
+
 TEST(PluginLoader, LibraryOutlivesTheRigThatUsedIt) {
   // Objects made by a plugin are destroyed before its library is closed: configure
   // and clean up repeatedly without crashing.

@@ -23,6 +23,26 @@ namespace fs = std::filesystem;
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+// A plugin's configuration errors (a misspelt key, a wrong type, a check of its own
+// through Params::fail) are messages and an exit code of 1, never a crash: the plugin's
+// exception is not left without its code (the plugin beside the program, loaded_mock).
+TEST(Cli, APluginsConfigErrorIsItsMessageAndExitCodeOne) {
+  TempDir tmp;
+  const std::pair<std::string, std::string> cases[] = {
+      {"time_constnt: 0.08", "rig.yaml:7: components.arm.time_constnt: unknown key"},
+      {"time_constant: fast", "rig.yaml:7: components.arm.time_constant: expected a number, got 'fast'"},
+      {"initial: [1, 2]", "rig.yaml:7: components.arm.initial: expected 7 numbers (one per joint), got 2"},
+  };
+  for (const auto& [key, expected] : cases) {
+    const fs::path rig = tmp.path() / "rig.yaml";
+    std::ofstream(rig) << "name: t\ncomponents:\n  head: {backend: loaded_mock}\n  stereo: {backend: loaded_mock}\n"
+                          "  arm:\n    backend: loaded_mock\n    " << key << "\n";
+    const Result r = run("probe --rig " + quoted(rig.string()));
+    EXPECT_EQ(r.exit_code, 1) << key << ": " << r.output;
+    EXPECT_TRUE(has(r.output, expected)) << r.output;
+  }
+}
+
 TEST(Cli, HugeSecondsAreRefusedWithTheRange) {
   TempDir tmp;
   const Result r = run("sim --seconds 1e12 --out " + quoted((tmp.path() / "o").string()));
