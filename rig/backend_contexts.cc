@@ -10,7 +10,8 @@ BackendContext make_backend_context(const RigConfig& rig, const std::string& bac
   const auto it = rig.backends.find(backend);
   ctx.params = it != rig.backends.end() ? it->second
                                         : Params(YAML::Node(), rig.source, "backends." + backend, rig.base_dir);
-  ctx.params.accept("step_deadline");  // the rig's (Rig::step), the same for every backend
+  // The rig's (Rig::configure, rig/backend_thread.h), the same for every backend.
+  for (const char* key : {"step_deadline", "read_deadline", "configure_deadline"}) ctx.params.accept(key);
   ctx.rig_file = rig.source;
   ctx.model = rig.model;
   ctx.model_base = rig.base;

@@ -96,10 +96,14 @@ std::string BackendRegistry::known_names() const {
 std::shared_ptr<Backend> BackendRegistry::create(const std::string& name, const BackendContext& context) const {
   const BackendEntry* e = find(name);
   if (!e) throw std::out_of_range("unknown backend '" + name + "'");
-  if (e->factory) return std::shared_ptr<Backend>(e->factory(context));
-  std::shared_ptr<PluginLibrary> lib = e->library;
+  return create_backend(*e, context);
+}
+
+std::shared_ptr<Backend> create_backend(const BackendEntry& entry, const BackendContext& context) {
+  if (entry.factory) return std::shared_ptr<Backend>(entry.factory(context));
+  std::shared_ptr<PluginLibrary> lib = entry.library;
   Backend* raw = lib->descriptor().create(context);
-  if (!raw) throw std::runtime_error("plugin '" + lib->file().string() + "' returned no backend for '" + name + "'");
+  if (!raw) throw std::runtime_error("plugin '" + lib->file().string() + "' returned no backend for '" + entry.name + "'");
   // The deleter holds the library: the backend's code stays mapped until it is gone.
   return std::shared_ptr<Backend>(raw, [lib](Backend* b) { delete b; });
 }

@@ -55,6 +55,10 @@ class BackendRegistry {
   std::vector<PluginReport> reports_;
 };
 
+// Creates a backend from its entry (what BackendRegistry::create does, on a copy of the
+// entry, for a caller that creates it on another thread). Throws as create does.
+std::shared_ptr<Backend> create_backend(const BackendEntry& entry, const BackendContext& context);
+
 // A backend library linked into the program registers itself with one static object:
 //   static const rig::LinkedBackend kSim{"sim", "...", make_sim_backend};
 // so eyehand_rig needs no dependency on the simulator (or on any device library). Such

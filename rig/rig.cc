@@ -2,7 +2,8 @@
 
 #include "rig/backend_contexts.h"
 #include "rig/plugin_loader.h"
-#include "rig/step_deadline.h"
+#include "rig/backend_thread.h"
+#include "rig/bounded_components.h"
 #include "rig/load.h"
 #include "rig/recording.h"
 #include "rig/step_limit.h"
@@ -11,25 +12,45 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 namespace eyehand::rig {
 
-// Members are destroyed in reverse order: the component before the backend that
-// made it (and the backend before the plugin library its deleter holds).
-struct Rig::GroupSlot {
+namespace {
+
+// "backend 'NAME': message", unless the message names the backend already (the backend
+// thread's errors do).
+Status named(const std::string& backend, const Status& s) {
+  const std::string prefix = "backend '" + backend + "'";
+  if (s.message().rfind(prefix, 0) == 0) return s;
+  return {s.code(), prefix + ": " + s.message()};
+}
+
+}  // namespace
+
+// One backend and, when it has deadlines, the thread every call into it runs on.
+struct Rig::BackendSlot {
+  std::string name;
+  std::shared_ptr<BackendThread> thread;  // null: called directly (a built-in without deadlines)
   std::shared_ptr<Backend> backend;
+  BoundedSimParts sim;  // its clock, target and ground truth behind the thread (thread only)
+  bool cut_off = false;  // hung, and its components marked unreachable
+};
+// Components index their backend's slot; the rig destroys them before the backends.
+struct Rig::GroupSlot {
+  std::size_t backend = 0;
   std::unique_ptr<JointGroup> group;
 };
 struct Rig::CameraSlot {
-  std::string backend_name;
-  std::shared_ptr<Backend> backend;
+  std::size_t backend = 0;
   std::unique_ptr<StereoCamera> camera;
 };
 struct Rig::MonoSlot {
-  std::shared_ptr<Backend> backend;
+  std::size_t backend = 0;
   std::unique_ptr<Camera> camera;
 };
 
@@ -48,6 +69,78 @@ Rig::~Rig() {
   }
 }
 
+namespace {
+
+// The deadlines of a backend's calls, from its `backends:` section: every plugin has them
+// (defaults: configure 30 s, step 1 s, reads and writes half a tick but at least 0.25 s); a
+// built-in backend only when the section sets one (its device waits have their own).
+std::optional<CallDeadlines> call_deadlines(const RigConfig& rig, const std::string& backend, bool plugin) {
+  const auto it = rig.backends.find(backend);
+  const Params* p = it != rig.backends.end() ? &it->second : nullptr;
+  const bool set = p && (p->has("step_deadline") || p->has("read_deadline") || p->has("configure_deadline"));
+  if (!plugin && !set) return std::nullopt;
+  // A deadline guards against a hang, it is no timing check: a loaded host's scheduler alone
+  // holds a thread for tens of milliseconds, and a missed deadline cuts the backend off.
+  CallDeadlines d;
+  d.io_s = std::max(0.5 * rig.tick_seconds, 0.25);
+  if (p) {
+    d.step_s = p->get_in<double>("step_deadline", d.step_s, 1e-3, 600.0, "s");
+    d.io_s = p->get_in<double>("read_deadline", d.io_s, 1e-3, 600.0, "s");
+    d.configure_s = p->get_in<double>("configure_deadline", d.configure_s, 1e-3, 3600.0, "s");
+  }
+  return d;
+}
+
+}  // namespace
+
+std::size_t Rig::backend_slot(const ComponentConfig& c) {
+  for (std::size_t i = 0; i < backends_.size(); ++i)
+    if (backends_[i]->name == c.backend) return i;
+  const BackendEntry* entry = registry_->find(c.backend);
+  if (!entry) {
+    throw ConfigError(config_.source, c.backend_line, "components." + c.name + ".backend",
+                      "unknown backend '" + c.backend + "' (known: " + registry_->known_names() + ")");
+  }
+  auto slot = std::make_unique<BackendSlot>();
+  slot->name = c.backend;
+  const BackendContext context = make_backend_context(config_, c.backend);
+  if (const auto deadlines = call_deadlines(config_, c.backend, entry->library != nullptr)) {
+    slot->thread = std::make_shared<BackendThread>(c.backend, *deadlines);
+    // The entry is copied: a late create must not reach into the registry.
+    slot->backend = slot->thread->get<std::shared_ptr<Backend>>(
+        CallKind::kConfigure, "create", [e = *entry, context] { return create_backend(e, context); });
+  } else {
+    slot->backend = create_backend(*entry, context);
+  }
+  backends_.push_back(std::move(slot));
+  return backends_.size() - 1;
+}
+
+// The rig's clock, target placer and ground truth come from the stereo camera's backend
+// when it has them (its frames are stamped on that clock and show that target), else from
+// the first backend that has each.
+void Rig::take_sim_parts() {
+  std::vector<std::size_t> order;
+  if (camera_) order.push_back(camera_->backend);
+  for (std::size_t i = 0; i < backends_.size(); ++i)
+    if (!camera_ || i != camera_->backend) order.push_back(i);
+  for (std::size_t i : order) {
+    BackendSlot& slot = *backends_[i];
+    SimClock* clock = nullptr;
+    TargetPlacer* target = nullptr;
+    GroundTruth* truth = nullptr;
+    if (slot.thread) {
+      slot.sim = bounded_sim_parts(slot.backend, slot.thread);
+      clock = slot.sim.clock.get(), target = slot.sim.target.get(), truth = slot.sim.truth.get();
+    } else {
+      clock = slot.backend->clock(), target = slot.backend->target_placer(), truth = slot.backend->ground_truth();
+    }
+    if (!clock_ && clock) clock_ = clock, clock_owner_ = i;
+    if (!target_ && target) target_ = target, target_owner_ = i;
+    if (!ground_truth_ && truth) ground_truth_ = truth, truth_owner_ = i;
+  }
+}
+
 void Rig::configure() {
   if (state_ != LifecycleState::kUnconfigured) {
     throw std::logic_error("rig '" + config_.name + "': configure needs state unconfigured, it is " +
@@ -57,18 +150,6 @@ void Rig::configure() {
     std::vector<std::string> names;
     for (const auto& c : config_.components) names.push_back(c.backend);
     registry_ = std::make_unique<BackendRegistry>(plugin_search_path(config_.plugin_path), names);
-    auto backend_for = [&](const ComponentConfig& c) -> std::shared_ptr<Backend> {
-      for (const auto& [name, b] : backends_) {
-        if (name == c.backend) return b;
-      }
-      if (!registry_->find(c.backend)) {
-        throw ConfigError(config_.source, c.backend_line, "components." + c.name + ".backend",
-                          "unknown backend '" + c.backend + "' (known: " + registry_->known_names() + ")");
-      }
-      std::shared_ptr<Backend> b = registry_->create(c.backend, make_backend_context(config_, c.backend));
-      backends_.emplace_back(c.backend, b);
-      return b;
-    };
     for (const auto& [name, section] : config_.backends) {
       bool used = false;
       for (const auto& c : config_.components) used |= c.backend == name;
@@ -78,34 +159,52 @@ void Rig::configure() {
       }
     }
     for (const auto& c : config_.components) {
-      std::shared_ptr<Backend> b = backend_for(c);
+      const std::size_t bi = backend_slot(c);
+      BackendSlot& slot = *backends_[bi];
+      Backend* b = slot.backend.get();
       const ComponentContext ctx = make_component_context(config_, c);
+      auto none = [&] { return std::runtime_error("backend '" + c.backend + "' made no component for '" + c.name + "'"); };
       if (c.kind == ComponentKind::kJointGroup) {
-        auto slot = std::make_unique<GroupSlot>();
-        slot->backend = b;
-        slot->group = b->make_joint_group(ctx);
-        if (!slot->group) throw std::runtime_error("backend '" + c.backend + "' made no joint group for '" + c.name + "'");
-        groups_.push_back(std::move(slot));
+        auto slot_g = std::make_unique<GroupSlot>();
+        slot_g->backend = bi;
+        if (slot.thread) {
+          auto made = slot.thread->get<std::unique_ptr<JointGroup>>(CallKind::kConfigure, "make_joint_group",
+                                                                    [b, ctx] { return b->make_joint_group(ctx); });
+          if (!made) throw none();
+          slot_g->group = bounded(std::move(made), slot.thread);
+        } else {
+          slot_g->group = b->make_joint_group(ctx);
+        }
+        if (!slot_g->group) throw none();
+        groups_.push_back(std::move(slot_g));
       } else if (c.kind == ComponentKind::kCamera) {
-        auto slot = std::make_unique<MonoSlot>();
-        slot->backend = b;
-        slot->camera = b->make_camera(ctx);
-        if (!slot->camera) throw std::runtime_error("backend '" + c.backend + "' made no camera for '" + c.name + "'");
-        cameras_.push_back(std::move(slot));
+        auto slot_m = std::make_unique<MonoSlot>();
+        slot_m->backend = bi;
+        if (slot.thread) {
+          auto made = slot.thread->get<std::unique_ptr<Camera>>(CallKind::kConfigure, "make_camera",
+                                                                [b, ctx] { return b->make_camera(ctx); });
+          if (!made) throw none();
+          slot_m->camera = bounded(std::move(made), slot.thread);
+        } else {
+          slot_m->camera = b->make_camera(ctx);
+        }
+        if (!slot_m->camera) throw none();
+        cameras_.push_back(std::move(slot_m));
       } else {
         camera_ = std::make_unique<CameraSlot>();
-        camera_->backend_name = c.backend;
-        camera_->backend = b;
-        camera_->camera = b->make_stereo_camera(ctx);
-        if (!camera_->camera) throw std::runtime_error("backend '" + c.backend + "' made no camera for '" + c.name + "'");
+        camera_->backend = bi;
+        if (slot.thread) {
+          auto made = slot.thread->get<std::unique_ptr<StereoCamera>>(CallKind::kConfigure, "make_stereo_camera",
+                                                                      [b, ctx] { return b->make_stereo_camera(ctx); });
+          if (!made) throw none();
+          camera_->camera = bounded(std::move(made), slot.thread);
+        } else {
+          camera_->camera = b->make_stereo_camera(ctx);
+        }
+        if (!camera_->camera) throw none();
       }
     }
-    for (const auto& [name, b] : backends_) {
-      if (!clock_) clock_ = b->clock();
-      if (!target_) target_ = b->target_placer();
-      if (!ground_truth_) ground_truth_ = b->ground_truth();
-    }
-    make_steppers();
+    take_sim_parts();
     for (auto& g : groups_) g->group->configure();
     if (camera_) camera_->camera->configure();
     for (auto& m : cameras_) m->camera->configure();
@@ -122,70 +221,66 @@ void Rig::configure() {
       g->group->limit_steps(step_velocity_limits(c->params, g->group->spec(), robot.get()), config_.tick_seconds);
     }
   } catch (...) {
-    release();
+    (void)release();  // the configure error is the one to report
     throw;
   }
   state_ = LifecycleState::kInactive;
 }
 
-void Rig::make_steppers() {
-  steppers_.clear();
-  for (const auto& [name, b] : backends_) {
-    const BackendEntry* entry = registry_->find(name);
-    const double fallback = entry && entry->library ? 1.0 : 0.0;  // plugins: 1 s
-    double deadline = fallback;
-    if (const auto it = config_.backends.find(name); it != config_.backends.end() && it->second.has("step_deadline"))
-      deadline = it->second.get_in<double>("step_deadline", fallback, 1e-3, 600.0, "s");
-    steppers_.push_back(deadline > 0 ? std::make_unique<DeadlineStepper>(b, name, deadline) : nullptr);
-  }
-}
-
 bool Rig::hung(std::size_t backend) const {
-  return backend < steppers_.size() && steppers_[backend] && steppers_[backend]->hung();
+  return backend < backends_.size() && backends_[backend]->thread && backends_[backend]->thread->hung();
 }
 
-void Rig::release() {
+void Rig::cut_off_hung_backends() {
+  for (std::size_t i = 0; i < backends_.size(); ++i) {
+    BackendSlot& slot = *backends_[i];
+    if (slot.cut_off || !hung(i)) continue;
+    const std::string& why = slot.thread->hung_message();
+    for (auto& g : groups_)
+      if (g->backend == i) g->group->mark_unreachable(why);
+    if (camera_ && camera_->backend == i) camera_->camera->mark_unreachable(why);
+    for (auto& m : cameras_)
+      if (m->backend == i) m->camera->mark_unreachable(why);
+    if (clock_ && clock_owner_ == i) clock_ = nullptr;
+    if (target_ && target_owner_ == i) target_ = nullptr;
+    if (ground_truth_ && truth_owner_ == i) ground_truth_ = nullptr;
+    slot.cut_off = true;
+  }
+}
+
+std::exception_ptr Rig::release() {
   recorder_.reset();
-  // The components of a backend whose late step is still running are left alone: the
-  // step may be inside them.
-  auto of_hung = [&](const std::shared_ptr<Backend>& b) {
-    for (std::size_t i = 0; i < backends_.size(); ++i)
-      if (backends_[i].second == b && hung(i) && steppers_[i]->step_running()) return true;
-    return false;
+  std::exception_ptr first;
+  auto clean = [&](Component* c) {
+    try {
+      c->cleanup();
+    } catch (...) {
+      if (!first) first = std::current_exception();
+    }
   };
-  for (auto& g : groups_) {
-    if (!g->group) continue;
-    if (of_hung(g->backend)) {
-      keep_forever(std::shared_ptr<JointGroup>(std::move(g->group)));
-    } else {
-      g->group->cleanup();
-    }
-  }
-  if (camera_ && camera_->camera) {
-    if (of_hung(camera_->backend)) {
-      keep_forever(std::shared_ptr<StereoCamera>(std::move(camera_->camera)));
-    } else {
-      camera_->camera->cleanup();
-    }
-  }
-  for (auto& m : cameras_) {
-    if (!m->camera) continue;
-    if (of_hung(m->backend)) {
-      keep_forever(std::shared_ptr<Camera>(std::move(m->camera)));
-    } else {
-      m->camera->cleanup();
-    }
-  }
-  steppers_.clear();  // joins each thread, or leaves a hung one running
+  // Components first (each bounded one is destroyed on its backend's thread, or kept for
+  // good when its backend hung), then the sim parts that point into the backends, then the
+  // backends themselves, each on its thread.
+  for (auto& g : groups_)
+    if (g->group) clean(g->group.get());
+  if (camera_ && camera_->camera) clean(camera_->camera.get());
+  for (auto& m : cameras_)
+    if (m->camera) clean(m->camera.get());
   groups_.clear();
   camera_.reset();
   cameras_.clear();
   clock_ = nullptr;
   target_ = nullptr;
   ground_truth_ = nullptr;
+  for (auto& slot : backends_) {
+    slot->sim = {};
+    if (slot->thread) slot->thread->dispose(std::move(slot->backend));
+    slot.reset();  // joins the thread, or leaves a hung one running
+  }
   backends_.clear();
   // The registry goes last: it holds the plugin libraries.
   registry_.reset();
+  return first;
 }
 
 void Rig::activate() {
@@ -226,14 +321,25 @@ void Rig::activate() {
       g->group->activate();
       activated.push_back(g->group.get());
     }
-    for (auto& [name, b] : backends_) {
-      b->on_rig_activate();
+    for (auto& slot : backends_) {
+      Backend* b = slot->backend.get();
+      if (slot->thread) {
+        slot->thread->run_or_throw(CallKind::kStep, "on_rig_activate", [b] { b->on_rig_activate(); });
+      } else {
+        b->on_rig_activate();
+      }
       ++streaming;
     }
   } catch (...) {
     for (std::size_t i = streaming; i > 0; --i) {
       try {
-        backends_[i - 1].second->on_rig_deactivate();
+        BackendSlot& slot = *backends_[i - 1];
+        Backend* b = slot.backend.get();
+        if (!slot.thread) {
+          b->on_rig_deactivate();
+        } else if (!slot.thread->hung()) {
+          slot.thread->run_or_throw(CallKind::kStep, "on_rig_deactivate", [b] { b->on_rig_deactivate(); });
+        }
       } catch (...) {
       }
     }
@@ -264,8 +370,14 @@ void Rig::record_initial_if_pending() {
 void Rig::deactivate() {
   if (state_ != LifecycleState::kActive) return;
   stop_reason_.clear();
-  for (std::size_t i = 0; i < backends_.size(); ++i)
-    if (!hung(i)) backends_[i].second->on_rig_deactivate();
+  for (auto& slot : backends_) {
+    Backend* b = slot->backend.get();
+    if (!slot->thread) {
+      b->on_rig_deactivate();
+    } else if (!slot->thread->hung()) {
+      slot->thread->run_or_throw(CallKind::kStep, "on_rig_deactivate", [b] { b->on_rig_deactivate(); });
+    }
+  }
   for (auto& g : groups_) g->group->deactivate();
   if (camera_) camera_->camera->deactivate();
   for (auto& m : cameras_) m->camera->deactivate();
@@ -281,8 +393,9 @@ void Rig::deactivate() {
 void Rig::cleanup() {
   if (state_ == LifecycleState::kUnconfigured) return;
   if (state_ == LifecycleState::kActive) deactivate();
-  release();
+  const std::exception_ptr failed = release();
   state_ = LifecycleState::kUnconfigured;
+  if (failed) std::rethrow_exception(failed);
 }
 
 std::vector<std::string> Rig::joint_group_names() const {
@@ -348,23 +461,12 @@ Status Rig::step() {
     Status s = g->group->advance_tick();
     if (!s && first.is_ok()) first = s;
   }
-  for (std::size_t i = 0; i < backends_.size(); ++i) {
-    const auto& [name, b] = backends_[i];
-    const bool was_hung = hung(i);
-    Status s = steppers_[i] ? steppers_[i]->step() : b->step();
-    if (!was_hung && hung(i)) {
-      // Nothing of this backend is called again: its step may still be running.
-      for (auto& g : groups_)
-        if (g->backend == b) g->group->mark_unreachable(s.message());
-      if (camera_ && camera_->backend == b) camera_->camera->mark_unreachable(s.message());
-      for (auto& m : cameras_)
-        if (m->backend == b) m->camera->mark_unreachable(s.message());
-      if (ground_truth_ == b->ground_truth()) ground_truth_ = nullptr;
-      if (target_ == b->target_placer()) target_ = nullptr;
-      if (clock_ == b->clock()) clock_ = nullptr;
-    }
-    if (!s && first.is_ok()) first = hung(i) ? s : Status(s.code(), "backend '" + name + "': " + s.message());
+  for (auto& slot : backends_) {
+    Backend* b = slot->backend.get();
+    const Status s = slot->thread ? slot->thread->run(CallKind::kStep, "step", [b] { return b->step(); }) : b->step();
+    if (!s && first.is_ok()) first = named(slot->name, s);
   }
+  cut_off_hung_backends();
   // A backend at the end of its data does not advance: the tick count stays honest.
   if (first.code() == StatusCode::kEndOfStream) return first;
   ++tick_;
@@ -399,7 +501,7 @@ Status Rig::observe(Observation& obs) {
   if (camera_) {
     obs.frame_status = camera_->camera->read(obs.frame);
     if (obs.frame_status.code() == StatusCode::kDeviceError) {
-      obs.frame_status = Status(StatusCode::kDeviceError, "backend '" + camera_->backend_name + "': " + obs.frame_status.message());
+      obs.frame_status = named(backends_[camera_->backend]->name, obs.frame_status);
     }
     obs.has_frame = obs.frame_status.is_ok() || obs.frame_status.code() == StatusCode::kStale;
     if (!obs.frame_status) first = obs.frame_status;
@@ -424,6 +526,7 @@ Status Rig::observe(Observation& obs) {
       first = Status(StatusCode::kStale, msg.str());
     }
   }
+  cut_off_hung_backends();
   if (recorder_) {
     recorder_->record(obs);
     if (obs.tick == 0) initial_record_pending_ = false;
@@ -438,13 +541,22 @@ void Rig::record_to(const std::filesystem::path& dir) {
 
 std::string Rig::backend_info_json() const {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (std::size_t i = 0; i < backends_.size(); ++i) {
-    const auto& [name, b] = backends_[i];
-    if (hung(i)) {
-      out[name] = {{"hung", "step() missed its step_deadline"}};
-      continue;
+  for (const auto& slot : backends_) {
+    const std::string& name = slot->name;
+    const Backend* b = slot->backend.get();
+    std::string info;
+    if (slot->thread) {
+      auto text = std::make_shared<std::string>();
+      const Status s = slot->thread->run(CallKind::kStep, "info_json", [b, text] { return *text = b->info_json(), Status::ok(); });
+      if (slot->thread->hung()) {
+        out[name] = {{"hung", slot->thread->hung_message()}};
+        continue;
+      }
+      if (!s) throw std::runtime_error(s.message());
+      info = *text;
+    } else {
+      info = b->info_json();
     }
-    const std::string info = b->info_json();
     auto parsed = nlohmann::ordered_json::parse(info, nullptr, false);
     if (parsed.is_discarded()) {
       throw std::runtime_error("backend '" + name + "': info_json() is not valid JSON: " + info.substr(0, 200));

@@ -18,6 +18,7 @@
 #include "rig/observation.h"
 #include "rig/rig_config.h"
 
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -30,7 +31,6 @@ struct RobotModel;
 namespace eyehand::rig {
 
 class Recorder;
-class DeadlineStepper;
 
 class Rig {
  public:
@@ -98,11 +98,13 @@ class Rig {
   // One control tick: every joint group's set point moves one step on toward its
   // goal (JointGroup::advance_tick), then every backend steps once (simulated:
   // physics for one tick; hardware: waits for the next frame). kNotActive unless active.
-  // A backend with a step deadline (`step_deadline: S` in its `backends:` section;
-  // plugins 1 s unless set, built-ins none: their device waits have their own) steps on
-  // a thread of its own; past the deadline step() returns kDeviceError naming it, and
-  // from then on the rig never calls that backend or its components again (their calls
-  // return the same error) until cleanup; a backend that never returns is not destroyed.
+  // A backend with deadlines (every plugin; a built-in one when its `backends:` section
+  // sets `step_deadline`, `read_deadline` or `configure_deadline`) is created, called and
+  // destroyed on a thread of its own, every call bounded (rig/backend_thread.h): past a
+  // deadline the call returns kDeviceError naming the backend, the call and the deadline,
+  // and from then on the rig never enters that backend again, by any call (its components'
+  // reads and writes, its clock, target and ground truth return the same error) until
+  // cleanup; a backend that never returns is not destroyed.
   Status step();
   // The stereo frame and every joint group's state at its time. Returns the first
   // problem: the camera's status (kNoData: no frame this tick; kStale: repeated
@@ -124,26 +126,35 @@ class Rig {
   const BackendRegistry* registry() const { return registry_.get(); }
 
  private:
+  struct BackendSlot;
   struct GroupSlot;
   struct CameraSlot;
   struct MonoSlot;
-  void release();
+  // Releases everything configure made; returns the first exception a component's cleanup
+  // threw (after releasing the rest).
+  std::exception_ptr release();
+  std::size_t backend_slot(const ComponentConfig& component);
+  void take_sim_parts();
   bool hung(std::size_t backend) const;
-  void make_steppers();
+  // Marks the components of every backend that missed a deadline unreachable and drops
+  // the clock, target and ground truth it gave: nothing of it is called again.
+  void cut_off_hung_backends();
   void record_initial_if_pending();
 
   RigConfig config_;
   LifecycleState state_ = LifecycleState::kUnconfigured;
   std::filesystem::path record_dir_;
   std::unique_ptr<BackendRegistry> registry_;
-  std::vector<std::pair<std::string, std::shared_ptr<Backend>>> backends_;
-  std::vector<std::unique_ptr<DeadlineStepper>> steppers_;  // per backend, null: no deadline
+  std::vector<std::unique_ptr<BackendSlot>> backends_;
   std::vector<std::unique_ptr<GroupSlot>> groups_;
   std::unique_ptr<CameraSlot> camera_;
   std::vector<std::unique_ptr<MonoSlot>> cameras_;
+  // Sim parts, and which backend gave each (recorded at configure, so that a hung backend
+  // is never asked again).
   SimClock* clock_ = nullptr;
   TargetPlacer* target_ = nullptr;
   GroundTruth* ground_truth_ = nullptr;
+  std::size_t clock_owner_ = 0, target_owner_ = 0, truth_owner_ = 0;
   std::unique_ptr<Recorder> recorder_;
   mutable std::shared_ptr<const model::RobotModel> model_;  // loaded by model()
   bool initial_record_pending_ = false;  // tick 0 not recorded yet

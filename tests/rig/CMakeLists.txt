@@ -11,12 +11,17 @@ foreach(bad no_entry_point wrong_abi wrong_fingerprint unstated_yaml_cpp)
   endif()
 endforeach()
 
-# A plugin whose step() stops returning, for the rig's step deadline (step_deadline_test.cc).
+# A plugin that stops returning in a chosen entry point and counts every call, for the
+# rig's deadlines (step_deadline_test.cc). Built as eyehand_rig_plugin() builds a plugin,
+# with a version script that exports its counters too.
 set(EYEHAND_STUCK_PLUGIN_DIR ${CMAKE_BINARY_DIR}/tests/rig_stuck_plugins)
 add_library(eyehand_stuck_plugin MODULE stuck_plugin/stuck_plugin.cc)
 target_link_libraries(eyehand_stuck_plugin PRIVATE eyehand_rig_mock)
-set_target_properties(eyehand_stuck_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_STUCK_PLUGIN_DIR})
-eyehand_rig_plugin(eyehand_stuck_plugin stuck)
+set_target_properties(eyehand_stuck_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_STUCK_PLUGIN_DIR}
+  PREFIX "lib" OUTPUT_NAME "eyehand_stuck_plugin" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(eyehand_stuck_plugin PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/stuck_plugin/exports.map")
+set_property(TARGET eyehand_stuck_plugin APPEND PROPERTY LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/stuck_plugin/exports.map")
+eyehand_rig_state_yaml_cpp(eyehand_stuck_plugin)
 
 set(EYEHAND_RIG_TESTS foreign_robot mono_camera rig_file_reference step_deadline edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock opencv_camera rig_placement)
 list(TRANSFORM EYEHAND_RIG_TESTS APPEND _test.cc)
