@@ -27,23 +27,33 @@ endfunction()
 # against another yaml-cpp (another version, or the same version patched) differs here even
 # when eyehand's installed headers say otherwise. eyehand_rig_plugin() calls it.
 function(eyehand_rig_state_yaml_cpp target)
+  eyehand_rig_yaml_cpp_fingerprint(fingerprint)
+  target_compile_definitions(${target} PRIVATE "EYEHAND_RIG_YAML_CPP=\"${fingerprint}\"")
+endfunction()
+
+# eyehand_rig_yaml_cpp_fingerprint(OUT_VAR): the text eyehand_rig_state_yaml_cpp states, for a
+# target built by a command of its own: "<version>, headers <SHA-256 of all> | NAME DIGEST | ..."
+# (each header's first 16 hex digits, so that a mismatch names the header that differs).
+function(eyehand_rig_yaml_cpp_fingerprint out_var)
   if(NOT TARGET yaml-cpp)
     find_package(yaml-cpp REQUIRED)
   endif()
   get_target_property(include_dirs yaml-cpp INTERFACE_INCLUDE_DIRECTORIES)
   set(digests "")
+  set(per_header "")
   foreach(dir ${include_dirs})
     file(GLOB_RECURSE headers LIST_DIRECTORIES false RELATIVE ${dir} ${dir}/yaml-cpp/*.h)
     list(SORT headers)
     foreach(header ${headers})
       file(SHA256 ${dir}/${header} digest)
       string(APPEND digests "${header} ${digest}\n")
+      string(SUBSTRING "${digest}" 0 16 short)
+      string(APPEND per_header " | ${header} ${short}")
     endforeach()
   endforeach()
   if(digests STREQUAL "")
-    message(FATAL_ERROR "eyehand_rig_state_yaml_cpp(${target}): no yaml-cpp/*.h under yaml-cpp's include directories '${include_dirs}'")
+    message(FATAL_ERROR "eyehand_rig_state_yaml_cpp: no yaml-cpp/*.h under yaml-cpp's include directories '${include_dirs}'")
   endif()
   string(SHA256 headers_sha256 "${digests}")
-  target_compile_definitions(${target} PRIVATE
-    "EYEHAND_RIG_YAML_CPP=\"${yaml-cpp_VERSION}, headers ${headers_sha256}\"")
+  set(${out_var} "${yaml-cpp_VERSION}, headers ${headers_sha256}${per_header}" PARENT_SCOPE)
 endfunction()

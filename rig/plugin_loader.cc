@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <string>
+#include <vector>
 #include <system_error>
 
 namespace eyehand::rig {
@@ -19,21 +21,90 @@ std::string where(const std::filesystem::path& file, const std::filesystem::path
   if (!dir.empty()) s += " (found in search folder '" + dir.string() + "')";
   return s;
 }
-// The parts of a fingerprint, in the order they are reported.
+// The string parts of a fingerprint, in the order they are reported.
 struct FingerprintPart {
   const char* name;
   const char* EyehandRigBuildFingerprint::*field;
+  bool per_header;  // "<whole> | NAME DIGEST | ...": a mismatch names the headers
 };
 constexpr FingerprintPart kParts[] = {
-    {"rig interface headers (SHA-256)", &EyehandRigBuildFingerprint::interface_headers},
-    {"compiler", &EyehandRigBuildFingerprint::compiler},
-    {"C++ standard library", &EyehandRigBuildFingerprint::standard_library},
-    {"yaml-cpp", &EyehandRigBuildFingerprint::yaml_cpp},
-    {"OpenCV", &EyehandRigBuildFingerprint::opencv},
-    {"Eigen", &EyehandRigBuildFingerprint::eigen},
+    {"rig interface headers", &EyehandRigBuildFingerprint::interface_headers, true},
+    {"C++ standard library", &EyehandRigBuildFingerprint::standard_library, false},
+    {"yaml-cpp", &EyehandRigBuildFingerprint::yaml_cpp, true},
+    {"OpenCV", &EyehandRigBuildFingerprint::opencv, false},
+    {"Eigen", &EyehandRigBuildFingerprint::eigen, false},
 };
 
 const char* or_none(const char* s) { return s ? s : "(none)"; }
+
+std::vector<std::string> split(const std::string& text, const std::string& separator) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  for (std::size_t at; (at = text.find(separator, from)) != std::string::npos; from = at + separator.size())
+    out.push_back(text.substr(from, at - from));
+  out.push_back(text.substr(from));
+  return out;
+}
+
+// The headers two "<whole> | NAME DIGEST | ..." lists disagree on: "NAME (changed)",
+// "NAME (plugin only)", "NAME (program only)"; "" when the lists have no headers to compare.
+std::string differing_headers(const std::string& plugin, const std::string& program) {
+  auto headers = [](const std::string& text) {
+    std::vector<std::pair<std::string, std::string>> out;
+    const std::vector<std::string> items = split(text, " | ");
+    for (std::size_t i = 1; i < items.size(); ++i) {
+      const auto space = items[i].rfind(' ');
+      if (space != std::string::npos) out.emplace_back(items[i].substr(0, space), items[i].substr(space + 1));
+    }
+    return out;
+  };
+  const auto a = headers(plugin), b = headers(program);
+  if (a.empty() || b.empty()) return "";
+  std::vector<std::string> found;
+  auto add = [&](const std::string& name, const char* how) { found.push_back(name + " (" + how + ")"); };
+  for (const auto& [name, digest] : a) {
+    const auto it = std::find_if(b.begin(), b.end(), [&](const auto& h) { return h.first == name; });
+    if (it == b.end()) {
+      add(name, "plugin only");
+    } else if (it->second != digest) {
+      add(name, "changed");
+    }
+  }
+  for (const auto& [name, digest] : b)
+    if (std::none_of(a.begin(), a.end(), [&](const auto& h) { return h.first == name; })) add(name, "program only");
+  // Another version differs in most headers: the first few say enough.
+  constexpr std::size_t kNamed = 6;
+  std::string out;
+  for (std::size_t i = 0; i < found.size() && i < kNamed; ++i) out += (i ? ", " : "") + found[i];
+  if (found.size() > kNamed) out += " and " + std::to_string(found.size() - kNamed) + " more";
+  return out;
+}
+
+std::string describe_layout(const EyehandRigTypeLayout& t) {
+  return std::to_string(t.size) + " bytes aligned to " + std::to_string(t.align);
+}
+
+// "TYPE: plugin ..., this program ..." for every type whose size or alignment differs.
+std::string differing_layouts(const EyehandRigBuildFingerprint& plugin, const EyehandRigBuildFingerprint& program) {
+  if (!plugin.layouts || plugin.layout_count == 0) return "the plugin states none";
+  std::string out;
+  auto add = [&](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
+  for (std::uint32_t i = 0; i < program.layout_count; ++i) {
+    const EyehandRigTypeLayout& ours = program.layouts[i];
+    const EyehandRigTypeLayout* theirs = nullptr;
+    for (std::uint32_t k = 0; k < plugin.layout_count; ++k)
+      if (plugin.layouts[k].name && std::strcmp(plugin.layouts[k].name, ours.name) == 0) theirs = &plugin.layouts[k];
+    if (!theirs) {
+      add(std::string(ours.name) + ": not stated by the plugin");
+    } else if (theirs->size != ours.size || theirs->align != ours.align) {
+      add(std::string(ours.name) + ": plugin " + describe_layout(*theirs) + ", this program " + describe_layout(ours));
+    }
+  }
+  return out;
+}
+
+// The part of a "<version>, headers ... | ..." text before the first comma.
+std::string version_of(const std::string& text) { return text.substr(0, text.find(',')); }
 
 }  // namespace
 
@@ -45,18 +116,37 @@ const EyehandRigBuildFingerprint& program_build_fingerprint() {
 std::string fingerprint_differences(const EyehandRigBuildFingerprint& plugin) {
   const EyehandRigBuildFingerprint& program = program_build_fingerprint();
   std::string out;
+  auto add = [&](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
   for (const FingerprintPart& p : kParts) {
     const char* a = plugin.*p.field;
     const char* b = program.*p.field;
     if (a && b && std::strcmp(a, b) == 0) continue;
-    out += (out.empty() ? "" : "; ") + std::string(p.name) + ": plugin '" + or_none(a) + "', this program '" + or_none(b) + "'";
+    const std::string headers = p.per_header && a && b ? differing_headers(a, b) : "";
+    if (headers.empty()) {
+      add(std::string(p.name) + ": plugin '" + or_none(a) + "', this program '" + or_none(b) + "'");
+      continue;
+    }
+    std::string line = std::string(p.name) + ": headers that differ: " + headers;
+    if (p.field == &EyehandRigBuildFingerprint::yaml_cpp && version_of(a) != version_of(b))
+      line += " (version: plugin '" + version_of(a) + "', this program '" + version_of(b) + "')";
+    add(line);
   }
+  if (const std::string layouts = differing_layouts(plugin, program); !layouts.empty()) add("type layouts: " + layouts);
   return out;
 }
 
 std::string describe_fingerprint(const EyehandRigBuildFingerprint& fingerprint) {
   std::string out;
-  for (const FingerprintPart& p : kParts) out += std::string(p.name) + ": " + or_none(fingerprint.*p.field) + "\n";
+  for (const FingerprintPart& p : kParts) {
+    const std::string value = or_none(fingerprint.*p.field);
+    // The per-header digests make a long line; the whole hash stands for them here.
+    out += std::string(p.name) + ": " + (p.per_header ? split(value, " | ").front() : value) + "\n";
+  }
+  out += "type layouts (bytes/alignment):";
+  for (std::uint32_t i = 0; fingerprint.layouts && i < fingerprint.layout_count; ++i)
+    out += std::string(i ? "," : "") + " " + or_none(fingerprint.layouts[i].name) + " " +
+           std::to_string(fingerprint.layouts[i].size) + "/" + std::to_string(fingerprint.layouts[i].align);
+  out += "\nstated, not compared: " + std::string(or_none(fingerprint.stated)) + "\n";
   return out;
 }
 
@@ -97,7 +187,7 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& 
   }
   if (const std::string diff = fingerprint_differences(descriptor->build); !diff.empty()) {
     throw PluginError(where(file, search_dir) + " was built differently from this program (" + diff +
-                      "): rebuild it against this eyehand with the same compiler and libraries");
+                      "): rebuild it against this eyehand, its libraries and its build options");
   }
   if (!descriptor->name || !*descriptor->name) throw PluginError(where(file, search_dir) + " has no backend name");
   if (!descriptor->create) throw PluginError(where(file, search_dir) + " has no create function");

@@ -47,7 +47,14 @@ TEST(PluginLoader, AFingerprintMismatchNamesThePartAndBothValues) {
 TEST(PluginLoader, TheFingerprintSaysHowThisProgramWasBuilt) {
   const EyehandRigBuildFingerprint& f = program_build_fingerprint();
   EXPECT_EQ(std::string(f.opencv), CV_VERSION);
-  EXPECT_EQ(std::string(f.interface_headers).size(), 64u) << "a SHA-256 in hex";
+  const std::string headers = f.interface_headers;
+  EXPECT_EQ(headers.find(" | "), 64u) << "a SHA-256 in hex, then one per header: " << headers;
+  EXPECT_NE(headers.find(" | joint_group.h "), std::string::npos) << headers;
+  EXPECT_EQ(describe_fingerprint(f).find("compiler"), std::string::npos) << "which compiler is no part of it";
+  EXPECT_NE(describe_fingerprint(f).find("BackendContext " + std::to_string(sizeof(BackendContext)) + "/" +
+                                         std::to_string(alignof(BackendContext))),
+            std::string::npos)
+      << describe_fingerprint(f);
   EXPECT_NE(std::string(f.standard_library).find("_GLIBCXX_USE_CXX11_ABI=" + std::to_string(_GLIBCXX_USE_CXX11_ABI)),
             std::string::npos)
       << f.standard_library;
@@ -91,6 +98,91 @@ TEST(PluginLoader, APluginThatDoesNotStateItsYamlCppIsRefused) {
               std::string::npos)
         << what;
   }
+}
+
+const std::filesystem::path kAbi = EYEHAND_ABI_PLUGIN_DIR;
+
+// Why the loader refuses the ABI probe plugin built as `variant`, "" when it loads it.
+std::string refusal(const std::string& variant) {
+  try {
+    PluginLibrary::open(kAbi / plugin_file_name("abi_" + variant), kAbi);
+    return "";
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+}
+
+// -mavx2 raises Eigen's alignment to 32 bytes (Eigen's documentation: AVX needs 32), which
+// changes BackendContext (it holds an Isometry3d): refused, by the alignment and the types.
+TEST(PluginAbi, APluginBuiltWithAvx2IsRefusedByEigensAlignmentAndTheTypesItChanges) {
+  const std::string why = refusal("avx2");
+  ASSERT_FALSE(why.empty()) << "loaded";
+  EXPECT_THAT(why, ::testing::HasSubstr("Eigen: plugin '3.4.0, EIGEN_MAX_STATIC_ALIGN_BYTES=32, EIGEN_MAX_ALIGN_BYTES=32', "
+                                        "this program '" + std::string(program_build_fingerprint().eigen) + "'"));
+  EXPECT_THAT(why, ::testing::HasSubstr("BackendContext: plugin "));
+  EXPECT_THAT(why, ::testing::HasSubstr("aligned to 32, this program " + std::to_string(sizeof(BackendContext)) +
+                                        " bytes aligned to " + std::to_string(alignof(BackendContext))));
+  EXPECT_THAT(why, ::testing::Not(::testing::HasSubstr("std::string:"))) << "only the types that differ";
+}
+
+// _GLIBCXX_DEBUG swaps std::vector for the debug one, of another size: refused by name.
+TEST(PluginAbi, APluginBuiltWithGlibcxxDebugIsRefused) {
+  const std::string why = refusal("glibcxx_debug");
+  ASSERT_FALSE(why.empty()) << "loaded";
+  EXPECT_THAT(why, ::testing::HasSubstr("_GLIBCXX_DEBUG=1', this program '"));
+  EXPECT_THAT(why, ::testing::HasSubstr("std::vector<double>: plugin "));
+  EXPECT_THAT(why, ::testing::HasSubstr("this program " + std::to_string(sizeof(std::vector<double>)) + " bytes"));
+}
+
+// clang against the same libstdc++ and headers lays every type out as gcc does: accepted,
+// and its objects work across the boundary.
+TEST(PluginAbi, APluginBuiltWithClangAgainstTheSameLibrariesLoadsAndRuns) {
+  ASSERT_EQ(refusal("clang"), "");
+  Rig rig(config_from_text("name: clang\nplugin_path: [\"" + kAbi.string() +
+                           "\"]\ncomponents:\n  arm: {backend: abi_clang, start: 0.25}\n"));
+  rig.activate();
+  JointGroupState state;
+  ASSERT_TRUE(rig.arm().read(state));
+  EXPECT_EQ(state.position, std::vector<double>{0.25});
+  EXPECT_EQ(rig.arm().spec().joints.at(0).name, "abi_joint");
+  ASSERT_TRUE(rig.arm().write(JointCommand::position({-0.5})));
+  for (int t = 0; t < 12; ++t) ASSERT_TRUE(rig.step());
+  ASSERT_TRUE(rig.arm().read(state));
+  EXPECT_EQ(state.position, std::vector<double>{-0.5});
+  EXPECT_EQ(state.stamp.domain, ClockDomain::kHostSteady);
+  rig.cleanup();
+}
+
+// The first 16 hex digits of `sha256sum FILE`, by coreutils.
+std::string sha256_prefix(const std::filesystem::path& file) {
+  FILE* pipe = popen(("sha256sum < '" + file.string() + "'").c_str(), "r");
+  char buf[80] = {};
+  const bool read = pipe && std::fgets(buf, sizeof buf, pipe);
+  if (pipe) pclose(pipe);
+  return read ? std::string(buf, 16) : "";
+}
+
+// A plugin compiled against another yaml-cpp header (or rig header) is refused naming that
+// file; each header's digest is the file's own, as coreutils computes it.
+TEST(PluginAbi, AChangedHeaderIsNamedByFile) {
+  const EyehandRigBuildFingerprint& program = program_build_fingerprint();
+  const std::string header = "yaml-cpp/node/node.h";
+  const std::string digest = sha256_prefix(std::filesystem::path(EYEHAND_YAML_CPP_INCLUDE_DIRS) / header);
+  std::string yaml = program.yaml_cpp;
+  const auto at = yaml.find(" | " + header + " " + digest);
+  ASSERT_NE(at, std::string::npos) << header << " " << digest << " not in " << yaml;
+  yaml.replace(at + 4 + header.size(), 16, "0123456789abcdef");
+  EyehandRigBuildFingerprint changed = program;
+  changed.yaml_cpp = yaml.c_str();
+  EXPECT_EQ(fingerprint_differences(changed), "yaml-cpp: headers that differ: yaml-cpp/node/node.h (changed)");
+
+  std::string rig = program.interface_headers;
+  const auto joint_group = rig.find(" | joint_group.h ");
+  ASSERT_NE(joint_group, std::string::npos);
+  rig.replace(joint_group + 17, 16, "0123456789abcdef");
+  changed = program;
+  changed.interface_headers = rig.c_str();
+  EXPECT_EQ(fingerprint_differences(changed), "rig interface headers: headers that differ: joint_group.h (changed)");
 }
 
 // `nm -D --defined-only`: the symbols a library exports.
