@@ -7,7 +7,9 @@
 #include "rig/camera.h"
 #include "rig/ground_truth.h"
 #include "rig/joint_group.h"
+#include "rig/joint_playback.h"
 #include "rig/params.h"
+#include "rig/rig_clock.h"
 #include "rig/sim_clock.h"
 #include "rig/status.h"
 #include "rig/stereo_camera.h"
@@ -34,6 +36,9 @@ struct BackendContext {
   std::vector<std::filesystem::path> model_package_path;          // RigConfig::package_path
   std::uint64_t seed = 1;          // derive every random draw from this
   double tick_seconds = 0.040;     // one control tick, s
+  // The rig's clock (rig/rig_clock.h), valid while the rig lives; null outside a rig (a
+  // backend made by hand). Stamp host-side samples with it, not with your own clock.
+  const RigClock* clock = nullptr;
 };
 
 struct ComponentContext {
@@ -68,6 +73,9 @@ class Backend {
   virtual SimClock* clock() { return nullptr; }
   virtual TargetPlacer* target_placer() { return nullptr; }
   virtual GroundTruth* ground_truth() { return nullptr; }
+  // A simulator that can show the joints of another backend's groups (hardware in the
+  // loop, rig/joint_playback.h); nullptr for the rest.
+  virtual JointPlayback* joint_playback() { return nullptr; }
 
   // Short strings describing the backend for manifests ({"GL_RENDERER": ...}), as a
   // JSON object text; "{}" when there is nothing to say.

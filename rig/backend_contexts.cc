@@ -31,7 +31,10 @@ ComponentContext make_component_context(const RigConfig& rig, const ComponentCon
   ctx.params.accept("backend");
   ctx.params.accept("kind");
   // The step limit is the rig's, applied identically to every backend (Rig::configure).
-  if (component.kind == ComponentKind::kJointGroup) ctx.params.accept("max_velocity");
+  if (component.kind == ComponentKind::kJointGroup) {
+    ctx.params.accept("max_velocity");
+    ctx.params.accept("allow_wider_limits");  // the rig's check against the model (Rig::configure)
+  }
   ctx.seed = derive_seed(rig.seed, component.name);
   return ctx;
 }

@@ -209,6 +209,27 @@ class BoundedGroundTruth final : public GroundTruth {
   std::string left_, right_;
 };
 
+class BoundedJointPlayback final : public JointPlayback {
+ public:
+  BoundedJointPlayback(JointPlayback* inner, std::shared_ptr<BackendThread> thread) : inner_(inner), thread_(std::move(thread)) {}
+  // Empty once the backend hung.
+  std::vector<std::string> showable_joints() const override {
+    JointPlayback* in = inner_;
+    auto out = std::make_shared<std::vector<std::string>>();
+    if (!thread_->run(CallKind::kConfigure, "showable_joints", [in, out] { return *out = in->showable_joints(), Status::ok(); }))
+      return {};
+    return *out;
+  }
+  Status show(const std::vector<std::string>& joints, const std::vector<double>& positions) override {
+    JointPlayback* in = inner_;
+    return thread_->run(CallKind::kIo, "show", [in, joints, positions] { return in->show(joints, positions); });
+  }
+
+ private:
+  JointPlayback* inner_;
+  std::shared_ptr<BackendThread> thread_;
+};
+
 }  // namespace
 
 std::unique_ptr<JointGroup> bounded(std::unique_ptr<JointGroup> inner, std::shared_ptr<BackendThread> thread) {
@@ -230,6 +251,8 @@ BoundedSimParts bounded_sim_parts(const std::shared_ptr<Backend>& backend, const
     parts.target = std::make_unique<BoundedTargetPlacer>(t, thread);
   if (GroundTruth* g = thread->get<GroundTruth*>(CallKind::kConfigure, "ground_truth", [b] { return b->ground_truth(); }))
     parts.truth = std::make_unique<BoundedGroundTruth>(g, thread);
+  if (JointPlayback* p = thread->get<JointPlayback*>(CallKind::kConfigure, "joint_playback", [b] { return b->joint_playback(); }))
+    parts.playback = std::make_unique<BoundedJointPlayback>(p, thread);
   return parts;
 }
 

@@ -16,13 +16,14 @@ std::unique_ptr<JointGroup> bounded(std::unique_ptr<JointGroup> inner, std::shar
 std::unique_ptr<StereoCamera> bounded(std::unique_ptr<StereoCamera> inner, std::shared_ptr<BackendThread> thread);
 std::unique_ptr<Camera> bounded(std::unique_ptr<Camera> inner, std::shared_ptr<BackendThread> thread);
 
-// The backend's clock, target placer and ground truth, each asked for once (on the
+// The backend's clock, target placer, ground truth and joint playback, each asked for once (on the
 // thread) and wrapped; null members where the backend has none. After a missed deadline
 // their calls return kDeviceError (or, without a status to return, the last value read).
 struct BoundedSimParts {
   std::unique_ptr<SimClock> clock;
   std::unique_ptr<TargetPlacer> target;
   std::unique_ptr<GroundTruth> truth;
+  std::unique_ptr<JointPlayback> playback;
 };
 BoundedSimParts bounded_sim_parts(const std::shared_ptr<Backend>& backend, const std::shared_ptr<BackendThread>& thread);
 

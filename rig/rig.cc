@@ -6,6 +6,7 @@
 #include "rig/bounded_components.h"
 #include "rig/load.h"
 #include "rig/recording.h"
+#include "rig/rig_time.h"
 #include "rig/step_limit.h"
 
 #include "model/robot_model.h"
@@ -14,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -54,7 +57,13 @@ struct Rig::MonoSlot {
   std::unique_ptr<Camera> camera;
 };
 
-Rig::Rig(RigConfig config) : config_(std::move(config)) {
+struct Rig::ShownGroup {
+  std::size_t group = 0;              // index into groups_
+  std::vector<std::size_t> joints;    // indices into its spec
+  std::vector<std::string> names;
+};
+
+Rig::Rig(RigConfig config) : config_(std::move(config)), time_(std::make_unique<RigTime>()) {
   config_.validate();
   record_dir_ = config_.record_dir;
 }
@@ -103,7 +112,8 @@ std::size_t Rig::backend_slot(const ComponentConfig& c) {
   }
   auto slot = std::make_unique<BackendSlot>();
   slot->name = c.backend;
-  const BackendContext context = make_backend_context(config_, c.backend);
+  BackendContext context = make_backend_context(config_, c.backend);
+  context.clock = time_.get();
   if (const auto deadlines = call_deadlines(config_, c.backend, entry->library != nullptr)) {
     slot->thread = std::make_shared<BackendThread>(c.backend, *deadlines);
     // The entry is copied: a late create must not reach into the registry.
@@ -129,15 +139,19 @@ void Rig::take_sim_parts() {
     SimClock* clock = nullptr;
     TargetPlacer* target = nullptr;
     GroundTruth* truth = nullptr;
+    JointPlayback* playback = nullptr;
     if (slot.thread) {
       slot.sim = bounded_sim_parts(slot.backend, slot.thread);
       clock = slot.sim.clock.get(), target = slot.sim.target.get(), truth = slot.sim.truth.get();
+      playback = slot.sim.playback.get();
     } else {
       clock = slot.backend->clock(), target = slot.backend->target_placer(), truth = slot.backend->ground_truth();
+      playback = slot.backend->joint_playback();
     }
     if (!clock_ && clock) clock_ = clock, clock_owner_ = i;
     if (!target_ && target) target_ = target, target_owner_ = i;
     if (!ground_truth_ && truth) ground_truth_ = truth, truth_owner_ = i;
+    if (!playback_ && playback) playback_ = playback, playback_owner_ = i;
   }
 }
 
@@ -220,11 +234,88 @@ void Rig::configure() {
       const ComponentConfig* c = config_.find(g->group->name());
       g->group->limit_steps(step_velocity_limits(c->params, g->group->spec(), robot.get()), config_.tick_seconds);
     }
+    check_joint_claims(robot.get());
+    plan_playback();
+    if (clock_) time_->set_simulated(clock_->now_ns());
+    show_external_joints();
   } catch (...) {
     (void)release();  // the configure error is the one to report
     throw;
   }
   state_ = LifecycleState::kInactive;
+}
+
+void Rig::check_joint_claims(const model::RobotModel* robot) const {
+  std::map<std::string, std::string> claimed;  // joint -> component
+  std::string movable;
+  if (robot) {
+    for (int j : robot->movable_joints()) movable += (movable.empty() ? "" : ", ") + robot->joints[j].name;
+  }
+  for (const auto& g : groups_) {
+    const ComponentConfig* c = config_.find(g->group->name());
+    auto fail = [&](const std::string& problem) {
+      throw ConfigError(config_.source, c->backend_line, "components." + c->name, problem);
+    };
+    const bool allow_wider = c->params.get<bool>("allow_wider_limits", false);
+    for (const JointSpec& j : g->group->spec().joints) {
+      if (const auto [it, fresh] = claimed.emplace(j.name, c->name); !fresh)
+        fail("joint '" + j.name + "' is driven by components." + it->second + " too: one joint, one group");
+      if (!robot) continue;
+      const auto movable_joints = robot->movable_joints();
+      const bool known = robot->has_joint(j.name) &&
+                         std::find(movable_joints.begin(), movable_joints.end(), robot->joint_index(j.name)) != movable_joints.end();
+      if (!known) {
+        fail("joint '" + j.name + "' (backend " + c->backend + ") is not a movable joint of the model '" + config_.model.string() +
+             "' (its movable joints: " + (movable.empty() ? std::string("none") : movable) + ")");
+      }
+      const model::Joint& m = robot->joints[robot->joint_index(j.name)];
+      constexpr double kSlack = 1e-6;  // rad or m: a limit copied from the URDF at printing precision
+      if ((std::isfinite(m.lower) && j.lower < m.lower - kSlack) || (std::isfinite(m.upper) && j.upper > m.upper + kSlack)) {
+        const bool angle = j.kind == JointKind::kRevolute;
+        auto range = [&](double lo, double hi) {
+          std::ostringstream out;
+          out << "[" << lo << ", " << hi << "] " << (angle ? "rad" : "m");
+          if (angle) out << " ([" << lo * 180 / M_PI << ", " << hi * 180 / M_PI << "] deg)";
+          return out.str();
+        };
+        const std::string problem = "joint '" + j.name + "': the device's limits " + range(j.lower, j.upper) +
+                                    " are wider than the model's " + range(m.lower, m.upper);
+        if (!allow_wider) fail(problem + "; narrow them on the device or in the rig file, or set allow_wider_limits: true");
+        std::cerr << "warning: " << config_.source << ": components." << c->name << ": " << problem
+                  << " (allow_wider_limits: commands are still clamped to the device's limits)\n";
+      }
+    }
+  }
+}
+
+void Rig::plan_playback() {
+  shown_.clear();
+  if (!playback_) return;
+  const std::vector<std::string> showable = playback_->showable_joints();
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    if (groups_[gi]->backend == playback_owner_) continue;
+    ShownGroup shown;
+    shown.group = gi;
+    const JointGroupSpec& spec = groups_[gi]->group->spec();
+    for (std::size_t k = 0; k < spec.size(); ++k) {
+      if (std::find(showable.begin(), showable.end(), spec.joints[k].name) == showable.end()) continue;
+      shown.joints.push_back(k);
+      shown.names.push_back(spec.joints[k].name);
+    }
+    if (!shown.joints.empty()) shown_.push_back(std::move(shown));
+  }
+}
+
+void Rig::show_external_joints() {
+  if (!playback_) return;
+  for (const ShownGroup& shown : shown_) {
+    JointGroupState state;
+    const Status read = groups_[shown.group]->group->read(state);
+    if (!read && read.code() != StatusCode::kStale) continue;  // the simulator keeps the last posture shown
+    std::vector<double> positions;
+    for (std::size_t k : shown.joints) positions.push_back(state.position[k]);
+    (void)playback_->show(shown.names, positions);  // refused only for joints it did not offer
+  }
 }
 
 bool Rig::hung(std::size_t backend) const {
@@ -244,6 +335,7 @@ void Rig::cut_off_hung_backends() {
     if (clock_ && clock_owner_ == i) clock_ = nullptr;
     if (target_ && target_owner_ == i) target_ = nullptr;
     if (ground_truth_ && truth_owner_ == i) ground_truth_ = nullptr;
+    if (playback_ && playback_owner_ == i) playback_ = nullptr;
     slot.cut_off = true;
   }
 }
@@ -272,6 +364,9 @@ std::exception_ptr Rig::release() {
   clock_ = nullptr;
   target_ = nullptr;
   ground_truth_ = nullptr;
+  playback_ = nullptr;
+  shown_.clear();
+  time_->follow_host();
   for (auto& slot : backends_) {
     slot->sim = {};
     if (slot->thread) slot->thread->dispose(std::move(slot->backend));
@@ -355,6 +450,7 @@ void Rig::activate() {
   stop_reason_.clear();
   tick_ = 0;
   state_ = LifecycleState::kActive;
+  show_external_joints();  // the first frame shows the devices' joints as activated
   // A recording starts with the state at activation (tick 0), so that a replay can
   // activate from it as the live rig did. It is taken at the first step() unless the
   // loop observes tick 0 itself, so tick 0 is recorded exactly once.
@@ -461,12 +557,16 @@ Status Rig::step() {
     Status s = g->group->advance_tick();
     if (!s && first.is_ok()) first = s;
   }
+  // During the step a backend reading the rig's clock sees the instant the tick ends at.
+  if (clock_) time_->set_simulated(time_->now().time_ns + seconds_to_ns(config_.tick_seconds));
   for (auto& slot : backends_) {
     Backend* b = slot->backend.get();
     const Status s = slot->thread ? slot->thread->run(CallKind::kStep, "step", [b] { return b->step(); }) : b->step();
     if (!s && first.is_ok()) first = named(slot->name, s);
   }
   cut_off_hung_backends();
+  if (clock_) time_->set_simulated(clock_->now_ns());
+  show_external_joints();
   // A backend at the end of its data does not advance: the tick count stays honest.
   if (first.code() == StatusCode::kEndOfStream) return first;
   ++tick_;

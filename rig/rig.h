@@ -31,6 +31,7 @@ struct RobotModel;
 namespace eyehand::rig {
 
 class Recorder;
+class RigTime;
 
 class Rig {
  public:
@@ -140,6 +141,15 @@ class Rig {
   // the clock, target and ground truth it gave: nothing of it is called again.
   void cut_off_hung_backends();
   void record_initial_if_pending();
+  // Throws ConfigError naming the component for a joint two groups claim, a joint the
+  // rig's model does not have, or device limits wider than the model's (unless the group
+  // says allow_wider_limits, then a warning).
+  void check_joint_claims(const model::RobotModel* robot) const;
+  // Hardware in the loop: which joints of other backends' groups the simulator shows
+  // (Backend::joint_playback), and showing their measured positions (each tick).
+  struct ShownGroup;
+  void plan_playback();
+  void show_external_joints();
 
   RigConfig config_;
   LifecycleState state_ = LifecycleState::kUnconfigured;
@@ -155,6 +165,10 @@ class Rig {
   TargetPlacer* target_ = nullptr;
   GroundTruth* ground_truth_ = nullptr;
   std::size_t clock_owner_ = 0, target_owner_ = 0, truth_owner_ = 0;
+  JointPlayback* playback_ = nullptr;
+  std::size_t playback_owner_ = 0;
+  std::vector<ShownGroup> shown_;
+  std::unique_ptr<RigTime> time_;  // what backends read as BackendContext::clock
   std::unique_ptr<Recorder> recorder_;
   mutable std::shared_ptr<const model::RobotModel> model_;  // loaded by model()
   bool initial_record_pending_ = false;  // tick 0 not recorded yet

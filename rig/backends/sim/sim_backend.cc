@@ -2,6 +2,7 @@
 
 #include "model/home_posture.h"
 
+#include "rig/backends/sim/joint_playback.h"
 #include "rig/backends/sim/physics_settings.h"
 #include "rig/backends/sim/scene_settings.h"
 #include "rig/backends/sim/sim_components.h"
@@ -95,7 +96,7 @@ class SimGroundTruth final : public GroundTruth {
 
 class SimBackend final : public Backend, public SimClock {
  public:
-  explicit SimBackend(const BackendContext& ctx) : tick_seconds_(ctx.tick_seconds), targets_(s_), truth_(s_) {
+  explicit SimBackend(const BackendContext& ctx) : tick_seconds_(ctx.tick_seconds), targets_(s_), truth_(s_), playback_(s_) {
     const Params& p = ctx.params;
     // The rig's model (top-level model:, or this section's urdf:, which parsing has
     // already checked are the same file).
@@ -182,6 +183,7 @@ class SimBackend final : public Backend, public SimClock {
   SimClock* clock() override { return this; }
   TargetPlacer* target_placer() override { return &targets_; }
   GroundTruth* ground_truth() override { return &truth_; }
+  JointPlayback* joint_playback() override { return &playback_; }
 
   std::string info_json() const override {
     nlohmann::json j;
@@ -211,6 +213,7 @@ class SimBackend final : public Backend, public SimClock {
   SimShared s_;
   SimTargetPlacer targets_;
   SimGroundTruth truth_;
+  simb::SimJointPlayback playback_;
   sim::PhysicsOptions physics_;
 };
 

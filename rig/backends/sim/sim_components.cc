@@ -1,5 +1,7 @@
 #include "rig/backends/sim/sim_components.h"
 
+#include "rig/backends/sim/joint_playback.h"
+
 #include "model/home_posture.h"
 
 #include <algorithm>
@@ -18,7 +20,7 @@ const sim::JointState& SimShared::joint_state() {
 
 const std::vector<Eigen::Isometry3d>& SimShared::link_poses() {
   if (poses_tick_ != ticks) {
-    poses_ = world->link_poses();
+    poses_ = shown.empty() ? world->link_poses() : link_poses_showing(*this);
     poses_tick_ = ticks;
   }
   return poses_;
@@ -93,6 +95,7 @@ SimJointGroup::SimJointGroup(const ComponentContext& ctx, SimShared& shared) : J
     s.max_effort = j.effort;
     spec_.joints.push_back(s);
     q_index_.push_back(static_cast<int>(it - shared.movable.begin()));
+    shared.claimed.push_back(q_index_.back());
   }
 }
 

@@ -6,6 +6,7 @@
 #include "rig/stamp.h"
 #include "rig/status.h"
 
+#include "model/kinematics.h"
 #include "model/robot_model.h"
 #include "sim/physics_world.h"
 #include "sim/position_servo.h"
@@ -37,6 +38,12 @@ struct SimShared {
   std::uint64_t scene_version = 0;  // bumped when the target moves: cached frames are redrawn
   std::optional<StereoMount> camera;    // set by the stereo component, for the ground truth
   std::vector<std::pair<std::string, MonoMount>> mono_cameras;  // component name and mount of each mono camera
+  // Hardware in the loop (joint_playback.h): the indices into q this backend's groups drive,
+  // and the joints another backend drives with their measured positions, which
+  // link_poses() shows (through `kinematics`).
+  std::vector<int> claimed;
+  std::vector<std::pair<int, double>> shown;
+  std::shared_ptr<const model::Kinematics> kinematics;
 
   // When a camera's cached frame was drawn: it is redrawn once the tick or the scene
   // (the target) changed.
