@@ -19,7 +19,7 @@ set(EYEHAND_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/eyehand)
 set(EYEHAND_INSTALL_PLUGINDIR lib)
 
 set(EYEHAND_SHARED_TARGETS
-  eyehand_model eyehand_sim eyehand_render eyehand_vision eyehand_learner eyehand_rig eyehand_protocols)
+  eyehand_model eyehand_sim eyehand_render eyehand_vision eyehand_learner eyehand_rig eyehand_protocols eyehand_contract)
 set(EYEHAND_STATIC_TARGETS eyehand_rig_api eyehand_rig_mock)
 
 foreach(target ${EYEHAND_SHARED_TARGETS} ${EYEHAND_STATIC_TARGETS})

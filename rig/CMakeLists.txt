@@ -44,3 +44,4 @@ eyehand_rig_state_yaml_cpp(eyehand_rig)  # the program's side of the plugin fing
 # hardware links neither. It registers itself with the backend registry when linked.
 add_subdirectory(backends/sim)
 add_subdirectory(plugins/mock_plugin)
+add_subdirectory(contract)

@@ -219,6 +219,8 @@ void Rig::configure() {
       }
     }
     take_sim_parts();
+    // Components stamp on the rig's clock from their configure on.
+    if (clock_) time_->set_simulated(clock_->now_ns());
     for (auto& g : groups_) g->group->configure();
     if (camera_) camera_->camera->configure();
     for (auto& m : cameras_) m->camera->configure();
@@ -236,7 +238,6 @@ void Rig::configure() {
     }
     check_joint_claims(robot.get());
     plan_playback();
-    if (clock_) time_->set_simulated(clock_->now_ns());
     show_external_joints();
   } catch (...) {
     (void)release();  // the configure error is the one to report

@@ -20,7 +20,7 @@ done
 readelf -d "$prefix/lib/libeyehand_model.so" | grep -q 'SONAME.*libeyehand_model.so.0.1' \
   || { echo "libeyehand_model.so has no versioned SONAME"; exit 1; }
 
-for project in fk_program example_plugin; do
+for project in fk_program example_plugin buggy_plugin; do
   cmake -S "$here/$project" -B "$scratch/$project" -G Ninja -DCMAKE_BUILD_TYPE=Release \
         -DCMAKE_PREFIX_PATH="$prefix" > "$scratch/$project.configure.log" \
     || { cat "$scratch/$project.configure.log"; exit 1; }
@@ -35,6 +35,47 @@ out="$("$prefix/bin/eyehand" backends --plugin-path "$scratch/example_plugin")"
 echo "$out"
 grep -Eq '^  example_hold  ok  ' <<<"$out" || { echo "example plugin not loaded"; exit 1; }
 grep -Eq '^  loaded_mock  ok  ' <<<"$out" || { echo "installed mock plugin not found beside the program"; exit 1; }
+# The installed contract kit, run as a vendor runs it on their out-of-tree plugin.
+cat > "$scratch/example_rig.yaml" <<EOF
+name: example
+plugin_path: ["$scratch/example_plugin"]
+components:
+  arm: {backend: example_hold, joints: [joint_a, joint_b]}
+EOF
+"$prefix/bin/eyehand" contract --rig "$scratch/example_rig.yaml" --no-camera || { echo "the example plugin fails the contract"; exit 1; }
+# Each planted bug is caught by the installed kit, by the check that should catch it (the
+# mock head gives the rig a simulated clock: the timing checks need no real time).
+while read -r bug check extra; do
+  cat > "$scratch/buggy_rig.yaml" <<EOF
+name: buggy
+plugin_path: ["$scratch/buggy_plugin"]
+model: "$prefix/share/eyehand/assets/urdf/eyehand_rig.urdf"
+backends:
+  buggy: {step_deadline: 0.2, read_deadline: 0.1}
+components:
+  arm: {backend: buggy, bug: $bug$extra}
+  head: {backend: mock}
+EOF
+  if report="$("$prefix/bin/eyehand" contract --rig "$scratch/buggy_rig.yaml" --no-camera --group arm)"; then
+    echo "$report"; echo "planted bug $bug passed the installed contract kit"; exit 1
+  fi
+  grep -q "^FAIL  $check: " <<<"$report" || { echo "$report"; echo "planted bug $bug not caught by the $check check"; exit 1; }
+done <<'EOF'
+limits_beyond_urdf spec , allow_wider_limits: true
+limits_in_degrees spec , allow_wider_limits: true
+latency_stamped_now follows
+duplicate_new_sequence fresh_samples
+hanging_read read
+throwing_read read
+hanging_step lifecycle
+nan_position read
+wrong_size read
+ignores_commands follows
+wrong_direction follows
+jump_on_activate activation
+sequence_never_advances read
+EOF
+echo "the installed contract kit caught all 13 planted bugs"
 # Moved elsewhere, the tree still works (relative RPATH), and the program reads the
 # installed assets, not the source tree's: a link renamed in the installed URDF shows.
 mv "$prefix" "$scratch/moved"

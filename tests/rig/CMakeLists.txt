@@ -62,9 +62,16 @@ else()
   add_custom_target(eyehand_abi_clang_plugin)
 endif()
 
-set(EYEHAND_RIG_TESTS foreign_robot mono_camera rig_file_reference step_deadline edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock opencv_camera rig_placement)
+# A vendor's arm with planted bugs, for the contract kit (contract_kit_test.cc).
+set(EYEHAND_CONTRACT_PLUGIN_DIR ${CMAKE_BINARY_DIR}/tests/rig_contract_plugins)
+add_library(eyehand_buggy_plugin MODULE contract_kit/buggy_plugin.cc)
+target_link_libraries(eyehand_buggy_plugin PRIVATE eyehand_rig_api)
+set_target_properties(eyehand_buggy_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_CONTRACT_PLUGIN_DIR})
+eyehand_rig_plugin(eyehand_buggy_plugin buggy)
+
+set(EYEHAND_RIG_TESTS foreign_robot mono_camera rig_file_reference step_deadline edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock opencv_camera rig_placement contract_kit)
 list(TRANSFORM EYEHAND_RIG_TESTS APPEND _test.cc)
-eyehand_add_test(rig_tests SOURCES ${EYEHAND_RIG_TESTS} LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
+eyehand_add_test(rig_tests SOURCES ${EYEHAND_RIG_TESTS} LIBS eyehand::rig eyehand::contract eyehand::sim_backend eyehand::rig_emulators LABELS rig)
 target_include_directories(rig_tests PRIVATE ${EYEHAND_SOURCE_DIR})
 target_link_libraries(rig_tests PRIVATE opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
 target_compile_definitions(rig_tests PRIVATE
@@ -72,10 +79,11 @@ target_compile_definitions(rig_tests PRIVATE
   EYEHAND_BAD_PLUGIN_DIR="${EYEHAND_BAD_PLUGIN_DIR}"
   EYEHAND_STUCK_PLUGIN_DIR="${EYEHAND_STUCK_PLUGIN_DIR}"
   EYEHAND_ABI_PLUGIN_DIR="${EYEHAND_ABI_PLUGIN_DIR}"
+  EYEHAND_CONTRACT_PLUGIN_DIR="${EYEHAND_CONTRACT_PLUGIN_DIR}"
   EYEHAND_YAML_CPP_INCLUDE_DIRS="$<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>")
 add_dependencies(rig_tests eyehand_mock_plugin eyehand_no_entry_point_plugin eyehand_wrong_abi_plugin eyehand_wrong_fingerprint_plugin
   eyehand_unstated_yaml_cpp_plugin eyehand_stuck_plugin eyehand_abi_avx2_plugin eyehand_abi_glibcxx_debug_plugin
-  eyehand_abi_clang_plugin)
+  eyehand_abi_clang_plugin eyehand_buggy_plugin)
 
 eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend eyehand::render eyehand::model)
 target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})

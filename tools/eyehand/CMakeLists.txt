@@ -8,5 +8,5 @@ target_compile_definitions(eyehand PRIVATE
 # `sim` and `view` drive the plant and renderer directly; everything else goes through
 # the rig, whose sim backend is linked in here.
 target_link_libraries(eyehand PRIVATE
-  eyehand::sweep eyehand::protocols eyehand::sim_backend eyehand::sim eyehand::render eyehand::rig_emulators eyehand::twin
+  eyehand::sweep eyehand::protocols eyehand::contract eyehand::sim_backend eyehand::sim eyehand::render eyehand::rig_emulators eyehand::twin
   CLI11::CLI11 nlohmann_json::nlohmann_json eyehand::warnings)

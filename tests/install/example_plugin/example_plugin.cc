@@ -1,9 +1,12 @@
 // The smallest useful backend plugin: backend "example_hold", whose joint groups reach
-// every position command at once (an ideal position-controlled device). Parameters:
-// `joints: [name, ...]` with limits of +-pi.
+// every position command at once (an ideal position-controlled device), each sample
+// stamped on the rig's clock (BackendContext::clock) so that it pairs with the rig's
+// frames, simulated or not. Parameters: `joints: [name, ...]` with limits of +-pi.
+// `eyehand contract --rig FILE --no-camera` checks it.
 #include "rig/plugin_api.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,7 +16,7 @@ using namespace eyehand::rig;
 
 class HoldJointGroup : public JointGroup {
  public:
-  HoldJointGroup(const ComponentContext& ctx) : JointGroup(ctx.name) {
+  HoldJointGroup(const ComponentContext& ctx, const RigClock* clock) : JointGroup(ctx.name), clock_(clock) {
     names_ = ctx.params.require<std::vector<std::string>>("joints");
     ctx.params.finish();
   }
@@ -29,7 +32,8 @@ class HoldJointGroup : public JointGroup {
     state.position = position_;
     state.velocity.assign(position_.size(), 0.0);
     state.effort.assign(position_.size(), 0.0);
-    state.stamp = {0, ClockDomain::kHostSteady, ++sequence_};
+    state.stamp = clock_->now();  // the instant of the rig's tick, on the rig's clock
+    state.stamp.sequence = ++sequence_;
     return Status::ok();
   }
   Status do_write(const std::vector<double>& targets) override {
@@ -38,6 +42,7 @@ class HoldJointGroup : public JointGroup {
   }
 
  private:
+  const RigClock* clock_;
   std::vector<std::string> names_;
   std::vector<double> position_;
   std::uint64_t sequence_ = 0;
@@ -45,12 +50,18 @@ class HoldJointGroup : public JointGroup {
 
 class HoldBackend : public Backend {
  public:
-  std::unique_ptr<JointGroup> make_joint_group(const ComponentContext& ctx) override {
-    return std::make_unique<HoldJointGroup>(ctx);
+  explicit HoldBackend(const BackendContext& ctx) : clock_(ctx.clock) {
+    if (!clock_) throw std::invalid_argument("example_hold: made outside a rig (no rig clock)");
   }
+  std::unique_ptr<JointGroup> make_joint_group(const ComponentContext& ctx) override {
+    return std::make_unique<HoldJointGroup>(ctx, clock_);
+  }
+
+ private:
+  const RigClock* clock_;
 };
 
-Backend* create(const BackendContext&) { return new HoldBackend(); }
+Backend* create(const BackendContext& context) { return new HoldBackend(context); }
 
 const EyehandRigPluginV1 kDescriptor{kRigPluginAbiVersion, "example_hold",
                                      "out-of-tree example: joints that reach every command at once", &create,
