@@ -2,6 +2,7 @@
 
 #include "rig/edit_distance.h"
 #include "rig/plugin_api.h"
+#include "rig/plugin_elf.h"
 
 #include <dlfcn.h>
 
@@ -152,6 +153,8 @@ std::string describe_fingerprint(const EyehandRigBuildFingerprint& fingerprint) 
 
 std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::filesystem::path& file,
                                                    const std::filesystem::path& search_dir) {
+  if (const std::string why = unloadable_dependency(elf_needed_libraries(file)); !why.empty())
+    throw PluginError(where(file, search_dir) + " cannot be loaded: " + why);
   dlerror();
   // RTLD_LOCAL: two plugins may define the same internal symbols without clashing.
   // RTLD_NODELETE: the code stays mapped after the last dlclose. An exception a plugin

@@ -24,10 +24,11 @@ set_property(TARGET eyehand_stuck_plugin APPEND PROPERTY LINK_DEPENDS "${CMAKE_C
 eyehand_rig_state_yaml_cpp(eyehand_stuck_plugin)
 
 # One tiny plugin built unlike the program, for the fingerprint (plugin_test.cc): with
-# -mavx2 (Eigen aligns to 32 bytes), with -D_GLIBCXX_DEBUG (other std containers), and with
-# clang against the same libstdc++ and headers (nothing laid out differently).
+# -mavx2 (Eigen aligns to 32 bytes), with -D_GLIBCXX_DEBUG (other std containers), with
+# -fsanitize=address, and with clang against the same libstdc++ and headers (nothing laid
+# out differently).
 set(EYEHAND_ABI_PLUGIN_DIR ${CMAKE_BINARY_DIR}/tests/rig_abi_plugins)
-foreach(variant avx2 glibcxx_debug)
+foreach(variant avx2 glibcxx_debug asan)
   add_library(eyehand_abi_${variant}_plugin MODULE abi_plugins/abi_probe.cc)
   target_link_libraries(eyehand_abi_${variant}_plugin PRIVATE eyehand_rig_api)
   set_target_properties(eyehand_abi_${variant}_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_ABI_PLUGIN_DIR})
@@ -36,6 +37,9 @@ foreach(variant avx2 glibcxx_debug)
 endforeach()
 target_compile_options(eyehand_abi_avx2_plugin PRIVATE -mavx2)
 target_compile_definitions(eyehand_abi_glibcxx_debug_plugin PRIVATE _GLIBCXX_DEBUG)
+# Needs libasan: in a program without it, loading would end the process.
+target_compile_options(eyehand_abi_asan_plugin PRIVATE -fsanitize=address)
+target_link_options(eyehand_abi_asan_plugin PRIVATE -fsanitize=address)
 # clang-14 (tools/deps.txt) is not the project's compiler: a command of its own, with the
 # include directories, definitions and link of eyehand_rig_plugin(). Without the sanitizer
 # flags: an instrumented rig_api it links finds its runtime in the (instrumented) program.
@@ -82,7 +86,7 @@ target_compile_definitions(rig_tests PRIVATE
   EYEHAND_CONTRACT_PLUGIN_DIR="${EYEHAND_CONTRACT_PLUGIN_DIR}"
   EYEHAND_YAML_CPP_INCLUDE_DIRS="$<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>")
 add_dependencies(rig_tests eyehand_mock_plugin eyehand_no_entry_point_plugin eyehand_wrong_abi_plugin eyehand_wrong_fingerprint_plugin
-  eyehand_unstated_yaml_cpp_plugin eyehand_stuck_plugin eyehand_abi_avx2_plugin eyehand_abi_glibcxx_debug_plugin
+  eyehand_unstated_yaml_cpp_plugin eyehand_stuck_plugin eyehand_abi_avx2_plugin eyehand_abi_glibcxx_debug_plugin eyehand_abi_asan_plugin
   eyehand_abi_clang_plugin eyehand_buggy_plugin)
 
 eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend eyehand::render eyehand::model)

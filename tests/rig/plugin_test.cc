@@ -3,10 +3,12 @@
 #include "tests/rig/backend_cases.h"
 
 #include "rig/plugin_api.h"
+#include "rig/plugin_elf.h"
 #include "rig/plugin_loader.h"
 
 #include <gmock/gmock.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <fstream>
@@ -151,6 +153,42 @@ TEST(PluginAbi, APluginBuiltWithClangAgainstTheSameLibrariesLoadsAndRuns) {
   EXPECT_EQ(state.position, std::vector<double>{-0.5});
   EXPECT_EQ(state.stamp.domain, ClockDomain::kHostSteady);
   rig.cleanup();
+}
+
+// A plugin built with -fsanitize=address needs libasan, whose runtime ends a process it is
+// loaded into late ("does not come first"): refused before it is opened, so that listing a
+// folder with one in it survives. In a program built with ASan (the sanitizer tree) it loads.
+TEST(PluginAbi, AnAsanPluginIsRefusedByAProgramWithoutAsanAndTheListingSurvives) {
+  const auto needed = elf_needed_libraries(kAbi / plugin_file_name("abi_asan"));
+  EXPECT_TRUE(std::any_of(needed.begin(), needed.end(), [](const std::string& l) { return l.rfind("libasan.so", 0) == 0; }))
+      << needed.size() << " libraries needed";
+  const auto reports = scan_plugins({kAbi});
+  EXPECT_EQ(reports.size(), 4u) << "avx2, glibcxx_debug, asan, clang";
+#if defined(__SANITIZE_ADDRESS__)
+  EXPECT_EQ(refusal("asan"), "");
+#else
+  EXPECT_THAT(refusal("asan"), ::testing::HasSubstr("cannot be loaded: it needs the sanitizer runtime libasan.so"));
+#endif
+}
+
+// The libraries a plugin needs, as binutils' readelf lists them.
+TEST(PluginAbi, TheNeededLibrariesAreTheElfDynamicSections) {
+  const auto file = kGood / "libeyehand_loaded_mock_plugin.so";
+  FILE* pipe = popen(("readelf -d '" + file.string() + "'").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::vector<std::string> expected;
+  char line[1024];
+  while (std::fgets(line, sizeof line, pipe)) {
+    const std::string text = line;
+    const auto open = text.find("(NEEDED)");
+    if (open == std::string::npos) continue;
+    const auto a = text.find('[', open), b = text.find(']', open);
+    expected.push_back(text.substr(a + 1, b - a - 1));
+  }
+  pclose(pipe);
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(elf_needed_libraries(file), expected);
+  EXPECT_TRUE(elf_needed_libraries(kBad / "no_such_file.so").empty());
 }
 
 // The first 16 hex digits of `sha256sum FILE`, by coreutils.
