@@ -38,7 +38,7 @@ class Component {
   void cleanup();
 
   // Set by the rig when the component's backend stopped answering (a step past its
-  // step_deadline, rig/step_deadline.h): every later read or write returns kDeviceError
+  // deadline, rig/backend_thread.h): every later read or write returns kDeviceError
   // with `reason` without reaching the backend, and deactivate / cleanup change the
   // state without calling the do_*() hooks.
   void mark_unreachable(std::string reason) { unreachable_ = std::move(reason); }
