@@ -69,6 +69,14 @@ class BoundedJointGroup final : public BoundedComponent<JointGroup, JointGroup> 
     JointGroup* in = inner();
     return thread().run(CallKind::kIo, "write", [in, targets] { return in->write(JointCommand::position(targets)); });
   }
+  Status do_write_velocity(const std::vector<double>& velocities) override {
+    JointGroup* in = inner();
+    return thread().run(CallKind::kIo, "write", [in, velocities] { return in->write(JointCommand::velocity(velocities)); });
+  }
+  Status do_write_effort(const std::vector<double>& efforts) override {
+    JointGroup* in = inner();
+    return thread().run(CallKind::kIo, "write", [in, efforts] { return in->write(JointCommand::effort(efforts)); });
+  }
 };
 
 class BoundedStereoCamera final : public BoundedComponent<StereoCamera, StereoCamera> {

@@ -10,6 +10,8 @@ namespace eyehand::rig {
 const char* control_mode_name(ControlMode mode) {
   switch (mode) {
     case ControlMode::kPosition: return "position";
+    case ControlMode::kVelocity: return "velocity";
+    case ControlMode::kEffort: return "effort";
   }
   return "unknown";
 }
@@ -41,6 +43,9 @@ Status JointGroup::read(JointGroupState& state) {
   const Status s = do_read(state);
   if (!s && s.code() != StatusCode::kStale) return s;
   if (Status bad = check_output(state); !bad) return bad;
+  state.period_s = 0.0;
+  if (!history_.empty() && same_clock(state.stamp, history_.back().stamp) && state.stamp.sequence != history_.back().stamp.sequence)
+    state.period_s = static_cast<double>(state.stamp.time_ns - history_.back().stamp.time_ns) * 1e-9;
   if (history_.empty() || state.stamp.sequence != history_.back().stamp.sequence ||
       !same_clock(state.stamp, history_.back().stamp)) {
     if (!history_.empty() && (!same_clock(state.stamp, history_.back().stamp) || state.stamp.time_ns < history_.back().stamp.time_ns)) {
@@ -130,6 +135,14 @@ Status JointGroup::write(const JointCommand& command) {
     }
     targets[i] = std::clamp(v, spec_.joints[i].lower, spec_.joints[i].upper);
   }
+  if (command.mode != ControlMode::kPosition) return write_rate_or_effort(command);
+  if (mode_ != ControlMode::kPosition) {
+    // Back from velocity or effort: the steps start where the joints are, not where the
+    // last position set point was.
+    JointGroupState state;
+    if (Status r = read(state); !r) return r;
+    tick_start_ = last_command_ = state.position;
+  }
   // Limited against the set point of the tick before, so several writes within one
   // tick still move it one step at most.
   std::vector<double> setpoint = step_toward(tick_start_, targets);
@@ -138,8 +151,29 @@ Status JointGroup::write(const JointCommand& command) {
     last_command_ = std::move(setpoint);
     goal_ = std::move(targets);
     written_this_tick_ = true;
+    mode_ = ControlMode::kPosition;
   }
   return s;
+}
+
+Status JointGroup::write_rate_or_effort(const JointCommand& command) {
+  std::vector<double> values = command.values;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const JointSpec& j = spec_.joints[i];
+    double limit = command.mode == ControlMode::kVelocity ? (max_velocity_.empty() ? j.max_velocity : max_velocity_[i]) : j.max_effort;
+    if (limit > 0) values[i] = std::clamp(values[i], -limit, limit);
+  }
+  const Status s = command.mode == ControlMode::kVelocity ? do_write_velocity(values) : do_write_effort(values);
+  if (s) mode_ = command.mode;
+  return s;
+}
+
+Status JointGroup::do_write_velocity(const std::vector<double>&) {
+  return {StatusCode::kUnsupported, "joint group '" + name() + "': the backend takes no velocity commands"};
+}
+
+Status JointGroup::do_write_effort(const std::vector<double>&) {
+  return {StatusCode::kUnsupported, "joint group '" + name() + "': the backend takes no effort commands"};
 }
 
 std::vector<double> JointGroup::step_toward(const std::vector<double>& from, const std::vector<double>& goal) const {
@@ -195,12 +229,13 @@ Status JointGroup::emergency_stop(const std::string& reason) {
   goal_ = last_command_;
   tick_start_ = last_command_;
   written_this_tick_ = false;
+  mode_ = ControlMode::kPosition;
   return s ? w : s;
 }
 
 Status JointGroup::advance_tick() {
   if (!unreachable().empty()) return {StatusCode::kDeviceError, unreachable()};
-  if (!is_active() || emergency_stopped()) return Status::ok();
+  if (!is_active() || emergency_stopped() || mode_ != ControlMode::kPosition) return Status::ok();
   Status s;
   if (!written_this_tick_ && last_command_ != goal_) {
     std::vector<double> setpoint = step_toward(last_command_, goal_);
@@ -226,6 +261,7 @@ void JointGroup::do_activate() {
   goal_ = hold;
   tick_start_ = std::move(hold);
   written_this_tick_ = false;
+  mode_ = ControlMode::kPosition;
   stop_reason_.clear();
 }
 

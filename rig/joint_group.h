@@ -1,6 +1,7 @@
 // A joint group: a set of joints commanded together (the arm, the head's pan and
 // tilt, the gripper), as YARP's encoders + position control or a ros2_control
-// hardware interface. Read gives time-stamped state; write gives position targets.
+// hardware interface. Read gives time-stamped state; write gives position targets, or
+// velocities or efforts where the group offers them (JointGroupSpec::control_modes).
 #pragma once
 
 #include "rig/lifecycle.h"
@@ -15,7 +16,9 @@
 namespace eyehand::rig {
 
 enum class JointKind { kRevolute, kPrismatic };  // revolute in rad, prismatic in m
-enum class ControlMode { kPosition };            // position targets (rad or m)
+// What a command's values are: position targets (rad or m), velocities (rad/s or m/s), or
+// efforts (N m or N), as ros2_control's command interfaces.
+enum class ControlMode { kPosition, kVelocity, kEffort };
 
 const char* control_mode_name(ControlMode mode);
 
@@ -41,13 +44,19 @@ struct JointGroupState {
   std::vector<double> position;   // rad or m, one per joint in spec order
   std::vector<double> velocity;   // rad/s or m/s
   std::vector<double> effort;     // N m or N (0 when the device does not measure it)
+  // Time from the sample the previous read returned to this one, on their clock, s: what a
+  // controller integrating over the sample needs. 0 for the first read, a repeat, or a
+  // change of clock. Set by JointGroup::read.
+  double period_s = 0.0;
 };
 
 struct JointCommand {
   ControlMode mode = ControlMode::kPosition;
-  std::vector<double> values;  // position targets, rad or m, one per joint in spec order
+  std::vector<double> values;  // in `mode`'s unit, one per joint in spec order
 
   static JointCommand position(std::vector<double> targets) { return {ControlMode::kPosition, std::move(targets)}; }
+  static JointCommand velocity(std::vector<double> velocities) { return {ControlMode::kVelocity, std::move(velocities)}; }
+  static JointCommand effort(std::vector<double> efforts) { return {ControlMode::kEffort, std::move(efforts)}; }
 };
 
 // Checks and forwarding live here; backends implement the protected do_*() hooks.
@@ -81,7 +90,13 @@ class JointGroup : public Component {
   // step limit (limit_steps) the backend receives a set point no further from the
   // one of the tick before than max velocity x tick per joint, and advance_tick()
   // moves it on toward the goal every tick: no command jumps, on any backend.
+  // Velocities are clamped to each joint's step limit (or its spec's max_velocity),
+  // efforts to its max_effort (when known), and go to the backend as they are; the group
+  // then holds that mode until the next command. A position command after another mode
+  // starts its steps from the measured position.
   Status write(const JointCommand& command);
+  // The mode of the last command accepted (position after activate and emergency stop).
+  ControlMode active_mode() const { return mode_; }
 
   // The set point last sent to the backend, rad or m; after activate it is the
   // measured position at activation time.
@@ -114,12 +129,17 @@ class JointGroup : public Component {
   virtual Status do_read(JointGroupState& state) = 0;
   // Receives a checked, clamped position command of the right size.
   virtual Status do_write(const std::vector<double>& targets) = 0;
+  // Receive checked, clamped velocities (rad/s or m/s) or efforts (N m or N), when the
+  // spec offers the mode. The defaults say the backend does not.
+  virtual Status do_write_velocity(const std::vector<double>& velocities);
+  virtual Status do_write_effort(const std::vector<double>& efforts);
   // Holds the measured position: every backend starts from where the joints are.
   // Clears an emergency stop. Throws std::runtime_error when the state cannot be read.
   void do_activate() override;
 
  private:
   Status check_output(const JointGroupState& state) const;
+  Status write_rate_or_effort(const JointCommand& command);  // a checked velocity or effort command
 
   // The set point one step from `from` toward `goal` (`goal` itself without a limit).
   std::vector<double> step_toward(const std::vector<double>& from, const std::vector<double>& goal) const;
@@ -131,6 +151,7 @@ class JointGroup : public Component {
   std::vector<double> max_velocity_;   // rad/s or m/s per joint, empty: no step limit
   double tick_seconds_ = 0.0;
   bool written_this_tick_ = false;
+  ControlMode mode_ = ControlMode::kPosition;
   std::string stop_reason_;            // non-empty: emergency stop
   std::deque<JointGroupState> history_;  // distinct samples, oldest first
   static constexpr std::size_t kHistoryLength = 32;

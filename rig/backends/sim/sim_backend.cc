@@ -2,6 +2,7 @@
 
 #include "model/home_posture.h"
 
+#include "rig/backends/sim/command_modes.h"
 #include "rig/backends/sim/joint_playback.h"
 #include "rig/backends/sim/physics_settings.h"
 #include "rig/backends/sim/scene_settings.h"
@@ -132,6 +133,7 @@ class SimBackend final : public Backend, public SimClock {
     s_.world = std::make_unique<sim::PhysicsWorld>(robot, physics);
     s_.servo = std::make_unique<sim::PositionServo>(*s_.world, servo);
     s_.movable = s_.model().movable_joints();
+    s_.command_modes.resize(s_.movable.size());
     s_.tick_ns = seconds_to_ns(tick_seconds_);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<int>(s_.movable.size()));
     for (const auto& [joint, value] : ctx.home)
@@ -169,8 +171,7 @@ class SimBackend final : public Backend, public SimClock {
 
   Status step() override {
     try {
-      s_.servo->set_targets(s_.targets);
-      sim::step_tick(*s_.world, *s_.servo);
+      simb::step_with_command_modes(s_);
     } catch (const std::exception& e) {
       return {StatusCode::kDeviceError, std::string("physics: ") + e.what()};
     }

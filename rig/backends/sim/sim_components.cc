@@ -94,6 +94,7 @@ SimJointGroup::SimJointGroup(const ComponentContext& ctx, SimShared& shared) : J
     s.max_velocity = j.velocity;
     s.max_effort = j.effort;
     spec_.joints.push_back(s);
+    spec_.control_modes = {ControlMode::kPosition, ControlMode::kVelocity, ControlMode::kEffort};  // the plant takes torques
     q_index_.push_back(static_cast<int>(it - shared.movable.begin()));
     shared.claimed.push_back(q_index_.back());
   }
@@ -113,7 +114,30 @@ Status SimJointGroup::do_read(JointGroupState& state) {
 }
 
 Status SimJointGroup::do_write(const std::vector<double>& targets) {
-  for (std::size_t i = 0; i < q_index_.size(); ++i) shared_.targets[q_index_[i]] = targets[i];
+  for (std::size_t i = 0; i < q_index_.size(); ++i) {
+    shared_.targets[q_index_[i]] = targets[i];
+    shared_.command_modes.mode[q_index_[i]] = ControlMode::kPosition;
+  }
+  return Status::ok();
+}
+
+Status SimJointGroup::do_write_velocity(const std::vector<double>& velocities) {
+  const sim::JointState& js = shared_.joint_state();
+  for (std::size_t i = 0; i < q_index_.size(); ++i) {
+    const int q = q_index_[i];
+    // The moving target starts where the joint is.
+    if (shared_.command_modes.mode[q] != ControlMode::kVelocity) shared_.targets[q] = js.position[q];
+    shared_.command_modes.mode[q] = ControlMode::kVelocity;
+    shared_.command_modes.value[q] = velocities[i];
+  }
+  return Status::ok();
+}
+
+Status SimJointGroup::do_write_effort(const std::vector<double>& efforts) {
+  for (std::size_t i = 0; i < q_index_.size(); ++i) {
+    shared_.command_modes.mode[q_index_[i]] = ControlMode::kEffort;
+    shared_.command_modes.value[q_index_[i]] = efforts[i];
+  }
   return Status::ok();
 }
 

@@ -18,6 +18,8 @@ class SimJointGroup : public JointGroup {
   void do_configure() override { set_spec(spec_); }
   Status do_read(JointGroupState& state) override;
   Status do_write(const std::vector<double>& targets) override;
+  Status do_write_velocity(const std::vector<double>& velocities) override;
+  Status do_write_effort(const std::vector<double>& efforts) override;
 
  private:
   SimShared& shared_;

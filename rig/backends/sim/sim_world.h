@@ -3,6 +3,7 @@
 #pragma once
 
 #include "rig/backends/sim/camera_mount.h"
+#include "rig/joint_group.h"
 #include "rig/stamp.h"
 #include "rig/status.h"
 
@@ -44,6 +45,14 @@ struct SimShared {
   std::vector<int> claimed;
   std::vector<std::pair<int, double>> shown;
   std::shared_ptr<const model::Kinematics> kinematics;
+  // Velocity and effort commands per joint of q (command_modes.h): the mode its group last
+  // commanded (position unless told otherwise) and the value (rad/s or N m).
+  struct CommandModes {
+    std::vector<ControlMode> mode;
+    Eigen::VectorXd value;
+    void resize(std::size_t joints);
+    bool any(ControlMode m) const;
+  } command_modes;
 
   // When a camera's cached frame was drawn: it is redrawn once the tick or the scene
   // (the target) changed.
