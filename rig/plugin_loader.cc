@@ -63,16 +63,17 @@ std::string differing_headers(const std::string& plugin, const std::string& prog
   if (a.empty() || b.empty()) return "";
   std::vector<std::string> found;
   auto add = [&](const std::string& name, const char* how) { found.push_back(name + " (" + how + ")"); };
-  for (const auto& [name, digest] : a) {
-    const auto it = std::find_if(b.begin(), b.end(), [&](const auto& h) { return h.first == name; });
+  auto named = [](const std::string& name) { return [&name](const auto& h) { return h.first == name; }; };
+  for (const auto& header : a) {
+    const auto it = std::find_if(b.begin(), b.end(), named(header.first));
     if (it == b.end()) {
-      add(name, "plugin only");
-    } else if (it->second != digest) {
-      add(name, "changed");
+      add(header.first, "plugin only");
+    } else if (it->second != header.second) {
+      add(header.first, "changed");
     }
   }
-  for (const auto& [name, digest] : b)
-    if (std::none_of(a.begin(), a.end(), [&](const auto& h) { return h.first == name; })) add(name, "program only");
+  for (const auto& header : b)
+    if (std::none_of(a.begin(), a.end(), named(header.first))) add(header.first, "program only");
   // Another version differs in most headers: the first few say enough.
   constexpr std::size_t kNamed = 6;
   std::string out;

@@ -51,7 +51,7 @@ name: buggy
 plugin_path: ["$scratch/buggy_plugin"]
 model: "$prefix/share/eyehand/assets/urdf/eyehand_rig.urdf"
 backends:
-  buggy: {step_deadline: 0.2, read_deadline: 0.1}
+  buggy: {step_deadline: 0.1, read_deadline: 0.1}
 components:
   arm: {backend: buggy, bug: $bug$extra}
   head: {backend: mock}

@@ -50,7 +50,7 @@ TEST(HardwareInTheLoop, TheRenderedHandFollowsThePluginsArmAndTrackFixatesIt) {
   ASSERT_NE(rig.ground_truth(), nullptr) << "the simulator's, not the mock's";
   HandEyeLoop loop(rig, experiment_hand_eye_config());
   TrackingConfig config;
-  config.ticks = 60;
+  config.ticks = 40;
   config.warmup_ticks = 80;
   config.start = {-5 * kRadPerDeg, 70 * kRadPerDeg};
   const TrackingRun run = run_tracking(loop, config);

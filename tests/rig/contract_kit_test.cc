@@ -56,7 +56,7 @@ TEST_P(PlantedBug, IsCaughtByItsCheckWithTheRigsWords) {
   const Planted& p = GetParam();
   const bool hangs = p.bug.rfind("hanging_", 0) == 0;
   const ContractReport report = contract::run_contract(
-      buggy_rig("bug: " + p.bug + p.extra, p.model, hangs ? "{step_deadline: 0.2, read_deadline: 0.1}" : "{}"), arm_only());
+      buggy_rig("bug: " + p.bug + p.extra, p.model, hangs ? "{step_deadline: 0.1, read_deadline: 0.1}" : "{}"), arm_only());
   EXPECT_FALSE(report.passed()) << report.text();
   const contract::CheckResult* check = report.find(p.check);
   ASSERT_NE(check, nullptr);
@@ -73,7 +73,7 @@ INSTANTIATE_TEST_SUITE_P(
         Planted{"duplicate_new_sequence", "fresh_samples", "repeats the data of sample"},
         Planted{"hanging_read", "read", "read() did not return within its read_deadline of 0.1 s"},
         Planted{"throwing_read", "read", "read() threw: buggy arm: the bus went away"},
-        Planted{"hanging_step", "lifecycle", "step() did not return within its step_deadline of 0.2 s"},
+        Planted{"hanging_step", "lifecycle", "step() did not return within its step_deadline of 0.1 s"},
         Planted{"nan_position", "read", "the backend returned nan in positions of joint 'arm_joint_1'"},
         Planted{"wrong_size", "read", "the backend returned 6 positions for 7 joints"},
         Planted{"ignores_commands", "follows", "ended at 0 after"},
