@@ -31,7 +31,7 @@ add_subdirectory(emulators)
 add_subdirectory(bringup)
 
 add_library(eyehand_rig
-  rig.cc rig_stop.cc rig_config.cc backend_contexts.cc step_limit.cc step_deadline.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc output_folder.cc
+  rig.cc rig_stop.cc rig_config.cc backend_contexts.cc step_limit.cc backend_thread.cc bounded_components.cc rig_time.cc load.cc backend_registry.cc plugin_loader.cc plugin_elf.cc recording.cc atomic_file.cc output_folder.cc
   backends/replay/replay_backend.cc)
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})
@@ -45,3 +45,4 @@ eyehand_rig_state_yaml_cpp(eyehand_rig)  # the program's side of the plugin fing
 # hardware links neither. It registers itself with the backend registry when linked.
 add_subdirectory(backends/sim)
 add_subdirectory(plugins/mock_plugin)
+add_subdirectory(contract)

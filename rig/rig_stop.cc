@@ -4,6 +4,8 @@
 // groups, the status that ends the run). release_now() lets go the same way.
 #include "rig/rig.h"
 
+#include "rig/rig_slots.h"
+
 namespace eyehand::rig {
 
 bool Rig::request_stop(const std::string& reason) {
@@ -17,7 +19,7 @@ bool Rig::request_stop(const std::string& reason) {
   // long observation, a loaded machine) must not delay a stop.
   std::lock_guard lock(devices_mutex_);
   for (std::size_t i = 0; i < backends_.size(); ++i) {
-    if (!hung(i)) backends_[i].second->halt_now();
+    if (!hung(i) && backends_[i]->backend) backends_[i]->backend->halt_now();
   }
   return true;
 }
@@ -36,7 +38,7 @@ bool Rig::serve_stop_request() {
 void Rig::release_now() noexcept {
   std::lock_guard lock(devices_mutex_);
   for (std::size_t i = 0; i < backends_.size(); ++i) {
-    if (!hung(i)) backends_[i].second->release_now();
+    if (!hung(i) && backends_[i]->backend) backends_[i]->backend->release_now();
   }
 }
 

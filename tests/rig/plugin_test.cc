@@ -3,10 +3,12 @@
 #include "tests/rig/backend_cases.h"
 
 #include "rig/plugin_api.h"
+#include "rig/plugin_elf.h"
 #include "rig/plugin_loader.h"
 
 #include <gmock/gmock.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <fstream>
@@ -47,7 +49,14 @@ TEST(PluginLoader, AFingerprintMismatchNamesThePartAndBothValues) {
 TEST(PluginLoader, TheFingerprintSaysHowThisProgramWasBuilt) {
   const EyehandRigBuildFingerprint& f = program_build_fingerprint();
   EXPECT_EQ(std::string(f.opencv), CV_VERSION);
-  EXPECT_EQ(std::string(f.interface_headers).size(), 64u) << "a SHA-256 in hex";
+  const std::string headers = f.interface_headers;
+  EXPECT_EQ(headers.find(" | "), 64u) << "a SHA-256 in hex, then one per header: " << headers;
+  EXPECT_NE(headers.find(" | joint_group.h "), std::string::npos) << headers;
+  EXPECT_EQ(describe_fingerprint(f).find("compiler"), std::string::npos) << "which compiler is no part of it";
+  EXPECT_NE(describe_fingerprint(f).find("BackendContext " + std::to_string(sizeof(BackendContext)) + "/" +
+                                         std::to_string(alignof(BackendContext))),
+            std::string::npos)
+      << describe_fingerprint(f);
   EXPECT_NE(std::string(f.standard_library).find("_GLIBCXX_USE_CXX11_ABI=" + std::to_string(_GLIBCXX_USE_CXX11_ABI)),
             std::string::npos)
       << f.standard_library;
@@ -91,6 +100,127 @@ TEST(PluginLoader, APluginThatDoesNotStateItsYamlCppIsRefused) {
               std::string::npos)
         << what;
   }
+}
+
+const std::filesystem::path kAbi = EYEHAND_ABI_PLUGIN_DIR;
+
+// Why the loader refuses the ABI probe plugin built as `variant`, "" when it loads it.
+std::string refusal(const std::string& variant) {
+  try {
+    PluginLibrary::open(kAbi / plugin_file_name("abi_" + variant), kAbi);
+    return "";
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+}
+
+// -mavx2 raises Eigen's alignment to 32 bytes (Eigen's documentation: AVX needs 32), which
+// changes BackendContext (it holds an Isometry3d): refused, by the alignment and the types.
+TEST(PluginAbi, APluginBuiltWithAvx2IsRefusedByEigensAlignmentAndTheTypesItChanges) {
+  const std::string why = refusal("avx2");
+  ASSERT_FALSE(why.empty()) << "loaded";
+  EXPECT_THAT(why, ::testing::HasSubstr("Eigen: plugin '3.4.0, EIGEN_MAX_STATIC_ALIGN_BYTES=32, EIGEN_MAX_ALIGN_BYTES=32', "
+                                        "this program '" + std::string(program_build_fingerprint().eigen) + "'"));
+  EXPECT_THAT(why, ::testing::HasSubstr("BackendContext: plugin "));
+  EXPECT_THAT(why, ::testing::HasSubstr("aligned to 32, this program " + std::to_string(sizeof(BackendContext)) +
+                                        " bytes aligned to " + std::to_string(alignof(BackendContext))));
+  EXPECT_THAT(why, ::testing::Not(::testing::HasSubstr("std::string:"))) << "only the types that differ";
+}
+
+// _GLIBCXX_DEBUG swaps std::vector for the debug one, of another size: refused by name.
+TEST(PluginAbi, APluginBuiltWithGlibcxxDebugIsRefused) {
+  const std::string why = refusal("glibcxx_debug");
+  ASSERT_FALSE(why.empty()) << "loaded";
+  EXPECT_THAT(why, ::testing::HasSubstr("_GLIBCXX_DEBUG=1', this program '"));
+  EXPECT_THAT(why, ::testing::HasSubstr("std::vector<double>: plugin "));
+  EXPECT_THAT(why, ::testing::HasSubstr("this program " + std::to_string(sizeof(std::vector<double>)) + " bytes"));
+}
+
+// clang against the same libstdc++ and headers lays every type out as gcc does: accepted,
+// and its objects work across the boundary.
+TEST(PluginAbi, APluginBuiltWithClangAgainstTheSameLibrariesLoadsAndRuns) {
+  ASSERT_EQ(refusal("clang"), "");
+  Rig rig(config_from_text("name: clang\nplugin_path: [\"" + kAbi.string() +
+                           "\"]\ncomponents:\n  arm: {backend: abi_clang, start: 0.25}\n"));
+  rig.activate();
+  JointGroupState state;
+  ASSERT_TRUE(rig.arm().read(state));
+  EXPECT_EQ(state.position, std::vector<double>{0.25});
+  EXPECT_EQ(rig.arm().spec().joints.at(0).name, "abi_joint");
+  ASSERT_TRUE(rig.arm().write(JointCommand::position({-0.5})));
+  for (int t = 0; t < 12; ++t) ASSERT_TRUE(rig.step());
+  ASSERT_TRUE(rig.arm().read(state));
+  EXPECT_EQ(state.position, std::vector<double>{-0.5});
+  EXPECT_EQ(state.stamp.domain, ClockDomain::kHostSteady);
+  rig.cleanup();
+}
+
+// A plugin built with -fsanitize=address needs libasan, whose runtime ends a process it is
+// loaded into late ("does not come first"): refused before it is opened, so that listing a
+// folder with one in it survives. In a program built with ASan (the sanitizer tree) it loads.
+TEST(PluginAbi, AnAsanPluginIsRefusedByAProgramWithoutAsanAndTheListingSurvives) {
+  const auto needed = elf_needed_libraries(kAbi / plugin_file_name("abi_asan"));
+  EXPECT_TRUE(std::any_of(needed.begin(), needed.end(), [](const std::string& l) { return l.rfind("libasan.so", 0) == 0; }))
+      << needed.size() << " libraries needed";
+  const auto reports = scan_plugins({kAbi});
+  EXPECT_EQ(reports.size(), 4u) << "avx2, glibcxx_debug, asan, clang";
+#if defined(__SANITIZE_ADDRESS__)
+  EXPECT_EQ(refusal("asan"), "");
+#else
+  EXPECT_THAT(refusal("asan"), ::testing::HasSubstr("cannot be loaded: it needs the sanitizer runtime libasan.so"));
+#endif
+}
+
+// The libraries a plugin needs, as binutils' readelf lists them.
+TEST(PluginAbi, TheNeededLibrariesAreTheElfDynamicSections) {
+  const auto file = kGood / "libeyehand_loaded_mock_plugin.so";
+  FILE* pipe = popen(("readelf -d '" + file.string() + "'").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::vector<std::string> expected;
+  char line[1024];
+  while (std::fgets(line, sizeof line, pipe)) {
+    const std::string text = line;
+    const auto open = text.find("(NEEDED)");
+    if (open == std::string::npos) continue;
+    const auto a = text.find('[', open), b = text.find(']', open);
+    expected.push_back(text.substr(a + 1, b - a - 1));
+  }
+  pclose(pipe);
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(elf_needed_libraries(file), expected);
+  EXPECT_TRUE(elf_needed_libraries(kBad / "no_such_file.so").empty());
+}
+
+// The first 16 hex digits of `sha256sum FILE`, by coreutils.
+std::string sha256_prefix(const std::filesystem::path& file) {
+  FILE* pipe = popen(("sha256sum < '" + file.string() + "'").c_str(), "r");
+  char buf[80] = {};
+  const bool read = pipe && std::fgets(buf, sizeof buf, pipe);
+  if (pipe) pclose(pipe);
+  return read ? std::string(buf, 16) : "";
+}
+
+// A plugin compiled against another yaml-cpp header (or rig header) is refused naming that
+// file; each header's digest is the file's own, as coreutils computes it.
+TEST(PluginAbi, AChangedHeaderIsNamedByFile) {
+  const EyehandRigBuildFingerprint& program = program_build_fingerprint();
+  const std::string header = "yaml-cpp/node/node.h";
+  const std::string digest = sha256_prefix(std::filesystem::path(EYEHAND_YAML_CPP_INCLUDE_DIRS) / header);
+  std::string yaml = program.yaml_cpp;
+  const auto at = yaml.find(" | " + header + " " + digest);
+  ASSERT_NE(at, std::string::npos) << header << " " << digest << " not in " << yaml;
+  yaml.replace(at + 4 + header.size(), 16, "0123456789abcdef");
+  EyehandRigBuildFingerprint changed = program;
+  changed.yaml_cpp = yaml.c_str();
+  EXPECT_EQ(fingerprint_differences(changed), "yaml-cpp: headers that differ: yaml-cpp/node/node.h (changed)");
+
+  std::string rig = program.interface_headers;
+  const auto joint_group = rig.find(" | joint_group.h ");
+  ASSERT_NE(joint_group, std::string::npos);
+  rig.replace(joint_group + 17, 16, "0123456789abcdef");
+  changed = program;
+  changed.interface_headers = rig.c_str();
+  EXPECT_EQ(fingerprint_differences(changed), "rig interface headers: headers that differ: joint_group.h (changed)");
 }
 
 // `nm -D --defined-only`: the symbols a library exports.
@@ -250,6 +380,30 @@ TEST(PluginLoader, PluginBackendMatchesTheBuiltInMock) {
   const BackendEntry* e = plugin.registry()->find("loaded_mock");
   ASSERT_NE(e, nullptr);
   EXPECT_NE(e->origin.find("libeyehand_loaded_mock_plugin.so"), std::string::npos);
+}
+
+// A plugin's own ConfigError (thrown by the Params inside the plugin, from code the
+// plugin carries) reaches the caller as the message it wrote: the library is not
+// unloaded under the exception while it propagates.
+TEST(PluginLoader, APluginsConfigErrorsReachTheCallerWithTheirMessages) {
+  const std::string plugin_path = "plugin_path: [\"" + kGood.string() + "\"]\n";
+  const struct {
+    std::string arm;       // the arm's section, after "backend: loaded_mock"
+    std::string expected;  // in the message
+  } cases[] = {
+      {"    time_constnt: 0.08\n", "test.yaml:10: components.arm.time_constnt: unknown key"},
+      {"    time_constant: fast\n", "test.yaml:10: components.arm.time_constant: expected a number, got 'fast'"},
+      {"    initial: [1, 2]\n", "test.yaml:10: components.arm.initial: expected 7 numbers (one per joint), got 2"},
+  };
+  for (const auto& c : cases) {
+    const std::string yaml = "name: t\nseed: 1\ntick: 0.04\n" + plugin_path +
+                             "components:\n  head: {backend: loaded_mock}\n  stereo: {backend: loaded_mock}\n"
+                             "  arm:\n    backend: loaded_mock\n" + c.arm;
+    Rig rig(config_from_text(yaml));
+    EXPECT_THAT([&] { rig.configure(); }, ::testing::ThrowsMessage<ConfigError>(::testing::HasSubstr(c.expected)))
+        << c.arm;
+    EXPECT_EQ(rig.lifecycle_state(), LifecycleState::kUnconfigured);
+  }
 }
 
 TEST(PluginLoader, LibraryOutlivesTheRigThatUsedIt) {

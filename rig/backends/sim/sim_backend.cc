@@ -3,6 +3,8 @@
 #include "model/composition.h"
 #include "model/home_posture.h"
 
+#include "rig/backends/sim/command_modes.h"
+#include "rig/backends/sim/joint_playback.h"
 #include "rig/backends/sim/physics_settings.h"
 #include "rig/backends/sim/scene_settings.h"
 #include "rig/backends/sim/sim_components.h"
@@ -96,7 +98,7 @@ class SimGroundTruth final : public GroundTruth {
 
 class SimBackend final : public Backend, public SimClock {
  public:
-  explicit SimBackend(const BackendContext& ctx) : tick_seconds_(ctx.tick_seconds), targets_(s_), truth_(s_) {
+  explicit SimBackend(const BackendContext& ctx) : tick_seconds_(ctx.tick_seconds), targets_(s_), truth_(s_), playback_(s_) {
     const Params& p = ctx.params;
     // The rig's model (top-level model:, or this section's urdf:, which parsing has
     // already checked are the same file).
@@ -133,6 +135,7 @@ class SimBackend final : public Backend, public SimClock {
     s_.world = std::make_unique<sim::PhysicsWorld>(robot, physics);
     s_.servo = std::make_unique<sim::PositionServo>(*s_.world, servo);
     s_.movable = s_.model().movable_joints();
+    s_.command_modes.resize(s_.movable.size());
     s_.tick_ns = seconds_to_ns(tick_seconds_);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<int>(s_.movable.size()));
     for (const auto& [joint, value] : ctx.home)
@@ -170,8 +173,7 @@ class SimBackend final : public Backend, public SimClock {
 
   Status step() override {
     try {
-      s_.servo->set_targets(s_.targets);
-      sim::step_tick(*s_.world, *s_.servo);
+      simb::step_with_command_modes(s_);
     } catch (const std::exception& e) {
       return {StatusCode::kDeviceError, std::string("physics: ") + e.what()};
     }
@@ -184,6 +186,7 @@ class SimBackend final : public Backend, public SimClock {
   SimClock* clock() override { return this; }
   TargetPlacer* target_placer() override { return &targets_; }
   GroundTruth* ground_truth() override { return &truth_; }
+  JointPlayback* joint_playback() override { return &playback_; }
 
   std::string info_json() const override {
     nlohmann::json j;
@@ -213,6 +216,7 @@ class SimBackend final : public Backend, public SimClock {
   SimShared s_;
   SimTargetPlacer targets_;
   SimGroundTruth truth_;
+  simb::SimJointPlayback playback_;
   sim::PhysicsOptions physics_;
 };
 

@@ -3,9 +3,11 @@
 #pragma once
 
 #include "rig/backends/sim/camera_mount.h"
+#include "rig/joint_group.h"
 #include "rig/stamp.h"
 #include "rig/status.h"
 
+#include "model/kinematics.h"
 #include "model/robot_model.h"
 #include "sim/physics_world.h"
 #include "sim/position_servo.h"
@@ -37,6 +39,20 @@ struct SimShared {
   std::uint64_t scene_version = 0;  // bumped when the target moves: cached frames are redrawn
   std::optional<StereoMount> camera;    // set by the stereo component, for the ground truth
   std::vector<std::pair<std::string, MonoMount>> mono_cameras;  // component name and mount of each mono camera
+  // Hardware in the loop (joint_playback.h): the indices into q this backend's groups drive,
+  // and the joints another backend drives with their measured positions, which
+  // link_poses() shows (through `kinematics`).
+  std::vector<int> claimed;
+  std::vector<std::pair<int, double>> shown;
+  std::shared_ptr<const model::Kinematics> kinematics;
+  // Velocity and effort commands per joint of q (command_modes.h): the mode its group last
+  // commanded (position unless told otherwise) and the value (rad/s or N m).
+  struct CommandModes {
+    std::vector<ControlMode> mode;
+    Eigen::VectorXd value;
+    void resize(std::size_t joints);
+    bool any(ControlMode m) const;
+  } command_modes;
 
   // When a camera's cached frame was drawn: it is redrawn once the tick or the scene
   // (the target) changed.
