@@ -95,7 +95,9 @@ eyehand_fuzz_library(eyehand_fuzz_rig
           rig/backends/mock/mock_stereo_camera.cc rig/backends/mock/mock_world.cc
           rig/backends/ptu/ptu_session.cc rig/backends/ptu/ptu_backend.cc
           rig/backends/dynamixel/dynamixel_bus.cc rig/backends/dynamixel/dynamixel_backend.cc
-          rig/backends/camera/stereo_calibration.cc rig/backends/camera/frame_stamps.cc rig/backends/camera/opencv_camera_backend.cc
+          rig/backends/camera/stereo_calibration.cc rig/backends/camera/frame_stamps.cc rig/backends/camera/frame_timing.cc
+          rig/backends/camera/capture_stream.cc rig/backends/camera/camera_streams.cc rig/backends/camera/opencv_stereo_camera.cc
+          rig/backends/camera/opencv_mono_camera.cc rig/backends/camera/opencv_camera_backend.cc
           rig/serial/serial_port.cc
   LIBS eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol yaml-cpp opencv_core opencv_imgproc opencv_videoio
        opencv_calib3d Eigen3::Eigen Threads::Threads

@@ -14,6 +14,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
+#include <map>
 #include <string>
 
 namespace eyehand::rig::testing {
@@ -191,6 +194,54 @@ TEST(OpenCvCamera, AnOpenCvCalibrationRectifiesWhereTheDistortionModelSays) {
   rig.cleanup();
 }
 
+// The same with the fisheye model, as `eyehand calibrate --model fisheye` writes it: a
+// ray theta off the axis lands theta (1 + k1 theta^2 + k2 theta^4) focal lengths from the
+// principal point (the equidistant model written out here, not OpenCV's).
+TEST(OpenCvCamera, AFisheyeCalibrationRectifiesWhereTheEquidistantModelSays) {
+  TempDir tmp("opencv_fisheye");
+  const double fx = 95, fy = 93, cx = 80.5, cy = 60.0, k1 = -0.03, k2 = 0.01;
+  const double f_rect = 80, cx_rect = 79.5, cy_rect = 59.5, baseline = 0.07;
+  {
+    cv::FileStorage out((tmp.path() / "fisheye.yml").string(), cv::FileStorage::WRITE);
+    const cv::Mat K = (cv::Mat_<double>(3, 3) << fx, 0, cx, 0, fy, cy, 0, 0, 1);
+    const cv::Mat D = (cv::Mat_<double>(1, 4) << k1, k2, 0, 0);
+    const cv::Mat P1 = (cv::Mat_<double>(3, 4) << f_rect, 0, cx_rect, 0, 0, f_rect, cy_rect, 0, 0, 0, 1, 0);
+    cv::Mat P2 = P1.clone();
+    P2.at<double>(0, 3) = -f_rect * baseline;
+    out << "image_width" << kW << "image_height" << kH << "distortion_model" << "fisheye";
+    out << "M1" << K << "D1" << D << "M2" << K << "D2" << D;
+    out << "R" << cv::Mat::eye(3, 3, CV_64F) << "T" << (cv::Mat_<double>(3, 1) << -baseline, 0, 0);
+    out << "R1" << cv::Mat::eye(3, 3, CV_64F) << "R2" << cv::Mat::eye(3, 3, CV_64F) << "P1" << P1 << "P2" << P2;
+  }
+  const cv::Point2d targets[] = {{20, 18}, {140, 22}, {25, 100}, {138, 98}, {80, 60}};
+  fs::create_directories(tmp.path() / "raw");
+  for (int i = 0; i < 5; ++i) {
+    const double x = (targets[i].x - cx_rect) / f_rect, y = (targets[i].y - cy_rect) / f_rect, r = std::hypot(x, y);
+    const double theta = std::atan(r), t2 = theta * theta;
+    const double s = r > 0 ? theta * (1 + k1 * t2 + k2 * t2 * t2) / r : 1;
+    cv::Mat raw(kH, kW, CV_8UC3, cv::Scalar(30, 30, 30));
+    cv::circle(raw, cv::Point(static_cast<int>(std::lround((fx * x * s + cx) * 16)), static_cast<int>(std::lround((fy * y * s + cy) * 16))),
+               2 * 16, cv::Scalar(255, 255, 255), cv::FILLED, cv::LINE_AA, 4);
+    ASSERT_TRUE(cv::imwrite((tmp.path() / "raw" / ("l" + std::to_string(i) + ".png")).string(), raw));
+    ASSERT_TRUE(cv::imwrite((tmp.path() / "raw" / ("r" + std::to_string(i) + ".png")).string(), raw));
+  }
+  Rig rig(load(tmp.path(), "api: images, left: raw/l%d.png, right: raw/r%d.png, calibration: fisheye.yml"));
+  rig.activate();
+  EXPECT_DOUBLE_EQ(rig.stereo().spec().fx, f_rect);
+  EXPECT_NEAR(rig.stereo().spec().baseline, baseline, 1e-12);
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_TRUE(rig.step());
+    Observation obs;
+    ASSERT_TRUE(rig.observe(obs)) << obs.frame_status;
+    const cv::Point2d found = bright_centroid(obs.frame.left);
+    // The dot is drawn 2 px wide where the rectified image stretches the raw one (about
+    // 1.5x at the corners), so its centroid lags a little where the stretch changes fastest.
+    EXPECT_NEAR(found.x, targets[i].x, 0.35) << "dot " << i;
+    EXPECT_NEAR(found.y, targets[i].y, 0.35) << "dot " << i;
+  }
+  rig.cleanup();
+}
+
 void write_camera_info(const fs::path& file, double tx) {
   std::ofstream(file) << "image_width: 160\nimage_height: 120\ncamera_name: eye\n"
                          "camera_matrix: {rows: 3, cols: 3, data: [150, 0, 79.5, 0, 150, 59.5, 0, 0, 1]}\n"
@@ -260,6 +311,131 @@ TEST(OpenCvCamera, BadInputIsAnErrorNamingTheFileAndTheKey) {
     missing.configure();
   } catch (const std::exception& e) {
     EXPECT_THAT(e.what(), HasSubstr("nowhere/%06d.png"));
+  }
+}
+
+// A calibration OpenCV reads without complaint but no camera has: each must be refused
+// at configure, naming the file and the field, instead of giving rectified frames that
+// look plausible.
+void write_calibration_with(const fs::path& file, const std::function<void(std::map<std::string, cv::Mat>&)>& edit,
+                            int width = kW, int height = kH) {
+  const Intrinsics c;
+  std::map<std::string, cv::Mat> m;
+  m["M1"] = (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
+  m["M2"] = m["M1"].clone();
+  m["D1"] = (cv::Mat_<double>(1, 5) << c.k1, 0, 0, 0, 0);
+  m["D2"] = m["D1"].clone();
+  m["R"] = cv::Mat::eye(3, 3, CV_64F);
+  m["T"] = (cv::Mat_<double>(3, 1) << -c.baseline, 0, 0);
+  m["R1"] = cv::Mat::eye(3, 3, CV_64F);
+  m["R2"] = cv::Mat::eye(3, 3, CV_64F);
+  m["P1"] = (cv::Mat_<double>(3, 4) << c.f_rect, 0, c.cx_rect, 0, 0, c.f_rect, c.cy_rect, 0, 0, 0, 1, 0);
+  m["P2"] = m["P1"].clone();
+  m["P2"].at<double>(0, 3) = -c.f_rect * c.baseline;
+  edit(m);
+  cv::FileStorage out(file.string(), cv::FileStorage::WRITE);
+  out << "image_width" << width << "image_height" << height;
+  for (const char* key : {"M1", "D1", "M2", "D2", "R", "T", "R1", "R2", "P1", "P2"}) out << key << m[key];
+}
+
+TEST(OpenCvCamera, ACalibrationNoCameraHasIsRefusedNamingTheFileAndTheField) {
+  TempDir tmp("opencv_calibration_checks");
+  write_sequences(tmp.path());
+  const double kTurn = 0.3;  // rad, about z
+  const cv::Mat turned = (cv::Mat_<double>(3, 3) << std::cos(kTurn), -std::sin(kTurn), 0, std::sin(kTurn), std::cos(kTurn), 0, 0, 0, 1);
+  struct Case {
+    const char* file;
+    std::function<void(std::map<std::string, cv::Mat>&)> edit;
+    std::vector<std::string> said;
+  };
+  const Case cases[] = {
+      {"fx_zero.yml", [](auto& m) { m["M1"].template at<double>(0, 0) = 0; }, {"fx_zero.yml", "M1", "fx", "positive"}},
+      {"fx_negative.yml", [](auto& m) { m["M1"].template at<double>(0, 0) = -170; }, {"fx_negative.yml", "M1", "fx"}},
+      {"m1_zero.yml", [](auto& m) { m["M1"] = cv::Mat::zeros(3, 3, CV_64F); }, {"m1_zero.yml", "M1", "fx"}},
+      {"fy_zero.yml", [](auto& m) { m["M2"].template at<double>(1, 1) = 0; }, {"fy_zero.yml", "M2", "fy"}},
+      {"cx_outside.yml", [](auto& m) { m["M2"].template at<double>(0, 2) = 900; }, {"cx_outside.yml", "M2", "cx"}},
+      {"r1_zero.yml", [](auto& m) { m["R1"] = cv::Mat::zeros(3, 3, CV_64F); }, {"r1_zero.yml", "R1", "not a rotation"}},
+      {"r2_reflection.yml", [](auto& m) { m["R2"].template at<double>(2, 2) = -1; }, {"r2_reflection.yml", "R2", "determinant"}},
+      {"r_not_rotation.yml", [](auto& m) { m["R"] *= 2; }, {"r_not_rotation.yml", "R:", "not a rotation"}},
+      // Rotations each, but R1 and R2 do not rectify the pair R says (R2 R != R1).
+      {"r2_inconsistent.yml", [&](auto& m) { m["R2"] = turned; }, {"r2_inconsistent.yml", "R2", "R1"}},
+      {"p2_negative_fx.yml",
+       [](auto& m) {
+         m["P2"].template at<double>(0, 0) = -150;  // the baseline -P[0][3] / fx still comes out positive
+         m["P2"].template at<double>(0, 3) = 150 * 0.065;
+       },
+       {"p2_negative_fx.yml", "P2", "fx"}},
+      {"p2_other_cy.yml", [](auto& m) { m["P2"].template at<double>(1, 2) = 70; }, {"p2_other_cy.yml", "P2", "cy", "left"}},
+      {"p1_offset.yml", [](auto& m) { m["P1"].template at<double>(0, 3) = -5; }, {"p1_offset.yml", "P1", "origin"}},
+      {"p2_vertical.yml", [](auto& m) { m["P2"].template at<double>(1, 3) = -9; }, {"p2_vertical.yml", "P2", "horizontal"}},
+      {"baseline_not_t.yml", [](auto& m) { m["T"].template at<double>(0) = -0.2; }, {"baseline_not_t.yml", "P2", "|T|"}},
+  };
+  for (const Case& k : cases) {
+    write_calibration_with(tmp.path() / k.file, k.edit);
+    try {
+      Rig rig(load(tmp.path(), std::string("api: images, left: left/%06d.png, right: right/%06d.png, calibration: ") + k.file));
+      rig.configure();
+      ADD_FAILURE() << "accepted: " << k.file;
+    } catch (const std::exception& e) {
+      EXPECT_THAT(e.what(), HasSubstr("calibration")) << k.file;  // the rig file's key
+      for (const std::string& s : k.said) EXPECT_THAT(e.what(), HasSubstr(s)) << k.file;
+    }
+  }
+  // The unchanged file is accepted: the checks refuse only what is wrong.
+  write_calibration_with(tmp.path() / "good.yml", [](auto&) {});
+  {
+    Rig rig(load(tmp.path(), "api: images, left: left/%06d.png, right: right/%06d.png, calibration: good.yml"));
+    EXPECT_NO_THROW(rig.configure());
+  }
+  // A calibration for other images than the streams give: refused at configure, not at
+  // every frame after.
+  write_calibration_with(tmp.path() / "big.yml", [](auto& m) {
+    for (const char* k : {"M1", "M2", "P1", "P2"}) m[k] *= 2, m[k].template at<double>(2, 2) = 1;
+    m["P1"].template at<double>(2, 3) = 0, m["P2"].template at<double>(2, 3) = 0;
+  }, 2 * kW, 2 * kH);
+  try {
+    Rig rig(load(tmp.path(), "api: images, left: left/%06d.png, right: right/%06d.png, calibration: big.yml"));
+    rig.configure();
+    ADD_FAILURE() << "accepted a calibration for 320x240 on 160x120 streams";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("calibration"), HasSubstr("big.yml"), HasSubstr("160x120"), HasSubstr("320x240")));
+  }
+}
+
+TEST(OpenCvCamera, RosCameraInfoThatNoCameraHasIsRefusedNamingTheFileAndTheField) {
+  TempDir tmp("opencv_camera_info_checks");
+  write_sequences(tmp.path());
+  write_camera_info(tmp.path() / "left.yaml", 0.0);
+  write_camera_info(tmp.path() / "right.yaml", -148 * 0.07);
+  auto edited = [&](const char* name, const std::string& from, const std::string& to) {
+    std::ifstream in(tmp.path() / "right.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(tmp.path() / name) << text;
+  };
+  edited("fx_zero.yaml", "data: [150, 0, 79.5", "data: [0, 0, 79.5");
+  edited("fx_negative.yaml", "data: [150, 0, 79.5", "data: [-150, 0, 79.5");
+  edited("r_zero.yaml", "data: [1, 0, 0, 0, 1, 0, 0, 0, 1]", "data: [0, 0, 0, 0, 0, 0, 0, 0, 0]");
+  edited("p_negative_fx.yaml", "data: [148, 0, 80.5, -10.36", "data: [-148, 0, 80.5, 10.36");
+  edited("model.yaml", "plumb_bob", "cubist");
+  const std::pair<const char*, std::vector<std::string>> cases[] = {
+      {"fx_zero.yaml", {"fx_zero.yaml", "camera_matrix", "fx", "positive"}},
+      {"fx_negative.yaml", {"fx_negative.yaml", "camera_matrix", "fx"}},
+      {"r_zero.yaml", {"r_zero.yaml", "rectification_matrix", "not a rotation"}},
+      {"p_negative_fx.yaml", {"p_negative_fx.yaml", "projection_matrix", "fx"}},
+      {"model.yaml", {"model.yaml", "distortion_model", "cubist"}},
+  };
+  for (const auto& [file, said] : cases) {
+    try {
+      Rig rig(load(tmp.path(), std::string("api: images, left: left/%06d.png, right: right/%06d.png, "
+                                           "calibration: {left: left.yaml, right: ") + file + "}"));
+      rig.configure();
+      ADD_FAILURE() << "accepted: " << file;
+    } catch (const std::exception& e) {
+      for (const std::string& s : said) EXPECT_THAT(e.what(), HasSubstr(s)) << file;
+    }
   }
 }
 

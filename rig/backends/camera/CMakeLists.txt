@@ -1,6 +1,9 @@
-# The OpenCV stereo camera backend: VideoCapture streams, calibration files, rectification.
-add_library(eyehand_rig_camera STATIC stereo_calibration.cc frame_stamps.cc opencv_camera_backend.cc)
+# The OpenCV camera backend: VideoCapture streams read on worker threads, calibration
+# files, rectification, frame stamps; a stereo and a mono camera component.
+add_library(eyehand_rig_camera STATIC
+  stereo_calibration.cc frame_stamps.cc frame_timing.cc capture_stream.cc camera_streams.cc
+  opencv_stereo_camera.cc opencv_mono_camera.cc opencv_camera_backend.cc)
 target_link_libraries(eyehand_rig_camera
   PUBLIC eyehand_rig_api opencv_core
-  PRIVATE opencv_imgproc opencv_videoio opencv_calib3d yaml-cpp eyehand::warnings)
+  PRIVATE opencv_imgproc opencv_videoio opencv_calib3d yaml-cpp nlohmann_json::nlohmann_json Threads::Threads eyehand::warnings)
 set_target_properties(eyehand_rig_camera PROPERTIES POSITION_INDEPENDENT_CODE ON)

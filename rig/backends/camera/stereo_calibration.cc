@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -11,8 +12,19 @@ namespace eyehand::rig::camera {
 namespace {
 namespace fs = std::filesystem;
 
+// Files keep 6 to 17 significant digits: a rotation read back from 6 is orthonormal to
+// about 1e-6, and anything a calibration wrote is far inside these.
+constexpr double kRotationTolerance = 1e-4;
+constexpr double kRelativeTolerance = 1e-4;
+
 [[noreturn]] void fail(const fs::path& file, const std::string& key, const std::string& problem) {
   throw std::runtime_error(file.string() + (key.empty() ? "" : ": " + key) + ": " + problem);
+}
+
+std::string num(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.9g", v);
+  return s;
 }
 
 // `m` as CV_64F, checked to be rows x cols (cols 0: a row or column vector of any length).
@@ -23,9 +35,6 @@ cv::Mat checked(const cv::Mat& m, int rows, int cols, const fs::path& file, cons
   if (cols == 0) {
     if (d.rows != 1 && d.cols != 1) fail(file, key, "expected a vector of distortion coefficients");
     d = d.reshape(1, 1);
-    if (d.cols != 4 && d.cols != 5 && d.cols != 8 && d.cols != 12 && d.cols != 14) {
-      fail(file, key, std::to_string(d.cols) + " coefficients; OpenCV takes 4, 5, 8, 12 or 14");
-    }
   } else if (d.rows != rows || d.cols != cols) {
     fail(file, key, "expected " + std::to_string(rows) + "x" + std::to_string(cols) + ", got " +
                         std::to_string(d.rows) + "x" + std::to_string(d.cols));
@@ -34,17 +43,74 @@ cv::Mat checked(const cv::Mat& m, int rows, int cols, const fs::path& file, cons
   return d;
 }
 
-void check_size(const cv::Size& size, const fs::path& file) {
-  if (size.width <= 0 || size.height <= 0 || size.width > kMaxImageSide || size.height > kMaxImageSide) {
-    fail(file, "image size", std::to_string(size.width) + "x" + std::to_string(size.height) + " is not an image size");
+void check_distortion(const cv::Mat& d, DistortionModel model, const fs::path& file, const std::string& key) {
+  if (model == DistortionModel::kFisheye) {
+    if (d.cols != 4) fail(file, key, std::to_string(d.cols) + " coefficients; the fisheye model takes 4 (k1 k2 k3 k4)");
+  } else if (d.cols != 4 && d.cols != 5 && d.cols != 8 && d.cols != 12 && d.cols != 14) {
+    fail(file, key, std::to_string(d.cols) + " coefficients; OpenCV takes 4, 5, 8, 12 or 14");
   }
 }
 
-void check_baseline(const StereoCalibration& c, const fs::path& file, const std::string& key) {
+bool near(double a, double b, double scale) { return std::abs(a - b) <= kRelativeTolerance * scale; }
+
+// A camera matrix [fx s cx; 0 fy cy; 0 0 1] of an image of `size`.
+void check_intrinsics(const cv::Mat& K, cv::Size size, const fs::path& file, const std::string& key) {
+  const double fx = K.at<double>(0, 0), fy = K.at<double>(1, 1), cx = K.at<double>(0, 2), cy = K.at<double>(1, 2);
+  if (!(fx > 0)) fail(file, key, "fx (row 0, column 0) = " + num(fx) + ": a focal length must be positive");
+  if (!(fy > 0)) fail(file, key, "fy (row 1, column 1) = " + num(fy) + ": a focal length must be positive");
+  if (K.at<double>(1, 0) != 0 || K.at<double>(2, 0) != 0 || K.at<double>(2, 1) != 0 || K.at<double>(2, 2) != 1) {
+    fail(file, key, "expected [fx s cx; 0 fy cy; 0 0 1], got a lower row of [" + num(K.at<double>(1, 0)) + "; " +
+                        num(K.at<double>(2, 0)) + " " + num(K.at<double>(2, 1)) + " " + num(K.at<double>(2, 2)) + "]");
+  }
+  if (!(cx >= -0.5 && cx <= size.width - 0.5)) {
+    fail(file, key, "cx = " + num(cx) + " px lies outside the " + std::to_string(size.width) + " px wide image");
+  }
+  if (!(cy >= -0.5 && cy <= size.height - 0.5)) {
+    fail(file, key, "cy = " + num(cy) + " px lies outside the " + std::to_string(size.height) + " px high image");
+  }
+}
+
+void check_rotation(const cv::Mat& R, const fs::path& file, const std::string& key) {
+  const double off = cv::norm(R.t() * R - cv::Mat::eye(3, 3, CV_64F), cv::NORM_INF);
+  if (!(off <= kRotationTolerance)) {
+    fail(file, key, "not a rotation: R^T R differs from the identity by up to " + num(off));
+  }
+  const double det = cv::determinant(R);
+  if (!(det > 0)) fail(file, key, "not a rotation: its determinant is " + num(det) + " (a reflection), not +1");
+}
+
+// A rectified projection [f 0 cx tx; 0 f' cy 0; 0 0 1 0] of an image of `size`.
+void check_projection(const cv::Mat& P, cv::Size size, const fs::path& file, const std::string& key) {
+  check_intrinsics(P.colRange(0, 3), size, file, key);
+  if (P.at<double>(0, 1) != 0) fail(file, key, "skew (row 0, column 1) = " + num(P.at<double>(0, 1)) + ": a rectified projection has none");
+  if (P.at<double>(1, 3) != 0 || P.at<double>(2, 3) != 0) {
+    fail(file, key, "P[1][3] = " + num(P.at<double>(1, 3)) + ", P[2][3] = " + num(P.at<double>(2, 3)) +
+                        ": only a horizontal pair (both 0) is supported");
+  }
+}
+
+// P1 and P2 one rectified pinhole, the left eye at the origin, a positive baseline.
+void check_rectified_pair(const StereoCalibration& c, const fs::path& left_file, const std::string& p1_key,
+                          const fs::path& right_file, const std::string& p2_key) {
+  check_projection(c.P1, c.image_size, left_file, p1_key);
+  check_projection(c.P2, c.image_size, right_file, p2_key);
+  if (c.P1.at<double>(0, 3) != 0) {
+    fail(left_file, p1_key, "P[0][3] = " + num(c.P1.at<double>(0, 3)) + ": the left eye's rectified camera must be at the origin (0)");
+  }
+  const double f = c.P1.at<double>(0, 0);
+  const char* names[] = {"fx", "fy", "cx", "cy"};
+  const int rows[] = {0, 1, 0, 1}, cols[] = {0, 1, 2, 2};
+  for (int i = 0; i < 4; ++i) {
+    const double a = c.P1.at<double>(rows[i], cols[i]), b = c.P2.at<double>(rows[i], cols[i]);
+    if (!near(a, b, f)) {
+      fail(right_file, p2_key, std::string(names[i]) + " = " + num(b) + " differs from the left's " + num(a) +
+                                   ": a rectified pair shares one pinhole (rectify with CALIB_ZERO_DISPARITY)");
+    }
+  }
   const double b = -c.P2.at<double>(0, 3) / c.P2.at<double>(0, 0);
   if (!(b > 0 && std::isfinite(b))) {
-    fail(file, key, "P[0][3] = " + std::to_string(c.P2.at<double>(0, 3)) +
-                        " gives a baseline of " + std::to_string(b) + " m; the right camera's must be -fx B with B > 0");
+    fail(right_file, p2_key, "P[0][3] = " + num(c.P2.at<double>(0, 3)) + " gives a baseline of " + num(b) +
+                                 " m; the right camera's must be -fx B with B > 0");
   }
 }
 
@@ -64,7 +130,127 @@ cv::Mat ros_matrix(const YAML::Node& doc, const std::string& key, const fs::path
   }
 }
 
+void check_size(const cv::Size& size, const fs::path& file) {
+  if (size.width <= 0 || size.height <= 0 || size.width > kMaxImageSide || size.height > kMaxImageSide) {
+    fail(file, "image size", std::to_string(size.width) + "x" + std::to_string(size.height) + " is not an image size");
+  }
+}
+
+DistortionModel model_from_name(const std::string& name, const fs::path& file, const std::string& key) {
+  if (name.empty() || name == "plumb_bob" || name == "rational_polynomial" || name == "polynomial") {
+    return DistortionModel::kPolynomial;
+  }
+  if (name == "fisheye" || name == "equidistant") return DistortionModel::kFisheye;
+  fail(file, key, "unknown distortion model '" + name + "' (plumb_bob, rational_polynomial, fisheye or equidistant)");
+}
+
+// A ROS camera_info file: one eye.
+struct RosCameraInfo {
+  cv::Size size;
+  DistortionModel model = DistortionModel::kPolynomial;
+  cv::Mat K, D, R, P;
+};
+
+RosCameraInfo read_ros_camera_info(const fs::path& file, const YAML::Node& doc) {
+  RosCameraInfo info;
+  try {
+    info.size = {doc["image_width"].as<int>(), doc["image_height"].as<int>()};
+  } catch (const YAML::Exception&) {
+    fail(file, "image_width / image_height", "missing or not integers");
+  }
+  check_size(info.size, file);
+  std::string model;
+  if (doc["distortion_model"]) {
+    try {
+      model = doc["distortion_model"].as<std::string>();
+    } catch (const YAML::Exception&) {
+      fail(file, "distortion_model", "expected a name");
+    }
+  }
+  info.model = model_from_name(model, file, "distortion_model");
+  info.K = checked(ros_matrix(doc, "camera_matrix", file), 3, 3, file, "camera_matrix");
+  check_intrinsics(info.K, info.size, file, "camera_matrix");
+  info.D = checked(ros_matrix(doc, "distortion_coefficients", file), 1, 0, file, "distortion_coefficients");
+  check_distortion(info.D, info.model, file, "distortion_coefficients");
+  info.R = checked(ros_matrix(doc, "rectification_matrix", file), 3, 3, file, "rectification_matrix");
+  check_rotation(info.R, file, "rectification_matrix");
+  info.P = checked(ros_matrix(doc, "projection_matrix", file), 3, 4, file, "projection_matrix");
+  return info;
+}
+
+YAML::Node load_yaml(const fs::path& file, const char* what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) fail(file, "", std::string(what) + " file does not exist");
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    fail(file, "", std::string("not YAML: ") + e.what());
+  }
+  if (!doc.IsMap()) fail(file, "", std::string("not a ") + what + " map");
+  return doc;
+}
+
+cv::FileStorage open_storage(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) fail(file, "", "calibration file does not exist");
+  cv::FileStorage fsr;
+  try {
+    fsr.open(file.string(), cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    fail(file, "", std::string("not an OpenCV FileStorage file (YAML or XML): ") + e.what());
+  }
+  if (!fsr.isOpened()) fail(file, "", "not an OpenCV FileStorage file (YAML or XML)");
+  return fsr;
+}
+
+cv::Mat storage_matrix(const cv::FileStorage& fsr, const fs::path& file, const char* key) {
+  cv::Mat m;
+  try {
+    fsr[key] >> m;
+  } catch (const cv::Exception& e) {
+    fail(file, key, std::string("not a matrix: ") + e.what());
+  }
+  return m;
+}
+
+// image_width / image_height, or imageSize [w, h], or the fallback.
+cv::Size storage_size(const cv::FileStorage& fsr, const fs::path& file, cv::Size fallback) {
+  cv::Size size = fallback;
+  if (!fsr["image_width"].empty() && !fsr["image_height"].empty()) {
+    size = {static_cast<int>(fsr["image_width"]), static_cast<int>(fsr["image_height"])};
+  } else if (!fsr["imageSize"].empty()) {
+    const cv::Mat m = storage_matrix(fsr, file, "imageSize");
+    if (m.total() != 2) fail(file, "imageSize", "expected [width, height]");
+    cv::Mat d;
+    m.convertTo(d, CV_64F);
+    size = {static_cast<int>(d.at<double>(0)), static_cast<int>(d.at<double>(1))};
+  }
+  check_size(size, file);
+  return size;
+}
+
+DistortionModel storage_model(const cv::FileStorage& fsr, const fs::path& file) {
+  const cv::FileNode n = fsr["distortion_model"];
+  if (n.empty()) return DistortionModel::kPolynomial;
+  if (!n.isString()) fail(file, "distortion_model", "expected a name");
+  return model_from_name(n.string(), file, "distortion_model");
+}
+
+void undistort_map(DistortionModel model, const cv::Mat& K, const cv::Mat& D, const cv::Mat& R, const cv::Mat& P,
+                   cv::Size size, cv::Mat& x, cv::Mat& y) {
+  if (model == DistortionModel::kFisheye) {
+    cv::fisheye::initUndistortRectifyMap(K, D, R, P, size, CV_16SC2, x, y);
+  } else {
+    cv::initUndistortRectifyMap(K, D, R, P, size, CV_16SC2, x, y);
+  }
+}
+
 }  // namespace
+
+const char* distortion_model_name(DistortionModel model) {
+  return model == DistortionModel::kFisheye ? "fisheye" : "polynomial";
+}
 
 StereoSpec StereoCalibration::rectified() const {
   StereoSpec s;
@@ -79,93 +265,101 @@ StereoSpec StereoCalibration::rectified() const {
   return s;
 }
 
+CameraSpec MonoCalibration::undistorted() const {
+  CameraSpec s{image_size.width, image_size.height, P.at<double>(0, 0), P.at<double>(1, 1), P.at<double>(0, 2),
+               P.at<double>(1, 2)};
+  s.validate();
+  return s;
+}
+
 StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size fallback_size) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) fail(file, "", "calibration file does not exist");
-  cv::FileStorage fsr;
-  try {
-    fsr.open(file.string(), cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    fail(file, "", std::string("not an OpenCV FileStorage file (YAML or XML): ") + e.what());
-  }
-  if (!fsr.isOpened()) fail(file, "", "not an OpenCV FileStorage file (YAML or XML)");
-  auto mat = [&](const char* key) {
-    cv::Mat m;
-    try {
-      fsr[key] >> m;
-    } catch (const cv::Exception& e) {
-      fail(file, key, std::string("not a matrix: ") + e.what());
-    }
-    return m;
-  };
+  const cv::FileStorage fsr = open_storage(file);
+  auto mat = [&](const char* key, int rows, int cols) { return checked(storage_matrix(fsr, file, key), rows, cols, file, key); };
   StereoCalibration c;
-  c.image_size = fallback_size;
-  if (!fsr["image_width"].empty() && !fsr["image_height"].empty()) {
-    c.image_size = {static_cast<int>(fsr["image_width"]), static_cast<int>(fsr["image_height"])};
-  } else if (!fsr["imageSize"].empty()) {
-    const cv::Mat size = mat("imageSize");
-    if (size.total() != 2) fail(file, "imageSize", "expected [width, height]");
-    cv::Mat d;
-    size.convertTo(d, CV_64F);
-    c.image_size = {static_cast<int>(d.at<double>(0)), static_cast<int>(d.at<double>(1))};
+  c.image_size = storage_size(fsr, file, fallback_size);
+  c.model = storage_model(fsr, file);
+  c.K1 = mat("M1", 3, 3);
+  check_intrinsics(c.K1, c.image_size, file, "M1");
+  c.D1 = mat("D1", 1, 0);
+  check_distortion(c.D1, c.model, file, "D1");
+  c.K2 = mat("M2", 3, 3);
+  check_intrinsics(c.K2, c.image_size, file, "M2");
+  c.D2 = mat("D2", 1, 0);
+  check_distortion(c.D2, c.model, file, "D2");
+  const cv::Mat R = mat("R", 3, 3), T = mat("T", 3, 1);
+  check_rotation(R, file, "R");
+  c.R1 = mat("R1", 3, 3);
+  check_rotation(c.R1, file, "R1");
+  c.R2 = mat("R2", 3, 3);
+  check_rotation(c.R2, file, "R2");
+  const double mismatch = cv::norm(c.R2 * R - c.R1, cv::NORM_INF);
+  if (!(mismatch <= 10 * kRotationTolerance)) {
+    fail(file, "R2", "R2 R differs from R1 by up to " + num(mismatch) +
+                         ": the two eyes would not be rectified to one orientation (R1, R2 and R are not from one stereoRectify)");
   }
-  check_size(c.image_size, file);
-  c.K1 = checked(mat("M1"), 3, 3, file, "M1");
-  c.D1 = checked(mat("D1"), 1, 0, file, "D1");
-  c.K2 = checked(mat("M2"), 3, 3, file, "M2");
-  c.D2 = checked(mat("D2"), 1, 0, file, "D2");
-  checked(mat("R"), 3, 3, file, "R");
-  checked(mat("T"), 3, 1, file, "T");
-  c.R1 = checked(mat("R1"), 3, 3, file, "R1");
-  c.R2 = checked(mat("R2"), 3, 3, file, "R2");
-  c.P1 = checked(mat("P1"), 3, 4, file, "P1");
-  c.P2 = checked(mat("P2"), 3, 4, file, "P2");
-  check_baseline(c, file, "P2");
+  c.P1 = mat("P1", 3, 4);
+  c.P2 = mat("P2", 3, 4);
+  check_rectified_pair(c, file, "P1", file, "P2");
+  const double b = -c.P2.at<double>(0, 3) / c.P2.at<double>(0, 0), t = cv::norm(T);
+  if (!near(b, t, t)) {
+    fail(file, "P2", "P[0][3] / fx gives a baseline of " + num(b) + " m, T one of |T| = " + num(t) +
+                         " m: P2 and T are not from one calibration");
+  }
   return c;
 }
 
 StereoCalibration read_ros_camera_info_pair(const fs::path& left, const fs::path& right) {
+  const RosCameraInfo l = read_ros_camera_info(left, load_yaml(left, "camera_info"));
+  const RosCameraInfo r = read_ros_camera_info(right, load_yaml(right, "camera_info"));
+  if (r.size != l.size) fail(right, "image_width / image_height", "the right camera's size differs from the left camera's");
+  if (r.model != l.model) fail(right, "distortion_model", "the right camera's model differs from the left camera's");
   StereoCalibration c;
-  cv::Mat* intrinsics[2] = {&c.K1, &c.K2};
-  cv::Mat* distortion[2] = {&c.D1, &c.D2};
-  cv::Mat* rectification[2] = {&c.R1, &c.R2};
-  cv::Mat* projection[2] = {&c.P1, &c.P2};
-  const fs::path files[2] = {left, right};
-  for (int eye = 0; eye < 2; ++eye) {
-    const fs::path& file = files[eye];
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) fail(file, "", "camera_info file does not exist");
-    YAML::Node doc;
-    try {
-      doc = YAML::LoadFile(file.string());
-    } catch (const YAML::Exception& e) {
-      fail(file, "", std::string("not YAML: ") + e.what());
-    }
-    if (!doc.IsMap()) fail(file, "", "not a camera_info map");
-    cv::Size size;
-    try {
-      size = {doc["image_width"].as<int>(), doc["image_height"].as<int>()};
-    } catch (const YAML::Exception&) {
-      fail(file, "image_width / image_height", "missing or not integers");
-    }
-    check_size(size, file);
-    if (eye == 1 && size != c.image_size) {
-      fail(file, "image_width / image_height", "the right camera's size differs from the left camera's");
-    }
-    c.image_size = size;
-    *intrinsics[eye] = checked(ros_matrix(doc, "camera_matrix", file), 3, 3, file, "camera_matrix");
-    *distortion[eye] = checked(ros_matrix(doc, "distortion_coefficients", file), 1, 0, file, "distortion_coefficients");
-    *rectification[eye] = checked(ros_matrix(doc, "rectification_matrix", file), 3, 3, file, "rectification_matrix");
-    *projection[eye] = checked(ros_matrix(doc, "projection_matrix", file), 3, 4, file, "projection_matrix");
+  c.image_size = l.size;
+  c.model = l.model;
+  c.K1 = l.K, c.D1 = l.D, c.R1 = l.R, c.P1 = l.P;
+  c.K2 = r.K, c.D2 = r.D, c.R2 = r.R, c.P2 = r.P;
+  check_rectified_pair(c, left, "projection_matrix", right, "projection_matrix");
+  return c;
+}
+
+MonoCalibration read_mono_calibration(const fs::path& file) {
+  MonoCalibration c;
+  // ROS camera_info files are plain YAML with a projection_matrix; anything else is
+  // read as OpenCV FileStorage (its YAML starts with a %YAML:1.0 directive yaml-cpp refuses).
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(file.string());
+  } catch (const std::exception&) {
   }
-  check_baseline(c, right, "projection_matrix");
+  if (doc.IsMap() && doc["projection_matrix"]) {
+    const RosCameraInfo info = read_ros_camera_info(file, doc);
+    check_projection(info.P, info.size, file, "projection_matrix");
+    c.image_size = info.size, c.model = info.model, c.K = info.K, c.D = info.D, c.R = info.R, c.P = info.P;
+    return c;
+  }
+  const cv::FileStorage fsr = open_storage(file);
+  c.image_size = storage_size(fsr, file, cv::Size(0, 0));
+  c.model = storage_model(fsr, file);
+  c.K = checked(storage_matrix(fsr, file, "camera_matrix"), 3, 3, file, "camera_matrix");
+  check_intrinsics(c.K, c.image_size, file, "camera_matrix");
+  c.D = checked(storage_matrix(fsr, file, "distortion_coefficients"), 1, 0, file, "distortion_coefficients");
+  check_distortion(c.D, c.model, file, "distortion_coefficients");
+  c.R = cv::Mat::eye(3, 3, CV_64F);
+  cv::hconcat(c.K, cv::Mat::zeros(3, 1, CV_64F), c.P);
+  c.P.at<double>(0, 1) = 0;  // the undistorted pinhole has no skew
   return c;
 }
 
 RectificationMaps rectification_maps(const StereoCalibration& c) {
   RectificationMaps m;
-  cv::initUndistortRectifyMap(c.K1, c.D1, c.R1, c.P1.colRange(0, 3), c.image_size, CV_16SC2, m.left_x, m.left_y);
-  cv::initUndistortRectifyMap(c.K2, c.D2, c.R2, c.P2.colRange(0, 3), c.image_size, CV_16SC2, m.right_x, m.right_y);
+  undistort_map(c.model, c.K1, c.D1, c.R1, c.P1.colRange(0, 3), c.image_size, m.left_x, m.left_y);
+  undistort_map(c.model, c.K2, c.D2, c.R2, c.P2.colRange(0, 3), c.image_size, m.right_x, m.right_y);
+  return m;
+}
+
+RectificationMaps undistortion_maps(const MonoCalibration& c) {
+  RectificationMaps m;
+  undistort_map(c.model, c.K, c.D, c.R, c.P.colRange(0, 3), c.image_size, m.left_x, m.left_y);
   return m;
 }
 
