@@ -1,6 +1,7 @@
-// eyehand calibrate --pairs DIR --board WxH --square M --out DIR: stereo calibration from
-// chessboard image pairs (DIR/left/NAME and DIR/right/NAME, as `eyehand dump` writes
-// them or a lab's capture tool saves them). Writes OUT/stereo.yml (the OpenCV stereo
+// eyehand calibrate --pairs DIR --board WxH --square M [--model plain|rational|fisheye]
+// --out DIR: stereo calibration from chessboard image pairs (DIR/left/NAME and
+// DIR/right/NAME as `eyehand dump` writes them, or DIR/leftNN and DIR/rightNN as
+// OpenCV's samples name them). Writes OUT/stereo.yml (the OpenCV stereo
 // file the opencv camera backend reads), OUT/report.md (RMS and per-pair errors, the
 // intrinsics and the baseline), OUT/rectified.png (a pair rectified, with epipolar
 // lines) and OUT/per_pair_error.png.
@@ -12,8 +13,11 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
@@ -33,37 +37,82 @@ cv::Size parse_board(const std::string& text) {
   return {w, h};
 }
 
-std::vector<vision::ImagePair> read_pairs(const fs::path& dir) {
-  const fs::path left_dir = dir / "left", right_dir = dir / "right";
-  std::error_code ec;
-  if (!fs::is_directory(left_dir, ec) || !fs::is_directory(right_dir, ec)) {
-    throw std::runtime_error("--pairs '" + dir.string() + "': expected the folders left/ and right/ with one image per pair");
+bool is_image(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff";
+}
+
+bool starts_with_side(const std::string& name, const std::string& side) {
+  if (name.size() < side.size()) return false;
+  for (std::size_t i = 0; i < side.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(name[i])) != side[i]) return false;
   }
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(left_dir)) {
-    const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff")) {
-      names.push_back(e.path().filename().string());
+  return true;
+}
+
+// What pairs a left image with a right one: the file name without a leading "left" or
+// "right" (any case, and one '_' or '-' after it). So left/000012.png goes with
+// right/000012.png, left/left01.jpg with right/right01.jpg, and in one folder
+// left01.jpg with right01.jpg, as OpenCV's own sample pairs are named.
+std::string pair_key(const std::string& name, const std::string& side) {
+  if (!starts_with_side(name, side)) return name;
+  std::string rest = name.substr(side.size());
+  if (!rest.empty() && (rest[0] == '_' || rest[0] == '-')) rest.erase(0, 1);
+  return rest;
+}
+
+// One side's images by pair key; `only_side` keeps only names starting with the side.
+std::map<std::string, fs::path> side_images(const fs::path& dir, const std::string& side, bool only_side) {
+  std::map<std::string, fs::path> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || !is_image(e.path()) || (only_side && !starts_with_side(name, side))) continue;
+    const auto [at, added] = out.emplace(pair_key(name, side), e.path());
+    if (!added) {
+      throw std::runtime_error(e.path().string() + " and " + at->second.string() + ": two " + side +
+                               " images of one pair; name them apart");
     }
   }
-  std::sort(names.begin(), names.end());
-  if (names.empty()) throw std::runtime_error(left_dir.string() + ": no images");
+  return out;
+}
+
+// Pairs from DIR/left/ and DIR/right/, or from images named left* and right* in DIR.
+std::vector<vision::ImagePair> read_pairs(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error("--pairs '" + dir.string() + "': not a folder");
+  const bool folders = fs::is_directory(dir / "left", ec) && fs::is_directory(dir / "right", ec);
+  const auto left = side_images(folders ? dir / "left" : dir, "left", !folders);
+  const auto right = side_images(folders ? dir / "right" : dir, "right", !folders);
+  if (left.empty()) {
+    throw std::runtime_error("--pairs '" + dir.string() + "': no left images; expected the folders left/ and right/ " +
+                             "with one image per pair, or images named left01.png, right01.png ... in the folder");
+  }
   std::vector<vision::ImagePair> pairs;
-  for (const std::string& n : names) {
+  for (const auto& [key, path] : left) {
+    const auto other = right.find(key);
+    if (other == right.end()) {
+      throw std::runtime_error(path.string() + ": no right image pairs with it (expected " +
+                               (folders ? (dir / "right").string() + "/" + key + " or right" + key
+                                        : (dir / ("right" + key)).string()) + ")");
+    }
     vision::ImagePair p;
-    p.name = n;
-    p.left = cv::imread((left_dir / n).string(), cv::IMREAD_COLOR);
-    if (p.left.empty()) throw std::runtime_error((left_dir / n).string() + ": not an image OpenCV can read");
-    if (!fs::exists(right_dir / n)) throw std::runtime_error((right_dir / n).string() + ": missing (the left image has no pair)");
-    p.right = cv::imread((right_dir / n).string(), cv::IMREAD_COLOR);
-    if (p.right.empty()) throw std::runtime_error((right_dir / n).string() + ": not an image OpenCV can read");
+    p.name = path.filename().string();
+    p.left = cv::imread(path.string(), cv::IMREAD_COLOR);
+    if (p.left.empty()) throw std::runtime_error(path.string() + ": not an image OpenCV can read");
+    p.right = cv::imread(other->second.string(), cv::IMREAD_COLOR);
+    if (p.right.empty()) throw std::runtime_error(other->second.string() + ": not an image OpenCV can read");
     pairs.push_back(std::move(p));
+  }
+  for (const auto& [key, path] : right) {
+    if (!left.count(key)) throw std::runtime_error(path.string() + ": no left image pairs with it");
   }
   return pairs;
 }
 
-int run_calibrate(const std::string& pairs_dir, const std::string& board_text, double square_m, const std::string& out,
-                  bool force) {
+int run_calibrate(const std::string& pairs_dir, const std::string& board_text, double square_m, const std::string& model,
+                  const std::string& out, bool force) {
+  const vision::LensModel lens = vision::lens_model_from_name(model);
   vision::ChessboardSpec board;
   board.inner_corners = parse_board(board_text);
   board.square_m = square_m;
@@ -72,29 +121,39 @@ int run_calibrate(const std::string& pairs_dir, const std::string& board_text, d
   rig::prepare_output_folder(out, force);
   if (isatty(2)) std::fprintf(stderr, "calibrating from %zu pairs...\n", pairs.size());
   const fs::path dir(out);
-  const vision::StereoCalibrationResult r = protocols::calibrate_and_report(pairs, board, dir);
-  std::printf("RMS %.4f px over %zu pairs; baseline %.5f m; wrote %s\n", r.rms_px, r.used.size(), r.baseline_m(),
-              (dir / "stereo.yml").c_str());
+  const vision::StereoCalibrationResult r = protocols::calibrate_and_report(pairs, board, dir, lens);
+  std::printf("RMS %.4f px over %zu pairs (%s lens model); baseline %.5f m; wrote %s\n", r.rms_px, r.used.size(),
+              vision::lens_model_name(lens), r.baseline_m(), (dir / "stereo.yml").c_str());
   return 0;
 }
 
 }  // namespace
 
 EYEHAND_REGISTER_COMMAND("calibrate",
-                         "stereo calibration from chessboard image pairs (PAIRS/left/NAME, PAIRS/right/NAME): writes "
+                         "stereo calibration from chessboard image pairs (PAIRS/left/NAME and PAIRS/right/NAME, or "
+                         "PAIRS/leftNN and PAIRS/rightNN): writes "
                          "the OpenCV stereo file the opencv camera backend reads, a report and figures",
                          [](CLI::App& app) -> std::function<int()> {
                            auto pairs = std::make_shared<std::string>();
                            auto board = std::make_shared<std::string>("9x6");
                            auto square = std::make_shared<double>(0.025);
+                           auto model = std::make_shared<std::string>("plain");
                            auto out = std::make_shared<std::string>();
                            auto force = std::make_shared<bool>(false);
-                           app.add_option("--pairs", *pairs, "folder with left/ and right/ images of the board")->required();
+                           app.add_option("--pairs", *pairs,
+                                          "folder with left/ and right/ images of the board, or with images named "
+                                          "leftNN and rightNN")
+                               ->required();
                            app.add_option("--board", *board, "inner corners of the chessboard, WxH")->capture_default_str();
                            app.add_option("--square", *square, "side of one square, m")->capture_default_str()->check(CLI::PositiveNumber);
+                           app.add_option("--model", *model,
+                                          "lens model: plain (k1 k2 p1 p2), rational (k1..k6 p1 p2) or fisheye "
+                                          "(cv::fisheye, k1..k4)")
+                               ->capture_default_str()
+                               ->check(CLI::IsMember({"plain", "rational", "fisheye"}));
                            app.add_option("--out", *out, "output folder")->required();
                            add_force_flag(app, *force);
-                           return [=] { return run_calibrate(*pairs, *board, *square, *out, *force); };
+                           return [=] { return run_calibrate(*pairs, *board, *square, *model, *out, *force); };
                          });
 
 }  // namespace eyehand::cli

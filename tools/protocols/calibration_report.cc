@@ -35,7 +35,11 @@ void write_report(const vision::StereoCalibrationResult& r, const vision::Chessb
   std::snprintf(line, sizeof line, "RMS reprojection error %.4f px over %zu pairs (%zu without the board in both eyes).\n\n",
                 r.rms_px, r.used.size(), r.rejected.size());
   md << line;
-  md << "| | fx | fy | cx | cy | distortion (k1 k2 p1 p2 k3) |\n|---|---|---|---|---|---|\n";
+  const char* coefficients = r.model == vision::LensModel::kFisheye    ? "k1 k2 k3 k4"
+                            : r.model == vision::LensModel::kRational ? "k1 k2 p1 p2 k3 k4 k5 k6"
+                                                                      : "k1 k2 p1 p2 k3";
+  md << "Lens model: " << vision::lens_model_name(r.model) << " (" << vision::lens_model_file_name(r.model) << ").\n\n";
+  md << "| | fx | fy | cx | cy | distortion (" << coefficients << ") |\n|---|---|---|---|---|---|\n";
   for (int e = 0; e < 2; ++e) {
     const cv::Mat& M = e ? r.M2 : r.M1;
     const cv::Mat& D = e ? r.D2 : r.D1;
@@ -61,8 +65,9 @@ void write_report(const vision::StereoCalibrationResult& r, const vision::Chessb
 }  // namespace
 
 vision::StereoCalibrationResult calibrate_and_report(const std::vector<vision::ImagePair>& pairs,
-                                                     const vision::ChessboardSpec& board, const fs::path& dir) {
-  const vision::StereoCalibrationResult r = vision::calibrate_stereo(pairs, board);
+                                                     const vision::ChessboardSpec& board, const fs::path& dir,
+                                                     vision::LensModel model) {
+  const vision::StereoCalibrationResult r = vision::calibrate_stereo(pairs, board, 6, model);
   vision::write_stereo_calibration(r, dir / "stereo.yml");
   const auto first = std::find_if(pairs.begin(), pairs.end(), [&](const vision::ImagePair& p) { return p.name == r.used.front(); });
   if (!cv::imwrite((dir / "rectified.png").string(), vision::rectified_pair_with_epipolar_lines(r, *first))) {

@@ -12,10 +12,11 @@
 
 namespace eyehand::protocols {
 
-// Calibrates from `pairs` and writes the four files into `dir` (which must exist).
-// Throws what vision::calibrate_stereo throws, or std::runtime_error naming a file
-// that cannot be written.
+// Calibrates from `pairs` with the lens model `model` and writes the four files into
+// `dir` (which must exist). Throws what vision::calibrate_stereo throws, or
+// std::runtime_error naming a file that cannot be written.
 vision::StereoCalibrationResult calibrate_and_report(const std::vector<vision::ImagePair>& pairs,
-                                                     const vision::ChessboardSpec& board, const std::filesystem::path& dir);
+                                                     const vision::ChessboardSpec& board, const std::filesystem::path& dir,
+                                                     vision::LensModel model = vision::LensModel::kPlain);
 
 }  // namespace eyehand::protocols
