@@ -18,6 +18,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <numbers>
 #include <stdexcept>
 
@@ -47,12 +50,6 @@ double servo_joint(const rig::device::JointMapping& m, double counts) {
 
 double steady_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  const auto k = static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
-}
 }  // namespace
 
 struct DigitalTwin::Served {
@@ -268,8 +265,12 @@ void DigitalTwin::tick() {
     }
   }
   if (camera_unplugged_ && stream_) {
-    stats_.stream = stream_->stats();
-    stream_.reset();
+    std::unique_ptr<FrameStreamServer> gone;
+    {
+      const std::lock_guard<std::mutex> lock(stats_mutex_);  // stats() reads the stream too
+      stats_.stream = stream_->stats();
+      gone = std::move(stream_);
+    }
   }
   if (obs.has_frame && stream_) {
     cv::Mat both;
@@ -279,32 +280,66 @@ void DigitalTwin::tick() {
 }
 
 void DigitalTwin::run(const std::atomic<bool>& stop, const std::function<void(const TwinStats&)>& every_second) {
+  // The reporter: once a second, until run() returns (however it returns).
+  struct Reporter {
+    std::mutex mutex;
+    std::condition_variable ended;
+    bool done = false;
+    std::thread thread;
+    ~Reporter() {
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        done = true;
+      }
+      ended.notify_all();
+      if (thread.joinable()) thread.join();
+    }
+  } reporter;
+  if (every_second) {
+    reporter.thread = std::thread([this, &reporter, &every_second] {
+      auto next = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+      std::unique_lock<std::mutex> lock(reporter.mutex);
+      while (!reporter.ended.wait_until(lock, next, [&] { return reporter.done; })) {
+        lock.unlock();
+        every_second(stats());
+        lock.lock();
+        next += std::chrono::seconds(1);
+      }
+    });
+  }
   rig::device::TickPacer pacer(rig_->tick_seconds());
   const double tick_s = rig_->tick_seconds();
-  double next_report = steady_s() + 1.0, expected = 0;
+  double expected = 0;
   while (!stop) {
     pacer.wait();
     const double start = steady_s();
-    if (expected > 0 && start > expected + tick_s) ++stats_.late_ticks;
+    const bool late = expected > 0 && start > expected + tick_s;
     expected = std::max(expected + tick_s, start);
     tick();
-    ++stats_.ticks;
-    step_ms_.push_back((steady_s() - start) * 1e3);
+    const double step_s = steady_s() - start;
+    {
+      const std::lock_guard<std::mutex> lock(stats_mutex_);
+      if (late) ++stats_.late_ticks;
+      ++stats_.ticks;
+      step_times_.add(step_s);
+    }
     if (stream_) {
       if (const std::string e = stream_->error(); !e.empty()) throw std::runtime_error("twin: " + e);
-    }
-    if (every_second && steady_s() >= next_report) {
-      next_report += 1.0;
-      every_second(stats());
     }
   }
 }
 
 TwinStats DigitalTwin::stats() const {
-  TwinStats s = stats_;
-  s.step_ms_median = percentile(step_ms_, 0.5);
-  s.step_ms_p99 = percentile(step_ms_, 0.99);
-  if (stream_) s.stream = stream_->stats();
+  TwinStats s;
+  rig::device::DurationQuantiles steps;
+  {
+    const std::lock_guard<std::mutex> lock(stats_mutex_);
+    s = stats_;
+    steps = step_times_;
+    if (stream_) s.stream = stream_->stats();
+  }
+  s.step_ms_median = steps.quantile(0.5) * 1e3;
+  s.step_ms_p99 = steps.quantile(0.99) * 1e3;
   return s;
 }
 

@@ -18,6 +18,7 @@
 //                      its report), from chessboard views it renders
 #pragma once
 
+#include "rig/backends/common/duration_quantiles.h"
 #include "rig/emulators/serial_emulator.h"
 #include "rig/rig.h"
 #include "tools/twin/frame_stream.h"
@@ -27,6 +28,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -45,7 +47,8 @@ struct TwinOptions {
 struct TwinStats {
   std::uint64_t ticks = 0;
   std::uint64_t late_ticks = 0;   // ticks that started more than a tick late
-  double step_ms_median = 0, step_ms_p99 = 0;  // command + physics + render + publish
+  // command + physics + render + publish, over the whole run (within 1 %: DurationQuantiles)
+  double step_ms_median = 0, step_ms_p99 = 0;
   FrameStreamStats stream;
   double calibration_rms_px = 0;  // 0 without calibration
 };
@@ -61,10 +64,12 @@ class DigitalTwin {
   DigitalTwin& operator=(const DigitalTwin&) = delete;
 
   // Runs until `stop` is set (or a tick fails: std::runtime_error naming it), calling
-  // `every_second` about once a second.
+  // `every_second` about once a second from a thread of its own, so that neither the
+  // statistics nor what the caller does with them take time from a tick.
   void run(const std::atomic<bool>& stop, const std::function<void(const TwinStats&)>& every_second = {});
 
   const std::filesystem::path& rig_file() const { return rig_file_; }
+  // Safe to call from any thread while run() runs.
   TwinStats stats() const;
   // The emulators (tests inject faults through them).
   rig::emulators::SerialEmulator* ptu() { return ptu_.get(); }
@@ -86,7 +91,10 @@ class DigitalTwin {
   std::unique_ptr<FrameStreamServer> stream_;
   std::vector<std::filesystem::path> links_;  // removed on destruction
   std::filesystem::path rig_file_;
-  std::vector<double> step_ms_;
+  // The tick's counters and step times: written by the tick, read by stats() on any
+  // thread; fixed in size however long the twin runs.
+  mutable std::mutex stats_mutex_;
+  rig::device::DurationQuantiles step_times_;
   TwinStats stats_;
   std::atomic<bool> camera_unplugged_{false};
 };
