@@ -24,6 +24,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <string>
@@ -414,7 +415,10 @@ TEST(DurationQuantiles, AgreeWithTheExactOrderStatisticWithinOnePercentInFixedMe
   EXPECT_EQ(one.quantile(0.5), 0.0123);  // one value: its bin's centre, kept to [min, max]
   one.add(-1);                           // a negative duration counts as 0
   EXPECT_EQ(one.min(), 0);
-  EXPECT_EQ(one.count(), 2u);
+  one.add(std::numeric_limits<double>::infinity());  // the top bin, not a cast of infinity
+  one.add(std::numeric_limits<double>::quiet_NaN()); // not counted
+  EXPECT_EQ(one.count(), 3u);
+  EXPECT_NEAR(one.quantile(0.5), 0.0123, 0.01 * 0.0123);  // the middle of three: its bin
 }
 
 }  // namespace

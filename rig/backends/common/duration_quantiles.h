@@ -51,12 +51,14 @@ class DurationQuantiles {
   }
 
  private:
+  // ln(kHighest / kLowest) = ln(1e9) over ln(kBinRatio), spelt out (std::log is not
+  // constexpr), and one bin below kLowest and one from kHighest up.
   static constexpr std::size_t kBins = 2 + static_cast<std::size_t>(20.72326583694641 / 0.009950330853168083) + 1;
-  // ln(kHighest / kLowest) = ln(1e9) and ln(kBinRatio), spelt out: std::log is not constexpr.
   static_assert(kBins > 2000 && kBins < 2200);
 
   static std::size_t bin_of(double s) {
     if (s < kLowest) return 0;
+    if (!(s < kHighest)) return kBins - 1;  // infinity too, which no cast may see
     const double i = std::floor(std::log(s / kLowest) / std::log(kBinRatio));
     return std::min(kBins - 1, 1 + static_cast<std::size_t>(i));
   }
