@@ -19,7 +19,9 @@ namespace eyehand::rig::camera {
 namespace {
 namespace fs = std::filesystem;
 
-std::string ms(std::int64_t ns) {
+std::string size_text(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
+
+std::string ms_text(std::int64_t ns) {
   char s[32];
   std::snprintf(s, sizeof s, "%.2f ms", static_cast<double>(ns) * 1e-6);
   return s;
@@ -99,19 +101,18 @@ class OpenCvStereoCamera final : public StereoCamera, public GrabbingCamera {
     set_spec(spec_);
     const bool one = streams_->sources().size() == 1;
     const cv::Size eye(spec_.width, spec_.height);
-    streams_->open(one ? std::vector<cv::Size>{cv::Size(2 * eye.width, eye.height)} : std::vector<cv::Size>{eye, eye});
+    const cv::Size frame = one ? cv::Size(2 * eye.width, eye.height) : eye;  // what each stream must give
+    streams_->open(std::vector<cv::Size>(streams_->sources().size(), frame));
     for (std::size_t i = 0; i < streams_->streams().size(); ++i) {
       const cv::Size got = streams_->streams()[i]->reported_size();
-      const cv::Size want = one ? cv::Size(2 * eye.width, eye.height) : eye;
-      if (!got.empty() && got != want) {
-        const std::string label = streams_->sources()[i].label;
-        streams_->close();
-        const std::string says = calibration_ ? "the calibration " + calibration_file_ + " (image_width, image_height) is for "
-                                              : "the rig file's width and height say ";
-        params_.fail(calibration_ ? "calibration" : "width",
-                     label + " gives " + std::to_string(got.width) + "x" + std::to_string(got.height) + " frames; " + says +
-                         std::to_string(eye.width) + "x" + std::to_string(eye.height) + (one ? " per eye, side by side " + std::to_string(want.width) + "x" + std::to_string(want.height) : ""));
-      }
+      if (got.empty() || got == frame) continue;
+      const std::string label = streams_->sources()[i].label;
+      streams_->close();
+      const std::string expected = calibration_ ? "the calibration " + calibration_file_ + " (image_width, image_height) is for "
+                                                : "the rig file's width and height say ";
+      params_.fail(calibration_ ? "calibration" : "width",
+                   label + " gives " + size_text(got) + " frames; " + expected + size_text(eye) +
+                       (one ? " per eye, " + size_text(frame) + " side by side" : ""));
     }
     if (calibration_) maps_ = rectification_maps(*calibration_);
     sequence_ = 0;
@@ -152,8 +153,8 @@ class OpenCvStereoCamera final : public StereoCamera, public GrabbingCamera {
       const bool bad = gap > max_pair_gap_ns_;
       streams_->timing().add_pair_gap(gap, bad);
       if (bad) {
-        pending_ = {StatusCode::kNoData, "camera '" + name() + "': the left and right frames are " + ms(gap) +
-                                             " apart, more than max_pair_gap (" + ms(max_pair_gap_ns_) + "): no pair this tick"};
+        pending_ = {StatusCode::kNoData, "camera '" + name() + "': the left and right frames are " + ms_text(gap) +
+                                             " apart, more than max_pair_gap (" + ms_text(max_pair_gap_ns_) + "): no pair this tick"};
         return;
       }
       stamp = stamps[0].ns + (stamps[1].ns - stamps[0].ns) / 2;  // both eyes' instant: midway
