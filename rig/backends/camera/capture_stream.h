@@ -3,7 +3,7 @@
 // frame has a deadline whatever the API. OpenCV's own read timeouts cover FFmpeg and
 // GStreamer only, and FFmpeg's does not interrupt a read blocked on a named pipe (a grab
 // on a silent pipe outlived a 1.2 s FFmpeg read timeout); V4L2 waits up to 10 s in
-// select(), ten times over, and a stalled GStreamer pipeline forever.
+// select() (OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT), a stalled GStreamer pipeline forever.
 // The worker grabs only when asked (one frame per tick, as the camera's buffer holds
 // them), stamps the grab on the host's steady clock and, on V4L2, reads the driver's
 // buffer time too (CAP_PROP_POS_MSEC: when the frame was captured, before it waited in
