@@ -20,9 +20,9 @@
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
-#include <thread>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 namespace eyehand::twin {
 namespace fs = std::filesystem;
