@@ -240,20 +240,20 @@ TEST(OpenCvCameraStreams, APairWhoseFramesAreFurtherApartThanMaxPairGapIsNoPair)
   Rig rig(camera_rig(tmp.path(), std::string("  stereo: {backend: opencv, api: ffmpeg, left: left.mjpeg, right: right.mjpeg, "
                                              "ffmpeg_options: \"") +
                                      kFfmpegOptions + "\", width: 160, height: 120, fx: 150, baseline: 0.06, "
-                                                      "max_pair_gap: 0.05, read_timeout: 1}\n"));
+                                                      "max_pair_gap: 0.1, read_timeout: 1}\n"));
   rig.activate();
   StereoFrame frame;
   ASSERT_TRUE(rig.step());
   ASSERT_TRUE(rig.stereo().read(frame));  // the first frames, both waiting
-  // The right camera's frame comes 150 ms after the left's.
+  // The right camera's frame comes 300 ms after the left's.
   left.send(numbered_frame(1));
-  right.send(numbered_frame(1), 0.15);
+  right.send(numbered_frame(1), 0.3);
   ASSERT_TRUE(rig.step());
   const Status late = rig.stereo().read(frame);
   EXPECT_EQ(late.code(), StatusCode::kNoData) << late;
-  EXPECT_THAT(late.message(), AllOf(HasSubstr("max_pair_gap"), HasSubstr("50.00 ms")));
+  EXPECT_THAT(late.message(), AllOf(HasSubstr("max_pair_gap"), HasSubstr("100.00 ms")));
   const std::int64_t left_sent = left.wait_written().back(), right_sent = right.wait_written().back();
-  EXPECT_GE(right_sent - left_sent, 140'000'000);
+  EXPECT_GE(right_sent - left_sent, 200'000'000);  // the left's encoding starts as the right's wait does
   // Both together again: a pair, stamped between its two frames' grabs.
   left.send(numbered_frame(2));
   right.send(numbered_frame(2));
@@ -268,9 +268,10 @@ TEST(OpenCvCameraStreams, APairWhoseFramesAreFurtherApartThanMaxPairGapIsNoPair)
   const nlohmann::json t = camera_timing(rig, "stereo");
   EXPECT_EQ(t["pairs"], 3) << t;
   EXPECT_EQ(t["bad_pairs"], 1) << t;
-  // The late pair's gap is the writer's 150 ms delay, as this side measured it.
-  EXPECT_GE(t["pair_gap_ms"]["max"].get<double>(), 0.9 * (right_sent - left_sent) * 1e-6) << t;
-  EXPECT_LT(t["pair_gap_ms"]["max"].get<double>(), 600) << t;
+  // The late pair's gap is the writer's delay as this side measured it, less what
+  // decoding and scheduling shift (tens of ms on an instrumented build).
+  EXPECT_GT(t["pair_gap_ms"]["max"].get<double>(), (right_sent - left_sent) * 1e-6 - 100) << t;
+  EXPECT_LT(t["pair_gap_ms"]["max"].get<double>(), (right_sent - left_sent) * 1e-6 + 100) << t;
   rig.cleanup();
 }
 
