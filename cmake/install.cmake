@@ -85,7 +85,8 @@ install(DIRECTORY ${EYEHAND_ASSETS_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ey
 # Public headers, keeping their source-tree paths (model/..., rig/..., tools/protocols/...).
 foreach(folder model sim vision learner rig tools/protocols)
   install(DIRECTORY ${EYEHAND_SOURCE_DIR}/${folder}/ DESTINATION ${EYEHAND_INSTALL_INCLUDEDIR}/${folder}
-    COMPONENT development FILES_MATCHING PATTERN "*.h")
+    COMPONENT development FILES_MATCHING PATTERN "*.h"
+    PATTERN "bullet_scene.h" EXCLUDE)  # internal to eyehand::sim: it includes Bullet
 endforeach()
 
 install(FILES ${EYEHAND_GENERATED_DIR}/rig/build_fingerprint.h DESTINATION ${EYEHAND_INSTALL_INCLUDEDIR}/rig

@@ -2,6 +2,7 @@
 # drive it (position_servo.h), built from an eyehand::model RobotModel. Bullet stays
 # PRIVATE: no public header of ours includes it. The renderer is sim/render.
 add_library(eyehand_sim
+  bullet_scene.cc
   physics_options.cc
   physics_world.cc
   position_servo.cc)

@@ -25,6 +25,10 @@ void PhysicsOptions::validate() const {
           watchdog_limit_margin, "must be positive");
   require(std::isfinite(watchdog_velocity_factor) && (watchdog_velocity_factor == 0 || watchdog_velocity_factor >= 1),
           "watchdog_velocity_factor", watchdog_velocity_factor, "must be 0 (off) or at least 1");
+  require(std::isfinite(floor_friction) && floor_friction >= 0 && floor_friction <= 10, "floor_friction", floor_friction,
+          "must be in [0, 10]");
+  require(std::isfinite(floor_restitution) && floor_restitution >= 0 && floor_restitution <= 1, "floor_restitution",
+          floor_restitution, "must be in [0, 1]");
   require(std::isfinite(watchdog_velocity_cap) && watchdog_velocity_cap > 0, "watchdog_velocity_cap",
           watchdog_velocity_cap, "must be positive");
 }

@@ -34,6 +34,18 @@ struct PhysicsOptions {
   double min_body_mass = 1e-3;
   double min_body_inertia = 1e-6;
 
+  // The floor: a collision plane at z = 0 (where the renderer draws its ground). Bullet
+  // gives a contact the product of its two surfaces' coefficients; the robot's links
+  // have friction 0.5 and restitution 0 (Bullet's defaults), so the floor's restitution
+  // acts on bouncy scene bodies only.
+  bool floor = true;
+  double floor_friction = 1.0;     // in [0, 10]
+  double floor_restitution = 0.0;  // in [0, 1]
+  // true: the root link is welded to the world at the model's world_T_root; false: it is
+  // a free body (six more degrees of freedom, not in any joint vector) that stands, falls
+  // or is pushed as its contacts make it.
+  bool fixed_base = true;
+
   // The watchdog, checked after every step: a joint position or velocity that is not
   // finite, a joint further than `watchdog_limit_margin` (rad or m) past a limit, or
   // faster than `watchdog_velocity_cap` (rad/s or m/s) stops the simulation with

@@ -1,5 +1,7 @@
 #include "sim/physics_world.h"
 
+#include "sim/bullet_scene.h"
+
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
@@ -20,6 +22,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -83,7 +86,10 @@ struct PairFilter : btOverlapFilterCallback {
     }
     const auto* a = btMultiBodyLinkCollider::upcast(static_cast<const btCollisionObject*>(p0->m_clientObject));
     const auto* b = btMultiBodyLinkCollider::upcast(static_cast<const btCollisionObject*>(p1->m_clientObject));
-    if (!a || !b || a->m_multiBody != multibody || b->m_multiBody != multibody) return true;
+    if (!a || !b || a->m_multiBody != multibody || b->m_multiBody != multibody) {
+      // A link against the floor or a scene body: excluded when they overlapped at the start.
+      return excluded.empty() || !excluded.count(std::minmax<const void*>(p0->m_clientObject, p1->m_clientObject));
+    }
     if (collide[a->m_link + 1][b->m_link + 1] == 0) return false;
     return excluded.empty() || !excluded.count(std::minmax<const void*>(a, b));
   }
@@ -115,6 +121,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<BulletScene> scene;  // the floor and the scene's bodies; goes before the world
   std::unique_ptr<btMultiBody> multibody;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
@@ -155,6 +162,7 @@ struct PhysicsWorld::Impl {
   void update_limits();
   void check_watchdog() const;
   void warn_weak_joints();
+  void check_obstacle_overlaps();
 };
 
 // Joints whose motor cannot carry the gravity torque of the current pose: the arm sags
@@ -173,6 +181,12 @@ void PhysicsWorld::Impl::warn_weak_joints() {
 }
 
 void PhysicsWorld::Impl::check_watchdog() const {
+  if (!options.fixed_base && !to_eigen(multibody->getBaseWorldTransform()).matrix().allFinite()) {
+    std::ostringstream m;
+    m << "physics diverged at t = " << static_cast<double>(steps) * options.time_step << " s: the free base's pose is not finite ("
+      << (owner->source_file.empty() ? model.name : owner->source_file.string()) << ")";
+    throw PhysicsDiverged("", m.str());
+  }
   for (std::size_t i = 0; i < movable.size(); ++i) {
     const int link = body_of_q[i] - 1;
     const double q = multibody->getJointPos(link), qd = multibody->getJointVel(link);
@@ -320,7 +334,7 @@ void PhysicsWorld::Impl::build_bodies() {
 void PhysicsWorld::Impl::build_multibody() {
   const int n = static_cast<int>(bodies.size()) - 1;
   const Body& base = bodies[0];
-  multibody = std::make_unique<btMultiBody>(n, btScalar(base.mass), bt_vec(base.principal_inertia), true, false);
+  multibody = std::make_unique<btMultiBody>(n, btScalar(base.mass), bt_vec(base.principal_inertia), options.fixed_base, false);
   multibody->setBaseWorldTransform(bt_transform(model.world_T_root * base.ref_T_com));  // the rig's base pose
   for (int b = 1; b <= n; ++b) {
     Body& body = bodies[b];
@@ -387,31 +401,10 @@ void PhysicsWorld::Impl::build_colliders() {
     const int b = body_of_link[l];
     for (std::size_t k = 0; k < model.links[l].collisions.size(); ++k) {
       const Collision& c = model.links[l].collisions[k];
-      const Geometry& g = c.geometry;
-      std::unique_ptr<btCollisionShape> shape;
-      switch (g.kind) {
-        case Geometry::Kind::kBox: shape = std::make_unique<btBoxShape>(bt_vec(Eigen::Vector3d(g.box_size / 2))); break;
-        case Geometry::Kind::kCylinder:
-          shape = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(g.radius), btScalar(g.radius), btScalar(g.length / 2)));
-          break;
-        case Geometry::Kind::kSphere: shape = std::make_unique<btSphereShape>(btScalar(g.radius)); break;
-        case Geometry::Kind::kMesh: {
-          if (!g.mesh) {
-            throw std::runtime_error(model.source_file.string() + ": link '" + model.links[l].name + "': collision " +
-                                     std::to_string(k) + ": mesh not loaded (ModelLoadOptions::load_meshes)");
-          }
-          auto hull = std::make_unique<btConvexHullShape>();
-          for (const Eigen::Vector3f& p : g.mesh->positions) {
-            hull->addPoint(bt_vec(Eigen::Vector3d(p.cast<double>().cwiseProduct(g.mesh_scale))), false);
-          }
-          hull->recalcLocalAabb();
-          hull->optimizeConvexHull();
-          shape = std::move(hull);
-          break;
-        }
-      }
-      if (g.kind != Geometry::Kind::kSphere) shape->setMargin(btScalar(options.collision_margin));
-      if (b == 0) {
+      std::unique_ptr<btCollisionShape> shape = make_collision_shape(
+          c.geometry, options.collision_margin,
+          model.source_file.string() + ": link '" + model.links[l].name + "': collision " + std::to_string(k));
+      if (b == 0 && options.fixed_base) {
         add_base_piece(std::move(shape), world_T_com(0) * bodies[0].ref_T_com.inverse() * ref_T_link[l] * c.origin, l);
         continue;
       }
@@ -421,13 +414,15 @@ void PhysicsWorld::Impl::build_colliders() {
       shapes.push_back(std::move(shape));
     }
   }
-  for (std::size_t b = 1; b < bodies.size(); ++b) {
+  // A free base is one moving compound like the other bodies.
+  for (std::size_t b = options.fixed_base ? 1 : 0; b < bodies.size(); ++b) {
     if (!compounds[b]) continue;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), static_cast<int>(b) - 1);
     collider->setCollisionShape(compounds[b].get());
     collider->setWorldTransform(bt_transform(world_T_com(static_cast<int>(b))));
     world->addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
-    multibody->getLink(static_cast<int>(b) - 1).m_collider = collider.get();
+    if (b == 0) multibody->setBaseCollider(collider.get());
+    else multibody->getLink(static_cast<int>(b) - 1).m_collider = collider.get();
     link_of_collider[collider.get()] = bodies[b].ref_link;
     colliders.push_back(std::move(collider));
     shapes.push_back(std::move(compounds[b]));
@@ -566,6 +561,8 @@ PhysicsWorld::PhysicsWorld(std::shared_ptr<const RobotModel> model, const Physic
   // makes before the filter is in place would never be filtered.
   s.build_pair_filter();
   s.build_colliders();
+  s.scene = std::make_unique<BulletScene>(*s.world, options.collision_margin);
+  if (options.floor) s.scene->add_floor(options.floor_friction, options.floor_restitution);
   s.torques = Eigen::VectorXd::Zero(dof());
   set_joint_positions(Eigen::VectorXd::Zero(dof()));
 }
@@ -650,6 +647,81 @@ void PhysicsWorld::check_initial_pose() {
     s.warnings.push_back("links '" + s.model.links[la].name + "' and '" + s.model.links[lb].name + "' overlap by " + mm +
                          " mm at the initial pose: contacts between them are excluded");
   }
+  s.check_obstacle_overlaps();
+}
+
+namespace {
+// The deepest overlap Bullet finds between two objects (m; 0 when they are apart).
+struct DeepestContact : btCollisionWorld::ContactResultCallback {
+  double depth = 0.0;
+  btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int, const btCollisionObjectWrapper*, int,
+                           int) override {
+    depth = std::max(depth, -static_cast<double>(point.getDistance()));
+    return 0;
+  }
+};
+}  // namespace
+
+// A link that starts inside the floor or a scene body: named with it, and that pair
+// excluded as overlapping links are (pushed apart from the first step, the arm would
+// jump). A fixed base sunk into the floor never meets it (static against static), and
+// is just as wrong: the floor is checked by geometry, every collider against it.
+void PhysicsWorld::Impl::check_obstacle_overlaps() {
+  // Deeper than this is an overlap: a convex hull's margin (a mesh standing on the floor
+  // touches it with its margin) and rounding (base: auto) are touching.
+  const double tolerance = options.collision_margin + 1e-4;  // m
+  std::map<std::pair<int, std::string>, double> deepest;  // (link, obstacle) -> depth
+  auto exclude = [&](const btCollisionObject* collider, const btCollisionObject* obstacle, const std::string& name, double depth) {
+    pair_filter.excluded.insert(std::minmax<const void*>(collider, obstacle));
+    world->getPairCache()->removeOverlappingPair(const_cast<btCollisionObject*>(collider)->getBroadphaseHandle(),
+                                                 const_cast<btCollisionObject*>(obstacle)->getBroadphaseHandle(),
+                                                 world->getDispatcher());
+    double& d = deepest[{link_of_collider.at(collider), name}];
+    d = std::max(d, depth);
+  };
+  for (const auto& [obstacle, name] : scene->obstacles()) {
+    for (const auto& collider : colliders) {
+      double depth = 0;
+      if (obstacle == scene->floor()) {
+        depth = -lowest_z(*collider->getCollisionShape(), collider->getWorldTransform());
+      } else {
+        DeepestContact contact;
+        world->contactPairTest(collider.get(), const_cast<btCollisionObject*>(obstacle), contact);
+        depth = contact.depth;
+      }
+      if (depth > tolerance) exclude(collider.get(), obstacle, name, depth);
+    }
+  }
+  for (const auto& [key, depth] : deepest) {
+    char mm[32];
+    std::snprintf(mm, sizeof mm, "%.1f", depth * 1e3);
+    warnings.push_back("link '" + model.links[key.first].name + "' starts " + mm + " mm inside " + key.second +
+                       ": contacts between them are excluded" +
+                       (key.second == "the floor" ? " (base: auto stands the robot on the floor)" : ""));
+  }
+}
+
+int PhysicsWorld::add_body(const SceneBody& body) { return impl_->scene->add_body(body); }
+int PhysicsWorld::body_count() const { return impl_->scene->body_count(); }
+const std::string& PhysicsWorld::body_name(int body) const { return impl_->scene->body_name(body); }
+
+Eigen::Isometry3d PhysicsWorld::body_pose(int body) const {
+  return to_eigen(impl_->scene->rigid_body(body).getWorldTransform());
+}
+
+void PhysicsWorld::set_body_pose(int body, const Eigen::Isometry3d& world_T_body) {
+  if (!world_T_body.matrix().allFinite()) {
+    throw std::invalid_argument("PhysicsWorld::set_body_pose: the pose of '" + body_name(body) + "' is not finite");
+  }
+  impl_->scene->set_pose(body, bt_transform(world_T_body));
+}
+
+double PhysicsWorld::lowest_point() const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& collider : impl_->colliders) {
+    lowest = std::min(lowest, lowest_z(*collider->getCollisionShape(), collider->getWorldTransform()));
+  }
+  return lowest;
 }
 
 const std::vector<ContactPair>& PhysicsWorld::excluded_overlaps() const { return impl_->excluded_overlaps; }

@@ -1,5 +1,5 @@
-// The robot in Bullet: the plant. One btMultiBody with a fixed base at the root link,
-// built from a model::RobotModel, stepped at a fixed time step with the motor torques
+// The robot in Bullet: the plant. One btMultiBody with its base at the root link (fixed,
+// or free with PhysicsOptions::fixed_base = false), built from a model::RobotModel, stepped at a fixed time step with the motor torques
 // last set. Controllers are separate (position_servo.h, as Drake keeps a plant and its
 // controllers apart): they read the plant's state, mass matrix and gravity torques and
 // set torques, so a position servo, a torque mode or a hardware-like controller all
@@ -16,11 +16,16 @@
 // a passive torque; <dynamics> friction and <mimic> are ignored. Motor torques are
 // clamped to the URDF effort limits, as an actuator saturates.
 //
+// Beside the robot: the floor (PhysicsOptions::floor, a plane at z = 0) and the scene's
+// rigid bodies (add_body), which the robot's links touch; the fixed base does not touch
+// static things (the floor, a static box), as neither can move.
+//
 // Deterministic: the same model, options and call sequence give bit-identical states.
 #pragma once
 
 #include "model/robot_model.h"
 #include "sim/physics_options.h"
+#include "sim/scene_body.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -116,13 +121,30 @@ class PhysicsWorld {
   // std::invalid_argument for an index out of range.
   bool collides(int link_a, int link_b) const;
 
+  // A rigid body beside the robot (scene_body.h), at its pose; add bodies before the
+  // first step, so that check_initial_pose sees them. Returns its index. Throws
+  // std::invalid_argument for an invalid body (SceneBody::validate).
+  int add_body(const SceneBody& body);
+  int body_count() const;
+  const std::string& body_name(int body) const;  // throws std::out_of_range
+  Eigen::Isometry3d body_pose(int body) const;    // world_T_body now
+  // Teleports a body (static ones too: the target placer moves its ball so), at rest.
+  // Throws std::invalid_argument for a pose that is not finite, std::out_of_range.
+  void set_body_pose(int body, const Eigen::Isometry3d& world_T_body);
+
+  // The lowest world z of the robot's collision shapes at the current pose (m), margins
+  // included, as the floor's contacts see them; +infinity for a robot without shapes.
+  double lowest_point() const;
+
   // Checks the current pose as the initial one, reporting what would make it misbehave
   // (warnings): shapes that overlap would push their joints apart from the first step on
   // (public URDFs often have collision meshes coarser than the clearance between their
   // links), so every such pair of colliders is excluded for the rest of the run
-  // (excluded_overlaps); a joint whose effort limit is below the gravity torque it
-  // carries here cannot hold the pose and is named with both torques. The first step()
-  // calls it when nothing has; call it after placing the robot at its initial pose.
+  // (excluded_overlaps); a link that starts inside the floor or a scene body is named
+  // with it and the depth, and that pair is excluded the same way; a joint whose effort
+  // limit is below the gravity torque it carries here cannot hold the pose and is named
+  // with both torques. The first step() calls it when nothing has; call it after placing
+  // the robot at its initial pose.
   void check_initial_pose();
   const std::vector<ContactPair>& excluded_overlaps() const;  // by link, with the depth (m)
   // What the plant took differently from what the URDF may have meant, one sentence each

@@ -65,6 +65,7 @@ TEST(CollisionFilter, ShapesOverlappingAtTheInitialPoseAreExcludedAndReported) {
   const auto robot = overlapping_chain();
   PhysicsOptions options;
   options.self_collision = SelfCollision::kAll;  // link1 and link3 would collide
+  options.floor = false;  // its base half under the floor is another warning (world_test.cc)
   PhysicsWorld world(robot, options);
   PositionServo servo(world);
   servo.hold(world.joint_state().position);
