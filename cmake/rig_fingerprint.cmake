@@ -7,7 +7,7 @@ set(EYEHAND_RIG_DIR ${CMAKE_CURRENT_LIST_DIR}/../rig)
 function(eyehand_rig_fingerprint_header out_dir)
   set(headers
     plugin_api.h backend.h joint_group.h stereo_camera.h lifecycle.h status.h stamp.h params.h observation.h
-    sim_clock.h target_placer.h ground_truth.h)
+    sim_clock.h target_placer.h ground_truth.h scene_config.h)
   set(digests "")
   foreach(header ${headers})
     file(SHA256 ${EYEHAND_RIG_DIR}/${header} digest)

@@ -8,6 +8,7 @@
 #include "rig/ground_truth.h"
 #include "rig/joint_group.h"
 #include "rig/params.h"
+#include "rig/scene_config.h"
 #include "rig/sim_clock.h"
 #include "rig/status.h"
 #include "rig/stereo_camera.h"
@@ -29,6 +30,8 @@ struct BackendContext {
   std::filesystem::path rig_file;  // the rig description ("" when built in code)
   std::filesystem::path model;     // the rig's URDF (RigConfig::model), "" when none
   Eigen::Isometry3d model_base = Eigen::Isometry3d::Identity();  // RigConfig::base
+  BaseMode model_base_mode = BaseMode::kFixed;                    // RigConfig::base_mode
+  SceneConfig scene;                                              // RigConfig::scene
   std::vector<std::pair<std::string, Eigen::Isometry3d>> model_fixed_joints;  // RigConfig::fixed_joints
   std::vector<std::pair<std::string, double>> home;                          // RigConfig::home
   std::vector<std::filesystem::path> model_package_path;          // RigConfig::package_path

@@ -14,6 +14,8 @@ BackendContext make_backend_context(const RigConfig& rig, const std::string& bac
   ctx.rig_file = rig.source;
   ctx.model = rig.model;
   ctx.model_base = rig.base;
+  ctx.model_base_mode = rig.base_mode;
+  ctx.scene = rig.scene;
   ctx.model_fixed_joints = rig.fixed_joints;
   ctx.home = rig.home;
   ctx.model_package_path = rig.package_path;

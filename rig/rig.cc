@@ -117,6 +117,15 @@ void Rig::configure() {
       light.package_roots = config_.package_path;
       robot = std::make_shared<const model::RobotModel>(model::load_urdf(config_.model, light));
     }
+    // base: auto is the simulator's choice (it knows the collision shapes and the start
+    // posture): the model, recordings and every later reader of the base take it.
+    if (config_.base_mode == BaseMode::kAuto && ground_truth_ && robot) {
+      Eigen::Isometry3d root;
+      if (ground_truth_->link_pose(robot->links[robot->root_link].name, root)) {
+        config_.base = root;
+        model_.reset();
+      }
+    }
     for (auto& g : groups_) {
       const ComponentConfig* c = config_.find(g->group->name());
       g->group->limit_steps(step_velocity_limits(c->params, g->group->spec(), robot.get()), config_.tick_seconds);

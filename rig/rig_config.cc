@@ -38,6 +38,24 @@ Eigen::Isometry3d read_pose(const Params& p) {
   return t;
 }
 
+BaseMode read_base_mode(const Params& p, const std::string& key, const std::string& mode) {
+  if (mode == "fixed") return BaseMode::kFixed;
+  if (mode == "free") return BaseMode::kFree;
+  if (mode == "auto") return BaseMode::kAuto;
+  p.fail(key, "unknown mode '" + mode + "' (fixed, free, auto)");
+}
+
+// `base: fixed | free | auto`, or `base: {xyz, rpy, mode}`.
+void read_base(const Params& root, RigConfig& cfg) {
+  if (root.node()["base"].IsScalar()) {
+    cfg.base_mode = read_base_mode(root, "base", root.require<std::string>("base"));
+    return;
+  }
+  const Params base = root.section("base");
+  cfg.base_mode = read_base_mode(base, "mode", base.get<std::string>("mode", "fixed"));
+  cfg.base = read_pose(base);
+}
+
 }  // namespace
 
 void RigConfig::validate() const {
@@ -108,7 +126,8 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
     }
   }
 
-  if (root.has("base")) cfg.base = read_pose(root.section("base"));
+  if (root.has("base")) read_base(root, cfg);
+  if (root.has("scene")) cfg.scene = read_scene_config(root.section("scene"));
   if (root.has("fixed_joints")) {
     const Params fixed = root.section("fixed_joints");
     for (const std::string& joint : fixed.keys("joint")) cfg.fixed_joints.emplace_back(joint, read_pose(fixed.section(joint)));

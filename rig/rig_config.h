@@ -9,6 +9,7 @@
 //   model: robot.urdf         # the robot (else backends: sim: urdf:)
 //   package_path: [dir, ...]  # package:// roots, searched before the URDF's folders
 //   base: {xyz: [..], rpy: [..]}  # optional: where the robot's root link is in the world
+//   scene: {floor: {...}, objects: {...}}  # the floor and the objects beside the robot (scene_config.h)
 //   backends:                 # optional per-backend shared settings
 //     sim: {urdf: ../urdf/eyehand_rig.urdf, ...}
 //   components:               # each names its backend; kind from the name or "kind:"
@@ -21,6 +22,7 @@
 #include "model/robot_model.h"
 #include "rig/backend.h"
 #include "rig/params.h"
+#include "rig/scene_config.h"
 #include "rig/seed.h"
 
 #include <Eigen/Geometry>
@@ -67,6 +69,12 @@ struct RigConfig {
   //   base: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}   (m, rad; URDF convention)
   // identity when absent.
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  // How the root link holds there (scene_config.h): `base: fixed | free | auto` alone, or
+  // `mode:` beside xyz and rpy. With auto, the simulator chooses the height (Rig::configure
+  // sets `base` to its choice).
+  BaseMode base_mode = BaseMode::kFixed;
+  // The floor and the objects beside the robot (scene_config.h).
+  SceneConfig scene;
   // Fixed joints of the model placed elsewhere than the URDF puts them, e.g. a camera head
   // moved without editing the robot's URDF:
   //   fixed_joints: {head_post_joint: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}}

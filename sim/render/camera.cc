@@ -79,11 +79,13 @@ std::optional<Eigen::AlignedBox2d> sphere_image_bounds(const PinholeCamera& came
   return Eigen::AlignedBox2d(lo, hi);
 }
 
-Eigen::Isometry3d optical_look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+Eigen::Isometry3d optical_look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
   const Eigen::Vector3d axis = target - eye;
-  const Eigen::Vector3d right = axis.cross(Eigen::Vector3d::UnitZ());
-  if (!(axis.norm() > 1e-9) || !(right.norm() > 1e-9 * axis.norm())) {
-    throw std::invalid_argument("look-at target is at the eye or straight above or below it: no image up direction");
+  const Eigen::Vector3d right = axis.cross(up);
+  if (!(axis.norm() > 1e-9) || !(right.norm() > 1e-9 * axis.norm() * up.norm())) {
+    throw std::invalid_argument(up == Eigen::Vector3d::UnitZ()
+                                    ? "look-at target is at the eye or straight above or below it: no image up direction (give up:)"
+                                    : "look-at target is at the eye, or up is along the line of sight: no image up direction");
   }
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear().col(2) = axis.normalized();           // z forward

@@ -50,9 +50,11 @@ std::optional<Eigen::AlignedBox2d> sphere_image_bounds(const PinholeCamera& came
                                                        const Eigen::Vector3d& center_optical, double radius);
 
 // world_T_optical of a camera at `eye` (world, m) whose optical axis passes through
-// `target`, with the image's up toward world +z. Throws std::invalid_argument when
-// target is at eye or straight above or below it (no up direction).
-Eigen::Isometry3d optical_look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
+// `target`, with the image's up toward `up` (world +z by default; any vector not along
+// the axis: the image's up is its part across the axis). Throws std::invalid_argument
+// when target is at eye or `up` is along the line of sight (no up direction).
+Eigen::Isometry3d optical_look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                                  const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
 
 // OpenGL projection matrix for points in the optical frame (clip w = Z), such that
 // rasterising into a framebuffer of camera.width x camera.height agrees with

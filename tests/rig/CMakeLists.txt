@@ -18,7 +18,7 @@ target_link_libraries(eyehand_stuck_plugin PRIVATE eyehand_rig_mock)
 set_target_properties(eyehand_stuck_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EYEHAND_STUCK_PLUGIN_DIR})
 eyehand_rig_plugin(eyehand_stuck_plugin stuck)
 
-set(EYEHAND_RIG_TESTS foreign_robot mono_camera rig_file_reference step_deadline edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock opencv_camera rig_placement)
+set(EYEHAND_RIG_TESTS foreign_robot mono_camera rig_file_reference step_deadline edit_distance capabilities config mock_faults record_replay recording_csv recording_manifest output_files plugin rig_model joint_history step_limit lifecycle camera_check device_clock opencv_camera rig_placement world_rig)
 list(TRANSFORM EYEHAND_RIG_TESTS APPEND _test.cc)
 eyehand_add_test(rig_tests SOURCES ${EYEHAND_RIG_TESTS} LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
 target_include_directories(rig_tests PRIVATE ${EYEHAND_SOURCE_DIR})

@@ -54,6 +54,7 @@ bool segment_matches(const std::string& pattern, const std::string& actual) {
   if (pattern == "<stereo>") return actual == "stereo";
   if (pattern == "<mono>") return actual == "wrist";
   if (pattern == "<camera>") return actual == "stereo" || actual == "wrist";
+  if (pattern == "<object>") return actual == "crate";
   return false;
 }
 
@@ -80,7 +81,12 @@ tick: 0.04
 stale_tolerance: 0.02
 plugin_path: []
 package_path: []
-base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+base: {xyz: [0, 0, 0], rpy: [0, 0, 0], mode: fixed}
+scene:
+  floor: {collide: true, friction: 1.0, restitution: 0.0}
+  objects:
+    crate: {box: [0.1, 0.1, 0.1], xyz: [2, 0, 0.05], rpy: [0, 0, 0], mass: 0, rgba: [1, 0, 0, 1], friction: 0.5,
+            restitution: 0, collide: true}
 fixed_joints: {head_post_joint: {xyz: [1, 1, 0], rpy: [0, 0, -2.26892803]}}
 home: {arm_joint_5: 1.5707963}
 pointing_cube: {lo: [1.15, -0.35, 1.0], hi: [1.85, 0.35, 1.7]}
@@ -91,7 +97,7 @@ backends:
               gravity_compensation: true, limit_velocity: true, solver_iterations: 10,
               self_collision: adjacent_excluded}
     render: {noise_stddev: 0, msaa_samples: 0, ground: true, background_rgb: [0.6, 0.7, 0.8]}
-    target: {radius: 0.01, rgba: [0.1, 0.2, 1, 1]}
+    target: {radius: 0.01, rgba: [0.1, 0.2, 1, 1], body: true, collide: false}
     initial: {arm_joint_2: 0.1}
 components:
   arm:
@@ -129,7 +135,7 @@ components:
   YAML::Node camera = doc["components"]["stereo"];
   YAML::Node mono = doc["components"]["wrist"];
   if (variant > 0) {
-    camera["mount"] = YAML::Load(variant == 1 ? "{link: world, xyz: [1, 0, 1], look_at: [0, 0, 1]}"
+    camera["mount"] = YAML::Load(variant == 1 ? "{link: world, xyz: [1, 0, 1], look_at: [0, 0, 1], up: [0, 0, 1]}"
                                               : "{link: world, xyz: [1, 0, 1], rpy: [0, 1.57, 0]}");
     camera["baseline"] = 0.1;
     mono["mount"] = YAML::Load(variant == 1 ? "{link: hand_led, xyz: [0, 0, 0.1], look_at: [1, 0, 0.1]}"
@@ -172,6 +178,9 @@ TEST(RigFileReference, TheTableAndTheParserKnowTheSameKeys) {
   ASSERT_GT(documented_keys().size(), 40u) << "the table in assets/README.md was not found";
   const std::vector<std::string> sections = {"",
                                              "base",
+                                             "scene",
+                                             "scene.floor",
+                                             "scene.objects.crate",
                                              "fixed_joints.head_post_joint",
                                              "backends.sim",
                                              "backends.sim.physics",

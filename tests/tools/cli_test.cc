@@ -235,4 +235,45 @@ TEST(Cli, EveryCommandRefusesANonEmptyOutputFolderUnlessForced) {
   EXPECT_TRUE(fs::exists(out / "joint_states.csv"));
 }
 
+// What the rig file makes of the robot: its groups (given, or the backend's defaults),
+// the home it sets and where the base is, also when the simulator chose the height.
+TEST(Cli, InfoShowsTheGroupsHomeBaseAndSceneOfARigFile) {
+  TempDir tmp;
+  const fs::path rig = tmp.path() / "humanoid.yaml";
+  std::ofstream(rig) << "name: standing\nmodel: \"" << EYEHAND_TEST_FIXTURES << "/rig/humanoid.urdf\"\n"
+                     << "base: {xyz: [1, 2, 0], rpy: [0, 0, 0.5], mode: auto}\nhome: {neck_yaw: 0.25}\n"
+                     << "scene: {objects: {table: {box: [0.5, 0.5, 0.5], xyz: [2, 0, 0.25]}}}\n"
+                     << "components:\n  legs: {backend: sim, kind: joint_group, joints: [left_hip, left_knee]}\n";
+  const Result r = run("info --rig " + quoted(rig.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "legs (backend sim): left_hip, left_knee")) << r.output;
+  EXPECT_TRUE(has(r.output, "neck_yaw = 0.2500")) << r.output;
+  // The fixture's soles are 0.925 m below its pelvis at q = 0 (the head turned about the
+  // vertical changes no height).
+  EXPECT_TRUE(has(r.output, "base: auto, xyz [1.0000, 2.0000, 0.9250] m, rpy [0.0000, 0.0000, 0.5000] rad (the height the simulator chose)"))
+      << r.output;
+  EXPECT_TRUE(has(r.output, "table: box at [2.000, 0.000, 0.250] m, static")) << r.output;
+  const Result j = run("info --json --rig " + quoted(rig.string()));
+  ASSERT_EQ(j.exit_code, 0) << j.output;
+  EXPECT_TRUE(has(j.output, "\"mode\": \"auto\"")) << j.output;
+  EXPECT_TRUE(has(j.output, "\"neck_yaw\": 0.25")) << j.output;
+}
+
+// A robot without <visual> would render as nothing: view says so before its frames.
+TEST(Cli, ViewWarnsAboutARobotWithoutVisuals) {
+  TempDir tmp;
+  const fs::path urdf = tmp.path() / "invisible.urdf";
+  std::ofstream(urdf) << "<robot name='invisible'><link name='base'><collision><geometry><box size='0.2 0.2 0.2'/></geometry>"
+                         "</collision></link><link name='arm'><inertial><mass value='1'/><inertia ixx='0.01' iyy='0.01' "
+                         "izz='0.01' ixy='0' ixz='0' iyz='0'/></inertial></link><joint name='j' type='revolute'><parent "
+                         "link='base'/><child link='arm'/><origin xyz='0 0 0.3'/><axis xyz='0 0 1'/><limit lower='-1' "
+                         "upper='1' effort='10' velocity='1'/></joint></robot>";
+  const Result r = run("view --frames 1 --rig " + quoted(urdf.string()) + " --out " + quoted((tmp.path() / "v").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "warning: view: the robot 'invisible'")) << r.output;
+  EXPECT_TRUE(has(r.output, "has no <visual> geometry")) << r.output;
+  EXPECT_TRUE(fs::exists(tmp.path() / "v" / "view.mp4"));  // and the video beside the frames
+  EXPECT_FALSE(fs::exists(tmp.path() / "v" / "view.partial.mp4"));
+}
+
 }  // namespace

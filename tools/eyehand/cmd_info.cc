@@ -1,8 +1,10 @@
-// eyehand info [--rig FILE] [--json]: what a rig's URDF holds (links, joints, masses) and
-// the rig's cameras (intrinsics, baseline, where they are mounted).
+// eyehand info [--rig FILE] [--json]: what a rig's URDF holds (links, joints, masses),
+// what the rig file makes of it (joint groups, home, base, scene objects) and the rig's
+// cameras (intrinsics, baseline, where they are mounted).
 #include "rig/load.h"
 #include "rig/rig_config.h"
 #include "model/robot_model.h"
+#include "model/rpy.h"
 #include "tools/eyehand/command.h"
 
 #include <nlohmann/json.hpp>
@@ -38,17 +40,45 @@ nlohmann::json limit_json(double v) { return std::isfinite(v) ? nlohmann::json(v
 // backend publishes them when the rig runs in software only (simulator, recording,
 // mock); a device's come from the device at configure, so `eyehand info` (which opens no
 // device) names the component only.
-nlohmann::json cameras_json(const rig::RigConfig& config) {
-  nlohmann::json out = nlohmann::json::array();
+struct RigJson {
+  nlohmann::json cameras = nlohmann::json::array();
+  nlohmann::json groups = nlohmann::json::array();  // name, backend, joints (when known without a device)
+  nlohmann::json base;                              // xyz, rpy, mode: as the rig places it
+};
+
+nlohmann::json pose_json(const Eigen::Isometry3d& t, rig::BaseMode mode) {
+  // Rounding in the simulator's pose (base: auto) is no angle: no "-0.0000".
+  const auto clean = [](Eigen::Vector3d v) { return Eigen::Vector3d(v.unaryExpr([](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; })); };
+  const Eigen::Vector3d xyz = clean(t.translation()), rpy = clean(model::rpy_of(t.linear()));
+  return {{"xyz", {xyz.x(), xyz.y(), xyz.z()}}, {"rpy", {rpy.x(), rpy.y(), rpy.z()}}, {"mode", rig::base_mode_name(mode)}};
+}
+
+RigJson rig_json(const rig::RigConfig& config) {
+  RigJson r;
+  nlohmann::json& out = r.cameras;
+  r.base = pose_json(config.base, config.base_mode);
+  for (const auto& c : config.components) {
+    if (c.kind != rig::ComponentKind::kJointGroup) continue;
+    nlohmann::json g = {{"name", c.name}, {"backend", c.backend}};
+    if (c.params.has("joints")) g["joints"] = c.params.node()["joints"].as<std::vector<std::string>>(std::vector<std::string>{});
+    r.groups.push_back(g);
+  }
   bool software = true;
   for (const auto& c : config.components) software = software && (c.backend == "sim" || c.backend == "replay" || c.backend == "mock");
   for (const auto& c : config.components) {
     if (c.kind == rig::ComponentKind::kJointGroup) continue;
     out.push_back({{"name", c.name}, {"kind", rig::component_kind_name(c.kind)}, {"backend", c.backend}});
   }
-  if (!software || out.empty()) return out;
+  if (!software) return r;
   rig::Rig rig(config);
   rig.configure();
+  // What only the configured rig knows: a group's default joints, an auto base's height.
+  for (nlohmann::json& g : r.groups) {
+    nlohmann::json joints = nlohmann::json::array();
+    for (const auto& j : rig.joint_group(g["name"].get<std::string>()).spec().joints) joints.push_back(j.name);
+    g["joints"] = joints;
+  }
+  r.base = pose_json(rig.config().base, config.base_mode);
   const auto info = nlohmann::json::parse(rig.backend_info_json(), nullptr, false);
   for (nlohmann::json& cam : out) {
     const std::string name = cam["name"], backend = cam["backend"];
@@ -67,13 +97,22 @@ nlohmann::json cameras_json(const rig::RigConfig& config) {
     if (!stereo && b.contains("cameras") && b["cameras"].contains(name)) cam.update(b["cameras"][name]);
   }
   rig.cleanup();
-  return out;
+  return r;
 }
 
 int run_info(const std::string& rig, bool json) {
   const rig::RigConfig config = rig::rig_config_for(rig);
   const model::RobotModel model = rig::load_model(config);
-  const nlohmann::json cameras = cameras_json(config);
+  const RigJson rig_parts = rig_json(config);
+  const nlohmann::json& cameras = rig_parts.cameras;
+  nlohmann::json home = nlohmann::json::object();
+  for (const auto& [joint, q] : config.home) home[joint] = q;
+  nlohmann::json objects = nlohmann::json::array();
+  for (const auto& o : config.scene.objects) {
+    const Eigen::Vector3d p = o.world_T_object.translation();
+    objects.push_back({{"name", o.name}, {"shape", rig::shape_name(o.shape)}, {"xyz", {p.x(), p.y(), p.z()}}, {"mass_kg", o.mass},
+                       {"collide", o.collide}});
+  }
   double total_mass = 0;
   for (const auto& l : model.links) total_mass += l.inertial ? l.inertial->mass : 0.0;
 
@@ -107,6 +146,11 @@ int run_info(const std::string& rig, bool json) {
       if (!out.contains(key)) out[key] = nlohmann::json::array();  // the same keys for every robot
     }
     out["cameras"] = cameras;
+    out["groups"] = rig_parts.groups;
+    out["home"] = home;
+    out["base"] = rig_parts.base;
+    out["floor_collides"] = config.scene.floor.collide;
+    out["objects"] = objects;
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -140,6 +184,28 @@ int run_info(const std::string& rig, bool json) {
     }
   }
   std::printf("%s\n", any ? "" : " none");
+  std::printf("\njoint groups of the rig:%s\n", rig_parts.groups.empty() ? " none" : "");
+  for (const auto& g : rig_parts.groups) {
+    std::string joints;
+    for (const auto& j : g.value("joints", nlohmann::json::array())) joints += (joints.empty() ? "" : ", ") + j.get<std::string>();
+    std::printf("  %s (backend %s): %s\n", g["name"].get<std::string>().c_str(), g["backend"].get<std::string>().c_str(),
+                joints.empty() ? "joints come from the device when the rig is configured" : joints.c_str());
+  }
+  std::printf("\nhome (rig file):%s\n", config.home.empty() ? " none (the experiments' own home)" : "");
+  for (const auto& [joint, q] : config.home) std::printf("  %s = %.4f\n", joint.c_str(), q);
+  const auto& b = rig_parts.base;
+  std::printf("\nbase: %s, xyz [%.4f, %.4f, %.4f] m, rpy [%.4f, %.4f, %.4f] rad%s\n", b["mode"].get<std::string>().c_str(),
+              b["xyz"][0].get<double>(), b["xyz"][1].get<double>(), b["xyz"][2].get<double>(), b["rpy"][0].get<double>(),
+              b["rpy"][1].get<double>(), b["rpy"][2].get<double>(),
+              config.base_mode == rig::BaseMode::kAuto ? " (the height the simulator chose)" : "");
+  std::printf("floor: %s\n", config.scene.floor.collide ? "collides" : "drawn only");
+  std::printf("scene objects:%s\n", objects.empty() ? " none" : "");
+  for (const auto& o : objects) {
+    std::printf("  %s: %s at [%.3f, %.3f, %.3f] m, %s%s\n", o["name"].get<std::string>().c_str(), o["shape"].get<std::string>().c_str(),
+                o["xyz"][0].get<double>(), o["xyz"][1].get<double>(), o["xyz"][2].get<double>(),
+                o["mass_kg"].get<double>() > 0 ? (std::to_string(o["mass_kg"].get<double>()) + " kg").c_str() : "static",
+                o["collide"].get<bool>() ? "" : ", touching nothing");
+  }
   std::printf("\ncameras of the rig:%s\n", cameras.empty() ? " none" : "");
   for (const auto& c : cameras) {
     const bool stereo = c["kind"] == rig::component_kind_name(rig::ComponentKind::kStereoCamera);

@@ -5,6 +5,7 @@
 #include "sim/physics_world.h"
 #include "sim/position_servo.h"
 #include "rig/backend_contexts.h"
+#include "rig/backends/sim/base_placement.h"
 #include "rig/backends/sim/physics_settings.h"
 #include "rig/load.h"
 #include "rig/rig_config.h"
@@ -59,8 +60,7 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
   const auto robot = std::make_shared<const model::RobotModel>(rig::load_model(config));
   const model::RobotModel& model = *robot;
   const rig::simb::PhysicsSettings settings =
-      rig::simb::read_physics_settings(rig::make_backend_context(config, "sim").params, config.tick_seconds);
-  sim::PhysicsWorld world(robot, settings.physics);
+      rig::simb::read_physics_settings(rig::make_backend_context(config, "sim"));
   const auto waves = script(model, seed);
   const auto movable = model.movable_joints();
 
@@ -80,10 +80,15 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
     }
     return q;
   };
-  world.set_joint_positions(targets_at(0.0));
+  // The rig's base as the backend places it (base: auto stands it on the floor).
+  std::vector<std::string> notes;
+  const std::unique_ptr<sim::PhysicsWorld> placed =
+      rig::simb::make_placed_world(robot, settings.physics, config.base_mode, targets_at(0.0), notes);
+  sim::PhysicsWorld& world = *placed;
   sim::PositionServo servo(world, settings.servo);
   world.check_initial_pose();
-  for (const std::string& warning : world.warnings()) {
+  notes.insert(notes.end(), world.warnings().begin(), world.warnings().end());
+  for (const std::string& warning : notes) {
     std::fprintf(stderr, "warning: %s: %s\n", model.source_file.c_str(), warning.c_str());
   }
   servo.hold(targets_at(0.0));

@@ -1,7 +1,8 @@
 // eyehand view: renders, for a person to look at, what the simulated rig does: a
 // third-person view of the whole rig with the cameras' frusta and the LEDs, above the
 // cameras' images (both eyes of the stereo pair, every mono camera), one PNG per written
-// frame (and an MP4 when ffmpeg is installed).
+// frame and the same frames as an H.264 MP4 (OpenCV's FFmpeg backend: libavcodec, which
+// OpenCV's video module already links, so no ffmpeg program and no shell).
 //
 // The rig is opened as every command opens it (rig/load.h: a rig file, a bare URDF or a
 // recording of a simulated run is not enough: the viewer needs the simulator's ground
@@ -14,7 +15,7 @@
 
 #include "rig/atomic_file.h"
 #include "rig/backends/sim/camera_mount.h"
-#include "rig/backends/sim/scene_settings.h"
+#include "rig/backends/sim/scene_view.h"
 #include "rig/load.h"
 #include "rig/seed.h"
 #include "sim/render/camera.h"
@@ -25,12 +26,12 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -133,6 +134,14 @@ std::vector<ViewEye> view_eyes(eyehand::rig::Rig& rig, const eyehand::rig::Groun
   return eyes;
 }
 
+// A robot without <visual> renders as nothing at all: said once, before the frames.
+void warn_if_invisible(const eyehand::model::RobotModel& model) {
+  for (const auto& link : model.links)
+    if (!link.visuals.empty()) return;
+  std::cerr << "warning: view: the robot '" << model.name << "' (" << model.source_file.string()
+            << ") has no <visual> geometry: it is not drawn, and every image shows only the floor and the scene's objects\n";
+}
+
 Eigen::Isometry3d frame_pose(const eyehand::rig::GroundTruth& truth, const std::string& frame) {
   Eigen::Isometry3d pose;
   if (const auto s = truth.link_pose(frame, pose); !s) throw std::runtime_error("view: " + s.to_string());
@@ -195,22 +204,14 @@ int run_view(const ViewArgs& a) {
   }
   const auto model_ptr = rig.model();
   const model::RobotModel& model = *model_ptr;
+  warn_if_invisible(model);
   const std::vector<ViewEye> eyes = view_eyes(rig, *truth);
-  // The third-person view draws the scene the rig's sim backend draws: same settings.
-  const auto sim_section = rig.config().backends.find("sim");
-  const rig::simb::SceneSettings scene =
-      sim_section != rig.config().backends.end()
-          ? rig::simb::read_scene_settings(sim_section->second, rig::derive_seed(rig.config().seed, "backend:sim"))
-          : rig::simb::SceneSettings{};
-  render::RenderOptions overview_options = scene.render;
-  overview_options.noise_stddev = 0.0;  // the person's view is clean; the eyes show the rig's noise
-  render::Renderer renderer(model, overview_options);
+  // The third-person view draws the scene the rig's sim backend draws (same settings, the
+  // scene's objects, the target LED), without the eyes' noise.
+  rig::simb::SceneView scene_view(rig);
   const Eigen::Vector3d target_led(0.3, 0.25, 0.9);  // where a blue target LED sits for the viewer
   rig::TargetPlacer* placer = rig.target_placer();
-  if (placer && model.has_link("hand_led")) {
-    (void)placer->place(target_led);
-    renderer.set_marker("target_led", target_led, scene.target_radius, scene.target_rgba, true);
-  }
+  if (placer && model.has_link("hand_led")) (void)placer->place(target_led);
   render::PinholeCamera overview = render::PinholeCamera::from_hfov(1280, 720, 62.0 * M_PI / 180.0);
   overview.far_m = 20.0;
   std::vector<Eigen::Vector3d> eyes_at_start;
@@ -227,6 +228,10 @@ int run_view(const ViewArgs& a) {
   const double tick = rig.tick_seconds();
   int written = 0;
   rig::Observation obs;
+  // Written under a temporary name (with the extension FFmpeg picks the container by)
+  // and renamed once complete, as every output is.
+  const fs::path mp4 = fs::path(a.out) / "view.mp4", mp4_partial = fs::path(a.out) / "view.partial.mp4";
+  cv::VideoWriter video;
   for (int tick_index = 0; tick_index < total_ticks; ++tick_index) {
     const double t = static_cast<double>(rig.tick()) * tick;
     protocols::write_scripted_motion(rig, rig.tick(), home);
@@ -237,8 +242,8 @@ int run_view(const ViewArgs& a) {
     if (const rig::Status s = rig.observe(obs); !s || (rig.has_stereo() && !obs.has_frame)) {
       throw std::runtime_error("view: tick " + std::to_string(rig.tick()) + ": " + s.to_string());
     }
-    const std::vector<Eigen::Isometry3d> links = link_poses(*truth, model);
-    cv::Mat top = renderer.render_color(overview, world_T_overview, links);
+    cv::Mat top = scene_view.render(overview, world_T_overview);
+    const std::vector<Eigen::Isometry3d>& links = scene_view.robot_link_poses();
     for (const ViewEye& e : eyes) draw_frustum(top, overview, world_T_overview, e.camera, frame_pose(*truth, e.frame), 0.35, e.colour);
     if (has_led) {  // line of sight: from between the eyes to the hand LED
       draw_segment(top, overview, world_T_overview, frame_pose(*truth, cyclops).translation(),
@@ -281,23 +286,26 @@ int run_view(const ViewArgs& a) {
     std::snprintf(name, sizeof name, "view_%06d.png", written);
     eyehand::rig::write_png_atomic(fs::path(a.out) / name, frame);
     ++written;
+    // H.264 in 4:2:0 wants even sides: an odd last row or column is left out of the video.
+    const cv::Mat even = frame(cv::Rect(0, 0, frame.cols & ~1, frame.rows & ~1));
+    if (written == 1) {
+      const double fps = 1.0 / (tick * a.every);
+      if (!video.open(mp4_partial.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, even.size())) {
+        std::cerr << "warning: view: OpenCV's FFmpeg backend cannot write H.264 here (" << mp4.string()
+                  << " is not written); the PNG frames are complete\n";
+      }
+    }
+    if (video.isOpened()) video.write(even);
     if (isatty(2)) std::fprintf(stderr, "\rview: frame %d / %d", written, a.frames);
   }
   if (isatty(2)) std::fprintf(stderr, "\n");
   rig.cleanup();
   std::cout << "wrote " << written << " frames to " << a.out << "/view_NNNNNN.png\n";
 
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
-    const double fps = 1.0 / (tick * a.every);
-    const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(fps) + " -i '" +
-                            (fs::path(a.out) / "view_%06d.png").string() +
-                            "' -c:v libx264 -pix_fmt yuv420p -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' '" +
-                            (fs::path(a.out) / "view.mp4").string() + "'";
-    if (std::system(cmd.c_str()) == 0) {
-      std::cout << "wrote " << (fs::path(a.out) / "view.mp4").string() << "\n";
-    } else {
-      std::cerr << "view: ffmpeg failed; the PNG frames are complete\n";
-    }
+  if (video.isOpened()) {
+    video.release();
+    fs::rename(mp4_partial, mp4);
+    std::cout << "wrote " << mp4.string() << "\n";
   }
   return 0;
 }

@@ -74,13 +74,15 @@ MountPose read_mount_pose(const Params& p, const model::RobotModel& model, const
   }
   const Eigen::Vector3d xyz = mount.require_vector3("xyz");
   if (mount.has("rpy") == mount.has("look_at")) mount.fail("", "give the orientation as exactly one of rpy: or look_at:");
+  if (mount.has("up") && !mount.has("look_at")) mount.fail("up", "only with look_at: (rpy: gives the whole orientation)");
   if (mount.has("rpy")) {
     m.link_T_optical = Eigen::Isometry3d::Identity();
     m.link_T_optical.linear() = model::rpy_rotation(mount.require_vector3("rpy"));
     m.link_T_optical.translation() = xyz;
   } else {
     try {
-      m.link_T_optical = render::optical_look_at(xyz, mount.require_vector3("look_at"));
+      m.link_T_optical = render::optical_look_at(xyz, mount.require_vector3("look_at"),
+                                                 mount.get_vector3("up", Eigen::Vector3d::UnitZ()));
     } catch (const std::invalid_argument& e) {
       mount.fail("look_at", e.what());
     }

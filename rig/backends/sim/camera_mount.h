@@ -17,10 +17,10 @@
 namespace eyehand::rig::simb {
 
 // One optical frame on a link (or the world, link -1) at a fixed pose: the `mount:` key
-//   mount: {link: NAME | world (the simulation's, whatever the URDF calls its root), xyz: [x, y, z], rpy: [r, p, y] | look_at: [x, y, z]}
+//   mount: {link: NAME | world (the simulation's, whatever the URDF calls its root), xyz: [x, y, z], rpy: [r, p, y] | look_at: [x, y, z] [, up: [x, y, z]]}
 // (xyz: the optical centre in the link's frame, m; rpy: the optical frame's orientation,
 // z forward, x right, y down, URDF convention; look_at: a point in the link's frame on
-// the optical axis, with the image's up toward the link's +z), or `mount: auto`: on the
+// the optical axis, with the image's up toward `up`, the link's +z by default), or `mount: auto`: on the
 // world where it sees the whole robot at `rest` (world poses of its links), from +x and
 // 30 deg above.
 struct MountPose {

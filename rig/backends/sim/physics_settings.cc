@@ -48,4 +48,13 @@ PhysicsSettings read_physics_settings(const Params& backend, double tick_seconds
   return out;
 }
 
+PhysicsSettings read_physics_settings(const BackendContext& context) {
+  PhysicsSettings out = read_physics_settings(context.params, context.tick_seconds);
+  out.physics.floor = context.scene.floor.collide;
+  out.physics.floor_friction = context.scene.floor.friction;
+  out.physics.floor_restitution = context.scene.floor.restitution;
+  out.physics.fixed_base = context.model_base_mode != BaseMode::kFree;
+  return out;
+}
+
 }  // namespace eyehand::rig::simb

@@ -2,6 +2,7 @@
 // backend and for the commands that drive the same physics without it (`eyehand sim`).
 #pragma once
 
+#include "rig/backend.h"
 #include "rig/params.h"
 #include "sim/physics_options.h"
 #include "sim/position_servo.h"
@@ -18,5 +19,8 @@ struct PhysicsSettings {
 // solver_iterations, self_collision}); time_step x substeps must make `tick_seconds`.
 // Throws ConfigError naming the key and the value.
 PhysicsSettings read_physics_settings(const Params& backend, double tick_seconds);
+// The same from a sim backend's context, with the world the rig file describes: the
+// floor (scene.floor: collide, friction, restitution) and whether the base is free.
+PhysicsSettings read_physics_settings(const BackendContext& context);
 
 }  // namespace eyehand::rig::simb

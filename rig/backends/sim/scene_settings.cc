@@ -49,6 +49,9 @@ SceneSettings read_scene_settings(const Params& backend, std::uint64_t backend_s
     }
     s.target_rgba = {v[0], v[1], v[2], v[3]};
   }
+  s.target_body = t.get<bool>("body", s.target_body);
+  s.target_collide = t.get<bool>("collide", s.target_collide);
+  if (s.target_collide && !s.target_body) t.fail("collide", "only a target that is a body (body: true) collides");
   t.finish();
   return s;
 }

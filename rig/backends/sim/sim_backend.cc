@@ -2,6 +2,7 @@
 
 #include "model/home_posture.h"
 
+#include "rig/backends/sim/base_placement.h"
 #include "rig/backends/sim/physics_settings.h"
 #include "rig/backends/sim/scene_settings.h"
 #include "rig/backends/sim/sim_components.h"
@@ -20,6 +21,9 @@ namespace {
 
 using simb::SimShared;
 
+// The ground truth's name for the target ball when it is a body (target: {body: true}).
+const char* const kTargetBodyName = "target";
+
 
 // Where the simulated rig starts: the experiments' home (model/home_posture.h) with the
 // shoulder and elbow mid-range and the head tilted onto the workspace.
@@ -36,12 +40,14 @@ class SimTargetPlacer final : public TargetPlacer {
     if (!p.allFinite()) return {StatusCode::kInvalidArgument, "target position is not finite"};
     s_.target = p;
     ++s_.scene_version;
+    if (s_.target_body >= 0) s_.world->set_body_pose(s_.target_body, Eigen::Isometry3d(Eigen::Translation3d(p)));
     if (s_.renderer) s_.renderer->set_marker("target", p, s_.target_radius, s_.target_rgba, true);
     return Status::ok();
   }
   Status hide() override {
     s_.target.reset();
     ++s_.scene_version;
+    if (s_.target_body >= 0) s_.world->set_body_pose(s_.target_body, Eigen::Isometry3d(Eigen::Translation3d(SimShared::kTargetParking)));
     if (s_.renderer) s_.renderer->remove_marker("target");
     return Status::ok();
   }
@@ -62,7 +68,12 @@ class SimGroundTruth final : public GroundTruth {
     for (const auto& [component, m] : s_.mono_cameras) {
       if (link == m.name() && !s_.model().has_link(link)) return world_T_link = m.world_T_optical(s_.link_poses()), Status::ok();
     }
-    if (!s_.model().has_link(link)) return {StatusCode::kInvalidArgument, "the URDF has no link '" + link + "'"};
+    if (!s_.model().has_link(link)) {
+      if (link == kTargetBodyName && s_.target_body >= 0) return world_T_link = s_.world->body_pose(s_.target_body), Status::ok();
+      for (std::size_t i = 0; i < s_.objects.size(); ++i)
+        if (s_.objects[i].name == link) return world_T_link = s_.world->body_pose(s_.object_bodies[i]), Status::ok();
+      return {StatusCode::kInvalidArgument, "the URDF has no link '" + link + "' (and the scene no such object)"};
+    }
     world_T_link = s_.link_poses()[s_.model().link_index(link)];
     return Status::ok();
   }
@@ -75,6 +86,8 @@ class SimGroundTruth final : public GroundTruth {
     }
     for (const auto& [component, m] : s_.mono_cameras)
       if (!s_.model().has_link(m.name())) out.push_back(m.name());
+    for (const SceneObject& o : s_.objects) out.push_back(o.name);
+    if (s_.target_body >= 0 && !s_.model().has_link(kTargetBodyName)) out.push_back(kTargetBodyName);
     return out;
   }
   std::string left_camera_frame() const override {
@@ -102,7 +115,7 @@ class SimBackend final : public Backend, public SimClock {
     const std::filesystem::path urdf = p.has("urdf") ? p.require_path("urdf") : ctx.model;
     if (urdf.empty()) p.fail("urdf", "missing: name the robot's URDF as the rig's model: (or here as urdf:)");
 
-    const simb::PhysicsSettings settings = simb::read_physics_settings(p, tick_seconds_);
+    const simb::PhysicsSettings settings = simb::read_physics_settings(ctx);
     const sim::PhysicsOptions& physics = settings.physics;
     const sim::PositionServoOptions& servo = settings.servo;
 
@@ -110,6 +123,7 @@ class SimBackend final : public Backend, public SimClock {
     s_.render_options = scene.render;
     s_.target_radius = scene.target_radius;
     s_.target_rgba = scene.target_rgba;
+    s_.objects = ctx.scene.objects;
 
     std::vector<std::pair<std::string, double>> initial = start_posture();
     initial.insert(initial.end(), ctx.home.begin(), ctx.home.end());  // the rig file's home: replaces ours
@@ -128,32 +142,60 @@ class SimBackend final : public Backend, public SimClock {
     } catch (const std::exception& e) {
       p.fail("urdf", e.what());
     }
-    s_.world = std::make_unique<sim::PhysicsWorld>(robot, physics);
-    s_.servo = std::make_unique<sim::PositionServo>(*s_.world, servo);
-    s_.movable = s_.model().movable_joints();
+    s_.movable = robot->movable_joints();
     s_.tick_ns = seconds_to_ns(tick_seconds_);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<int>(s_.movable.size()));
     for (const auto& [joint, value] : ctx.home)
-      if (!s_.model().has_joint(joint))
+      if (!robot->has_joint(joint))
         throw std::invalid_argument(ctx.rig_file.string() + ": home: the URDF has no joint '" + joint + "'");
     for (const auto& [joint, value] : initial) {
-      if (!s_.model().has_joint(joint)) {
+      if (!robot->has_joint(joint)) {
         if (init.has(joint)) init.fail(joint, "the URDF has no joint '" + joint + "'");
         continue;  // a home joint this URDF does not have
       }
       for (std::size_t i = 0; i < s_.movable.size(); ++i) {
-        if (s_.movable[i] == s_.model().joint_index(joint)) q[static_cast<int>(i)] = value;
+        if (s_.movable[i] == robot->joint_index(joint)) q[static_cast<int>(i)] = value;
       }
     }
-    s_.world->set_joint_positions(q);
+    std::vector<std::string> notes;
+    s_.world = simb::make_placed_world(robot, physics, ctx.model_base_mode, q, notes);
+    s_.servo = std::make_unique<sim::PositionServo>(*s_.world, servo);
+    add_scene(ctx, scene);
     s_.world->check_initial_pose();  // at the rig's initial pose, reported now
-    for (const std::string& w : s_.world->warnings()) {
+    notes.insert(notes.end(), s_.world->warnings().begin(), s_.world->warnings().end());
+    for (const std::string& w : notes) {
       std::cerr << "warning: " << s_.model().source_file.string() << ": " << w << "\n";
     }
     s_.servo->hold(q);
     s_.targets = s_.servo->targets();
     s_.invalidate();
     physics_ = physics;
+  }
+
+  // The rig file's objects and the target ball as physics bodies, and the renderer's
+  // model of the robot with the objects.
+  void add_scene(const BackendContext& ctx, const simb::SceneSettings& scene) {
+    simb::check_object_names(ctx.scene, s_.model(), ctx.rig_file.string());
+    for (const SceneObject& o : ctx.scene.objects)
+      if (scene.target_body && o.name == kTargetBodyName)
+        throw ConfigError(ctx.rig_file.string(), o.line, "scene.objects." + o.name,
+                          "is the ground truth's name of the target ball (backends.sim.target.body): rename the object");
+    const std::vector<simb::ObjectGeometry> geometry = simb::scene_geometry(ctx.scene, ctx.model_package_path, ctx.rig_file.string());
+    for (std::size_t i = 0; i < geometry.size(); ++i) {
+      s_.object_bodies.push_back(s_.world->add_body(simb::scene_body(ctx.scene.objects[i], geometry[i])));
+    }
+    if (!geometry.empty()) s_.render_scene = simb::scene_render_model(s_.model(), geometry);
+    if (scene.target_body) {
+      sim::SceneBody ball;
+      ball.name = "target";
+      model::Collision sphere;
+      sphere.geometry.kind = model::Geometry::Kind::kSphere;
+      sphere.geometry.radius = scene.target_radius;
+      ball.shapes.push_back(sphere);
+      ball.world_T_body.translation() = SimShared::kTargetParking;
+      ball.collide = scene.target_collide;
+      s_.target_body = s_.world->add_body(ball);
+    }
   }
 
   std::unique_ptr<JointGroup> make_joint_group(const ComponentContext& ctx) override {
@@ -189,6 +231,9 @@ class SimBackend final : public Backend, public SimClock {
     j["physics_time_step"] = physics_.time_step;
     j["physics_substeps"] = physics_.substeps_per_tick;
     j["physics_warnings"] = s_.world->warnings();
+    j["floor_collides"] = physics_.floor;
+    j["base_fixed"] = physics_.fixed_base;
+    for (const SceneObject& o : s_.objects) j["scene_objects"].push_back(o.name);
     if (s_.camera) {
       j["camera"] = {{"mount", s_.camera->description()},
                      {"left_frame", s_.camera->left_name()},

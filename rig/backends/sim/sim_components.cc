@@ -24,9 +24,20 @@ const std::vector<Eigen::Isometry3d>& SimShared::link_poses() {
   return poses_;
 }
 
+const std::vector<Eigen::Isometry3d>& SimShared::render_poses() {
+  if (!render_scene) return link_poses();
+  if (!is_current(render_age_)) {
+    object_poses_.clear();
+    for (int body : object_bodies) object_poses_.push_back(world->body_pose(body));
+    render_scene->poses(link_poses(), object_poses_, render_poses_);
+    render_age_ = frame_age();
+  }
+  return render_poses_;
+}
+
 render::Renderer& SimShared::renderer_or_make() {
   if (!renderer) {
-    renderer = std::make_unique<render::Renderer>(model(), render_options);
+    renderer = std::make_unique<render::Renderer>(render_scene ? render_scene->model : model(), render_options);
     if (target) renderer->set_marker("target", *target, target_radius, target_rgba, true);
   }
   return *renderer;
@@ -137,13 +148,14 @@ Status SimStereoCamera::do_read(StereoFrame& frame) {
     const auto& poses = shared_.link_poses();
     try {
       render::Renderer& renderer = shared_.renderer_or_make();
+      const auto& drawn = shared_.render_poses();
       // One exposure a tick: a region frame and the whole frame read again at that
       // instant carry the same sensor noise, as one readout of the sensor would.
       renderer.set_noise_exposure(shared_.ticks, 0);
       const Eigen::Isometry3d left = mount().world_T_left(poses), right = mount().world_T_right(poses);
       render::StereoImages images = wanted.left.empty() && wanted.right.empty()
-                                        ? renderer.render_stereo(camera_, left, right, poses)
-                                        : renderer.render_stereo(camera_, left, right, poses, wanted);
+                                        ? renderer.render_stereo(camera_, left, right, drawn)
+                                        : renderer.render_stereo(camera_, left, right, drawn, wanted);
       frame_.left = std::move(images.left);
       frame_.right = std::move(images.right);
     } catch (const std::exception& e) {
@@ -178,7 +190,7 @@ Status SimCamera::do_read(CameraFrame& frame) {
     try {
       render::Renderer& renderer = shared_.renderer_or_make();
       renderer.set_noise_exposure(shared_.ticks, noise_camera_);
-      frame_.image = renderer.render_color(camera_, mount_.world_T_optical(poses), poses);
+      frame_.image = renderer.render_color(camera_, mount_.world_T_optical(poses), shared_.render_poses());
     } catch (const std::exception& e) {
       return {StatusCode::kDeviceError, std::string("sim camera '") + name() + "': " + e.what()};
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "rig/backends/sim/camera_mount.h"
+#include "rig/backends/sim/scene_objects.h"
 #include "rig/stamp.h"
 #include "rig/status.h"
 
@@ -35,6 +36,12 @@ struct SimShared {
   Eigen::Vector4d target_rgba{0.1, 0.2, 1.0, 1.0};
   std::optional<Eigen::Vector3d> target;
   std::uint64_t scene_version = 0;  // bumped when the target moves: cached frames are redrawn
+  std::vector<SceneObject> objects;        // the rig file's scene objects (rig/scene_config.h)
+  std::vector<int> object_bodies;          // the physics body of each
+  std::optional<SceneRenderModel> render_scene;  // the robot and the objects' parts; none without objects
+  int target_body = -1;                    // the target ball's physics body; -1: a marker only
+  // Where a hidden target's body waits: far below the floor, where nothing comes.
+  static inline const Eigen::Vector3d kTargetParking{0.0, 0.0, -1000.0};
   std::optional<StereoMount> camera;    // set by the stereo component, for the ground truth
   std::vector<std::pair<std::string, MonoMount>> mono_cameras;  // component name and mount of each mono camera
 
@@ -60,13 +67,17 @@ struct SimShared {
   // Joint state and link poses of the current tick (computed once per tick).
   const sim::JointState& joint_state();
   const std::vector<Eigen::Isometry3d>& link_poses();
-  void invalidate() { state_tick_ = poses_tick_ = ~0ull; }
+  // The renderer's poses of this tick and scene: link_poses(), then the objects' parts.
+  const std::vector<Eigen::Isometry3d>& render_poses();
+  void invalidate() { state_tick_ = poses_tick_ = ~0ull; render_age_ = {}; }
   render::Renderer& renderer_or_make();
 
  private:
   sim::JointState state_;
   std::vector<Eigen::Isometry3d> poses_;
   std::uint64_t state_tick_ = ~0ull, poses_tick_ = ~0ull;
+  std::vector<Eigen::Isometry3d> render_poses_, object_poses_;
+  FrameAge render_age_;
 };
 
 }  // namespace eyehand::rig::simb

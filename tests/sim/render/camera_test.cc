@@ -157,5 +157,28 @@ TEST(SphereImageBounds, ClippedSpheresCoverNothingAndOnesAtTheCameraEverything) 
   EXPECT_TRUE(std::isinf(around->min().x()) && std::isinf(around->max().y()));
 }
 
+// A camera straight above the origin looking down: with world +z along the line of
+// sight there is no default up, so one is given. Image up (-v) toward world +x, so image
+// right (+u) is world -y: a point at +x lands above the centre, one at -y to its right.
+TEST(OpticalLookAt, AnExplicitUpTurnsTheImageAndLetsTheCameraLookStraightDown) {
+  const Eigen::Vector3d eye(0, 0, 2), below(0, 0, 0);
+  EXPECT_THROW(optical_look_at(eye, below), std::invalid_argument);
+  const Eigen::Isometry3d down = optical_look_at(eye, below, Eigen::Vector3d::UnitX());
+  PinholeCamera camera = PinholeCamera::from_hfov(64, 48, 1.0);
+  const auto ahead = project(camera, down, {0.2, 0.0, 0.0});
+  const auto right = project(camera, down, {0.0, -0.2, 0.0});
+  ASSERT_TRUE(ahead && right);
+  EXPECT_NEAR(ahead->x(), camera.cx, 1e-9);
+  EXPECT_NEAR(ahead->y(), camera.cy - camera.fy * 0.2 / 2.0, 1e-9);
+  EXPECT_NEAR(right->x(), camera.cx + camera.fx * 0.2 / 2.0, 1e-9);
+  EXPECT_NEAR(right->y(), camera.cy, 1e-9);
+  // The default up is world +z, given or not; an up along the line of sight is refused.
+  const Eigen::Isometry3d side = optical_look_at(Eigen::Vector3d(1, 0, 0), Eigen::Vector3d::Zero());
+  EXPECT_TRUE(side.isApprox(optical_look_at(Eigen::Vector3d(1, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 3)), 1e-12));
+  EXPECT_THROW(optical_look_at(eye, below, Eigen::Vector3d(0, 0, -1)), std::invalid_argument);
+  // An up with a part along the axis counts only with its part across it.
+  EXPECT_TRUE(down.isApprox(optical_look_at(eye, below, Eigen::Vector3d(1, 0, 5)), 1e-12));
+}
+
 }  // namespace
 }  // namespace eyehand::render
