@@ -19,3 +19,14 @@ def test_readme_stereo_example_runs(tmp_path):
     image = matplotlib.image.imread(tmp_path / "stereo_pair.png")
     assert image.shape[:2] == (480, 1280)
     assert image.std() > 0.01  # a rendered scene, not a blank frame
+
+
+def test_readme_runs_python_with_the_interpreter_the_module_was_built_for():
+    # The module is an extension of one interpreter: a `python3` earlier on PATH (a
+    # virtual environment, conda) cannot import it. ctest runs these tests with the one
+    # CMake built it for, so the README's command must name that one.
+    readme = (pathlib.Path(__file__).parents[2] / "README.md").read_text()
+    commands = re.findall(r"PYTHONPATH=build/python (\S+)", readme)
+    assert commands, "README.md names no command that runs Python with the module"
+    for interpreter in commands:
+        assert os.path.realpath(interpreter) == os.path.realpath(sys.executable), interpreter

@@ -95,3 +95,24 @@ def test_a_mono_camera_at_the_left_eye_sees_what_the_left_eye_sees(tmp_path, ass
     with pytest.raises(IndexError, match="no camera 'elbow'"):
         rig.camera("elbow")
     rig.deactivate()
+
+
+def test_a_scene_camera_anywhere_sees_the_target_where_the_pinhole_model_puts_it(sim_rig):
+    target = np.array([0.4, -0.3, 1.1])
+    sim_rig.place_target(target)
+    camera = eyehand.SceneCamera(sim_rig)
+    # From 0.5 m in front and a little above, looking past the target: it lands off centre.
+    pose = eyehand.look_at([target[0] + 0.5, target[1], target[2] + 0.1], [target[0], target[1] + 0.05, target[2]])
+    image = camera.render(pose, width=320, height=240, fx=300.0, cx=159.5, cy=119.5)
+    assert image.shape == (240, 320, 3) and image.dtype == np.uint8
+    x, y, z = (np.linalg.inv(pose) @ np.append(target, 1.0))[:3]
+    expected = np.array([159.5 + 300.0 * x / z, 119.5 + 300.0 * y / z])
+    found = eyehand.detect(image, "blue")
+    assert found is not None
+    np.testing.assert_allclose(found, expected, atol=0.6)
+    # Looking straight down needs an up: the target at the image centre.
+    down = eyehand.look_at(target + [0, 0, 0.5], target, up=[1, 0, 0])
+    np.testing.assert_allclose(eyehand.detect(camera.render(down, width=160, height=120), "blue"), [79.5, 59.5], atol=0.6)
+    with pytest.raises(ValueError, match="rigid"):
+        camera.render(np.eye(4) * 2)
+    sim_rig.hide_target()

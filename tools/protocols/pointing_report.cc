@@ -49,8 +49,16 @@ std::string cell(const MeanVar& ours, const PaperCell& paper) {
 
 double distance_from(const Eigen::Vector3d& p, const Eigen::RowVectorXd& row) { return (row.transpose() - p).norm(); }
 
-std::string holds(bool ok) { return ok ? "**holds**" : "**does not hold**"; }
+}  // namespace
 
+std::string verdict_text(bool holds, const std::string& why) {
+  return holds ? "**holds**" : "**does not hold** (why: " + why + ")";
+}
+
+namespace {
+const char* const kWhyRestarts = "the averages over the restarts, next";
+const char* const kWhyBelow = "below, under Why";
+const char* const kWhyReadme = "README.md, \"Pointing: when pixels do not recover depth\", measures the conditions";
 }  // namespace
 
 void write_pointing_report(const std::filesystem::path& out, const PointingDataset& data, const PointingTeacher& teacher,
@@ -274,8 +282,9 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "## The paper's conclusions in our simulation\n\n";
   md << "1. Reservoir at least as good as the ELM, ELM at least as good as the MLP (test hand position: SRC " << f(src_h)
      << ", ELM " << f(elm_h) << ", MLP " << f(mlp_h) << " cm; pointing: " << f(src_p) << ", " << f(elm_p) << ", " << f(mlp_p)
-     << " cm): SRC <= ELM " << holds(src_h <= elm_h) << ", ELM <= MLP " << holds(elm_h <= mlp_h) << " (hand position); SRC <= ELM "
-     << holds(src_p <= elm_p) << ", ELM <= MLP " << holds(elm_p <= mlp_p) << " (pointing).";
+     << " cm): SRC <= ELM " << verdict_text(src_h <= elm_h, kWhyRestarts) << ", ELM <= MLP "
+     << verdict_text(elm_h <= mlp_h, kWhyRestarts) << " (hand position); SRC <= ELM " << verdict_text(src_p <= elm_p, kWhyRestarts)
+     << ", ELM <= MLP " << verdict_text(elm_p <= mlp_p, kWhyRestarts) << " (pointing).";
   {
     const double elm_tr = r.table1.at("elm").error.train.mean, src_tr = r.table1.at("src").error.train.mean;
     const auto& o = r.metrics["over_restarts"]["table1"];
@@ -286,14 +295,14 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
        << ", MLP " << f(o["mlp"]["test_error_mean_cm"].get<double>()) << " +- " << f(o["mlp"]["test_error_std_cm"].get<double>())
        << " cm: the reservoir's advantage is mostly its reliability from seed to seed.\n";
   }
-  md << "2. Test hand position error of the reservoir under the paper's 1.98 cm: " << f(src_h) << " cm, " << holds(src_h < 1.98) << ".\n";
+  md << "2. Test hand position error of the reservoir under the paper's 1.98 cm: " << f(src_h) << " cm, " << verdict_text(src_h < 1.98, kWhyReadme) << ".\n";
   const bool depth_fails = px_ball >= 3.0 * px_joints;
   md << "3. From pixels the net points but does not recover depth (criterion: pixels -> ball error at least 3x the pixels -> joints "
         "hand error; the paper's ratio is 14.07 / 1.98 = 7.1): " << f(px_ball) << " vs " << f(px_joints) << " cm, ratio "
-     << f(px_ball / px_joints, 2) << ", " << holds(depth_fails) << ".\n";
+     << f(px_ball / px_joints, 2) << ", " << verdict_text(depth_fails, kWhyBelow) << ".\n";
   const bool coords_better = co_joints * 1.5 <= px_joints && co_hand * 1.5 <= px_hand;
   md << "4. 3-D input does much better (criterion: at least 1.5x lower test error for joints and hand; paper 2.2x and 2.8x): joints "
-     << f(co_joints) << " vs " << f(px_joints) << " cm, hand " << f(co_hand) << " vs " << f(px_hand) << " cm, " << holds(coords_better) << ".\n\n";
+     << f(co_joints) << " vs " << f(px_joints) << " cm, hand " << f(co_hand) << " vs " << f(px_hand) << " cm, " << verdict_text(coords_better, kWhyBelow) << ".\n\n";
   md << "### Why\n\n";
   const bool own_detection = data.info.value("teacher_own_detection", false);
   if (own_detection)

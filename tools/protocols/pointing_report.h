@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <string>
 
 namespace eyehand::protocols {
 
@@ -21,5 +22,10 @@ namespace eyehand::protocols {
 void write_pointing_report(const std::filesystem::path& out, const PointingDataset& data,
                            const PointingTeacher& teacher, const PointingResults& results,
                            const nlohmann::ordered_json& run);
+
+// A conclusion's verdict as the report prints it: "**holds**", or "**does not hold**"
+// followed by where the report or README explains why, so that no failed verdict
+// stands without its explanation.
+std::string verdict_text(bool holds, const std::string& why);
 
 }  // namespace eyehand::protocols

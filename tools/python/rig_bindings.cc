@@ -1,7 +1,9 @@
 // eyehand.Rig: a rig description, URDF or recording opened through rig::open_rig, driven
 // tick by tick from Python. Non-ok statuses raise eyehand.StatusError with their text.
+#include "rig/backends/sim/scene_view.h"
 #include "rig/load.h"
 #include "rig/rig.h"
+#include "sim/render/camera.h"
 #include "tools/python/bindings.h"
 #include "tools/python/image_array.h"
 #include "tools/protocols/camera_geometry.h"
@@ -32,6 +34,20 @@ rig::TargetPlacer& placer(rig::Rig& r) {
 rig::GroundTruth& truth(rig::Rig& r) {
   if (!r.ground_truth()) throw std::runtime_error("this rig has no ground truth (only simulated rigs do)");
   return *r.ground_truth();
+}
+
+// A 4x4 world_T_optical as an isometry; ValueError (std::invalid_argument) when it is
+// not a rigid transform.
+Eigen::Isometry3d rigid_pose(const Eigen::Matrix4d& m) {
+  const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
+  if (!m.allFinite() || !(r.transpose() * r).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || r.determinant() < 0 ||
+      !m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1))) {
+    throw std::invalid_argument("pose: expected a rigid 4x4 transform (rotation and translation, last row 0 0 0 1)");
+  }
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = r;
+  t.translation() = m.topRightCorner<3, 1>();
+  return t;
 }
 
 std::unique_ptr<rig::Rig> open(const std::string& path, std::optional<std::uint64_t> seed) {
@@ -114,6 +130,36 @@ void bind_rig(py::module_& m) {
             return p;
           },
           py::arg("link"));
+
+  py::class_<rig::simb::SceneView>(m, "SceneCamera",
+                                   "A camera anywhere in a simulated rig's scene (robot, objects, target LED), "
+                                   "drawn at the ground truth of the current tick; the rig's own cameras are not disturbed")
+      .def(py::init([](rig::Rig& r) { return std::make_unique<rig::simb::SceneView>(r); }), py::arg("rig"),
+           py::keep_alive<1, 2>())
+      .def(
+          "render",
+          [](rig::simb::SceneView& v, const Eigen::Matrix4d& pose, int width, int height, double hfov_deg,
+             std::optional<double> fx, std::optional<double> fy, std::optional<double> cx, std::optional<double> cy) {
+            if (!(hfov_deg > 0 && hfov_deg < 180)) throw std::invalid_argument("hfov_deg: must be in (0, 180)");
+            render::PinholeCamera camera = render::PinholeCamera::from_hfov(width, height, hfov_deg * M_PI / 180.0);
+            camera.far_m = 50.0;
+            if (fx) camera.fx = *fx;
+            camera.fy = fy ? *fy : camera.fx;
+            if (cx) camera.cx = *cx;
+            if (cy) camera.cy = *cy;
+            return mat_to_array(v.render(camera, rigid_pose(pose)));
+          },
+          py::arg("world_T_camera"), py::arg("width") = 640, py::arg("height") = 480, py::arg("hfov_deg") = 60.0,
+          py::arg("fx") = py::none(), py::arg("fy") = py::none(), py::arg("cx") = py::none(), py::arg("cy") = py::none(),
+          "HxWx3 uint8 BGR image of a pinhole camera at world_T_camera (4x4, optical frame: z forward, x right, y down; "
+          "eyehand.look_at makes one); intrinsics from hfov_deg unless fx (fy = fx), cx, cy are given, in pixels");
+  m.def(
+      "look_at",
+      [](const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
+        return Eigen::Matrix4d(render::optical_look_at(eye, target, up).matrix());
+      },
+      py::arg("eye"), py::arg("target"), py::arg("up") = Eigen::Vector3d(0, 0, 1),
+      "world_T_optical (4x4) of a camera at `eye` looking at `target`, the image's up toward `up` (world +z)");
 }
 
 }  // namespace eyehand::python
