@@ -692,12 +692,22 @@ void PhysicsWorld::Impl::check_obstacle_overlaps() {
       if (depth > tolerance) exclude(collider.get(), obstacle, name, depth);
     }
   }
-  for (const auto& [key, depth] : deepest) {
-    char mm[32];
-    std::snprintf(mm, sizeof mm, "%.1f", depth * 1e3);
-    warnings.push_back("link '" + model.links[key.first].name + "' starts " + mm + " mm inside " + key.second +
-                       ": contacts between them are excluded" +
-                       (key.second == "the floor" ? " (base: auto stands the robot on the floor)" : ""));
+  // One sentence per obstacle, its links deepest first: a bare humanoid has dozens.
+  for (const auto& [obstacle, name] : scene->obstacles()) {
+    std::vector<std::pair<double, int>> inside;  // depth, link
+    for (const auto& [key, depth] : deepest)
+      if (key.second == name) inside.emplace_back(depth, key.first);
+    if (inside.empty()) continue;
+    std::stable_sort(inside.begin(), inside.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::string links;
+    for (const auto& [depth, link] : inside) {
+      char mm[32];
+      std::snprintf(mm, sizeof mm, "%.1f", depth * 1e3);
+      links += (links.empty() ? "'" : ", '") + model.links[link].name + "' by " + mm + " mm";
+    }
+    warnings.push_back(std::string(inside.size() == 1 ? "a link starts" : std::to_string(inside.size()) + " links start") +
+                       " inside " + name + ": " + links + "; contacts between them are excluded" +
+                       (obstacle == scene->floor() ? " (base: auto stands the robot on the floor)" : ""));
   }
 }
 

@@ -58,7 +58,7 @@ TEST(WorldRig, BaseAutoStandsABareHumanoidOnItsSoles) {
 }
 
 TEST(WorldRig, ABareHumanoidAtTheOriginIsNamedAsInsideTheFloor) {
-  Rig rig(rig_config_for(kHumanoid));  // a bare URDF: fixed at the origin, as the URDF says
+  Rig rig(config_from_text(humanoid_yaml("")));  // as a bare URDF: fixed at the origin, where the URDF puts it
   rig.configure();
   EXPECT_THAT(physics_warnings(rig), Contains(AllOf(HasSubstr("left_foot"), HasSubstr("inside the floor"))));
 }

@@ -90,10 +90,10 @@ TEST(World, TheLowestPointIsTheSolesAndAWarningNamesTheLinksInTheFloor) {
   PhysicsWorld sunk(humanoid(0.0));  // a bare URDF: the pelvis at the world's origin
   EXPECT_NEAR(sunk.lowest_point(), -kSoleDepth, 1e-9);
   sunk.check_initial_pose();
-  EXPECT_THAT(sunk.warnings(), Contains(AllOf(HasSubstr("link 'left_foot'"), HasSubstr("925.0 mm inside the floor"),
+  // One warning for the floor, its links deepest first; the fixed base is among them.
+  EXPECT_THAT(sunk.warnings(), Contains(AllOf(HasSubstr("links start inside the floor: 'left_foot' by 925.0 mm, 'right_foot' by 925.0 mm"),
+                                              HasSubstr("'right_shin' by"), HasSubstr("'pelvis' by 75.0 mm"),
                                               HasSubstr("base: auto"))));
-  EXPECT_THAT(sunk.warnings(), Contains(HasSubstr("link 'right_shin'")));
-  EXPECT_THAT(sunk.warnings(), Contains(HasSubstr("link 'pelvis' starts 75.0 mm inside the floor")));  // the fixed base too
 }
 
 TEST(World, ALinkStartingInsideASceneBodyIsNamedWithIt) {
@@ -101,7 +101,7 @@ TEST(World, ALinkStartingInsideASceneBodyIsNamedWithIt) {
   // A crate around the left knee (at y = 0.08, z = 0.45), clear of the right leg (y < -0.03).
   world.add_body(box_body("crate", {0.2, 0.2, 0.2}, {0.0, 0.15, 0.4}, 0.0));
   world.check_initial_pose();
-  EXPECT_THAT(world.warnings(), Contains(AllOf(HasSubstr("link 'left_shin'"), HasSubstr("inside object 'crate'"))));
+  EXPECT_THAT(world.warnings(), Contains(AllOf(HasSubstr("inside object 'crate'"), HasSubstr("'left_shin' by"))));
   EXPECT_THAT(world.warnings(), ::testing::Not(Contains(HasSubstr("right_shin"))));
 }
 

@@ -24,6 +24,7 @@ SceneView::SceneView(Rig& rig, const render::RenderOptions* options) : rig_(rig)
 }
 
 void SceneView::refresh() {
+  if (!rig_.ground_truth()) throw std::runtime_error("scene view: rig '" + rig_.config().name + "' is no longer configured");
   const GroundTruth& truth = *rig_.ground_truth();
   auto pose_of = [&](const std::string& name) {
     Eigen::Isometry3d pose;
