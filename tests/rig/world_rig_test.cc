@@ -108,6 +108,23 @@ TEST(WorldRig, ACameraSeesAnObjectWhereThePinholeModelPutsIt) {
   EXPECT_NEAR(m.m01 / m.m00, 59.5 - 100 * 0.1 / 1.9, 1.0);
 }
 
+// The target as a body that collides: a plate dropped on the placed ball rests on it;
+// without collisions the same plate falls to the floor.
+TEST(WorldRig, ATargetBodyThatCollidesHoldsWhatFallsOnIt) {
+  auto plate_height_after_drop = [&](bool collide) {
+    Rig rig(config_from_text(humanoid_yaml(
+        "base: auto\n"
+        "backends: {sim: {target: {radius: 0.05, body: true, collide: " + std::string(collide ? "true" : "false") + "}}}\n"
+        "scene: {objects: {plate: {box: [0.3, 0.3, 0.02], xyz: [1.0, 1.0, 0.6], mass: 0.2}}}\n")));
+    rig.activate();
+    EXPECT_TRUE(rig.target_placer()->place({1.0, 1.0, 0.3}));
+    for (int t = 0; t < 15; ++t) EXPECT_TRUE(rig.step());  // 0.6 s
+    return position(rig, "plate").z();
+  };
+  EXPECT_NEAR(plate_height_after_drop(true), 0.3 + 0.05 + 0.01, 3e-3);  // on the ball's top
+  EXPECT_NEAR(plate_height_after_drop(false), 0.01, 1e-3);             // on the floor
+}
+
 TEST(WorldRig, BadScenesAndBasesAreRefusedNamingTheKey) {
   auto error = [](const std::string& top) {
     try {
