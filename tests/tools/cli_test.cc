@@ -259,7 +259,8 @@ TEST(Cli, InfoShowsTheGroupsHomeBaseAndSceneOfARigFile) {
   EXPECT_TRUE(has(j.output, "\"neck_yaw\": 0.25")) << j.output;
 }
 
-// A robot without <visual> would render as nothing: view says so before its frames.
+// A robot without <visual> would render as nothing: the simulator says so when a camera
+// first needs drawing (view, dump, Python alike).
 TEST(Cli, ViewWarnsAboutARobotWithoutVisuals) {
   TempDir tmp;
   const fs::path urdf = tmp.path() / "invisible.urdf";
@@ -270,8 +271,7 @@ TEST(Cli, ViewWarnsAboutARobotWithoutVisuals) {
                          "upper='1' effort='10' velocity='1'/></joint></robot>";
   const Result r = run("view --frames 1 --rig " + quoted(urdf.string()) + " --out " + quoted((tmp.path() / "v").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(has(r.output, "warning: view: the robot 'invisible'")) << r.output;
-  EXPECT_TRUE(has(r.output, "has no <visual> geometry")) << r.output;
+  EXPECT_TRUE(has(r.output, "invisible.urdf: the robot 'invisible' has no <visual> geometry: it is not drawn")) << r.output;
   EXPECT_TRUE(fs::exists(tmp.path() / "v" / "view.mp4"));  // and the video beside the frames
   EXPECT_FALSE(fs::exists(tmp.path() / "v" / "view.partial.mp4"));
 }

@@ -134,14 +134,6 @@ std::vector<ViewEye> view_eyes(eyehand::rig::Rig& rig, const eyehand::rig::Groun
   return eyes;
 }
 
-// A robot without <visual> renders as nothing at all: said once, before the frames.
-void warn_if_invisible(const eyehand::model::RobotModel& model) {
-  for (const auto& link : model.links)
-    if (!link.visuals.empty()) return;
-  std::cerr << "warning: view: the robot '" << model.name << "' (" << model.source_file.string()
-            << ") has no <visual> geometry: it is not drawn, and every image shows only the floor and the scene's objects\n";
-}
-
 Eigen::Isometry3d frame_pose(const eyehand::rig::GroundTruth& truth, const std::string& frame) {
   Eigen::Isometry3d pose;
   if (const auto s = truth.link_pose(frame, pose); !s) throw std::runtime_error("view: " + s.to_string());
@@ -204,7 +196,6 @@ int run_view(const ViewArgs& a) {
   }
   const auto model_ptr = rig.model();
   const model::RobotModel& model = *model_ptr;
-  warn_if_invisible(model);
   const std::vector<ViewEye> eyes = view_eyes(rig, *truth);
   // The third-person view draws the scene the rig's sim backend draws (same settings, the
   // scene's objects, the target LED), without the eyes' noise.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 
 namespace eyehand::rig::simb {
@@ -37,6 +38,12 @@ const std::vector<Eigen::Isometry3d>& SimShared::render_poses() {
 
 render::Renderer& SimShared::renderer_or_make() {
   if (!renderer) {
+    // A robot without <visual> renders as nothing at all: said once, when a camera first needs it.
+    const auto& links = model().links;
+    if (std::all_of(links.begin(), links.end(), [](const model::Link& l) { return l.visuals.empty(); })) {
+      std::cerr << "warning: " << model().source_file.string() << ": the robot '" << model().name
+                << "' has no <visual> geometry: it is not drawn, and every image shows only the floor and the scene's objects\n";
+    }
     renderer = std::make_unique<render::Renderer>(render_scene ? render_scene->model : model(), render_options);
     if (target) renderer->set_marker("target", *target, target_radius, target_rgba, true);
   }
