@@ -83,6 +83,13 @@ SceneObject read_object(const Params& p, const std::string& name) {
       if (!(v[i] >= 0 && v[i] <= 1)) p.fail("rgba", "item " + std::to_string(i) + " = " + detail::number_text(v[i]) + " must be in [0, 1]");
     o.rgba = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
   }
+  if (p.has("texture")) {
+    if (o.shape != SceneObject::Shape::kBox) p.fail("texture", "only a box takes a texture (a mesh brings its own)");
+    o.texture = std::filesystem::absolute(p.require_path("texture")).lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(o.texture, ec)) p.fail("texture", "no such file '" + o.texture.string() + "'");
+  }
+  p.accept("texture");
   o.friction = p.get_in<double>("friction", o.friction, 0.0, 10.0);
   o.restitution = p.get_in<double>("restitution", o.restitution, 0.0, 1.0);
   o.collide = p.get<bool>("collide", o.collide);

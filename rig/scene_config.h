@@ -11,6 +11,7 @@
 //       ball:  {sphere: 0.05, xyz: [0.6, 0, 1.0], mass: 0.2, rgba: [1, 0.4, 0, 1]}
 //       can:   {cylinder: [0.03, 0.12], xyz: [..], rpy: [..], mass: 0.3}    # [radius, length], along z
 //       duck:  {mesh: duck.obj, scale: [0.1, 0.1, 0.1], xyz: [..]}         # drawn in its own colours
+//       crate: {box: [0.4, 0.4, 0.4], texture: crate.png, xyz: [..]}     # the image on every face
 //       cart:  {urdf: cart.urdf, xyz: [..]}                                # held rigid at its zero posture
 #pragma once
 
@@ -53,6 +54,7 @@ struct SceneObject {
   Eigen::Isometry3d world_T_object = Eigen::Isometry3d::Identity();  // xyz, rpy (its origin is its centre of mass)
   double mass = 0.0;                                   // kg; 0: static
   std::optional<Eigen::Vector4d> rgba;                 // none: grey, or a mesh's or URDF's own colours
+  std::filesystem::path texture;                       // box: an image on each face (upright on the sides); "" none
   double friction = 0.5;
   double restitution = 0.0;
   bool collide = true;  // false: drawn and in the ground truth, touching nothing

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <string>
@@ -108,6 +109,40 @@ TEST(WorldRig, ACameraSeesAnObjectWhereThePinholeModelPutsIt) {
   EXPECT_NEAR(m.m01 / m.m00, 59.5 - 100 * 0.1 / 1.9, 1.0);
 }
 
+// A textured box: its image on the face the camera sees, the image's left half (red)
+// on the side the image's u starts. Looking along +x from (-2, 0, 0.5) at the face x = -0.1
+// of a 0.2 m box at (0, -0.3, 0.6): that face's u runs along world -y from y = -0.2, so the
+// red half covers optical X = 0.2 to 0.3 m and the green half 0.3 to 0.4 m, at Z = 1.9 m.
+TEST(WorldRig, ATexturedBoxShowsItsImageWhereThePinholeModelPutsIt) {
+  TempDir tmp("texture");
+  cv::Mat image(32, 64, CV_8UC3, cv::Scalar(0, 0, 255));
+  image(cv::Rect(32, 0, 32, 32)).setTo(cv::Scalar(0, 255, 0));
+  ASSERT_TRUE(cv::imwrite((tmp.path() / "halves.png").string(), image));
+  Rig rig(config_from_text(humanoid_yaml(
+      "base: auto\n"
+      "backends: {sim: {render: {ground: false}}}\n"
+      "scene:\n"
+      "  objects:\n"
+      "    cube: {box: [0.2, 0.2, 0.2], xyz: [0, -0.3, 0.6], texture: \"" + (tmp.path() / "halves.png").string() + "\"}\n") +
+      "  eye: {backend: sim, kind: camera, width: 160, height: 120, fx: 100, fy: 100, cx: 79.5, cy: 59.5,\n"
+      "        mount: {link: world, xyz: [-2, 0, 0.5], look_at: [0, 0, 0.5]}}\n"));
+  rig.activate();
+  CameraFrame frame;
+  ASSERT_TRUE(rig.camera("eye").read(frame));
+  auto centre_of = [&](const cv::Scalar& lo, const cv::Scalar& hi) {
+    cv::Mat mask;
+    cv::inRange(frame.image, lo, hi, mask);
+    const cv::Moments m = cv::moments(mask, true);
+    EXPECT_GT(m.m00, 5);
+    return cv::Point2d(m.m10 / std::max(m.m00, 1.0), m.m01 / std::max(m.m00, 1.0));
+  };
+  const cv::Point2d red = centre_of({0, 0, 100}, {90, 90, 255}), green = centre_of({0, 100, 0}, {90, 255, 90});
+  EXPECT_NEAR(red.x, 79.5 + 100 * 0.25 / 1.9, 1.0);
+  EXPECT_NEAR(green.x, 79.5 + 100 * 0.35 / 1.9, 1.0);
+  EXPECT_NEAR(red.y, 59.5 - 100 * 0.1 / 1.9, 1.0);
+  EXPECT_NEAR(green.y, 59.5 - 100 * 0.1 / 1.9, 1.0);
+}
+
 // The target as a body that collides: a plate dropped on the placed ball rests on it;
 // without collisions the same plate falls to the floor.
 TEST(WorldRig, ATargetBodyThatCollidesHoldsWhatFallsOnIt) {
@@ -149,6 +184,9 @@ TEST(WorldRig, BadScenesAndBasesAreRefusedNamingTheKey) {
               HasSubstr("scene.objects.left_foot: is also a link of the robot's URDF"));
   EXPECT_THAT(error("scene: {objects: {a: {urdf: \"" + kHumanoid + "\", scale: [1, 1, 1]}}}\n"),
               HasSubstr("scene.objects.a.scale: only a mesh is scaled"));
+  EXPECT_THAT(error("scene: {objects: {a: {sphere: 0.1, texture: x.png}}}\n"), HasSubstr("scene.objects.a.texture: only a box"));
+  EXPECT_THAT(error("scene: {objects: {a: {box: [1, 1, 1], texture: no_such.png}}}\n"),
+              HasSubstr("scene.objects.a.texture: no such file"));
 }
 
 TEST(WorldRig, AUrdfObjectIsRigidAtItsZeroPostureAndAMeshObjectLoads) {

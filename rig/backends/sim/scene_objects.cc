@@ -19,6 +19,32 @@ model::Visual visual_of(const model::Geometry& g, const SceneObject& o) {
   return v;
 }
 
+// A box of `size` (m) as a mesh with `image` on every face: four vertices a face, the
+// image upright on the four sides (its up along +z) and unturned on top and bottom;
+// texture coordinates as OpenGL takes them (v = 0 at the image's bottom row).
+std::shared_ptr<const model::TriangleMesh> textured_box(const Eigen::Vector3d& size, const std::filesystem::path& image) {
+  auto mesh = std::make_shared<model::TriangleMesh>();
+  const Eigen::Vector3f h = (size / 2).cast<float>();
+  const Eigen::Vector3f x = Eigen::Vector3f::UnitX(), y = Eigen::Vector3f::UnitY(), z = Eigen::Vector3f::UnitZ();
+  // Each face: its outward normal and the directions of the image's u and v, u x v = normal.
+  const Eigen::Vector3f faces[6][3] = {{x, y, z}, {-x, -y, z}, {y, -x, z}, {-y, x, z}, {z, x, y}, {-z, -x, y}};
+  for (const auto& [n, u, v] : faces) {
+    const Eigen::Vector3f centre = n.cwiseProduct(h), du = u.cwiseProduct(h), dv = v.cwiseProduct(h);
+    const auto first = static_cast<std::uint32_t>(mesh->positions.size());
+    const float corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const auto& c : corners) {
+      mesh->positions.push_back(centre + (2 * c[0] - 1) * du + (2 * c[1] - 1) * dv);
+      mesh->normals.push_back(n);
+      mesh->colors.push_back(Eigen::Vector4f::Ones());  // the image is the colour
+      mesh->uvs.emplace_back(c[0], c[1]);
+    }
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh->indices.push_back(first + i);
+  }
+  mesh->textured.push_back({image, 0, static_cast<std::uint32_t>(mesh->indices.size())});
+  mesh->has_file_colors = true;
+  return mesh;
+}
+
 [[noreturn]] void fail(const SceneObject& o, const std::string& rig_file, const std::string& problem) {
   throw ConfigError(rig_file, o.line, "scene.objects." + o.name + "." + shape_name(o.shape), problem);
 }
@@ -92,7 +118,15 @@ ObjectGeometry object_geometry(const SceneObject& o, const std::vector<std::file
   }
   out.collisions.push_back(model::Collision{Eigen::Isometry3d::Identity(), g});
   ObjectPart part;
-  part.visuals.push_back(visual_of(g, o));
+  if (!o.texture.empty()) {
+    model::Geometry drawn;
+    drawn.kind = model::Geometry::Kind::kMesh;
+    drawn.mesh_file = o.texture;
+    drawn.mesh = textured_box(o.box_size, o.texture);
+    part.visuals.push_back(visual_of(drawn, o));
+  } else {
+    part.visuals.push_back(visual_of(g, o));
+  }
   out.parts.push_back(std::move(part));
   return out;
 }
