@@ -11,6 +11,7 @@
 #include "rig/joint_playback.h"
 #include "rig/params.h"
 #include "rig/rig_clock.h"
+#include "rig/scene_config.h"
 #include "rig/sim_clock.h"
 #include "rig/status.h"
 #include "rig/stereo_camera.h"
@@ -33,6 +34,8 @@ struct BackendContext {
   std::filesystem::path model;     // the rig's URDF (RigConfig::model), "" when none
   std::vector<model::Attachment> model_attachments;                 // RigConfig::attachments
   Eigen::Isometry3d model_base = Eigen::Isometry3d::Identity();  // RigConfig::base
+  BaseMode model_base_mode = BaseMode::kFixed;                    // RigConfig::base_mode
+  SceneConfig scene;                                              // RigConfig::scene
   std::vector<std::pair<std::string, Eigen::Isometry3d>> model_fixed_joints;  // RigConfig::fixed_joints
   std::vector<std::pair<std::string, double>> home;                          // RigConfig::home
   std::vector<std::filesystem::path> model_package_path;          // RigConfig::package_path

@@ -10,6 +10,7 @@
 //   package_path: [dir, ...]  # package:// roots, searched before the URDF's folders
 //   base: {xyz: [..], rpy: [..]}  # optional: where the robot's root link is in the world
 //   attach: {head: {model: head.urdf, parent: world, xyz: [..], rpy: [..]}}  # more URDFs, one model
+//   scene: {floor: {...}, objects: {...}}  # the floor and the objects beside the robot (scene_config.h)
 //   backends:                 # optional per-backend shared settings
 //     sim: {urdf: ../urdf/eyehand_rig.urdf, ...}
 //   components:               # each names its backend; kind from the name or "kind:"
@@ -23,6 +24,7 @@
 #include "model/robot_model.h"
 #include "rig/backend.h"
 #include "rig/params.h"
+#include "rig/scene_config.h"
 #include "rig/seed.h"
 
 #include <Eigen/Geometry>
@@ -76,6 +78,12 @@ struct RigConfig {
   //   base: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}   (m, rad; URDF convention)
   // identity when absent.
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  // How the root link holds there (scene_config.h): `base: fixed | free | auto` alone, or
+  // `mode:` beside xyz and rpy. With auto, the simulator chooses the height (Rig::configure
+  // sets `base` to its choice).
+  BaseMode base_mode = BaseMode::kFixed;
+  // The floor and the objects beside the robot (scene_config.h).
+  SceneConfig scene;
   // Fixed joints of the model placed elsewhere than the URDF puts them, e.g. a camera head
   // moved without editing the robot's URDF:
   //   fixed_joints: {head_post_joint: {xyz: [x, y, z], rpy: [roll, pitch, yaw]}}
