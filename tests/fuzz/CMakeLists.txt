@@ -120,7 +120,7 @@ eyehand_fuzz_library(eyehand_fuzz_protocols
 
 # The emulated PTU and Dynamixel chain, their command parsers driven without a terminal.
 eyehand_fuzz_library(eyehand_fuzz_emulators
-  SOURCES rig/emulators/ptu_emulator.cc rig/emulators/dynamixel_emulator.cc rig/emulators/serial_emulator.cc
+  SOURCES rig/emulators/ptu_emulator.cc rig/emulators/dynamixel_wire.cc rig/emulators/dynamixel_emulator.cc rig/emulators/serial_emulator.cc
           rig/emulators/pseudo_terminal.cc
   LIBS eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol util Threads::Threads)
 

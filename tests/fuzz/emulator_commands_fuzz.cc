@@ -35,14 +35,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<DynamixelServoConfig> servos(3);
     for (std::uint8_t id = 0; id < 3; ++id) servos[id].id = static_cast<std::uint8_t>(id + 1);
     std::unique_ptr<DeviceModel> device;
-    if (ptu) device = std::make_unique<PtuModel>(ptu_config);
-    else device = std::make_unique<DynamixelModel>(servos);
+    // The line at the rate both devices are set to: a mismatched rate only garbles bytes,
+    // which the stream does already.
+    constexpr unsigned kLineBaud = 115200;
+    if (ptu) device = std::make_unique<PtuModel>(ptu_config, kLineBaud);
+    else device = std::make_unique<DynamixelModel>(servos, kLineBaud);
     double now = 0;
     std::size_t replied = device->power_up(now).size();
     for (std::size_t at = 0; at < stream.size(); at += piece) {
       now += 0.01;
       device->advance(now);
-      replied += device->receive(stream.substr(at, piece), now).size();
+      replied += device->receive(stream.substr(at, piece), now, kLineBaud).size();
     }
     device->advance(now + 5.0);
     if (replied > 4096 + 256 * stream.size()) finding("a reply far longer than the commands that asked for it");
