@@ -168,14 +168,6 @@ Status JointGroup::write_rate_or_effort(const JointCommand& command) {
   return s;
 }
 
-Status JointGroup::do_write_velocity(const std::vector<double>&) {
-  return {StatusCode::kUnsupported, "joint group '" + name() + "': the backend takes no velocity commands"};
-}
-
-Status JointGroup::do_write_effort(const std::vector<double>&) {
-  return {StatusCode::kUnsupported, "joint group '" + name() + "': the backend takes no effort commands"};
-}
-
 std::vector<double> JointGroup::step_toward(const std::vector<double>& from, const std::vector<double>& goal) const {
   std::vector<double> out = goal;
   if (max_velocity_.empty() || from.size() != out.size()) return out;

@@ -135,8 +135,15 @@ class JointGroup : public Component {
   virtual Status do_halt(const std::vector<double>& hold) { return do_write(hold); }
   // Receive checked, clamped velocities (rad/s or m/s) or efforts (N m or N), when the
   // spec offers the mode. The defaults say the backend does not.
-  virtual Status do_write_velocity(const std::vector<double>& velocities);
-  virtual Status do_write_effort(const std::vector<double>& efforts);
+  // Defined here, not in the library: a plugin whose std::vector differs (_GLIBCXX_DEBUG)
+  // must still load, so that the build fingerprint refuses it by name instead of dlopen
+  // failing on an undefined symbol.
+  virtual Status do_write_velocity(const std::vector<double>& /*velocities*/) {
+    return {StatusCode::kUnsupported, "joint group '" + name() + "': the backend takes no velocity commands"};
+  }
+  virtual Status do_write_effort(const std::vector<double>& /*efforts*/) {
+    return {StatusCode::kUnsupported, "joint group '" + name() + "': the backend takes no effort commands"};
+  }
   // Holds the measured position: every backend starts from where the joints are.
   // Clears an emergency stop. Throws std::runtime_error when the state cannot be read.
   void do_activate() override;

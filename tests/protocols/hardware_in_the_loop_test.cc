@@ -65,8 +65,9 @@ TEST(HardwareInTheLoop, TheRenderedHandFollowsThePluginsArmAndTrackFixatesIt) {
     pan_lo = std::min(pan_lo, sample.pan_rad), pan_hi = std::max(pan_hi, sample.pan_rad);
     tilt_lo = std::min(tilt_lo, sample.tilt_rad), tilt_hi = std::max(tilt_hi, sample.tilt_rad);
   }
-  // The head followed a hand that moved: the plugin's arm, as the simulator drew it.
-  EXPECT_GT(arm_hi - arm_lo, 5 * kRadPerDeg);
+  // The head followed a hand that moved: the plugin's arm, as the simulator drew it (the
+  // tracking trajectory turns this joint by about 3 degrees in 40 ticks).
+  EXPECT_GT(arm_hi - arm_lo, 2 * kRadPerDeg);
   EXPECT_GT(std::max(pan_hi - pan_lo, tilt_hi - tilt_lo), 1 * kRadPerDeg);
 
   // The ground truth's hand is where the plugin's measured joints put it.
@@ -86,8 +87,8 @@ TEST(HardwareInTheLoop, JointsTheModelLacksClaimedTwiceOrWiderThanItsLimitsAreRe
   auto refusal = [](const std::string& components) {
     const std::string yaml = std::string("name: hil\nplugin_path: [\"") + EYEHAND_PLUGIN_DIR +
                              "\"]\nmodel: urdf/eyehand_rig.urdf\ncomponents:\n" + components;
-    rig::Rig rig(rig::parse_rig_config(yaml, "hil.yaml", EYEHAND_ASSETS_DIR));
     try {
+      rig::Rig rig(rig::parse_rig_config(yaml, "hil.yaml", EYEHAND_ASSETS_DIR));
       rig.configure();
     } catch (const rig::ConfigError& e) {
       return std::string(e.what());
@@ -100,7 +101,7 @@ TEST(HardwareInTheLoop, JointsTheModelLacksClaimedTwiceOrWiderThanItsLimitsAreRe
                 .find("hil.yaml:5: components.arm: joint 'arm_joint_8' (backend loaded_mock) is not a movable joint of the model"),
             std::string::npos);
   EXPECT_NE(refusal(arm + "  head: {backend: mock, joints: [arm_joint_2], lower: [-1], upper: [1]}\n")
-                .find("hil.yaml:6: components.head: joint 'arm_joint_2' is driven by components.arm too"),
+                .find("hil.yaml:6: components.head.joints: 'arm_joint_2' is listed in group 'arm' too"),  // found as the file is read
             std::string::npos);
   const std::string wide = refusal("  arm: {backend: loaded_mock, joints: [arm_joint_1], lower: [-170], upper: [170]}\n");
   EXPECT_NE(wide.find("hil.yaml:5: components.arm: joint 'arm_joint_1': the device's limits [-170, 170] rad ([-9740.28, "

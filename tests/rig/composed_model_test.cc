@@ -106,7 +106,12 @@ TEST(ComposedModel, BadAttachmentsAndNameClashesNameTheirKey) {
 TEST(ComposedModel, ARecordingReplaysWithTheComposedModel) {
   TempDir tmp("composed_recording");
   const auto dir = tmp.path() / "recording";
-  const RigConfig config = from_assets_rigs(kr5_attach_yaml());
+  // A mock head and camera: the mock's default arm joints are eyehand's, not the KR5's,
+  // and the rig refuses joints its model lacks.
+  const RigConfig config = from_assets_rigs(kr5_attach_yaml().substr(0, kr5_attach_yaml().find("name: test-mock")) +
+                                            "name: composed\nseed: 7\ntick: 0.04\ncomponents:\n"
+                                            "  head: {backend: mock, joints: [head_pan_joint, head_tilt_joint], lower: [-1, -1], upper: [1, 1]}\n"
+                                            "  stereo: {backend: mock, width: 160, height: 120, fx: 171.5, fy: 171.5}\n");
   {
     Rig rig(config);
     rig.record_to(dir);

@@ -32,7 +32,8 @@ TEST(CalibrateCommand, PairsOpenCvStyleNamesAndWritesTheLensModelItWasAskedFor) 
     ASSERT_TRUE(cv::imwrite((tmp.path() / (std::string("right") + name)).string(),
                             render_chessboard(rays, pose, {9, 6}, 0.03, 0.08)));
   }
-  const fs::path out = tmp.path() / "out";
+  TempDir out_tmp("calibrate_names_out");  // apart from the pairs: an output may not lie inside an input
+  const fs::path out = out_tmp.path() / "out";
   const Result r = run("calibrate --pairs " + quoted(tmp.path().string()) + " --board 9x6 --square 0.03 --model fisheye --out " +
                        quoted(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;

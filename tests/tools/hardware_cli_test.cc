@@ -38,7 +38,8 @@ struct Lab {
     f << "name: lab\nmodel: " << EYEHAND_ASSETS_DIR << "/urdf/eyehand_rig.urdf\ntick: 0.04\nbackends:\n"
       << "  dynamixel: {port: \"" << chain->device_path().string() << "\", baud: 1000000}\n"
       << "  ptu: {port: \"" << ptu->device_path().string() << "\", baud: 115200}\ncomponents:\n  arm:\n    backend: dynamixel\n"
-      << "    joints:\n";
+      // The emulated servos report the factory's full turn, wider than the URDF's limits.
+      << "    allow_wider_limits: true\n    joints:\n";
     for (int i = 1; i <= 7; ++i) f << "      arm_joint_" << i << ": {id: " << i << ", max_velocity: 1.0}\n";
     f << "  head:\n    backend: ptu\n    joints:\n      head_pan_joint: {max_velocity: 1.0}\n      head_tilt_joint: {max_velocity: 1.0}\n";
   }

@@ -81,7 +81,8 @@ std::map<std::string, fs::path> side_images(const fs::path& dir, const std::stri
 // Pairs from DIR/left/ and DIR/right/, or from images named left* and right* in DIR.
 std::vector<vision::ImagePair> read_pairs(const fs::path& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw std::runtime_error("--pairs '" + dir.string() + "': not a folder");
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error("--pairs '" + dir.string() + "': not a folder (expected one holding left/ and right/, " +
+                             "or images named left01.png, right01.png ...)");
   const bool folders = fs::is_directory(dir / "left", ec) && fs::is_directory(dir / "right", ec);
   const auto left = side_images(folders ? dir / "left" : dir, "left", !folders);
   const auto right = side_images(folders ? dir / "right" : dir, "right", !folders);

@@ -218,7 +218,7 @@ RosCameraInfo read_ros_camera_info(const fs::path& file, const YAML::Node& doc) 
 
 YAML::Node load_yaml(const fs::path& file, const char* what) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) fail(file, "", std::string(what) + " file does not exist");
+  if (!fs::exists(file, ec)) fail(file, "", std::string(what) + " file does not exist");
   YAML::Node doc;
   try {
     doc = YAML::Load(check_calibration_text(file));
@@ -231,7 +231,8 @@ YAML::Node load_yaml(const fs::path& file, const char* what) {
 
 cv::FileStorage open_storage(const fs::path& file) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) fail(file, "", "calibration file does not exist");
+  // A file that is there but not a regular file (a named pipe) is named by the check.
+  if (!fs::exists(file, ec)) fail(file, "", "calibration file does not exist");
   check_calibration_text(file);
   cv::FileStorage fsr;
   try {
