@@ -30,7 +30,7 @@ add_subdirectory(backends/camera)
 add_subdirectory(emulators)
 
 add_library(eyehand_rig
-  rig.cc rig_config.cc backend_contexts.cc step_limit.cc step_deadline.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc output_folder.cc
+  rig.cc rig_config.cc experiment_roles.cc backend_contexts.cc step_limit.cc step_deadline.cc load.cc backend_registry.cc plugin_loader.cc recording.cc atomic_file.cc output_folder.cc
   backends/replay/replay_backend.cc)
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})

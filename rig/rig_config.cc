@@ -133,6 +133,8 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& labe
     cfg.pointing_cube = box;
   }
 
+  if (root.has("experiments")) cfg.experiments = parse_experiment_roles(root.section("experiments"));
+
   if (!root.has("components")) root.fail("components", "missing (a map from component name to its backend section)");
   const Params components = root.section("components");
   if (!components.node().IsMap() || components.node().size() == 0) {

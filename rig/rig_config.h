@@ -20,6 +20,7 @@
 
 #include "model/robot_model.h"
 #include "rig/backend.h"
+#include "rig/experiment_roles.h"
 #include "rig/params.h"
 #include "rig/seed.h"
 
@@ -86,6 +87,10 @@ struct RigConfig {
     Eigen::Vector3d lo, hi;
   };
   std::optional<Box> pointing_cube;
+  // Which joints, links and markers the experiments use (rig/experiment_roles.h); none:
+  // eyehand's own robot's.
+  //   experiments: {arm: {...}, gaze: {...}, hand_marker: {...}, pointing: {...}}
+  std::optional<ExperimentRoles> experiments;
   std::map<std::string, Params> backends;
   std::vector<ComponentConfig> components;  // in file order
   Params root;
@@ -93,6 +98,8 @@ struct RigConfig {
   // Throws std::invalid_argument naming the field and value.
   void validate() const;
   const ComponentConfig* find(const std::string& component) const;
+  // The rig file's roles, else the built-in roles of eyehand's own robot.
+  ExperimentRoles experiment_roles() const { return experiments ? *experiments : shipped_experiment_roles(); }
 };
 
 // Parses a rig description. Throws ConfigError naming file, line and key for

@@ -50,7 +50,10 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 #   disk, a property of the order of writes, not of memory, and they rerun the whole command
 #   a dozen times (half the instrumented suite's time); the dump kill test stays, and the
 #   sweep runner tests run the program's children instrumented.
+# - the renamed-robot test: it runs both papers' experiments on our robot and on a renamed
+#   copy to compare their metrics bit for bit, a property of the protocols' lookups, not of
+#   memory; the same code runs instrumented in the protocol suites.
 # Every other test, the rendering ones included, runs instrumented.
 "$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 \
-  -E 'Stage1InTheLoop|Stage2InTheLoop|Twin\.TrainsAndReaches|KillNine\.(Train|Reproduce|Sweep)' \
+  -E 'Stage1InTheLoop|Stage2InTheLoop|Twin\.TrainsAndReaches|KillNine\.(Train|Reproduce|Sweep)|RenamedRobot' \
   -LE '^(install|python)$' "$@"

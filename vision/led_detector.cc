@@ -188,6 +188,7 @@ LedObservation to_observation(const Region& region, bool local) {
   observation.seen = true;
   observation.pixel = region.centroid;
   observation.area_px = region.area_px;
+  observation.box = region.box;
   observation.local_search_used = local;
   return observation;
 }

@@ -54,6 +54,7 @@ struct LedObservation {
   bool seen = false;  // false: not found; `pixel` is then NaN, never a stale position
   Eigen::Vector2d pixel = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());  // (u, v) px
   double area_px = 0.0;            // pixel count of the thresholded region (px^2)
+  cv::Rect box;                    // the region's bounding box in the image (px)
   bool local_search_used = false;  // true when found by the local window search
   // The pixels the result depends on: the search window grown by the blur's reach, or
   // the whole image after a full-frame search. Other pixels elsewhere give the same result.

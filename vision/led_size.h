@@ -15,6 +15,18 @@ struct LedSizeCheck {
   // Smallest accepted ratio of thresholded blob area to the expected disc area. A
   // whole LED measures ~0.8-1.0 of it (the threshold trims the blurred rim).
   double min_area_fraction = 0.6;
+  // A blob larger than this many times the expected disc in either eye, or whose bounding
+  // box is narrower than min_roundness of its length, is no LED at all: a lit coloured
+  // part of the robot (a red arm cover) or two things merged. Generous, so that a whole
+  // LED with blur and pixelisation always passes.
+  double max_area_fraction = 4.0;
+  double min_roundness = 0.3;
+  // The detector's blur spreads a small LED's blob by its kernel's radius (px) all round:
+  // the upper bound is of the disc grown by it, so that an LED of 1 px radius passes.
+  double blur_margin_px = 2.0;
+  // Roundness is judged only for blobs of at least this many pixels: smaller ones are
+  // too coarsely pixelised to have a shape.
+  double min_area_for_shape_px = 12.0;
 
   // Throws std::invalid_argument naming the field and value.
   void validate() const;
@@ -34,5 +46,11 @@ double visible_area_fraction(const StereoGeometry& camera, const StereoPoint& po
 // whether it did.
 bool flag_partly_hidden(const StereoGeometry& camera, const LedSizeCheck& check, const StereoLedObservation& seen,
                         StereoPoint& point);
+
+// When `point` is valid and a blob is no LED by `check` (too large at its depth, or not
+// round), marks it TriangulationStatus::kNotAMarker with no position. Returns whether it
+// did. A disabled check (radius 0) judges nothing.
+bool flag_not_a_marker(const StereoGeometry& camera, const LedSizeCheck& check, const StereoLedObservation& seen,
+                       StereoPoint& point);
 
 }  // namespace eyehand::vision

@@ -51,6 +51,7 @@ const char* to_string(TriangulationStatus status) {
     case TriangulationStatus::kNonPositiveDisparity: return "non-positive disparity";
     case TriangulationStatus::kNonFinite: return "non-finite input";
     case TriangulationStatus::kPartlyHidden: return "partly hidden";
+    case TriangulationStatus::kNotAMarker: return "not a marker";
   }
   return "unknown";
 }

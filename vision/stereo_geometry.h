@@ -45,6 +45,7 @@ enum class TriangulationStatus {
   kNonPositiveDisparity,  // d = x_left - x_right <= 0: at or beyond infinity, or mismatched
   kNonFinite,             // a NaN or infinite input
   kPartlyHidden,          // seen, but smaller than a whole LED at its depth (led_size.h)
+  kNotAMarker,            // seen, but far larger than the LED at its depth, or not round (led_size.h)
 };
 
 const char* to_string(TriangulationStatus status);

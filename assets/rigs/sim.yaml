@@ -18,6 +18,38 @@ home:
 # more from the shoulder). Seen from this head, the pointing arm hides none of them (the
 # experiment's own box, placed for the URDF's head, loses a fifth of its draws behind it).
 pointing_cube: {lo: [1.15, -0.35, 1.00], hi: [1.85, 0.35, 1.70]}
+# What the experiments use of this robot (README, "Run the experiments on your robot").
+# Angles in rad (degrees in the comments), written to 17 digits so that they are the
+# values the papers' ranges give.
+experiments:
+  arm:
+    group: arm
+    joints: [arm_joint_2, arm_joint_4]    # the papers' joint 0 (shoulder) and joint 1 (elbow)
+    home: {arm_joint_3: 1.5707963267948966, arm_joint_5: 1.5707963267948966, arm_joint_6: -0.52359877559829882}
+                                          # 90, 90, -30 deg (the top-level home: holds arm_joint_5 at 0)
+    stage1:                               # stage 1's motion, and where `track` starts it
+      lower: [-0.6981317007977318, 0.7853981633974483]   # -40, 45 deg
+      upper: [0.5235987755982988, 1.6580627893946132]    # 30, 95 deg
+      start: [-0.08726646259971647, 1.2217304763960306]  # -5, 70 deg
+    stage2:                               # stage 2's origins and the reaching targets
+      lower: [-0.6981317007977318, 0.7853981633974483]
+      upper: [0.5235987755982988, 1.6580627893946132]
+  gaze:
+    group: head
+    pan: head_pan_joint
+    tilt: head_tilt_joint
+    start: [0.0, -0.3490658503988659]     # 0, -20 deg: the hand mid-range is below the horizon
+    optical_frame: camera_optical_frame   # cyclopean, on the pan and tilt axes
+    mount: head_post_joint                # the fixed joint `eyehand geometry` moves
+  hand_marker: {link: hand_led, color: red}     # radius: the link's sphere, 12 mm
+  target_marker: {radius: 0.006, color: blue}   # backends.sim.target below
+  pointing:
+    joints: [arm_joint_1, arm_joint_2, arm_joint_3, arm_joint_4, arm_joint_5, arm_joint_6, arm_joint_7]
+    home: [0.0, -0.0872664626, 1.5707963268, 1.2217304764, 1.5707963268, -0.5235987756, 0.0]  # the IK's seed: elbow bent
+    start_target: [1.40, -0.75, 1.35]     # every solve starts from the solution for this point
+    shoulder: arm_joint_2                 # its frame's origin, on arm_joint_1's axis
+    reach: 0.98                           # m from the shoulder
+    projection_radius: 0.95               # balls beyond reach are aimed at on this sphere
 
 backends:
   sim:                   # shared by every component with "backend: sim"

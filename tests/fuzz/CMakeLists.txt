@@ -89,7 +89,7 @@ eyehand_fuzz_library(eyehand_fuzz_dynamixel_protocol SOURCES rig/backends/dynami
 # configure, which the fuzz targets call for the mock alone), recordings.
 eyehand_fuzz_library(eyehand_fuzz_rig
   SOURCES rig/status.cc rig/stamp.cc rig/seed.cc rig/lifecycle.cc rig/joint_group.cc rig/camera.cc rig/params.cc
-          rig/backend.cc rig/observation.cc rig/rig_config.cc rig/backend_contexts.cc rig/backend_registry.cc rig/plugin_loader.cc
+          rig/backend.cc rig/observation.cc rig/rig_config.cc rig/experiment_roles.cc rig/backend_contexts.cc rig/backend_registry.cc rig/plugin_loader.cc
           rig/recording.cc rig/atomic_file.cc rig/backends/replay/replay_backend.cc
           rig/backends/mock/mock_backend.cc rig/backends/mock/mock_joint_group.cc
           rig/backends/mock/mock_stereo_camera.cc rig/backends/mock/mock_world.cc

@@ -11,6 +11,8 @@
 #include "tests/assets.h"
 #include "tests/temp_dir.h"
 
+#include "model/home_posture.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,9 +27,20 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// Our robot's parts, as the default rig's roles name them (assets/rigs/sim.yaml).
 GeometrySearchConfig small_config() {
   GeometrySearchConfig c;
-  c.joints = experiment_hand_eye_config().joints;
+  c.joints.joint0 = "arm_joint_2";
+  c.joints.joint1 = "arm_joint_4";
+  c.joints.pan_joint = "head_pan_joint";
+  c.joints.tilt_joint = "head_tilt_joint";
+  c.arm_joints = model::shipped_joint_groups().front().second;
+  for (const auto& name : c.arm_joints) c.joints.home.push_back(model::home_position(name));
+  c.head_mount = "head_post_joint";
+  c.hand_link = "hand_led";
+  c.optical_frame = "camera_optical_frame";
+  c.left_frame = "camera_left_optical_frame";
+  c.right_frame = "camera_right_optical_frame";
   c.train.origins = 6;
   c.train.samples_per_origin = 50;
   c.test = c.train;
@@ -89,7 +102,7 @@ TEST(GeometrySearch, APlacedHeadHasItsCentreAndFacesTheWayAsked) {
   const model::RobotModel model = model::load_urdf(test::kRigUrdf);
   const Eigen::Vector3d head(1.4, -0.6, 1.8);
   const double yaw = 2.0;
-  const model::Kinematics k(std::make_shared<model::RobotModel>(place_head(model, "head_post_joint", head, yaw)));
+  const model::Kinematics k(std::make_shared<model::RobotModel>(place_head(model, "head_post_joint", "camera_optical_frame", head, yaw)));
   const auto poses = k.link_poses(Eigen::VectorXd::Zero(k.dof()));
   const Eigen::Isometry3d optical = poses[model.link_index("camera_optical_frame")];
   EXPECT_LT((optical.translation() - head).norm(), 1e-12);

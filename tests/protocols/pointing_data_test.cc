@@ -42,7 +42,7 @@ PointingDataset collect(const PointingTeacher& teacher, int samples, std::uint64
 class PointingDataTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    teacher_ = new PointingTeacher(test::shipped_robot());
+    teacher_ = new PointingTeacher(test::shipped_robot(), test::shipped_teacher_config());
     data_ = new PointingDataset(collect(*teacher_, 40, 3));
   }
   static void TearDownTestSuite() {

@@ -36,7 +36,7 @@ PointingCollectionConfig presented_config(int samples) {
 TEST(PointingPresented, CollectsFromCamerasAndJointsAloneAndReplaysIdentically) {
   const fs::path dir = fs::temp_directory_path() / ("eyehand_pointing_presented_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const PointingTeacher teacher(test::shipped_robot());
+  const PointingTeacher teacher(test::shipped_robot(), test::shipped_teacher_config());
   const int samples = 5;
 
   PointingDataset live;

@@ -15,7 +15,7 @@ namespace {
 
 class PointingTeacherTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { teacher_ = new PointingTeacher(test::shipped_robot()); }
+  static void SetUpTestSuite() { teacher_ = new PointingTeacher(test::shipped_robot(), test::shipped_teacher_config()); }
   static void TearDownTestSuite() {
     delete teacher_;
     teacher_ = nullptr;
@@ -43,7 +43,7 @@ TEST_F(PointingTeacherTest, FollowsTheRigsBasePose) {
   base.translation() = Eigen::Vector3d(0.3, -0.2, 0.1);
   base.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   moved->world_T_root = base;
-  const PointingTeacher shifted(moved);
+  const PointingTeacher shifted(moved, test::shipped_teacher_config());
   const PointingTeacher& t = *teacher_;
   EXPECT_NEAR((shifted.shoulder() - base * t.shoulder()).norm(), 0.0, 1e-12);
   Eigen::VectorXd q(7);
@@ -135,10 +135,11 @@ TEST_F(PointingTeacherTest, FixatingHeadPostureLooksAtThePoint) {
 }
 
 TEST(PointingTeacherConfigTest, RejectsBadConfigs) {
-  PointingTeacherConfig c;
+  PointingTeacherConfig c = test::shipped_teacher_config();
   c.home_posture.pop_back();
   EXPECT_THROW(c.validate(), std::invalid_argument);
-  PointingTeacherConfig d;
+  EXPECT_THROW(PointingTeacherConfig{}.validate(), std::invalid_argument);  // names nothing
+  PointingTeacherConfig d = test::shipped_teacher_config();
   d.arm_joints[2] = "no_such_joint";
   EXPECT_THROW(PointingTeacher(test::shipped_robot(), d), std::invalid_argument);
 }

@@ -84,6 +84,16 @@ base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
 fixed_joints: {head_post_joint: {xyz: [1, 1, 0], rpy: [0, 0, -2.26892803]}}
 home: {arm_joint_5: 1.5707963}
 pointing_cube: {lo: [1.15, -0.35, 1.0], hi: [1.85, 0.35, 1.7]}
+experiments:
+  arm: {group: arm, joints: [arm_joint_2, arm_joint_4], home: {arm_joint_3: 1.5}, stage1: {lower: [-0.7, 0.8], upper: [0.5, 1.6], start: [0, 1]},
+        stage2: {lower: [-0.7, 0.8], upper: [0.5, 1.6]}}
+  gaze: {group: head, pan: head_pan_joint, tilt: head_tilt_joint, vergence: arm_joint_7, vergence_hold: 0, start: [0, -0.3],
+         optical_frame: camera_optical_frame, mount: head_post_joint}
+  hand_marker: {link: hand_led, xyz: [0, 0, 0], radius: 0.012, color: red}
+  target_marker: {radius: 0.006, color: blue}
+  pointing: {joints: [arm_joint_1, arm_joint_2, arm_joint_3, arm_joint_4, arm_joint_5, arm_joint_6, arm_joint_7],
+             home: [0, 0, 0, 0, 0, 0, 0], start_target: [1.4, -0.75, 1.35], shoulder: arm_joint_2, reach: 0.98,
+             projection_radius: 0.95}
 backends:
   sim:
     step_deadline: 30
@@ -173,6 +183,14 @@ TEST(RigFileReference, TheTableAndTheParserKnowTheSameKeys) {
   const std::vector<std::string> sections = {"",
                                              "base",
                                              "fixed_joints.head_post_joint",
+                                             "experiments",
+                                             "experiments.arm",
+                                             "experiments.arm.stage1",
+                                             "experiments.arm.stage2",
+                                             "experiments.gaze",
+                                             "experiments.hand_marker",
+                                             "experiments.target_marker",
+                                             "experiments.pointing",
                                              "backends.sim",
                                              "backends.sim.physics",
                                              "backends.sim.render",

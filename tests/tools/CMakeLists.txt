@@ -12,6 +12,14 @@ target_compile_definitions(tools_kill_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FI
 target_include_directories(tools_kill_tests PRIVATE ${EYEHAND_SOURCE_DIR})
 add_dependencies(tools_kill_tests eyehand)
 
+# Every experiment on any robot: the papers' metrics on a renamed copy of our robot are the
+# original's, to the bit. Release tree only (tools/test_sanitizers.sh): four experiment runs.
+eyehand_add_test(tools_renamed_robot_test SOURCES renamed_robot_test.cc LIBS nlohmann_json::nlohmann_json
+                 LABELS tools PROPERTIES TIMEOUT 600)
+target_compile_definitions(tools_renamed_robot_test PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
+target_include_directories(tools_renamed_robot_test PRIVATE ${EYEHAND_SOURCE_DIR})
+add_dependencies(tools_renamed_robot_test eyehand)
+
 # Public URDFs from Debian's dart-doc as bare --rig arguments: info agrees with an
 # independent parse of the XML and dump runs, or the error names the file and element.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

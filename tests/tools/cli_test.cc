@@ -109,6 +109,35 @@ TEST(Cli, TheHandEyeCommandsSayWhatAForeignRigLacks) {
   }
 }
 
+// The default rig with its head turned away from the arm (its post yawed by 180 deg): the
+// hand is never in view. The commands must say so and fail, not report a result.
+std::string rig_looking_away(const fs::path& dir) {
+  std::ifstream in(std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string post = "rpy: [0, 0, -1.7736]";
+  const auto at = yaml.find(post);
+  EXPECT_NE(at, std::string::npos);
+  yaml.replace(at, post.size(), "rpy: [0, 0, 1.3680]");
+  const auto model = yaml.find("model: ../");
+  yaml.replace(model, 10, "model: " + std::string(EYEHAND_ASSETS_DIR) + "/");
+  const fs::path rig = dir / "away.yaml";
+  std::ofstream(rig) << yaml;
+  return rig.string();
+}
+
+TEST(Cli, TrackAndTrainSayWhenTheHandIsNeverFixated) {
+  TempDir tmp;
+  const std::string rig = quoted(rig_looking_away(tmp.path()));
+  const Result track = run("track --ticks 10 --rig " + rig + " --out " + quoted((tmp.path() / "t").string()));
+  EXPECT_EQ(track.exit_code, 1) << track.output;
+  EXPECT_TRUE(has(track.output, "the hand was never fixated: lost in 10 of 10 ticks (0.4 s)")) << track.output;
+  // train says how often the head had the hand before anything trains on nothing.
+  const Result train = run("train --quick --stage1-samples 10 --rig " + rig + " --out " + quoted((tmp.path() / "n").string()));
+  EXPECT_NE(train.exit_code, 0) << train.output;
+  EXPECT_TRUE(has(train.output, "stage 1: training data: the hand was fixated in 0 of ")) << train.output;
+  EXPECT_FALSE(has(train.output, "blocks")) << "no word of the sweep's folds: " << train.output;
+}
+
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
   std::size_t start = 0;

@@ -82,11 +82,11 @@ std::vector<protocols::HeldJoints> hold_sets(const std::vector<std::string>& hol
 }
 
 // The rig's own head placement: its cyclopean centre at pan = tilt = 0 and its post's yaw.
-GeometryCandidate own_geometry(const model::RobotModel& model, const std::string& post_joint) {
+GeometryCandidate own_geometry(const model::RobotModel& model, const std::string& post_joint, const std::string& optical_frame) {
   const model::Kinematics k(std::make_shared<model::RobotModel>(model));
   const auto poses = k.link_poses(Eigen::VectorXd::Zero(k.dof()));
   GeometryCandidate c;
-  c.head = poses[model.link_index("camera_optical_frame")].translation();
+  c.head = poses[model.link_index(optical_frame)].translation();
   const Eigen::Matrix3d r = poses[model.joint(post_joint).child_link].linear();
   c.yaw = std::atan2(r(1, 0), r(0, 0));
   return c;
@@ -129,10 +129,10 @@ int run_geometry(const GeometryArgs& a) {
   const model::RobotModel model = *rig->model();
 
   protocols::GeometrySearchConfig config;
-  config.joints = protocols::experiment_hand_eye_config().joints;
-  // The rig file's home (home:) replaces the experiments' joint by joint, as in the
-  // hand-eye loop; the candidates' held joints replace it again.
-  protocols::apply_rig_home(config.joints.home, model::shipped_joint_groups().front().second, rig->config().home);
+  // The rig's roles: its joints, and its home (the rig file's home: over the experiments'),
+  // as in the hand-eye loop; the candidates' held joints replace it again.
+  const protocols::RigRoles roles = protocols::resolve_roles(*rig);
+  protocols::geometry_config_from_roles(config, roles, *rig);
   config.train.seed = a.seed;
   config.test.seed = a.seed + 7919;  // as reproduce's stage-2 test set
   config.test.origins = std::max(3, config.train.origins / 4);
@@ -150,7 +150,7 @@ int run_geometry(const GeometryArgs& a) {
     config.sweep_options.grid.eta = {0.01, 0.1};
     config.sweep_options.grid.training_weight = {10.0};
   }
-  config.candidates.push_back(own_geometry(model, config.head_post_joint));
+  config.candidates.push_back(own_geometry(model, config.head_mount, config.optical_frame));
   for (const auto& held : holds)
     for (double x : a.head_x)
       for (double y : a.head_y)

@@ -33,6 +33,7 @@ struct CommonOptions {
   std::optional<double> sigma, eta;
   // Training sizes (train): replace the preset's (--quick or the paper's).
   std::optional<int> stage1_samples, stage2_origins, stage2_samples;
+  std::optional<int> reach_tests;  // reproduce: reaching targets
   // reproduce: neurons along each arm-posture dimension of stage 2 seeing the origin's
   // posture (ours); 0: not trained.
   std::optional<int> context_neurons;
@@ -66,6 +67,7 @@ HebbianExperimentConfig experiment_config(const CommonOptions& o) {
   if (o.stage1_samples) config.stage1.training_samples = *o.stage1_samples;
   if (o.stage2_origins) config.stage2.origins = *o.stage2_origins;
   if (o.stage2_samples) config.stage2.samples_per_origin = *o.stage2_samples;
+  if (o.reach_tests) config.reach.tests = *o.reach_tests;
   if (o.neurons) config.network.neurons_per_dim = *o.neurons;
   if (o.context_neurons) config.stage2_conditioned_neurons = *o.context_neurons;
   if (o.sigma) config.network.sigma = *o.sigma, config.sweep_options.grid.sigma = {*o.sigma};
@@ -92,17 +94,31 @@ void print_pair(const std::string& label, const Eigen::VectorXd& v, double scale
   std::printf("%-44s %8.3f %8.3f %s\n", label.c_str(), v[0] * scale, v[1] * scale, unit);
 }
 
+// Says how often the head had the hand while `samples` were collected (from `tally` on),
+// and throws when that gave none; returns the tally for the next collection.
+protocols::FixationTally report_fixation(const protocols::HandEyeLoop& loop, const protocols::FixationTally& tally,
+                                         const protocols::SampleSet& samples, const std::string& what) {
+  const protocols::FixationTally during = protocols::FixationTally::of(loop).since(tally);
+  std::printf("%s: %s; %d samples\n", what.c_str(), during.text().c_str(), samples.size());
+  protocols::require_samples(samples, during, what, loop.roles());
+  return protocols::FixationTally::of(loop);
+}
+
 int run_train(const CommonOptions& o) {
-  const HebbianExperimentConfig config = experiment_config(o);
+  const HebbianExperimentConfig options = experiment_config(o);  // a refused setting costs no renderer
   auto rig = open_active_rig(o);
-  protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  protocols::HandEyeLoop loop(*rig, options.hand_eye);
+  const HebbianExperimentConfig config = protocols::with_roles(options, loop.roles());
   std::optional<protocols::ProgressBar> b1, b2;
+  auto tally = protocols::FixationTally::of(loop);
   const auto s1 = protocols::collect_stage1_training(loop, config.stage1,
                                                      bar(b1, "stage 1: training data", config.stage1.training_samples));
   b1->finish();
+  tally = report_fixation(loop, tally, s1, "stage 1: training data");
   const auto s2 = protocols::collect_stage2(
       loop, config.stage2, bar(b2, "stage 2: training data", long(config.stage2.origins) * config.stage2.samples_per_origin));
   b2->finish();
+  report_fixation(loop, tally, s2, "stage 2: training data");
   rig->deactivate();  // the normal end: a recording is complete only from here
   const fs::path out(o.out);
   for (int stage = 1; stage <= 2; ++stage) {
@@ -133,7 +149,7 @@ learner::HebbianNetwork load_network(const fs::path& dir, int stage, const std::
 }
 
 int run_evaluate(const CommonOptions& o, const std::string& networks) {
-  const HebbianExperimentConfig config = experiment_config(o);
+  HebbianExperimentConfig config = experiment_config(o);
   // Load first: a corrupt network file fails before any robot time is spent.
   protocols::AllocationResult results[2][2];
   const char* tags[] = {"he", "uniform"};
@@ -141,13 +157,17 @@ int run_evaluate(const CommonOptions& o, const std::string& networks) {
     for (int a = 0; a < 2; ++a) results[stage][a].network.emplace(load_network(networks, stage + 1, tags[a]));
   auto rig = open_active_rig(o);
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  config = protocols::with_roles(config, loop.roles());
   std::optional<protocols::ProgressBar> b1, b2;
+  auto tally = protocols::FixationTally::of(loop);
   const auto test1 = protocols::collect_stage1_test(loop, config.stage1, bar(b1, "stage 1: test poses", config.stage1.test_poses));
   b1->finish();
+  tally = report_fixation(loop, tally, test1, "stage 1: test poses");
   const auto test_protocol = protocols::stage2_test_protocol(config);
   const auto test2 = protocols::collect_stage2(
       loop, test_protocol, bar(b2, "stage 2: test data", long(test_protocol.origins) * test_protocol.samples_per_origin));
   b2->finish();
+  report_fixation(loop, tally, test2, "stage 2: test data");
   rig->deactivate();
   nlohmann::json metrics;
   for (int stage = 0; stage < 2; ++stage) {
@@ -176,6 +196,7 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   const auto stage2 = load_network(networks, 2, "he");
   auto rig = open_active_rig(o);
   protocols::HandEyeLoop loop(*rig, config.hand_eye);
+  config = protocols::with_roles(config, loop.roles());
   std::optional<protocols::ProgressBar> b;
   const auto trials = protocols::run_reaching(loop, stage1, stage2, config.reach, bar(b, "reaching", config.reach.tests));
   b->finish();
@@ -278,6 +299,13 @@ EYEHAND_REGISTER_COMMAND("reproduce", "run the first paper's experiments end to 
                            auto o = std::make_shared<CommonOptions>();
                            add_hebbian_options(app, *o, "folder for report.md, metrics.json, figures and data");
                            add_network_options(app, *o);
+                           app.add_option("--stage1-samples", o->stage1_samples, "stage-1 training samples (default 7000, quick 2000)")
+                               ->check(CLI::Range(10, 10000000));
+                           app.add_option("--stage2-origins", o->stage2_origins, "stage-2 origins (default 45, quick 15)")
+                               ->check(CLI::Range(1, 100000));
+                           app.add_option("--stage2-samples", o->stage2_samples, "stage-2 samples per origin (default 100)")
+                               ->check(CLI::Range(2, 1000000));
+                           app.add_option("--tests", o->reach_tests, "reaching targets (default 100, quick 10)")->check(positive_count());
                            app.add_option("--context-neurons", o->context_neurons,
                                           "ours beside the paper's stage 2: a network that also sees the arm's posture "
                                           "at the origin, with this many neurons along each joint (default 2; 0: off)")

@@ -4,6 +4,7 @@
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 #include "tools/protocols/exact_number.h"
+#include "tools/protocols/experiment_roles.h"
 #include "tools/protocols/pointing_data.h"
 #include "tools/protocols/pointing_experiment.h"
 #include "tools/protocols/pointing_report.h"
@@ -40,10 +41,13 @@ struct PointingOptions {
   std::string command_line;
 };
 
-// The rig's robot, at its base pose and with its fixed joints (where it stands the head): the
-// kinematics of the teacher and the metrics must be those of the robot the rig drives.
-std::shared_ptr<const model::RobotModel> rig_robot(const std::string& rig_arg) {
-  return std::make_shared<const model::RobotModel>(rig::load_model(rig::rig_config_for(rig_arg), false));
+// The teacher on the rig's robot, at its base pose and with its fixed joints (where it
+// stands the head): the kinematics of the teacher and the metrics must be those of the
+// robot the rig drives; its joints and lengths are the rig's roles (experiments.pointing).
+protocols::PointingTeacher rig_teacher(const std::string& rig_arg) {
+  const rig::RigConfig config = rig::rig_config_for(rig_arg);
+  auto robot = std::make_shared<const model::RobotModel>(rig::load_model(config, false));
+  return protocols::PointingTeacher(robot, protocols::pointing_teacher_config(config, *robot));
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -91,7 +95,7 @@ protocols::PointingDataset collect_and_write(const PointingOptions& o, const pro
 int run_collect(const PointingOptions& o) {
   rig::prepare_output_folder(o.out, o.force);  // a data set is never overwritten silently
   const auto t0 = std::chrono::steady_clock::now();
-  const protocols::PointingTeacher teacher(rig_robot(o.rig));
+  const protocols::PointingTeacher teacher = rig_teacher(o.rig);
   const protocols::PointingDataset data = collect_and_write(o, teacher, o.out);
   std::printf("pointing: %d samples (%zu train, %zu test) in %s, %.1f s\n", data.size(), data.train_rows().size(),
               data.test_rows().size(), o.out.c_str(), seconds_since(t0));
@@ -101,7 +105,7 @@ int run_collect(const PointingOptions& o) {
 int run_pointing_reproduce(const PointingOptions& o) {
   rig::prepare_output_folder(o.out, o.force);
   const auto t0 = std::chrono::steady_clock::now();
-  const protocols::PointingTeacher teacher(rig_robot(o.rig));
+  const protocols::PointingTeacher teacher = rig_teacher(o.rig);
   const fs::path out(o.out);
   fs::create_directories(out);
   protocols::PointingDataset data;
@@ -126,6 +130,7 @@ int run_pointing_reproduce(const PointingOptions& o) {
   run["rig"] = o.rig;
   run["data_dir"] = data_dir.string();
   run["seed"] = o.seed;
+  if (const auto radius = rig::rig_config_for(o.rig).experiment_roles().target_radius) run["ball_radius_m"] = *radius;
   run["restarts"] = config.restarts;
   run["quick"] = o.quick;
   run["collect_s"] = collect_s;
@@ -178,6 +183,9 @@ EYEHAND_REGISTER_COMMAND(
       c->add_option("--samples", o->samples, "number of samples (100 in 491 of them are the test set)")->capture_default_str()->check(positive_count());
       CLI::App* r = app.add_subcommand("reproduce", "collect (or read --data), train MLP, ELM, SRC and Hebbian, write the report");
       add_pointing_options(*r, *o);
+      r->add_option("--samples", o->samples, "number of samples to collect (100 in 491 of them are the test set)")
+          ->capture_default_str()
+          ->check(positive_count());
       r->add_flag("--quick", o->quick, "5 restarts per learner instead of the paper's 50");
       r->add_option("--restarts", o->restarts, "restarts per learner (overrides --quick)")->check(positive_count());
       r->add_option("--data", o->data, "a data set written by `eyehand pointing collect` (skips collection)")
@@ -194,6 +202,7 @@ EYEHAND_REGISTER_COMMAND(
         if (o->ball != "auto") o->command_line += " --ball " + o->ball;
         if (o->quick) o->command_line += " --quick";
         if (o->restarts) o->command_line += " --restarts " + std::to_string(*o->restarts);
+        if (o->samples != 491) o->command_line += " --samples " + std::to_string(o->samples);
         if (!o->data.empty()) o->command_line += " --data " + o->data;
         return run_pointing_reproduce(*o);
       };

@@ -75,10 +75,22 @@ int run_track(const TrackOptions& o) {
 
   const protocols::TrackingSummary& s = run.summary;
   std::printf("warm-up: %d ticks, hand %s\n", s.warmup_ticks, s.warmup_fixated ? "fixated" : "NOT fixated");
-  std::printf("tracking: %ld ticks, hand lost in %ld\n", s.ticks, s.lost_ticks);
-  std::printf("cyclopean error: RMS %.3f px, max %.3f px\n", s.rms_error_px, s.max_error_px);
+  std::printf("tracking: %ld ticks, hand lost in %ld (longest %ld in a row), %ld detections refused as no marker\n",
+              s.ticks, s.lost_ticks, s.longest_lost_ticks, s.implausible);
+  if (s.lost_ticks < s.ticks) std::printf("cyclopean error: RMS %.3f px, max %.3f px\n", s.rms_error_px, s.max_error_px);
   std::printf("wrote %ld frames to %s, %s, %s\n", written, frames.c_str(), (out / "tracking.csv").c_str(),
               (out / "tracking_error.png").c_str());
+  if (!s.ever_fixated) {
+    // Not a result: the outputs show what the cameras saw, the exit code says it failed.
+    const rig::ExperimentRoles& roles = loop.roles().named;
+    std::fprintf(stderr,
+                 "track: the hand was never fixated: lost in %ld of %ld ticks (%.1f s), seen by both eyes in %ld; "
+                 "%ld detections refused as no marker. Is the hand marker (link '%s', %s) in view of both cameras "
+                 "from the gaze start? (experiments: in %s)\n",
+                 s.lost_ticks, s.ticks, s.lost_ticks * rig->tick_seconds(), s.ticks - s.lost_ticks, s.implausible,
+                 roles.marker_link.c_str(), rig::to_string(roles.marker_color), o.rig.c_str());
+    return 1;
+  }
   return 0;
 }
 

@@ -44,22 +44,26 @@ std::string rig_file_hash(const std::filesystem::path& rig_arg) {
 void write_scripted_motion(Rig& rig, std::uint64_t tick,
                            const std::vector<std::pair<std::string, std::vector<double>>>& home) {
   const double t = static_cast<double>(tick) * rig.tick_seconds();  // s
+  // The rig's roles name the hand marker and the cyclopean frame the head follows.
+  const rig::ExperimentRoles roles = rig.config().experiment_roles();
   for (const auto& [name, q0] : home) {
     JointGroup& g = rig.joint_group(name);
     const auto& joints = g.spec().joints;
     std::vector<double> q = q0;
-    if (name == "arm") {
+    if (name == roles.arm_group) {
       // Periods 6.4, 8.9, 11.3, 13.8 s: incommensurate, so the hand covers an area.
       for (std::size_t i = 0; i < q.size() && i < 4; ++i) {
         const double amplitude = std::min(0.25, 0.25 * (joints[i].upper - joints[i].lower));
         q[i] = q0[i] + amplitude * std::sin(2 * M_PI * t / (6.4 + 2.45 * static_cast<double>(i)));
       }
-    } else if (name == "head" && q.size() >= 2) {
+    } else if (name == roles.gaze_group && q.size() >= 2) {
       GroundTruth* truth = rig.ground_truth();
-      Eigen::Vector3d hand;
+      Eigen::Isometry3d hand_link;
       Eigen::Isometry3d eye;
       JointGroupState s;
-      if (truth && truth->link_position("hand_led", hand) && truth->link_pose("camera_optical_frame", eye) && g.read(s)) {
+      if (truth && !roles.optical_frame.empty() && truth->link_pose(roles.marker_link, hand_link) &&
+          truth->link_pose(roles.optical_frame, eye) && g.read(s)) {
+        const Eigen::Vector3d hand = hand_link * roles.marker_offset;
         // The fixation rule of the spec (vision/fixation.h): turn by the angles that put
         // the hand on the cyclopean axis, with the rig's signs from the experiments' config.
         const Eigen::Vector3d c = eye.inverse() * hand;

@@ -1,6 +1,5 @@
 #include "tools/protocols/geometry_search.h"
 
-#include "model/home_posture.h"
 #include "model/kinematics.h"
 #include "model/units.h"
 #include "tools/protocols/hebbian_experiment.h"
@@ -49,13 +48,9 @@ int link_of(const model::RobotModel& m, const std::string& name, const char* fie
   return m.link_index(name);
 }
 
-// The arm joints' names: the shipped rig's arm group, whose order ExperimentJoints::home
-// follows.
-const std::vector<std::string>& arm_joint_names() { return model::shipped_joint_groups().front().second; }
-
 PoseIndex pose_index(const model::Kinematics& k, const GeometrySearchConfig& c) {
   PoseIndex p;
-  const auto& names = arm_joint_names();
+  const auto& names = c.arm_joints;
   if (c.joints.home.size() != names.size())
     throw std::invalid_argument("geometry search: joints.home has " + std::to_string(c.joints.home.size()) +
                                 " angles, the arm " + std::to_string(names.size()) + " joints");
@@ -133,11 +128,11 @@ bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpe
 }
 
 // Yaw (rad about world z) that turns the head's pan-zero line of sight toward `point`.
-double facing_yaw(const model::RobotModel& model, const std::string& head_post_joint, const Eigen::Vector3d& head,
+double facing_yaw(const model::RobotModel& model, const std::string& head_mount, const Eigen::Vector3d& head,
                   const Eigen::Vector3d& point, int cyclopean_link) {
   const model::Kinematics k(std::make_shared<model::RobotModel>(model));
   const auto poses = k.link_poses(Eigen::VectorXd::Zero(k.dof()));
-  const model::Joint& post = model.joint(head_post_joint);
+  const model::Joint& post = model.joint(head_mount);
   const Eigen::Isometry3d world_T_post = poses[post.child_link];
   // The line of sight (optical z) at pan = tilt = 0, in the post's frame; its heading.
   const Eigen::Vector3d sight = world_T_post.linear().transpose() * poses[cyclopean_link].linear().col(2);
@@ -174,21 +169,24 @@ void GeometrySearchConfig::validate() const {
   sweep_options.validate();
 }
 
-model::RobotModel place_head(const model::RobotModel& model, const std::string& head_post_joint,
-                             const Eigen::Vector3d& head, double yaw) {
-  if (!model.has_joint(head_post_joint))
-    throw std::invalid_argument("geometry search: head_post_joint '" + head_post_joint + "' is not a joint of " +
+model::RobotModel place_head(const model::RobotModel& model, const std::string& head_mount,
+                             const std::string& optical_frame, const Eigen::Vector3d& head, double yaw) {
+  if (!model.has_joint(head_mount))
+    throw std::invalid_argument("geometry search: head_mount '" + head_mount + "' is not a joint of " +
                                 model.source_file.string());
   model::RobotModel placed = model;
-  model::Joint& post = placed.joints[placed.joint_index(head_post_joint)];
-  if (post.movable()) throw std::invalid_argument("geometry search: head_post_joint '" + head_post_joint + "' moves");
+  model::Joint& post = placed.joints[placed.joint_index(head_mount)];
+  if (post.movable()) throw std::invalid_argument("geometry search: head_mount '" + head_mount + "' moves");
   // The cyclopean centre in the post's frame, from the unchanged model at q = 0; the
   // post's parent is taken as fixed to the world.
   const model::Kinematics k(std::make_shared<model::RobotModel>(model));
   const auto poses = k.link_poses(Eigen::VectorXd::Zero(k.dof()));
   const Eigen::Isometry3d world_T_parent = poses[post.parent_link];
   const Eigen::Isometry3d world_T_post = poses[post.child_link];
-  const int optical = model.link_index("camera_optical_frame");
+  if (!model.has_link(optical_frame))
+    throw std::invalid_argument("geometry search: optical_frame '" + optical_frame + "' is not a link of " +
+                                model.source_file.string());
+  const int optical = model.link_index(optical_frame);
   const Eigen::Vector3d centre_in_post = world_T_post.inverse() * poses[optical].translation();
   const Eigen::Matrix3d rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   Eigen::Isometry3d new_world_T_post = Eigen::Isometry3d::Identity();
@@ -196,6 +194,21 @@ model::RobotModel place_head(const model::RobotModel& model, const std::string& 
   new_world_T_post.translation() = head - rotation * centre_in_post;
   post.origin = world_T_parent.inverse() * new_world_T_post;
   return placed;
+}
+
+void geometry_config_from_roles(GeometrySearchConfig& config, const RigRoles& roles, rig::Rig& rig) {
+  const rig::ExperimentRoles& r = roles.named;
+  config.joints = roles.joints;
+  config.arm_joints = roles.arm_group_joints;
+  config.hand_link = r.marker_link;
+  if (r.head_mount.empty()) r.fail("gaze", "mount", "missing: the geometry search moves the head by the fixed joint that stands it");
+  if (r.optical_frame.empty()) r.fail("gaze", "optical_frame", "missing: the geometry search places the cyclopean optical frame");
+  config.head_mount = r.head_mount;
+  config.optical_frame = r.optical_frame;
+  rig::GroundTruth* truth = rig.ground_truth();
+  if (!truth) throw std::invalid_argument("geometry search: the rig has no ground truth to name its eyes' optical frames");
+  config.left_frame = truth->left_camera_frame();
+  config.right_frame = truth->right_camera_frame();
 }
 
 GeometrySamples geometry_samples(const model::RobotModel& model, const rig::StereoSpec& camera,
@@ -211,10 +224,10 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     q[p0.joint0] = 0.5 * (protocol.lower[0] + protocol.upper[0]);
     q[p0.joint1] = 0.5 * (protocol.lower[1] + protocol.upper[1]);
     const Eigen::Vector3d middle = k0.link_poses(q)[p0.hand].translation();
-    yaw = facing_yaw(model, config.head_post_joint, candidate.head, middle, model.link_index("camera_optical_frame"));
+    yaw = facing_yaw(model, config.head_mount, candidate.head, middle, link_of(model, config.optical_frame, "optical_frame"));
   }
   out.head_yaw = yaw;
-  auto placed = std::make_shared<model::RobotModel>(place_head(model, config.head_post_joint, candidate.head, yaw));
+  auto placed = std::make_shared<model::RobotModel>(place_head(model, config.head_mount, config.optical_frame, candidate.head, yaw));
   const model::Kinematics k(placed);
   const PoseIndex p = pose_index(k, config);
   const Eigen::VectorXd home = home_q(k, p, config, candidate.held);
@@ -229,7 +242,7 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
   };
   // The post's foot: on the floor or above it (a post standing on something), never under it.
   const double foot =
-      k.link_poses(Eigen::VectorXd::Zero(k.dof()))[placed->joint(config.head_post_joint).child_link].translation().z();
+      k.link_poses(Eigen::VectorXd::Zero(k.dof()))[placed->joint(config.head_mount).child_link].translation().z();
   if (foot < -1e-9) note("the head's post would reach " + fixed(-foot * 100, 0) + " cm below the floor");
   const Eigen::Vector2d post = candidate.head.head<2>().cwiseAbs();
   if ((post.array() < (config.table_half_extent_m.array() + config.post_clearance_m)).all())
@@ -302,7 +315,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> hand_pixels(const model::RobotModel&
 GeometryPoses geometry_poses(const model::RobotModel& model, const rig::StereoSpec& camera,
                              const GeometryCandidate& candidate, const GeometrySearchConfig& config, int count) {
   const GeometrySamples g = geometry_samples(model, camera, candidate, config.test, config);
-  GeometryPoses out{place_head(model, config.head_post_joint, candidate.head, g.head_yaw), {}};
+  GeometryPoses out{place_head(model, config.head_mount, config.optical_frame, candidate.head, g.head_yaw), {}};
   const model::Kinematics k(std::make_shared<model::RobotModel>(out.model));
   const PoseIndex p = pose_index(k, config);
   const Eigen::VectorXd home = home_q(k, p, config, candidate.held);

@@ -49,9 +49,14 @@ struct GeometrySearchConfig {
   ExperimentJoints joints;      // which joints stage 2 moves, the home posture
   Stage2Protocol train;         // origins, samples per origin, range, offsets, seed
   Stage2Protocol test;          // the same with its own seed and origin count
-  std::string head_post_joint = "head_post_joint";  // the fixed joint placing the head
-  std::string hand_link = "hand_led";
-  std::string left_frame = "camera_left_optical_frame", right_frame = "camera_right_optical_frame";
+  // From the rig's roles (geometry_config_from_roles): the arm group's joints (the order
+  // of joints.home), the fixed joint placing the head, the hand marker, the cyclopean and
+  // the two eyes' optical frames.
+  std::vector<std::string> arm_joints;
+  std::string head_mount;
+  std::string hand_link;
+  std::string optical_frame;
+  std::string left_frame, right_frame;
   double led_clearance_m = 0.03;   // the LED centre at least this far above the table top
   // Our rig's table (assets/urdf/eyehand_rig.urdf): top at z = table_top_m, centred on
   // the world origin. The head's post must stand clear of it (post_clearance_m around
@@ -100,9 +105,16 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
                                  const GeometryCandidate& candidate, const Stage2Protocol& protocol,
                                  const GeometrySearchConfig& config);
 
-// The model with the head moved to `candidate.head` and turned by `yaw` about world z.
-model::RobotModel place_head(const model::RobotModel& model, const std::string& head_post_joint,
-                             const Eigen::Vector3d& head, double yaw);
+// The model with the head moved so that `optical_frame` is at `candidate.head` at q = 0,
+// and turned by `yaw` about world z.
+model::RobotModel place_head(const model::RobotModel& model, const std::string& head_mount,
+                             const std::string& optical_frame, const Eigen::Vector3d& head, double yaw);
+
+// The search's joints and frames from a rig's roles: the arm group, the head's mount
+// (experiments.gaze.mount), the hand marker, the optical frames (the rig's ground truth
+// names the eyes'). Throws rig::ConfigError naming experiments.gaze.KEY when the roles
+// name no mount or optical frame.
+void geometry_config_from_roles(GeometrySearchConfig& config, const RigRoles& roles, rig::Rig& rig);
 
 // Every candidate measured, in the candidates' order. `progress` (done, total) is called
 // after each candidate, under a lock when jobs > 1; it may be empty.

@@ -9,11 +9,27 @@
 
 namespace eyehand::protocols {
 
+HandEyeConfig with_roles(HandEyeConfig base, const RigRoles& roles) {
+  const std::vector<double> home = base.joints.home;
+  const double opening = base.joints.gripper_opening;
+  base.joints = roles.joints;
+  if (!home.empty()) base.joints.home = home;
+  base.joints.gripper_opening = opening;
+  base.detector.red.channel = static_cast<int>(roles.named.marker_color);
+  base.detector.blue.channel = static_cast<int>(roles.named.target_color);
+  base.red_size.radius_m = roles.marker_radius_m;
+  base.blue_size.radius_m = roles.target_radius_m;
+  base.fixation.pan_sign = roles.signs.pan_sign;
+  base.fixation.tilt_sign = roles.signs.tilt_sign;
+  return base;
+}
+
 void ExperimentJoints::validate() const {
-  if (joint0.empty() || joint1.empty() || joint0 == joint1)
+  // Unnamed joints are the rig's roles', checked against the rig (resolve_roles).
+  if (named() && (joint1.empty() || joint0 == joint1))
     throw std::invalid_argument("experiment joints: joint0 and joint1 must be two different arm joints");
-  if (pan_joint.empty() || tilt_joint.empty() || pan_joint == tilt_joint)
-    throw std::invalid_argument("experiment joints: pan_joint and tilt_joint must differ");
+  if (named() && (pan_joint.empty() || tilt_joint.empty() || pan_joint == tilt_joint))
+    throw std::invalid_argument("experiment joints: pan_joint and tilt_joint must be two different joints");
   if (!std::isfinite(gripper_opening) || gripper_opening < 0)
     throw std::invalid_argument("experiment joints: gripper_opening must be a non-negative length (m)");
   for (double q : home)
@@ -29,7 +45,7 @@ void HandEyeConfig::validate() const {
   if (max_failed_ticks < 1) throw std::invalid_argument("max_failed_ticks: " + std::to_string(max_failed_ticks) + " must be >= 1");
 }
 
-void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints) {
+void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints, const std::string& marker_link) {
   std::vector<std::string> missing;
   const auto names = rig.joint_group_names();
   auto group_with = [&](const std::string& group, const std::vector<std::string>& wanted, const std::string& what) {
@@ -46,11 +62,11 @@ void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints) {
       }
     }
   };
-  group_with("arm", {joints.joint0, joints.joint1}, "the two experiment joints");
-  group_with("head", {joints.pan_joint, joints.tilt_joint}, "a pan and a tilt joint");
+  group_with(joints.arm_group, {joints.joint0, joints.joint1}, "the two experiment joints");
+  group_with(joints.gaze_group, {joints.pan_joint, joints.tilt_joint}, "a pan and a tilt joint");
   if (!rig.has_stereo()) missing.push_back("a stereo camera");
-  if (rig.ground_truth() && !rig.config().model.empty() && !rig.model()->has_link("hand_led")) {
-    missing.push_back("a hand LED (a URDF link named hand_led, which the simulator draws as the red LED)");
+  if (!rig.config().model.empty() && !rig.model()->has_link(marker_link)) {
+    missing.push_back("a hand marker (the link '" + marker_link + "', which the simulator draws as the red LED)");
   }
   if (missing.empty()) return;
   std::string groups;
@@ -62,7 +78,8 @@ void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints) {
   text += ". The rig has joint groups " + (groups.empty() ? std::string("none") : groups) +
           (rig.has_stereo() ? " and a stereo camera" : " and no stereo camera") +
           (monos.empty() ? "" : " (mono cameras: " + monos + ")") +
-          " (eyehand view and eyehand dump work on any simulated rig)";
+          "; a rig file names its robot's own in its experiments: section (README.md, \"Run the experiments on "
+          "your robot\"); eyehand view and eyehand dump work on any simulated rig";
   throw std::runtime_error(text);
 }
 
@@ -74,15 +91,20 @@ void apply_rig_home(std::vector<double>& home, const std::vector<std::string>& j
 }
 
 HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
-    : rig_(rig), config_(config), tracker_(config.detector), fixation_(config.fixation) {
+    : rig_(rig),
+      roles_(resolve_roles(rig)),
+      config_(config.joints.named() ? config : with_roles(config, roles_)),
+      tracker_(config_.detector),
+      fixation_(config_.fixation) {
   config_.validate();
-  require_hand_eye_rig(rig_, config_.joints);
-  const rig::JointGroupSpec& arm = rig_.arm().spec();
-  const rig::JointGroupSpec& head = rig_.head().spec();
+  require_hand_eye_rig(rig_, config_.joints, roles_.named.marker_link);
+  const rig::JointGroupSpec& arm = arm_group().spec();
+  const rig::JointGroupSpec& head = gaze_group().spec();
   joint0_ = arm.index(config_.joints.joint0);
   joint1_ = arm.index(config_.joints.joint1);
   pan_ = head.index(config_.joints.pan_joint);
   tilt_ = head.index(config_.joints.tilt_joint);
+  if (!config_.joints.vergence_joint.empty()) vergence_ = head.index(config_.joints.vergence_joint);
   if (!config_.joints.home.empty() && config_.joints.home.size() != arm.size())
     throw std::invalid_argument("experiment joints: home has " + std::to_string(config_.joints.home.size()) +
                                 " angles, the arm has " + std::to_string(arm.size()) + " joints");
@@ -100,8 +122,8 @@ HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
   geometry_ = protocols::stereo_geometry(spec);
 
   // Start from where the joints are: nothing jumps.
-  const auto& arm_now = rig_.arm().last_command();
-  const auto& head_now = rig_.head().last_command();
+  const auto& arm_now = arm_group().last_command();
+  const auto& head_now = gaze_group().last_command();
   if (arm_now.size() == arm.size()) arm_target_ = {arm_now[joint0_], arm_now[joint1_]};
   if (head_now.size() == head.size()) head_target_ = {head_now[pan_], head_now[tilt_]};
 }
@@ -120,11 +142,14 @@ TickView HandEyeLoop::tick() {
   TickView view;
   arm_command_[joint0_] = arm_target_[0];
   arm_command_[joint1_] = arm_target_[1];
-  std::vector<double> head_command = rig_.head().last_command();
+  std::vector<double> head_command = gaze_group().last_command();
   head_command[pan_] = head_target_[0];
   head_command[tilt_] = head_target_[1];
-  if (rig::Status s = rig_.arm().write(rig::JointCommand::position(arm_command_)); !s) view.status = s;
-  if (rig::Status s = rig_.head().write(rig::JointCommand::position(head_command)); !s) view.status = s;
+  // A vergence joint stays where the roles hold it: the pair stays as parallel as the
+  // triangulation assumes.
+  if (vergence_) head_command[*vergence_] = config_.joints.vergence_hold;
+  if (rig::Status s = arm_group().write(rig::JointCommand::position(arm_command_)); !s) view.status = s;
+  if (rig::Status s = gaze_group().write(rig::JointCommand::position(head_command)); !s) view.status = s;
   if (rig_.has_joint_group("gripper")) {
     const std::vector<double> opening(rig_.gripper().spec().size(), config_.joints.gripper_opening);
     if (rig::Status s = rig_.gripper().write(rig::JointCommand::position(opening)); !s) view.status = s;
@@ -139,8 +164,8 @@ TickView HandEyeLoop::tick() {
   rig::Status observed = rig_.observe(observation_);
   if (!observed && view.status) view.status = observed;
   if (observed) failed_in_a_row_ = 0; else count_failure(observed);
-  const auto& arm_state = observation_.joint_state("arm");
-  const auto& head_state = observation_.joint_state("head");
+  const auto& arm_state = observation_.joint_state(config_.joints.arm_group);
+  const auto& head_state = observation_.joint_state(config_.joints.gaze_group);
   view.stamp_s = observation_.frame.stamp.seconds();
   if (arm_state.position.size() > std::max(joint0_, joint1_))
     view.arm = {arm_state.position[joint0_], arm_state.position[joint1_]};
@@ -151,16 +176,20 @@ TickView HandEyeLoop::tick() {
   detect(view);
   if (view.red.seen_by_both()) {
     view.red_point = vision::triangulate(geometry_, view.red.left.pixel, view.red.right.pixel);
+    if (vision::flag_not_a_marker(geometry_, config_.red_size, view.red, view.red_point)) ++implausible_;
     vision::flag_partly_hidden(geometry_, config_.red_size, view.red, view.red_point);
   }
+  if (view.red.seen_by_both()) ++hand_seen_ticks_;
   if (view.blue.seen_by_both()) {
     view.blue_point = vision::triangulate(geometry_, view.blue.left.pixel, view.blue.right.pixel);
+    if (vision::flag_not_a_marker(geometry_, config_.blue_size, view.blue, view.blue_point)) ++implausible_;
     vision::flag_partly_hidden(geometry_, config_.blue_size, view.blue, view.blue_point);
   }
 
   if (follow_) {
     const vision::StereoPoint& target = *follow_ == vision::Led::kRed ? view.red_point : view.blue_point;
     view.fixation = fixation_.correction(target);
+    if (view.fixation.fixated) ++fixated_ticks_;
     if (view.fixation.valid) {
       const Eigen::Vector2d raw = vision::FixationController::line_of_sight_correction(target.position_m);
       view.fixating_posture = {view.head[0] + config_.fixation.pan_sign * raw[0],

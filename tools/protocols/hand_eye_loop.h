@@ -6,6 +6,7 @@
 #pragma once
 
 #include "rig/rig.h"
+#include "tools/protocols/experiment_roles.h"
 #include "vision/fixation.h"
 #include "vision/led_detector.h"
 #include "vision/led_size.h"
@@ -20,38 +21,19 @@
 
 namespace eyehand::protocols {
 
-// The arm is at its commanded posture when every experiment joint is within this (rad,
-// about 0.17 deg) of it: the protocols wait for it before they measure.
-inline constexpr double kArmArrivedRad = 0.003;
-
-// Which arm joints the experiments move (the paper's "joint 0, shoulder" and "joint 1,
-// elbow") and where the others are held. Defaults are our rig's (assets/README.md).
-struct ExperimentJoints {
-  std::string joint0 = "arm_joint_2";
-  std::string joint1 = "arm_joint_4";
-  // Arm posture (rad) for every arm joint in the arm group's order; empty: all zero but
-  // the experiment joints. The experiment joints' entries are overwritten each tick.
-  std::vector<double> home;
-  // Finger opening (m) held by the gripper group, when the rig has one: half open keeps
-  // the fingers clear of the cameras' view of the hand LED (assets/README.md).
-  double gripper_opening = 0.02;
-  std::string pan_joint = "head_pan_joint";
-  std::string tilt_joint = "head_tilt_joint";
-  void validate() const;
-};
-
 struct HandEyeConfig {
   ExperimentJoints joints;
   // Blue needs a wider margin than the library default: the rig's blue arm links reach
   // a blue excess of ~81 under the light, the target LED ~200.
   vision::LedDetectorConfig detector{.blue = {0, 150.0, 110.0}};
+  // The markers' radii (m), from the rig's roles (the hand marker's sphere, the target's
+  // radius). A detection much smaller than a whole LED at its triangulated depth is
+  // flagged partly hidden rather than given a biased position. 0: no check.
+  vision::LedSizeCheck red_size;
+  vision::LedSizeCheck blue_size;
   // Gain 1.2: the head's position servo carries out ~70 % of a step within one tick, so
-  // 0.8 let a moving hand lag ~4 px RMS; 1.2 halves that with no overshoot on steps.
-  // The LEDs' radii (m): the hand LED's sphere in the URDF, the target's in
-  // assets/rigs/sim.yaml. A detection much smaller than a whole LED at its triangulated
-  // depth is flagged partly hidden rather than given a biased position.
-  vision::LedSizeCheck red_size{.radius_m = 0.012};
-  vision::LedSizeCheck blue_size{.radius_m = 0.006};
+  // 0.8 let a moving hand lag ~4 px RMS; 1.2 halves that with no overshoot on steps. The
+  // signs come from the rig's gaze axes (resolve_roles).
   vision::FixationConfig fixation{.gain = 1.2, .max_step_rad = 0.15, .tolerance_px = 2.0,
                                   .tick_s = 0.040, .pan_sign = +1.0, .tilt_sign = +1.0};
   // A rig whose step or observation fails this many ticks in a row (a device that stopped
@@ -87,22 +69,16 @@ struct TickView {
   Eigen::Vector3d fixating_posture{0, 0, 0};  // (pan, tilt, vergence) rad
 };
 
-// A rig file's home (RigConfig::home, joint name -> position) over `home`, the
-// positions of `joints` in that order: the file's entries replace theirs by name, the
-// others stay.
-void apply_rig_home(std::vector<double>& home, const std::vector<std::string>& joints,
-                    const std::vector<std::pair<std::string, double>>& rig_home);
-
-// Throws std::runtime_error listing everything the hand-eye experiments (track, train,
-// evaluate, reach, reproduce) need that `rig` lacks: an arm group with the experiment
-// joints, a head group with pan and tilt, a stereo camera and, in simulation, the hand
-// LED link; and what the rig has instead. The HandEyeLoop checks it first.
-void require_hand_eye_rig(rig::Rig& rig, const ExperimentJoints& joints);
+// `base` with the roles' joints, home (unless `base` has one), marker colours and radii
+// and fixation signs.
+HandEyeConfig with_roles(HandEyeConfig base, const RigRoles& roles);
 
 class HandEyeLoop {
  public:
-  // The rig must be active and have "arm" and "head" joint groups and a stereo camera.
-  // Throws std::invalid_argument when a configured joint is not in its group.
+  // The rig must be active and have the arm and gaze joint groups and a stereo camera.
+  // A config whose joints are not named takes the rig's roles (resolve_roles, which
+  // throws naming the experiments: key at fault). Throws std::invalid_argument when a
+  // configured joint is not in its group.
   HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config);
 
   // Arm targets for the two experiment joints (rad); the others hold `home`.
@@ -130,16 +106,28 @@ class HandEyeLoop {
   // backend's buffers until the next tick: clone to keep them.
   const rig::Observation& observation() const { return observation_; }
   const vision::StereoGeometry& stereo_geometry() const { return geometry_; }
+  // The rig's roles (ranges, starts, signs) and the settings this loop runs with.
+  const RigRoles& roles() const { return roles_; }
+  const HandEyeConfig& config() const { return config_; }
   long ticks() const { return ticks_; }
+  // Ticks on which the followed marker was fixated, and on which the hand marker was seen
+  // by both eyes: what a protocol that found too few samples reports.
+  long fixated_ticks() const { return fixated_ticks_; }
+  long hand_seen_ticks() const { return hand_seen_ticks_; }
   // Frames read as regions of interest that held everything the search needed, and
   // those read again whole because they did not.
   long region_frames() const { return region_frames_; }
   long whole_rereads() const { return whole_rereads_; }
+  // Detections rejected as no marker (too large at their depth, or not round): a lit
+  // coloured part of the robot, say.
+  long implausible_detections() const { return implausible_; }
   // Arm joint limits of the experiment joints (rad).
   Eigen::Vector2d arm_lower() const { return arm_lower_; }
   Eigen::Vector2d arm_upper() const { return arm_upper_; }
 
  private:
+  rig::JointGroup& arm_group() { return rig_.joint_group(config_.joints.arm_group); }
+  rig::JointGroup& gaze_group() { return rig_.joint_group(config_.joints.gaze_group); }
   void count_failure(const rig::Status& s);  // throws after max_failed_ticks in a row
   // The LEDs of this tick's frame into `view`, reading the whole frame again when the
   // regions it had were not enough; then asks for the next tick's regions.
@@ -147,11 +135,13 @@ class HandEyeLoop {
   bool use_regions() const;
 
   rig::Rig& rig_;
+  RigRoles roles_;
   HandEyeConfig config_;
   vision::LedTracker tracker_;
   vision::FixationController fixation_;
   vision::StereoGeometry geometry_;
   std::size_t joint0_, joint1_, pan_, tilt_;
+  std::optional<std::size_t> vergence_;
   std::vector<double> arm_command_;
   Eigen::Vector2d arm_target_{0, 0}, head_target_{0, 0};
   Eigen::Vector2d arm_lower_, arm_upper_;
@@ -160,7 +150,8 @@ class HandEyeLoop {
   cv::Rect next_left_, next_right_;  // regions of interest for the next tick's frame (empty: whole)
   rig::Observation observation_;
   long ticks_ = 0;
-  long region_frames_ = 0, whole_rereads_ = 0;
+  long region_frames_ = 0, whole_rereads_ = 0, implausible_ = 0;
+  long fixated_ticks_ = 0, hand_seen_ticks_ = 0;
   int failed_in_a_row_ = 0;
 };
 

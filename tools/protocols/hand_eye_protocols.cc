@@ -182,8 +182,10 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
     Eigen::Vector2d target_left, target_right;
     if (place_led) {
       // The blue LED where the hand LED is; from the start posture the head finds it.
-      Eigen::Vector3d led_world;
-      if (!truth->link_position("hand_led", led_world) || !placer->place(led_world)) {
+      const rig::ExperimentRoles& roles = loop.roles().named;
+      Eigen::Isometry3d marker_link;
+      const bool known = static_cast<bool>(truth->link_pose(roles.marker_link, marker_link));
+      if (!known || !placer->place(marker_link * roles.marker_offset)) {
         trials.push_back(trial);
         continue;
       }
@@ -255,6 +257,21 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
   }
   if (place_led) (void)placer->hide();
   return trials;
+}
+
+std::string FixationTally::text() const {
+  return "the hand was fixated in " + std::to_string(fixated) + " of " + std::to_string(ticks) +
+         " ticks (seen by both eyes in " + std::to_string(hand_seen) + ")";
+}
+
+void require_samples(const SampleSet& samples, const FixationTally& tally, const std::string& what,
+                     const RigRoles& roles) {
+  if (samples.size() > 0) return;
+  const rig::ExperimentRoles& r = roles.named;
+  throw std::runtime_error(what + ": " + tally.text() + ", so there are no samples. Is the hand marker (link '" +
+                           r.marker_link + "', " + rig::to_string(r.marker_color) +
+                           ") in view of both cameras from the gaze start, and do the joints '" + r.pan_joint +
+                           "' and '" + r.tilt_joint + "' turn the cameras (experiments: in the rig file)?");
 }
 
 const char* reach_target_name(ReachTarget target) {

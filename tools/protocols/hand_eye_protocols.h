@@ -107,6 +107,24 @@ std::vector<ReachTrial> run_reaching(HandEyeLoop& loop, const learner::HebbianNe
                                      const learner::HebbianNetwork& stage2, const ReachProtocol& protocol,
                                      const Progress& progress = {});
 
+// What the head did while a protocol collected: ticks, and those on which the hand was
+// seen by both eyes and fixated (HandEyeLoop's counters, from one moment to another).
+struct FixationTally {
+  long ticks = 0, hand_seen = 0, fixated = 0;
+  static FixationTally of(const HandEyeLoop& loop) { return {loop.ticks(), loop.hand_seen_ticks(), loop.fixated_ticks()}; }
+  FixationTally since(const FixationTally& start) const {
+    return {ticks - start.ticks, hand_seen - start.hand_seen, fixated - start.fixated};
+  }
+  // "the hand was fixated in N of M ticks (seen by both eyes in K)"
+  std::string text() const;
+};
+
+// Throws std::runtime_error "WHAT: the hand was fixated in N of M ticks (...); no samples"
+// with the rig's roles when `samples` is empty: a protocol that saw no hand says so before
+// anything trains on nothing.
+void require_samples(const SampleSet& samples, const FixationTally& tally, const std::string& what,
+                     const RigRoles& roles);
+
 // Target-minus-hand pixel differences (dy, dx_left, dx_right) from the two eyes' positions.
 Eigen::Vector3d pixel_differences(const Eigen::Vector2d& target_left, const Eigen::Vector2d& target_right,
                                   const Eigen::Vector2d& hand_left, const Eigen::Vector2d& hand_right);

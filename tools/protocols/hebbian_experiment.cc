@@ -222,10 +222,15 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
 
 }  // namespace
 
-HebbianExperimentConfig HebbianExperimentConfig::full() {
-  HebbianExperimentConfig c;
-  c.hand_eye.joints.home = {0.0, 0.0, M_PI / 2, 0.0, M_PI / 2, -M_PI / 6, 0.0};
-  return c;
+HebbianExperimentConfig HebbianExperimentConfig::full() { return HebbianExperimentConfig{}; }
+
+HebbianExperimentConfig with_roles(HebbianExperimentConfig config, const RigRoles& roles) {
+  config.stage1.motion.lower = roles.stage1.lower;
+  config.stage1.motion.upper = roles.stage1.upper;
+  config.stage2.lower = config.reach.lower = roles.stage2.lower;
+  config.stage2.upper = config.reach.upper = roles.stage2.upper;
+  config.validate();
+  return config;
 }
 
 HebbianExperimentConfig HebbianExperimentConfig::quick() {
@@ -388,12 +393,13 @@ double best_reach_gain(const std::vector<ReachGainTrial>& measured) {
   return best->gain;
 }
 
-HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExperimentConfig& config,
+HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExperimentConfig& given,
                                                const std::filesystem::path& out, const std::string& rig_label) {
-  config.validate();
+  given.validate();
   const auto start = std::chrono::steady_clock::now();
   HebbianExperimentResult result;
-  HandEyeLoop loop(rig, config.hand_eye);
+  HandEyeLoop loop(rig, given.hand_eye);
+  const HebbianExperimentConfig config = with_roles(given, loop.roles());
   const bool bars = config.progress;
   // Wall time per phase, for metrics.json: where a run's time goes.
   auto phase_start = start;
@@ -404,13 +410,22 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
   };
   const double wrong_threshold = kWrongDirectionThresholdRad;
 
+  // Every collection must have found the hand: else say how often the head had it
+  // before anything trains on nothing.
+  FixationTally tally = FixationTally::of(loop);
+  auto collected = [&](const SampleSet& samples, const std::string& what) {
+    require_samples(samples, FixationTally::of(loop).since(tally), what, loop.roles());
+    tally = FixationTally::of(loop);
+  };
   // Stage 1.
   result.stage1.train = with_progress(bars, "stage 1: training data", config.stage1.training_samples,
                                       [&](const Progress& p) {
                                         return collect_stage1_training(loop, config.stage1, p, &result.stage1_as_read);
                                       });
+  collected(result.stage1.train, "stage 1: training data");
   result.stage1.test = with_progress(bars, "stage 1: test poses", config.stage1.test_poses,
                                      [&](const Progress& p) { return collect_stage1_test(loop, config.stage1, p); });
+  collected(result.stage1.test, "stage 1: test poses");
   phase_done("stage1_collect");
   fit_and_evaluate(result.stage1, config.network, config.sweep, config.sweep_options, stage1_motor_range(config),
                    wrong_threshold);
@@ -423,10 +438,12 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
   const long stage2_total = static_cast<long>(config.stage2.origins) * config.stage2.samples_per_origin;
   result.stage2.train = with_progress(bars, "stage 2: training data", stage2_total,
                                       [&](const Progress& p) { return collect_stage2(loop, config.stage2, p); });
+  collected(result.stage2.train, "stage 2: training data");
   const Stage2Protocol test_protocol = stage2_test_protocol(config);
   result.stage2.test = with_progress(bars, "stage 2: test data",
                                      static_cast<long>(test_protocol.origins) * test_protocol.samples_per_origin,
                                      [&](const Progress& p) { return collect_stage2(loop, test_protocol, p); });
+  collected(result.stage2.test, "stage 2: test data");
   phase_done("stage2_collect");
   fit_and_evaluate(result.stage2, config.network, config.sweep, config.sweep_options, stage2_motor_range(config),
                    wrong_threshold);

@@ -43,6 +43,7 @@ struct HebbianExperimentConfig {
   bool progress = true;  // progress bars (drawn only on a terminal)
 
   // The paper's sizes: 7,000 stage-1 updates, 45 x 100 stage-2 updates, 100 reaching tests.
+  // The joints, home and ranges are the rig's roles' (with_roles, HandEyeLoop).
   static HebbianExperimentConfig full();
   // A few minutes: for the demo and for checks.
   static HebbianExperimentConfig quick();
@@ -107,6 +108,10 @@ struct HebbianExperimentResult {
   long peak_rss_kb = 0;
   nlohmann::json metrics;  // what metrics.json holds
 };
+
+// `config` with the ranges of the rig's roles: stage 1's motion, stage 2's origins and the
+// reaching targets (ExperimentRoles::stage1, stage2). Throws as validate().
+HebbianExperimentConfig with_roles(HebbianExperimentConfig config, const RigRoles& roles);
 
 // Motor scalers: stage 1 maps the joint range of its motion, stage 2 the +-max_offset range.
 learner::LinearScaler stage1_motor_range(const HebbianExperimentConfig& config);

@@ -142,13 +142,17 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   };
   const auto wall_start = std::chrono::steady_clock::now();
 
-  // Teacher joint i is arm group joint arm_index[i].
-  const rig::JointGroupSpec& arm_spec = rig.arm().spec();
+  // The rig's arm and gaze groups (its roles); teacher joint i is arm group joint arm_index[i].
+  const RigRoles roles = resolve_roles(rig);
+  const std::string arm_group = roles.joints.arm_group, gaze_group = roles.joints.gaze_group;
+  rig::JointGroup& arm = rig.joint_group(arm_group);
+  rig::JointGroup& head = rig.joint_group(gaze_group);
+  const rig::JointGroupSpec& arm_spec = arm.spec();
   std::vector<std::size_t> arm_index;
   for (const auto& name : teacher.config().arm_joints) arm_index.push_back(arm_spec.index(name));
-  const std::size_t pan = rig.head().spec().index(teacher.config().pan_joint);
-  const std::size_t tilt = rig.head().spec().index(teacher.config().tilt_joint);
-  std::vector<double> start = rig.arm().last_command();
+  const std::size_t pan = head.spec().index(teacher.config().pan_joint);
+  const std::size_t tilt = head.spec().index(teacher.config().tilt_joint);
+  std::vector<double> start = arm.last_command();
   for (int i = 0; i < kPointingArmJoints; ++i) start[arm_index[i]] = teacher.start_posture()[i];
   // The cyclopean camera's pose at a head posture: ground truth when placed, else the
   // forward kinematics of the measured pan and tilt.
@@ -178,7 +182,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   };
   auto measured_head = [&] {
     rig::JointGroupState head_state;
-    check_status(rig.head().read(head_state), "head state");
+    check_status(head.read(head_state), "head state");
     return Eigen::Vector2d(head_state.position.at(pan), head_state.position.at(tilt));
   };
 
@@ -186,7 +190,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   HandEyeConfig hand_eye = config.hand_eye;
   hand_eye.joints.home = start;
   HandEyeLoop loop(rig, hand_eye);
-  loop.command_arm({start[arm_spec.index(hand_eye.joints.joint0)], start[arm_spec.index(hand_eye.joints.joint1)]});
+  loop.command_arm({start[arm_spec.index(loop.config().joints.joint0)], start[arm_spec.index(loop.config().joints.joint1)]});
   if (placer) check_status(placer->place(config.cube.centre()), "placing the ball");
   ask(-1);
   // The head turns towards the workspace (the robot knows where it is) until both eyes
@@ -206,7 +210,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
                              std::to_string(config.fixation_max_ticks) + " ticks (last error " +
                              exact_number(fixated.fixation.error_px) + " px, status " + fixated.status.to_string() + ")" +
                              (placed ? "" : "; a presented ball must be shown at the cube centre first"));
-  const std::vector<double> head_hold = rig.head().last_command();
+  const std::vector<double> head_hold = head.last_command();
 
   // 2. Every corner of the cube must be inside both images at that posture (each eye
   // half the baseline from the cyclopean frame along its x axis).
@@ -255,8 +259,8 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   vision::StereoLedObservation seen;
   vision::StereoPoint point;
   auto look_once = [&] {
-    check_status(rig.write("arm", rig::JointCommand::position(arm_command)), "arm command");
-    check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
+    check_status(rig.write(arm_group, rig::JointCommand::position(arm_command)), "arm command");
+    check_status(rig.write(gaze_group, rig::JointCommand::position(head_hold)), "head command");
     check_status(rig.step(), "step");
     ++ticks;
     const rig::Status observed = rig.observe(obs);
@@ -308,7 +312,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
       presentation_ticks += t + 1;
       previous_ball = point.position_m;
     }
-    Eigen::Vector2d head_now(obs.joint_state("head").position.at(pan), obs.joint_state("head").position.at(tilt));
+    Eigen::Vector2d head_now(obs.joint_state(gaze_group).position.at(pan), obs.joint_state(gaze_group).position.at(tilt));
     if (config.fixate_each_ball) {
       // The head fixates this ball (the arm meanwhile returns to the start posture), and
       // the pixels are read there; afterwards it goes back to the cube-centre posture.
@@ -358,14 +362,14 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
     // The teacher reaches for the triangulated ball; the arm is driven to that posture.
     const TeacherSolution s = teacher.solve(triangulated);
     for (int i = 0; i < kPointingArmJoints; ++i) arm_command[arm_index[i]] = s.joints[i];
-    check_status(rig.write("arm", rig::JointCommand::position(arm_command)), "arm command");
+    check_status(rig.write(arm_group, rig::JointCommand::position(arm_command)), "arm command");
     int t = 0;
     double error = 0;
     for (; t < config.drive_max_ticks; ++t) {
-      check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
+      check_status(rig.write(gaze_group, rig::JointCommand::position(head_hold)), "head command");
       check_status(rig.step(), "step");
       ++ticks;
-      state_after_step(rig.arm(), arm_state);
+      state_after_step(arm, arm_state);
       error = 0;
       for (int i = 0; i < kPointingArmJoints; ++i)
         error = std::max(error, std::abs(arm_state.position[arm_index[i]] - s.joints[i]));
@@ -375,12 +379,12 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
     if (config.fixate_each_ball) {
       loop.command_head({head_hold[pan], head_hold[tilt]});
       for (int k = 0; k < config.fixation_max_ticks; ++k) {
-        check_status(rig.write("arm", rig::JointCommand::position(arm_command)), "arm command");
-        check_status(rig.write("head", rig::JointCommand::position(head_hold)), "head command");
+        check_status(rig.write(arm_group, rig::JointCommand::position(arm_command)), "arm command");
+        check_status(rig.write(gaze_group, rig::JointCommand::position(head_hold)), "head command");
         check_status(rig.step(), "step");
         ++ticks;
         rig::JointGroupState head_state;
-        state_after_step(rig.head(), head_state);
+        state_after_step(head, head_state);
         if (std::max(std::abs(head_state.position[pan] - head_hold[pan]), std::abs(head_state.position[tilt] - head_hold[tilt])) < 2e-3)
           break;
       }
@@ -389,10 +393,13 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
     Eigen::VectorXd measured(kPointingArmJoints);
     for (int i = 0; i < kPointingArmJoints; ++i) measured[i] = arm_state.position[arm_index[i]];
     Eigen::Vector3d hand;
-    if (truth)
-      check_status(truth->link_position(teacher.config().hand_link, hand), "hand position");
-    else
+    if (truth) {
+      Eigen::Isometry3d hand_link;
+      check_status(truth->link_pose(teacher.config().hand_link, hand_link), "hand position");
+      hand = hand_link * teacher.config().hand_offset;
+    } else {
       hand = teacher.hand_position(measured);
+    }
     data.joints.row(n) = s.joints.transpose();
     data.joints_measured.row(n) = measured.transpose();
     data.hand.row(n) = hand.transpose();

@@ -34,9 +34,9 @@ const std::vector<std::pair<std::string, std::string>>& pointing_csv_columns() {
         {"fix_tilt", "tilt that would fixate the triangulated ball (rad)"},
         {"fix_vergence", "vergence 2 atan(B / 2 r) at the triangulated ball's range r (rad)"}};
     for (int j = 1; j <= kPointingArmJoints; ++j)
-      c.emplace_back("q" + std::to_string(j), "teacher's IK angle of arm_joint_" + std::to_string(j) + " (rad)");
+      c.emplace_back("q" + std::to_string(j), "teacher's IK angle of pointing joint " + std::to_string(j) + " (experiments.pointing.joints, rad)");
     for (int j = 1; j <= kPointingArmJoints; ++j)
-      c.emplace_back("qm" + std::to_string(j), "measured angle of arm_joint_" + std::to_string(j) + " after driving (rad)");
+      c.emplace_back("qm" + std::to_string(j), "measured angle of pointing joint " + std::to_string(j) + " after driving (rad)");
     for (const char* a : {"x", "y", "z"})
       c.emplace_back(std::string("hand_") + a, "hand LED after driving (world, m): rig ground truth, or the forward kinematics of qm1..qm7 for presented balls");
     for (const char* a : {"x", "y", "z"})

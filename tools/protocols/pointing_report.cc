@@ -157,10 +157,14 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "## Data\n\n";
   const std::vector<double> zero{0, 0, 0};
   const std::vector<double> lo = data.info.value("cube_lo_m", zero), hi = data.info.value("cube_hi_m", zero);
-  md << "- The \"ball\" is the rig's blue target LED sphere (radius 12 mm), shown by the rig's target placer at "
+  const double ball_radius_m = run.value("ball_radius_m", 0.0);
+  md << "- The \"ball\" is the rig's target marker"
+     << (ball_radius_m > 0 ? " (a sphere of radius " + f(ball_radius_m * 1000, 0) + " mm)" : std::string())
+     << ", shown by the rig's target placer at "
         "uniformly random positions in an axis-aligned box, x in [" << f(lo[0], 2) << ", " << f(hi[0], 2) << "], y in ["
      << f(lo[1], 2) << ", " << f(hi[1], 2) << "], z in [" << f(lo[2], 2) << ", " << f(hi[2], 2)
-     << "] m (world; the rig file's `pointing_cube:` or the experiment's own), beyond the arm's reach (0.98 m): the "
+     << "] m (world; the rig file's `pointing_cube:` or the experiment's own), beyond the arm's reach ("
+     << f(teacher.config().reach_m, 2) << " m): the "
         "balls are " << f(beyond_min, 3) << " to " << f(beyond_max, 3) << " m from the shoulder.\n";
   md << "- " << data.size() << " samples, " << train.size() << " training and " << test.size()
      << " test, drawn at random from the seed " << data.info.value("seed", 0) << ".\n";
@@ -181,8 +185,8 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "- The ball's pixel coordinates are found by our LED detector (full-frame search, sub-pixel centroid); the teacher "
         "triangulates them (vision/stereo_geometry.h) and maps the point to the world with the cyclopean camera's pose "
         "(" << (data.info.value("camera_pose_source", std::string("ground truth")) == "ground truth"
-                   ? "rig ground truth of `camera_optical_frame`: the robot knows its head posture"
-                   : "forward kinematics of the measured head joints") << "). ";
+                   ? "rig ground truth of `" + teacher.config().camera_frame + "`: the robot knows its head posture"
+                   : std::string("forward kinematics of the measured head joints")) << "). ";
   if (data.has_ball_truth())
     md << "Mean distance between the triangulated and the true ball: " << f(tri_err, 2) << " cm (test rows; depth part "
        << f(tri_depth_abs, 2) << " cm). ";
@@ -203,7 +207,8 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
     md << " Other noise: the pixelisation of the LED's centroid and the rig's sensor noise (render noise_stddev in the "
           "rig file, 0 in sim.yaml).\n";
   }
-  md << "- Teacher: damped-least-squares IK (model/kinematics.h, all 7 arm joints, the `hand_led` point) towards the "
+  md << "- Teacher: damped-least-squares IK (model/kinematics.h, all 7 arm joints, the `" << teacher.config().hand_link
+     << "` point) towards the "
         "triangulated ball projected onto a sphere of " << f(teacher.config().reach_radius_m, 2) << " m around the shoulder "
         "(the paper: \"the target hand position is projected to the outer hull of the 3D egosphere\"); the arm then "
         "points at the ball (shoulder, hand and ball collinear, checked in tests). Every solve starts from one fixed "

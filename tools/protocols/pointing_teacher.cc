@@ -1,5 +1,7 @@
 #include "tools/protocols/pointing_teacher.h"
 
+#include "tools/protocols/experiment_roles.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -14,6 +16,9 @@ void PointingTeacherConfig::validate() const {
                                 " angles, expected " + std::to_string(arm_joints.size()));
   for (double q : home_posture)
     if (!std::isfinite(q)) throw std::invalid_argument("pointing teacher: home_posture has a non-finite angle");
+  if (!(reach_m > 0) || !std::isfinite(reach_m))
+    throw std::invalid_argument("pointing teacher: reach_m = " + std::to_string(reach_m) + " must be > 0");
+  if (!hand_offset.allFinite()) throw std::invalid_argument("pointing teacher: hand_offset is not finite");
   if (!(reach_radius_m > 0) || !std::isfinite(reach_radius_m))
     throw std::invalid_argument("pointing teacher: reach_radius_m = " + std::to_string(reach_radius_m) + " must be > 0");
   if (!(baseline_m > 0) || !std::isfinite(baseline_m))
@@ -52,12 +57,23 @@ PointingTeacher::PointingTeacher(std::shared_ptr<const model::RobotModel> robot,
   const Eigen::Isometry3d base = poses[model_->joint(config_.pan_joint).parent_link];
   head_base_world_inv_ = base.inverse();
   cyclopean_in_base_ = head_base_world_inv_ * poses[model_->link_index(config_.camera_frame)].translation();
-  // The head's signs as vision derives them, from the joint axes in the head's base frame.
-  auto axis_in_base = [&](const std::string& name) -> Eigen::Vector3d {
+  // The optical frame at rest in the head's base frame. One within 1e-6 of axis-aligned is
+  // taken as exactly so: URDF rpy angles written to 8 decimals (1.57079633) do not move
+  // the fixation angles' last bits.
+  optical_in_base_ = base.linear().transpose() * poses[camera_link_].linear();
+  const Eigen::Matrix3d snapped = optical_in_base_.array().round().matrix();
+  if ((optical_in_base_ - snapped).cwiseAbs().maxCoeff() < 1e-6 && std::abs(snapped.determinant() - 1.0) < 1e-12)
+    optical_in_base_ = snapped;
+  // The head's signs from its joint axes in the optical frame at rest (gaze_signs).
+  auto axis_in_optical = [&](const std::string& name) -> Eigen::Vector3d {
     const model::Joint& j = model_->joint(name);
-    return base.linear().transpose() * (poses[j.child_link].linear() * j.axis);
+    return optical_in_base_.transpose() * (base.linear().transpose() * (poses[j.child_link].linear() * j.axis));
   };
-  head_signs_ = vision::fixation_signs_from_axes(axis_in_base(config_.pan_joint), axis_in_base(config_.tilt_joint));
+  try {
+    head_signs_ = gaze_signs(axis_in_optical(config_.pan_joint), axis_in_optical(config_.tilt_joint));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("pointing teacher: ") + e.what());
+  }
 
   start_ = Eigen::Map<const Eigen::VectorXd>(config_.home_posture.data(), kPointingArmJoints);
   if (config_.start_target.allFinite()) start_ = solve(config_.start_target).joints;
@@ -78,10 +94,10 @@ TeacherSolution PointingTeacher::solve(const Eigen::Vector3d& target_world) cons
   const bool beyond = d.norm() > config_.reach_radius_m;
   out.aim = beyond ? Eigen::Vector3d(shoulder_ + d * (config_.reach_radius_m / d.norm())) : target_world;
   const model::IkResult ik = kinematics_->solve_position_ik(kinematics_->clamp(full_q(start_)), hand_link_,
-                                                          Eigen::Vector3d::Zero(), out.aim, arm_q_, config_.ik);
+                                                          config_.hand_offset, out.aim, arm_q_, config_.ik);
   out.joints.resize(kPointingArmJoints);
   for (int i = 0; i < kPointingArmJoints; ++i) out.joints[i] = ik.q[arm_q_[i]];
-  out.hand = kinematics_->point_position(ik.q, hand_link_, Eigen::Vector3d::Zero());
+  out.hand = kinematics_->point_position(ik.q, hand_link_, config_.hand_offset);
   out.error_m = (target_world - out.hand).norm();
   out.aim_error_m = ik.error;
   out.iterations = ik.iterations;
@@ -90,7 +106,7 @@ TeacherSolution PointingTeacher::solve(const Eigen::Vector3d& target_world) cons
 }
 
 Eigen::Vector3d PointingTeacher::hand_position(const Eigen::VectorXd& arm_joints) const {
-  return kinematics_->point_position(full_q(arm_joints), hand_link_, Eigen::Vector3d::Zero());
+  return kinematics_->point_position(full_q(arm_joints), hand_link_, config_.hand_offset);
 }
 
 Eigen::Isometry3d PointingTeacher::camera_pose(double pan, double tilt) const {
@@ -114,8 +130,8 @@ Eigen::Vector3d PointingTeacher::fixating_head_posture(const Eigen::Vector3d& po
   const Eigen::Vector3d p = head_base_world_inv_ * point_world - cyclopean_in_base_;
   const double r = p.norm();
   // The point in the optical frame the head has at pan = tilt = 0 (x right, y down, z
-  // forward), turned by the paper's fixation angles with the signs of this URDF's axes.
-  const Eigen::Vector2d turn = vision::FixationController::line_of_sight_correction({-p.y(), -p.z(), p.x()});
+  // forward), turned by the paper's fixation angles with the signs of this model's axes.
+  const Eigen::Vector2d turn = vision::FixationController::line_of_sight_correction(optical_in_base_.transpose() * p);
   return {head_signs_.pan_sign * turn[0], head_signs_.tilt_sign * turn[1],
           r > 0 ? vision::vergence_from_depth(r, config_.baseline_m) : M_PI};
 }

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,26 +24,30 @@ namespace eyehand::protocols {
 inline constexpr int kPointingArmJoints = 7;
 
 struct PointingTeacherConfig {
+  // Every name and length below comes from the rig's roles (pointing_teacher_config in
+  // tools/protocols/experiment_roles.h); the defaults name nothing.
   // The arm joints the teacher moves, in the order of every joint vector of the experiment.
-  std::vector<std::string> arm_joints{"arm_joint_1", "arm_joint_2", "arm_joint_3", "arm_joint_4",
-                                      "arm_joint_5", "arm_joint_6", "arm_joint_7"};
-  // The rig's home posture (assets/README.md, rad, arm_joints order), elbow bent.
-  std::vector<double> home_posture{0.0, -0.0872664626, 1.5707963268, 1.2217304764, 1.5707963268, -0.5235987756, 0.0};
+  std::vector<std::string> arm_joints;
+  // The IK's first seed (rad, arm_joints order).
+  std::vector<double> home_posture;
   // Every IK solve starts from one fixed posture: the solution, from home_posture, for this
-  // point (world, m; default the centre of the default ball cube). From the home posture
-  // directly the 7-joint DLS solution flips branch (arm_joint_1 by ~2 rad) when the ball
-  // crosses the shoulder's height; from a posture that already points into the cube it is
-  // a smooth function of the target (< 0.015 rad per 5 mm over the cube). NaN: start from home.
-  Eigen::Vector3d start_target{1.40, -0.75, 1.35};
-  // Radius (m) of the sphere around the shoulder onto which out-of-reach targets are
-  // projected: a little inside the 0.98 m reach, where the arm is not singular.
-  double reach_radius_m = 0.95;
-  std::string hand_link = "hand_led";            // the point that reaches / points
-  std::string shoulder_joint = "arm_joint_2";    // its axis (on arm_joint_1's) is the shoulder
-  std::string pan_joint = "head_pan_joint";
-  std::string tilt_joint = "head_tilt_joint";
-  std::string camera_frame = "camera_optical_frame";  // cyclopean, on the pan and tilt axes
-  double baseline_m = 0.12;                      // for the vergence of a fixating posture
+  // point (world, m). From a posture that already points into the ball's cube the 7-joint
+  // DLS solution is a smooth function of the target (on eyehand's arm, < 0.015 rad per
+  // 5 mm over the cube; from its home it flips branch when the ball crosses the shoulder's
+  // height). NaN: start from home.
+  Eigen::Vector3d start_target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  // The arm's reach (m) from the shoulder, and the radius (m) of the sphere around the
+  // shoulder onto which out-of-reach targets are projected: a little inside the reach,
+  // where the arm is not singular.
+  double reach_m = 0.0;
+  double reach_radius_m = 0.0;
+  std::string hand_link;                                 // the point that reaches / points:
+  Eigen::Vector3d hand_offset = Eigen::Vector3d::Zero();  // this point of hand_link (m)
+  std::string shoulder_joint;  // its child frame's origin is the shoulder
+  std::string pan_joint;
+  std::string tilt_joint;
+  std::string camera_frame;    // the cyclopean optical frame
+  double baseline_m = 0.12;    // for the vergence of a fixating posture; the rig's stereo baseline
   // A stretched arm is singular: more iterations than the library default let the
   // adaptive damping settle there.
   model::IkOptions ik{.damping = 0.05, .max_iterations = 400, .tolerance = 1e-4, .max_step = 0.2};
@@ -73,13 +78,15 @@ class PointingTeacher {
   // Throws std::invalid_argument on a wrong size.
   Eigen::Vector3d hand_position(const Eigen::VectorXd& arm_joints) const;
   // The same row by row: N x 7 -> N x 3.
-  Eigen::MatrixXd hand_positions(const Eigen::MatrixXd& arm_joint_rows) const;
-  // The shoulder (m, world): the arm_joint_2 frame's origin, on the roll axis of arm_joint_1,
-  // so it does not move with the arm.
+  Eigen::MatrixXd hand_positions(const Eigen::MatrixXd& rows) const;
+  // The shoulder (m, world): the shoulder joint's frame origin, which on an arm whose first
+  // joints' axes meet there does not move with the arm.
   const Eigen::Vector3d& shoulder() const { return shoulder_; }
   // The head posture (pan, tilt, vergence; rad) whose cyclopean line of sight passes through
-  // `point_world`: pan = atan2(p_y, p_x), tilt = atan2(p_z, hypot(p_x, p_y)) with p the point
-  // relative to the cyclopean centre in the pan joint's parent frame; vergence 2 atan(B / 2r).
+  // `point_world`: the paper's fixation angles of the point relative to the cyclopean
+  // centre, in the optical frame the head has at pan = tilt = 0 (exact when both axes pass
+  // through the cyclopean centre, as on a pan-tilt unit), with the signs of the model's
+  // axes; vergence 2 atan(B / 2r).
   Eigen::Vector3d fixating_head_posture(const Eigen::Vector3d& point_world) const;
   // The cyclopean camera centre (m, world): on the pan and tilt axes, so it does not move
   // with the head. Distances "from the head" are measured from here.
@@ -110,8 +117,9 @@ class PointingTeacher {
   Eigen::Vector3d shoulder_{0, 0, 0};
   Eigen::VectorXd start_;
   Eigen::Isometry3d head_base_world_inv_ = Eigen::Isometry3d::Identity();  // world -> pan parent frame
+  Eigen::Matrix3d optical_in_base_ = Eigen::Matrix3d::Identity();          // the rest optical frame in it
   Eigen::Vector3d cyclopean_in_base_{0, 0, 0};
-  vision::FixationSigns head_signs_;  // from the URDF's pan and tilt axes (vision/fixation.h)
+  vision::FixationSigns head_signs_;  // from the model's pan and tilt axes (gaze_signs)
 };
 
 }  // namespace eyehand::protocols

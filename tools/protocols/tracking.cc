@@ -1,7 +1,6 @@
 #include "tools/protocols/tracking.h"
 #include "tools/protocols/require.h"
 
-#include "model/home_posture.h"
 #include "rig/atomic_file.h"
 #include "tools/protocols/plot.h"
 #include "vision/overlay.h"
@@ -41,34 +40,44 @@ TrackingSample sample_of(const TickView& view, long tick, const vision::StereoGe
 
 }  // namespace
 
-HandEyeConfig experiment_hand_eye_config() {
-  HandEyeConfig config;
-  config.joints.home.clear();
-  for (int i = 1; i <= 7; ++i) config.joints.home.push_back(model::home_position("arm_joint_" + std::to_string(i)));
-  return config;
-}
+HandEyeConfig experiment_hand_eye_config() { return HandEyeConfig{}; }
 
 void TrackingConfig::validate() const {
   require(ticks > 0, "tracking: ticks must be positive, got " + std::to_string(ticks));
   require(warmup_ticks >= 0, "tracking: warmup_ticks must not be negative, got " + std::to_string(warmup_ticks));
-  require(start.allFinite(), "tracking: start must be finite");
-  require(start_head.allFinite(), "tracking: start_head must be finite");
+  require(!start || start->allFinite(), "tracking: start must be finite");
+  require(!start_head || start_head->allFinite(), "tracking: start_head must be finite");
   motion.validate();
-  require((start.array() >= motion.lower.array()).all() && (start.array() <= motion.upper.array()).all(),
-          "tracking: start (" + std::to_string(degrees(start[0])) + ", " + std::to_string(degrees(start[1])) +
-              ") deg is outside the motion's range");
+  if (start)
+    require((start->array() >= motion.lower.array()).all() && (start->array() <= motion.upper.array()).all(),
+            "tracking: start (" + std::to_string(degrees((*start)[0])) + ", " + std::to_string(degrees((*start)[1])) +
+                ") deg is outside the motion's range");
+}
+
+TrackingConfig TrackingConfig::with_roles(const RigRoles& roles) const {
+  TrackingConfig c = *this;
+  if (!c.own_range) {
+    c.motion.lower = roles.stage1.lower;
+    c.motion.upper = roles.stage1.upper;
+  }
+  if (!c.start) c.start = roles.stage1_start;
+  if (!c.start_head) c.start_head = roles.gaze_start;
+  return c;
 }
 
 TrackingSummary summarize_tracking(const std::vector<TrackingSample>& samples) {
   TrackingSummary summary;
   summary.ticks = static_cast<long>(samples.size());
   double sum_sq = 0.0, max_error = 0.0;
-  long seen = 0;
+  long seen = 0, lost_run = 0;
   for (const TrackingSample& s : samples) {
+    summary.ever_fixated = summary.ever_fixated || s.fixated;
     if (!std::isfinite(s.error_px)) {
       ++summary.lost_ticks;
+      summary.longest_lost_ticks = std::max(summary.longest_lost_ticks, ++lost_run);
       continue;
     }
+    lost_run = 0;
     sum_sq += s.error_px * s.error_px;
     max_error = std::max(max_error, s.error_px);
     ++seen;
@@ -80,30 +89,34 @@ TrackingSummary summarize_tracking(const std::vector<TrackingSample>& samples) {
   return summary;
 }
 
-TrackingRun run_tracking(HandEyeLoop& loop, const TrackingConfig& config, const TrackingTickHook& on_tick,
+TrackingRun run_tracking(HandEyeLoop& loop, const TrackingConfig& given, const TrackingTickHook& on_tick,
                          const TrackingProgress& progress) {
+  const TrackingConfig config = given.with_roles(loop.roles());
   config.validate();
+  const Eigen::Vector2d start = *config.start;
   TrackingRun run;
   loop.follow(vision::Led::kRed);
-  loop.command_head(config.start_head);
-  loop.command_arm(config.start);
+  loop.command_head(*config.start_head);
+  loop.command_arm(start);
   int fixated_in_a_row = 0, warmup = 0;
   for (; warmup < config.warmup_ticks && fixated_in_a_row < kFixatedHold; ++warmup) {
     const TickView view = loop.tick();
-    const bool arrived = (view.arm - config.start).cwiseAbs().maxCoeff() < kArmArrivedRad;
+    const bool arrived = (view.arm - start).cwiseAbs().maxCoeff() < kArmArrivedRad;
     fixated_in_a_row = arrived && view.fixation.fixated ? fixated_in_a_row + 1 : 0;
   }
 
-  Stage1Motion motion(config.motion, config.start, config.seed);
+  Stage1Motion motion(config.motion, start, config.seed);
   run.samples.reserve(config.ticks);
   for (long t = 0; t < config.ticks; ++t) {
     loop.command_arm(motion.next());
     const TickView view = loop.tick();
     run.samples.push_back(sample_of(view, t, loop.stereo_geometry()));
+    run.samples.back().fixated = view.fixation.fixated;
     if (on_tick) on_tick(run.samples.back(), view, loop.observation());
     if (progress) progress(t + 1, config.ticks);
   }
   run.summary = summarize_tracking(run.samples);
+  run.summary.implausible = loop.implausible_detections();
   run.summary.warmup_fixated = fixated_in_a_row >= kFixatedHold;
   run.summary.warmup_ticks = warmup;
   return run;

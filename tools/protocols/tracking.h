@@ -14,28 +14,32 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace eyehand::protocols {
 
-// The experiments' hand-eye settings on our rig: the arm's home posture of
-// assets/README.md (arm_joint_3 = arm_joint_5 = +90 deg, arm_joint_6 = -30 deg, the
-// others 0; the experiment joints are overwritten every tick), defaults otherwise.
+// The experiments' hand-eye settings: everything the rig's roles give (joints, home,
+// markers, signs) is filled in by the HandEyeLoop; defaults otherwise.
 HandEyeConfig experiment_hand_eye_config();
 
 struct TrackingConfig {
   int ticks = 750;         // recorded ticks of the motion (30 s at 25 Hz)
   int warmup_ticks = 100;  // at most: the arm to the motion's start and the head onto the hand
-  // Joint pair (rad) where the motion starts; the default is the middle of the range.
-  Eigen::Vector2d start{-5.0 * M_PI / 180.0, 70.0 * M_PI / 180.0};
+  // Joint pair (rad) where the motion starts; none: the rig's roles' stage-1 start.
+  std::optional<Eigen::Vector2d> start;
   // Head posture (pan, tilt), rad, commanded before the warm-up so that the hand at
-  // `start` is in view: our rig's hand at the range's middle is ~20 deg below the horizon.
-  Eigen::Vector2d start_head{0.0, -20.0 * M_PI / 180.0};
+  // `start` is in view; none: the roles' gaze start.
+  std::optional<Eigen::Vector2d> start_head;
+  // The motion; its range is the roles' stage-1 range unless `own_range`.
   Stage1MotionConfig motion;
+  bool own_range = false;
   std::uint64_t seed = 1;  // the motion's random joint-1 speeds
   // Throws std::invalid_argument naming the field (non-positive ticks, negative
   // warmup_ticks, a non-finite or out-of-range start, a bad motion).
   void validate() const;
+  // This config with what it leaves open taken from the roles.
+  TrackingConfig with_roles(const RigRoles& roles) const;
 };
 
 // One recorded tick. Pixels are px, angles rad.
@@ -47,6 +51,7 @@ struct TrackingSample {
   // Norm of the hand LED's cyclopean image position (mean of both eyes, centre-relative):
   // the fixation error. NaN when the LED is not seen by both eyes.
   double error_px = std::numeric_limits<double>::quiet_NaN();
+  bool fixated = false;    // the fixation error was within the tolerance
   double pan_rad = 0.0, tilt_rad = 0.0;  // measured head posture
   Eigen::Vector2d arm{0, 0};             // measured experiment joints
 };
@@ -58,6 +63,11 @@ struct TrackingSummary {
   double max_error_px = std::numeric_limits<double>::quiet_NaN();
   bool warmup_fixated = false;  // the head had the hand fixated when recording began
   int warmup_ticks = 0;         // ticks the warm-up took
+  long longest_lost_ticks = 0;  // the longest run of consecutive ticks without the hand
+  long implausible = 0;         // detections rejected as no marker (vision/led_plausibility.h)
+  // Whether the hand was fixated (seen by both eyes and within the fixation tolerance) on
+  // any recorded tick.
+  bool ever_fixated = false;
 };
 
 struct TrackingRun {
