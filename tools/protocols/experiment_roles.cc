@@ -291,6 +291,8 @@ PointingTeacherConfig pointing_teacher_config(const rig::RigConfig& rig, const m
   c.pan_joint = r.pan_joint;
   c.tilt_joint = r.tilt_joint;
   c.camera_frame = r.optical_frame;
+  for (const auto& [joint, q] : rig.home)
+    if (m.has_joint(joint) && m.joint(joint).movable()) c.held.emplace_back(joint, q);
   if (c.camera_frame.empty())
     r.fail("gaze", "optical_frame", "missing: the pointing teacher needs the cyclopean optical frame as a link of the model");
   if (!m.has_link(c.camera_frame))

@@ -51,8 +51,11 @@ PointingTeacher::PointingTeacher(std::shared_ptr<const model::RobotModel> robot,
   tilt_q_ = joint(config_.tilt_joint, "tilt_joint");
   camera_link_ = model_->link_index(config_.camera_frame);
 
-  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(kinematics_->dof());
-  const auto poses = kinematics_->link_poses(q0);
+  rest_ = Eigen::VectorXd::Zero(kinematics_->dof());
+  for (const auto& [name, q] : config_.held) rest_[joint(name, "held")] = q;
+  for (int i : arm_q_) rest_[i] = 0.0;
+  rest_[pan_q_] = rest_[tilt_q_] = 0.0;
+  const auto poses = kinematics_->link_poses(rest_);
   shoulder_ = poses[model_->joint(config_.shoulder_joint).child_link].translation();
   const Eigen::Isometry3d base = poses[model_->joint(config_.pan_joint).parent_link];
   head_base_world_inv_ = base.inverse();
@@ -82,7 +85,7 @@ PointingTeacher::PointingTeacher(std::shared_ptr<const model::RobotModel> robot,
 Eigen::VectorXd PointingTeacher::full_q(const Eigen::VectorXd& arm_joints) const {
   if (arm_joints.size() != kPointingArmJoints)
     throw std::invalid_argument("pointing teacher: " + std::to_string(arm_joints.size()) + " arm joint angles, expected 7");
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(kinematics_->dof());
+  Eigen::VectorXd q = rest_;
   for (int i = 0; i < kPointingArmJoints; ++i) q[arm_q_[i]] = arm_joints[i];
   return q;
 }
@@ -112,7 +115,7 @@ Eigen::Vector3d PointingTeacher::hand_position(const Eigen::VectorXd& arm_joints
 Eigen::Isometry3d PointingTeacher::camera_pose(double pan, double tilt) const {
   if (!std::isfinite(pan) || !std::isfinite(tilt))
     throw std::invalid_argument("pointing teacher: camera_pose of a non-finite head posture");
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(kinematics_->dof());
+  Eigen::VectorXd q = rest_;
   q[pan_q_] = pan;
   q[tilt_q_] = tilt;
   return kinematics_->link_pose(q, camera_link_);

@@ -17,6 +17,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace eyehand::protocols {
@@ -48,6 +49,9 @@ struct PointingTeacherConfig {
   std::string tilt_joint;
   std::string camera_frame;    // the cyclopean optical frame
   double baseline_m = 0.12;    // for the vergence of a fixating posture; the rig's stereo baseline
+  // Where the robot's other joints are (the rig's home:, joint name -> rad or m; the rest
+  // at 0): a bowed neck or a turned torso moves the eyes and the shoulder.
+  std::vector<std::pair<std::string, double>> held;
   // A stretched arm is singular: more iterations than the library default let the
   // adaptive damping settle there.
   model::IkOptions ik{.damping = 0.05, .max_iterations = 400, .tolerance = 1e-4, .max_step = 0.2};
@@ -111,6 +115,7 @@ class PointingTeacher {
   std::shared_ptr<const model::RobotModel> model_;
   std::unique_ptr<model::Kinematics> kinematics_;
   std::vector<int> arm_q_;  // index into the kinematics' q of each arm joint
+  Eigen::VectorXd rest_;    // the kinematics' q with the held joints, the arm and head at 0
   int hand_link_ = -1;
   int camera_link_ = -1;
   int pan_q_ = -1, tilt_q_ = -1;  // index into the kinematics' q
