@@ -4,7 +4,7 @@
 # "The iCub-like robot"). Its eyes carry the stereo pair: 68 mm apart, 320x240 images.
 # Units: SI and radians. Keys: assets/README.md, "Rig file reference".
 #
-# The experiments' roles on this robot (for a rig file's experiments: section):
+# The experiments' roles on this robot (its experiments: section below):
 #   arm group: arm (the left arm: the paper points with it); experiment joints
 #     l_shoulder_pitch (joint 0) and l_elbow (joint 1); the others held at home (below).
 #     Range with the marker fixatable by the eyes from this home: l_shoulder_pitch
@@ -41,13 +41,35 @@ home:                                     # the experiments' held posture, and w
 # its left shoulder (out of the arm's 0.44 m reach); fixating its centre (version -4.9 deg,
 # tilt +12.3 deg) both eyes see all its corners, 15 px and more inside the image.
 pointing_cube: {lo: [0.90, -0.25, 0.30], hi: [1.60, 0.45, 1.00]}
+# The roles above, for the experiments (README, "Run the experiments on your robot").
+experiments:
+  arm:
+    group: arm
+    joints: [l_shoulder_pitch, l_elbow]       # joint 0 and joint 1
+    home: {}                                  # the others: the top-level home: above
+    stage1: {lower: [-0.8726646259971648, 0.6981317007977318], upper: [-0.5235987755982988, 1.3962634015954636],
+             start: [-0.6981, 1.0472]}        # [-50, -30] and [40, 80] deg, from the home
+    stage2: {lower: [-0.8726646259971648, 0.6981317007977318], upper: [-0.5235987755982988, 1.3962634015954636]}
+  gaze:
+    group: head
+    pan: eyes_version                         # positive turns the view right: the sign is derived
+    tilt: eyes_tilt
+    start: [-0.0048, -0.2876]                 # the eyes on the marker at home
+    optical_frame: cyclopean_optical_frame    # on the version and tilt axes; vergence stays 0
+  hand_marker: {link: l_hand_marker, color: red}    # radius: its sphere, 12 mm
+  target_marker: {radius: 0.02, color: blue}        # backends.sim.target below
+  pointing:
+    joints: [l_shoulder_pitch, l_shoulder_roll, l_shoulder_yaw, l_elbow, l_wrist_prosup, l_wrist_pitch, l_wrist_yaw]
+    home: [-0.6981, 0.3491, 0.6981, 1.0472, 0.0, 0.0, 0.0]   # the IK's seed: the arm's home
+    shoulder: l_shoulder_roll                 # its child l_shoulder_2: where the three shoulder axes meet
+    # start_target: the pointing cube's centre; reach and projection radius from the arm's lengths
 
 backends:
   sim:
     physics:
       self_collision: adjacent_excluded
     target:
-      radius: 0.006      # m: smaller than the hand marker, so that a reached target hides inside it
+      radius: 0.02       # m: a 40 mm ball, as the paper's; at 1 m a 6 mm one is 1.3 px across at 320x240, too small to find
 
 components:
   arm:                   # the left arm

@@ -4,7 +4,7 @@
 # README.md, "Bring your own robot", walks through it. Units: SI and radians.
 # Keys: assets/README.md, "Rig file reference".
 #
-# The experiments' roles on this robot (for a rig file's experiments: section):
+# The experiments' roles on this robot (its experiments: section below):
 #   arm group: arm; experiment joints: shoulder_pitch (joint 0) and elbow_pitch (joint 1),
 #     both about the arm's horizontal axis, so the hand moves in the world's x-z plane;
 #     the others held at home: below. Range with the marker in view from the head's
@@ -41,6 +41,24 @@ home:       # where the experiments hold the joints they do not move, and where 
   elbow_pitch: -1.2
   wrist_pitch: 0.8              # the flange level, its marker facing +x
   head_tilt_joint: -0.51        # the cameras look down at the hand at home
+
+# The roles above, for the experiments (README, "Run the experiments on your robot").
+experiments:
+  arm:
+    group: arm
+    joints: [shoulder_pitch, elbow_pitch]     # joint 0 and joint 1
+    home: {}                                  # the others: the top-level home: above
+    stage1: {lower: [0.0, -1.6], upper: [0.8, -0.8], start: [0.4, -1.2]}
+    stage2: {lower: [0.0, -1.6], upper: [0.8, -0.8]}
+  gaze:
+    group: head
+    pan: head_pan_joint
+    tilt: head_tilt_joint
+    start: [0.0, -0.51]                       # the marker at home
+    optical_frame: camera_optical_frame
+  hand_marker: {link: hand_marker, color: red}    # radius: its sphere, 12 mm
+  target_marker: {radius: 0.006, color: blue}
+  # No pointing: the arm has six joints, the pointing teacher moves seven.
 
 backends:
   sim:

@@ -151,6 +151,23 @@ TEST(Cli, TrackAndTrainSayWhenTheHandIsNeverFixated) {
   EXPECT_FALSE(has(train.output, "blocks")) << "no word of the sweep's folds: " << train.output;
 }
 
+// The iCub-like humanoid's roles (assets/rigs/icub_like.yaml, experiments:): its eyes
+// find the left hand's marker from the gaze start and keep it near both image centres
+// (320 x 240) through stage 1's motion.
+TEST(Cli, TrackFollowsTheIcubLikeHand) {
+  TempDir tmp;
+  const std::string rig = quoted(std::string(EYEHAND_ASSETS_DIR) + "/rigs/icub_like.yaml");
+  const Result track = run("track --ticks 40 --rig " + rig + " --out " + quoted((tmp.path() / "t").string()));
+  ASSERT_EQ(track.exit_code, 0) << track.output;
+  EXPECT_TRUE(has(track.output, "warm-up: ")) << track.output;
+  EXPECT_TRUE(has(track.output, "ticks, hand fixated")) << track.output;
+  EXPECT_TRUE(has(track.output, "tracking: 40 ticks, hand lost in 0 ")) << track.output;
+  const auto at = track.output.find("cyclopean error: RMS ");
+  ASSERT_NE(at, std::string::npos) << track.output;
+  const double rms_px = std::stod(track.output.substr(at + 21));
+  EXPECT_LT(rms_px, 8.0) << track.output;
+}
+
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
   std::size_t start = 0;

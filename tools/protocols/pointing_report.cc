@@ -148,7 +148,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   std::ostringstream md;
   md << "# Pointing without depth: our reproduction\n\n";
   md << "Paper: Freire, Lemme, Steil, Barreto, *Learning visuo-motor coordination for pointing without depth "
-        "calculation* (SPEC section 5). Their numbers come from the iCub; ours from the simulated eyehand rig.\n\n";
+        "calculation* (SPEC section 5). Their numbers come from the iCub; ours from the rig the run below names.\n\n";
   md << "Run: `" << run.value("command", std::string("?")) << "`";
   if (run.contains("restarts")) md << ", " << run["restarts"].get<int>() << " restarts per learner";
   if (run.contains("wall_s")) md << ", wall time " << f(run["wall_s"].get<double>(), 1) << " s";
