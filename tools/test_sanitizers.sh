@@ -53,7 +53,10 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # - the viewer's browser test: its time is headless Chromium's (loading three.js, drawing
 #   with SwiftShader), which no sanitizer instruments; the viewer's server, feed and rig
 #   loop it drives run instrumented in the other viewer tests (serve_tests).
+# - the renamed-robot test: it runs both papers' experiments on our robot and on a renamed
+#   copy to compare their metrics bit for bit, a property of the protocols' lookups, not of
+#   memory; the same code runs instrumented in the protocol suites.
 # Every other test, the rendering ones included, runs instrumented.
 "$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 \
-  -E 'Stage1InTheLoop|Stage2InTheLoop|Twin\.TrainsAndReaches|KillNine\.(Train|Reproduce|Sweep)|ViewerInTheBrowser' \
+  -E 'Stage1InTheLoop|Stage2InTheLoop|Twin\.TrainsAndReaches|KillNine\.(Train|Reproduce|Sweep)|ViewerInTheBrowser|RenamedRobot' \
   -LE '^(install|python)$' "$@"
