@@ -23,9 +23,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # builds two trees cold. A file that needs flags of its own (COMPILE_OPTIONS on the source)
 # is compiled alone, as CMake does for such files. -DEYEHAND_UNITY_BUILD=OFF compiles file
 # by file (a developer editing one file recompiles only that file).
+# -DCMAKE_UNITY_BUILD_BATCH_SIZE=0 puts all of a target's sources into one translation unit:
+# the instrumented tree builds so (tools/test_sanitizers.sh), and then two file-local names
+# alike in one target fail the build at once instead of when a new file shifts the batches.
 option(EYEHAND_UNITY_BUILD "compile each target in batches of sources (unity build)" ON)
 set(CMAKE_UNITY_BUILD ${EYEHAND_UNITY_BUILD})
-set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8 CACHE STRING "sources per unity translation unit (0: a whole target in one)")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -1,9 +1,9 @@
 // The second paper's experiment, pointing without depth: eyehand pointing collect / reproduce.
+#include "model/number_text.h"
 #include "rig/load.h"
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
-#include "tools/protocols/exact_number.h"
 #include "tools/protocols/pointing_data.h"
 #include "tools/protocols/pointing_experiment.h"
 #include "tools/protocols/pointing_report.h"
@@ -189,7 +189,7 @@ EYEHAND_REGISTER_COMMAND(
                           " --out " + o->out + " --seed " + std::to_string(o->seed);
         if (c->parsed()) return run_collect(*o);
         if (o->fixate_each) o->command_line += " --fixate-each";
-        if (o->detection_noise_px > 0) o->command_line += " --detection-noise " + protocols::exact_number(o->detection_noise_px);
+        if (o->detection_noise_px > 0) o->command_line += " --detection-noise " + exact_number(o->detection_noise_px);
         if (o->teacher_own_detection) o->command_line += " --teacher-own-detection";
         if (o->ball != "auto") o->command_line += " --ball " + o->ball;
         if (o->quick) o->command_line += " --quick";

@@ -1,6 +1,6 @@
 #include "tools/protocols/dump.h"
-#include "tools/protocols/exact_number.h"
 
+#include "model/number_text.h"
 #include "rig/atomic_file.h"
 #include "rig/rig.h"
 #include "rig/seed.h"

@@ -1,5 +1,6 @@
 #include "tools/protocols/geometry_report.h"
 
+#include "model/number_text.h"
 #include "model/units.h"
 #include "tools/protocols/hebbian_samples.h"
 #include "tools/protocols/plot.h"
@@ -19,17 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string f(double v, int digits = 2) {
-  if (!std::isfinite(v)) return "-";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
-
 std::string held_text(const HeldJoints& held) {
   if (held.empty()) return "home";
   std::string s;
-  for (const auto& [name, angle] : held) s += (s.empty() ? "" : ", ") + name + " " + f(angle * kDegPerRad, 0) + " deg";
+  for (const auto& [name, angle] : held) s += (s.empty() ? "" : ", ") + name + " " + fixed_number(angle * kDegPerRad, 0) + " deg";
   return s;
 }
 
@@ -45,25 +39,25 @@ void write_csv(const fs::path& file, const std::vector<GeometryResult>& results)
     const GeometryResult& r = results[i];
     std::string problem = r.problem;
     std::replace(problem.begin(), problem.end(), ',', ';');
-    o << i << ',' << f(r.candidate.head.x(), 3) << ',' << f(r.candidate.head.y(), 3) << ',' << f(r.candidate.head.z(), 3)
-      << ',' << f(r.head_yaw * kDegPerRad, 2) << ",\"" << held_text(r.candidate.held) << "\"," << (r.usable() ? 1 : 0) << ",\""
-      << problem << "\"," << f(r.floor[0] * kDegPerRad, 4) << ',' << f(r.floor[1] * kDegPerRad, 4) << ','
-      << f(r.floor_per_origin[0] * kDegPerRad, 4) << ',' << f(r.floor_per_origin[1] * kDegPerRad, 4) << ','
-      << f(r.rmse[0] * kDegPerRad, 4) << ',' << f(r.rmse[1] * kDegPerRad, 4) << ',' << f(r.wrong_direction[0], 4) << ','
-      << f(r.wrong_direction[1], 4) << ',' << f(paper_ratio(r), 4) << ',' << r.sigma << ',' << r.eta << ','
-      << r.training_weight << ',' << f(r.min_led_height_m, 3) << ',' << f(r.min_hand_distance_m, 3) << ',' << f(r.max_tilt * kDegPerRad, 2) << ','
-      << f(r.max_image_offset_px, 1) << '\n';
+    o << i << ',' << fixed_number(r.candidate.head.x(), 3) << ',' << fixed_number(r.candidate.head.y(), 3) << ',' << fixed_number(r.candidate.head.z(), 3)
+      << ',' << fixed_number(r.head_yaw * kDegPerRad, 2) << ",\"" << held_text(r.candidate.held) << "\"," << (r.usable() ? 1 : 0) << ",\""
+      << problem << "\"," << fixed_number(r.floor[0] * kDegPerRad, 4) << ',' << fixed_number(r.floor[1] * kDegPerRad, 4) << ','
+      << fixed_number(r.floor_per_origin[0] * kDegPerRad, 4) << ',' << fixed_number(r.floor_per_origin[1] * kDegPerRad, 4) << ','
+      << fixed_number(r.rmse[0] * kDegPerRad, 4) << ',' << fixed_number(r.rmse[1] * kDegPerRad, 4) << ',' << fixed_number(r.wrong_direction[0], 4) << ','
+      << fixed_number(r.wrong_direction[1], 4) << ',' << fixed_number(paper_ratio(r), 4) << ',' << r.sigma << ',' << r.eta << ','
+      << r.training_weight << ',' << fixed_number(r.min_led_height_m, 3) << ',' << fixed_number(r.min_hand_distance_m, 3) << ',' << fixed_number(r.max_tilt * kDegPerRad, 2) << ','
+      << fixed_number(r.max_image_offset_px, 1) << '\n';
   }
   write_file_atomically(file, o.str());
 }
 
 std::string row(int index, const GeometryResult& r) {
   std::ostringstream o;
-  o << "| " << index << " | (" << f(r.candidate.head.x()) << ", " << f(r.candidate.head.y()) << ", "
-    << f(r.candidate.head.z()) << ") | " << held_text(r.candidate.held) << " | " << f(r.floor[0] * kDegPerRad) << " / "
-    << f(r.floor[1] * kDegPerRad) << " | " << f(r.rmse[0] * kDegPerRad) << " / " << f(r.rmse[1] * kDegPerRad) << " | "
-    << f(100 * r.wrong_direction[0], 1) << " / " << f(100 * r.wrong_direction[1], 1) << " % | "
-    << f(paper_ratio(r)) << " | " << f(r.min_led_height_m * 100, 0) << " cm | " << f(r.min_hand_distance_m) << " m | " << f(r.max_tilt * kDegPerRad, 0) << " deg |";
+  o << "| " << index << " | (" << fixed_number(r.candidate.head.x(), 2) << ", " << fixed_number(r.candidate.head.y(), 2) << ", "
+    << fixed_number(r.candidate.head.z(), 2) << ") | " << held_text(r.candidate.held) << " | " << fixed_number(r.floor[0] * kDegPerRad, 2) << " / "
+    << fixed_number(r.floor[1] * kDegPerRad, 2) << " | " << fixed_number(r.rmse[0] * kDegPerRad, 2) << " / " << fixed_number(r.rmse[1] * kDegPerRad, 2) << " | "
+    << fixed_number(100 * r.wrong_direction[0], 1) << " / " << fixed_number(100 * r.wrong_direction[1], 1) << " % | "
+    << fixed_number(paper_ratio(r), 2) << " | " << fixed_number(r.min_led_height_m * 100, 0) << " cm | " << fixed_number(r.min_hand_distance_m, 2) << " m | " << fixed_number(r.max_tilt * kDegPerRad, 0) << " deg |";
   if (!r.usable()) o << " " << r.problem;
   o << "\n";
   return o.str();
@@ -143,7 +137,7 @@ void write_geometry_report(const fs::path& dir, const GeometrySearchConfig& conf
     << " usable), by exact kinematics and an ideal pinhole: at each origin the head fixates the hand exactly, then "
        "stays still while the arm makes the protocol's random walk (" << config.train.origins << " origins x "
     << config.train.samples_per_origin << " samples to train, " << config.test.origins << " x "
-    << config.test.samples_per_origin << " to test, offsets within +-" << f(config.train.motion.max_offset * kDegPerRad, 0)
+    << config.test.samples_per_origin << " to test, offsets within +-" << fixed_number(config.train.motion.max_offset * kDegPerRad, 0)
     << " deg). No physics, no rendering, no detection noise: what the geometry alone allows.\n\n"
     << "- **floor**: RMSE of the best single affine map from (dy, dx_left, dx_right) to the joint change on the "
        "training samples. Stage 2 has one map for every origin, so this is what the geometry costs any map of that "
@@ -153,9 +147,9 @@ void write_geometry_report(const fs::path& dir, const GeometrySearchConfig& conf
     << ", on the test samples; wrong direction as in the paper (actual change over 0.5 deg, predicted sign opposite).\n"
     << "- **vs paper**: the larger of the two joints' RMSE over the paper's (" << kPaperStage2RmseDeg[0] << " / "
     << kPaperStage2RmseDeg[1] << " deg); at most 1 meets it on both.\n"
-    << "- A candidate is unusable when the hand LED comes within " << f(config.led_clearance_m * 100, 0)
-    << " cm of the table top (z = " << f(config.table_top_m) << " m), leaves an image or comes within "
-    << f(config.min_hand_distance_m, 1) << " m of the cameras, when the head's post would stand on the table, or when "
+    << "- A candidate is unusable when the hand LED comes within " << fixed_number(config.led_clearance_m * 100, 0)
+    << " cm of the table top (z = " << fixed_number(config.table_top_m, 2) << " m), leaves an image or comes within "
+    << fixed_number(config.min_hand_distance_m, 1) << " m of the cameras, when the head's post would stand on the table, or when "
        "the head cannot fixate the hand within its limits.\n\n"
     << "Head: the cyclopean optical centre at pan = tilt = 0 (m, world); the head post turned to face the hand at the "
        "middle of the range. Held: arm joints held differently from the home posture.\n\n";
@@ -182,9 +176,9 @@ void write_geometry_report(const fs::path& dir, const GeometrySearchConfig& conf
          "| # | head (m) | held | frames | LED found in both eyes | largest error |\n|---|---|---|---|---|---|\n";
     for (const VisibilityCheck& c : checks) {
       const GeometryResult& r = results[c.index];
-      o << "| " << c.index << " | (" << f(r.candidate.head.x()) << ", " << f(r.candidate.head.y()) << ", "
-        << f(r.candidate.head.z()) << ") | " << held_text(r.candidate.held) << " | " << c.frames << " | " << c.seen
-        << " (within " << f(c.tolerance_px, 1) << " px) | " << f(c.max_error_px, 2) << " px |\n";
+      o << "| " << c.index << " | (" << fixed_number(r.candidate.head.x(), 2) << ", " << fixed_number(r.candidate.head.y(), 2) << ", "
+        << fixed_number(r.candidate.head.z(), 2) << ") | " << held_text(r.candidate.held) << " | " << c.frames << " | " << c.seen
+        << " (within " << fixed_number(c.tolerance_px, 1) << " px) | " << fixed_number(c.max_error_px, 2) << " px |\n";
     }
     o << "\n";
   }

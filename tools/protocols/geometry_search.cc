@@ -2,6 +2,7 @@
 
 #include "model/home_posture.h"
 #include "model/kinematics.h"
+#include "model/number_text.h"
 #include "model/units.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/metrics.h"
@@ -18,12 +19,6 @@
 
 namespace eyehand::protocols {
 namespace {
-
-std::string fixed(double v, int digits) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
 
 // Indices into q of the joints a candidate poses, checked against the model once.
 struct PoseIndex {
@@ -85,7 +80,7 @@ struct EyePixels {
   bool in_front = false;  // the point is in front of both eyes
 };
 
-EyePixels project(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam,
+EyePixels eye_pixels_at(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam,
                   const Eigen::VectorXd& q) {
   const auto poses = k.link_poses(q);
   EyePixels out;
@@ -110,7 +105,7 @@ Eigen::Vector2d cyclopean(const EyePixels& e, const rig::StereoSpec& cam) {
 bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam, Eigen::VectorXd& q) {
   const double h = 1e-6;
   for (int it = 0; it < 30; ++it) {
-    const EyePixels e = project(k, p, cam, q);
+    const EyePixels e = eye_pixels_at(k, p, cam, q);
     if (!e.in_front) return false;
     const Eigen::Vector2d r = cyclopean(e, cam);
     if (r.norm() < 1e-9) break;
@@ -118,14 +113,14 @@ bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpe
     for (int a = 0; a < 2; ++a) {
       Eigen::VectorXd qh = q;
       qh[a == 0 ? p.pan : p.tilt] += h;
-      j.col(a) = (cyclopean(project(k, p, cam, qh), cam) - r) / h;
+      j.col(a) = (cyclopean(eye_pixels_at(k, p, cam, qh), cam) - r) / h;
     }
     const Eigen::Vector2d step = j.colPivHouseholderQr().solve(-r);
     if (!step.allFinite()) return false;
     q[p.pan] += std::clamp(step[0], -0.3, 0.3);
     q[p.tilt] += std::clamp(step[1], -0.3, 0.3);
   }
-  const EyePixels e = project(k, p, cam, q);
+  const EyePixels e = eye_pixels_at(k, p, cam, q);
   const auto& lo = k.lower_limits();
   const auto& hi = k.upper_limits();
   return e.in_front && cyclopean(e, cam).norm() < 1e-6 && q[p.pan] >= lo[p.pan] && q[p.pan] <= hi[p.pan] &&
@@ -148,9 +143,9 @@ double facing_yaw(const model::RobotModel& model, const std::string& head_post_j
 }  // namespace
 
 std::string GeometryCandidate::label() const {
-  std::string s = "head (" + fixed(head.x(), 2) + ", " + fixed(head.y(), 2) + ", " + fixed(head.z(), 2) + ") m";
-  if (std::isfinite(yaw)) s += " yaw " + fixed(yaw * kDegPerRad, 1) + " deg";
-  for (const auto& [name, angle] : held) s += ", " + name + " " + fixed(angle * kDegPerRad, 0) + " deg";
+  std::string s = "head (" + fixed_number(head.x(), 2) + ", " + fixed_number(head.y(), 2) + ", " + fixed_number(head.z(), 2) + ") m";
+  if (std::isfinite(yaw)) s += " yaw " + fixed_number(yaw * kDegPerRad, 1) + " deg";
+  for (const auto& [name, angle] : held) s += ", " + name + " " + fixed_number(angle * kDegPerRad, 0) + " deg";
   return s;
 }
 
@@ -230,7 +225,7 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
   // The post's foot: on the floor or above it (a post standing on something), never under it.
   const double foot =
       k.link_poses(Eigen::VectorXd::Zero(k.dof()))[placed->joint(config.head_post_joint).child_link].translation().z();
-  if (foot < -1e-9) note("the head's post would reach " + fixed(-foot * 100, 0) + " cm below the floor");
+  if (foot < -1e-9) note("the head's post would reach " + fixed_number(-foot * 100, 0) + " cm below the floor");
   const Eigen::Vector2d post = candidate.head.head<2>().cwiseAbs();
   if ((post.array() < (config.table_half_extent_m.array() + config.post_clearance_m)).all())
     note("the head's post stands on the table");
@@ -240,10 +235,10 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     const double distance = (led - candidate.head).norm();
     out.min_hand_distance_m = std::min(out.min_hand_distance_m, distance);
     if (distance < config.min_hand_distance_m)
-      note("the hand comes within " + fixed(distance, 2) + " m of the cameras");
+      note("the hand comes within " + fixed_number(distance, 2) + " m of the cameras");
     const double height = led.z() - config.table_top_m;
     out.min_led_height_m = std::min(out.min_led_height_m, height);
-    if (height < config.led_clearance_m) note("the hand LED comes within " + fixed(height * 100, 1) + " cm of the table top");
+    if (height < config.led_clearance_m) note("the hand LED comes within " + fixed_number(height * 100, 1) + " cm of the table top");
     for (const Eigen::Vector2d& px : {e.left, e.right}) {
       const Eigen::Vector2d off = px - Eigen::Vector2d(camera.cx, camera.cy);
       out.max_image_offset_px = std::max(out.max_image_offset_px, off.cwiseAbs().maxCoeff());
@@ -260,19 +255,19 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     q[p.joint1] = q0[1];
     s.origins.push_back(q0);
     if (!fixate(k, p, camera, q)) {
-      note("the head cannot fixate the hand at origin (" + fixed(q0[0] * kDegPerRad, 1) + ", " + fixed(q0[1] * kDegPerRad, 1) +
+      note("the head cannot fixate the hand at origin (" + fixed_number(q0[0] * kDegPerRad, 1) + ", " + fixed_number(q0[1] * kDegPerRad, 1) +
            ") deg within its limits");
       continue;
     }
     out.max_tilt = std::max(out.max_tilt, std::abs(q[p.tilt]));
-    const EyePixels origin = project(k, p, camera, q);
+    const EyePixels origin = eye_pixels_at(k, p, camera, q);
     check(origin);
     Stage2Motion motion(protocol.motion, q0, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
     for (int t = 0; t < protocol.samples_per_origin; ++t) {
       const Eigen::Vector2d qt = motion.next();
       q[p.joint0] = qt[0];
       q[p.joint1] = qt[1];
-      const EyePixels e = project(k, p, camera, q);
+      const EyePixels e = eye_pixels_at(k, p, camera, q);
       if (!e.in_front) {
         note("the hand LED goes behind a camera");
         continue;
@@ -295,7 +290,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> hand_pixels(const model::RobotModel&
   q[p.joint1] = arm[1];
   q[p.pan] = head[0];
   q[p.tilt] = head[1];
-  const EyePixels e = project(k, p, camera, q);
+  const EyePixels e = eye_pixels_at(k, p, camera, q);
   return {e.left, e.right};
 }
 
@@ -319,7 +314,7 @@ GeometryPoses geometry_poses(const model::RobotModel& model, const rig::StereoSp
       q[p.joint0] += g.samples.motor(row, 0);
       q[p.joint1] += g.samples.motor(row, 1);
     }
-    const EyePixels e = project(k, p, camera, q);
+    const EyePixels e = eye_pixels_at(k, p, camera, q);
     out.poses.push_back({q, e.left, e.right});
   }
   return out;

@@ -1,7 +1,7 @@
 #include "tools/protocols/pointing_data.h"
+#include "model/number_text.h"
 #include "tools/protocols/camera_geometry.h"
 #include "tools/protocols/require.h"
-#include "tools/protocols/exact_number.h"
 
 #include "learner/regressor.h"
 #include "learner/restarts.h"
@@ -37,7 +37,7 @@ void check_status(const rig::Status& s, const std::string& what) {
 }
 
 // World (m) -> pixel (u, v) in the camera whose optical frame is world_T_camera.
-Eigen::Vector3d project(const rig::StereoSpec& spec, const Eigen::Isometry3d& world_T_camera, const Eigen::Vector3d& p) {
+Eigen::Vector3d pixel_in_camera(const rig::StereoSpec& spec, const Eigen::Isometry3d& world_T_camera, const Eigen::Vector3d& p) {
   const Eigen::Vector3d c = world_T_camera.inverse() * p;
   return {spec.cx + spec.fx * c.x() / c.z(), spec.cy + spec.fy * c.y() / c.z(), c.z()};
 }
@@ -223,7 +223,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   double margin = 1e9;
   for (const Eigen::Vector3d& corner : config.cube.corners()) {
     for (const Eigen::Isometry3d* pose : {&left_pose, &right_pose}) {
-      const Eigen::Vector3d px = project(spec, *pose, corner);
+      const Eigen::Vector3d px = pixel_in_camera(spec, *pose, corner);
       const double m = std::min({px.x() + 0.5, spec.width - 0.5 - px.x(), px.y() + 0.5, spec.height - 0.5 - px.y()});
       if (!(px.z() > 0) || m < config.image_margin_px) {
         std::ostringstream os;

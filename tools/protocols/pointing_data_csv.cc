@@ -1,9 +1,9 @@
 // samples.csv and manifest.json of a pointing data set: the columns, the writer and the
 // reader (tools/protocols/pointing_data.h).
+#include "model/number_text.h"
 #include "tools/protocols/pointing_data.h"
 
 #include "tools/protocols/hebbian_samples.h"  // write_file_atomically
-#include "tools/protocols/exact_number.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,5 +1,6 @@
 #include "tools/protocols/pointing_report.h"
 
+#include "model/number_text.h"
 #include "tools/protocols/hebbian_samples.h"
 #include "tools/protocols/plot.h"
 
@@ -36,15 +37,8 @@ PaperCell paper_table2(const std::string& key, const std::string& split) {
   return {NAN, NAN};
 }
 
-std::string f(double v, int digits = 3) {
-  if (!std::isfinite(v)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 std::string cell(const MeanVar& ours, const PaperCell& paper) {
-  return f(ours.mean) + " / " + f(ours.var) + " | " + (std::isfinite(paper.mean) ? f(paper.mean, 4) + " / " + f(paper.var, 4) : "-");
+  return fixed_number(ours.mean, 3) + " / " + fixed_number(ours.var, 3) + " | " + (std::isfinite(paper.mean) ? fixed_number(paper.mean, 4) + " / " + fixed_number(paper.var, 4) : "-");
 }
 
 double distance_from(const Eigen::Vector3d& p, const Eigen::RowVectorXd& row) { return (row.transpose() - p).norm(); }
@@ -151,24 +145,24 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
         "calculation* (SPEC section 5). Their numbers come from the iCub; ours from the simulated eyehand rig.\n\n";
   md << "Run: `" << run.value("command", std::string("?")) << "`";
   if (run.contains("restarts")) md << ", " << run["restarts"].get<int>() << " restarts per learner";
-  if (run.contains("wall_s")) md << ", wall time " << f(run["wall_s"].get<double>(), 1) << " s";
+  if (run.contains("wall_s")) md << ", wall time " << fixed_number(run["wall_s"].get<double>(), 1) << " s";
   md << ".\n\n";
 
   md << "## Data\n\n";
   const std::vector<double> zero{0, 0, 0};
   const std::vector<double> lo = data.info.value("cube_lo_m", zero), hi = data.info.value("cube_hi_m", zero);
   md << "- The \"ball\" is the rig's blue target LED sphere (radius 12 mm), shown by the rig's target placer at "
-        "uniformly random positions in an axis-aligned box, x in [" << f(lo[0], 2) << ", " << f(hi[0], 2) << "], y in ["
-     << f(lo[1], 2) << ", " << f(hi[1], 2) << "], z in [" << f(lo[2], 2) << ", " << f(hi[2], 2)
+        "uniformly random positions in an axis-aligned box, x in [" << fixed_number(lo[0], 2) << ", " << fixed_number(hi[0], 2) << "], y in ["
+     << fixed_number(lo[1], 2) << ", " << fixed_number(hi[1], 2) << "], z in [" << fixed_number(lo[2], 2) << ", " << fixed_number(hi[2], 2)
      << "] m (world; the rig file's `pointing_cube:` or the experiment's own), beyond the arm's reach (0.98 m): the "
-        "balls are " << f(beyond_min, 3) << " to " << f(beyond_max, 3) << " m from the shoulder.\n";
+        "balls are " << fixed_number(beyond_min, 3) << " to " << fixed_number(beyond_max, 3) << " m from the shoulder.\n";
   md << "- " << data.size() << " samples, " << train.size() << " training and " << test.size()
      << " test, drawn at random from the seed " << data.info.value("seed", 0) << ".\n";
   md << "- The head first fixates the cube's centre (the ball shown there, the first paper's fixation loop on the blue "
         "LED) and then holds that posture (pan, tilt = ";
   if (data.info.contains("head_posture_rad") && data.info["head_posture_rad"].size() >= 2)
-    md << f(data.info["head_posture_rad"][0].get<double>() * 180 / M_PI, 1) << ", " << f(data.info["head_posture_rad"][1].get<double>() * 180 / M_PI, 1) << " deg";
-  md << "). Every cube corner is then at least " << f(data.info.value("cube_corner_image_margin_px", 0.0), 0)
+    md << fixed_number(data.info["head_posture_rad"][0].get<double>() * 180 / M_PI, 1) << ", " << fixed_number(data.info["head_posture_rad"][1].get<double>() * 180 / M_PI, 1) << " deg";
+  md << "). Every cube corner is then at least " << fixed_number(data.info.value("cube_corner_image_margin_px", 0.0), 0)
      << " px inside both images. Why not fixate every ball: a fixated ball sits at the image centres (within the 2 px "
         "fixation tolerance), so (i_L, j_L, i_R, j_R) would carry only the disparity, i.e. depth, and none of the direction "
         "the pointing posture needs; the direction would be in the head's joints, which the paper's input does not contain. "
@@ -184,15 +178,15 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
                    ? "rig ground truth of `camera_optical_frame`: the robot knows its head posture"
                    : "forward kinematics of the measured head joints") << "). ";
   if (data.has_ball_truth())
-    md << "Mean distance between the triangulated and the true ball: " << f(tri_err, 2) << " cm (test rows; depth part "
-       << f(tri_depth_abs, 2) << " cm). ";
+    md << "Mean distance between the triangulated and the true ball: " << fixed_number(tri_err, 2) << " cm (test rows; depth part "
+       << fixed_number(tri_depth_abs, 2) << " cm). ";
   else
     md << "The balls were presented, not placed: where they truly were is not known, so the triangulation is the "
           "reference of every figure and pointing error, and its own error is not measured. ";
   {
     const double noise_px = data.info.value("detection_noise_px", 0.0);
     if (noise_px > 0)
-      md << "Each sample's four pixel coordinates carry a seeded Gaussian detection error of " << f(noise_px, 2)
+      md << "Each sample's four pixel coordinates carry a seeded Gaussian detection error of " << fixed_number(noise_px, 2)
          << " px (standard deviation) before the teacher triangulates them (`--detection-noise`), "
          << (data.info.value("teacher_own_detection", false)
                  ? "and the teacher triangulates a detection of its own with an independent error of the same size "
@@ -204,13 +198,13 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
           "rig file, 0 in sim.yaml).\n";
   }
   md << "- Teacher: damped-least-squares IK (model/kinematics.h, all 7 arm joints, the `hand_led` point) towards the "
-        "triangulated ball projected onto a sphere of " << f(teacher.config().reach_radius_m, 2) << " m around the shoulder "
+        "triangulated ball projected onto a sphere of " << fixed_number(teacher.config().reach_radius_m, 2) << " m around the shoulder "
         "(the paper: \"the target hand position is projected to the outer hull of the 3D egosphere\"); the arm then "
         "points at the ball (shoulder, hand and ball collinear, checked in tests). Every solve starts from one fixed "
         "posture, the solution for the cube's centre, which keeps the 7-joint solution a smooth function of the ball "
         "(from the rig's home posture the solution flips branch where the ball crosses the shoulder's height). The arm is "
-        "driven to the IK posture on the rig; the recorded hand (ground truth) is on average " << f(hand_vs_fk * 10, 2)
-     << " mm (at most " << f(hand_vs_fk_max * 1000, 2) << " mm) from the IK posture's forward kinematics.\n\n";
+        "driven to the IK posture on the rig; the recorded hand (ground truth) is on average " << fixed_number(hand_vs_fk * 10, 2)
+     << " mm (at most " << fixed_number(hand_vs_fk_max * 1000, 2) << " mm) from the IK posture's forward kinematics.\n\n";
 
   md << "## Metrics\n\n";
   md << "- Hand position error: |FK(network joints) - FK(teacher joints)| (cm), forward kinematics on the rig's URDF.\n";
@@ -229,7 +223,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
         const TaskRun& t = r.table1.at(name);
         const bool tr = std::string(split) == "train";
         const MeanVar mv = std::string(measure) == "hand" ? (tr ? t.error.train : t.error.test) : (tr ? t.pointing.train : t.pointing.test);
-        md << " | " << (std::string(name) == "hebbian" ? f(mv.mean) + " / " + f(mv.var) : cell(mv, paper_table1(name, split, measure)));
+        md << " | " << (std::string(name) == "hebbian" ? fixed_number(mv.mean, 3) + " / " + fixed_number(mv.var, 3) : cell(mv, paper_table1(name, split, measure)));
       }
       md << " |\n";
     }
@@ -238,10 +232,10 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "| learner | restarts | test hand | test pointing | training hand | wall s |\n|---|---|---|---|---|---|\n";
   for (const char* name : {"mlp", "elm", "src", "hebbian"}) {
     const auto& j = r.metrics["over_restarts"]["table1"][name];
-    md << "| " << name << " | " << j["restarts"].get<int>() << " | " << f(j["test_error_mean_cm"].get<double>()) << " +- "
-       << f(j["test_error_std_cm"].get<double>()) << " | " << f(j["test_pointing_mean_cm"].get<double>()) << " +- "
-       << f(j["test_pointing_std_cm"].get<double>()) << " | " << f(j["train_error_mean_cm"].get<double>()) << " +- "
-       << f(j["train_error_std_cm"].get<double>()) << " | " << f(j["seconds"].get<double>(), 1) << " |\n";
+    md << "| " << name << " | " << j["restarts"].get<int>() << " | " << fixed_number(j["test_error_mean_cm"].get<double>(), 3) << " +- "
+       << fixed_number(j["test_error_std_cm"].get<double>(), 3) << " | " << fixed_number(j["test_pointing_mean_cm"].get<double>(), 3) << " +- "
+       << fixed_number(j["test_pointing_std_cm"].get<double>(), 3) << " | " << fixed_number(j["train_error_mean_cm"].get<double>(), 3) << " +- "
+       << fixed_number(j["train_error_std_cm"].get<double>(), 3) << " | " << fixed_number(j["seconds"].get<double>(), 1) << " |\n";
   }
 
   md << "\n## Table 2: the reservoir on other mappings\n\n";
@@ -262,38 +256,38 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
       }
       md << " |\n";
     }
-  md << "\nPointing accuracy of the hand-position outputs (test, cm): pixels -> hand " << f(r.table2.at("pixels.hand").pointing.test.mean)
-     << ", coords -> hand " << f(r.table2.at("coords.hand").pointing.test.mean) << ".\n";
-  md << "Depth part of pixels -> ball (test): mean |reconstructed - triangulated distance from the head| = " << f(depth_abs, 2) << " cm.";
+  md << "\nPointing accuracy of the hand-position outputs (test, cm): pixels -> hand " << fixed_number(r.table2.at("pixels.hand").pointing.test.mean, 3)
+     << ", coords -> hand " << fixed_number(r.table2.at("coords.hand").pointing.test.mean, 3) << ".\n";
+  md << "Depth part of pixels -> ball (test): mean |reconstructed - triangulated distance from the head| = " << fixed_number(depth_abs, 2) << " cm.";
   if (data.has_ball_truth())
-    md << " Against the true ball: " << f(depth.at("pixels_ball_vs_true_cm").get<double>(), 2) << " cm (depth part "
-       << f(depth.at("pixels_ball_depth_vs_true_cm").get<double>(), 2) << " cm); the teacher's triangulation is "
-       << f(tri_err, 2) << " cm from it (depth part " << f(tri_depth_abs, 2) << " cm).";
+    md << " Against the true ball: " << fixed_number(depth.at("pixels_ball_vs_true_cm").get<double>(), 2) << " cm (depth part "
+       << fixed_number(depth.at("pixels_ball_depth_vs_true_cm").get<double>(), 2) << " cm); the teacher's triangulation is "
+       << fixed_number(tri_err, 2) << " cm from it (depth part " << fixed_number(tri_depth_abs, 2) << " cm).";
   md << "\n\n";
 
   md << "## The paper's conclusions in our simulation\n\n";
-  md << "1. Reservoir at least as good as the ELM, ELM at least as good as the MLP (test hand position: SRC " << f(src_h)
-     << ", ELM " << f(elm_h) << ", MLP " << f(mlp_h) << " cm; pointing: " << f(src_p) << ", " << f(elm_p) << ", " << f(mlp_p)
+  md << "1. Reservoir at least as good as the ELM, ELM at least as good as the MLP (test hand position: SRC " << fixed_number(src_h, 3)
+     << ", ELM " << fixed_number(elm_h, 3) << ", MLP " << fixed_number(mlp_h, 3) << " cm; pointing: " << fixed_number(src_p, 3) << ", " << fixed_number(elm_p, 3) << ", " << fixed_number(mlp_p, 3)
      << " cm): SRC <= ELM " << holds(src_h <= elm_h) << ", ELM <= MLP " << holds(elm_h <= mlp_h) << " (hand position); SRC <= ELM "
      << holds(src_p <= elm_p) << ", ELM <= MLP " << holds(elm_p <= mlp_p) << " (pointing).";
   {
     const double elm_tr = r.table1.at("elm").error.train.mean, src_tr = r.table1.at("src").error.train.mean;
     const auto& o = r.metrics["over_restarts"]["table1"];
     md << " On the training set the best ELM is " << (elm_tr < src_tr ? "ahead of" : "behind") << " the best reservoir ("
-       << f(elm_tr) << " vs " << f(src_tr) << " cm). Averaged over the restarts (test hand): SRC "
-       << f(o["src"]["test_error_mean_cm"].get<double>()) << " +- " << f(o["src"]["test_error_std_cm"].get<double>())
-       << ", ELM " << f(o["elm"]["test_error_mean_cm"].get<double>()) << " +- " << f(o["elm"]["test_error_std_cm"].get<double>())
-       << ", MLP " << f(o["mlp"]["test_error_mean_cm"].get<double>()) << " +- " << f(o["mlp"]["test_error_std_cm"].get<double>())
+       << fixed_number(elm_tr, 3) << " vs " << fixed_number(src_tr, 3) << " cm). Averaged over the restarts (test hand): SRC "
+       << fixed_number(o["src"]["test_error_mean_cm"].get<double>(), 3) << " +- " << fixed_number(o["src"]["test_error_std_cm"].get<double>(), 3)
+       << ", ELM " << fixed_number(o["elm"]["test_error_mean_cm"].get<double>(), 3) << " +- " << fixed_number(o["elm"]["test_error_std_cm"].get<double>(), 3)
+       << ", MLP " << fixed_number(o["mlp"]["test_error_mean_cm"].get<double>(), 3) << " +- " << fixed_number(o["mlp"]["test_error_std_cm"].get<double>(), 3)
        << " cm: the reservoir's advantage is mostly its reliability from seed to seed.\n";
   }
-  md << "2. Test hand position error of the reservoir under the paper's 1.98 cm: " << f(src_h) << " cm, " << holds(src_h < 1.98) << ".\n";
+  md << "2. Test hand position error of the reservoir under the paper's 1.98 cm: " << fixed_number(src_h, 3) << " cm, " << holds(src_h < 1.98) << ".\n";
   const bool depth_fails = px_ball >= 3.0 * px_joints;
   md << "3. From pixels the net points but does not recover depth (criterion: pixels -> ball error at least 3x the pixels -> joints "
-        "hand error; the paper's ratio is 14.07 / 1.98 = 7.1): " << f(px_ball) << " vs " << f(px_joints) << " cm, ratio "
-     << f(px_ball / px_joints, 2) << ", " << holds(depth_fails) << ".\n";
+        "hand error; the paper's ratio is 14.07 / 1.98 = 7.1): " << fixed_number(px_ball, 3) << " vs " << fixed_number(px_joints, 3) << " cm, ratio "
+     << fixed_number(px_ball / px_joints, 2) << ", " << holds(depth_fails) << ".\n";
   const bool coords_better = co_joints * 1.5 <= px_joints && co_hand * 1.5 <= px_hand;
   md << "4. 3-D input does much better (criterion: at least 1.5x lower test error for joints and hand; paper 2.2x and 2.8x): joints "
-     << f(co_joints) << " vs " << f(px_joints) << " cm, hand " << f(co_hand) << " vs " << f(px_hand) << " cm, " << holds(coords_better) << ".\n\n";
+     << fixed_number(co_joints, 3) << " vs " << fixed_number(px_joints, 3) << " cm, hand " << fixed_number(co_hand, 3) << " vs " << fixed_number(px_hand, 3) << " cm, " << holds(coords_better) << ".\n\n";
   md << "### Why\n\n";
   const bool own_detection = data.info.value("teacher_own_detection", false);
   if (own_detection)
@@ -306,18 +300,18 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
           "start. The iCub's data were noisy (the paper blames the 3-D reconstruction's variance) and its ball coordinates came "
           "from the iCub's own stereo pipeline, not from the recorded pixel coordinates.";
   if (depth_fails)
-    md << " The reservoir's pixels -> ball error (" << f(px_ball, 2) << " cm) is well above its pointing-posture error"
+    md << " The reservoir's pixels -> ball error (" << fixed_number(px_ball, 2) << " cm) is well above its pointing-posture error"
        << (own_detection ? ": the teacher's depth error cannot be learnt, and where the cameras look along the pointing rays "
                            "it barely moves the pointing posture.\n"
                          : ": depth = f B / disparity is the most nonlinear part of the map, and a 50-neuron reservoir does "
                            "not represent it well.\n");
   else
     md << " So nothing keeps a network from learning depth here: pixels -> ball is a smooth 4 -> 3 map (depth = f B / "
-          "disparity), which the reservoir fits to " << f(px_ball, 2) << " cm (depth part " << f(depth_abs, 2) << " cm; the "
-          "teacher's own triangulation is " << (data.has_ball_truth() ? f(tri_err, 2) + " cm" : std::string("an unknown distance"))
+          "disparity), which the reservoir fits to " << fixed_number(px_ball, 2) << " cm (depth part " << fixed_number(depth_abs, 2) << " cm; the "
+          "teacher's own triangulation is " << (data.has_ball_truth() ? fixed_number(tri_err, 2) + " cm" : std::string("an unknown distance"))
        << " from the true ball). This is why conclusion 3 does not "
           "hold: in the paper the failure to reconstruct depth came with its noisy data; with clean stereo, depth is "
-          "learnable. The ball error is still " << f(px_ball / px_joints, 1) << " times the joint map's hand error; in Fig. 2 the "
+          "learnable. The ball error is still " << fixed_number(px_ball / px_joints, 1) << " times the joint map's hand error; in Fig. 2 the "
           "reconstructed distance follows the true one closely, with a small systematic bend, not the flattening "
           "(averaging of depth) the paper shows. README.md (\"Pointing: when pixels do not recover depth\") measures the "
           "conditions under which it does hold.\n";
@@ -345,8 +339,8 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
     for (std::size_t i = 0; i < by_distance.size(); ++i) (i < half ? near : far) += by_distance[i].second;
     near /= std::max<std::size_t>(half, 1);
     far /= std::max<std::size_t>(by_distance.size() - half, 1);
-    md << "- Error against distance (figure error_vs_distance.png): the reservoir's mean test pointing error is " << f(near)
-       << " cm for the nearer half of the balls and " << f(far) << " cm for the farther half; "
+    md << "- Error against distance (figure error_vs_distance.png): the reservoir's mean test pointing error is " << fixed_number(near, 3)
+       << " cm for the nearer half of the balls and " << fixed_number(far, 3) << " cm for the farther half; "
        << (far > 1.2 * near ? "it grows with distance, as in the paper (a joint error turns the ray by an angle, and the "
                               "projection of a ball at distance d moves by about d times that angle)."
                             : "unlike the paper it does not grow noticeably (not examined further; one possible reason: the angular error of the pointing posture "
@@ -364,10 +358,10 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
   md << "- Hebbian column: the two-stage network maps a 3-D sensory population to a motor population; here seven 3 -> 1 "
         "networks (one per joint, N = 10 neurons per dimension: 1000 sensory and 10 motor neurons each), input the fixating "
         "head posture (pan, tilt, vergence) of the triangulated ball, as stage 1 does. sigma, epochs and read-out were chosen on "
-     << heb.notes.value("validation_rows", 0) << " held-out training rows (chosen: sigma " << f(heb.notes.value("chosen_sigma", NAN), 3)
+     << heb.notes.value("validation_rows", 0) << " held-out training rows (chosen: sigma " << fixed_number(heb.notes.value("chosen_sigma", NAN), 3)
      << ", " << heb.notes.value("chosen_epochs", 0) << " epochs, " << heb.notes.value("chosen_readout", std::string("?"))
-     << " read-out; validation hand error " << f(heb.notes.value("validation_hand_cm", NAN)) << " cm). "
-        "Test hand error " << f(heb.error.test.mean) << " cm, pointing " << f(heb.pointing.test.mean) << " cm. Likely limits: 391 "
+     << " read-out; validation hand error " << fixed_number(heb.notes.value("validation_hand_cm", NAN), 3) << " cm). "
+        "Test hand error " << fixed_number(heb.error.test.mean, 3) << " cm, pointing " << fixed_number(heb.pointing.test.mean, 3) << " cm. Likely limits: 391 "
         "samples over 1000 sensory neurons (most neurons see few samples) and a joint coded by only 10 motor neurons; the "
         "input itself carries the needed information (it is a smooth function of the triangulated ball).\n";
   for (const auto& n : figure_notes) md << "- " << n << "\n";
