@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <iterator>
+#include <locale>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,13 +19,31 @@ namespace {
 [[noreturn]] void fail(const std::filesystem::path& file, const char* what) {
   throw std::runtime_error("cannot write '" + file.string() + "': " + what + ": " + std::strerror(errno));
 }
+
+// Opens `path` read-only, runs `sync` on it and closes it; EINVAL means the file system
+// cannot sync that kind of file (a folder on some FUSE mounts), which is not an error.
+template <typename Sync>
+void sync_path(const std::filesystem::path& path, int flags, Sync sync, const char* what) {
+  const std::filesystem::path p = path.empty() ? std::filesystem::path(".") : path;
+  const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC | flags);
+  if (fd < 0) fail(p, what);
+  if (sync(fd) != 0 && errno != EINVAL) {
+    const int saved = errno;
+    ::close(fd);
+    errno = saved;
+    fail(p, what);
+  }
+  ::close(fd);
+}
+
+void sync_folder(const std::filesystem::path& folder) { sync_path(folder, O_DIRECTORY, ::fsync, "fsync of the folder"); }
 }  // namespace
 
 std::filesystem::path partial_path(const std::filesystem::path& file) {
   return file.parent_path() / ("." + file.filename().string() + ".partial");
 }
 
-void write_file_atomic(const std::filesystem::path& file, const void* data, std::size_t size) {
+void write_file_atomic(const std::filesystem::path& file, const void* data, std::size_t size, Durability d) {
   const std::filesystem::path tmp = partial_path(file);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail(tmp, "open");
@@ -40,19 +59,40 @@ void write_file_atomic(const std::filesystem::path& file, const void* data, std:
     p += n;
     left -= static_cast<std::size_t>(n);
   }
+  if (d == Durability::kNow && ::fsync(fd) != 0) {
+    const int saved = errno;
+    ::close(fd);
+    errno = saved;
+    fail(tmp, "fsync");
+  }
   if (::close(fd) != 0) fail(tmp, "close");
   if (std::rename(tmp.c_str(), file.c_str()) != 0) fail(file, "rename");
+  if (d == Durability::kNow) sync_folder(file.parent_path());
 }
 
-void write_file_atomic(const std::filesystem::path& file, std::string_view bytes) {
-  write_file_atomic(file, bytes.data(), bytes.size());
+void write_file_atomic(const std::filesystem::path& file, std::string_view bytes, Durability d) {
+  write_file_atomic(file, bytes.data(), bytes.size(), d);
 }
 
-void write_png_atomic(const std::filesystem::path& file, const cv::Mat& image) {
+void write_png_atomic(const std::filesystem::path& file, const cv::Mat& image, Durability d) {
   std::vector<unsigned char> png;
   if (image.empty() || !cv::imencode(".png", image, png)) throw std::runtime_error("cannot encode '" + file.string() + "' as PNG");
-  write_file_atomic(file, png.data(), png.size());
+  write_file_atomic(file, png.data(), png.size(), d);
 }
+
+void publish_file(const std::filesystem::path& partial, const std::filesystem::path& file) {
+  sync_path(partial, 0, ::fsync, "fsync");
+  if (std::rename(partial.c_str(), file.c_str()) != 0) fail(file, "rename");
+  sync_folder(file.parent_path());
+}
+
+void publish_folder(const std::filesystem::path& partial, const std::filesystem::path& folder) {
+  sync_folder(partial);
+  if (std::rename(partial.c_str(), folder.c_str()) != 0) fail(folder, "rename");
+  sync_folder(folder.parent_path());
+}
+
+void sync_file_system(const std::filesystem::path& path) { sync_path(path, 0, ::syncfs, "syncfs"); }
 
 void copy_file_atomic(const std::filesystem::path& source, const std::filesystem::path& file) {
   std::ifstream in(source, std::ios::binary);
@@ -65,6 +105,8 @@ void copy_file_atomic(const std::filesystem::path& source, const std::filesystem
 AtomicFileStream::AtomicFileStream(std::filesystem::path file)
     : file_(std::move(file)), partial_(partial_path(file_)), out_(partial_, std::ios::binary | std::ios::trunc) {
   if (!out_) throw std::runtime_error("cannot write '" + partial_.string() + "': " + std::strerror(errno));
+  // A file's numbers do not depend on the locale a host program set globally ("1.000").
+  out_.imbue(std::locale::classic());
 }
 
 AtomicFileStream::~AtomicFileStream() {
@@ -80,7 +122,7 @@ void AtomicFileStream::commit() {
   const bool written = static_cast<bool>(out_);
   out_.close();
   if (!written || out_.fail()) throw std::runtime_error("cannot write '" + partial_.string() + "'");
-  if (std::rename(partial_.c_str(), file_.c_str()) != 0) fail(file_, "rename");
+  publish_file(partial_, file_);
   committed_ = true;
 }
 

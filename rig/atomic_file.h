@@ -2,6 +2,10 @@
 // same folder, flushed, then renamed (rename is atomic on POSIX file systems), so a
 // killed process never leaves a half-written file under the final name. The one home
 // of write-then-rename: every output file of every command goes through here.
+// The file is fsynced before the rename and its folder after it: without that, a power
+// loss can leave the new name pointing at an empty file (ext4's delayed allocation).
+// learner/hebbian_io.cc and vision/chessboard_calibration.cc sit below rig/ and cannot
+// call this yet; they wait for the floor-0 library this moves to.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -15,11 +19,23 @@ namespace eyehand::rig {
 // The temporary name of `file` while it is written: ".NAME.partial" beside it.
 std::filesystem::path partial_path(const std::filesystem::path& file);
 
+// When a written file reaches the disk. kLater is for many files of one whole (a
+// recording's frames) that a later sync_file_system() makes durable at once before the
+// file that says the whole is complete is written: an fsync per frame costs milliseconds.
+enum class Durability { kNow, kLater };
+
 // Throws std::runtime_error naming the file and the OS error.
-void write_file_atomic(const std::filesystem::path& file, std::string_view bytes);
-void write_file_atomic(const std::filesystem::path& file, const void* data, std::size_t size);
+void write_file_atomic(const std::filesystem::path& file, std::string_view bytes, Durability d = Durability::kNow);
+void write_file_atomic(const std::filesystem::path& file, const void* data, std::size_t size, Durability d = Durability::kNow);
 // An image encoded as PNG (lossless) and published as `file`.
-void write_png_atomic(const std::filesystem::path& file, const cv::Mat& image);
+void write_png_atomic(const std::filesystem::path& file, const cv::Mat& image, Durability d = Durability::kNow);
+// Publishes a closed temporary file (written by the caller) as `file`: fsync, rename,
+// fsync of the folder. Throws std::runtime_error naming the file and the OS error.
+void publish_file(const std::filesystem::path& partial, const std::filesystem::path& file);
+// Renames a finished folder into place (`folder` must not exist) and syncs its parent.
+void publish_folder(const std::filesystem::path& partial, const std::filesystem::path& folder);
+// Everything written so far on the file system that holds `path` reaches the disk (syncfs).
+void sync_file_system(const std::filesystem::path& path);
 // A copy of `source` published as `file` (source may be on another file system).
 void copy_file_atomic(const std::filesystem::path& source, const std::filesystem::path& file);
 

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -111,16 +112,22 @@ StereoCalibrationResult calibrate_stereo(const std::vector<ImagePair>& pairs, co
 }
 
 void write_stereo_calibration(const StereoCalibrationResult& r, const fs::path& file) {
-  // Written beside, then renamed: an interrupted write never leaves a partial file.
+  // Composed in memory (FileStorage reports no write error), written beside, checked, then
+  // renamed: an interrupted or failed write never leaves a partial file under the name.
+  // Below rig/, this cannot call rig/atomic_file.h's writer yet (it has no fsync).
+  cv::FileStorage yml(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  yml << "image_width" << r.image_size.width << "image_height" << r.image_size.height;
+  yml << "M1" << r.M1 << "D1" << r.D1 << "M2" << r.M2 << "D2" << r.D2;
+  yml << "R" << r.R << "T" << r.T << "E" << r.E << "F" << r.F;
+  yml << "R1" << r.R1 << "R2" << r.R2 << "P1" << r.P1 << "P2" << r.P2 << "Q" << r.Q;
+  yml << "rms" << r.rms_px;
+  const std::string text = yml.releaseAndGetString();
   const fs::path partial = file.string() + ".partial";
   {
-    cv::FileStorage out(partial.string(), cv::FileStorage::WRITE);
-    if (!out.isOpened()) throw std::runtime_error(file.string() + ": cannot write the calibration");
-    out << "image_width" << r.image_size.width << "image_height" << r.image_size.height;
-    out << "M1" << r.M1 << "D1" << r.D1 << "M2" << r.M2 << "D2" << r.D2;
-    out << "R" << r.R << "T" << r.T << "E" << r.E << "F" << r.F;
-    out << "R1" << r.R1 << "R2" << r.R2 << "P1" << r.P1 << "P2" << r.P2 << "Q" << r.Q;
-    out << "rms" << r.rms_px;
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error(file.string() + ": cannot write the calibration");
   }
   std::error_code ec;
   fs::rename(partial, file, ec);

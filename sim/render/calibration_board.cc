@@ -5,11 +5,41 @@
 #include <Eigen/Geometry>
 
 #include <fstream>
+#include <locale>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 namespace eyehand::render {
 namespace fs = std::filesystem;
+
+namespace {
+
+// A folder name goes into an XML attribute: '&' or a quote in it must stay text.
+std::string xml_attribute(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// The classic locale: a mesh's coordinates are "0.5", whatever the host program chose.
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+}  // namespace
 
 model::RobotModel calibration_board_model(const CalibrationBoard& b, const fs::path& dir) {
   fs::create_directories(dir);
@@ -25,14 +55,17 @@ model::RobotModel calibration_board_model(const CalibrationBoard& b, const fs::p
   if (!cv::imwrite((dir / "board.png").string(), texture)) throw std::runtime_error("cannot write " + (dir / "board.png").string());
   const double s = b.square_m, x0 = -2 * s, y0 = -2 * s;  // the margin and the first square
   const double x1 = x0 + nx * s, y1 = y0 + ny * s;
-  std::ofstream(dir / "board.mtl") << "newmtl board\nKd 1 1 1\nmap_Kd board.png\n";
-  std::ofstream(dir / "board.obj") << "mtllib board.mtl\n"
-                                   << "v " << x0 << " " << y0 << " 0\nv " << x1 << " " << y0 << " 0\n"
-                                   << "v " << x1 << " " << y1 << " 0\nv " << x0 << " " << y1 << " 0\n"
-                                   << "vt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\nvn 0 0 -1\n"
-                                   << "usemtl board\nf 1/1/1 3/3/1 2/2/1\nf 1/1/1 4/4/1 3/3/1\n";
+  write_text(dir / "board.mtl", "newmtl board\nKd 1 1 1\nmap_Kd board.png\n");
+  std::ostringstream obj;
+  obj.imbue(std::locale::classic());
+  obj << "mtllib board.mtl\n"
+      << "v " << x0 << " " << y0 << " 0\nv " << x1 << " " << y0 << " 0\n"
+      << "v " << x1 << " " << y1 << " 0\nv " << x0 << " " << y1 << " 0\n"
+      << "vt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\nvn 0 0 -1\n"
+      << "usemtl board\nf 1/1/1 3/3/1 2/2/1\nf 1/1/1 4/4/1 3/3/1\n";
+  write_text(dir / "board.obj", obj.str());
   const std::string xml = "<robot name='board'><link name='board'><visual><geometry><mesh filename='" +
-                          (dir / "board.obj").string() + "'/></geometry></visual></link></robot>";
+                          xml_attribute((dir / "board.obj").string()) + "'/></geometry></visual></link></robot>";
   return model::parse_urdf(xml, dir, "board.urdf");
 }
 

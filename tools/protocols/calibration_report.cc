@@ -65,9 +65,7 @@ vision::StereoCalibrationResult calibrate_and_report(const std::vector<vision::I
   const vision::StereoCalibrationResult r = vision::calibrate_stereo(pairs, board);
   vision::write_stereo_calibration(r, dir / "stereo.yml");
   const auto first = std::find_if(pairs.begin(), pairs.end(), [&](const vision::ImagePair& p) { return p.name == r.used.front(); });
-  if (!cv::imwrite((dir / "rectified.png").string(), vision::rectified_pair_with_epipolar_lines(r, *first))) {
-    throw std::runtime_error((dir / "rectified.png").string() + ": cannot write");
-  }
+  rig::write_png_atomic(dir / "rectified.png", vision::rectified_pair_with_epipolar_lines(r, *first));
   Series bars{"RMS reprojection error", {}, r.per_view_px, "boxes", "#3070b0"};
   for (std::size_t i = 0; i < r.per_view_px.size(); ++i) bars.x.push_back(static_cast<double>(i));
   Panel panel{"error per pair (" + std::to_string(r.used.size()) + " pairs)", "pair", "px", {bars}};

@@ -108,7 +108,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   auto write_png = [](const std::filesystem::path& file, const cv::Mat& image) {
     std::vector<unsigned char> png;
     if (!cv::imencode(".png", image, png)) throw std::runtime_error("dump: cannot encode a PNG");
-    write_file_atomic(file, png.data(), png.size());
+    write_file_atomic(file, png.data(), png.size(), Durability::kLater);  // synced before the manifest
   };
 
   std::vector<std::pair<std::string, std::vector<double>>> home;
@@ -221,6 +221,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   m["frames_missing"] = summary.frames_missing;
   m["ended_early"] = summary.ended_early;
   m["complete"] = true;  // last: written after every image and the CSV are in place
+  sync_file_system(out);   // the images, written without a sync each
   write_file_atomic(out / "manifest.json", m.dump(2) + "\n");
   return summary;
 }

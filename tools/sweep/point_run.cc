@@ -228,7 +228,7 @@ PointStatus PointRun::finish(int wait_status) {
   write_status(partial_, s);
   // A stale complete folder (a failed point being retried) gives way to the new one.
   fs::remove_all(final_);
-  fs::rename(partial_, final_);
+  rig::publish_folder(partial_, final_);  // synced: a done point survives a power loss as done
   ::close(lock_fd_);
   lock_fd_ = -1;
   return s;

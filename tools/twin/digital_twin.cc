@@ -1,6 +1,7 @@
 #include "tools/twin/digital_twin.h"
 
 #include "model/robot_model.h"
+#include "rig/atomic_file.h"
 #include "rig/backends/common/device_joints.h"
 #include "rig/backends/common/tick_pacer.h"
 #include "rig/backends/dynamixel/dynamixel_protocol.h"
@@ -215,8 +216,8 @@ void DigitalTwin::calibrate_camera(const fs::path& dir) {
   for (const auto& v : views) {
     char name[32];
     std::snprintf(name, sizeof name, "%06zu.png", pairs.size());
-    cv::imwrite((dir / "pairs" / "left" / name).string(), v.left);
-    cv::imwrite((dir / "pairs" / "right" / name).string(), v.right);
+    rig::write_png_atomic(dir / "pairs" / "left" / name, v.left);
+    rig::write_png_atomic(dir / "pairs" / "right" / name, v.right);
     pairs.push_back({name, v.left, v.right});
   }
   const vision::ChessboardSpec spec_board{{board.squares_x - 1, board.squares_y - 1}, board.square_m};
