@@ -1,5 +1,6 @@
 #include "rig/recording.h"
 
+#include "model/number_text.h"
 #include "rig/atomic_file.h"
 #include "rig/rig_config.h"
 
@@ -8,8 +9,11 @@
 
 #include <charconv>
 #include <cinttypes>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <locale>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -42,12 +46,6 @@ Eigen::Isometry3d pose_from_json(const nlohmann::json& j, const std::string& wha
   return pose;
 }
 
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // Messages go into one CSV cell: no separators, quotes or line breaks.
 std::string cell(const std::string& text) {
   std::string out = text;
@@ -67,6 +65,7 @@ std::string frame_name(std::uint64_t index) {
 
 std::string stamp_cells(std::uint64_t index, std::uint64_t tick, const SampleStamp& s, const Status& st) {
   std::ostringstream o;
+  o.imbue(std::locale::classic());  // integers, whatever locale the host set: "1000", not "1.000"
   // A device clock is written "device:NAME" (check_stamp keeps commas out of NAME).
   o << index << ',' << tick << ',' << s.time_ns << ',' << clock_domain_name(s.domain)
     << (s.domain == ClockDomain::kDevice ? ":" + s.device : std::string()) << ',' << s.sequence << ','
@@ -111,7 +110,7 @@ JointGroupSpec spec_from_json(const nlohmann::json& joints, const std::string& g
     s.kind = kind == "prismatic" ? JointKind::kPrismatic : JointKind::kRevolute;
     s.lower = limit_from_json(j.at("lower"), -std::numeric_limits<double>::infinity());
     s.upper = limit_from_json(j.at("upper"), std::numeric_limits<double>::infinity());
-    if (!(s.lower <= s.upper)) throw std::invalid_argument(where + "lower " + exact(s.lower) + " > upper " + exact(s.upper));
+    if (!(s.lower <= s.upper)) throw std::invalid_argument(where + "lower " + exact_number(s.lower) + " > upper " + exact_number(s.upper));
     s.max_velocity = j.value("max_velocity", 0.0);
     s.max_effort = j.value("max_effort", 0.0);
     if (!(s.max_velocity >= 0) || !(s.max_effort >= 0)) throw std::invalid_argument(where + "negative max_velocity or max_effort");
@@ -200,9 +199,20 @@ Recorder::Csv& Recorder::csv(const std::string& file, const std::string& header)
   c.final_path = dir_ / file;
   c.partial_path = dir_ / ("." + file + ".partial");
   c.out.open(c.partial_path, std::ios::binary | std::ios::trunc);
-  if (!c.out) throw std::runtime_error("cannot write '" + c.partial_path.string() + "'");
+  if (!c.out) throw std::runtime_error("cannot write '" + c.partial_path.string() + "': " + std::strerror(errno));
+  // Integers through a stream follow std::locale::global ("1.000" in de_DE): the file's
+  // numbers are the classic locale's whatever the host program chose.
+  c.out.imbue(std::locale::classic());
   c.out << header << '\n';
+  check_written(c);
   return c;
+}
+
+// A full disk or a lost device is found at the row that failed, not at finish() hours
+// later; the rows before it stay in the partial file.
+void Recorder::check_written(Csv& c) {
+  c.out.flush();
+  if (!c.out) throw std::runtime_error("cannot write '" + c.partial_path.string() + "': the recording stops here");
 }
 
 void Recorder::record(const Observation& obs) {
@@ -214,7 +224,8 @@ void Recorder::record(const Observation& obs) {
       std::vector<unsigned char> png;
       for (const auto& [sub, img] : {std::pair{"left", &obs.frame.left}, std::pair{"right", &obs.frame.right}}) {
         if (!cv::imencode(".png", *img, png)) throw std::runtime_error("cannot encode a PNG for '" + dir_.string() + "'");
-        write_file_atomic(dir_ / sub / frame_name(index), png.data(), png.size());
+        // Synced all at once by finish(), before the manifest says the recording is complete.
+        write_file_atomic(dir_ / sub / frame_name(index), png.data(), png.size(), Durability::kLater);
       }
       ++frames_;
     }
@@ -228,19 +239,20 @@ void Recorder::record(const Observation& obs) {
     Csv& c = csv_.at("joints_" + g.name + ".csv");
     c.out << stamp_cells(index, obs.tick, g.state.stamp, g.status);
     for (const auto* v : {&g.state.position, &g.state.velocity, &g.state.effort}) {
-      for (double x : *v) c.out << ',' << exact(x);
+      for (double x : *v) c.out << ',' << exact_number(x);
     }
     c.out << '\n';
   }
-  for (auto& [name, c] : csv_) c.out.flush();
+  for (auto& [name, c] : csv_) check_written(c);
 }
 
 void Recorder::record_commands(std::uint64_t tick, const std::string& group, const std::vector<double>& command) {
   auto it = csv_.find("commands_" + group + ".csv");
   if (it == csv_.end() || command.empty()) return;
   it->second.out << tick;
-  for (double x : command) it->second.out << ',' << exact(x);
+  for (double x : command) it->second.out << ',' << exact_number(x);
   it->second.out << '\n';
+  check_written(it->second);
 }
 
 void Recorder::finish() {
@@ -249,10 +261,9 @@ void Recorder::finish() {
   for (auto& [name, c] : csv_) {
     c.out.close();
     if (!c.out) throw std::runtime_error("cannot write '" + c.partial_path.string() + "'");
-    if (std::rename(c.partial_path.c_str(), c.final_path.c_str()) != 0) {
-      throw std::runtime_error("cannot rename '" + c.partial_path.string() + "' to '" + c.final_path.string() + "'");
-    }
   }
+  sync_file_system(dir_);  // the frames, written without a sync each
+  for (auto& [name, c] : csv_) publish_file(c.partial_path, c.final_path);
   write_manifest(true);
 }
 
@@ -377,7 +388,7 @@ RecordingLayout parse_recording_manifest(const std::string& json, const std::str
     layout.seed = m.at("seed").get<std::uint64_t>();
     layout.tick_seconds = m.at("tick_seconds").get<double>();
     if (!(layout.tick_seconds > 0 && layout.tick_seconds <= kMaxTickSeconds)) {
-      throw std::invalid_argument("tick_seconds = " + exact(layout.tick_seconds) + " is not in (0, 10]");
+      throw std::invalid_argument("tick_seconds = " + exact_number(layout.tick_seconds) + " is not in (0, 10]");
     }
     const auto& groups = m.at("joint_groups");
     if (!groups.is_array()) throw std::invalid_argument("joint_groups is not a list");

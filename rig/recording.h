@@ -10,8 +10,8 @@
 //   DIR/left/NNNNNN.png, DIR/right/NNNNNN.png   frame of observation NNNNNN (lossless)
 //
 // Every file is written under a temporary name and renamed; the CSVs grow as
-// ".<name>.partial" and are renamed at the end. Numbers are printed with 17
-// significant digits, so a replay reads back the exact doubles.
+// ".<name>.partial" and are renamed at the end. Numbers are printed in the shortest
+// form that reads back exactly, in the classic locale whatever the host set.
 #pragma once
 
 #include "rig/joint_group.h"
@@ -58,7 +58,8 @@ class Recorder {
   // (the run stopped early) stays incomplete, and replay refuses it.
   ~Recorder();
 
-  // Appends one observation. Throws std::runtime_error when a file cannot be written.
+  // Appends one observation. Throws std::runtime_error naming the file when a write
+  // fails (a full disk): at that row, with the rows before it kept.
   void record(const Observation& obs);
   // Appends the commands in force after step `tick`.
   void record_commands(std::uint64_t tick, const std::string& group, const std::vector<double>& command);
@@ -81,6 +82,8 @@ class Recorder {
   };
   std::map<std::string, Csv> csv_;
   Csv& csv(const std::string& file, const std::string& header);
+  // Throws std::runtime_error naming the file when a write to it has failed.
+  void check_written(Csv& c);
 };
 
 // One recorded observation (frames loaded on demand).

@@ -22,6 +22,9 @@ set(EYEHAND_RIG_TESTS foreign_robot mono_camera rig_file_reference step_deadline
 list(TRANSFORM EYEHAND_RIG_TESTS APPEND _test.cc)
 eyehand_add_test(rig_tests SOURCES ${EYEHAND_RIG_TESTS} LIBS eyehand::rig eyehand::sim_backend eyehand::rig_emulators LABELS rig)
 target_include_directories(rig_tests PRIVATE ${EYEHAND_SOURCE_DIR})
+# A process of its own: it lowers the file size limit (RLIMIT_FSIZE) to fail the recorder's writes.
+eyehand_add_test(rig_write_error_tests SOURCES recording_write_errors_test.cc LIBS eyehand::rig LABELS rig)
+target_include_directories(rig_write_error_tests PRIVATE ${EYEHAND_SOURCE_DIR})
 target_link_libraries(rig_tests PRIVATE opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
 target_compile_definitions(rig_tests PRIVATE
   EYEHAND_PLUGIN_DIR="$<TARGET_FILE_DIR:eyehand_mock_plugin>"
@@ -32,6 +35,8 @@ add_dependencies(rig_tests eyehand_mock_plugin eyehand_no_entry_point_plugin eye
   eyehand_unstated_yaml_cpp_plugin eyehand_stuck_plugin)
 
 eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend eyehand::render eyehand::model)
-target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})
+if(TARGET bench_rig)
+  target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})
+endif()
 
 add_subdirectory(devices)
