@@ -2,12 +2,14 @@
 
 #include <bit>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <locale>
 #include <map>
 #include <set>
 #include <sstream>
@@ -24,11 +26,19 @@ constexpr const char* kLayout = "sensory_major_f64le";
 constexpr const char* kTrailerPrefix = "\nchecksum fnv1a64 ";
 constexpr std::size_t kTrailerSize = 18 + 16 + 1;
 
+// The learner stands on nothing but Eigen and the standard library, so it writes and reads
+// numbers with std::to_chars / from_chars itself: they ignore the C and C++ locales, and a
+// host that chose de_DE.UTF-8 still writes "0.5", which any host reads back exactly.
 std::string num(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// A stream for the header's integers and keys: the classic locale, not the global one.
+std::ostringstream classic_stream() {
   std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  s.imbue(std::locale::classic());
+  return s;
 }
 
 std::string join(const std::vector<double>& v) {
@@ -69,6 +79,7 @@ class Header {
   [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(file_ + ": " + what); }
   void add(const std::string& line) {
     std::istringstream s(line);
+    s.imbue(std::locale::classic());
     std::string key, tok;
     s >> key;
     if (key.empty()) fail("empty header line");
@@ -93,10 +104,9 @@ class Header {
       fail("header field '" + key + "' has " + std::to_string(t.size()) + " values, expected " + std::to_string(expected));
     std::vector<double> v;
     for (const auto& s : t) {
-      char* end = nullptr;
-      errno = 0;
-      const double d = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(d))
+      double d = 0;
+      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
+      if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(d))
         fail("header field '" + key + "' has a bad number '" + s + "'");
       v.push_back(d);
     }
@@ -149,7 +159,7 @@ class Header {
 void save_hebbian(const HebbianNetwork& network, const std::string& path) {
   const NetworkShape& shape = network.shape();
   const HebbianConfig& c = shape.config;
-  std::ostringstream h;
+  std::ostringstream h = classic_stream();
   h << kHebbianFormat << '\n';
   h << "neurons_per_dim " << c.neurons_per_dim << '\n'
     << "sigma " << num(c.sigma) << '\n'
@@ -324,8 +334,7 @@ void write_training_samples_csv(const std::string& path, const NetworkShape& sha
     throw std::invalid_argument("write_training_samples_csv: sample matrices do not match the network's dimensions");
   const Eigen::MatrixXd s01 = shape.sensory_scaler.transform_rows(sensory_raw);
   const Eigen::MatrixXd m01 = shape.motor_scaler.transform_rows(motor_raw);
-  std::ostringstream out;
-  out.precision(17);
+  std::ostringstream out = classic_stream();
   bool first_name = true;
   for (const char* prefix : {"s", "m"})
     for (const char* suffix : {"_raw", "_norm"})
@@ -338,7 +347,7 @@ void write_training_samples_csv(const std::string& path, const NetworkShape& sha
     bool first = true;
     for (const Eigen::MatrixXd* m : {&sensory_raw, &s01, &motor_raw, &m01})
       for (Eigen::Index d = 0; d < m->cols(); ++d) {
-        out << (first ? "" : ",") << (*m)(r, d);
+        out << (first ? "" : ",") << num((*m)(r, d));
         first = false;
       }
     out << '\n';

@@ -2,8 +2,7 @@
 
 #include <tinyxml2.h>
 
-#include <cerrno>
-#include <cstdlib>
+#include <charconv>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -70,10 +69,14 @@ bool holds_numbers(const char* text, int count) {
   while (true) {
     while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
     if (*p == '\0') break;
-    char* end = nullptr;
-    errno = 0;
-    std::strtod(p, &end);
-    if (end == p || errno == ERANGE) return false;
+    // from_chars, not strtod: a host program's comma-decimal locale must not make "0.5"
+    // unreadable. It takes no sign '+', which URDF writers use now and then.
+    if (*p == '+') ++p;
+    const char* end = p;
+    while (*end && *end != ' ' && *end != '\t' && *end != '\n' && *end != '\r') ++end;
+    double value = 0;
+    const auto r = std::from_chars(p, end, value);
+    if (r.ec != std::errc{} || r.ptr != end) return false;
     p = end;
     ++found;
   }
