@@ -1,6 +1,7 @@
 // The Slurm side without a cluster: array tasks and their points, the array spec, and a
 // batch script that bash accepts and that carries the plan's resources. The real cluster
 // is exercised by slurm_one_node_test.sh.
+#include "tests/temp_dir.h"
 #include "tools/sweep/collect.h"
 #include "tools/sweep/slurm.h"
 
@@ -51,7 +52,8 @@ TEST(SweepSlurm, ScriptIsValidBashWithThePlansResources) {
                            "#SBATCH --mem=1G\n", "#SBATCH --cpus-per-task=2\n", "#SBATCH --requeue\n"})
     EXPECT_NE(script.find(line), std::string::npos) << line << " missing from\n" << script;
   // Run as a plain bash script with echo as the program: the quoted folder arrives whole.
-  const fs::path file = fs::temp_directory_path() / "eyehand_sweep_script_test.sbatch";
+  const eyehand::testing::TempDir tmp("sweep_script");
+  const fs::path file = tmp.path() / "sweep.sbatch";
   std::ofstream(file) << sbatch_script(dir, "/bin/echo", m, {0, 2}, false);
   std::FILE* pipe = ::popen(("SLURM_ARRAY_TASK_ID=2 bash " + file.string()).c_str(), "r");
   std::string out;
@@ -59,8 +61,31 @@ TEST(SweepSlurm, ScriptIsValidBashWithThePlansResources) {
   while (std::fgets(buf, sizeof buf, pipe)) out += buf;
   EXPECT_EQ(::pclose(pipe), 0);
   EXPECT_EQ(out, "sweep run-point /shared/sweeps/it's here --task 2\n");
-  fs::remove(file);
   EXPECT_THROW(sbatch_script(dir, "/bin/eyehand", m, {}, false), std::invalid_argument);
+}
+
+// A plan's text goes into #SBATCH lines as it is: a line break there would add a line of
+// its own to the script (a command bash runs), so such text is refused, naming the field.
+TEST(SweepSlurm, PlanTextThatWouldChangeTheScriptIsRefusedByName) {
+  auto expect_refused = [](SweepManifest m, const fs::path& dir, const std::string& field) {
+    try {
+      sbatch_script(dir, "/bin/eyehand", m, {0}, false);
+      ADD_FAILURE() << field << ": accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  const fs::path dir = "/shared/sweeps/a";
+  SweepManifest m = manifest_of(2, 1);
+  m.slurm.partition = "debug\nrm -rf ~";
+  expect_refused(m, dir, "slurm.partition");
+  m = manifest_of(2, 1);
+  m.slurm.time = "00:10:00 --wrap=x";
+  expect_refused(m, dir, "slurm.time");
+  m = manifest_of(2, 1);
+  m.slurm.memory = "1G\"";
+  expect_refused(m, dir, "slurm.memory");
+  expect_refused(manifest_of(2, 1), "/shared/sweeps/a\nrm -rf ~", "sweep folder");
 }
 
 TEST(SweepSummary, MeanAndSampleStandardDeviation) {

@@ -19,8 +19,10 @@
 #include "rig/seed.h"
 #include "sim/render/camera.h"
 #include "sim/render/renderer.h"
+#include "tools/protocols/child_process.h"
 #include "tools/protocols/dump.h"
 #include "model/home_posture.h"
+#include "model/number_text.h"
 #include "model/robot_model.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -287,17 +289,20 @@ int run_view(const ViewArgs& a) {
   rig.cleanup();
   std::cout << "wrote " << written << " frames to " << a.out << "/view_NNNNNN.png\n";
 
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
-    const double fps = 1.0 / (tick * a.every);
-    const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(fps) + " -i '" +
-                            (fs::path(a.out) / "view_%06d.png").string() +
-                            "' -c:v libx264 -pix_fmt yuv420p -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' '" +
-                            (fs::path(a.out) / "view.mp4").string() + "'";
-    if (std::system(cmd.c_str()) == 0) {
-      std::cout << "wrote " << (fs::path(a.out) / "view.mp4").string() << "\n";
-    } else {
-      std::cerr << "view: ffmpeg failed; the PNG frames are complete\n";
-    }
+  // An argument vector, not a shell line: the output folder's name goes to ffmpeg as it is.
+  // The MP4 is written under a temporary name and renamed, like every other output file.
+  const fs::path mp4 = fs::path(a.out) / "view.mp4", partial_mp4 = fs::path(a.out) / ".view.partial.mp4";
+  const auto ffmpeg = eyehand::protocols::run_program(
+      {"ffmpeg", "-y", "-loglevel", "error", "-framerate", eyehand::exact_number(1.0 / (tick * a.every)), "-i",
+       (fs::path(a.out) / "view_%06d.png").string(), "-c:v", "libx264", "-pix_fmt", "yuv420p", "-vf",
+       "scale=trunc(iw/2)*2:trunc(ih/2)*2", partial_mp4.string()});
+  if (ffmpeg.succeeded()) {
+    eyehand::rig::publish_file(partial_mp4, mp4);
+    std::cout << "wrote " << mp4.string() << "\n";
+  } else if (ffmpeg.started) {
+    std::error_code ignored;
+    fs::remove(partial_mp4, ignored);
+    std::cerr << "view: ffmpeg failed (" << ffmpeg.describe() << "); the PNG frames are complete: " << ffmpeg.output << "\n";
   }
   return 0;
 }

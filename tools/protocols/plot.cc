@@ -1,12 +1,12 @@
 #include "tools/protocols/plot.h"
 
 #include "rig/atomic_file.h"
+#include "tools/protocols/child_process.h"
 
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
+#include <locale>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -43,16 +43,6 @@ class ScratchDir {
   fs::path path_;
 };
 
-std::string run_and_capture(const std::string& command, int* status) {
-  std::array<char, 512> buffer{};
-  std::string output;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) throw std::runtime_error("plot: cannot run gnuplot");
-  while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  *status = pclose(pipe);
-  return output;
-}
-
 void write_panel(std::ostream& script, const Panel& panel, const fs::path& dir, int panel_index) {
   script << "set title " << quoted(panel.title) << "\n";
   script << "set xlabel " << quoted(panel.xlabel) << "\nset ylabel " << quoted(panel.ylabel) << "\n";
@@ -71,9 +61,12 @@ void write_panel(std::ostream& script, const Panel& panel, const fs::path& dir, 
                                   std::to_string(series.y.size()) + " y values");
     const fs::path data = dir / ("p" + std::to_string(panel_index) + "_s" + std::to_string(s) + ".dat");
     std::ofstream out(data);
+    out.imbue(std::locale::classic());  // gnuplot reads '.' decimals, whatever the host's locale
     out.precision(10);
     for (std::size_t i = 0; i < series.x.size(); ++i) out << series.x[i] << ' ' << series.y[i] << '\n';
     if (series.x.empty()) out << "NaN NaN\n";  // gnuplot refuses an empty file
+    out.close();
+    if (!out) throw std::runtime_error("plot: cannot write " + data.string());
     if (!first) script << ", ";
     first = false;
     script << quoted(data.string()) << " using 1:2 with " << series.style;
@@ -96,6 +89,7 @@ void save_png(const Figure& figure, const fs::path& png) {
   const fs::path staged = dir.path() / "figure.png";
   {
     std::ofstream script(script_path);
+    script.imbue(std::locale::classic());
     script << "set terminal pngcairo size " << figure.width_px << "," << figure.height_px
            << " font \"sans,9\"\n";
     script << "set output " << quoted(staged.string()) << "\n";
@@ -108,14 +102,14 @@ void save_png(const Figure& figure, const fs::path& png) {
     for (std::size_t p = 0; p < figure.panels.size(); ++p)
       write_panel(script, figure.panels[p], dir.path(), static_cast<int>(p));
     script << "unset multiplot\n";
+    script.close();
+    if (!script) throw std::runtime_error("plot: cannot write " + script_path.string());
   }
-  int status = 0;
-  const std::string output =
-      run_and_capture("gnuplot " + quoted(script_path.string()) + " 2>&1", &status);
-  if (status != 0 || !fs::exists(staged))
-    throw std::runtime_error("plot: gnuplot failed for " + png.string() +
-                             (status == 127 * 256 ? " (gnuplot is not installed: see tools/deps.txt)" : "") +
-                             ": " + output);
+  const ChildResult gnuplot = run_program({"gnuplot", script_path.string()});
+  if (!gnuplot.succeeded() || !fs::exists(staged))
+    throw std::runtime_error("plot: gnuplot failed for " + png.string() + " (" + gnuplot.describe() + ")" +
+                             (!gnuplot.started ? " (gnuplot is not installed: see tools/deps.txt)" : "") + ": " +
+                             gnuplot.output);
   if (png.has_parent_path()) fs::create_directories(png.parent_path());
   rig::copy_file_atomic(staged, png);  // the staging folder may be on another file system
 }

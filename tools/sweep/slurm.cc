@@ -1,14 +1,11 @@
 #include "tools/sweep/slurm.h"
 
 #include "rig/atomic_file.h"
+#include "tools/protocols/child_process.h"
 #include "tools/sweep/point_run.h"
 
-#include <sys/wait.h>
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
+#include <cctype>
 #include <cstring>
 #include <sstream>
 
@@ -23,41 +20,22 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-struct Captured {
-  int wait_status = 0;
-  std::string output;  // standard output and error together
-};
+// What goes into a "#SBATCH --key=VALUE" line: sbatch reads the line up to its end, and a
+// space, quote or line break would end the value or start a new script line.
+void check_sbatch_value(const std::string& field, const std::string& value) {
+  for (char c : value) {
+    const bool plain = std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_.:,+-/=@%", c);
+    if (!plain || c == '\0')
+      throw std::invalid_argument(field + " = '" + value + "': only letters, digits and _.:,+-/=@% can go into an sbatch script");
+  }
+}
 
-// Runs argv[0] (searched in PATH) and captures what it prints.
-Captured run_capture(const std::vector<std::string>& argv) {
-  int pipe_fd[2];
-  if (::pipe2(pipe_fd, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  std::vector<char*> cargv;
-  std::vector<std::string> copy = argv;
-  for (auto& a : copy) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    ::dup2(pipe_fd[1], STDOUT_FILENO);
-    ::dup2(pipe_fd[1], STDERR_FILENO);
-    ::execvp(cargv[0], cargv.data());
-    const std::string msg = std::string("cannot run ") + cargv[0] + ": " + std::strerror(errno) + "\n";
-    [[maybe_unused]] auto n = ::write(STDERR_FILENO, msg.data(), msg.size());
-    ::_exit(127);
-  }
-  ::close(pipe_fd[1]);
-  Captured c;
-  char buf[4096];
-  for (;;) {
-    const ssize_t n = ::read(pipe_fd[0], buf, sizeof buf);
-    if (n > 0) c.output.append(buf, static_cast<std::size_t>(n));
-    else if (n == 0 || errno != EINTR) break;
-  }
-  ::close(pipe_fd[0]);
-  while (::waitpid(pid, &c.wait_status, 0) < 0 && errno == EINTR) {
-  }
-  return c;
+// A path in the script's comment and --output lines (the exec line quotes it): a line
+// break there would start a script line of its own.
+void check_sbatch_path(const std::string& field, const fs::path& path) {
+  const std::string s = path.string();
+  if (s.find_first_of("\r\n") != std::string::npos || s.find('\0') != std::string::npos)
+    throw std::invalid_argument(field + " '" + s + "' holds a line break: it cannot go into an sbatch script");
 }
 
 }  // namespace
@@ -101,6 +79,11 @@ std::string array_spec(const std::vector<int>& tasks) {
 std::string sbatch_script(const fs::path& dir, const fs::path& program, const SweepManifest& m,
                           const std::vector<int>& tasks, bool retry_failed) {
   if (tasks.empty()) throw std::invalid_argument("no array task to submit: every point is finished");
+  check_sbatch_value("slurm.partition", m.slurm.partition);
+  check_sbatch_value("slurm.time", m.slurm.time);
+  check_sbatch_value("slurm.memory", m.slurm.memory);
+  check_sbatch_value("experiment", m.experiment);
+  check_sbatch_path("sweep folder", dir);
   std::ostringstream o;
   o << "#!/bin/bash\n";
   o << "# eyehand sweep: " << m.points.size() << " points of experiment '" << m.experiment << "', "
@@ -125,11 +108,10 @@ std::string submit(const fs::path& dir, const std::string& script) {
   fs::create_directories(dir / "slurm");
   const fs::path file = dir / "slurm" / "sweep.sbatch";
   rig::write_file_atomic(file, script);
-  const Captured c = run_capture({"sbatch", "--parsable", file.string()});
+  const protocols::ChildResult c = protocols::run_program({"sbatch", "--parsable", file.string()});
   std::string out = c.output;
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  if (!WIFEXITED(c.wait_status) || WEXITSTATUS(c.wait_status) != 0)
-    throw std::runtime_error("sbatch " + file.string() + " failed: " + out);
+  if (!c.succeeded()) throw std::runtime_error("sbatch " + file.string() + " failed (" + c.describe() + "): " + out);
   // --parsable prints "jobid" or "jobid;cluster"; warnings may come first.
   const std::string last = out.substr(out.rfind('\n') == std::string::npos ? 0 : out.rfind('\n') + 1);
   const std::string id = last.substr(0, last.find(';'));
