@@ -163,6 +163,11 @@ TEST(Cli, CalibrateNamesABadBoardAndAMissingPairFolder) {
                                quoted((tmp.path() / "o").string()));
   EXPECT_NE(bad_board.exit_code, 0);
   EXPECT_TRUE(has(bad_board.output, "--board '9by6'")) << bad_board.output;
+  // Past int's range: sscanf("%d") made this undefined behaviour (in practice a wrapped 6x6).
+  const Result huge_board = run("calibrate --pairs " + quoted(tmp.path().string()) + " --board 4294967302x6 --out " +
+                                quoted((tmp.path() / "o").string()));
+  EXPECT_NE(huge_board.exit_code, 0);
+  EXPECT_TRUE(has(huge_board.output, "--board '4294967302x6'")) << huge_board.output;
   const Result no_pairs = run("calibrate --pairs " + quoted((tmp.path() / "none").string()) + " --out " +
                               quoted((tmp.path() / "o").string()));
   EXPECT_NE(no_pairs.exit_code, 0);

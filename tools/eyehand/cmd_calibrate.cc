@@ -12,6 +12,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -23,11 +24,14 @@ namespace eyehand::cli {
 namespace {
 namespace fs = std::filesystem;
 
+// from_chars, not sscanf("%d"): a number past int's range is an error here, not undefined behaviour.
 cv::Size parse_board(const std::string& text) {
   int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 2 || h < 2 ||
-      w > 100 || h > 100) {
+  const char* end = text.data() + text.size();
+  const auto first = std::from_chars(text.data(), end, w);
+  const bool separated = first.ec == std::errc{} && first.ptr != end && (*first.ptr == 'x' || *first.ptr == 'X');
+  const auto second = separated ? std::from_chars(first.ptr + 1, end, h) : std::from_chars_result{end, std::errc::invalid_argument};
+  if (!separated || second.ec != std::errc{} || second.ptr != end || w < 2 || h < 2 || w > 100 || h > 100) {
     throw std::invalid_argument("--board '" + text + "': expected the inner corners as WxH, e.g. 9x6 (2 to 100 each)");
   }
   return {w, h};
