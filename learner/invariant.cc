@@ -1,15 +1,14 @@
 #include "learner/invariant.h"
 
-#include <cstdio>
-#include <cstdlib>
-
 namespace eyehand::learner {
 
-void invariant_violated(const char* invariant, const char* file, int line) {
-  std::fprintf(stderr, "%s:%d: eyehand learner invariant violated: %s (a bug in eyehand, please report it)\n", file,
-               line, invariant);
-  std::fflush(stderr);
-  std::abort();
-}
+InvariantViolation::InvariantViolation(const char* invariant, const char* file, int line)
+    : std::logic_error(std::string(file) + ":" + std::to_string(line) + ": eyehand learner invariant violated: " + invariant +
+                       " (a bug in eyehand, please report it)"),
+      invariant_(invariant),
+      file_(file),
+      line_(line) {}
+
+void invariant_violated(const char* invariant, const char* file, int line) { throw InvariantViolation(invariant, file, line); }
 
 }  // namespace eyehand::learner

@@ -52,3 +52,10 @@ def test_errors_carry_the_library_message(tmp_path):
     net = eyehand.HebbianNetwork(sensory, motor)
     with pytest.raises(ValueError):
         net.predict(np.zeros((3, 5)))
+
+
+def test_a_broken_learner_invariant_is_a_python_exception():
+    # The learner throws eyehand::learner::InvariantViolation instead of aborting the
+    # interpreter; the module gives it a name of its own that `except RuntimeError` catches.
+    assert issubclass(eyehand.InvariantError, RuntimeError)
+    assert eyehand.InvariantError is not RuntimeError

@@ -1,4 +1,5 @@
 // eyehand's error types as Python exceptions.
+#include "learner/invariant.h"
 #include "rig/params.h"
 #include "tools/python/bindings.h"
 
@@ -21,6 +22,8 @@ void throw_if_error(const rig::Status& status) {
 void bind_status_errors(py::module_& m) {
   py::register_exception<StatusException>(m, "StatusError", PyExc_RuntimeError);
   py::register_exception<rig::ConfigError>(m, "ConfigError", PyExc_RuntimeError);
+  // A bug in the learner: the interpreter lives on and the caller sees where it broke.
+  py::register_exception<learner::InvariantViolation>(m, "InvariantError", PyExc_RuntimeError);
 }
 
 }  // namespace eyehand::python
