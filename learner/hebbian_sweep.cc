@@ -1,7 +1,8 @@
 #include "learner/hebbian_sweep.h"
 
+#include "learner/parallel_for.h"
+
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -9,7 +10,6 @@
 #include <random>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace eyehand::learner {
 
@@ -124,26 +124,8 @@ SweepResult sweep_hebbian(const HebbianConfig& base, const Eigen::MatrixXd& sens
   };
 
   // Workers take the next grid point in turn; the first failure (in grid order) is rethrown.
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t workers =
-      std::min<std::size_t>(rows.size(), options.threads > 0 ? static_cast<std::size_t>(options.threads) : hardware);
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> failure(rows.size());
-  auto work = [&] {
-    for (std::size_t i = next++; i < rows.size(); i = next++) {
-      try {
-        score(rows[i]);
-      } catch (...) {
-        failure[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : failure)
-    if (e) std::rethrow_exception(e);
+  parallel_for(rows.size(), options.threads > 0 ? static_cast<std::size_t>(options.threads) : 0,
+               [&](std::size_t i) { score(rows[i]); });
 
   SweepResult result;
   result.rows = std::move(rows);

@@ -1,5 +1,6 @@
 #include "tools/protocols/geometry_search.h"
 
+#include "learner/parallel_for.h"
 #include "model/home_posture.h"
 #include "model/kinematics.h"
 #include "model/number_text.h"
@@ -9,13 +10,11 @@
 #include "tools/protocols/trajectories.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
 namespace eyehand::protocols {
 namespace {
@@ -369,33 +368,16 @@ std::vector<GeometryResult> search_geometry(const model::RobotModel& model, cons
   camera.validate();
   const long total = static_cast<long>(config.candidates.size());
   std::vector<GeometryResult> results(config.candidates.size());
-  std::atomic<long> next{0};
   long done = 0;
   std::mutex lock;
-  std::exception_ptr failure;
   // Each candidate is a pure function of the model and the config: the order in which
   // workers take them changes nothing in the results.
-  auto work = [&] {
-    for (long i = next++; i < total; i = next++) {
-      try {
-        results[i] = evaluate(model, camera, config.candidates[i], config);
-      } catch (...) {
-        std::lock_guard<std::mutex> guard(lock);
-        if (!failure) failure = std::current_exception();
-        next = total;
-        return;
-      }
-      std::lock_guard<std::mutex> guard(lock);
-      ++done;
-      if (progress) progress(done, total);
-    }
-  };
-  const int workers = static_cast<int>(std::min<long>(config.jobs, total));
-  std::vector<std::thread> threads;
-  for (int w = 1; w < workers; ++w) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  parallel_for(config.candidates.size(), static_cast<std::size_t>(std::max(1, config.jobs)), [&](std::size_t i) {
+    results[i] = evaluate(model, camera, config.candidates[i], config);
+    std::lock_guard<std::mutex> guard(lock);
+    ++done;
+    if (progress) progress(done, total);
+  });
   return results;
 }
 
