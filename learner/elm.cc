@@ -1,5 +1,7 @@
 #include "learner/elm.h"
 
+#include "learner/config_check.h"
+
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -31,26 +33,13 @@ Eigen::MatrixXd random_sparse_weights(int rows, int cols, double half_range, dou
 }
 
 void ElmConfig::validate() const {
-  auto fail = [](const std::string& field, double value, const std::string& rule) {
-    throw std::invalid_argument("ElmConfig." + field + " " + rule + ", got " + std::to_string(value));
-  };
-  if (hidden_neurons < 1) fail("hidden_neurons", hidden_neurons, "must be >= 1");
-  if (!(input_weight_range > 0 && std::isfinite(input_weight_range)))
-    fail("input_weight_range", input_weight_range, "must be > 0");
-  if (!(input_weight_density > 0 && input_weight_density <= 1))
-    fail("input_weight_density", input_weight_density, "must be in (0, 1]");
-  if (!(std::isfinite(input_lo) && std::isfinite(input_hi) && input_lo < input_hi))
-    fail("input_lo", input_lo, "must be below input_hi (" + std::to_string(input_hi) + ")");
-  try {
-    ip.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("ElmConfig.ip: ") + e.what());
-  }
-  try {
-    readout.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("ElmConfig.readout: ") + e.what());
-  }
+  const ConfigCheck check("ElmConfig");
+  check.at_least("hidden_neurons", hidden_neurons, 1);
+  check.positive("input_weight_range", input_weight_range);
+  check.fraction("input_weight_density", input_weight_density);
+  check.input_range(input_lo, input_hi);
+  check.nested("ip", ip);
+  check.nested("readout", readout);
 }
 
 Elm::Elm(ElmConfig config) : config_(config) { config_.validate(); }

@@ -1,5 +1,7 @@
 #include "learner/mlp.h"
 
+#include "learner/config_check.h"
+
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -8,18 +10,14 @@
 namespace eyehand::learner {
 
 void MlpConfig::validate() const {
-  auto fail = [](const std::string& field, double value, const std::string& rule) {
-    throw std::invalid_argument("MlpConfig." + field + " " + rule + ", got " + std::to_string(value));
-  };
-  if (hidden_neurons < 1) fail("hidden_neurons", hidden_neurons, "must be >= 1");
-  if (!(learning_rate > 0 && std::isfinite(learning_rate))) fail("learning_rate", learning_rate, "must be > 0");
-  if (max_epochs < 1) fail("max_epochs", max_epochs, "must be >= 1");
-  if (stop_window < 1) fail("stop_window", stop_window, "must be >= 1");
-  if (!(stop_relative_decrease >= 0 && std::isfinite(stop_relative_decrease)))
-    fail("stop_relative_decrease", stop_relative_decrease, "must be finite and >= 0");
-  if (!(std::isfinite(input_lo) && std::isfinite(input_hi) && input_lo < input_hi))
-    fail("input_lo", input_lo, "must be below input_hi (" + std::to_string(input_hi) + ")");
-  if (!(init_range > 0 && std::isfinite(init_range))) fail("init_range", init_range, "must be > 0");
+  const ConfigCheck check("MlpConfig");
+  check.at_least("hidden_neurons", hidden_neurons, 1);
+  check.positive("learning_rate", learning_rate);
+  check.at_least("max_epochs", max_epochs, 1);
+  check.at_least("stop_window", stop_window, 1);
+  check.non_negative("stop_relative_decrease", stop_relative_decrease);
+  check.input_range(input_lo, input_hi);
+  check.positive("init_range", init_range);
 }
 
 Mlp::Mlp(MlpConfig config) : config_(config) { config_.validate(); }

@@ -1,5 +1,6 @@
 #include "learner/static_reservoir.h"
 
+#include "learner/config_check.h"
 #include "learner/elm.h"
 
 #include <Eigen/Eigenvalues>
@@ -20,30 +21,17 @@ double spectral_radius(const Eigen::MatrixXd& m) {
 }
 
 void StaticReservoirConfig::validate() const {
-  auto fail = [](const std::string& field, double value, const std::string& rule) {
-    throw std::invalid_argument("StaticReservoirConfig." + field + " " + rule + ", got " + std::to_string(value));
-  };
-  if (neurons < 1) fail("neurons", neurons, "must be >= 1");
-  if (!(reservoir_density > 0 && reservoir_density <= 1))
-    fail("reservoir_density", reservoir_density, "must be in (0, 1]");
-  if (!(reservoir_weight_range > 0 && std::isfinite(reservoir_weight_range)))
-    fail("reservoir_weight_range", reservoir_weight_range, "must be > 0");
-  if (!(spectral_radius >= 0 && std::isfinite(spectral_radius)))
-    fail("spectral_radius", spectral_radius, "must be finite and >= 0");
-  if (!(input_weight_range > 0 && std::isfinite(input_weight_range)))
-    fail("input_weight_range", input_weight_range, "must be > 0");
-  if (!(input_weight_density > 0 && input_weight_density <= 1))
-    fail("input_weight_density", input_weight_density, "must be in (0, 1]");
-  if (!(std::isfinite(input_lo) && std::isfinite(input_hi) && input_lo < input_hi))
-    fail("input_lo", input_lo, "must be below input_hi (" + std::to_string(input_hi) + ")");
-  if (!(convergence_tolerance > 0 && std::isfinite(convergence_tolerance)))
-    fail("convergence_tolerance", convergence_tolerance, "must be > 0");
-  if (max_iterations < 1) fail("max_iterations", max_iterations, "must be >= 1");
-  try {
-    readout.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("StaticReservoirConfig.readout: ") + e.what());
-  }
+  const ConfigCheck check("StaticReservoirConfig");
+  check.at_least("neurons", neurons, 1);
+  check.fraction("reservoir_density", reservoir_density);
+  check.positive("reservoir_weight_range", reservoir_weight_range);
+  check.non_negative("spectral_radius", spectral_radius);
+  check.positive("input_weight_range", input_weight_range);
+  check.fraction("input_weight_density", input_weight_density);
+  check.input_range(input_lo, input_hi);
+  check.positive("convergence_tolerance", convergence_tolerance);
+  check.at_least("max_iterations", max_iterations, 1);
+  check.nested("readout", readout);
 }
 
 StaticReservoir::StaticReservoir(StaticReservoirConfig config) : config_(config) { config_.validate(); }

@@ -1,0 +1,56 @@
+// The checks every learner config makes of its fields, in one place: a failure throws
+// std::invalid_argument "ElmConfig.hidden_neurons must be >= 1, got 0", naming the struct,
+// the field, the rule and the value (written with to_chars: the same in every locale).
+#pragma once
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace eyehand::learner {
+
+class ConfigCheck {
+ public:
+  explicit ConfigCheck(std::string config) : config_(std::move(config)) {}
+
+  [[noreturn]] void fail(const std::string& field, double value, const std::string& rule) const {
+    char buf[32];
+    const std::string text(buf, std::to_chars(buf, buf + sizeof buf, value).ptr);
+    throw std::invalid_argument(config_ + "." + field + " " + rule + ", got " + text);
+  }
+  void at_least(const std::string& field, long long value, long long min) const {
+    if (value < min) fail(field, static_cast<double>(value), "must be >= " + std::to_string(min));
+  }
+  void positive(const std::string& field, double value) const {
+    if (!(value > 0 && std::isfinite(value))) fail(field, value, "must be > 0");
+  }
+  void non_negative(const std::string& field, double value) const {
+    if (!(value >= 0 && std::isfinite(value))) fail(field, value, "must be finite and >= 0");
+  }
+  // (0, 1]: a density or a probability that may not be zero.
+  void fraction(const std::string& field, double value) const {
+    if (!(value > 0 && value <= 1)) fail(field, value, "must be in (0, 1]");
+  }
+  // The input range the learner scales its inputs from: finite, lo below hi.
+  void input_range(double lo, double hi) const {
+    if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) {
+      char buf[32];
+      fail("input_lo", lo, "must be below input_hi (" + std::string(buf, std::to_chars(buf, buf + sizeof buf, hi).ptr) + ")");
+    }
+  }
+  // A nested config's own validate(), its message prefixed with this field.
+  template <typename Nested>
+  void nested(const std::string& field, const Nested& config) const {
+    try {
+      config.validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(config_ + "." + field + ": " + e.what());
+    }
+  }
+
+ private:
+  std::string config_;
+};
+
+}  // namespace eyehand::learner
