@@ -46,12 +46,24 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
-# The benchmarks' peer. Required: a benchmark that silently lost its peer would print
-# no ratio, and tools/deps.txt installs it.
-find_package(mujoco CONFIG REQUIRED)
+# The tests need GoogleTest, the benchmarks Google Benchmark and MuJoCo (the physics and
+# rendering peer); the libraries and the program need none of them. Required where they are
+# wanted: a benchmark that silently lost its peer would print no ratio. With
+# EYEHAND_BENCHMARKS=OFF the benchmark programs still exist outside the default build
+# (`ninja bench_rig`) when their libraries are there.
+option(BUILD_TESTING "build the tests and register them with ctest" ON)
+option(EYEHAND_BENCHMARKS "build the benchmark programs by default" ON)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  if(EYEHAND_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+    find_package(mujoco CONFIG REQUIRED)
+  else()
+    find_package(benchmark QUIET)
+    find_package(mujoco CONFIG QUIET)
+  endif()
+endif()
 
 # Bullet's module gives plain variables; wrap them as one imported target. Debian ships
 # a double-precision build beside the single-precision one (libBullet*-float64).
@@ -98,5 +110,7 @@ add_subdirectory(rig)       # backend interface, plugin loader, backends (sim is
 add_subdirectory(tools)     # protocols library and the eyehand program
 include(cmake/install.cmake)  # cmake --install, the exported package, cpack -G DEB
 
-enable_testing()
-add_subdirectory(tests)
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

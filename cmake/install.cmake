@@ -9,7 +9,8 @@
 # eyehand::rig_api (and the mock backend it serves) stays static and position-
 # independent: every plugin links its own copy, so a plugin built against one eyehand
 # release carries the interface code it was compiled with (the ABI tag checks the rest).
-# The sim backend is an OBJECT library linked into the program; it is not exported.
+# The sim backend is an OBJECT library (its self-registration must be linked in, not
+# left in an archive): exported as its object files, eyehand::sim_backend.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -21,8 +22,9 @@ set(EYEHAND_INSTALL_PLUGINDIR lib)
 set(EYEHAND_SHARED_TARGETS
   eyehand_model eyehand_sim eyehand_render eyehand_vision eyehand_learner eyehand_rig eyehand_protocols)
 set(EYEHAND_STATIC_TARGETS eyehand_rig_api eyehand_rig_mock)
+set(EYEHAND_OBJECT_TARGETS eyehand_sim_backend)
 
-foreach(target ${EYEHAND_SHARED_TARGETS} ${EYEHAND_STATIC_TARGETS})
+foreach(target ${EYEHAND_SHARED_TARGETS} ${EYEHAND_STATIC_TARGETS} ${EYEHAND_OBJECT_TARGETS})
   # eyehand_model -> eyehand::model
   string(REGEX REPLACE "^eyehand_" "" export_name ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
@@ -58,7 +60,7 @@ endforeach()
 
 # A static library's PRIVATE dependencies appear in its link interface as LINK_ONLY;
 # the warning flags are a build-time target only, so they are not exported.
-foreach(target ${EYEHAND_STATIC_TARGETS})
+foreach(target ${EYEHAND_STATIC_TARGETS} ${EYEHAND_OBJECT_TARGETS})
   get_target_property(libs ${target} INTERFACE_LINK_LIBRARIES)
   list(FILTER libs EXCLUDE REGEX "eyehand::warnings|eyehand_warnings")
   set_property(TARGET ${target} PROPERTY INTERFACE_LINK_LIBRARIES ${libs})
@@ -75,6 +77,8 @@ install(TARGETS ${EYEHAND_SHARED_TARGETS} ${EYEHAND_STATIC_TARGETS}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT development
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS ${EYEHAND_OBJECT_TARGETS} EXPORT eyehandTargets
+  OBJECTS DESTINATION ${CMAKE_INSTALL_LIBDIR}/eyehand/objects COMPONENT development)
 install(TARGETS eyehand RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(TARGETS eyehand_mock_plugin LIBRARY DESTINATION ${EYEHAND_INSTALL_PLUGINDIR} COMPONENT runtime)
 
@@ -103,7 +107,9 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/eyehandConfigVersion.cmake
 install(FILES ${CMAKE_BINARY_DIR}/eyehandConfig.cmake ${CMAKE_BINARY_DIR}/eyehandConfigVersion.cmake
   DESTINATION ${EYEHAND_INSTALL_CMAKEDIR} COMPONENT development)
 
-# --- Debian package: cpack -G DEB ---
+# --- Debian packages: cpack -G DEB makes two, from the install components ---
+# eyehand: the program, its plugins, the shared libraries, the assets, the Python module;
+# eyehand-dev: headers, static and object libraries, the CMake package, .so links.
 set(CPACK_PACKAGE_NAME eyehand)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT "eyehand maintainers <eyehand@users.noreply.github.com>")
@@ -116,6 +122,15 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # at run time and so invisible to it: Mesa's EGL vendor and software rasteriser.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${CMAKE_BINARY_DIR}/lib)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, python3-numpy")  # figures; the Python module
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL runtime development)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME eyehand)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "gnuplot-nox, python3-numpy")  # figures; the Python module
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME eyehand-dev)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+# What the exported package's find_dependency() calls and public headers need.
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
+  "eyehand (= ${PROJECT_VERSION}), libeigen3-dev, libopencv-dev, libyaml-cpp-dev, nlohmann-json3-dev")
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SHLIBDEPS OFF)  # no program of its own
 include(CPack)

@@ -25,10 +25,14 @@ endfunction()
 
 # eyehand_add_benchmark(name SOURCES ... LIBS ...): a Google Benchmark program in build/bin.
 # -DEYEHAND_BENCHMARKS=OFF leaves them out of the default build (the sanitizer tree, where
-# timings mean nothing); the targets still exist, so `ninja bench_rig` builds one.
-option(EYEHAND_BENCHMARKS "build the benchmark programs by default" ON)
+# timings mean nothing); the targets still exist when Google Benchmark is installed, so
+# `ninja bench_rig` builds one. Without it there is no target: code that adds to a
+# benchmark target asks `if(TARGET bench_x)` first.
 function(eyehand_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT TARGET benchmark::benchmark OR ("mujoco::mujoco" IN_LIST ARG_LIBS AND NOT TARGET mujoco::mujoco))
+    return()
+  endif()
   if(EYEHAND_BENCHMARKS)
     add_executable(${name} ${ARG_SOURCES})
   else()

@@ -20,7 +20,7 @@ done
 readelf -d "$prefix/lib/libeyehand_model.so" | grep -q 'SONAME.*libeyehand_model.so.0.1' \
   || { echo "libeyehand_model.so has no versioned SONAME"; exit 1; }
 
-for project in fk_program example_plugin; do
+for project in fk_program example_plugin sim_program; do
   cmake -S "$here/$project" -B "$scratch/$project" -G Ninja -DCMAKE_BUILD_TYPE=Release \
         -DCMAKE_PREFIX_PATH="$prefix" > "$scratch/$project.configure.log" \
     || { cat "$scratch/$project.configure.log"; exit 1; }
@@ -29,6 +29,9 @@ done
 grep "INTERFACE_LINK_LIBRARIES" "$scratch/fk_program.configure.log"
 
 "$scratch/fk_program/fk_example" "$here/fk_program/planar_arm.urdf" "$prefix/share/eyehand/assets/urdf/eyehand_rig.urdf"
+
+# The simulated rig, driven by a program that links the exported eyehand::sim_backend.
+"$scratch/sim_program/sim_example" "$prefix/share/eyehand/assets/rigs/sim.yaml"
 
 # The installed program finds its own plugins (bin/../lib) and the out-of-tree one.
 out="$("$prefix/bin/eyehand" backends --plugin-path "$scratch/example_plugin")"

@@ -8,5 +8,7 @@ target_compile_definitions(protocols_tests PRIVATE EYEHAND_PLUGIN_DIR="$<TARGET_
 add_dependencies(protocols_tests eyehand_mock_plugin)
 # bench_soak counts the EGL contexts and displays alive by defining EGL's entry points itself
 # (soak_bench.cc): its symbols are exported, so the renderer's calls bind to them.
-set_target_properties(bench_soak PROPERTIES ENABLE_EXPORTS ON)
-target_link_libraries(bench_soak PRIVATE OpenGL::EGL ${CMAKE_DL_LIBS})
+if(TARGET bench_soak)
+  set_target_properties(bench_soak PROPERTIES ENABLE_EXPORTS ON)
+  target_link_libraries(bench_soak PRIVATE OpenGL::EGL ${CMAKE_DL_LIBS})
+endif()

@@ -1,6 +1,9 @@
 # Sweep tests. The runner tests start the real eyehand program as their points' children.
 eyehand_add_folder_tests(PREFIX sweep LIBS eyehand_sweep LABELS sweep)
 foreach(target sweep_tests bench_sweep_scaling)
+  if(NOT TARGET ${target})
+    continue()
+  endif()
   target_compile_definitions(${target} PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
   add_dependencies(${target} eyehand)
 endforeach()

@@ -14,4 +14,6 @@ target_compile_definitions(twin_fault_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FI
 add_dependencies(twin_fault_tests eyehand)
 
 eyehand_add_benchmark(bench_twin SOURCES twin_bench.cc LIBS eyehand::twin eyehand::sim_backend eyehand::vision)
-target_include_directories(bench_twin PRIVATE ${EYEHAND_SOURCE_DIR})
+if(TARGET bench_twin)
+  target_include_directories(bench_twin PRIVATE ${EYEHAND_SOURCE_DIR})
+endif()

@@ -1,10 +1,12 @@
 # The Python module `eyehand` (pybind11): the rig, vision, learner and robot model on
-# NumPy arrays. Built when Debian's python3-dev and pybind11-dev are present; in the
-# build tree it is build/python/eyehand*.so (PYTHONPATH=build/python), installed
-# into lib/python3/dist-packages beside the package.
+# NumPy arrays. Needs Debian's python3-dev, python3-numpy and pybind11-dev: without them
+# configuring fails (a module and its tests that vanished silently would pass CI), unless
+# -DEYEHAND_PYTHON=OFF says to build without it. In the build tree it is
+# build/python/eyehand*.so (PYTHONPATH=build/python), installed into
+# lib/python3/dist-packages beside the package.
 # -DEYEHAND_PYTHON=OFF leaves it out (the sanitizer tree: an instrumented module cannot be
 # loaded into Debian's uninstrumented interpreter, so its tests run in the Release tree).
-option(EYEHAND_PYTHON "build the Python module when pybind11 is found" ON)
+option(EYEHAND_PYTHON "build the Python module (needs python3-dev, python3-numpy, pybind11-dev)" ON)
 if(NOT EYEHAND_PYTHON)
   return()
 endif()
@@ -16,8 +18,8 @@ endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 CONFIG QUIET)
 if(NOT (Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND))
-  message(STATUS "python3-dev, python3-numpy or pybind11-dev missing: no Python module")
-  return()
+  message(FATAL_ERROR "the Python module needs python3-dev, python3-numpy and pybind11-dev (tools/deps.txt): "
+                      "install them, or configure with -DEYEHAND_PYTHON=OFF to build without the module and its tests")
 endif()
 
 include(GNUInstallDirs)

@@ -12,4 +12,6 @@ foreach(target rig_devices_tests rig_devices_faults_tests)
 endforeach()
 
 eyehand_add_benchmark(bench_device_io SOURCES device_io_bench.cc LIBS eyehand::rig eyehand::rig_emulators)
-target_include_directories(bench_device_io PRIVATE ${EYEHAND_SOURCE_DIR})
+if(TARGET bench_device_io)
+  target_include_directories(bench_device_io PRIVATE ${EYEHAND_SOURCE_DIR})
+endif()

@@ -19,7 +19,7 @@ add_dependencies(render_tests render_hash)
 target_compile_definitions(render_tests PRIVATE EYEHAND_RENDER_TEST_RIG)
 
 # Stereo render + read-back frames per second, ours and (when installed) MuJoCo's.
-eyehand_add_benchmark(bench_render SOURCES render_bench.cc LIBS eyehand::render opencv_imgcodecs)
-target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_RIG)
-target_link_libraries(bench_render PRIVATE mujoco::mujoco)
-target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_MUJOCO)
+eyehand_add_benchmark(bench_render SOURCES render_bench.cc LIBS eyehand::render opencv_imgcodecs mujoco::mujoco)
+if(TARGET bench_render)
+  target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_RIG EYEHAND_RENDER_BENCH_MUJOCO)
+endif()
