@@ -8,12 +8,16 @@
 # error", google/sanitizers#1353, open), after the test itself passed and before any leak
 # is looked at. Tests that failed only so (their own output passed, no sanitizer report)
 # run once more, and that second run decides; a leak report or a failed assertion is
-# never rerun.
+# never rerun. The rerun tests are written to BUILD_DIR/ctest_reruns.txt (empty when none)
+# and printed. EYEHAND_PREVIOUS_RERUNS may name the previous run's list (CI keeps it): a
+# test rerun in both runs fails, since a crash that repeats is no longer the tracer's luck.
 set -euo pipefail
 build_dir="$1"
 shift
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
+reruns="$build_dir/ctest_reruns.txt"
+: > "$reruns"
 status=0
 ctest --test-dir "$build_dir" --output-on-failure --no-tests=error -j "$(nproc)" "$@" 2>&1 | tee "$log" || status=$?
 if [[ $status -ne 0 ]] && python3 - "$build_dir/Testing/Temporary/LastTest.log" <<'PY'
@@ -28,10 +32,19 @@ def tracer_crash_only(s):
 sys.exit(0 if failed and all(tracer_crash_only(s) for s in failed) else 1)
 PY
 then
-  echo "ctest_strict.sh: these failed only by LeakSanitizer's tracer crashing at exit (google/sanitizers#1353); running them once more:" >&2
-  grep -E '^\s+[0-9]+ - ' "$log" >&2 || true
+  sed -nE 's/^\s+[0-9]+ - ([^ ]+) .*/\1/p' "$log" | sort -u > "$reruns"
+  echo "ctest_strict.sh: these failed only by LeakSanitizer's tracer crashing at exit (google/sanitizers#1353); running them once more (listed in $reruns):" >&2
+  cat "$reruns" >&2
   status=0
   ctest --test-dir "$build_dir" --output-on-failure --rerun-failed -j "$(nproc)" "$@" 2>&1 | tee -a "$log" || status=$?
+  if [[ -n "${EYEHAND_PREVIOUS_RERUNS:-}" && -f "$EYEHAND_PREVIOUS_RERUNS" ]]; then
+    again="$(sort -u "$EYEHAND_PREVIOUS_RERUNS" | comm -12 - "$reruns")"
+    if [[ -n "$again" ]]; then
+      echo "ctest_strict.sh: rerun in the previous run too ($EYEHAND_PREVIOUS_RERUNS), so failed:" >&2
+      echo "$again" >&2
+      status=1
+    fi
+  fi
 fi
 if grep -Eq '\*\*\*Skipped|\*\*\*Not Run|Not Run \(Disabled\)|\[  SKIPPED \]' "$log"; then
   echo "ctest_strict.sh: skipped or disabled tests (each must run, or check why it does not apply):" >&2

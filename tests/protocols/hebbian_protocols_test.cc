@@ -22,12 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 
 
-// Stage 1 with 600 samples: the largest RMSE over the six seeds may not exceed this (per
-// joint). Measured on the default rig: mean 4.79 / 5.55 deg, spread (max - min over the seeds)
-// 0.28 / 0.11 deg, the same with untruncated activities; bound = mean + 3 spreads, rounded up.
-// (The paper's 7,000 samples reach ~3 deg; a broken pipeline is off by tens of degrees.)
-const double kStage1Bound[2] = {5.7 * kRadPerDeg, 5.9 * kRadPerDeg};
-
 HandEyeConfig rig_config() { return HebbianExperimentConfig::full().hand_eye; }
 
 // A folder of the running test's own (its name and the process id in the folder name), removed
@@ -106,11 +100,12 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
   EXPECT_NEAR(test.sensory(test.size() - 1, 2), true_vergence, 0.02 * true_vergence);
 
   // A network trained on the samples maps fixating postures back to joints. Two references on
-  // the same samples and poses: the best affine map (least squares on the training samples),
-  // which a working network may not lose to by more than twice the motor code's resolution
-  // (measured on the default rig: 4.32 / 2.70 deg against the map's 2.31 / 1.29 deg; the
-  // short sweep leaves gaps a global map bridges, and with 600 samples the network lost by
-  // more), and the network's own spread over seeds.
+  // the same samples and poses, neither taken from the network's own output: the best affine
+  // map (least squares on the training samples), which a working network may not lose to by
+  // more than twice the motor code's resolution (measured on the default rig: 4.32 / 2.70 deg
+  // against the map's 2.31 / 1.29 deg; the short sweep leaves gaps a global map bridges), and
+  // the constant map to the training mean, which knows nothing of the image: a network that
+  // learned anything beats it by far (half its error; a broken pipeline is off by tens of degrees).
   learner::HebbianConfig config;
   config.sigma = 0.05;
   const auto range = learner::LinearScaler::from_range(protocol.motion.lower, protocol.motion.upper);
@@ -122,6 +117,8 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
     error.row(seed - 1) = rmse(network.predict_rows(test.sensory), test.motor).transpose();
   }
   const Eigen::VectorXd affine = rmse(best_affine_map(train.sensory, train.motor, test.sensory), test.motor);
+  const Eigen::MatrixXd training_mean = train.motor.colwise().mean().replicate(test.size(), 1);
+  const Eigen::VectorXd constant = rmse(training_mean, test.motor);
   const Eigen::RowVectorXd mean = error.colwise().mean();
   const Eigen::RowVectorXd spread = error.colwise().maxCoeff() - error.colwise().minCoeff();
   std::printf("stage 1, %d samples: network RMSE %.2f / %.2f deg (seed spread %.2f / %.2f), best affine map %.2f / %.2f deg\n", protocol.training_samples,
@@ -131,7 +128,7 @@ TEST(Stage1InTheLoop, VergenceMatchesTheTrueRangeAndTheNetworkLearnsTheMap) {
     // apart; a uniform error across one spacing has an RMSE of spacing / sqrt(12).
     const double resolution = (protocol.motion.upper[j] - protocol.motion.lower[j]) / 10.0 / std::sqrt(12.0);
     EXPECT_LT(error.col(j).maxCoeff(), affine[j] + 2.0 * resolution) << "joint " << j;
-    EXPECT_LT(error.col(j).maxCoeff(), kStage1Bound[j]) << "joint " << j;
+    EXPECT_LT(error.col(j).maxCoeff(), 0.5 * constant[j]) << "joint " << j << ": no better than the training mean";
   }
 }
 

@@ -1,5 +1,7 @@
 #include "tools/protocols/plot.h"
 
+#include "tests/temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,8 +12,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Plot, WritesAPngWithTheRequestedSize) {
-  const fs::path out = fs::temp_directory_path() / "eyehand_plot_test" / "figure.png";
-  fs::remove_all(out.parent_path());
+  const eyehand::testing::TempDir tmp("plot");
+  const fs::path out = tmp.path() / "figures" / "figure.png";
   Figure figure;
   figure.title = "test";
   figure.width_px = 320;
@@ -32,7 +34,6 @@ TEST(Plot, WritesAPngWithTheRequestedSize) {
   const int height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
   EXPECT_EQ(width, 320);
   EXPECT_EQ(height, 200);
-  fs::remove_all(out.parent_path());
 }
 
 TEST(Plot, HistogramCountsEveryValueInRange) {
@@ -47,7 +48,9 @@ TEST(Plot, MismatchedSeriesIsAnError) {
   Panel panel;
   panel.series.push_back({"bad", {0, 1}, {0}});
   figure.panels.push_back(panel);
-  EXPECT_THROW(save_png(figure, fs::temp_directory_path() / "never.png"), std::invalid_argument);
+  const eyehand::testing::TempDir tmp("plot");
+  EXPECT_THROW(save_png(figure, tmp.path() / "never.png"), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(tmp.path() / "never.png"));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "tools/sweep/plan.h"
 #include "tools/sweep/points.h"
 #include "tests/assets.h"
+#include "tests/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -158,7 +159,8 @@ TEST(SweepPlan, ValuesOfEveryKeyAreReadWhileTheyLive) {
 }
 
 TEST(SweepPlan, ReadPlanNamesTheFile) {
-  const fs::path file = fs::temp_directory_path() / "eyehand_sweep_plan_test.yaml";
+  const eyehand::testing::TempDir tmp("sweep_plan");
+  const fs::path file = tmp.path() / "plan.yaml";
   {
     std::FILE* f = std::fopen(file.c_str(), "w");
     std::fputs("experiment: reproduce\nseeds: [1]\ngrid:\n  eta: [0.1, fast]\n", f);

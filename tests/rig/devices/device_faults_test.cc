@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 namespace eyehand::rig::testing {
@@ -178,16 +179,26 @@ TEST(DeviceConfiguration, MissingPortIsAnErrorNamingIt) {
   }
 }
 
+// The reply deadline is the rig file's timeout (0.05 s), and the PTU session tries its
+// set-up three times: a silent unit fails configure after three deadlines, not sooner
+// (it did wait for a reply) and not much later (the margin is for a loaded machine; a
+// configure that waited for a reply without a deadline would never return).
 TEST(DeviceConfiguration, SilentDeviceFailsConfigureWithinItsDeadline) {
   auto ptu = make_test_ptu(115200);
   ptu->set_faults(with([](auto& f) { f.no_reply = true; }));
-  Rig rig(config_from_text(ptu_rig_yaml(ptu->device_path().string(), 115200, 0.05)));
+  const double timeout_s = 0.05;
+  const int attempts = 3;
+  Rig rig(config_from_text(ptu_rig_yaml(ptu->device_path().string(), 115200, timeout_s)));
+  const auto start = std::chrono::steady_clock::now();
   try {
     rig.configure();
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no reply to 'FT '"), std::string::npos) << e.what();
   }
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(elapsed_s, attempts * timeout_s) << "gave up before the deadline";
+  EXPECT_LE(elapsed_s, attempts * timeout_s + 1.0) << "the deadline did not bound configure";
 }
 
 TEST(DeviceConfiguration, BadJointSectionsNameFileLineAndKey) {

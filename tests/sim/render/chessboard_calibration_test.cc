@@ -3,6 +3,7 @@
 // are known, because they are the renderer's own camera. Calibration must give them
 // back: fx, fy within 0.5 %, cx, cy within 1 px, the baseline within 1 mm.
 #include "sim/render/calibration_board.h"
+#include "tests/temp_dir.h"
 #include "sim/render/renderer.h"
 
 #include "model/robot_model.h"
@@ -26,8 +27,8 @@ namespace fs = std::filesystem;
 constexpr double kSquare = 0.03;  // m (render::CalibrationBoard's default: 9 x 6 inner corners)
 
 TEST(ChessboardCalibration, RecoversTheRenderedStereoCamera) {
-  const fs::path dir = fs::temp_directory_path() / "eyehand_chessboard_calibration";
-  fs::remove_all(dir);
+  const eyehand::testing::TempDir tmp("chessboard_calibration");
+  const fs::path dir = tmp.path();
   RenderOptions options;
   options.ground = false;
   options.specular = 0;
@@ -88,7 +89,6 @@ TEST(ChessboardCalibration, RecoversTheRenderedStereoCamera) {
   back["P2"] >> P2;
   EXPECT_NEAR(-P2.at<double>(0, 3) / P2.at<double>(0, 0), r.baseline_m(), 1e-9);
   EXPECT_EQ(static_cast<int>(back["image_width"]), 640);
-  fs::remove_all(dir);
 }
 
 TEST(ChessboardCalibration, TooFewBoardsIsAnErrorSayingHowManyWereFound) {
