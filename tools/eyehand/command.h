@@ -39,5 +39,7 @@ std::string default_rig_path();
 
 #define EYEHAND_CONCAT_INNER(a, b) a##b
 #define EYEHAND_CONCAT(a, b) EYEHAND_CONCAT_INNER(a, b)
+// __COUNTER__, not __LINE__: two command files of the program can share a unity translation
+// unit, and two registrations on the same line of different files then had the same name.
 #define EYEHAND_REGISTER_COMMAND(...) \
-  static ::eyehand::cli::CommandRegistrar EYEHAND_CONCAT(eyehand_command_, __LINE__){::eyehand::cli::Command{__VA_ARGS__}}
+  static ::eyehand::cli::CommandRegistrar EYEHAND_CONCAT(eyehand_command_, __COUNTER__){::eyehand::cli::Command{__VA_ARGS__}}
