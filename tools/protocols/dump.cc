@@ -1,6 +1,6 @@
 #include "tools/protocols/dump.h"
-#include "tools/protocols/exact_number.h"
 
+#include "model/number_text.h"
 #include "rig/atomic_file.h"
 #include "rig/rig.h"
 #include "rig/seed.h"
@@ -112,7 +112,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   auto write_png = [](const std::filesystem::path& file, const cv::Mat& image) {
     std::vector<unsigned char> png;
     if (!cv::imencode(".png", image, png)) throw std::runtime_error("dump: cannot encode a PNG");
-    write_file_atomic(file, png.data(), png.size());
+    write_file_atomic(file, png.data(), png.size(), Durability::kLater);  // synced before the manifest
   };
 
   std::vector<std::pair<std::string, std::vector<double>>> home;
@@ -234,6 +234,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   // Last: written after every image and the CSV are in place; true only for a dump that
   // holds every frame asked for, so that a short one is never taken for a whole one.
   m["complete"] = summary.whole();
+  sync_file_system(out);  // the images, written without a sync each
   write_file_atomic(out / "manifest.json", m.dump(2) + "\n");
   return summary;
 }

@@ -1,28 +1,23 @@
 #include "tools/protocols/geometry_search.h"
 
+#include "learner/parallel_for.h"
+#include "model/home_posture.h"
 #include "model/kinematics.h"
+#include "model/number_text.h"
 #include "model/units.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/metrics.h"
 #include "tools/protocols/trajectories.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
 namespace eyehand::protocols {
 namespace {
-
-std::string fixed(double v, int digits) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
 
 // Indices into q of the joints a candidate poses, checked against the model once.
 struct PoseIndex {
@@ -80,7 +75,7 @@ struct EyePixels {
   bool in_front = false;  // the point is in front of both eyes
 };
 
-EyePixels project(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam,
+EyePixels eye_pixels_at(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam,
                   const Eigen::VectorXd& q) {
   const auto poses = k.link_poses(q);
   EyePixels out;
@@ -105,7 +100,7 @@ Eigen::Vector2d cyclopean(const EyePixels& e, const rig::StereoSpec& cam) {
 bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam, Eigen::VectorXd& q) {
   const double h = 1e-6;
   for (int it = 0; it < 30; ++it) {
-    const EyePixels e = project(k, p, cam, q);
+    const EyePixels e = eye_pixels_at(k, p, cam, q);
     if (!e.in_front) return false;
     const Eigen::Vector2d r = cyclopean(e, cam);
     if (r.norm() < 1e-9) break;
@@ -113,14 +108,14 @@ bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpe
     for (int a = 0; a < 2; ++a) {
       Eigen::VectorXd qh = q;
       qh[a == 0 ? p.pan : p.tilt] += h;
-      j.col(a) = (cyclopean(project(k, p, cam, qh), cam) - r) / h;
+      j.col(a) = (cyclopean(eye_pixels_at(k, p, cam, qh), cam) - r) / h;
     }
     const Eigen::Vector2d step = j.colPivHouseholderQr().solve(-r);
     if (!step.allFinite()) return false;
     q[p.pan] += std::clamp(step[0], -0.3, 0.3);
     q[p.tilt] += std::clamp(step[1], -0.3, 0.3);
   }
-  const EyePixels e = project(k, p, cam, q);
+  const EyePixels e = eye_pixels_at(k, p, cam, q);
   const auto& lo = k.lower_limits();
   const auto& hi = k.upper_limits();
   return e.in_front && cyclopean(e, cam).norm() < 1e-6 && q[p.pan] >= lo[p.pan] && q[p.pan] <= hi[p.pan] &&
@@ -143,9 +138,9 @@ double facing_yaw(const model::RobotModel& model, const std::string& head_mount,
 }  // namespace
 
 std::string GeometryCandidate::label() const {
-  std::string s = "head (" + fixed(head.x(), 2) + ", " + fixed(head.y(), 2) + ", " + fixed(head.z(), 2) + ") m";
-  if (std::isfinite(yaw)) s += " yaw " + fixed(yaw * kDegPerRad, 1) + " deg";
-  for (const auto& [name, angle] : held) s += ", " + name + " " + fixed(angle * kDegPerRad, 0) + " deg";
+  std::string s = "head (" + fixed_number(head.x(), 2) + ", " + fixed_number(head.y(), 2) + ", " + fixed_number(head.z(), 2) + ") m";
+  if (std::isfinite(yaw)) s += " yaw " + fixed_number(yaw * kDegPerRad, 1) + " deg";
+  for (const auto& [name, angle] : held) s += ", " + name + " " + fixed_number(angle * kDegPerRad, 0) + " deg";
   return s;
 }
 
@@ -253,10 +248,10 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     const double distance = (led - candidate.head).norm();
     out.min_hand_distance_m = std::min(out.min_hand_distance_m, distance);
     if (distance < config.min_hand_distance_m)
-      note("the hand comes within " + fixed(distance, 2) + " m of the cameras");
+      note("the hand comes within " + fixed_number(distance, 2) + " m of the cameras");
     const double height = led.z() - config.table_top_m;
     out.min_led_height_m = std::min(out.min_led_height_m, height);
-    if (height < config.led_clearance_m) note("the hand LED comes within " + fixed(height * 100, 1) + " cm of the table top");
+    if (height < config.led_clearance_m) note("the hand LED comes within " + fixed_number(height * 100, 1) + " cm of the table top");
     for (const Eigen::Vector2d& px : {e.left, e.right}) {
       const Eigen::Vector2d off = px - Eigen::Vector2d(camera.cx, camera.cy);
       out.max_image_offset_px = std::max(out.max_image_offset_px, off.cwiseAbs().maxCoeff());
@@ -273,19 +268,19 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     q[p.joint1] = q0[1];
     s.origins.push_back(q0);
     if (!fixate(k, p, camera, q)) {
-      note("the head cannot fixate the hand at origin (" + fixed(q0[0] * kDegPerRad, 1) + ", " + fixed(q0[1] * kDegPerRad, 1) +
+      note("the head cannot fixate the hand at origin (" + fixed_number(q0[0] * kDegPerRad, 1) + ", " + fixed_number(q0[1] * kDegPerRad, 1) +
            ") deg within its limits");
       continue;
     }
     out.max_tilt = std::max(out.max_tilt, std::abs(q[p.tilt]));
-    const EyePixels origin = project(k, p, camera, q);
+    const EyePixels origin = eye_pixels_at(k, p, camera, q);
     check(origin);
     Stage2Motion motion(protocol.motion, q0, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
     for (int t = 0; t < protocol.samples_per_origin; ++t) {
       const Eigen::Vector2d qt = motion.next();
       q[p.joint0] = qt[0];
       q[p.joint1] = qt[1];
-      const EyePixels e = project(k, p, camera, q);
+      const EyePixels e = eye_pixels_at(k, p, camera, q);
       if (!e.in_front) {
         note("the hand LED goes behind a camera");
         continue;
@@ -308,7 +303,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> hand_pixels(const model::RobotModel&
   q[p.joint1] = arm[1];
   q[p.pan] = head[0];
   q[p.tilt] = head[1];
-  const EyePixels e = project(k, p, camera, q);
+  const EyePixels e = eye_pixels_at(k, p, camera, q);
   return {e.left, e.right};
 }
 
@@ -332,7 +327,7 @@ GeometryPoses geometry_poses(const model::RobotModel& model, const rig::StereoSp
       q[p.joint0] += g.samples.motor(row, 0);
       q[p.joint1] += g.samples.motor(row, 1);
     }
-    const EyePixels e = project(k, p, camera, q);
+    const EyePixels e = eye_pixels_at(k, p, camera, q);
     out.poses.push_back({q, e.left, e.right});
   }
   return out;
@@ -387,33 +382,16 @@ std::vector<GeometryResult> search_geometry(const model::RobotModel& model, cons
   camera.validate();
   const long total = static_cast<long>(config.candidates.size());
   std::vector<GeometryResult> results(config.candidates.size());
-  std::atomic<long> next{0};
   long done = 0;
   std::mutex lock;
-  std::exception_ptr failure;
   // Each candidate is a pure function of the model and the config: the order in which
   // workers take them changes nothing in the results.
-  auto work = [&] {
-    for (long i = next++; i < total; i = next++) {
-      try {
-        results[i] = evaluate(model, camera, config.candidates[i], config);
-      } catch (...) {
-        std::lock_guard<std::mutex> guard(lock);
-        if (!failure) failure = std::current_exception();
-        next = total;
-        return;
-      }
-      std::lock_guard<std::mutex> guard(lock);
-      ++done;
-      if (progress) progress(done, total);
-    }
-  };
-  const int workers = static_cast<int>(std::min<long>(config.jobs, total));
-  std::vector<std::thread> threads;
-  for (int w = 1; w < workers; ++w) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  parallel_for(config.candidates.size(), static_cast<std::size_t>(std::max(1, config.jobs)), [&](std::size_t i) {
+    results[i] = evaluate(model, camera, config.candidates[i], config);
+    std::lock_guard<std::mutex> guard(lock);
+    ++done;
+    if (progress) progress(done, total);
+  });
   return results;
 }
 
