@@ -6,6 +6,7 @@ add_library(eyehand_render
   egl_context.cc
   framebuffer.cc
   gpu_mesh.cc
+  render_device.cc
   render_info.cc
   render_options.cc
   renderer.cc

@@ -6,6 +6,7 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -53,58 +54,147 @@ bool has_extension(const char* list, const std::string& name) {
   return false;
 }
 
+struct Device {
+  EGLDeviceEXT handle = nullptr;
+  EglDeviceInfo info;
+};
+
+// eglQueryDevicesEXT's list with what each device says of itself.
+std::vector<Device> enumerate_devices() {
+  const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+  if (!has_extension(client_ext, "EGL_EXT_device_enumeration") || query_devices == nullptr) return {};
+  EGLint count = 0;
+  if (!query_devices(0, nullptr, &count) || count <= 0) return {};
+  std::vector<EGLDeviceEXT> handles(static_cast<std::size_t>(count));
+  if (!query_devices(count, handles.data(), &count)) return {};
+  std::vector<Device> out;
+  for (EGLint i = 0; i < count; ++i) {
+    Device d;
+    d.handle = handles[static_cast<std::size_t>(i)];
+    d.info.index = i;
+    auto text = [&](EGLint name) -> std::string {
+      if (query_string == nullptr) return {};
+      const char* s = query_string(d.handle, name);
+      if (s == nullptr) eglGetError();  // a string this device does not offer: not an error to keep
+      return s ? s : "";
+    };
+    d.info.extensions = text(EGL_EXTENSIONS);
+    d.info.software = has_extension(d.info.extensions.c_str(), "EGL_MESA_device_software");
+    if (has_extension(d.info.extensions.c_str(), "EGL_EXT_device_drm")) d.info.drm_file = text(EGL_DRM_DEVICE_FILE_EXT);
+    if (d.info.drm_file.empty() && has_extension(d.info.extensions.c_str(), "EGL_EXT_device_drm_render_node"))
+      d.info.drm_file = text(EGL_DRM_RENDER_NODE_FILE_EXT);
+    if (has_extension(d.info.extensions.c_str(), "EGL_EXT_device_query_name")) d.info.name = text(EGL_RENDERER_EXT);
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::vector<EglDeviceInfo> infos(const std::vector<Device>& devices) {
+  std::vector<EglDeviceInfo> out;
+  for (const auto& d : devices) out.push_back(d.info);
+  return out;
+}
+
 }  // namespace
 
-// One initialised EGLDisplay per process: eglTerminate is not reference counted, so
-// every context shares this and the display is terminated when the last one goes.
+std::string EglDeviceInfo::description() const {
+  std::string s = std::to_string(index) + ": " + (software ? "software" : "hardware");
+  if (!name.empty()) s += " " + name;
+  if (!drm_file.empty()) s += " " + drm_file;
+  return s + " (" + (extensions.empty() ? "no device extensions" : extensions) + ")";
+}
+
+std::vector<EglDeviceInfo> egl_devices() { return infos(enumerate_devices()); }
+
+std::string egl_device_list(const std::vector<EglDeviceInfo>& devices) {
+  if (devices.empty()) return "  (EGL enumerates no device)\n";
+  std::string s;
+  for (const auto& d : devices) s += "  " + d.description() + "\n";
+  return s;
+}
+
+// One initialised EGLDisplay per device choice and process: eglTerminate is not reference
+// counted, so every context on it shares this and the display is terminated when the
+// last one goes.
 struct EglContext::Display {
   EGLDisplay display = EGL_NO_DISPLAY;
   std::string platform;
+  std::string device;  // "surfaceless Mesa" or the device's description
+  RenderDevice requested;
 
-  Display() {
+  explicit Display(const RenderDevice& wanted) : requested(wanted) {
     std::vector<std::string> tried;
-    const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    const std::vector<Device> devices = enumerate_devices();
+    const std::string listed = "EGL's devices:\n" + egl_device_list(infos(devices));
     if (get_platform_display == nullptr) {
       tried.push_back("eglGetPlatformDisplayEXT: not available (" + last_egl_error() + ")");
+      fail(tried, listed);
     }
-
-    if (get_platform_display != nullptr) {
+    const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const bool device_platform = has_extension(client_ext, "EGL_EXT_platform_device");
+    auto try_device = [&](const Device& d) {
+      const std::string label = "device " + std::to_string(d.info.index);
+      if (!device_platform) {
+        tried.push_back(label + ": EGL_EXT_platform_device not offered");
+        return false;
+      }
+      if (!try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, d.handle, nullptr), label, &tried)) return false;
+      platform = "device (EGL_EXT_platform_device)";
+      device = d.info.description();
+      return true;
+    };
+    auto try_surfaceless = [&] {
       if (!has_extension(client_ext, "EGL_MESA_platform_surfaceless")) {
         tried.push_back("surfaceless: EGL_MESA_platform_surfaceless not offered");
-      } else if (try_display(get_platform_display(EGL_PLATFORM_SURFACELESS_MESA,
-                                                  EGL_DEFAULT_DISPLAY, nullptr),
-                             "surfaceless", &tried)) {
-        platform = "surfaceless (EGL_MESA_platform_surfaceless)";
-        return;
+        return false;
       }
-    }
+      if (!try_display(get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), "surfaceless",
+                       &tried))
+        return false;
+      platform = "surfaceless (EGL_MESA_platform_surfaceless)";
+      device = "surfaceless Mesa";
+      return true;
+    };
 
-    if (get_platform_display != nullptr) {
-      auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(
-          eglGetProcAddress("eglQueryDevicesEXT"));
-      if (!has_extension(client_ext, "EGL_EXT_platform_device") || query_devices == nullptr) {
-        tried.push_back("device: EGL_EXT_platform_device or eglQueryDevicesEXT not offered");
-      } else {
-        EGLDeviceEXT devices[16];
-        EGLint count = 0;
-        if (!query_devices(16, devices, &count) || count == 0) {
-          tried.push_back("device: eglQueryDevicesEXT found no device (" + last_egl_error() + ")");
+    switch (wanted.kind) {
+      case RenderDevice::Kind::kIndex:
+        if (wanted.index < 0 || wanted.index >= static_cast<int>(devices.size())) {
+          throw std::runtime_error("render device " + wanted.text() + ": no such EGL device; " + listed);
         }
-        for (EGLint i = 0; i < count; ++i) {
-          if (try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr),
-                          "device " + std::to_string(i), &tried)) {
-            platform = "device (EGL_EXT_platform_device)";
-            return;
-          }
+        if (try_device(devices[static_cast<std::size_t>(wanted.index)])) return;
+        break;
+      case RenderDevice::Kind::kSoftware: {
+        bool found = false;
+        for (const Device& d : devices) {
+          if (!d.info.software) continue;
+          found = true;
+          if (try_device(d)) return;
         }
+        if (!found) throw std::runtime_error("render device software: no EGL device says EGL_MESA_device_software; " + listed);
+        break;
       }
+      case RenderDevice::Kind::kAuto:
+        // A hardware device first; else Mesa's surfaceless platform (llvmpipe on a machine
+        // without a GPU), and any device at all as the last resort.
+        for (const Device& d : devices)
+          if (!d.info.software && try_device(d)) return;
+        if (try_surfaceless()) return;
+        for (const Device& d : devices)
+          if (d.info.software && try_device(d)) return;
+        if (devices.empty()) tried.push_back("device: EGL enumerates no device (EGL_EXT_device_enumeration)");
+        break;
     }
+    fail(tried, listed);
+  }
 
-    std::string message = "no headless EGL display could be opened; tried:";
+  [[noreturn]] void fail(const std::vector<std::string>& tried, const std::string& listed) const {
+    std::string message = "no headless EGL display could be opened for render device " + requested.text() + "; tried:";
     for (const auto& t : tried) message += "\n  " + t;
-    throw std::runtime_error(message);
+    throw std::runtime_error(message + "\n" + listed);
   }
 
   ~Display() {
@@ -139,20 +229,21 @@ struct EglContext::Display {
     return true;
   }
 
-  static std::shared_ptr<Display> get() {
+  static std::shared_ptr<Display> get(const RenderDevice& wanted) {
     static std::mutex mutex;
-    static std::weak_ptr<Display> instance;
+    static std::map<std::string, std::weak_ptr<Display>> instances;
     std::lock_guard lock(mutex);
-    auto d = instance.lock();
+    auto& slot = instances[wanted.text()];
+    auto d = slot.lock();
     if (!d) {
-      d = std::make_shared<Display>();
-      instance = d;
+      d = std::make_shared<Display>(wanted);
+      slot = d;
     }
     return d;
   }
 };
 
-EglContext::EglContext(GlProfile profile) : display_(Display::get()) {
+EglContext::EglContext(GlProfile profile, const RenderDevice& device) : display_(Display::get(device)) {
   EGLDisplay dpy = display_->display;
   const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
                                    EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
@@ -182,11 +273,13 @@ EglContext::EglContext(GlProfile profile) : display_(Display::get()) {
                              ", " + display_->platform + ") failed (" + last_egl_error() + ")");
   }
   make_current();
+  const auto* vendor = reinterpret_cast<const char*>(glGetString(GL_VENDOR));
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  if (renderer == nullptr || version == nullptr) {
+  if (vendor == nullptr || renderer == nullptr || version == nullptr) {
     throw std::runtime_error("OpenGL context made current but glGetString returned nothing");
   }
+  gl_vendor_ = vendor;
   gl_renderer_ = renderer;
   gl_version_ = version;
 }
@@ -213,12 +306,16 @@ void EglContext::release() const {
 }
 
 const std::string& EglContext::egl_platform() const { return display_->platform; }
+const RenderDevice& EglContext::requested_device() const { return display_->requested; }
+const std::string& EglContext::egl_device() const { return display_->device; }
 
-std::shared_ptr<EglContext> EglContext::shared() {
+std::shared_ptr<EglContext> EglContext::shared(const RenderDevice& configured) {
+  const RenderDevice device = effective_render_device(configured);
   static std::mutex mutex;
-  static std::shared_ptr<EglContext> instance;
+  static std::map<std::string, std::shared_ptr<EglContext>> instances;
   std::lock_guard lock(mutex);
-  if (!instance) instance = std::make_shared<EglContext>(GlProfile::kCore33);
+  auto& instance = instances[device.text()];
+  if (!instance) instance = std::make_shared<EglContext>(GlProfile::kCore33, device);
   return instance;
 }
 

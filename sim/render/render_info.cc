@@ -5,11 +5,14 @@
 
 namespace eyehand::render {
 
-nlohmann::json render_info() {
-  const auto context = EglContext::shared();
-  return nlohmann::json{{"gl_renderer", context->gl_renderer()},
+nlohmann::json render_info(const RenderDevice& device) {
+  const auto context = EglContext::shared(device);
+  return nlohmann::json{{"gl_vendor", context->gl_vendor()},
+                        {"gl_renderer", context->gl_renderer()},
                         {"gl_version", context->gl_version()},
-                        {"egl_platform", context->egl_platform()}};
+                        {"egl_platform", context->egl_platform()},
+                        {"device_requested", context->requested_device().text()},
+                        {"egl_device", context->egl_device()}};
 }
 
 GlObjectCounts live_gl_objects(unsigned max_name) {

@@ -1,14 +1,17 @@
 // What produced an image, for output manifests.
 #pragma once
 
+#include "sim/render/render_device.h"
+
 #include <nlohmann/json.hpp>
 
 namespace eyehand::render {
 
-// {"gl_renderer": GL_RENDERER, "gl_version": GL_VERSION, "egl_platform": ...} of the
-// process's shared rendering context (created if needed). Throws std::runtime_error
-// when no headless context can be created.
-nlohmann::json render_info();
+// {"gl_vendor", "gl_renderer", "gl_version", "egl_platform", "device_requested",
+// "egl_device"} of the process's shared rendering context on `device` (created if
+// needed; EYEHAND_RENDER_DEVICE overrides the device). Throws std::runtime_error when no
+// headless context can be created.
+nlohmann::json render_info(const RenderDevice& device = {});
 
 // OpenGL objects alive in the process's shared rendering context (created if needed),
 // counted by asking the context about every name up to `max_name`: names are small

@@ -1,6 +1,8 @@
 // How the Renderer draws: background, ground, light, optional sensor noise, MSAA.
 #pragma once
 
+#include "sim/render/render_device.h"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -29,6 +31,9 @@ struct RenderOptions {
   // Multisample anti-aliasing samples (0 = off). Off by default: without it, a pixel
   // is covered exactly when its centre is, which the LED-centroid tests rely on.
   int msaa_samples = 0;
+  // Which EGL device draws (EYEHAND_RENDER_DEVICE overrides it); the images of one
+  // device are the same whatever the device choice that reached it.
+  RenderDevice device;
 
   // Throws std::invalid_argument naming the field: colours outside [0, 1], a zero or
   // non-finite light direction, negative weights, noise_stddev < 0, non-positive ground

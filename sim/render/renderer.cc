@@ -131,7 +131,7 @@ struct Renderer::Impl {
       : options(opts), link_count(static_cast<int>(model.links.size())),
         noise(opts.noise_stddev, opts.noise_seed) {
     options.validate();
-    context = EglContext::shared();
+    context = EglContext::shared(options.device);
     context->make_current();
     program.emplace(ShaderKind::kObjects);
     ground_program.emplace(ShaderKind::kGround);

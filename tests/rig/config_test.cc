@@ -5,6 +5,7 @@
 #include "rig/stamp.h"
 
 #include <gmock/gmock.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <limits>
@@ -247,6 +248,34 @@ TEST(RigConfig, SimValuesAreCheckedAtConfigure) {
   const std::string key = sim("    initial: {[x]: 1}\n");
   EXPECT_TRUE(has(key, "backends.sim.initial")) << key;
   EXPECT_FALSE(has(key, "bad conversion")) << key;
+}
+
+// render.device reaches the renderer: the software device is used and reported in the
+// backend's info; a word that is no device is a ConfigError naming the key; an index EGL
+// does not have is refused at configure with the devices listed.
+TEST(RigConfig, RenderDeviceIsCheckedAndReported) {
+  const std::string urdf = std::string(EYEHAND_ASSETS_DIR) + "/urdf/eyehand_rig.urdf";
+  auto yaml = [&](const std::string& device) {
+    return "backends:\n  sim:\n    urdf: \"" + urdf + "\"\n    render: {device: " + device +
+           "}\ncomponents:\n  arm: {backend: sim}\n  stereo: {backend: sim, width: 64, height: 48}\n";
+  };
+  {
+    Rig rig(config_from_text(yaml("software")));
+    rig.configure();
+    const auto info = nlohmann::json::parse(rig.backend_info_json());
+    const auto& render = info.at("sim").at("render");
+    EXPECT_EQ(render.at("device_requested"), "software") << render.dump();
+    EXPECT_TRUE(has(render.at("egl_device").get<std::string>(), ": software")) << render.dump();
+    EXPECT_TRUE(has(render.at("gl_renderer").get<std::string>(), "llvmpipe")) << render.dump();
+    EXPECT_FALSE(render.at("gl_vendor").get<std::string>().empty());
+    rig.cleanup();
+  }
+  const std::string word = configure_error(yaml("gpu"));
+  EXPECT_TRUE(has(word, "4: backends.sim.render.device: ")) << word;
+  EXPECT_TRUE(has(word, "'gpu'")) << word;
+  const std::string index = configure_error(yaml("99"));
+  EXPECT_TRUE(has(index, "render device 99: no such EGL device")) << index;
+  EXPECT_TRUE(has(index, "0: software")) << index;
 }
 
 // YAML forbids a key twice in one map; yaml-cpp would read the first and drop the other.

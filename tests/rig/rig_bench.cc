@@ -4,11 +4,15 @@
 #include "model/robot_model.h"
 #include "rig/load.h"
 #include "rig/rig.h"
+#include "sim/render/render_device.h"
+#include "sim/render/render_info.h"
 #include "sim/render/renderer.h"
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 
 namespace {
@@ -101,4 +105,22 @@ BENCHMARK(BM_SimRenderTickScene640)->Unit(benchmark::kMillisecond)->UseRealTime(
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// --render-device=auto|software|N (or EYEHAND_RENDER_DEVICE) picks the EGL device; the
+// context line names the one that rendered.
+int main(int argc, char** argv) {
+  std::vector<char*> args;
+  const std::string flag = "--render-device=";
+  for (int i = 0; i < argc; ++i) {
+    if (std::strncmp(argv[i], flag.c_str(), flag.size()) == 0) ::setenv(render::kRenderDeviceVariable, argv[i] + flag.size(), 1);
+    else args.push_back(argv[i]);
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+  const auto info = render::render_info();
+  for (const char* key : {"gl_vendor", "gl_renderer", "gl_version", "device_requested", "egl_device"})
+    benchmark::AddCustomContext(key, info.at(key).get<std::string>());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -3,6 +3,8 @@
 #include "rig/load.h"
 #include "rig/rig_config.h"
 #include "model/robot_model.h"
+#include "sim/render/egl_context.h"
+#include "sim/render/render_info.h"
 #include "tools/eyehand/command.h"
 
 #include <nlohmann/json.hpp>
@@ -163,17 +165,61 @@ int run_info(const std::string& rig, bool json) {
   return 0;
 }
 
+// The EGL devices and the context a rig's renderer gets: through the rig's own sim
+// backend when it has one (its render.device), else the default device.
+int run_renderer_info(const std::string& rig_arg, bool json) {
+  const rig::RigConfig config = rig::rig_config_for(rig_arg);
+  bool sim = false;
+  for (const auto& c : config.components) sim = sim || c.backend == "sim";
+  nlohmann::json render;
+  if (sim) {
+    rig::Rig rig(config);
+    rig.configure();
+    const auto info = nlohmann::json::parse(rig.backend_info_json());
+    rig.cleanup();
+    if (info.contains("sim") && info["sim"].contains("render")) render = info["sim"]["render"];
+    if (render.contains("error")) throw std::runtime_error(render["error"].get<std::string>());
+  }
+  if (render.is_null()) render = render::render_info();
+  const auto devices = render::egl_devices();
+  if (json) {
+    nlohmann::json out;
+    out["devices"] = nlohmann::json::array();
+    for (const auto& d : devices)
+      out["devices"].push_back({{"index", d.index},
+                                {"software", d.software},
+                                {"drm_file", d.drm_file},
+                                {"name", d.name},
+                                {"extensions", d.extensions}});
+    out["render"] = render;
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("EGL devices:\n%s", render::egl_device_list(devices).c_str());
+  std::printf("render device %s: %s, %s\n", render["device_requested"].get<std::string>().c_str(),
+              render["egl_device"].get<std::string>().c_str(), render["egl_platform"].get<std::string>().c_str());
+  std::printf("GL vendor:   %s\nGL renderer: %s\nGL version:  %s\n", render["gl_vendor"].get<std::string>().c_str(),
+              render["gl_renderer"].get<std::string>().c_str(), render["gl_version"].get<std::string>().c_str());
+  return 0;
+}
+
 }  // namespace
 
 EYEHAND_REGISTER_COMMAND("info", "list a rig's links, joints, limits, masses and cameras",
                          [](CLI::App& app) -> std::function<int()> {
                            auto rig = std::make_shared<std::string>(default_rig_path());
                            auto json = std::make_shared<bool>(false);
+                           auto renderer = std::make_shared<bool>(false);
                            app.add_option("--rig", *rig,
                                           "rig description (YAML; its sim backend's URDF is listed), a URDF, or a recording")
                                ->capture_default_str();
                            app.add_flag("--json", *json, "print JSON instead of tables");
-                           return [rig, json] { return run_info(*rig, *json); };
+                           app.add_flag("--renderer", *renderer,
+                                        "the EGL devices and the renderer the rig gets (its render.device, or "
+                                        "EYEHAND_RENDER_DEVICE): GL vendor, renderer and version");
+                           return [rig, json, renderer] {
+                             return *renderer ? run_renderer_info(*rig, *json) : run_info(*rig, *json);
+                           };
                          });
 
 }  // namespace eyehand::cli

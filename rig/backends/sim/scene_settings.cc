@@ -28,6 +28,16 @@ SceneSettings read_scene_settings(const Params& backend, std::uint64_t backend_s
   ro.msaa_samples = r.get<int>("msaa_samples", ro.msaa_samples);
   ro.ground = r.get<bool>("ground", ro.ground);
   ro.background_rgb = read_rgb(r, "background_rgb", ro.background_rgb);
+  if (r.has("device")) {
+    const auto text = r.require<std::string>("device");
+    try {
+      ro.device = render::RenderDevice::parse(text);
+    } catch (const std::invalid_argument& e) {
+      r.fail("device", e.what());
+    }
+  } else {
+    r.accept("device");
+  }
   ro.noise_seed = derive_seed(backend_seed, "render noise");
   r.finish();
   try {

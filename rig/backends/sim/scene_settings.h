@@ -19,7 +19,7 @@ struct SceneSettings {
 };
 
 // From the sim backend's section (`backend`: render: {noise_stddev, msaa_samples,
-// ground, background_rgb}, target: {radius, rgba}); the render noise is seeded from
+// ground, background_rgb, device}, target: {radius, rgba}); the render noise is seeded from
 // `backend_seed`. Throws ConfigError naming the key.
 SceneSettings read_scene_settings(const Params& backend, std::uint64_t backend_seed);
 

@@ -199,7 +199,7 @@ class SimBackend final : public Backend, public SimClock {
     for (const auto& [component, m] : s_.mono_cameras) j["cameras"][component] = {{"mount", m.description()}, {"frame", m.name()}};
     if (s_.renderer) {
       try {
-        j["render"] = render::render_info();
+        j["render"] = render::render_info(s_.render_options.device);
       } catch (const std::exception& e) {
         j["render"] = {{"error", e.what()}};
       }

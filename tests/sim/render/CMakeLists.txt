@@ -1,7 +1,7 @@
 # Tests and benchmark of eyehand::render (real headless EGL rendering through Mesa).
 eyehand_add_test(render_tests
   SOURCES camera_test.cc renderer_test.cc scene_geometry_test.cc led_centroid_test.cc determinism_test.cc
-          texture_test.cc chessboard_calibration_test.cc
+          texture_test.cc chessboard_calibration_test.cc render_device_test.cc
   LIBS eyehand::render eyehand::vision LABELS render)
 
 # The calibration test runs `eyehand calibrate` on the pairs it renders.

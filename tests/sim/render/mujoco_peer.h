@@ -120,7 +120,7 @@ inline mjvCamera free_camera(const Eigen::Isometry3d& world_T_optical) {
 class MujocoStereo {
  public:
   MujocoStereo(const model::RobotModel& model, const fs::path& urdf, const PinholeCamera& camera, bool ground)
-      : context_(GlProfile::kCompatibility), camera_(camera) {
+      : context_(GlProfile::kCompatibility, effective_render_device({})), camera_(camera) {
     const fs::path scratch = fs::temp_directory_path() /
                              ("eyehand_mujoco_" + std::to_string(::getpid()) + (ground ? "_ground" : ""));
     scratch_ = scratch;

@@ -184,9 +184,18 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace eyehand::render
 
 int main(int argc, char** argv) {
-  std::vector<char*> args(argv, argv + argc);
+  // --render-device=auto|software|N (or EYEHAND_RENDER_DEVICE): the EGL device of both.
+  std::vector<char*> args;
   bool repetitions_given = false;
-  for (int i = 1; i < argc; ++i) repetitions_given |= std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0;
+  const std::string device_flag = "--render-device=";
+  for (int i = 0; i < argc; ++i) {
+    if (std::strncmp(argv[i], device_flag.c_str(), device_flag.size()) == 0) {
+      ::setenv(eyehand::render::kRenderDeviceVariable, argv[i] + device_flag.size(), 1);
+      continue;
+    }
+    repetitions_given |= std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0;
+    args.push_back(argv[i]);
+  }
   // Repetitions of ours and MuJoCo's interleave at random, so that a change of machine
   // load during the run hits both alike.
   std::string reps = "--benchmark_repetitions=9", aggregates = "--benchmark_report_aggregates_only=true";
@@ -202,8 +211,10 @@ int main(int argc, char** argv) {
   using eyehand::render::scene;
   std::printf("scene: %s, stereo %dx%d per eye\n", scene().description.c_str(), scene().camera.width,
               scene().camera.height);
+  // The device: EYEHAND_RENDER_DEVICE (auto, software or an index), for ours and MuJoCo's.
   const auto context = eyehand::render::EglContext::shared();
-  std::printf("GL: %s | %s | EGL %s\n", context->gl_renderer().c_str(), context->gl_version().c_str(),
+  std::printf("GL: %s | %s | %s | device %s: %s | EGL %s\n", context->gl_vendor().c_str(), context->gl_renderer().c_str(),
+              context->gl_version().c_str(), context->requested_device().text().c_str(), context->egl_device().c_str(),
               context->egl_platform().c_str());
   eyehand::render::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
