@@ -180,7 +180,11 @@ EYEHAND_REGISTER_COMMAND(
       add_pointing_options(*r, *o);
       r->add_flag("--quick", o->quick, "5 restarts per learner instead of the paper's 50");
       r->add_option("--restarts", o->restarts, "restarts per learner (overrides --quick)")->check(positive_count());
+      r->add_option("--samples", o->samples, "balls to collect (100 in 491 of them are the test set)")
+          ->capture_default_str()
+          ->check(positive_count());
       r->add_option("--data", o->data, "a data set written by `eyehand pointing collect` (skips collection)")
+          ->excludes(r->get_option("--samples"))
           ->excludes(r->get_option("--fixate-each"))
           ->excludes(r->get_option("--detection-noise"))
           ->excludes(r->get_option("--teacher-own-detection"));
@@ -192,6 +196,7 @@ EYEHAND_REGISTER_COMMAND(
         if (o->detection_noise_px > 0) o->command_line += " --detection-noise " + protocols::exact_number(o->detection_noise_px);
         if (o->teacher_own_detection) o->command_line += " --teacher-own-detection";
         if (o->ball != "auto") o->command_line += " --ball " + o->ball;
+        if (r->count("--samples")) o->command_line += " --samples " + std::to_string(o->samples);
         if (o->quick) o->command_line += " --quick";
         if (o->restarts) o->command_line += " --restarts " + std::to_string(*o->restarts);
         if (!o->data.empty()) o->command_line += " --data " + o->data;

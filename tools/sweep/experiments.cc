@@ -110,6 +110,7 @@ std::vector<ExperimentSpec> make_experiments() {
                   {{"quick", T::boolean, "--quick", "5 restarts per learner"},
                    {"restarts", T::integer, "--restarts", "restarts per learner"},
                    {"data", T::path, "--data", "a data set written by eyehand pointing collect"},
+                   {"samples", T::integer, "--samples", "balls collected (without data)"},
                    {"fixate_each", T::boolean, "--fixate-each", "the head fixates every ball"},
                    {"detection_noise", T::real, "--detection-noise", "detection error of the ball's pixels (px)"},
                    {"teacher_own_detection", T::boolean, "--teacher-own-detection",
