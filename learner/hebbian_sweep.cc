@@ -1,5 +1,7 @@
 #include "learner/hebbian_sweep.h"
 
+#include "learner/thread_budget.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -124,9 +126,8 @@ SweepResult sweep_hebbian(const HebbianConfig& base, const Eigen::MatrixXd& sens
   };
 
   // Workers take the next grid point in turn; the first failure (in grid order) is rethrown.
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t workers =
-      std::min<std::size_t>(rows.size(), options.threads > 0 ? static_cast<std::size_t>(options.threads) : hardware);
+  const int budget = options.threads > 0 ? options.threads : thread_budget();
+  const std::size_t workers = std::min<std::size_t>(rows.size(), static_cast<std::size_t>(budget));
   std::atomic<std::size_t> next{0};
   std::vector<std::exception_ptr> failure(rows.size());
   auto work = [&] {

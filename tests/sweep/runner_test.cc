@@ -167,6 +167,59 @@ TEST_F(SweepRunner, FailedPointIsRecordedAndTheOthersFinish) {
   EXPECT_NE(read_text(root_ / "failing3.log").find("1 run now"), std::string::npos) << read_text(root_ / "failing3.log");
 }
 
+// Drops the wall-clock fields (`seconds`, `wall_s`, `collect_s`, `train_s`) at any depth:
+// they differ from run to run, and report.md, which prints them, is left out.
+void drop_timing(nlohmann::json& j) {
+  if (j.is_object()) {
+    for (const char* timing : {"seconds", "wall_s", "collect_s", "train_s"}) j.erase(timing);
+    for (auto& item : j.items()) drop_timing(item.value());
+  } else if (j.is_array()) {
+    for (auto& value : j) drop_timing(value);
+  }
+}
+
+// Every file a point's run wrote, by its path inside the point folder: JSON without its
+// timing, and the sweep's own folder (which the command lines and paths name) as "SWEEP".
+std::map<std::string, std::string> point_outputs(const fs::path& sweep, const fs::path& point) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(point / "run")) {
+    if (!e.is_regular_file() || e.path().filename() == "report.md") continue;
+    std::string text = read_text(e.path());
+    if (e.path().extension() == ".json") {
+      auto j = nlohmann::json::parse(text);
+      drop_timing(j);
+      text = j.dump(1);
+    }
+    for (std::size_t at = text.find(sweep.string()); at != std::string::npos; at = text.find(sweep.string(), at))
+      text.replace(at, sweep.string().size(), "SWEEP");
+    out[fs::relative(e.path(), point).string()] = text;
+  }
+  return out;
+}
+
+// Several points in one worker process (its EGL context, loaded meshes and thread pools
+// kept from point to point) against a process per point on half the threads: every file
+// of every point is the same, rendered data included.
+TEST_F(SweepRunner, PointsInOneWorkerGiveWhatAProcessPerPointGives) {
+  const fs::path p = root_ / "workers.yaml";
+  write_text(p, "experiment: pointing reproduce\nsettings: {restarts: 1, samples: 12}\nseeds: [1, 2]\n");
+  const fs::path shared = root_ / "one_worker", own = root_ / "own_process";
+  ASSERT_EQ(run("sweep " + p.string() + " --out " + shared.string() + " --jobs 1", root_ / "one_worker.log"), 0)
+      << read_text(root_ / "one_worker.log");
+  ASSERT_EQ(run("sweep " + p.string() + " --out " + own.string() + " --jobs 2 --points-per-worker 1", root_ / "own.log"), 0)
+      << read_text(root_ / "own.log");
+  const auto rows = read_index(shared);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    ASSERT_EQ(row.at("status"), "done") << row.at("error");
+    const auto a = point_outputs(shared, shared / "points" / row.at("id"));
+    const auto b = point_outputs(own, own / "points" / row.at("id"));
+    ASSERT_TRUE(a.count("run/data/samples.csv")) << "the point collected (rendered) its own data";
+    ASSERT_EQ(a.size(), b.size());
+    for (const auto& [file, text] : a) EXPECT_TRUE(b.count(file) && b.at(file) == text) << row.at("id") << ": " << file;
+  }
+}
+
 // Processes whose command line mentions `needle` (an orphaned point would).
 int processes_mentioning(const std::string& needle) {
   int count = 0;

@@ -6,6 +6,7 @@
 #include "tools/sweep/local_runner.h"
 #include "tools/sweep/plan.h"
 #include "tools/sweep/slurm.h"
+#include "tools/sweep/worker.h"
 
 #include <unistd.h>
 
@@ -21,6 +22,7 @@ namespace fs = std::filesystem;
 struct SweepOptions {
   std::string plan, out;
   int jobs = 1;
+  int points_per_worker = 0;
   bool retry_failed = false;
   bool slurm = false, dry_run = false;
   std::optional<std::string> partition, time, memory;
@@ -92,6 +94,7 @@ int run_plan(const SweepOptions& o) {
   }
   sweep::LocalOptions local;
   local.jobs = o.jobs;
+  local.points_per_worker = o.points_per_worker;
   local.retry_failed = o.retry_failed;
   local.progress = ::isatty(STDOUT_FILENO);
   const auto counts = sweep::run_points(dir, *plan.experiment, manifest.points, kThisProgram, local);
@@ -108,6 +111,7 @@ int run_task(const SweepOptions& o) {
   const auto points = sweep::task_points(manifest, o.task);
   sweep::LocalOptions local;
   local.retry_failed = o.retry_failed;
+  local.points_per_worker = o.points_per_worker;
   const auto counts = sweep::run_points(dir, *sweep::find_experiment(manifest.experiment), points, kThisProgram, local);
   std::printf("array task %d: %d points, %d done, %d failed, %d run now\n", o.task, counts.total, counts.done, counts.failed,
               counts.ran);
@@ -122,6 +126,11 @@ EYEHAND_REGISTER_COMMAND(
           ->check(CLI::ExistingFile);
       app.add_option("--out", o->out, "sweep folder: points/, sweep.json, index.csv, summary.md, figures/");
       app.add_option("--jobs", o->jobs, "points run at once on this machine")->check(CLI::PositiveNumber)->capture_default_str();
+      app.add_option("--points-per-worker", o->points_per_worker,
+                     "points a worker process runs in turn before a fresh one starts (0: no limit; 1: a process "
+                     "per point); results are the same either way")
+          ->check(CLI::NonNegativeNumber)
+          ->capture_default_str();
       app.add_flag("--retry-failed", o->retry_failed, "run failed points again (finished points are always kept)");
       app.add_flag("--slurm", o->slurm, "submit an sbatch job array instead of running here");
       app.add_flag("--dry-run", o->dry_run, "print the sbatch script (with --slurm) or each point's command; write nothing");
@@ -138,8 +147,16 @@ EYEHAND_REGISTER_COMMAND(
       task->add_option("dir", o->dir, "sweep folder")->required()->check(CLI::ExistingDirectory);
       task->add_option("--task", o->task, "array task index (SLURM_ARRAY_TASK_ID)")->required()->check(CLI::NonNegativeNumber);
       task->add_flag("--retry-failed", o->retry_failed, "run failed points again");
-      return [o, status, collect_cmd, task]() -> int {
+      // The process the local runner starts for its points (tools/sweep/worker.h). Not for
+      // typing; DIR only names the sweep it serves.
+      CLI::App* worker = app.add_subcommand("worker", "")->group("");
+      worker->add_option("dir", o->dir, "sweep folder served");
+      return [o, status, collect_cmd, task, worker]() -> int {
         try {
+          if (worker->parsed()) {
+            return sweep::serve_points([](const std::vector<std::string>& argv) { return run_command_line(argv); },
+                                       sweep::kWorkerRequestFd, sweep::kWorkerReplyFd);
+          }
           if (status->parsed()) {
             const auto records = sweep::gather(o->dir);
             std::cout << sweep::status_text(records);

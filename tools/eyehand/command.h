@@ -32,6 +32,12 @@ inline void add_force_flag(CLI::App& app, bool& force) {
   app.add_flag("--force", force, "empty a non-empty output folder first (without it, a non-empty folder is refused)");
 }
 
+// Parses `argv` (argv[0] the program) and runs the subcommand it names, as the program's
+// main does: the exit code, CLI11's for a parse error, 1 (after "eyehand: error: ...")
+// when the command throws. A sweep worker runs its points through this, one after another.
+int run_command_line(int argc, char** argv);
+int run_command_line(const std::vector<std::string>& argv);
+
 // Default rig description, shipped in assets/.
 std::string default_rig_path();
 

@@ -53,8 +53,9 @@ std::string default_rig_path() {
 
 }  // namespace eyehand::cli
 
-int main(int argc, char** argv) {
-  using eyehand::cli::command_registry;
+namespace eyehand::cli {
+
+int run_command_line(int argc, char** argv) {
   CLI::App app{"eyehand: simulator and learning platform for hand-eye coordination"};
   app.set_version_flag("--version", EYEHAND_VERSION);
   app.require_subcommand(1);
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
     const std::string word = argv[1];
     const bool known = std::any_of(commands.begin(), commands.end(), [&](const auto& c) { return c.name == word; });
     if (!known) {
-      std::cerr << "eyehand: error: " << eyehand::cli::unknown_command_message(word) << "\n";
+      std::cerr << "eyehand: error: " << unknown_command_message(word) << "\n";
       return 2;
     }
   }
@@ -92,3 +93,15 @@ int main(int argc, char** argv) {
   }
   return 1;
 }
+
+int run_command_line(const std::vector<std::string>& args) {
+  std::vector<std::string> copy = args;
+  std::vector<char*> argv;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  return run_command_line(static_cast<int>(copy.size()), argv.data());
+}
+
+}  // namespace eyehand::cli
+
+int main(int argc, char** argv) { return eyehand::cli::run_command_line(argc, argv); }

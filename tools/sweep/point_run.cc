@@ -7,8 +7,6 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -160,52 +158,26 @@ std::unique_ptr<PointRun> PointRun::start(const fs::path& dir, const ExperimentS
   fs::remove_all(run->partial_);
   fs::create_directories(run->partial_);
   const std::vector<std::string> args = point_arguments(experiment, point, run->partial_ / "run");
-  std::vector<std::string> argv{program.string()};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<std::string> recorded = argv;  // the file's path, not /proc/self/exe
+  run->argv_ = {program.string()};
+  run->argv_.insert(run->argv_.end(), args.begin(), args.end());
+  std::vector<std::string> recorded = run->argv_;  // the file's path, not /proc/self/exe
   std::error_code ec;
   if (program == "/proc/self/exe") recorded[0] = fs::read_symlink(program, ec).string();
   rig::write_file_atomic(run->partial_ / "config.yaml", config_yaml(experiment, point, recorded));
-
-  const fs::path log = run->partial_ / "log.txt";
+  const fs::path log = run->log();
   const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log_fd < 0) throw std::runtime_error(os_error("cannot create", log));
-  std::vector<char*> cargv;
-  for (auto& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  const pid_t parent = ::getpid();
-  run->start_s_ = now_s();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(log_fd);
-    throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  }
-  if (pid == 0) {
-    // The child dies with the sweep (kill -9 included), so a restarted sweep never races
-    // an orphan still writing into a folder it is about to redo.
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(125);
-    const int null_fd = ::open("/dev/null", O_RDONLY);
-    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
-    ::dup2(log_fd, STDOUT_FILENO);
-    ::dup2(log_fd, STDERR_FILENO);
-    ::execv(cargv[0], cargv.data());
-    const std::string msg = std::string("eyehand sweep: cannot run ") + cargv[0] + ": " + std::strerror(errno) + "\n";
-    [[maybe_unused]] auto n = ::write(STDERR_FILENO, msg.data(), msg.size());
-    ::_exit(127);
-  }
   ::close(log_fd);
-  run->pid_ = pid;
+  run->start_s_ = now_s();
   return run;
 }
 
-PointStatus PointRun::finish(int wait_status) {
-  pid_ = -1;
+PointStatus PointRun::finish(int exit_status, int signal) {
   PointStatus s;
   s.wall_s = now_s() - start_s_;
   s.host = hostname();
-  if (WIFEXITED(wait_status)) s.exit_status = WEXITSTATUS(wait_status);
-  if (WIFSIGNALED(wait_status)) s.signal = WTERMSIG(wait_status);
+  s.exit_status = signal ? -1 : exit_status;
+  s.signal = signal;
   nlohmann::json metrics = nlohmann::json::object();
   if (s.exit_status == 0) {
     if (!experiment_.metrics_file.empty()) {
@@ -235,24 +207,7 @@ PointStatus PointRun::finish(int wait_status) {
 }
 
 PointRun::~PointRun() {
-  if (pid_ > 0) {
-    ::kill(pid_, SIGKILL);
-    int st = 0;
-    while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
-    }
-  }
   if (lock_fd_ >= 0) ::close(lock_fd_);
-}
-
-std::optional<PointStatus> run_point(const fs::path& dir, const ExperimentSpec& experiment, const Point& point,
-                                     const fs::path& program) {
-  auto run = PointRun::start(dir, experiment, point, program);
-  if (!run) return std::nullopt;
-  int st = 0;
-  while (::waitpid(run->pid(), &st, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-  }
-  return run->finish(st);
 }
 
 }  // namespace eyehand::sweep

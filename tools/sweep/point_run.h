@@ -1,10 +1,10 @@
-// Running one point: the `eyehand` program itself in a child process (its own rig, its
-// own EGL context), inside DIR/points/<id>.partial/, renamed to DIR/points/<id>/ only when
-// everything in it is written. A point folder without the `.partial` suffix is therefore
+// Running one point: the `eyehand` command line of the point, run by a worker process
+// (tools/sweep/worker.h) inside DIR/points/<id>.partial/, renamed to DIR/points/<id>/ only
+// when everything in it is written. A point folder without the `.partial` suffix is therefore
 // complete; a `.partial` one is left over from a killed run and is redone.
 //
 //   DIR/points/<id>/config.yaml   what the point ran: experiment, settings, seed, rig, argv
-//   DIR/points/<id>/log.txt       the child's standard output and error
+//   DIR/points/<id>/log.txt       the point's standard output and error
 //   DIR/points/<id>/run/          the subcommand's --out folder (report, figures, data)
 //   DIR/points/<id>/metrics.json  the subcommand's metrics ({} when it writes none, or failed)
 //   DIR/points/<id>/status.json   done or failed, exit status or signal, error, wall time
@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace eyehand::sweep {
 
@@ -40,37 +41,35 @@ struct PointStatus {
 // Reads DIR/points/<id>/status.json; throws std::runtime_error naming the file.
 PointStatus read_point_status(const std::filesystem::path& dir, const std::string& id);
 
-// One point in flight. Owns the point's lock and the child: destroying a run that was not
-// finished kills the child (SIGKILL) and reaps it, leaving the `.partial` folder to be redone.
+// One point in flight. Owns the point's lock; the worker that runs its command line is
+// the runner's. A run destroyed unfinished leaves its `.partial` folder to be redone.
 class PointRun {
  public:
-  // Claims the point and starts the child; std::nullopt when another process holds it.
-  // `program` is the eyehand executable. Throws std::runtime_error on I/O errors.
+  // Claims the point and prepares its folder (config.yaml, an empty log.txt); std::nullopt
+  // when another process holds it. `program` is the eyehand executable the command line
+  // names. Throws std::runtime_error on I/O errors.
   static std::unique_ptr<PointRun> start(const std::filesystem::path& dir, const ExperimentSpec& experiment,
                                          const Point& point, const std::filesystem::path& program);
   ~PointRun();
   PointRun(const PointRun&) = delete;
   PointRun& operator=(const PointRun&) = delete;
 
-  pid_t pid() const { return pid_; }
   const Point& point() const { return point_; }
-  // The child ended with `wait_status` (from waitpid): records the outcome and completes
-  // the folder by rename. Returns what was recorded.
-  PointStatus finish(int wait_status);
+  // The point's command line (argv[0] the program) and the log its output goes to.
+  const std::vector<std::string>& argv() const { return argv_; }
+  std::filesystem::path log() const { return partial_ / "log.txt"; }
+  // The command ended with `exit_status`, or was killed by `signal` (then exit_status is
+  // -1): records the outcome and completes the folder by rename. Returns what was recorded.
+  PointStatus finish(int exit_status, int signal = 0);
 
  private:
   PointRun(const std::filesystem::path& dir, const ExperimentSpec& experiment, const Point& point, int lock_fd);
   std::filesystem::path dir_, partial_, final_;
   const ExperimentSpec& experiment_;
   Point point_;
+  std::vector<std::string> argv_;
   int lock_fd_ = -1;
-  pid_t pid_ = -1;
   double start_s_ = 0;
 };
-
-// Starts and waits for one point (used by Slurm array tasks). std::nullopt when another
-// process holds the point.
-std::optional<PointStatus> run_point(const std::filesystem::path& dir, const ExperimentSpec& experiment,
-                                     const Point& point, const std::filesystem::path& program);
 
 }  // namespace eyehand::sweep
