@@ -2,7 +2,9 @@
 // experiment trained on a small collected data set, several seeds. The two are run in
 // alternating order within each repetition, so load changes on the machine hit both alike;
 // the median ratio is printed at the end (goal: >= 1.8 on 2 cores).
-// Repetitions: EYEHAND_BENCH_REPETITIONS (default 3); points: EYEHAND_BENCH_POINTS (default 6).
+// Repetitions: EYEHAND_BENCH_REPETITIONS (default 3); points: EYEHAND_BENCH_POINTS (default 6);
+// EYEHAND_BENCH_POINTS_PER_WORKER=1 runs a process per point (the start-up paid by every
+// point, as before workers ran several), unset: one worker process per job for the sweep.
 #include <benchmark/benchmark.h>
 
 #include <sys/wait.h>
@@ -35,6 +37,9 @@ void run_or_throw(const std::string& command) {
 struct Fixture {
   fs::path root, plan;
   int points = env_int("EYEHAND_BENCH_POINTS", 6);
+  std::string per_worker = std::getenv("EYEHAND_BENCH_POINTS_PER_WORKER")
+                               ? std::string(" --points-per-worker ") + std::getenv("EYEHAND_BENCH_POINTS_PER_WORKER")
+                               : "";
   Fixture() {
     root = fs::temp_directory_path() / ("eyehand_bench_sweep_" + std::to_string(::getpid()));
     fs::create_directories(root);
@@ -50,7 +55,7 @@ struct Fixture {
     const fs::path out = root / ("out_" + std::to_string(jobs) + "_" + std::to_string(repetition));
     const auto t0 = std::chrono::steady_clock::now();
     run_or_throw(std::string(EYEHAND_PROGRAM) + " sweep " + plan.string() + " --out " + out.string() + " --jobs " +
-                 std::to_string(jobs) + " > /dev/null");
+                 std::to_string(jobs) + per_worker + " > /dev/null");
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fs::remove_all(out);
     return s;
@@ -99,8 +104,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   if (!g_ratios.empty())
-    std::printf("sweep of %d points: --jobs 1 median %.2f s, --jobs 2 median %.2f s; throughput ratio jobs2/jobs1 median %.2f "
+    std::printf("sweep of %d points%s: --jobs 1 median %.2f s, --jobs 2 median %.2f s; throughput ratio jobs2/jobs1 median %.2f "
                 "over %zu interleaved repetitions (goal >= 1.8 on 2 cores)\n",
-                fixture().points, median(g_jobs1), median(g_jobs2), median(g_ratios), g_ratios.size());
+                fixture().points, fixture().per_worker.c_str(), median(g_jobs1), median(g_jobs2), median(g_ratios), g_ratios.size());
   return 0;
 }
