@@ -109,6 +109,26 @@ TEST(Cli, InfoNamesTheAttachedUrdfs) {
   EXPECT_TRUE(has(info.output, "hand_attach_joint")) << info.output;
 }
 
+// info --renderer: the EGL device list and the GL strings of the default rig's renderer
+// (Mesa's llvmpipe here); a rig naming a device EGL lacks fails, listing the devices.
+TEST(Cli, InfoRendererListsTheDevicesAndTheRendererARigGets) {
+  const Result info = run("info --renderer");
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_TRUE(has(info.output, "EGL devices:\n  0: software (EGL_MESA_device_software")) << info.output;
+  EXPECT_TRUE(has(info.output, "render device auto: ")) << info.output;
+  EXPECT_TRUE(has(info.output, "GL renderer: llvmpipe")) << info.output;
+  EXPECT_TRUE(has(info.output, "GL vendor:   ")) << info.output;
+  TempDir tmp;
+  const fs::path rig = tmp.path() / "rig.yaml";
+  std::ofstream(rig) << "backends:\n  sim:\n    urdf: \"" << EYEHAND_ASSETS_DIR
+                     << "/urdf/eyehand_rig.urdf\"\n    render: {device: 7}\ncomponents:\n  arm: {backend: sim}\n"
+                        "  stereo: {backend: sim, width: 64, height: 48}\n";
+  const Result bad = run("info --renderer --rig " + quoted(rig.string()));
+  EXPECT_NE(bad.exit_code, 0) << bad.output;
+  EXPECT_TRUE(has(bad.output, "render device 7: no such EGL device")) << bad.output;
+  EXPECT_TRUE(has(bad.output, "  0: software")) << bad.output;
+}
+
 TEST(Cli, TheHandEyeCommandsSayWhatAForeignRigLacks) {
   TempDir tmp;
   const std::string rig = quoted(std::string(EYEHAND_ASSETS_DIR) + "/rigs/kr5_example.yaml");
