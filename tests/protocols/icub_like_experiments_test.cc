@@ -16,15 +16,15 @@
 namespace eyehand::protocols {
 namespace {
 
-const std::string kIcubRig = std::string(EYEHAND_ASSETS_DIR) + "/rigs/icub_like.yaml";
+const std::string kIcubLikeRigFile = std::string(EYEHAND_ASSETS_DIR) + "/rigs/icub_like.yaml";
 
 // Within 3 % of the ball's distance from the eyes (the eyes' midpoint from the simulator's
 // ground truth, where the collection holds them), for every sample.
 TEST(IcubLikeExperiments, PointingCollectionTriangulatesTheBallWithin3PercentOfItsDistance) {
-  const rig::RigConfig config = rig::rig_config_for(kIcubRig);
+  const rig::RigConfig config = rig::rig_config_for(kIcubLikeRigFile);
   auto robot = std::make_shared<const model::RobotModel>(rig::load_model(config, false));
   const PointingTeacher teacher(robot, pointing_teacher_config(config, *robot));
-  auto rig = rig::open_rig(kIcubRig, 1);
+  auto rig = rig::open_rig(kIcubLikeRigFile, 1);
   rig->activate();
   PointingCollectionConfig collection;
   collection.cube = rig_ball_cube(rig->config());

@@ -5,7 +5,7 @@
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 #include "tools/eyehand/stop_on_signal.h"
-#include "tools/protocols/exact_number.h"
+#include "model/number_text.h"
 #include "tools/protocols/experiment_roles.h"
 #include "tools/protocols/pointing_data.h"
 #include "tools/protocols/pointing_experiment.h"

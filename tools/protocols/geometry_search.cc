@@ -238,7 +238,7 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
   // The post's foot: on the floor or above it (a post standing on something), never under it.
   const double foot =
       k.link_poses(Eigen::VectorXd::Zero(k.dof()))[placed->joint(config.head_mount).child_link].translation().z();
-  if (foot < -1e-9) note("the head's post would reach " + fixed(-foot * 100, 0) + " cm below the floor");
+  if (foot < -1e-9) note("the head's post would reach " + fixed_number(-foot * 100, 0) + " cm below the floor");
   const Eigen::Vector2d post = candidate.head.head<2>().cwiseAbs();
   if ((post.array() < (config.table_half_extent_m.array() + config.post_clearance_m)).all())
     note("the head's post stands on the table");
