@@ -190,9 +190,6 @@ EYEHAND_REGISTER_COMMAND(
           ->check(positive_count());
       r->add_flag("--quick", o->quick, "5 restarts per learner instead of the paper's 50");
       r->add_option("--restarts", o->restarts, "restarts per learner (overrides --quick)")->check(positive_count());
-      r->add_option("--samples", o->samples, "balls to collect (100 in 491 of them are the test set)")
-          ->capture_default_str()
-          ->check(positive_count());
       r->add_option("--data", o->data, "a data set written by `eyehand pointing collect` (skips collection)")
           ->excludes(r->get_option("--samples"))
           ->excludes(r->get_option("--fixate-each"))
@@ -209,7 +206,6 @@ EYEHAND_REGISTER_COMMAND(
         if (r->count("--samples")) o->command_line += " --samples " + std::to_string(o->samples);
         if (o->quick) o->command_line += " --quick";
         if (o->restarts) o->command_line += " --restarts " + std::to_string(*o->restarts);
-        if (o->samples != 491) o->command_line += " --samples " + std::to_string(o->samples);
         if (!o->data.empty()) o->command_line += " --data " + o->data;
         return run_pointing_reproduce(*o);
       };
