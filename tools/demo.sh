@@ -12,7 +12,7 @@ rig="$root/assets/rigs/sim.yaml"
 
 echo "eyehand: the two-stage Hebbian experiments (quick) on $rig"
 # --force: the demo's own folders are redone on every run (other folders are refused
-# when not empty, see README "Reliability").
+# when not empty, see docs/reliability.md).
 "$eyehand" reproduce --rig "$rig" --quick --force --out "$out/hebbian"
 if "$eyehand" pointing --help >/dev/null 2>&1; then
   echo "eyehand: pointing without depth (quick) on $rig"

@@ -107,7 +107,7 @@ TEST(Dump, WritesTheDocumentedFiles) {
   EXPECT_GT(text.rfind("\"complete\""), text.rfind("\"frames\"")) << "complete is the last entry";
 }
 
-// The manifest's rig_file_fnv1a64 is FNV-1a 64 as published (README, "Image dumps"), so
+// The manifest's rig_file_fnv1a64 is FNV-1a 64 as published (docs/your-own-robot.md, "Image dumps"), so
 // that anyone can check it with any FNV-1a implementation.
 TEST(Dump, RigFileHashIsFnv1aAsPublished) {
   TempDir tmp("rig_hash");

@@ -1,4 +1,5 @@
-# The Python example in README.md runs as written and saves a stereo pair of the rig.
+# The Python example of docs/python.md runs as written and saves a stereo pair of the rig,
+# and every command in README.md and docs/ that runs Python names the right interpreter.
 import os
 import pathlib
 import re
@@ -7,10 +8,12 @@ import sys
 
 import matplotlib.image
 
+SOURCE = pathlib.Path(__file__).parents[2]
 
-def test_readme_stereo_example_runs(tmp_path):
-    readme = (pathlib.Path(__file__).parents[2] / "README.md").read_text()
-    blocks = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "grab a stereo pair" in b]
+
+def test_python_page_stereo_example_runs(tmp_path):
+    page = (SOURCE / "docs" / "python.md").read_text()
+    blocks = [b for b in re.findall(r"```python\n(.*?)```", page, re.S) if "grab a stereo pair" in b]
     assert len(blocks) == 1
     (tmp_path / "assets").symlink_to(os.environ["EYEHAND_ASSETS_DIR"])
     run = subprocess.run([sys.executable, "-c", blocks[0]], cwd=tmp_path, capture_output=True, text=True)
@@ -21,12 +24,14 @@ def test_readme_stereo_example_runs(tmp_path):
     assert image.std() > 0.01  # a rendered scene, not a blank frame
 
 
-def test_readme_runs_python_with_the_interpreter_the_module_was_built_for():
+def test_docs_run_python_with_the_interpreter_the_module_was_built_for():
     # The module is an extension of one interpreter: a `python3` earlier on PATH (a
     # virtual environment, conda) cannot import it. ctest runs these tests with the one
-    # CMake built it for, so the README's command must name that one.
-    readme = (pathlib.Path(__file__).parents[2] / "README.md").read_text()
-    commands = re.findall(r"PYTHONPATH=build/python (\S+)", readme)
-    assert commands, "README.md names no command that runs Python with the module"
-    for interpreter in commands:
-        assert os.path.realpath(interpreter) == os.path.realpath(sys.executable), interpreter
+    # CMake built it for, so every command the documentation gives must name that one.
+    pages = [SOURCE / "README.md", *sorted((SOURCE / "docs").glob("*.md"))]
+    commands = {page.name: re.findall(r"PYTHONPATH=build/python (\S+)", page.read_text()) for page in pages}
+    assert commands["README.md"], "README.md names no command that runs Python with the module"
+    assert commands["python.md"], "docs/python.md names no command that runs Python with the module"
+    for page, interpreters in commands.items():
+        for interpreter in interpreters:
+            assert os.path.realpath(interpreter) == os.path.realpath(sys.executable), (page, interpreter)

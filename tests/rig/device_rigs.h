@@ -22,7 +22,7 @@ inline std::unique_ptr<emulators::SerialEmulator> make_test_dynamixel_chain(std:
     emulators::DynamixelServoConfig c;
     c.id = id;
     c.initial_position = 2048 + 60 * (id - 5);
-    c.return_delay = 0;  // as a lab sets them up (README.md, "Bringing up real hardware")
+    c.return_delay = 0;  // as a lab sets them up (docs/hardware.md, "Bringing up real hardware")
     servos.push_back(c);
   }
   return emulators::make_dynamixel_emulator(servos, {1000000, seed, {}});

@@ -1,4 +1,4 @@
-// The rig file reference (assets/README.md, "Rig file reference") against the parser,
+// The rig file reference (docs/rig-file-reference.md) against the parser,
 // both ways: every key the parser knows in a section is in the table, and every key the
 // table lists there is one the parser knows. What the parser knows is what it says
 // itself when it meets a key it does not: "unknown key (known here: ...)".
@@ -28,17 +28,16 @@ std::vector<std::string> split_dots(const std::string& path) {
   return out;
 }
 
-// The table's keys, each as its dotted segments.
+// The table's keys, each as its dotted segments: every row of the page whose first cell is
+// one key in backticks. The page sits in docs/, beside the assets folder.
 std::vector<std::vector<std::string>> documented_keys() {
-  std::ifstream in(std::string(EYEHAND_ASSETS_DIR) + "/README.md");
+  std::ifstream in(std::string(EYEHAND_ASSETS_DIR) + "/../docs/rig-file-reference.md");
   std::string line;
-  bool inside = false;
   std::vector<std::vector<std::string>> keys;
   const std::regex row(R"(^\| `([^`]+)` \|)");
   while (std::getline(in, line)) {
-    if (line.rfind("## ", 0) == 0) inside = line == "## Rig file reference";
     std::smatch m;
-    if (inside && std::regex_search(line, m, row)) keys.push_back(split_dots(m[1]));
+    if (std::regex_search(line, m, row)) keys.push_back(split_dots(m[1]));
   }
   return keys;
 }
@@ -179,7 +178,7 @@ std::set<std::string> known_in(YAML::Node doc, const std::string& section) {
 }
 
 TEST(RigFileReference, TheTableAndTheParserKnowTheSameKeys) {
-  ASSERT_GT(documented_keys().size(), 40u) << "the table in assets/README.md was not found";
+  ASSERT_GT(documented_keys().size(), 40u) << "the table in docs/rig-file-reference.md was not found";
   const std::vector<std::string> sections = {"",
                                              "base",
                                              "scene",

@@ -174,7 +174,7 @@ TEST(SweepPlan, ReadPlanNamesTheFile) {
   EXPECT_THROW(read_plan(file, test::kSimRig), PlanError);
 }
 
-// The plans README.md tells people to run parse, and name a rig that exists.
+// The plans docs/experiments.md and docs/batch.md tell people to run parse, and name a rig that exists.
 TEST(SweepPlan, EveryShippedPlanReads) {
   int plans = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(EYEHAND_ASSETS_DIR) / "sweeps")) {

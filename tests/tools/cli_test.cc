@@ -92,7 +92,7 @@ TEST(Cli, InfoDescribesTheRobotOfARecording) {
   EXPECT_TRUE(has(r.output, "\"head_pan_joint\"")) << r.output;
 }
 
-// The README's worked example: a public arm with a camera declared only in the rig file.
+// The worked example of docs/your-own-robot.md: a public arm with a camera declared only in the rig file.
 TEST(Cli, ViewAndDumpWorkOnAForeignArmWithACameraFromTheRigFile) {
   TempDir tmp;
   const std::string rig = quoted(std::string(EYEHAND_ASSETS_DIR) + "/rigs/kr5_example.yaml");

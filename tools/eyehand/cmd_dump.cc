@@ -1,5 +1,5 @@
 // eyehand dump: drives a rig through a scripted motion and writes its stereo frames,
-// joint states and a manifest (format in README.md, "Image dumps"). With --record, the run
+// joint states and a manifest (format in docs/your-own-robot.md, "Image dumps"). With --record, the run
 // is also recorded, so that `eyehand dump --rig <recording>` reproduces it.
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"

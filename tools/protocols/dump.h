@@ -1,5 +1,5 @@
 // Image dumps: drive a rig through a scripted motion and write what its cameras see
-// (format in README.md, "Image dumps"). `eyehand dump` is a thin wrapper around run_dump.
+// (format in docs/your-own-robot.md, "Image dumps"). `eyehand dump` is a thin wrapper around run_dump.
 #pragma once
 
 #include "rig/rig.h"

@@ -30,7 +30,7 @@ struct HebbianExperimentConfig {
   // origin, (dy, dx_left, dx_right, joint0, joint1) -> joint changes, with this many neurons
   // along each posture dimension (N along the pixel differences); histogram-equalised, the
   // same sweep, samples and test. 0: not trained. 2: the lowest cross-validated sweep score on
-  // the training samples among 2 and 3, on 9 of 10 seeds (README, "Reproducing the papers").
+  // the training samples among 2 and 3, on 9 of 10 seeds (docs/experiments.md, "Reproducing the papers").
   int stage2_conditioned_neurons = 2;
   // HE against uniform: a paired bootstrap of the RMSE difference on each stage's test
   // samples (stage 2: whole origins resampled), this many resamples from this seed.

@@ -431,7 +431,7 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
       << pair(a["one_map"]) << " deg, one affine map per origin only " << pair(a["map_per_origin"])
       << " deg: most of stage 2's error is this ambiguity of its inputs, not the network. How large it is depends on where "
          "the head stands and how the arm holds its other joints: `eyehand geometry` measures the floor and this network "
-         "by exact kinematics for other placements, and on some the floor is far lower (README, \"Rig geometry\").\n";
+         "by exact kinematics for other placements, and on some the floor is far lower (docs/experiments.md, \"Rig geometry\").\n";
   }
   if (m["stage2"].contains("he_conditioned")) {
     const auto& c = m["stage2"]["he_conditioned"];

@@ -58,7 +58,7 @@ std::string verdict_text(bool holds, const std::string& why) {
 namespace {
 const char* const kWhyRestarts = "the averages over the restarts, next";
 const char* const kWhyBelow = "below, under Why";
-const char* const kWhyReadme = "README.md, \"Pointing: when pixels do not recover depth\", measures the conditions";
+const char* const kWhyReadme = "docs/experiments.md, \"Pointing: when pixels do not recover depth\", measures the conditions";
 }  // namespace
 
 void write_pointing_report(const std::filesystem::path& out, const PointingDataset& data, const PointingTeacher& teacher,
@@ -328,7 +328,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
           "hold: in the paper the failure to reconstruct depth came with its noisy data; with clean stereo, depth is "
           "learnable. The ball error is still " << f(px_ball / px_joints, 1) << " times the joint map's hand error; in Fig. 2 the "
           "reconstructed distance follows the true one closely, with a small systematic bend, not the flattening "
-          "(averaging of depth) the paper shows. README.md (\"Pointing: when pixels do not recover depth\") measures the "
+          "(averaging of depth) the paper shows. docs/experiments.md (\"Pointing: when pixels do not recover depth\") measures the "
           "conditions under which it does hold.\n";
   if (coords_better && own_detection)
     md << "- 3-D input helps as in the paper: the teacher's own ball is what its postures follow, so it carries the teacher's "

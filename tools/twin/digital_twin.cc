@@ -152,7 +152,7 @@ void DigitalTwin::start_devices() {
         }
         rig::emulators::DynamixelServoConfig c;
         c.id = next_id++;
-        c.return_delay = 0;  // as a lab sets them up ("Bringing up real hardware" in README.md)
+        c.return_delay = 0;  // as a lab sets them up ("Bringing up real hardware" in docs/hardware.md)
         c.initial_position = static_cast<std::int32_t>(std::lround(servo_counts(m, q[j])));
         c.min_position = static_cast<std::int32_t>(std::ceil(servo_counts(m, js.lower)));
         c.max_position = static_cast<std::int32_t>(std::floor(servo_counts(m, js.upper)));

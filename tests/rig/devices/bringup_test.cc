@@ -104,7 +104,7 @@ TEST(TickBudget, FactorySettingsOnAU2d2CostMoreThanATick) {
   // (23 bytes each) and their 9 x 19 + 9 x 18 = 333 reply bytes are 438 bytes = 4.38 ms,
   // the return delays 2 x 9 x 0.5 = 9 ms, the latency timer 2 x 16 = 32 ms: 45.38 ms.
   EXPECT_NEAR(dynamixel::tick_bus_seconds(9, 1000000, 500e-6, 16e-3), 45.38e-3, 1e-6);
-  EXPECT_LT(dynamixel::tick_bus_seconds(9, 1000000, 0, 1e-3), 0.0066) << "set up as the README says";
+  EXPECT_LT(dynamixel::tick_bus_seconds(9, 1000000, 0, 1e-3), 0.0066) << "set up as docs/hardware.md says";
   // The PTU's 45 bytes a tick (a goal for both axes and a position query, with replies):
   // 46.9 ms at 9600, more than the 40 ms tick; 3.9 ms at 115200.
   EXPECT_NEAR(ptu::tick_wire_seconds(9600, 0), 45 * 10 / 9600.0, 1e-9);
