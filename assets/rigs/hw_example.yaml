@@ -3,7 +3,7 @@
 # parameters; everything else (names, tick, the protocols that use it) stays. The arm and the
 # gripper are ROBOTIS Dynamixel X-series servos on one bus (IDs 1-9), the head a
 # FLIR / Directed Perception PTU-D46. The camera here is the mock's, so that the file runs
-# against the emulators alone; on the rig replace it with the opencv backend (README.md,
+# against the emulators alone; on the rig replace it with the opencv backend (docs/hardware.md,
 # "Real hardware": source, calibration). Without the devices, run their emulators behind the
 # same paths:
 #
@@ -12,7 +12,7 @@
 #   build/bin/eyehand probe --rig assets/rigs/hw_example.yaml
 #   build/bin/eyehand probe --rig assets/rigs/hw_example.yaml --move arm_joint_2 3
 #
-# On the real rig follow README.md, "Bringing up real hardware": point "port:" at the devices
+# On the real rig follow docs/hardware.md, "Bringing up real hardware": point "port:" at the devices
 # (/dev/serial/by-id/... survives replugging), find IDs and rates with eyehand scan, set the
 # servos' return delay to 0 and the PTU to 115200 baud, and set each joint's sign and offset
 # so that the joint angles are the URDF's. Each joint's max_velocity is the device's profile
@@ -60,7 +60,7 @@ components:
       gripper_finger_left_joint: {id: 8, prismatic: true, gear_ratio: 50.0, offset: 0.02, lower: 0.0, upper: 0.04, max_velocity: 0.1, goal_current: 0.3}
       gripper_finger_right_joint: {id: 9, prismatic: true, gear_ratio: 50.0, offset: 0.02, lower: 0.0, upper: 0.04, max_velocity: 0.1, goal_current: 0.3}
   stereo:
-    backend: mock                    # was: sim; on the rig: opencv (README.md, "Real hardware")
+    backend: mock                    # was: sim; on the rig: opencv (docs/hardware.md, "Real hardware")
     clock: host_steady               # stamps on the devices' clock ...
     latency: 0.06                    # s: ... a frame's exposure this long before delivery
     width: 640

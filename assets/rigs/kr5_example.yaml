@@ -1,7 +1,7 @@
 # Someone else's robot on the simulated rig: the KUKA KR5 sixx R650 that Debian's
 # dart-doc ships (tools/deps.txt), with a stereo pair the URDF does not have, declared
-# here on the world beside the arm, and a mono camera in the hand. README.md, "Bring your own robot", walks through it.
-# Units: SI and radians. Keys: assets/README.md, "Rig file reference".
+# here on the world beside the arm, and a mono camera in the hand. docs/your-own-robot.md, "Bring your own robot", walks through it.
+# Units: SI and radians. Keys: docs/rig-file-reference.md.
 name: kr5_example
 seed: 1
 tick: 0.040

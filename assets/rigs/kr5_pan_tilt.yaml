@@ -1,8 +1,8 @@
 # The hand-eye paper's rig on someone else's arm: the KUKA KR5 sixx R650 of Debian's
 # dart-doc (tools/deps.txt), with eyehand's pan-tilt stereo head on its floor post beside
 # the arm and a red marker on the flange, both composed into one model by attach:.
-# README.md, "Bring your own robot", walks through it. Units: SI and radians.
-# Keys: assets/README.md, "Rig file reference".
+# docs/your-own-robot.md, "Bring your own robot", walks through it. Units: SI and radians.
+# Keys: docs/rig-file-reference.md.
 #
 # The experiments' roles on this robot (for a rig file's experiments: section):
 #   arm group: arm; experiment joints: shoulder_pitch (joint 0) and elbow_pitch (joint 1),

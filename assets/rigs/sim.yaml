@@ -1,5 +1,5 @@
 # The default rig: the simulated eyehand rig (Bullet physics + headless EGL renderer), with
-# the geometry `eyehand geometry` chose (README, "Rig geometry"): the head stands beside the
+# the geometry `eyehand geometry` chose (docs/experiments.md, "Rig geometry"): the head stands beside the
 # arm, and the arm holds arm_joint_5 at 0. sim_head_in_front.yaml is the URDF's own placement.
 # Every command's --rig takes a file like this one; a hardware rig differs only in
 # the "backend:" lines and their parameters (see hw_example.yaml).

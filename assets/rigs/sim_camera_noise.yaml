@@ -1,5 +1,5 @@
 # The default rig (sim.yaml) with camera sensor noise of 6 grey levels: the chosen geometry
-# measured without the flattering noise-free images (README, "Reproducing the papers").
+# measured without the flattering noise-free images (docs/experiments.md, "Reproducing the papers").
 # Otherwise identical to sim.yaml; sim_noisy.yaml is the same noise with the head in front.
 # Every command's --rig takes a file like this one; a hardware rig differs only in
 # the "backend:" lines and their parameters (see hw_example.yaml).

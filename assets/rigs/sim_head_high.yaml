@@ -1,4 +1,4 @@
-# A further candidate of `eyehand geometry` (README, "Rig geometry"): the search run again
+# A further candidate of `eyehand geometry` (docs/experiments.md, "Rig geometry"): the search run again
 # holding arm_joint_3 too. The head stands higher, its cameras' centre at (1.0, 1.0, 2.4) m,
 # and the arm holds arm_joint_3 at 135 deg as well as arm_joint_5 at 0. Stage 2 comes out
 # below the paper's error on both joints; stage 1 worse than on the default rig. Not the

@@ -1,6 +1,6 @@
 # The simulated eyehand rig with the head in front of the arm and arm_joint_5 at 90 deg, the
 # URDF's own placement and the experiments' home: the rig's first geometry, kept as a
-# documented negative result (README, "Rig geometry"). Stage 2 sees no posture, and from
+# documented negative result (docs/experiments.md, "Rig geometry"). Stage 2 sees no posture, and from
 # here one map from pixel differences to joint changes cannot fit the whole range.
 # Everything else is sim.yaml's.
 # Units: SI and radians. Relative paths resolve against this file's folder.

@@ -1,7 +1,7 @@
 # The simulated eyehand rig with its head behind and above the arm's shoulder, as a
 # humanoid's is, instead of facing the arm from the side: the cameras look at the pointing
 # cube nearly along the arm's pointing rays, so the depth of a ball barely changes the
-# posture that points at it (README, "Pointing: when pixels do not recover depth").
+# posture that points at it (docs/experiments.md, "Pointing: when pixels do not recover depth").
 # Everything else is sim_head_in_front.yaml's.
 # Units: SI and radians. Relative paths resolve against this file's folder.
 name: sim_head_over_shoulder

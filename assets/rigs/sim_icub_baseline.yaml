@@ -1,5 +1,5 @@
 # The simulated eyehand rig with the iCub's camera baseline, 68 mm instead of 120 mm: the
-# two optical frames moved towards the cyclopean one (README, "Pointing: when pixels do
+# two optical frames moved towards the cyclopean one (docs/experiments.md, "Pointing: when pixels do
 # not recover depth"). Everything else is sim_head_in_front.yaml's.
 # Units: SI and radians. Relative paths resolve against this file's folder.
 name: sim_icub_baseline

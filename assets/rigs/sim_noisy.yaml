@@ -1,6 +1,6 @@
 # The simulated rig with the head in front of the arm (sim_head_in_front.yaml) and camera
 # sensor noise, for comparisons with the real robot that do not flatter the simulation and
-# for the pointing experiment's depth conditions (README, "Pointing: when pixels do not
+# for the pointing experiment's depth conditions (docs/experiments.md, "Pointing: when pixels do not
 # recover depth"). Otherwise identical to sim_head_in_front.yaml.
 # Every command's --rig takes a file like this one; a hardware rig differs only in
 # the "backend:" lines and their parameters (see hw_example.yaml).

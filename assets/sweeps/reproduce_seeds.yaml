@@ -1,6 +1,6 @@
 # The first paper's experiments at full size over ten seeds: every number as mean and
 # standard deviation over the seeds, beside the paper's; histogram-equalised against
-# uniform neurons per seed. About 5 minutes on two cores (README.md, "Batch training").
+# uniform neurons per seed. About 5 minutes on two cores (docs/batch.md, "Batch training").
 #   eyehand sweep assets/sweeps/reproduce_seeds.yaml --out out/sweep_full_seeds --jobs 2
 experiment: reproduce
 settings: {}

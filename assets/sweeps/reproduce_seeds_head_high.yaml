@@ -1,6 +1,6 @@
 # reproduce_seeds.yaml on a further candidate of `eyehand geometry` (assets/rigs/
 # sim_head_high.yaml: the head higher, arm_joint_3 held at 135 deg too): the first
-# paper's experiments at full size over ten seeds (README.md, "Rig geometry"). About
+# paper's experiments at full size over ten seeds (docs/experiments.md, "Rig geometry"). About
 # 6 minutes on two cores.
 #   eyehand sweep assets/sweeps/reproduce_seeds_head_high.yaml --out out/sweep_head_high --jobs 2
 experiment: reproduce

@@ -1,6 +1,6 @@
 # reproduce_seeds.yaml on the rig's first geometry, the head in front of the arm (assets/
 # rigs/sim_head_in_front.yaml), the documented negative result: the first paper's
-# experiments at full size over ten seeds (README.md, "Rig geometry"). About 13 minutes
+# experiments at full size over ten seeds (docs/experiments.md, "Rig geometry"). About 13 minutes
 # on two cores.
 #   eyehand sweep assets/sweeps/reproduce_seeds_head_in_front.yaml --out out/sweep_head_in_front --jobs 2
 experiment: reproduce

@@ -72,7 +72,7 @@ PortReport check_port(const std::string& path, const fs::path& sysfs_root) {
     if (ms > 1) {
       warn("the USB adapter's latency timer is " + std::to_string(ms) + " ms (" + timer.string() +
            "): every reply waits up to that long; set it to 1: echo 1 | sudo tee " + timer.string() +
-           ", and for good the udev rule in README.md, \"Bringing up real hardware\"");
+           ", and for good the udev rule in docs/hardware.md, \"Bringing up real hardware\"");
     } else {
       info("latency timer " + std::to_string(ms) + " ms");
     }
