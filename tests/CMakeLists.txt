@@ -56,7 +56,7 @@ function(eyehand_add_folder_tests)
   endforeach()
 endfunction()
 
-foreach(sub learner vision model sim rig protocols sweep install python tools twin serve)
+foreach(sub learner vision model sim rig protocols sweep install python tools twin serve docs)
   add_subdirectory(${sub})
 endforeach()
 
