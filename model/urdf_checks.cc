@@ -5,9 +5,8 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
-#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -98,10 +97,14 @@ std::string number_problem(const char* text, const NumericAttribute& expected) {
   while (true) {
     while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
     if (*p == '\0') break;
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(p, &end);
-    if (end == p || errno == ERANGE) {
+    // from_chars, not strtod: a host program's comma-decimal locale must not make "0.5"
+    // unreadable. It takes no sign '+', which URDF writers use now and then.
+    if (*p == '+') ++p;
+    const char* end = p;
+    while (*end && *end != ' ' && *end != '\t' && *end != '\n' && *end != '\r') ++end;
+    double v = 0;
+    const auto r = std::from_chars(p, end, v);
+    if (r.ec != std::errc{} || r.ptr != end) {
       obeys = false, found = -1;
       break;
     }

@@ -17,8 +17,11 @@ flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 # The fuzz targets are instrumented in the Release tree already, benchmarks measure nothing
 # under instrumentation, and the Python module's tests cannot run here (below): all three
 # stay out of this tree.
+# One unity batch per target (CMAKE_UNITY_BUILD_BATCH_SIZE=0): two file-local functions of
+# the same name in one target then collide here, whatever the Release tree's batches are.
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_UNITY_BUILD_BATCH_SIZE=0 \
     -DEYEHAND_FUZZ=OFF -DEYEHAND_BENCHMARKS=OFF -DEYEHAND_PYTHON=OFF \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
@@ -53,7 +56,10 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # - the viewer's browser test: its time is headless Chromium's (loading three.js, drawing
 #   with SwiftShader), which no sanitizer instruments; the viewer's server, feed and rig
 #   loop it drives run instrumented in the other viewer tests (serve_tests).
+# - the renamed-robot test: it runs both papers' experiments on our robot and on a renamed
+#   copy to compare their metrics bit for bit, a property of the protocols' lookups, not of
+#   memory; the same code runs instrumented in the protocol suites.
 # Every other test, the rendering ones included, runs instrumented.
 "$root/tools/ctest_strict.sh" "$build_dir" --timeout 1800 \
-  -E 'Stage1InTheLoop|Stage2InTheLoop|Twin\.TrainsAndReaches|KillNine\.(Train|Reproduce|Sweep)|ViewerInTheBrowser' \
+  -E 'Stage1InTheLoop|Stage2InTheLoop|Twin\.TrainsAndReaches|KillNine\.(Train|Reproduce|Sweep)|ViewerInTheBrowser|RenamedRobot' \
   -LE '^(install|python)$' "$@"

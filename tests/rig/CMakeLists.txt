@@ -77,6 +77,9 @@ set(EYEHAND_RIG_TESTS bad_input foreign_robot composed_model mono_camera rig_fil
 list(TRANSFORM EYEHAND_RIG_TESTS APPEND _test.cc)
 eyehand_add_test(rig_tests SOURCES ${EYEHAND_RIG_TESTS} LIBS eyehand::rig eyehand::contract eyehand::sim_backend eyehand::rig_emulators LABELS rig)
 target_include_directories(rig_tests PRIVATE ${EYEHAND_SOURCE_DIR})
+# A process of its own: it lowers the file size limit (RLIMIT_FSIZE) to fail the recorder's writes.
+eyehand_add_test(rig_write_error_tests SOURCES recording_write_errors_test.cc LIBS eyehand::rig LABELS rig)
+target_include_directories(rig_write_error_tests PRIVATE ${EYEHAND_SOURCE_DIR})
 target_link_libraries(rig_tests PRIVATE eyehand_rig_camera opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
 target_compile_definitions(rig_tests PRIVATE
   EYEHAND_PLUGIN_DIR="$<TARGET_FILE_DIR:eyehand_mock_plugin>"
@@ -90,6 +93,8 @@ add_dependencies(rig_tests eyehand_mock_plugin eyehand_no_entry_point_plugin eye
   eyehand_abi_clang_plugin eyehand_buggy_plugin)
 
 eyehand_add_benchmark(bench_rig SOURCES rig_bench.cc LIBS eyehand::rig eyehand::sim_backend eyehand::render eyehand::model)
-target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})
+if(TARGET bench_rig)
+  target_include_directories(bench_rig PRIVATE ${EYEHAND_SOURCE_DIR})
+endif()
 
 add_subdirectory(devices)

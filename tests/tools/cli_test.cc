@@ -129,6 +129,26 @@ TEST(Cli, InfoNamesTheAttachedUrdfs) {
   EXPECT_TRUE(has(info.output, "hand_attach_joint")) << info.output;
 }
 
+// info --renderer: the EGL device list and the GL strings of the default rig's renderer
+// (Mesa's llvmpipe here); a rig naming a device EGL lacks fails, listing the devices.
+TEST(Cli, InfoRendererListsTheDevicesAndTheRendererARigGets) {
+  const Result info = run("info --renderer");
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_TRUE(has(info.output, "EGL devices:\n  0: software (EGL_MESA_device_software")) << info.output;
+  EXPECT_TRUE(has(info.output, "render device auto: ")) << info.output;
+  EXPECT_TRUE(has(info.output, "GL renderer: llvmpipe")) << info.output;
+  EXPECT_TRUE(has(info.output, "GL vendor:   ")) << info.output;
+  TempDir tmp;
+  const fs::path rig = tmp.path() / "rig.yaml";
+  std::ofstream(rig) << "backends:\n  sim:\n    urdf: \"" << EYEHAND_ASSETS_DIR
+                     << "/urdf/eyehand_rig.urdf\"\n    render: {device: 7}\ncomponents:\n  arm: {backend: sim}\n"
+                        "  stereo: {backend: sim, width: 64, height: 48}\n";
+  const Result bad = run("info --renderer --rig " + quoted(rig.string()));
+  EXPECT_NE(bad.exit_code, 0) << bad.output;
+  EXPECT_TRUE(has(bad.output, "render device 7: no such EGL device")) << bad.output;
+  EXPECT_TRUE(has(bad.output, "  0: software")) << bad.output;
+}
+
 TEST(Cli, TheHandEyeCommandsSayWhatAForeignRigLacks) {
   TempDir tmp;
   const std::string rig = quoted(std::string(EYEHAND_ASSETS_DIR) + "/rigs/kr5_example.yaml");
@@ -140,6 +160,52 @@ TEST(Cli, TheHandEyeCommandsSayWhatAForeignRigLacks) {
     EXPECT_TRUE(has(r.output, "hand_led")) << r.output;
     EXPECT_TRUE(has(r.output, "The rig has joint groups arm (6 joints) and a stereo camera (mono cameras: wrist)")) << r.output;
   }
+}
+
+// The default rig with its head turned away from the arm (its post yawed by 180 deg): the
+// hand is never in view. The commands must say so and fail, not report a result.
+std::string rig_looking_away(const fs::path& dir) {
+  std::ifstream in(std::string(EYEHAND_ASSETS_DIR) + "/rigs/sim.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string post = "rpy: [0, 0, -1.7736]";
+  const auto at = yaml.find(post);
+  EXPECT_NE(at, std::string::npos);
+  yaml.replace(at, post.size(), "rpy: [0, 0, 1.3680]");
+  const auto model = yaml.find("model: ../");
+  yaml.replace(model, 10, "model: " + std::string(EYEHAND_ASSETS_DIR) + "/");
+  const fs::path rig = dir / "away.yaml";
+  std::ofstream(rig) << yaml;
+  return rig.string();
+}
+
+TEST(Cli, TrackAndTrainSayWhenTheHandIsNeverFixated) {
+  TempDir tmp;
+  const std::string rig = quoted(rig_looking_away(tmp.path()));
+  const Result track = run("track --ticks 10 --rig " + rig + " --out " + quoted((tmp.path() / "t").string()));
+  EXPECT_EQ(track.exit_code, 1) << track.output;
+  EXPECT_TRUE(has(track.output, "the hand was never fixated: lost in 10 of 10 ticks (0.4 s)")) << track.output;
+  // train says how often the head had the hand before anything trains on nothing.
+  const Result train = run("train --quick --stage1-samples 10 --rig " + rig + " --out " + quoted((tmp.path() / "n").string()));
+  EXPECT_NE(train.exit_code, 0) << train.output;
+  EXPECT_TRUE(has(train.output, "stage 1: training data: the hand was fixated in 0 of ")) << train.output;
+  EXPECT_FALSE(has(train.output, "blocks")) << "no word of the sweep's folds: " << train.output;
+}
+
+// The iCub-like humanoid's roles (assets/rigs/icub_like.yaml, experiments:): its eyes
+// find the left hand's marker from the gaze start and keep it near both image centres
+// (320 x 240) through stage 1's motion.
+TEST(Cli, TrackFollowsTheIcubLikeHand) {
+  TempDir tmp;
+  const std::string rig = quoted(std::string(EYEHAND_ASSETS_DIR) + "/rigs/icub_like.yaml");
+  const Result track = run("track --ticks 40 --rig " + rig + " --out " + quoted((tmp.path() / "t").string()));
+  ASSERT_EQ(track.exit_code, 0) << track.output;
+  EXPECT_TRUE(has(track.output, "warm-up: ")) << track.output;
+  EXPECT_TRUE(has(track.output, "ticks, hand fixated")) << track.output;
+  EXPECT_TRUE(has(track.output, "tracking: 40 ticks, hand lost in 0 ")) << track.output;
+  const auto at = track.output.find("cyclopean error: RMS ");
+  ASSERT_NE(at, std::string::npos) << track.output;
+  const double rms_px = std::stod(track.output.substr(at + 21));
+  EXPECT_LT(rms_px, 8.0) << track.output;
 }
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -196,6 +262,11 @@ TEST(Cli, CalibrateNamesABadBoardAndAMissingPairFolder) {
                                quoted((tmp.path() / "o").string()));
   EXPECT_NE(bad_board.exit_code, 0);
   EXPECT_TRUE(has(bad_board.output, "--board '9by6'")) << bad_board.output;
+  // Past int's range: sscanf("%d") made this undefined behaviour (in practice a wrapped 6x6).
+  const Result huge_board = run("calibrate --pairs " + quoted(tmp.path().string()) + " --board 4294967302x6 --out " +
+                                quoted((tmp.path() / "o").string()));
+  EXPECT_NE(huge_board.exit_code, 0);
+  EXPECT_TRUE(has(huge_board.output, "--board '4294967302x6'")) << huge_board.output;
   const Result no_pairs = run("calibrate --pairs " + quoted((tmp.path() / "none").string()) + " --out " +
                               quoted((tmp.path() / "o").string()));
   EXPECT_NE(no_pairs.exit_code, 0);

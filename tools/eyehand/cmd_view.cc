@@ -21,8 +21,10 @@
 #include "rig/seed.h"
 #include "sim/render/camera.h"
 #include "sim/render/renderer.h"
+#include "tools/protocols/child_process.h"
 #include "tools/protocols/dump.h"
 #include "model/home_posture.h"
+#include "model/number_text.h"
 #include "model/robot_model.h"
 
 #include <opencv2/imgcodecs.hpp>

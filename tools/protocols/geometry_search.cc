@@ -1,29 +1,23 @@
 #include "tools/protocols/geometry_search.h"
 
+#include "learner/parallel_for.h"
 #include "model/home_posture.h"
 #include "model/kinematics.h"
+#include "model/number_text.h"
 #include "model/units.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/metrics.h"
 #include "tools/protocols/trajectories.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
 namespace eyehand::protocols {
 namespace {
-
-std::string fixed(double v, int digits) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
 
 // Indices into q of the joints a candidate poses, checked against the model once.
 struct PoseIndex {
@@ -49,13 +43,9 @@ int link_of(const model::RobotModel& m, const std::string& name, const char* fie
   return m.link_index(name);
 }
 
-// The arm joints' names: the shipped rig's arm group, whose order ExperimentJoints::home
-// follows.
-const std::vector<std::string>& arm_joint_names() { return model::shipped_joint_groups().front().second; }
-
 PoseIndex pose_index(const model::Kinematics& k, const GeometrySearchConfig& c) {
   PoseIndex p;
-  const auto& names = arm_joint_names();
+  const auto& names = c.arm_joints;
   if (c.joints.home.size() != names.size())
     throw std::invalid_argument("geometry search: joints.home has " + std::to_string(c.joints.home.size()) +
                                 " angles, the arm " + std::to_string(names.size()) + " joints");
@@ -85,7 +75,7 @@ struct EyePixels {
   bool in_front = false;  // the point is in front of both eyes
 };
 
-EyePixels project(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam,
+EyePixels eye_pixels_at(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam,
                   const Eigen::VectorXd& q) {
   const auto poses = k.link_poses(q);
   EyePixels out;
@@ -110,7 +100,7 @@ Eigen::Vector2d cyclopean(const EyePixels& e, const rig::StereoSpec& cam) {
 bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpec& cam, Eigen::VectorXd& q) {
   const double h = 1e-6;
   for (int it = 0; it < 30; ++it) {
-    const EyePixels e = project(k, p, cam, q);
+    const EyePixels e = eye_pixels_at(k, p, cam, q);
     if (!e.in_front) return false;
     const Eigen::Vector2d r = cyclopean(e, cam);
     if (r.norm() < 1e-9) break;
@@ -118,14 +108,14 @@ bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpe
     for (int a = 0; a < 2; ++a) {
       Eigen::VectorXd qh = q;
       qh[a == 0 ? p.pan : p.tilt] += h;
-      j.col(a) = (cyclopean(project(k, p, cam, qh), cam) - r) / h;
+      j.col(a) = (cyclopean(eye_pixels_at(k, p, cam, qh), cam) - r) / h;
     }
     const Eigen::Vector2d step = j.colPivHouseholderQr().solve(-r);
     if (!step.allFinite()) return false;
     q[p.pan] += std::clamp(step[0], -0.3, 0.3);
     q[p.tilt] += std::clamp(step[1], -0.3, 0.3);
   }
-  const EyePixels e = project(k, p, cam, q);
+  const EyePixels e = eye_pixels_at(k, p, cam, q);
   const auto& lo = k.lower_limits();
   const auto& hi = k.upper_limits();
   return e.in_front && cyclopean(e, cam).norm() < 1e-6 && q[p.pan] >= lo[p.pan] && q[p.pan] <= hi[p.pan] &&
@@ -133,11 +123,11 @@ bool fixate(const model::Kinematics& k, const PoseIndex& p, const rig::StereoSpe
 }
 
 // Yaw (rad about world z) that turns the head's pan-zero line of sight toward `point`.
-double facing_yaw(const model::RobotModel& model, const std::string& head_post_joint, const Eigen::Vector3d& head,
+double facing_yaw(const model::RobotModel& model, const std::string& head_mount, const Eigen::Vector3d& head,
                   const Eigen::Vector3d& point, int cyclopean_link) {
   const model::Kinematics k(std::make_shared<model::RobotModel>(model));
   const auto poses = k.link_poses(Eigen::VectorXd::Zero(k.dof()));
-  const model::Joint& post = model.joint(head_post_joint);
+  const model::Joint& post = model.joint(head_mount);
   const Eigen::Isometry3d world_T_post = poses[post.child_link];
   // The line of sight (optical z) at pan = tilt = 0, in the post's frame; its heading.
   const Eigen::Vector3d sight = world_T_post.linear().transpose() * poses[cyclopean_link].linear().col(2);
@@ -148,9 +138,9 @@ double facing_yaw(const model::RobotModel& model, const std::string& head_post_j
 }  // namespace
 
 std::string GeometryCandidate::label() const {
-  std::string s = "head (" + fixed(head.x(), 2) + ", " + fixed(head.y(), 2) + ", " + fixed(head.z(), 2) + ") m";
-  if (std::isfinite(yaw)) s += " yaw " + fixed(yaw * kDegPerRad, 1) + " deg";
-  for (const auto& [name, angle] : held) s += ", " + name + " " + fixed(angle * kDegPerRad, 0) + " deg";
+  std::string s = "head (" + fixed_number(head.x(), 2) + ", " + fixed_number(head.y(), 2) + ", " + fixed_number(head.z(), 2) + ") m";
+  if (std::isfinite(yaw)) s += " yaw " + fixed_number(yaw * kDegPerRad, 1) + " deg";
+  for (const auto& [name, angle] : held) s += ", " + name + " " + fixed_number(angle * kDegPerRad, 0) + " deg";
   return s;
 }
 
@@ -174,21 +164,24 @@ void GeometrySearchConfig::validate() const {
   sweep_options.validate();
 }
 
-model::RobotModel place_head(const model::RobotModel& model, const std::string& head_post_joint,
-                             const Eigen::Vector3d& head, double yaw) {
-  if (!model.has_joint(head_post_joint))
-    throw std::invalid_argument("geometry search: head_post_joint '" + head_post_joint + "' is not a joint of " +
+model::RobotModel place_head(const model::RobotModel& model, const std::string& head_mount,
+                             const std::string& optical_frame, const Eigen::Vector3d& head, double yaw) {
+  if (!model.has_joint(head_mount))
+    throw std::invalid_argument("geometry search: head_mount '" + head_mount + "' is not a joint of " +
                                 model.source_file.string());
   model::RobotModel placed = model;
-  model::Joint& post = placed.joints[placed.joint_index(head_post_joint)];
-  if (post.movable()) throw std::invalid_argument("geometry search: head_post_joint '" + head_post_joint + "' moves");
+  model::Joint& post = placed.joints[placed.joint_index(head_mount)];
+  if (post.movable()) throw std::invalid_argument("geometry search: head_mount '" + head_mount + "' moves");
   // The cyclopean centre in the post's frame, from the unchanged model at q = 0; the
   // post's parent is taken as fixed to the world.
   const model::Kinematics k(std::make_shared<model::RobotModel>(model));
   const auto poses = k.link_poses(Eigen::VectorXd::Zero(k.dof()));
   const Eigen::Isometry3d world_T_parent = poses[post.parent_link];
   const Eigen::Isometry3d world_T_post = poses[post.child_link];
-  const int optical = model.link_index("camera_optical_frame");
+  if (!model.has_link(optical_frame))
+    throw std::invalid_argument("geometry search: optical_frame '" + optical_frame + "' is not a link of " +
+                                model.source_file.string());
+  const int optical = model.link_index(optical_frame);
   const Eigen::Vector3d centre_in_post = world_T_post.inverse() * poses[optical].translation();
   const Eigen::Matrix3d rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   Eigen::Isometry3d new_world_T_post = Eigen::Isometry3d::Identity();
@@ -196,6 +189,21 @@ model::RobotModel place_head(const model::RobotModel& model, const std::string& 
   new_world_T_post.translation() = head - rotation * centre_in_post;
   post.origin = world_T_parent.inverse() * new_world_T_post;
   return placed;
+}
+
+void geometry_config_from_roles(GeometrySearchConfig& config, const RigRoles& roles, rig::Rig& rig) {
+  const rig::ExperimentRoles& r = roles.named;
+  config.joints = roles.joints;
+  config.arm_joints = roles.arm_group_joints;
+  config.hand_link = r.marker_link;
+  if (r.head_mount.empty()) r.fail("gaze", "mount", "missing: the geometry search moves the head by the fixed joint that stands it");
+  if (r.optical_frame.empty()) r.fail("gaze", "optical_frame", "missing: the geometry search places the cyclopean optical frame");
+  config.head_mount = r.head_mount;
+  config.optical_frame = r.optical_frame;
+  rig::GroundTruth* truth = rig.ground_truth();
+  if (!truth) throw std::invalid_argument("geometry search: the rig has no ground truth to name its eyes' optical frames");
+  config.left_frame = truth->left_camera_frame();
+  config.right_frame = truth->right_camera_frame();
 }
 
 GeometrySamples geometry_samples(const model::RobotModel& model, const rig::StereoSpec& camera,
@@ -211,10 +219,10 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     q[p0.joint0] = 0.5 * (protocol.lower[0] + protocol.upper[0]);
     q[p0.joint1] = 0.5 * (protocol.lower[1] + protocol.upper[1]);
     const Eigen::Vector3d middle = k0.link_poses(q)[p0.hand].translation();
-    yaw = facing_yaw(model, config.head_post_joint, candidate.head, middle, model.link_index("camera_optical_frame"));
+    yaw = facing_yaw(model, config.head_mount, candidate.head, middle, link_of(model, config.optical_frame, "optical_frame"));
   }
   out.head_yaw = yaw;
-  auto placed = std::make_shared<model::RobotModel>(place_head(model, config.head_post_joint, candidate.head, yaw));
+  auto placed = std::make_shared<model::RobotModel>(place_head(model, config.head_mount, config.optical_frame, candidate.head, yaw));
   const model::Kinematics k(placed);
   const PoseIndex p = pose_index(k, config);
   const Eigen::VectorXd home = home_q(k, p, config, candidate.held);
@@ -229,8 +237,8 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
   };
   // The post's foot: on the floor or above it (a post standing on something), never under it.
   const double foot =
-      k.link_poses(Eigen::VectorXd::Zero(k.dof()))[placed->joint(config.head_post_joint).child_link].translation().z();
-  if (foot < -1e-9) note("the head's post would reach " + fixed(-foot * 100, 0) + " cm below the floor");
+      k.link_poses(Eigen::VectorXd::Zero(k.dof()))[placed->joint(config.head_mount).child_link].translation().z();
+  if (foot < -1e-9) note("the head's post would reach " + fixed_number(-foot * 100, 0) + " cm below the floor");
   const Eigen::Vector2d post = candidate.head.head<2>().cwiseAbs();
   if ((post.array() < (config.table_half_extent_m.array() + config.post_clearance_m)).all())
     note("the head's post stands on the table");
@@ -240,10 +248,10 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     const double distance = (led - candidate.head).norm();
     out.min_hand_distance_m = std::min(out.min_hand_distance_m, distance);
     if (distance < config.min_hand_distance_m)
-      note("the hand comes within " + fixed(distance, 2) + " m of the cameras");
+      note("the hand comes within " + fixed_number(distance, 2) + " m of the cameras");
     const double height = led.z() - config.table_top_m;
     out.min_led_height_m = std::min(out.min_led_height_m, height);
-    if (height < config.led_clearance_m) note("the hand LED comes within " + fixed(height * 100, 1) + " cm of the table top");
+    if (height < config.led_clearance_m) note("the hand LED comes within " + fixed_number(height * 100, 1) + " cm of the table top");
     for (const Eigen::Vector2d& px : {e.left, e.right}) {
       const Eigen::Vector2d off = px - Eigen::Vector2d(camera.cx, camera.cy);
       out.max_image_offset_px = std::max(out.max_image_offset_px, off.cwiseAbs().maxCoeff());
@@ -260,19 +268,19 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     q[p.joint1] = q0[1];
     s.origins.push_back(q0);
     if (!fixate(k, p, camera, q)) {
-      note("the head cannot fixate the hand at origin (" + fixed(q0[0] * kDegPerRad, 1) + ", " + fixed(q0[1] * kDegPerRad, 1) +
+      note("the head cannot fixate the hand at origin (" + fixed_number(q0[0] * kDegPerRad, 1) + ", " + fixed_number(q0[1] * kDegPerRad, 1) +
            ") deg within its limits");
       continue;
     }
     out.max_tilt = std::max(out.max_tilt, std::abs(q[p.tilt]));
-    const EyePixels origin = project(k, p, camera, q);
+    const EyePixels origin = eye_pixels_at(k, p, camera, q);
     check(origin);
     Stage2Motion motion(protocol.motion, q0, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
     for (int t = 0; t < protocol.samples_per_origin; ++t) {
       const Eigen::Vector2d qt = motion.next();
       q[p.joint0] = qt[0];
       q[p.joint1] = qt[1];
-      const EyePixels e = project(k, p, camera, q);
+      const EyePixels e = eye_pixels_at(k, p, camera, q);
       if (!e.in_front) {
         note("the hand LED goes behind a camera");
         continue;
@@ -295,14 +303,14 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> hand_pixels(const model::RobotModel&
   q[p.joint1] = arm[1];
   q[p.pan] = head[0];
   q[p.tilt] = head[1];
-  const EyePixels e = project(k, p, camera, q);
+  const EyePixels e = eye_pixels_at(k, p, camera, q);
   return {e.left, e.right};
 }
 
 GeometryPoses geometry_poses(const model::RobotModel& model, const rig::StereoSpec& camera,
                              const GeometryCandidate& candidate, const GeometrySearchConfig& config, int count) {
   const GeometrySamples g = geometry_samples(model, camera, candidate, config.test, config);
-  GeometryPoses out{place_head(model, config.head_post_joint, candidate.head, g.head_yaw), {}};
+  GeometryPoses out{place_head(model, config.head_mount, config.optical_frame, candidate.head, g.head_yaw), {}};
   const model::Kinematics k(std::make_shared<model::RobotModel>(out.model));
   const PoseIndex p = pose_index(k, config);
   const Eigen::VectorXd home = home_q(k, p, config, candidate.held);
@@ -319,7 +327,7 @@ GeometryPoses geometry_poses(const model::RobotModel& model, const rig::StereoSp
       q[p.joint0] += g.samples.motor(row, 0);
       q[p.joint1] += g.samples.motor(row, 1);
     }
-    const EyePixels e = project(k, p, camera, q);
+    const EyePixels e = eye_pixels_at(k, p, camera, q);
     out.poses.push_back({q, e.left, e.right});
   }
   return out;
@@ -374,33 +382,16 @@ std::vector<GeometryResult> search_geometry(const model::RobotModel& model, cons
   camera.validate();
   const long total = static_cast<long>(config.candidates.size());
   std::vector<GeometryResult> results(config.candidates.size());
-  std::atomic<long> next{0};
   long done = 0;
   std::mutex lock;
-  std::exception_ptr failure;
   // Each candidate is a pure function of the model and the config: the order in which
   // workers take them changes nothing in the results.
-  auto work = [&] {
-    for (long i = next++; i < total; i = next++) {
-      try {
-        results[i] = evaluate(model, camera, config.candidates[i], config);
-      } catch (...) {
-        std::lock_guard<std::mutex> guard(lock);
-        if (!failure) failure = std::current_exception();
-        next = total;
-        return;
-      }
-      std::lock_guard<std::mutex> guard(lock);
-      ++done;
-      if (progress) progress(done, total);
-    }
-  };
-  const int workers = static_cast<int>(std::min<long>(config.jobs, total));
-  std::vector<std::thread> threads;
-  for (int w = 1; w < workers; ++w) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  parallel_for(config.candidates.size(), static_cast<std::size_t>(std::max(1, config.jobs)), [&](std::size_t i) {
+    results[i] = evaluate(model, camera, config.candidates[i], config);
+    std::lock_guard<std::mutex> guard(lock);
+    ++done;
+    if (progress) progress(done, total);
+  });
   return results;
 }
 

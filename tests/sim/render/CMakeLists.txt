@@ -1,7 +1,7 @@
 # Tests and benchmark of eyehand::render (real headless EGL rendering through Mesa).
 eyehand_add_test(render_tests
   SOURCES camera_test.cc renderer_test.cc scene_geometry_test.cc led_centroid_test.cc determinism_test.cc
-          texture_test.cc chessboard_calibration_test.cc
+          texture_test.cc chessboard_calibration_test.cc render_device_test.cc
   LIBS eyehand::render eyehand::vision LABELS render)
 
 # The calibration test runs `eyehand calibrate` on the pairs it renders.
@@ -19,7 +19,7 @@ add_dependencies(render_tests render_hash)
 target_compile_definitions(render_tests PRIVATE EYEHAND_RENDER_TEST_RIG)
 
 # Stereo render + read-back frames per second, ours and (when installed) MuJoCo's.
-eyehand_add_benchmark(bench_render SOURCES render_bench.cc LIBS eyehand::render opencv_imgcodecs)
-target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_RIG)
-target_link_libraries(bench_render PRIVATE mujoco::mujoco)
-target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_MUJOCO)
+eyehand_add_benchmark(bench_render SOURCES render_bench.cc LIBS eyehand::render opencv_imgcodecs mujoco::mujoco)
+if(TARGET bench_render)
+  target_compile_definitions(bench_render PRIVATE EYEHAND_RENDER_BENCH_RIG EYEHAND_RENDER_BENCH_MUJOCO)
+endif()
