@@ -37,7 +37,7 @@ PointingDataset collect_few(rig::Rig& rig, const PointingTeacher& teacher) {
 }
 
 TEST(PointingTargetBody, ABallThatIsABodyWithoutCollisionsGivesTheSameDataBitForBit) {
-  const PointingTeacher teacher(test::shipped_robot());
+  const PointingTeacher teacher(test::shipped_robot(), test::shipped_teacher_config());
   const auto marker_rig = default_rig(false);
   const PointingDataset marker = collect_few(*marker_rig, teacher);
   const auto body_rig = default_rig(true);

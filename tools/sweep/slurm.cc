@@ -82,7 +82,8 @@ std::string sbatch_script(const fs::path& dir, const fs::path& program, const Sw
   check_sbatch_value("slurm.partition", m.slurm.partition);
   check_sbatch_value("slurm.time", m.slurm.time);
   check_sbatch_value("slurm.memory", m.slurm.memory);
-  check_sbatch_value("experiment", m.experiment);
+  // The experiment is one of the plan parser's known names (a space in "pointing
+  // reproduce" included) and appears in a comment line only.
   check_sbatch_path("sweep folder", dir);
   std::ostringstream o;
   o << "#!/bin/bash\n";
