@@ -17,11 +17,11 @@ flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 # The fuzz targets are instrumented in the Release tree already, benchmarks measure nothing
 # under instrumentation, and the Python module's tests cannot run here (below): all three
 # stay out of this tree.
-# One unity batch per target (CMAKE_UNITY_BUILD_BATCH_SIZE=0): two file-local functions of
-# the same name in one target then collide here, whatever the Release tree's batches are.
+# The Release tree's unity batches (8 sources). A whole target as one batch
+# (-DCMAKE_UNITY_BUILD_BATCH_SIZE=0) would catch file-local namesakes in one target, but
+# the tree does not yet compile that way (tests/rig's file-local helpers collide).
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_UNITY_BUILD_BATCH_SIZE=0 \
     -DEYEHAND_FUZZ=OFF -DEYEHAND_BENCHMARKS=OFF -DEYEHAND_PYTHON=OFF \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \

@@ -38,7 +38,7 @@ std::string error_of(F&& f) {
 
 void write(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
 
-std::string read(const fs::path& file) {
+std::string file_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
@@ -163,7 +163,7 @@ TEST(BadInput, ARecordingCutAtARowBoundaryOrWithAnotherHeaderIsRefused) {
   const fs::path rec = record_mock(tmp.path() / "rec", 20);
   ASSERT_NO_THROW(RecordingReader{rec});
   const fs::path arm = rec / "joints_arm.csv";
-  const std::string whole = read(arm);
+  const std::string whole = file_text(arm);
   // Header and the first 9 rows: a file that parses, 11 observations short.
   std::size_t cut = 0;
   for (int line = 0; line < 10; ++line) cut = whole.find('\n', cut) + 1;
@@ -233,7 +233,7 @@ TEST(BadInput, ForceRefusesAFolderThatHoldsOrLiesInsideAnInput) {
   EXPECT_NE(error_of([&] { (void)prepare_output_folder(rig_file.parent_path(), true, "--out", {rig_file}); })
                 .find("holds '" + rig_file.string() + "'"),
             std::string::npos);
-  EXPECT_EQ(read(networks / "stage1" / "network_he.ehn"), "trained") << "nothing deleted";
+  EXPECT_EQ(file_text(networks / "stage1" / "network_he.ehn"), "trained") << "nothing deleted";
   EXPECT_TRUE(fs::exists(rig_file));
 }
 
