@@ -4,6 +4,7 @@
 // point, after kill -9, and on a terminal.
 #include "tests/csv_rows.h"
 #include "tests/assets.h"
+#include "tools/protocols/paper_figures.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -107,7 +108,8 @@ TEST_F(SweepRunner, LocalSweepGivesWhatTheSubcommandGivesDirectly) {
   // The summary's mean and sample standard deviation over the two seeds, from the index.
   const double a = std::stod(rows[0].at("mlp_hand_cm")), b = std::stod(rows[1].at("mlp_hand_cm"));
   char line[128];
-  std::snprintf(line, sizeof line, "| mlp_hand_cm | cm | %.3f | %.3f | 2 | 2.7921 |", 0.5 * (a + b), std::abs(a - b) / std::sqrt(2.0));
+  std::snprintf(line, sizeof line, "| mlp_hand_cm | cm | %.3f | %.3f | 2 | %.4f |", 0.5 * (a + b), std::abs(a - b) / std::sqrt(2.0),
+                eyehand::protocols::kPaperTable1Mlp.hand.test.mean);
   EXPECT_NE(summary.find(line), std::string::npos) << line << "\n" << summary;
 
   // status and collect read the folder alone.

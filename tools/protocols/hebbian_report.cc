@@ -5,6 +5,7 @@
 #include "tools/protocols/completion.h"
 #include "tools/protocols/paper_figures.h"
 #include "tools/protocols/plot.h"
+#include "tools/protocols/verdicts.h"
 #include "model/units.h"
 
 #include <cmath>
@@ -202,6 +203,24 @@ std::string pair(const nlohmann::json& j, double scale = 1.0, int precision = 3)
   return fmt(j.at(0).get<double>() * scale, precision) + " / " + fmt(j.at(1).get<double>() * scale, precision);
 }
 
+// A pair of the paper's figures as it prints them (the stream's default precision keeps its digits).
+std::string paper_pair(const double (&figure)[2], double scale = 1.0) {
+  std::ostringstream o;
+  o << figure[0] * scale << " / " << figure[1] * scale;
+  return o.str();
+}
+
+// "1.0774 % is 49, ...": each of the paper's wrong-direction ratios as a count of its scored samples.
+std::string wrong_direction_counts() {
+  const double ratios[4] = {kPaperStage2WrongDirection[0], kPaperStage2WrongDirection[1],
+                            kPaperStage2UniformWrongDirection[0], kPaperStage2UniformWrongDirection[1]};
+  std::ostringstream o;
+  for (int i = 0; i < 4; ++i)
+    o << (i ? ", " : "") << 100 * ratios[i] << (i ? " % " : " % is ")
+      << std::lround(ratios[i] * kPaperStage2ScoredSamples);
+  return o.str();
+}
+
 std::string report_text(const HebbianExperimentResult& r, const HebbianExperimentConfig& config,
                         const std::string& rig_label) {
   const nlohmann::json& m = r.metrics;
@@ -211,26 +230,31 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
        "degrees per joint (joint 0 / joint 1), as SPEC section 4 reads the paper's \"mean square error\".\n\n";
   o << "## Our numbers beside the paper's\n\n";
   o << "| experiment | ours | paper (real robot) |\n|---|---|---|\n";
-  o << "| stage 1, histogram equalisation, RMSE (deg) | " << pair(m["stage1"]["he"]["rmse_deg"]) << " | 2.8903 / 2.8301 |\n";
-  o << "| stage 1, uniform neurons, RMSE (deg) | " << pair(m["stage1"]["uniform"]["rmse_deg"]) << " | 4.1514 / 3.4948 |\n";
+  o << "| stage 1, histogram equalisation, RMSE (deg) | " << pair(m["stage1"]["he"]["rmse_deg"]) << " | "
+    << paper_pair(kPaperStage1HeRmseDeg) << " |\n";
+  o << "| stage 1, uniform neurons, RMSE (deg) | " << pair(m["stage1"]["uniform"]["rmse_deg"]) << " | "
+    << paper_pair(kPaperStage1UniformRmseDeg) << " |\n";
   if (m["stage1"].contains("he_as_read"))
     o << "| stage 1, histogram equalisation, the head as read (the paper's reading), RMSE (deg) | "
-      << pair(m["stage1"]["he_as_read"]["rmse_deg"]) << " | 2.8903 / 2.8301 |\n";
-  o << "| stage 2, histogram equalisation, RMSE (deg) | " << pair(m["stage2"]["he"]["rmse_deg"]) << " | 0.85109 / 1.1784 |\n";
+      << pair(m["stage1"]["he_as_read"]["rmse_deg"]) << " | " << paper_pair(kPaperStage1HeRmseDeg) << " |\n";
+  o << "| stage 2, histogram equalisation, RMSE (deg) | " << pair(m["stage2"]["he"]["rmse_deg"]) << " | "
+    << paper_pair(kPaperStage2RmseDeg) << " |\n";
   o << "| stage 2, histogram equalisation, wrong direction (%) | " << pair(m["stage2"]["he"]["wrong_direction"], 100, 2)
-    << " | 1.0774 / 1.5391 |\n";
-  o << "| stage 2, uniform neurons, RMSE (deg) | " << pair(m["stage2"]["uniform"]["rmse_deg"]) << " | 0.98199 / 1.4055 |\n";
+    << " | " << paper_pair(kPaperStage2WrongDirection, 100) << " |\n";
+  o << "| stage 2, uniform neurons, RMSE (deg) | " << pair(m["stage2"]["uniform"]["rmse_deg"]) << " | "
+    << paper_pair(kPaperStage2UniformRmseDeg) << " |\n";
   o << "| stage 2, uniform neurons, wrong direction (%) | " << pair(m["stage2"]["uniform"]["wrong_direction"], 100, 2)
-    << " | 2.5726 / 4.7933 |\n";
+    << " | " << paper_pair(kPaperStage2UniformWrongDirection, 100) << " |\n";
   if (m["stage2"]["he"].contains("on_training")) {
     const auto& he = m["stage2"]["he"]["on_training"];
     const auto& uniform = m["stage2"]["uniform"]["on_training"];
     o << "| stage 2, histogram equalisation, on its training samples: RMSE (deg) | " << pair(he["rmse_deg"])
-      << " | 0.85109 / 1.1784 |\n";
+      << " | " << paper_pair(kPaperStage2RmseDeg) << " |\n";
     o << "| stage 2, histogram equalisation, on its training samples: wrong direction (%) | "
-      << pair(he["wrong_direction"], 100, 2) << " | 1.0774 / 1.5391 |\n";
+      << pair(he["wrong_direction"], 100, 2) << " | " << paper_pair(kPaperStage2WrongDirection, 100) << " |\n";
     o << "| stage 2, uniform neurons, on its training samples: wrong direction (%) | "
-      << pair(uniform["wrong_direction"], 100, 2) << " | 2.5726 / 4.7933 |\n";
+      << pair(uniform["wrong_direction"], 100, 2) << " | " << paper_pair(kPaperStage2UniformWrongDirection, 100)
+      << " |\n";
   }
   if (m["stage2"].contains("he_conditioned")) {
     const auto& c = m["stage2"]["he_conditioned"];
@@ -239,12 +263,15 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
       << pair(c["wrong_direction"], 100, 2) << " | - |\n";
   }
   if (m["reach"].contains("joint_error_deg"))
-    o << "| merged reaching, final joint error RMS (deg) | " << pair(m["reach"]["joint_error_deg"]) << " | 0.98394 / 0.9408 |\n";
+    o << "| merged reaching, final joint error RMS (deg) | " << pair(m["reach"]["joint_error_deg"]) << " | "
+      << paper_pair(kPaperReachJointErrorDeg) << " |\n";
   if (m["reach"].contains("final_pixel_error_px")) {
     const auto& p = m["reach"]["final_pixel_error_px"];
     o << "| merged reaching, final pixel differences RMS dy / dx_left / dx_right (px) | " << fmt(p["dy"].get<double>(), 2)
       << " / " << fmt(p["dx_left"].get<double>(), 2) << " / " << fmt(p["dx_right"].get<double>(), 2)
-      << " | 1.26 / 5.33 (first test); 2.01 / 10.85 / 10.85 (second) |\n";
+      << " | " << fmt(kPaperReachFirstTestPx[0], 2) << " / " << fmt(kPaperReachFirstTestPx[1], 2) << " (first test); "
+      << fmt(kPaperReachSecondTestPx[0], 2) << " / " << fmt(kPaperReachSecondTestPx[1], 2) << " / "
+      << fmt(kPaperReachSecondTestPx[2], 2) << " (second) |\n";
   }
   o << "| merged reaching, success (all differences within " << config.reach.success_px << " px) | "
     << fmt(100.0 * m["reach"]["success_rate"].get<double>(), 1) << " % of " << m["reach"]["tests"] << " | "
@@ -264,8 +291,8 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
          "score the same network on the samples it was trained on, as that sentence reads. Both are the paper's method; "
          "only the samples scored differ. All four of the paper's ratios are whole numbers of wrong directions out of "
       << kPaperStage2ScoredSamples
-      << " samples (1.0774 % is 49, 1.5391 % 70, 2.5726 % 117, 4.7933 % 218; no smaller count fits all four), close to "
-         "its 4500 training updates, which bears that reading out.\n\n";
+      << " samples (" << wrong_direction_counts() << "; no smaller count fits all four), close to its "
+      << kPaperStage2TrainingUpdates << " training updates, which bears that reading out.\n\n";
   }
   if (m["stage2"].contains("change_independent_wrong_direction")) {
     const auto& c = m["stage2"]["change_independent_wrong_direction"];
@@ -318,9 +345,11 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
     for (const char* stage : {"stage1", "stage2"}) {
       const auto& d = m[stage]["he_minus_uniform_rmse_deg"];
       o << "| " << (std::string(stage) == "stage1" ? "stage 1" : "stage 2");
-      for (int j = 0; j < 2; ++j)
+      for (int j = 0; j < 2; ++j) {
+        const Verdict shown = he_uniform_difference_shown(d["ci95_lo"][j].get<double>(), d["ci95_hi"][j].get<double>());
         o << " | " << fmt(d["observed"][j].get<double>()) << " [" << fmt(d["ci95_lo"][j].get<double>()) << ", "
-          << fmt(d["ci95_hi"][j].get<double>()) << "]" << (d["significant"][j].get<bool>() ? "" : ", not significant");
+          << fmt(d["ci95_hi"][j].get<double>()) << "]" << (shown.holds ? "" : ", " + shown.reason);
+      }
       o << " |\n";
     }
     o << "\nNegative is HE better. An interval that contains 0 does not show a difference.\n\n";

@@ -2,7 +2,9 @@
 
 #include "model/number_text.h"
 #include "tools/protocols/hebbian_samples.h"
+#include "tools/protocols/paper_figures.h"
 #include "tools/protocols/plot.h"
+#include "tools/protocols/verdicts.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,46 +15,32 @@ namespace eyehand::protocols {
 
 namespace {
 
-// The paper's numbers (iCub, SPEC 5), cm and cm^2.
-struct PaperCell {
-  double mean, var;
-};
-PaperCell paper_table1(const std::string& learner, const std::string& split, const std::string& measure) {
-  const bool train = split == "train", hand = measure == "hand";
-  if (learner == "mlp") return train ? (hand ? PaperCell{2.5367, 2.5752} : PaperCell{7.3904, 20.5445})
-                                     : (hand ? PaperCell{2.7921, 2.6407} : PaperCell{6.9372, 14.0923});
-  if (learner == "elm") return train ? (hand ? PaperCell{1.7476, 1.6445} : PaperCell{6.3959, 18.0396})
-                                     : (hand ? PaperCell{2.1096, 2.3962} : PaperCell{5.9311, 8.0128});
-  if (learner == "src") return train ? (hand ? PaperCell{1.5409, 1.4692} : PaperCell{5.9961, 16.4145})
-                                     : (hand ? PaperCell{1.9800, 2.4007} : PaperCell{5.8982, 8.9411});
-  return {NAN, NAN};
+// The paper's figures for a row of Tab. 1 or Tab. 2, or nullptr where it has none (the Hebbian
+// column is ours only).
+const PaperSplits* paper_table1(const std::string& learner, const std::string& measure) {
+  const PaperPointingLearner* l = learner == "mlp"   ? &kPaperTable1Mlp
+                                  : learner == "elm" ? &kPaperTable1Elm
+                                  : learner == "src" ? &kPaperTable1Src
+                                                     : nullptr;
+  if (!l) return nullptr;
+  return measure == "hand" ? &l->hand : &l->pointing;
 }
-PaperCell paper_table2(const std::string& key, const std::string& split) {
-  const bool train = split == "train";
-  if (key == "pixels.joints") return train ? PaperCell{1.5409, 1.4692} : PaperCell{1.98, 2.4007};
-  if (key == "pixels.hand") return train ? PaperCell{1.592, 1.3945} : PaperCell{2.0171, 2.1365};
-  if (key == "pixels.ball") return train ? PaperCell{11.1818, 50.4705} : PaperCell{14.0733, 68.1853};
-  if (key == "coords.joints") return train ? PaperCell{0.73254, 0.28297} : PaperCell{0.89349, 0.46479};
-  if (key == "coords.hand") return train ? PaperCell{0.55604, 0.12806} : PaperCell{0.73071, 0.21302};
-  return {NAN, NAN};
+const PaperSplits* paper_table2(const std::string& key) {
+  if (key == "pixels.joints") return &kPaperTable2PixelsJoints;
+  if (key == "pixels.hand") return &kPaperTable2PixelsHand;
+  if (key == "pixels.ball") return &kPaperTable2PixelsBall;
+  if (key == "coords.joints") return &kPaperTable2CoordsJoints;
+  if (key == "coords.hand") return &kPaperTable2CoordsHand;
+  return nullptr;
 }
 
-std::string cell(const MeanVar& ours, const PaperCell& paper) {
-  return fixed_number(ours.mean, 3) + " / " + fixed_number(ours.var, 3) + " | " + (std::isfinite(paper.mean) ? fixed_number(paper.mean, 4) + " / " + fixed_number(paper.var, 4) : "-");
+std::string cell(const MeanVar& ours, const PaperSplits* paper, const std::string& split) {
+  const PaperMeanVar* p = !paper ? nullptr : split == "train" ? &paper->train : &paper->test;
+  return fixed_number(ours.mean, 3) + " / " + fixed_number(ours.var, 3) + " | " + (p ? fixed_number(p->mean, 4) + " / " + fixed_number(p->var, 4) : "-");
 }
 
 double distance_from(const Eigen::Vector3d& p, const Eigen::RowVectorXd& row) { return (row.transpose() - p).norm(); }
 
-}  // namespace
-
-std::string verdict_text(bool holds, const std::string& why) {
-  return holds ? "**holds**" : "**does not hold** (why: " + why + ")";
-}
-
-namespace {
-const char* const kWhyRestarts = "the averages over the restarts, next";
-const char* const kWhyBelow = "below, under Why";
-const char* const kWhyReadme = "docs/experiments.md, \"Pointing: when pixels do not recover depth\", measures the conditions";
 }  // namespace
 
 void write_pointing_report(const std::filesystem::path& out, const PointingDataset& data, const PointingTeacher& teacher,
@@ -236,7 +224,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
         const TaskRun& t = r.table1.at(name);
         const bool tr = std::string(split) == "train";
         const MeanVar mv = std::string(measure) == "hand" ? (tr ? t.error.train : t.error.test) : (tr ? t.pointing.train : t.pointing.test);
-        md << " | " << (std::string(name) == "hebbian" ? fixed_number(mv.mean, 3) + " / " + fixed_number(mv.var, 3) : cell(mv, paper_table1(name, split, measure)));
+        md << " | " << (std::string(name) == "hebbian" ? fixed_number(mv.mean, 3) + " / " + fixed_number(mv.var, 3) : cell(mv, paper_table1(name, measure), split));
       }
       md << " |\n";
     }
@@ -265,7 +253,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
           md << " | - | -";
           continue;
         }
-        md << " | " << cell(std::string(split) == "train" ? it->second.error.train : it->second.error.test, paper_table2(key, split));
+        md << " | " << cell(std::string(split) == "train" ? it->second.error.train : it->second.error.test, paper_table2(key), split);
       }
       md << " |\n";
     }
@@ -278,12 +266,17 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
        << fixed_number(tri_err, 2) << " cm from it (depth part " << fixed_number(tri_depth_abs, 2) << " cm).";
   md << "\n\n";
 
+  const LearnerOrder hand_order = learner_order({mlp_h, elm_h, src_h});
+  const LearnerOrder pointing_order = learner_order({mlp_p, elm_p, src_p});
+  const Verdict depth_not_recovered = pixels_do_not_recover_depth(px_ball, px_joints);
+  const Verdict coords_better = coordinates_do_much_better({px_joints, px_hand, co_joints, co_hand});
   md << "## The paper's conclusions in our simulation\n\n";
   md << "1. Reservoir at least as good as the ELM, ELM at least as good as the MLP (test hand position: SRC " << fixed_number(src_h, 3)
      << ", ELM " << fixed_number(elm_h, 3) << ", MLP " << fixed_number(mlp_h, 3) << " cm; pointing: " << fixed_number(src_p, 3) << ", " << fixed_number(elm_p, 3) << ", " << fixed_number(mlp_p, 3)
-     << " cm): SRC <= ELM " << verdict_text(src_h <= elm_h, kWhyRestarts) << ", ELM <= MLP "
-     << verdict_text(elm_h <= mlp_h, kWhyRestarts) << " (hand position); SRC <= ELM " << verdict_text(src_p <= elm_p, kWhyRestarts)
-     << ", ELM <= MLP " << verdict_text(elm_p <= mlp_p, kWhyRestarts) << " (pointing).";
+     << " cm): SRC <= ELM " << verdict_text(hand_order.src_no_worse_than_elm) << ", ELM <= MLP "
+     << verdict_text(hand_order.elm_no_worse_than_mlp) << " (hand position); SRC <= ELM "
+     << verdict_text(pointing_order.src_no_worse_than_elm) << ", ELM <= MLP "
+     << verdict_text(pointing_order.elm_no_worse_than_mlp) << " (pointing).";
   {
     const double elm_tr = r.table1.at("elm").error.train.mean, src_tr = r.table1.at("src").error.train.mean;
     const auto& o = r.metrics["over_restarts"]["table1"];
@@ -294,14 +287,19 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
        << ", MLP " << fixed_number(o["mlp"]["test_error_mean_cm"].get<double>(), 3) << " +- " << fixed_number(o["mlp"]["test_error_std_cm"].get<double>(), 3)
        << " cm: the reservoir's advantage is mostly its reliability from seed to seed.\n";
   }
-  md << "2. Test hand position error of the reservoir under the paper's 1.98 cm: " << fixed_number(src_h, 3) << " cm, " << verdict_text(src_h < 1.98, kWhyReadme) << ".\n";
-  const bool depth_fails = px_ball >= 3.0 * px_joints;
-  md << "3. From pixels the net points but does not recover depth (criterion: pixels -> ball error at least 3x the pixels -> joints "
-        "hand error; the paper's ratio is 14.07 / 1.98 = 7.1): " << fixed_number(px_ball, 3) << " vs " << fixed_number(px_joints, 3) << " cm, ratio "
-     << fixed_number(px_ball / px_joints, 2) << ", " << verdict_text(depth_fails, kWhyBelow) << ".\n";
-  const bool coords_better = co_joints * 1.5 <= px_joints && co_hand * 1.5 <= px_hand;
-  md << "4. 3-D input does much better (criterion: at least 1.5x lower test error for joints and hand; paper 2.2x and 2.8x): joints "
-     << fixed_number(co_joints, 3) << " vs " << fixed_number(px_joints, 3) << " cm, hand " << fixed_number(co_hand, 3) << " vs " << fixed_number(px_hand, 3) << " cm, " << verdict_text(coords_better, kWhyBelow) << ".\n\n";
+  md << "2. Test hand position error of the reservoir under the paper's " << fixed_number(kPaperTable1Src.hand.test.mean, 2)
+     << " cm: " << fixed_number(src_h, 3) << " cm, " << verdict_text(reservoir_under_paper_hand_error(src_h)) << ".\n";
+  const double paper_px_ball = kPaperTable2PixelsBall.test.mean, paper_px_joints = kPaperTable2PixelsJoints.test.mean;
+  md << "3. From pixels the net points but does not recover depth (criterion: pixels -> ball error at least "
+     << fixed_number(kDepthNotRecoveredRatio, 0) << "x the pixels -> joints hand error; the paper's ratio is "
+     << fixed_number(paper_px_ball, 2) << " / " << fixed_number(paper_px_joints, 2) << " = "
+     << fixed_number(paper_px_ball / paper_px_joints, 1) << "): " << fixed_number(px_ball, 3) << " vs " << fixed_number(px_joints, 3) << " cm, ratio "
+     << fixed_number(px_ball / px_joints, 2) << ", " << verdict_text(depth_not_recovered) << ".\n";
+  md << "4. 3-D input does much better (criterion: at least " << fixed_number(kCoordinatesBetterRatio, 1)
+     << "x lower test error for joints and hand; paper "
+     << fixed_number(kPaperTable2PixelsJoints.test.mean / kPaperTable2CoordsJoints.test.mean, 1) << "x and "
+     << fixed_number(kPaperTable2PixelsHand.test.mean / kPaperTable2CoordsHand.test.mean, 1) << "x): joints "
+     << fixed_number(co_joints, 3) << " vs " << fixed_number(px_joints, 3) << " cm, hand " << fixed_number(co_hand, 3) << " vs " << fixed_number(px_hand, 3) << " cm, " << verdict_text(coords_better) << ".\n\n";
   md << "### Why\n\n";
   const bool own_detection = data.info.value("teacher_own_detection", false);
   if (own_detection)
@@ -313,7 +311,7 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
           "the triangulated ball is triangulate(pixels) with a fixed head, and the joints are IK(triangulated ball) from a fixed "
           "start. The iCub's data were noisy (the paper blames the 3-D reconstruction's variance) and its ball coordinates came "
           "from the iCub's own stereo pipeline, not from the recorded pixel coordinates.";
-  if (depth_fails)
+  if (depth_not_recovered.holds)
     md << " The reservoir's pixels -> ball error (" << fixed_number(px_ball, 2) << " cm) is well above its pointing-posture error"
        << (own_detection ? ": the teacher's depth error cannot be learnt, and where the cameras look along the pointing rays "
                            "it barely moves the pointing posture.\n"
@@ -329,10 +327,10 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
           "reconstructed distance follows the true one closely, with a small systematic bend, not the flattening "
           "(averaging of depth) the paper shows. docs/experiments.md (\"Pointing: when pixels do not recover depth\") measures the "
           "conditions under which it does hold.\n";
-  if (coords_better && own_detection)
+  if (coords_better.holds && own_detection)
     md << "- 3-D input helps as in the paper: the teacher's own ball is what its postures follow, so it carries the teacher's "
           "error that the pixels do not, and the map from it to the IK posture is less nonlinear.\n";
-  else if (coords_better)
+  else if (coords_better.holds)
     md << "- 3-D input helps as in the paper although it adds no information here (the pixels determine the triangulated "
           "ball exactly): the map from the 3-D position to the IK posture is much less nonlinear than the one from pixels, "
           "which must also undo the perspective projection.\n";
@@ -355,17 +353,18 @@ void write_pointing_report(const std::filesystem::path& out, const PointingDatas
     far /= std::max<std::size_t>(by_distance.size() - half, 1);
     md << "- Error against distance (figure error_vs_distance.png): the reservoir's mean test pointing error is " << fixed_number(near, 3)
        << " cm for the nearer half of the balls and " << fixed_number(far, 3) << " cm for the farther half; "
-       << (far > 1.2 * near ? "it grows with distance, as in the paper (a joint error turns the ray by an angle, and the "
-                              "projection of a ball at distance d moves by about d times that angle)."
-                            : "unlike the paper it does not grow noticeably (not examined further; one possible reason: the angular error of the pointing posture "
-                              "may shrink for far balls, whose direction changes slowly with position, offsetting the longer lever); "
-                              "errors are largest at the edges of the sampled volume.")
+       << (pointing_error_grows_with_distance(near, far).holds
+               ? "it grows with distance, as in the paper (a joint error turns the ray by an angle, and the "
+                 "projection of a ball at distance d moves by about d times that angle)."
+               : "unlike the paper it does not grow noticeably (not examined further; one possible reason: the angular error of the pointing posture "
+                 "may shrink for far balls, whose direction changes slowly with position, offsetting the longer lever); "
+                 "errors are largest at the edges of the sampled volume.")
        << "\n";
   }
-  if (!(elm_h <= mlp_h) || mlp_h > 2 * elm_h)
+  if (!hand_order.elm_no_worse_than_mlp.holds || mlp_h > 2 * elm_h)
     md << "- The MLP (the paper's 3 tanh hidden neurons, batch back-propagation at rate 0.005, stopped when the training error "
           "improves by less than 0.1 % in 100 epochs, " << r.table1.at("mlp").notes.value("epochs", 0) << " epochs for the best "
-          "restart) is far from the paper's 2.79 cm: three hidden neurons for seven joints that all vary nonlinearly with the "
+          "restart) is far from the paper's " << fixed_number(kPaperTable1Mlp.hand.test.mean, 2) << " cm: three hidden neurons for seven joints that all vary nonlinearly with the "
           "ball leave too little capacity, and plain gradient descent converges slowly. We kept the paper's settings rather "
           "than tuning them.\n";
   const TaskRun& heb = r.table1.at("hebbian");

@@ -1,5 +1,5 @@
 // The pointing experiment's outputs: report.md (the paper's Table 1 and Table 2 with our
-// numbers beside the paper's, and which of its conclusions hold), metrics.json and the
+// numbers beside the paper's, and which of its conclusions hold, as verdicts.h decides), metrics.json and the
 // figures (reconstructed against true depth, as the paper's Fig. 2; error against distance).
 #pragma once
 
@@ -22,10 +22,5 @@ namespace eyehand::protocols {
 void write_pointing_report(const std::filesystem::path& out, const PointingDataset& data,
                            const PointingTeacher& teacher, const PointingResults& results,
                            const nlohmann::ordered_json& run);
-
-// A conclusion's verdict as the report prints it: "**holds**", or "**does not hold**"
-// followed by where the report or README explains why, so that no failed verdict
-// stands without its explanation.
-std::string verdict_text(bool holds, const std::string& why);
 
 }  // namespace eyehand::protocols

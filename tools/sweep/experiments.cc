@@ -1,9 +1,12 @@
 #include "tools/sweep/experiments.h"
 
+#include "tools/protocols/paper_figures.h"
+
 namespace eyehand::sweep {
 namespace {
 
 using T = SettingType;
+using namespace protocols;  // the papers' figures, kPaper...
 
 SettingSpec quick() { return {"quick", T::boolean, "--quick", "the subcommand's smaller sizes"}; }
 
@@ -16,29 +19,32 @@ std::vector<SettingSpec> hebbian_training_settings() {
           {"eta", T::real, "--eta", "learning rate"}};
 }
 
+// One metric a joint: column <name>_j<joint><suffix>, pointer <pointer>/<joint>, beside the
+// paper's figure for that joint.
+void add_per_joint(std::vector<KeyMetric>& list, const std::string& name, const std::string& suffix,
+                   const std::string& pointer, const std::string& unit, const double (&paper)[2]) {
+  for (int j = 0; j < 2; ++j)
+    list.push_back({name + "_j" + std::to_string(j) + suffix, pointer + "/" + std::to_string(j), unit, paper[j]});
+}
+
 // Stage 1 and stage 2 of the first paper, with its numbers (SPEC.md section 4).
 std::vector<KeyMetric> stage_metrics() {
-  auto p = [](double v) { return std::optional<double>(v); };
-  return {
-      {"stage1_he_j0_deg", "/stage1/he/rmse_deg/0", "deg", p(2.8903)},
-      {"stage1_he_j1_deg", "/stage1/he/rmse_deg/1", "deg", p(2.8301)},
-      {"stage1_uniform_j0_deg", "/stage1/uniform/rmse_deg/0", "deg", p(4.1514)},
-      {"stage1_uniform_j1_deg", "/stage1/uniform/rmse_deg/1", "deg", p(3.4948)},
-      {"stage2_he_j0_deg", "/stage2/he/rmse_deg/0", "deg", p(0.85109)},
-      {"stage2_he_j1_deg", "/stage2/he/rmse_deg/1", "deg", p(1.1784)},
-      {"stage2_uniform_j0_deg", "/stage2/uniform/rmse_deg/0", "deg", p(0.98199)},
-      {"stage2_uniform_j1_deg", "/stage2/uniform/rmse_deg/1", "deg", p(1.4055)},
-      {"stage2_he_wrong_j0", "/stage2/he/wrong_direction/0", "fraction", p(0.010774)},
-      {"stage2_he_wrong_j1", "/stage2/he/wrong_direction/1", "fraction", p(0.015391)},
-      {"stage2_uniform_wrong_j0", "/stage2/uniform/wrong_direction/0", "fraction", p(0.025726)},
-      {"stage2_uniform_wrong_j1", "/stage2/uniform/wrong_direction/1", "fraction", p(0.047933)},
-  };
+  std::vector<KeyMetric> m;
+  add_per_joint(m, "stage1_he", "_deg", "/stage1/he/rmse_deg", "deg", kPaperStage1HeRmseDeg);
+  add_per_joint(m, "stage1_uniform", "_deg", "/stage1/uniform/rmse_deg", "deg", kPaperStage1UniformRmseDeg);
+  add_per_joint(m, "stage2_he", "_deg", "/stage2/he/rmse_deg", "deg", kPaperStage2RmseDeg);
+  add_per_joint(m, "stage2_uniform", "_deg", "/stage2/uniform/rmse_deg", "deg", kPaperStage2UniformRmseDeg);
+  add_per_joint(m, "stage2_he_wrong", "", "/stage2/he/wrong_direction", "fraction", kPaperStage2WrongDirection);
+  add_per_joint(m, "stage2_uniform_wrong", "", "/stage2/uniform/wrong_direction", "fraction",
+                kPaperStage2UniformWrongDirection);
+  return m;
 }
 
 std::vector<KeyMetric> reach_metrics() {
-  return {{"reach_j0_deg", "/reach/joint_error_deg/0", "deg", 0.98394},
-          {"reach_j1_deg", "/reach/joint_error_deg/1", "deg", 0.9408},
-          {"reach_success_rate", "/reach/success_rate", "fraction", std::nullopt}};
+  std::vector<KeyMetric> m;
+  add_per_joint(m, "reach", "_deg", "/reach/joint_error_deg", "deg", kPaperReachJointErrorDeg);
+  m.push_back({"reach_success_rate", "/reach/success_rate", "fraction", std::nullopt});
+  return m;
 }
 
 const std::vector<std::pair<std::string, std::string>> kHeVsUniform = {
@@ -55,14 +61,12 @@ std::vector<ExperimentSpec> make_experiments() {
                           "neurons along each arm joint of stage 2 seeing the origin's posture (ours; 0: off)"});
     for (auto& m : reach_metrics()) e.key_metrics.push_back(m);
     // Stage 1 trained on the head as read while it tracks (the paper's reading).
-    e.key_metrics.push_back({"stage1_he_as_read_j0_deg", "/stage1/he_as_read/rmse_deg/0", "deg", 2.8903});
-    e.key_metrics.push_back({"stage1_he_as_read_j1_deg", "/stage1/he_as_read/rmse_deg/1", "deg", 2.8301});
+    add_per_joint(e.key_metrics, "stage1_he_as_read", "_deg", "/stage1/he_as_read/rmse_deg", "deg", kPaperStage1HeRmseDeg);
     // The paper's stage-2 HE network scored on its own training samples, as the paper's text
     // defines the wrong-direction ratio.
-    e.key_metrics.push_back({"stage2_he_train_j0_deg", "/stage2/he/on_training/rmse_deg/0", "deg", 0.85109});
-    e.key_metrics.push_back({"stage2_he_train_j1_deg", "/stage2/he/on_training/rmse_deg/1", "deg", 1.1784});
-    e.key_metrics.push_back({"stage2_he_train_wrong_j0", "/stage2/he/on_training/wrong_direction/0", "fraction", 0.010774});
-    e.key_metrics.push_back({"stage2_he_train_wrong_j1", "/stage2/he/on_training/wrong_direction/1", "fraction", 0.015391});
+    add_per_joint(e.key_metrics, "stage2_he_train", "_deg", "/stage2/he/on_training/rmse_deg", "deg", kPaperStage2RmseDeg);
+    add_per_joint(e.key_metrics, "stage2_he_train_wrong", "", "/stage2/he/on_training/wrong_direction", "fraction",
+                  kPaperStage2WrongDirection);
     // Ours beside the paper's stage 2: the network that also sees the origin's arm posture.
     e.key_metrics.push_back({"stage2_he_conditioned_j0_deg", "/stage2/he_conditioned/rmse_deg/0", "deg", std::nullopt});
     e.key_metrics.push_back({"stage2_he_conditioned_j1_deg", "/stage2/he_conditioned/rmse_deg/1", "deg", std::nullopt});
@@ -94,15 +98,18 @@ std::vector<ExperimentSpec> make_experiments() {
                   {}});
   std::vector<KeyMetric> pointing;
   const struct { const char* name; std::optional<double> hand, point; } learners[] = {
-      {"mlp", 2.7921, 6.9372}, {"elm", 2.1096, 5.9311}, {"src", 1.9800, 5.8982}, {"hebbian", {}, {}}};
+      {"mlp", kPaperTable1Mlp.hand.test.mean, kPaperTable1Mlp.pointing.test.mean},
+      {"elm", kPaperTable1Elm.hand.test.mean, kPaperTable1Elm.pointing.test.mean},
+      {"src", kPaperTable1Src.hand.test.mean, kPaperTable1Src.pointing.test.mean},
+      {"hebbian", {}, {}}};
   for (const auto& l : learners) {
     const std::string n = l.name;
     pointing.push_back({n + "_hand_cm", "/table1/" + n + "/test/hand/mean", "cm", l.hand});
     pointing.push_back({n + "_pointing_cm", "/table1/" + n + "/test/pointing/mean", "cm", l.point});
   }
-  // Table 2's depth row: pixels -> ball against the teacher's ball (the paper's 14.07 cm) and
+  // Table 2's depth row: pixels -> ball against the teacher's ball (the paper's) and
   // against the true ball, and the teacher's own triangulation error.
-  pointing.push_back({"pixels_ball_cm", "/table2/pixels/ball/test/mean", "cm", 14.0733});
+  pointing.push_back({"pixels_ball_cm", "/table2/pixels/ball/test/mean", "cm", kPaperTable2PixelsBall.test.mean});
   pointing.push_back({"pixels_ball_vs_true_cm", "/depth/test/pixels_ball_vs_true_cm", "cm", {}});
   pointing.push_back({"triangulation_vs_true_cm", "/depth/test/triangulation_vs_true_cm", "cm", {}});
   list.push_back({"pointing reproduce",
