@@ -9,6 +9,41 @@
 namespace eyehand::protocols {
 namespace {
 
+TEST(Metrics, ErrorTailsOfAKnownSample) {
+  // Errors 0, 0, 0, 0, 0, 0, 0, 0, 3, -3 (mean 0): m2 = 18 / 10, m4 = 162 / 10, kurtosis
+  // m4 / m2^2 = 16.2 / 3.24 = 5; RMSE = sqrt(1.8) = 1.342, so no error lies beyond 3 RMSE.
+  // Column 1: 999 zeros and one 1: the one error is beyond 3 RMSE (0.0316).
+  Eigen::MatrixXd actual = Eigen::MatrixXd::Zero(1000, 2), predicted = Eigen::MatrixXd::Zero(1000, 2);
+  Eigen::MatrixXd p10 = Eigen::MatrixXd::Zero(10, 1), a10 = Eigen::MatrixXd::Zero(10, 1);
+  p10(8, 0) = 3;
+  p10(9, 0) = -3;
+  const ErrorTails t = error_tails(p10, a10);
+  EXPECT_NEAR(t.kurtosis[0], 5.0, 1e-12);
+  EXPECT_EQ(t.beyond_3_rmse[0], 0.0);
+  predicted(0, 1) = 1.0;
+  const ErrorTails u = error_tails(predicted, actual);
+  EXPECT_NEAR(u.beyond_3_rmse[1], 0.001, 1e-15);
+  EXPECT_TRUE(std::isnan(u.kurtosis[0]));  // no spread: no kurtosis
+  // A large Gaussian sample: kurtosis near 3, 0.27 % beyond 3 sigma.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss(0.0, 2.0);
+  Eigen::MatrixXd g(400000, 1);
+  for (Eigen::Index i = 0; i < g.rows(); ++i) g(i, 0) = gauss(rng);
+  const ErrorTails n = error_tails(g, Eigen::MatrixXd::Zero(g.rows(), 1));
+  EXPECT_NEAR(n.kurtosis[0], 3.0, 0.05);
+  EXPECT_NEAR(n.beyond_3_rmse[0], 0.0027, 0.0004);
+  EXPECT_THROW(error_tails(Eigen::MatrixXd(0, 2), Eigen::MatrixXd(0, 2)), std::invalid_argument);
+}
+
+TEST(Metrics, ChangeSpreadMedianAndShareBelow) {
+  Eigen::MatrixXd changes(5, 1);
+  changes << -4, 0.2, 1, -0.1, 3;  // |c| sorted: 0.1 0.2 1 3 4
+  const ChangeSpread s = change_spread(changes, 0.5);
+  EXPECT_DOUBLE_EQ(s.median_abs[0], 1.0);
+  EXPECT_DOUBLE_EQ(s.share_below[0], 2.0 / 5.0);
+  EXPECT_THROW(change_spread(Eigen::MatrixXd(0, 1), 0.5), std::invalid_argument);
+}
+
 TEST(Metrics, RmsePerColumnMatchesHandComputation) {
   Eigen::MatrixXd predicted(3, 2), actual(3, 2);
   predicted << 1, 0, 2, 0, 3, 0;

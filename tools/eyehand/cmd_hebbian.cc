@@ -35,6 +35,7 @@ struct CommonOptions {
   std::optional<double> sigma, eta;
   // Training sizes (train): replace the preset's (--quick or the paper's).
   std::optional<int> stage1_samples, stage2_origins, stage2_samples;
+  std::string stage2_walk = "even";  // train, reproduce: protocols::parse_stage2_walk
   std::optional<int> reach_tests;  // reproduce: reaching targets
   // reproduce: neurons along each arm-posture dimension of stage 2 seeing the origin's
   // posture (ours); 0: not trained.
@@ -49,8 +50,23 @@ void add_hebbian_options(CLI::App& app, CommonOptions& o, const std::string& out
   app.add_option("--rig", o.rig, "rig description (YAML), URDF or recording folder")->capture_default_str();
   app.add_option("--out", o.out, out_help)->required();
   app.add_flag("--quick", o.quick, "smaller runs: minutes instead of the paper's sizes");
-  app.add_option("--seed", o.seed, "replaces the rig's seed and seeds the protocols")->check(seed_value());
+  app.add_option("--seed", o.seed, "replaces the rig's seed and seeds the protocols (default: the rig's seed)")
+      ->check(seed_value());
   add_force_flag(app, o.force);
+}
+
+// What train and reproduce collect: the sizes and stage 2's walk.
+void add_training_options(CLI::App& app, CommonOptions& o) {
+  app.add_option("--stage1-samples", o.stage1_samples, "stage-1 training samples (default 7000, quick 2000)")
+      ->check(CLI::Range(10, 10000000));
+  app.add_option("--stage2-origins", o.stage2_origins, "stage-2 origins (default 45, quick 15)")->check(CLI::Range(1, 100000));
+  app.add_option("--stage2-samples", o.stage2_samples, "stage-2 samples per origin (default 100)")
+      ->check(CLI::Range(2, 1000000));
+  app.add_option("--stage2-walk", o.stage2_walk,
+                 "stage 2's arm motion around each origin: even (changes spread evenly over +-6 deg, the "
+                 "paper's) or straight (straight lines toward random goals; changes pile up near zero)")
+      ->check(CLI::IsMember({"even", "straight"}))
+      ->capture_default_str();
 }
 
 void add_network_options(CLI::App& app, CommonOptions& o) {
@@ -60,15 +76,21 @@ void add_network_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--eta", o.eta, "learning rate (fixes it; default: swept on training data)")->check(positive_up_to(100, ""));
 }
 
+std::uint64_t run_seed(const CommonOptions& o) {
+  return o.seed ? *o.seed : rig::rig_config_for(o.rig).seed;
+}
+
 HebbianExperimentConfig experiment_config(const CommonOptions& o) {
   HebbianExperimentConfig config = o.quick ? HebbianExperimentConfig::quick() : HebbianExperimentConfig::full();
-  if (o.seed) {
-    config.stage1.seed = *o.seed;
-    config.stage2.seed = *o.seed + 1;
-    config.reach.seed = *o.seed + 2;
-    config.network.seed = *o.seed + 3;
-    config.sweep_options.seed = *o.seed + 4;
-  }
+  // Without --seed the rig's seed seeds the protocols too, so that no --seed is --seed
+  // of the rig's seed (1 in the shipped rigs) to the bit.
+  const std::uint64_t seed = run_seed(o);
+  config.stage1.seed = seed;
+  config.stage2.seed = seed + 1;
+  config.reach.seed = seed + 2;
+  config.network.seed = seed + 3;
+  config.sweep_options.seed = seed + 4;
+  config.stage2.motion.walk = protocols::parse_stage2_walk(o.stage2_walk);
   if (o.stage1_samples) config.stage1.training_samples = *o.stage1_samples;
   if (o.stage2_origins) config.stage2.origins = *o.stage2_origins;
   if (o.stage2_samples) config.stage2.samples_per_origin = *o.stage2_samples;
@@ -89,7 +111,7 @@ rig::OutputFolder prepare_out(const CommonOptions& o, const std::string& network
 }
 
 std::unique_ptr<rig::Rig> open_active_rig(const CommonOptions& o) {
-  auto rig = o.seed ? rig::open_rig(o.rig, *o.seed) : rig::open_rig(o.rig);
+  auto rig = rig::open_rig(o.rig, run_seed(o));
   rig->activate();
   return rig;
 }
@@ -283,12 +305,7 @@ EYEHAND_REGISTER_COMMAND("train", "collect stage-1 and stage-2 training data on 
                            auto o = std::make_shared<CommonOptions>();
                            add_hebbian_options(app, *o, "folder for the networks and their training samples");
                            add_network_options(app, *o);
-                           app.add_option("--stage1-samples", o->stage1_samples, "stage-1 training samples (default 7000, quick 2000)")
-                               ->check(CLI::Range(10, 10000000));
-                           app.add_option("--stage2-origins", o->stage2_origins, "stage-2 origins (default 45, quick 15)")
-                               ->check(CLI::Range(1, 100000));
-                           app.add_option("--stage2-samples", o->stage2_samples, "stage-2 samples per origin (default 100)")
-                               ->check(CLI::Range(2, 1000000));
+                           add_training_options(app, *o);
                            add_serve_option(app, *o);
                            return [o] { return run_train(*o); };
                          });
@@ -337,12 +354,7 @@ EYEHAND_REGISTER_COMMAND("reproduce", "run the first paper's experiments end to 
                            auto o = std::make_shared<CommonOptions>();
                            add_hebbian_options(app, *o, "folder for report.md, metrics.json, figures and data");
                            add_network_options(app, *o);
-                           app.add_option("--stage1-samples", o->stage1_samples, "stage-1 training samples (default 7000, quick 2000)")
-                               ->check(CLI::Range(10, 10000000));
-                           app.add_option("--stage2-origins", o->stage2_origins, "stage-2 origins (default 45, quick 15)")
-                               ->check(CLI::Range(1, 100000));
-                           app.add_option("--stage2-samples", o->stage2_samples, "stage-2 samples per origin (default 100)")
-                               ->check(CLI::Range(2, 1000000));
+                           add_training_options(app, *o);
                            app.add_option("--tests", o->reach_tests, "reaching targets (default 100, quick 10)")->check(positive_count());
                            app.add_option("--context-neurons", o->context_neurons,
                                           "ours beside the paper's stage 2: a network that also sees the arm's posture "

@@ -134,6 +134,10 @@ SampleSet collect_stage2(HandEyeLoop& loop, const Stage2Protocol& protocol, cons
     samples.origins.push_back(origin.arm);
     if (!origin.red.seen_by_both()) continue;
     Stage2Motion motion(protocol.motion, origin.arm, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
+    // The even walk starts at a drawn change: the arm goes there first, unsampled, so
+    // that no sample is taken on the way.
+    if (protocol.motion.walk == Stage2Walk::kEvenChanges)
+      settle_at(loop, motion.current(), protocol.settle_ticks, false);
     int collected = 0;
     for (int t = 0; t < 3 * protocol.samples_per_origin && collected < protocol.samples_per_origin; ++t) {
       loop.command_arm(motion.next());

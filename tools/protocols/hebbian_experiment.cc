@@ -103,6 +103,24 @@ nlohmann::json reach_metrics(const std::vector<ReachTrial>& trials) {
   return m;
 }
 
+// How stage 2's changes spread (the paper's walk spreads them evenly), and the shape of
+// the HE network's errors on the test and the training samples: which reading of the
+// paper's wrong-direction ratio the simulator supports (docs/experiments.md).
+void stage2_shape_metrics(nlohmann::json& m, const StageResult& stage2, Stage2Walk walk) {
+  m["walk"] = stage2_walk_name(walk);
+  if (stage2.train.size() == 0) return;
+  const ChangeSpread spread = change_spread(stage2.train.motor, 0.5 * kRadPerDeg);
+  m["changes"] = {{"median_abs_deg", in_degrees(spread.median_abs)}, {"share_below_0_5_deg", as_vector(spread.share_below)}};
+  const auto tails = [](const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& actual) {
+    const ErrorTails t = error_tails(predicted, actual);
+    return nlohmann::json{{"kurtosis", as_vector(t.kurtosis)}, {"beyond_3_rmse", as_vector(t.beyond_3_rmse)}};
+  };
+  if (stage2.he.predicted.rows() == stage2.test.size() && stage2.test.size() > 0)
+    m["he"]["error_tails"] = tails(stage2.he.predicted, stage2.test.motor);
+  if (stage2.he.train_predicted.rows() == stage2.train.size())
+    m["he"]["on_training"]["error_tails"] = tails(stage2.he.train_predicted, stage2.train.motor);
+}
+
 nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperimentConfig& config) {
   nlohmann::json m;
   m["stage1"]["he"]["rmse_deg"] = in_degrees(r.stage1.he.rmse);
@@ -156,6 +174,7 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
       }
     }
   }
+  stage2_shape_metrics(m["stage2"], r.stage2, config.stage2.motion.walk);
   if (r.stage2_conditioned_he.network) {
     auto& j = m["stage2"]["he_conditioned"];
     j["rmse_deg"] = in_degrees(r.stage2_conditioned_he.rmse);
@@ -287,9 +306,9 @@ void evaluate_allocation(AllocationResult& result, const SampleSet& test, double
 }
 
 void evaluate_on_training(AllocationResult& result, const SampleSet& train, double threshold) {
-  const Eigen::MatrixXd predicted = result.network->predict_rows(train.sensory);
-  result.train_rmse = rmse(predicted, train.motor);
-  result.train_wrong_direction = wrong_direction_ratio(predicted, train.motor, threshold);
+  result.train_predicted = result.network->predict_rows(train.sensory);
+  result.train_rmse = rmse(result.train_predicted, train.motor);
+  result.train_wrong_direction = wrong_direction_ratio(result.train_predicted, train.motor, threshold);
 }
 
 learner::LinearScaler stage1_motor_range(const HebbianExperimentConfig& config) {

@@ -60,6 +60,7 @@ struct AllocationResult {
   // The same two scores on the network's own training samples (stage 2): the paper
   // defines its wrong-direction ratio "over total number of training set".
   Eigen::VectorXd train_rmse, train_wrong_direction;
+  Eigen::MatrixXd train_predicted;  // on the training samples, raw units (stage 2)
 };
 
 struct StageResult {

@@ -7,6 +7,7 @@
 #include "tools/protocols/plot.h"
 #include "model/units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -163,6 +164,41 @@ void stage2_origins_figure(const HebbianExperimentResult& r, const fs::path& png
   save_png(f, png);
 }
 
+// Stage 2's training changes beside the HE network's test errors, per joint: how the walk
+// spreads the changes, and the shape of the errors they give.
+// A histogram panel whose count axis starts at zero, so that bars compare by height.
+Panel histogram_panel(const std::string& title, const std::string& xlabel, const std::vector<double>& values, double lo,
+                      double hi) {
+  Panel p{title, xlabel, "samples", {histogram_series(title, values, 48, lo, hi)}};
+  const std::vector<double>& counts = p.series.front().y;
+  p.ymax = 1.1 * std::max(1.0, counts.empty() ? 1.0 : *std::max_element(counts.begin(), counts.end()));
+  p.xmin = lo;
+  p.xmax = hi;
+  return p;
+}
+
+// Stage 2's training changes beside the HE network's test errors, per joint: how the walk
+// spreads the changes, and the shape of the errors they give (every error inside the axis).
+void stage2_changes_figure(const StageResult& stage, double max_offset, const fs::path& png) {
+  Figure f;
+  f.title = "Stage 2: the training changes and the histogram-equalised network's test errors";
+  f.columns = 2;
+  f.width_px = 1100;
+  f.height_px = 700;
+  const double range = max_offset * kDegPerRad;
+  for (int j = 0; j < 2; ++j)
+    f.panels.push_back(histogram_panel("training changes, joint " + std::to_string(j), "change (deg)",
+                                       column(stage.train.motor, j, kDegPerRad), -range, range));
+  if (stage.he.predicted.rows() == stage.test.size() && stage.test.size() > 0) {
+    const Eigen::MatrixXd error = (stage.he.predicted - stage.test.motor) * kDegPerRad;
+    const double widest = std::max(1e-3, error.cwiseAbs().maxCoeff()) * 1.02;
+    for (int j = 0; j < 2; ++j)
+      f.panels.push_back(histogram_panel("test errors, joint " + std::to_string(j), "predicted - actual (deg)",
+                                         column(error, j), -widest, widest));
+  }
+  save_png(f, png);
+}
+
 void reach_figure(const std::vector<ReachTrial>& trials, const std::string& title, const fs::path& png) {
   Figure f;
   f.title = title;
@@ -200,6 +236,42 @@ std::string fmt(double v, int precision = 3) {
 
 std::string pair(const nlohmann::json& j, double scale = 1.0, int precision = 3) {
   return fmt(j.at(0).get<double>() * scale, precision) + " / " + fmt(j.at(1).get<double>() * scale, precision);
+}
+
+// The paper's wrong-direction ratios, closed: what it publishes does not decide how its
+// RMSE and ratios fit together; three readings do, and this run's errors speak to one.
+std::string tails_paragraph(const nlohmann::json& stage2) {
+  std::ostringstream o;
+  o << "The paper's wrong-direction ratios are not reproducible from what it publishes. Its RMSE and ratios fit "
+       "together under any of three readings, which predict different things: (1) errors that shrink with the change "
+       "(fewer small changes turned round than the rule above gives at the same RMSE); (2) heavy-tailed errors, most "
+       "small and a few large (tracking glitches on a real robot; a kurtosis well above a Gaussian's 3 and more than "
+       "0.27 % of errors beyond 3 RMSE), for example 98 % N(0, 0.48 deg) + 2 % N(0, 5 deg), RMSE 0.851 deg, turns "
+       "1.08 % of even changes round; (3) the RMSE and the ratio scored on different samples (1.0774 % of the 200 "
+       "frames the paper plots is not a whole number), which predicts nothing about the errors' shape.";
+  if (stage2.contains("he") && stage2["he"].contains("error_tails")) {
+    const auto& t = stage2["he"]["error_tails"];
+    o << " This run's histogram-equalised errors have kurtosis " << pair(t["kurtosis"], 1, 1) << " with "
+      << pair(t["beyond_3_rmse"], 100, 2) << " % beyond 3 RMSE on the test samples";
+    if (stage2["he"].contains("on_training") && stage2["he"]["on_training"].contains("error_tails")) {
+      const auto& tt = stage2["he"]["on_training"]["error_tails"];
+      o << ", " << pair(tt["kurtosis"], 1, 1) << " and " << pair(tt["beyond_3_rmse"], 100, 2)
+        << " % on the training samples";
+    }
+    const bool heavy = t["kurtosis"][0].get<double>() > 3.5 && t["kurtosis"][1].get<double>() > 3.5;
+    o << (heavy ? ": heavier-tailed than a Gaussian on both joints, as reading (2) has it."
+                : ": not heavier-tailed than a Gaussian on both joints (kurtosis 3.5 or less on one).");
+  }
+  o << " The simulator has no tracking glitches, so its tails come from the geometry (one map for every origin); "
+       "they do not tell which reading holds for the paper's robot.\n\n";
+  if (stage2.contains("changes")) {
+    const auto& c = stage2["changes"];
+    o << "Stage 2's walk: `" << stage2["walk"].get<std::string>() << "`. The training changes' median size is "
+      << pair(c["median_abs_deg"], 1, 2) << " deg, " << pair(c["share_below_0_5_deg"], 100, 1)
+      << " % of them under 0.5 deg (changes spread evenly over +-6 deg: 3 deg and 8.3 %); "
+         "`figures/stage2_changes.png` shows them beside the errors.\n\n";
+  }
+  return o.str();
 }
 
 std::string report_text(const HebbianExperimentResult& r, const HebbianExperimentConfig& config,
@@ -280,10 +352,8 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
     if (c.contains("our_rmse_on_training_changes") && m["stage2"]["he"].contains("on_training"))
       o << " At our RMSE on the training samples the same rule gives " << pair(c["our_rmse_on_training_changes"], 100, 2)
         << " %; we measure " << pair(m["stage2"]["he"]["on_training"]["wrong_direction"], 100, 2) << " %.";
-    o << " So the paper's two figures fit together only if its errors were smaller on small changes than on large "
-         "ones, or its RMSE far lower than it reports: a network whose error does not depend on the change reaches "
-         "the paper's wrong directions only well below the paper's RMSE. This bounds what the wrong-direction rows "
-         "can reach; it does not measure the paper's robot.\n\n";
+    o << "\n\n";
+    o << tails_paragraph(m["stage2"]);
   }
 
   if (m["stage2"]["he"].contains("error_by_change")) {
@@ -371,6 +441,7 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
   o << "![stage 2 histograms](figures/stage2_histograms.png)\n\n";
   o << "![stage 1 actual against generated](figures/stage1_actual_vs_generated.png)\n\n";
   o << "![stage 2 actual against generated](figures/stage2_actual_vs_generated.png)\n\n";
+  o << "![stage 2 changes and errors](figures/stage2_changes.png)\n\n";
   o << "![reaching pixel differences](figures/reach_pixels.png)\n\n";
   if (m.contains("reach_damped")) {
     o << "![reaching pixel differences, damped step](figures/reach_pixels_damped.png)\n\n";
@@ -484,6 +555,7 @@ void write_hebbian_outputs(const HebbianExperimentResult& result, const HebbianE
                              out / "figures" / "stage1_actual_vs_generated.png");
   actual_vs_generated_figure(result.stage2, "Stage 2: actual against generated joint changes (paper Fig. 9)", kDegPerRad,
                              "(deg)", out / "figures" / "stage2_actual_vs_generated.png");
+  stage2_changes_figure(result.stage2, config.stage2.motion.max_offset, out / "figures" / "stage2_changes.png");
   if (!result.stage2_origins.empty()) stage2_origins_figure(result, out / "figures" / "stage2_per_origin.png");
   if (result.stage2_paper_test.size() > 0) write_samples_csv(out / "stage2" / "paper_test_raw.csv", result.stage2_paper_test);
   reach_figure(result.reach, "Merged reaching: target - hand pixel differences during stage 2",

@@ -91,6 +91,34 @@ std::vector<double> rmse_by_magnitude(const Eigen::MatrixXd& predicted, const Ei
   return out;
 }
 
+ErrorTails error_tails(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& actual) {
+  check_same_shape(predicted, actual, "error_tails");
+  const Eigen::MatrixXd e = predicted - actual;
+  const Eigen::VectorXd r = rmse(predicted, actual);
+  ErrorTails out{Eigen::VectorXd::Zero(e.cols()), Eigen::VectorXd::Zero(e.cols())};
+  for (Eigen::Index c = 0; c < e.cols(); ++c) {
+    const Eigen::ArrayXd centred = e.col(c).array() - e.col(c).mean();
+    const double m2 = centred.square().mean();
+    out.kurtosis[c] = m2 > 0 ? centred.square().square().mean() / (m2 * m2) : std::nan("");
+    out.beyond_3_rmse[c] = (e.col(c).array().abs() > 3 * r[c]).cast<double>().mean();
+  }
+  return out;
+}
+
+ChangeSpread change_spread(const Eigen::MatrixXd& changes, double small) {
+  if (changes.rows() == 0) throw std::invalid_argument("change_spread: no rows");
+  ChangeSpread out{Eigen::VectorXd::Zero(changes.cols()), Eigen::VectorXd::Zero(changes.cols())};
+  for (Eigen::Index c = 0; c < changes.cols(); ++c) {
+    std::vector<double> a(changes.rows());
+    for (Eigen::Index r = 0; r < changes.rows(); ++r) a[r] = std::abs(changes(r, c));
+    std::sort(a.begin(), a.end());
+    const std::size_t n = a.size();
+    out.median_abs[c] = n % 2 ? a[n / 2] : 0.5 * (a[n / 2 - 1] + a[n / 2]);
+    out.share_below[c] = static_cast<double>(std::lower_bound(a.begin(), a.end(), small) - a.begin()) / n;
+  }
+  return out;
+}
+
 MeanVar mean_var(const Eigen::VectorXd& values) {
   if (values.size() == 0) throw std::invalid_argument("mean_var: no values");
   MeanVar mv;

@@ -35,6 +35,24 @@ std::vector<double> rmse_by_magnitude(const Eigen::MatrixXd& predicted, const Ei
                                       Eigen::Index column, const Eigen::VectorXd& key,
                                       const std::vector<double>& edges);
 
+// The shape of the errors predicted - actual per column: Pearson's kurtosis (the fourth
+// central moment over the squared variance: 3 for a Gaussian, more for heavier tails) and
+// the share of errors beyond 3 RMSE (0.27 % for a zero-mean Gaussian). Heavy tails are one
+// reading of how the first paper's RMSE and wrong-direction ratio fit together
+// (docs/experiments.md). Throws std::invalid_argument on a shape mismatch or no rows.
+struct ErrorTails {
+  Eigen::VectorXd kurtosis, beyond_3_rmse;
+};
+ErrorTails error_tails(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& actual);
+
+// How changes spread, per column: the median |change| and the share with |change| < small.
+// (Changes even over [-6, 6] deg: median 3 deg, 8.3 % below 0.5 deg.) Throws
+// std::invalid_argument on no rows.
+struct ChangeSpread {
+  Eigen::VectorXd median_abs, share_below;
+};
+ChangeSpread change_spread(const Eigen::MatrixXd& changes, double small);
+
 struct MeanVar {
   double mean = 0.0;
   double var = 0.0;  // population variance (divides by n), as the papers' tables

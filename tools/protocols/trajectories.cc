@@ -2,6 +2,7 @@
 #include "tools/protocols/require.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -41,27 +42,75 @@ Eigen::Vector2d Stage1Motion::next() {
   return q_;
 }
 
+const char* stage2_walk_name(Stage2Walk walk) {
+  return walk == Stage2Walk::kEvenChanges ? "even" : "straight";
+}
+
+Stage2Walk parse_stage2_walk(const std::string& name) {
+  if (name == "even") return Stage2Walk::kEvenChanges;
+  if (name == "straight") return Stage2Walk::kStraightLines;
+  throw std::invalid_argument("stage-2 walk '" + name + "': expected even or straight");
+}
+
 void Stage2MotionConfig::validate() const {
   require(max_offset > 0, "stage2 motion: max_offset must be positive");
   require(max_speed > 0, "stage2 motion: max_speed must be positive");
+  require(min_speed > 0 && min_speed <= max_speed, "stage2 motion: need 0 < min_speed <= max_speed");
+  require(redraw_ticks > 0, "stage2 motion: redraw_ticks must be positive");
   require(tick_s > 0, "stage2 motion: tick_s must be positive");
 }
 
 Stage2Motion::Stage2Motion(const Stage2MotionConfig& config, Eigen::Vector2d origin, Eigen::Vector2d lower,
                            Eigen::Vector2d upper, std::uint64_t seed)
-    : config_(config), origin_(origin), lower_(lower), upper_(upper), rng_(seed) {
+    : config_(config), origin_(origin), rng_(seed) {
   config_.validate();
-  goal_ = draw_goal();
+  require(origin.allFinite() && lower.allFinite() && upper.allFinite(), "stage2 motion: origin and range must be finite");
+  lo_ = (lower - origin).cwiseMax(-config_.max_offset);
+  hi_ = (upper - origin).cwiseMin(config_.max_offset);
+  require((lo_.array() < hi_.array()).all(), "stage2 motion: the origin leaves no room inside the joint range");
+  if (config_.walk == Stage2Walk::kStraightLines) {
+    goal_ = draw_goal();
+    return;
+  }
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int j = 0; j < 2; ++j) {
+    offset_[j] = lo_[j] + unit(rng_) * (hi_[j] - lo_[j]);
+    direction_[j] = unit(rng_) < 0.5 ? -1.0 : 1.0;
+  }
 }
 
 Eigen::Vector2d Stage2Motion::draw_goal() {
   std::uniform_real_distribution<double> offset(-config_.max_offset, config_.max_offset);
   Eigen::Vector2d goal(offset(rng_), offset(rng_));
-  // Keep origin + goal inside the joint range.
-  return (origin_ + goal).cwiseMax(lower_).cwiseMin(upper_) - origin_;
+  return goal.cwiseMax(lo_).cwiseMin(hi_);  // keeps origin + goal inside the joint range
 }
 
 Eigen::Vector2d Stage2Motion::next() {
+  return config_.walk == Stage2Walk::kEvenChanges ? next_even() : next_straight();
+}
+
+Eigen::Vector2d Stage2Motion::next_even() {
+  if (tick_ % config_.redraw_ticks == 0) {
+    std::uniform_real_distribution<double> speed(config_.min_speed, config_.max_speed);
+    for (int j = 0; j < 2; ++j) speed_[j] = speed(rng_);
+  }
+  ++tick_;
+  for (int j = 0; j < 2; ++j) {
+    // Reflection as motion on a circle of length 2 * width: u in [0, width] is the change
+    // lo + u on the way up, u in (width, 2 * width) the change lo + 2 * width - u on the
+    // way down. A step of any length is then one addition and a wrap.
+    const double width = hi_[j] - lo_[j];
+    const double p = offset_[j] - lo_[j];
+    double u = (direction_[j] > 0 ? p : 2 * width - p) + speed_[j] * config_.tick_s;
+    u = std::fmod(u, 2 * width);
+    const bool down = u > width;
+    offset_[j] = lo_[j] + (down ? 2 * width - u : u);
+    direction_[j] = down ? -1.0 : 1.0;
+  }
+  return origin_ + offset_;
+}
+
+Eigen::Vector2d Stage2Motion::next_straight() {
   const double max_step = config_.max_speed * config_.tick_s;
   const Eigen::Vector2d to_goal = goal_ - offset_;
   if (to_goal.norm() <= max_step) {
