@@ -26,6 +26,16 @@ TEST(Verdict, HeAgainstUniformShowsADifferenceOnlyWhenTheIntervalExcludesZero) {
   EXPECT_FALSE(he_uniform_difference_shown(-0.3, 0.0).holds);
 }
 
+TEST(Verdict, ErrorsAreHeavierTailedOnlyWithBothJointsKurtosisAboveThreeAndAHalf) {
+  EXPECT_TRUE(errors_heavier_tailed_than_gaussian(4.0, 6.0).holds);
+  EXPECT_TRUE(errors_heavier_tailed_than_gaussian(3.51, 3.6).holds);
+  const Verdict gaussian = errors_heavier_tailed_than_gaussian(3.0, 3.0);
+  EXPECT_FALSE(gaussian.holds);
+  EXPECT_EQ(gaussian.reason, "kurtosis 3.5 or less on one");
+  EXPECT_FALSE(errors_heavier_tailed_than_gaussian(3.5, 9.0).holds);  // exactly 3.5 is not above it
+  EXPECT_FALSE(errors_heavier_tailed_than_gaussian(9.0, 2.0).holds);
+}
+
 TEST(Verdict, LearnerOrderHoldsForTheReservoirAheadAndForTies) {
   const LearnerOrder ordered = learner_order({3.0, 2.0, 1.5});  // MLP, ELM, SRC
   EXPECT_TRUE(ordered.src_no_worse_than_elm.holds);

@@ -246,7 +246,7 @@ std::string paper_pair(const double (&figure)[2], double scale = 1.0) {
   return o.str();
 }
 
-// "1.0774 % is 49, ...": each of the paper's wrong-direction ratios as a count of its scored samples.
+// Each of the paper's wrong-direction ratios with its count of scored samples: "<ratio> % is <count>, ...".
 std::string wrong_direction_counts() {
   const double ratios[4] = {kPaperStage2WrongDirection[0], kPaperStage2WrongDirection[1],
                             kPaperStage2UniformWrongDirection[0], kPaperStage2UniformWrongDirection[1]};
@@ -266,8 +266,9 @@ std::string tails_paragraph(const nlohmann::json& stage2) {
        "(fewer small changes turned round than the rule above gives at the same RMSE); (2) heavy-tailed errors, most "
        "small and a few large (tracking glitches on a real robot; a kurtosis well above a Gaussian's 3 and more than "
        "0.27 % of errors beyond 3 RMSE), for example 98 % N(0, 0.48 deg) + 2 % N(0, 5 deg), RMSE 0.851 deg, turns "
-       "1.08 % of even changes round; (3) the RMSE and the ratio scored on different samples (1.0774 % of the 200 "
-       "frames the paper plots is not a whole number), which predicts nothing about the errors' shape.";
+       "1.08 % of even changes round; (3) the RMSE and the ratio scored on different samples ("
+    << 100 * kPaperStage2WrongDirection[0]
+    << " % of the 200 frames the paper plots is not a whole number), which predicts nothing about the errors' shape.";
   if (stage2.contains("he") && stage2["he"].contains("error_tails")) {
     const auto& t = stage2["he"]["error_tails"];
     o << " This run's histogram-equalised errors have kurtosis " << pair(t["kurtosis"], 1, 1) << " with "
@@ -277,9 +278,10 @@ std::string tails_paragraph(const nlohmann::json& stage2) {
       o << ", " << pair(tt["kurtosis"], 1, 1) << " and " << pair(tt["beyond_3_rmse"], 100, 2)
         << " % on the training samples";
     }
-    const bool heavy = t["kurtosis"][0].get<double>() > 3.5 && t["kurtosis"][1].get<double>() > 3.5;
-    o << (heavy ? ": heavier-tailed than a Gaussian on both joints, as reading (2) has it."
-                : ": not heavier-tailed than a Gaussian on both joints (kurtosis 3.5 or less on one).");
+    const Verdict heavy =
+        errors_heavier_tailed_than_gaussian(t["kurtosis"][0].get<double>(), t["kurtosis"][1].get<double>());
+    o << (heavy.holds ? ": heavier-tailed than a Gaussian on both joints, as reading (2) has it."
+                      : ": not heavier-tailed than a Gaussian on both joints (" + heavy.reason + ").");
   }
   o << " The simulator has no tracking glitches, so its tails come from the geometry (one map for every origin); "
        "they do not tell which reading holds for the paper's robot.\n\n";

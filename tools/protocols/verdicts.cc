@@ -23,6 +23,11 @@ Verdict he_uniform_difference_shown(double ci95_lo, double ci95_hi) {
   return verdict(ci95_lo > 0 || ci95_hi < 0, "not significant");
 }
 
+Verdict errors_heavier_tailed_than_gaussian(double kurtosis_joint0, double kurtosis_joint1) {
+  return verdict(kurtosis_joint0 > kHeavyTailKurtosis && kurtosis_joint1 > kHeavyTailKurtosis,
+                 "kurtosis " + fixed_number(kHeavyTailKurtosis, 1) + " or less on one");
+}
+
 LearnerOrder learner_order(const LearnerTestMeans& m) {
   return {verdict(m.src_cm <= m.elm_cm, kWhyRestarts), verdict(m.elm_cm <= m.mlp_cm, kWhyRestarts)};
 }

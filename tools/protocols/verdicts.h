@@ -21,6 +21,11 @@ std::string verdict_text(const Verdict& verdict);
 // interval of (HE - uniform) RMSE shows a difference only when it excludes 0 (any unit).
 Verdict he_uniform_difference_shown(double ci95_lo, double ci95_hi);
 
+// The first paper's wrong directions, reading (2): errors heavy-tailed, most small and a few
+// large. Holds when both joints' error kurtosis is above kHeavyTailKurtosis (a Gaussian's is 3).
+inline constexpr double kHeavyTailKurtosis = 3.5;
+Verdict errors_heavier_tailed_than_gaussian(double kurtosis_joint0, double kurtosis_joint1);
+
 // The second paper (pointing without depth); errors are test-set means in cm.
 
 // Conclusion 1 for one measure (hand position or pointing accuracy): "the SRC network
