@@ -69,6 +69,17 @@ std::vector<ExperimentSpec> make_experiments() {
     e.key_metrics.push_back({"stage2_he_conditioned_wrong_j0", "/stage2/he_conditioned/wrong_direction/0", "fraction", std::nullopt});
     e.key_metrics.push_back({"stage2_he_conditioned_wrong_j1", "/stage2/he_conditioned/wrong_direction/1", "fraction", std::nullopt});
     e.key_metrics.push_back({"stage2_he_conditioned_cv", "/stage2/he_conditioned/sweep_score", "normalised", std::nullopt});
+    // How stage 2's changes spread and the shape of its errors (the wrong-direction readings).
+    e.key_metrics.push_back({"stage2_change_median_j0_deg", "/stage2/changes/median_abs_deg/0", "deg", std::nullopt});
+    e.key_metrics.push_back({"stage2_change_median_j1_deg", "/stage2/changes/median_abs_deg/1", "deg", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_kurtosis_j0", "/stage2/he/error_tails/kurtosis/0", "1", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_kurtosis_j1", "/stage2/he/error_tails/kurtosis/1", "1", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_beyond_3rmse_j0", "/stage2/he/error_tails/beyond_3_rmse/0", "fraction", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_beyond_3rmse_j1", "/stage2/he/error_tails/beyond_3_rmse/1", "fraction", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_train_kurtosis_j0", "/stage2/he/on_training/error_tails/kurtosis/0", "1", std::nullopt});
+    e.key_metrics.push_back({"stage2_he_train_kurtosis_j1", "/stage2/he/on_training/error_tails/kurtosis/1", "1", std::nullopt});
+    e.key_metrics.push_back({"stage2_uniform_train_wrong_j0", "/stage2/uniform/on_training/wrong_direction/0", "fraction", 0.025726});
+    e.key_metrics.push_back({"stage2_uniform_train_wrong_j1", "/stage2/uniform/on_training/wrong_direction/1", "fraction", 0.047933});
     // Ours beside the paper's loop: reaching with the damped stage-2 step.
     e.key_metrics.push_back({"reach_damped_j0_deg", "/reach_damped/joint_error_deg/0", "deg", std::nullopt});
     e.key_metrics.push_back({"reach_damped_j1_deg", "/reach_damped/joint_error_deg/1", "deg", std::nullopt});
@@ -105,6 +116,13 @@ std::vector<ExperimentSpec> make_experiments() {
   pointing.push_back({"pixels_ball_cm", "/table2/pixels/ball/test/mean", "cm", 14.0733});
   pointing.push_back({"pixels_ball_vs_true_cm", "/depth/test/pixels_ball_vs_true_cm", "cm", {}});
   pointing.push_back({"triangulation_vs_true_cm", "/depth/test/triangulation_vs_true_cm", "cm", {}});
+  // How far each learner's kept network owes its place to the restart drawn: the standard
+  // deviation of the test errors over its restarts.
+  for (const char* n : {"mlp", "elm", "src", "hebbian"}) {
+    const std::string over = std::string("/over_restarts/table1/") + n;
+    pointing.push_back({std::string(n) + "_hand_restart_sd_cm", over + "/test_error_std_cm", "cm", {}});
+    pointing.push_back({std::string(n) + "_pointing_restart_sd_cm", over + "/test_pointing_std_cm", "cm", {}});
+  }
   list.push_back({"pointing reproduce",
                   {"pointing", "reproduce"},
                   {{"quick", T::boolean, "--quick", "5 restarts per learner"},
