@@ -60,7 +60,7 @@ function(eyehand_add_folder_tests)
   endforeach()
 endfunction()
 
-foreach(sub learner vision model sim rig protocols sweep install python tools twin serve docs)
+foreach(sub learner vision model sim rig protocols sweep install python tools twin serve docs layering)
   add_subdirectory(${sub})
 endforeach()
 
