@@ -82,8 +82,8 @@ std::vector<ExperimentSpec> make_experiments() {
     e.key_metrics.push_back({"stage2_he_beyond_3rmse_j1", "/stage2/he/error_tails/beyond_3_rmse/1", "fraction", std::nullopt});
     e.key_metrics.push_back({"stage2_he_train_kurtosis_j0", "/stage2/he/on_training/error_tails/kurtosis/0", "1", std::nullopt});
     e.key_metrics.push_back({"stage2_he_train_kurtosis_j1", "/stage2/he/on_training/error_tails/kurtosis/1", "1", std::nullopt});
-    e.key_metrics.push_back({"stage2_uniform_train_wrong_j0", "/stage2/uniform/on_training/wrong_direction/0", "fraction", 0.025726});
-    e.key_metrics.push_back({"stage2_uniform_train_wrong_j1", "/stage2/uniform/on_training/wrong_direction/1", "fraction", 0.047933});
+    add_per_joint(e.key_metrics, "stage2_uniform_train_wrong", "", "/stage2/uniform/on_training/wrong_direction", "fraction",
+                  kPaperStage2UniformWrongDirection);
     // Ours beside the paper's loop: reaching with the damped stage-2 step.
     e.key_metrics.push_back({"reach_damped_j0_deg", "/reach_damped/joint_error_deg/0", "deg", std::nullopt});
     e.key_metrics.push_back({"reach_damped_j1_deg", "/reach_damped/joint_error_deg/1", "deg", std::nullopt});
