@@ -53,5 +53,19 @@ TEST(Plot, MismatchedSeriesIsAnError) {
   EXPECT_FALSE(fs::exists(tmp.path() / "never.png"));
 }
 
+TEST(Plot, ErrorBarsNeedOneBoundPerPoint) {
+  const eyehand::testing::TempDir tmp("plot");
+  Series bars{"interval", {0, 1, 2}, {0.5, 1.0, 0.2}};
+  bars.y_low = {0.0, 0.5, -0.1};
+  bars.y_high = {1.0, 1.5, 0.4};
+  Figure figure;
+  figure.panels.push_back(Panel{"p", "x", "y", {bars}});
+  save_png(figure, tmp.path() / "bars.png");
+  EXPECT_TRUE(fs::exists(tmp.path() / "bars.png"));
+  figure.panels[0].series[0].y_high.pop_back();
+  EXPECT_THROW(save_png(figure, tmp.path() / "never.png"), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(tmp.path() / "never.png"));
+}
+
 }  // namespace
 }  // namespace eyehand::protocols

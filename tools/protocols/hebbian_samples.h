@@ -31,6 +31,13 @@ struct SampleSet {
 void write_samples_csv(const std::filesystem::path& file, const SampleSet& samples,
                        const Eigen::MatrixXd* sensory01 = nullptr, const Eigen::MatrixXd* motor01 = nullptr);
 
+// Reads a file write_samples_csv wrote (raw columns only): the header is stamp_s, group, then
+// `sensory_columns` sensory and `motor_columns` motor names; any further columns (the
+// normalised ones) are ignored. Throws std::runtime_error naming the file (and the line) when
+// it is missing or unreadable, the header is not such a header, a field is not a finite
+// number, a row is short, or there are no rows.
+SampleSet read_samples_csv(const std::filesystem::path& file, int sensory_columns = 3, int motor_columns = 2);
+
 // Writes `text` to `file` through a temporary file and a rename, so that a reader never
 // sees half a file. Throws std::runtime_error naming the file.
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);

@@ -63,15 +63,25 @@ void write_panel(std::ostream& script, const Panel& panel, const fs::path& dir, 
     std::ofstream out(data);
     out.imbue(std::locale::classic());  // gnuplot reads '.' decimals, whatever the host's locale
     out.precision(10);
-    for (std::size_t i = 0; i < series.x.size(); ++i) out << series.x[i] << ' ' << series.y[i] << '\n';
+    const bool bars = !series.y_low.empty() || !series.y_high.empty();
+    if (bars && (series.y_low.size() != series.y.size() || series.y_high.size() != series.y.size()))
+      throw std::invalid_argument("plot: series '" + series.title + "' has " + std::to_string(series.y.size()) +
+                                  " y values but " + std::to_string(series.y_low.size()) + " lower and " +
+                                  std::to_string(series.y_high.size()) + " upper bounds");
+    for (std::size_t i = 0; i < series.x.size(); ++i) {
+      out << series.x[i] << ' ' << series.y[i];
+      if (bars) out << ' ' << series.y_low[i] << ' ' << series.y_high[i];
+      out << '\n';
+    }
     if (series.x.empty()) out << "NaN NaN\n";  // gnuplot refuses an empty file
     out.close();
     if (!out) throw std::runtime_error("plot: cannot write " + data.string());
     if (!first) script << ", ";
     first = false;
-    script << quoted(data.string()) << " using 1:2 with " << series.style;
-    if (series.style == "points") script << " pt 7 ps 0.4";
-    if (series.style == "boxes") script << " fs solid 0.5";
+    if (bars) script << quoted(data.string()) << " using 1:2:3:4 with yerrorbars pt 7 ps 0.8";
+    else script << quoted(data.string()) << " using 1:2 with " << series.style;
+    if (!bars && series.style == "points") script << " pt 7 ps 0.4";
+    if (!bars && series.style == "boxes") script << " fs solid 0.5";
     if (!series.color.empty()) script << " lc rgb " << quoted(series.color);
     if (series.title.empty()) script << " notitle";  // no empty key entries
     else script << " title " << quoted(series.title);

@@ -15,6 +15,9 @@ struct Series {
   // gnuplot style: "lines", "points", "linespoints", "boxes" (histograms), "impulses".
   std::string style = "lines";
   std::string color = {};  // gnuplot colour name or "#rrggbb"; empty: automatic
+  // Optional interval per point (both as long as y): drawn as vertical error bars from
+  // y_low to y_high, with the style's points.
+  std::vector<double> y_low = {}, y_high = {};
 };
 
 struct Panel {
