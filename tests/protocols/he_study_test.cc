@@ -120,6 +120,15 @@ TEST(HeStudy, SkewResampleDrawsWithTheStatedWeights) {
     const double se = std::sqrt(expected * (1 - expected) / draws);
     EXPECT_NEAR(share, expected, 4 * se) << "k = " << k;
   }
+  // Another set weighted over this one's range: x0 = 2 is z = 1, x0 = -1 is z = 0, x0 = 3.5 is
+  // z = 1.5, so weights 9, 1 and 27 relative to z = 0 at k = ln 9.
+  SampleSet other = s;
+  other.sensory(0, 0) = 2.0;
+  other.sensory(1, 0) = -1.0;
+  other.sensory(2, 0) = 3.5;
+  const std::vector<double> wf = skew_weights_for(s, other, 0, std::log(9.0));
+  EXPECT_NEAR(wf[0] / wf[1], 9.0, 1e-9);
+  EXPECT_NEAR(wf[2] / wf[1], 27.0, 1e-9);
   // The same seed, the same draws.
   EXPECT_EQ(skew_resample(s, 0, 2.0, 100, 9).motor, skew_resample(s, 0, 2.0, 100, 9).motor);
   EXPECT_THROW(skew_weights(s, 1, 1.0), std::invalid_argument);  // no spread

@@ -151,5 +151,22 @@ TEST(PairedBootstrap, IntervalsSayWhetherTheDifferenceIsReal) {
   EXPECT_THROW(paired_bootstrap_rmse(good, bad, actual, 500, 7, {1, 2}), std::invalid_argument);
 }
 
+// Weights of 1 on some rows and 0 on the others score exactly those rows: the observed
+// difference is the unweighted one of the kept rows, by hand.
+TEST(Metrics, WeightedPairedBootstrapScoresTheWeightedRows) {
+  Eigen::MatrixXd a(4, 1), b(4, 1), actual(4, 1);
+  a << 1, 2, 10, 10;
+  b << 0, 0, 0, 0;
+  actual << 0, 0, 0, 0;
+  const PairedDifference d = paired_bootstrap_rmse(a, b, actual, 50, 1, {}, {1.0, 1.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(d.observed[0], std::sqrt((1.0 + 4.0) / 2.0));
+  const PairedDifference doubled = paired_bootstrap_rmse(a, b, actual, 50, 1, {}, {2.0, 2.0, 2.0, 2.0});
+  const PairedDifference plain = paired_bootstrap_rmse(a, b, actual, 50, 1);
+  EXPECT_DOUBLE_EQ(doubled.observed[0], plain.observed[0]);  // only ratios of weights count
+  EXPECT_DOUBLE_EQ(doubled.lo[0], plain.lo[0]);
+  EXPECT_THROW(paired_bootstrap_rmse(a, b, actual, 50, 1, {}, {1.0, -1.0, 1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(paired_bootstrap_rmse(a, b, actual, 50, 1, {}, {1.0}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace eyehand::protocols

@@ -87,6 +87,16 @@ std::vector<double> skew_weights(const SampleSet& samples, int column, double k)
   return w;
 }
 
+std::vector<double> skew_weights_for(const SampleSet& reference, const SampleSet& target, int column, double k) {
+  skew_weights(reference, column, k);  // the same checks
+  he_require_column(target, column, "skew_weights_for");
+  const double lo = reference.sensory.col(column).minCoeff(), hi = reference.sensory.col(column).maxCoeff();
+  std::vector<double> w(target.sensory.rows());
+  for (Eigen::Index i = 0; i < target.sensory.rows(); ++i)
+    w[i] = std::exp(k * ((target.sensory(i, column) - lo) / (hi - lo) - 1.0));
+  return w;
+}
+
 SampleSet skew_resample(const SampleSet& samples, int column, double k, int n, std::uint64_t seed) {
   if (n < 1) throw std::invalid_argument("skew_resample: n must be positive");
   const std::vector<double> w = skew_weights(samples, column, k);
@@ -140,7 +150,7 @@ void HeStudyConfig::validate() const {
 
 HeStudyCondition run_he_condition(const SampleSet& train, const SampleSet& test, const learner::HebbianConfig& network,
                                   bool sweep, const learner::SweepOptions& sweep_options, int bootstrap_resamples,
-                                  std::uint64_t bootstrap_seed) {
+                                  std::uint64_t bootstrap_seed, const std::vector<double>& test_weights) {
   // The motor range is the training samples' joint range (the experiment uses its rig roles'
   // range, which these folders do not record), the same for both allocations and all folds.
   const learner::LinearScaler motor_range = learner::LinearScaler::fit(train.motor);
@@ -155,6 +165,23 @@ HeStudyCondition run_he_condition(const SampleSet& train, const SampleSet& test,
   c.he_rmse = he.rmse;
   c.uniform_rmse = uniform.rmse;
   c.difference = paired_bootstrap_rmse(he.predicted, uniform.predicted, test.motor, bootstrap_resamples, bootstrap_seed);
+  if (!test_weights.empty()) {
+    auto weighted_rmse = [&](const Eigen::MatrixXd& predicted) {
+      const Eigen::ArrayXXd sq = (predicted - test.motor).array().square();
+      Eigen::VectorXd out = Eigen::VectorXd::Zero(sq.cols());
+      double total = 0;
+      for (Eigen::Index r = 0; r < sq.rows(); ++r) {
+        out += test_weights.at(r) * sq.row(r).transpose().matrix();
+        total += test_weights[r];
+      }
+      return Eigen::VectorXd((out / total).cwiseSqrt());
+    };
+    c.weighted = true;
+    c.he_rmse_weighted = weighted_rmse(he.predicted);
+    c.uniform_rmse_weighted = weighted_rmse(uniform.predicted);
+    c.difference_weighted = paired_bootstrap_rmse(he.predicted, uniform.predicted, test.motor, bootstrap_resamples,
+                                                  bootstrap_seed, {}, test_weights);
+  }
   c.he_params = he.network->shape().config;
   c.uniform_params = uniform.network->shape().config;
   return c;
@@ -172,6 +199,7 @@ HeStudyResult run_he_study(const std::vector<StudySamples>& folders, const HeStu
     SampleSet quantised_test;  // quantisation: the test readings rounded too
     learner::HebbianConfig network;
     learner::SweepOptions sweep;
+    std::vector<double> test_weights = {};
   };
   std::vector<Job> jobs;
   const StudySamples& first = folders.front();
@@ -182,7 +210,8 @@ HeStudyResult run_he_study(const std::vector<StudySamples>& folders, const HeStu
     const double k = config.skews[i];
     jobs.push_back({"skew", first.label, "k = " + he_format(k), k,
                     skew_resample(first.train, config.skew_column, k, first.train.size(), config.seed + 1000 + i),
-                    &first.test, {}, config.network, config.sweep_options});
+                    &first.test, {}, config.network, config.sweep_options,
+                    skew_weights_for(first.train, first.test, config.skew_column, k)});
   }
   for (int n : config.neurons) {
     Job job{"neurons", first.label, "N = " + std::to_string(n), static_cast<double>(n), first.train, &first.test, {},
@@ -212,7 +241,7 @@ HeStudyResult run_he_study(const std::vector<StudySamples>& folders, const HeStu
     if (bar) bar->update(static_cast<std::int64_t>(j), job.factor + " " + job.level);
     const SampleSet& test = job.test ? *job.test : job.quantised_test;
     HeStudyCondition c = run_he_condition(job.train, test, job.network, config.sweep, job.sweep,
-                                          config.bootstrap_resamples, config.seed + j);
+                                          config.bootstrap_resamples, config.seed + j, job.test_weights);
     c.factor = job.factor;
     c.samples = job.samples;
     c.level = job.level;
@@ -251,6 +280,15 @@ nlohmann::json he_study_metrics(const HeStudyResult& result, const HeStudyConfig
     std::vector<double> relative(c.he_rmse.size());
     for (Eigen::Index i = 0; i < c.he_rmse.size(); ++i) relative[i] = c.he_rmse[i] / c.uniform_rmse[i] - 1.0;
     r["he_relative_to_uniform"] = relative;
+    if (c.weighted)
+      r["test_weighted_as_training"] = {{"he_rmse_deg", he_degrees(c.he_rmse_weighted)},
+                                        {"uniform_rmse_deg", he_degrees(c.uniform_rmse_weighted)},
+                                        {"he_minus_uniform_deg",
+                                         {{"observed", he_degrees(c.difference_weighted.observed)},
+                                          {"ci95_lo", he_degrees(c.difference_weighted.lo)},
+                                          {"ci95_hi", he_degrees(c.difference_weighted.hi)},
+                                          {"significant", {c.difference_weighted.significant(0),
+                                                           c.difference_weighted.significant(1)}}}}};
     for (const auto& [tag, p] : {std::pair{"he_params", &c.he_params}, std::pair{"uniform_params", &c.uniform_params}})
       r[tag] = {{"neurons_per_dim", p->neurons_per_dim}, {"sigma", p->sigma}, {"eta", p->eta},
                 {"training_weight", p->training_weight}};

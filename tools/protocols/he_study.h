@@ -41,6 +41,10 @@ StudySamples load_study_samples(const std::filesystem::path& dir);
 // sparsest). Normalised to sum to 1. Throws std::invalid_argument for a bad column, an empty
 // set, or a column with no spread.
 std::vector<double> skew_weights(const SampleSet& samples, int column, double k);
+// The same weights exp(k z) for the rows of `target`, z over `reference`'s range of the column
+// (so a test set can be weighted as the training set was skewed); not normalised, z may
+// leave [0, 1]. Throws as skew_weights (for `reference`).
+std::vector<double> skew_weights_for(const SampleSet& reference, const SampleSet& target, int column, double k);
 // Draws `n` samples with replacement with those weights (from `seed`) and keeps them in
 // their original order (the sweep's folds are contiguous runs of the trajectory, and the
 // network learns online in this order). Throws as skew_weights, and for n < 1.
@@ -80,6 +84,11 @@ struct HeStudyCondition {
   Eigen::VectorXd he_rmse, uniform_rmse;  // per joint, rad
   PairedDifference difference;             // HE - uniform, rad
   learner::HebbianConfig he_params, uniform_params;  // the sweep's choices
+  // With test weights (skew): the same three scores with the test poses weighted, i.e. for
+  // test poses distributed as the training set (importance weighting).
+  bool weighted = false;
+  Eigen::VectorXd he_rmse_weighted, uniform_rmse_weighted;
+  PairedDifference difference_weighted;
 };
 
 struct HeStudyResult {
@@ -89,10 +98,11 @@ struct HeStudyResult {
 };
 
 // Trains HE and uniform on `train` (sweep on `train` only), scores both on `test` and
-// bootstraps the difference over test samples from `bootstrap_seed`.
+// bootstraps the difference over test samples from `bootstrap_seed`; with `test_weights`
+// (one a test row) also the weighted scores.
 HeStudyCondition run_he_condition(const SampleSet& train, const SampleSet& test, const learner::HebbianConfig& network,
                                   bool sweep, const learner::SweepOptions& sweep_options, int bootstrap_resamples,
-                                  std::uint64_t bootstrap_seed);
+                                  std::uint64_t bootstrap_seed, const std::vector<double>& test_weights = {});
 
 // Every condition: each folder as collected (factor "rig"), then skew, neurons, lag and
 // quantisation on the first folder. Progress bars on a terminal when config.progress.

@@ -54,6 +54,26 @@ void he_table(std::ostream& md, const std::vector<const HeStudyCondition*>& rows
   md << "\n";
 }
 
+// The skew conditions with their test-weighted scores in place of the plain ones.
+std::vector<HeStudyCondition> he_weighted_copies(const std::vector<const HeStudyCondition*>& rows) {
+  std::vector<HeStudyCondition> out;
+  for (const HeStudyCondition* c : rows) {
+    if (!c->weighted) continue;
+    HeStudyCondition w = *c;
+    w.he_rmse = c->he_rmse_weighted;
+    w.uniform_rmse = c->uniform_rmse_weighted;
+    w.difference = c->difference_weighted;
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+std::vector<const HeStudyCondition*> he_pointers(const std::vector<HeStudyCondition>& v) {
+  std::vector<const HeStudyCondition*> out;
+  for (const HeStudyCondition& c : v) out.push_back(&c);
+  return out;
+}
+
 std::string he_report_text(const HeStudyResult& result, const HeStudyConfig& config) {
   std::ostringstream md;
   md << "# When histogram equalisation helps: stage 1, HE against uniform neurons\n\n";
@@ -85,6 +105,13 @@ std::string he_report_text(const HeStudyResult& result, const HeStudyConfig& con
       he_table(md, rows);
     } else {
       he_table(md, it->second);
+    }
+    const std::vector<HeStudyCondition> weighted = he_weighted_copies(it->second);
+    if (!weighted.empty()) {
+      md << "The same networks scored with each test pose weighted by the same exp(k z) (z over the collected training "
+            "pan range): the error on test poses distributed as the skewed training set, the case HE is meant for. "
+            "The bootstrap resamples test poses evenly and weights them the same way.\n\n";
+      he_table(md, he_pointers(weighted));
     }
   }
   md << "## Chosen hyper-parameters\n\n| factor | condition | HE sigma / eta / C | uniform sigma / eta / C |\n|---|---|---|---|\n";
@@ -142,7 +169,7 @@ void write_he_study_outputs(const HeStudyResult& result, const HeStudyConfig& co
   figure.title = "Stage 1: HE - uniform RMSE with 95 % paired bootstrap intervals (below 0: HE better)";
   figure.columns = 2;
   figure.width_px = 1200;
-  figure.height_px = 800;
+  figure.height_px = 1200;
   std::string rig_names;
   for (const HeStudyCondition* c : by_factor["rig"]) rig_names += (rig_names.empty() ? "" : ", ") + he_fixed(c->x, 0) + " " + c->samples;
   const std::vector<std::tuple<std::string, std::string, std::string>> panels{
@@ -150,8 +177,13 @@ void write_he_study_outputs(const HeStudyResult& result, const HeStudyConfig& co
       {"skew", "skewed training set, weight exp(k z)", "k"},
       {"neurons", "neurons per dimension", "N"},
       {"quantisation", "pan and tilt quantised", "step (deg)"}};
-  for (const auto& [factor, title, xlabel] : panels)
-    if (!by_factor[factor].empty()) figure.panels.push_back(he_factor_panel(by_factor[factor], title, xlabel));
+  for (const auto& [factor, title, xlabel] : panels) {
+    if (by_factor[factor].empty()) continue;
+    figure.panels.push_back(he_factor_panel(by_factor[factor], title, xlabel));
+    const std::vector<HeStudyCondition> weighted = he_weighted_copies(by_factor[factor]);
+    if (!weighted.empty())
+      figure.panels.push_back(he_factor_panel(he_pointers(weighted), title + ", test weighted the same way", xlabel));
+  }
   save_png(figure, out / "figures" / "he_minus_uniform.png");
   write_file_atomically(out / "report.md", he_report_text(result, config));
 }

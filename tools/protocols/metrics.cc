@@ -139,7 +139,7 @@ AffineFitResidual affine_fit_residual(const Eigen::MatrixXd& inputs, const Eigen
 
 PairedDifference paired_bootstrap_rmse(const Eigen::MatrixXd& pred_a, const Eigen::MatrixXd& pred_b,
                                        const Eigen::MatrixXd& actual, int resamples, std::uint64_t seed,
-                                       const std::vector<int>& groups) {
+                                       const std::vector<int>& groups, const std::vector<double>& weights) {
   const Eigen::Index n = actual.rows(), cols = actual.cols();
   if (n == 0 || pred_a.rows() != n || pred_b.rows() != n || pred_a.cols() != cols || pred_b.cols() != cols)
     throw std::invalid_argument("paired_bootstrap_rmse: predictions and actual values must have the same non-empty shape");
@@ -147,6 +147,11 @@ PairedDifference paired_bootstrap_rmse(const Eigen::MatrixXd& pred_a, const Eige
     throw std::invalid_argument("paired_bootstrap_rmse: " + std::to_string(groups.size()) + " groups for " +
                                 std::to_string(n) + " rows");
   if (resamples < 10) throw std::invalid_argument("paired_bootstrap_rmse: resamples = " + std::to_string(resamples) + " < 10");
+  if (!weights.empty() && static_cast<Eigen::Index>(weights.size()) != n)
+    throw std::invalid_argument("paired_bootstrap_rmse: " + std::to_string(weights.size()) + " weights for " +
+                                std::to_string(n) + " rows");
+  for (double w : weights)
+    if (!(w >= 0) || !std::isfinite(w)) throw std::invalid_argument("paired_bootstrap_rmse: a weight is negative or not finite");
   // The units resampled: single rows, or the rows of each group.
   std::vector<std::vector<Eigen::Index>> units;
   if (groups.empty()) {
@@ -162,9 +167,10 @@ PairedDifference paired_bootstrap_rmse(const Eigen::MatrixXd& pred_a, const Eige
     double count = 0;
     for (std::size_t u : picks)
       for (Eigen::Index r : units[u]) {
-        sa += err_a.row(r).transpose();
-        sb += err_b.row(r).transpose();
-        ++count;
+        const double w = weights.empty() ? 1.0 : weights[r];
+        sa += w * err_a.row(r).transpose();
+        sb += w * err_b.row(r).transpose();
+        count += w;
       }
     return Eigen::VectorXd((sa / count).sqrt() - (sb / count).sqrt());
   };

@@ -59,8 +59,10 @@ AffineFitResidual affine_fit_residual(const Eigen::MatrixXd& inputs, const Eigen
 // observed difference and the 2.5 % and 97.5 % percentiles of `resamples` resampled ones.
 // Without `groups` rows are resampled with replacement; with them whole groups are (a
 // cluster bootstrap: samples of one stage-2 origin are not independent of each other).
-// Draws come from `seed`. Throws std::invalid_argument on shape mismatches, no rows or
-// resamples < 10.
+// Draws come from `seed`. With `weights` (one a row, non-negative) every RMSE is weighted:
+// sqrt(sum w e^2 / sum w), the rows still resampled evenly (an importance-weighted score for a
+// test set drawn from another distribution than the one of interest). Throws
+// std::invalid_argument on shape mismatches, no rows, resamples < 10 or bad weights.
 struct PairedDifference {
   Eigen::VectorXd observed, lo, hi;
   // Whether the interval excludes zero, per column.
@@ -68,6 +70,6 @@ struct PairedDifference {
 };
 PairedDifference paired_bootstrap_rmse(const Eigen::MatrixXd& pred_a, const Eigen::MatrixXd& pred_b,
                                        const Eigen::MatrixXd& actual, int resamples, std::uint64_t seed,
-                                       const std::vector<int>& groups = {});
+                                       const std::vector<int>& groups = {}, const std::vector<double>& weights = {});
 
 }  // namespace eyehand::protocols
