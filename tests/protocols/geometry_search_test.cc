@@ -4,7 +4,9 @@
 // geometry says why.
 #include "model/kinematics.h"
 #include "rig/load.h"
+#include "tools/protocols/draws.h"
 #include "tools/protocols/geometry_report.h"
+#include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/geometry_search.h"
 #include "tools/protocols/hand_eye_loop.h"
 #include "tools/protocols/tracking.h"
@@ -43,9 +45,9 @@ GeometrySearchConfig small_config() {
   c.right_frame = "camera_right_optical_frame";
   c.train.origins = 6;
   c.train.samples_per_origin = 50;
-  c.test = c.train;
-  c.test.origins = 3;
-  c.test.seed = c.train.seed + 7919;
+  c.validation = c.train;
+  c.validation.origins = 3;
+  c.validation_seeds = {validation_seed(c.train.seed, 0)};
   c.sweep = false;
   return c;
 }
@@ -200,6 +202,63 @@ TEST(GeometrySearch, AnImpossibleGeometrySaysWhyAndBadInputNamesTheField) {
   EXPECT_THROW(search_geometry(model, rig::StereoSpec{}, bad), std::invalid_argument);
 }
 
+TEST(GeometrySearch, ASelectionNeverScoresOnATestDraw) {
+  // The search chooses the rig's geometry: scored on reproduce's stage-2 test set (the
+  // draws of a reported row) it would be selected on the test. Refused before any work,
+  // naming the selection.
+  const model::RobotModel model = model::load_urdf(test::kRigUrdf);
+  GeometrySearchConfig config = small_config();
+  config.candidates.push_back({Eigen::Vector3d(1.0, 1.4, 1.6), NAN, {}});
+  HebbianExperimentConfig reproduce = HebbianExperimentConfig::full();
+  reproduce.stage2.seed = 1 + 1;  // reproduce --seed 1
+  for (const std::uint64_t seed : {stage2_test_protocol(reproduce).seed, stage2_paper_test_protocol(reproduce).seed,
+                                   test_seed(config.train.seed, TestDraw::stage2)}) {
+    GeometrySearchConfig bad = config;
+    bad.validation_seeds.push_back(seed);  // one test draw among validation ones is enough
+    try {
+      search_geometry(model, rig::StereoSpec{}, bad);
+      FAIL() << "a test draw must be refused: " << seed;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("geometry search"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("test draw"), std::string::npos) << e.what();
+    }
+  }
+  // The old way, the training seed + 7919, is a training seed, not a validation draw: refused too.
+  GeometrySearchConfig old = config;
+  old.validation_seeds = {config.train.seed + 7919};
+  EXPECT_THROW(search_geometry(model, rig::StereoSpec{}, old), std::invalid_argument);
+  old.validation_seeds = {};
+  EXPECT_THROW(search_geometry(model, rig::StereoSpec{}, old), std::invalid_argument);
+}
+
+TEST(GeometrySearch, TiesWithinOneStandardErrorGoToTheLowestWorstSeed) {
+  auto result = [](std::vector<double> scores) {
+    GeometryResult r;
+    r.score_per_seed = std::move(scores);
+    return r;
+  };
+  GeometryResult unusable = result({0.1, 0.1, 0.1});
+  unusable.problem = "the head's post stands on the table";
+  // Means 1.00 (sd 0.1, se 0.0577), 1.03, 1.10; #2 is within one se of the best and has
+  // the lower worst seed (1.05 against 1.10), #3 is not tied.
+  const std::vector<GeometryResult> results{result({1.5, 1.6, 1.4}), result({0.9, 1.0, 1.1}),
+                                            result({1.01, 1.03, 1.05}), result({1.1, 1.1, 1.1}), unusable};
+  EXPECT_NEAR(paper_ratio(results[1]), 1.0, 1e-12);
+  EXPECT_NEAR(score_sd(results[1]), 0.1, 1e-12);
+  EXPECT_NEAR(worst_score(results[2]), 1.05, 1e-12);
+  EXPECT_TRUE(std::isinf(paper_ratio(results[4])));
+  const GeometryChoice c = choose_geometry(results);
+  EXPECT_EQ(c.best, 1);
+  EXPECT_NEAR(c.tie_limit, 1.0 + 0.1 / std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(c.tied, (std::vector<int>{2, 1}));
+  EXPECT_EQ(c.picked, 2);
+  EXPECT_EQ(c.preference, (std::vector<int>{2, 1, 3, 0}));
+  // The renderer's check: the first in the rule's order that passed.
+  EXPECT_EQ(chosen_geometry(c, {{0, 10, 10}, {2, 10, 5}, {1, 10, 10}}), 1);
+  EXPECT_EQ(chosen_geometry(c, {{2, 10, 10}, {1, 10, 10}}), 2);
+  EXPECT_EQ(chosen_geometry(c, {{4, 10, 10}}), -1);
+}
+
 TEST(GeometrySearch, TheReportHasEveryCandidateAndTheRigsOwnRow) {
   const model::RobotModel model = model::load_urdf(test::kRigUrdf);
   GeometrySearchConfig config = small_config();
@@ -218,6 +277,12 @@ TEST(GeometrySearch, TheReportHasEveryCandidateAndTheRigsOwnRow) {
   EXPECT_NE(text.find("## This rig"), std::string::npos);
   EXPECT_NE(text.find("| 0 | (1.00, 1.00, 1.55) | home |"), std::string::npos) << text;
   EXPECT_NE(text.find("## Checked in the renderer"), std::string::npos);
+  EXPECT_NE(text.find("## Tied within the seeds' noise"), std::string::npos) << text;
+  EXPECT_NE(text.find(kGeometryTieRule), std::string::npos);
+  std::ifstream metrics(dir.path() / "metrics.json");
+  const std::string json((std::istreambuf_iterator<char>(metrics)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"rule_pick\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"validation_seeds\""), std::string::npos) << json;
   EXPECT_TRUE(std::filesystem::file_size(dir.path() / "geometry.png") > 1000);
 }
 

@@ -11,15 +11,25 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace eyehand::protocols {
 namespace {
 
-TEST(ReachGain, TheChoiceIsMostSuccessesThenSmallestFinalDifference) {
+TEST(ReachGain, TheChoiceIsMostSuccessesThenTiesWithinAPixelToTheLargestGain) {
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(best_reach_gain({{1.0, 8, 0.4}, {0.5, 9, 2.0}, {0.25, 9, 1.0}}), 0.25);
-  EXPECT_EQ(best_reach_gain({{1.0, 3, 1.0}, {0.5, 3, 1.0}}), 1.0) << "a full tie keeps the first candidate";
+  EXPECT_EQ(kReachGainTiePx, 1.0);
+  EXPECT_EQ(best_reach_gain({{1.0, 8, 0.4}, {0.5, 9, 2.5}, {0.25, 9, 1.0}}), 0.25)
+      << "most successes first; 2.5 px is no tie with 1.0 px";
+  EXPECT_EQ(best_reach_gain({{1.0, 8, 0.4}, {0.5, 9, 2.0}, {0.25, 9, 1.0}}), 0.5) << "within 1 px: the larger gain";
+  // The default rig's seed-1 measurement: all five at 10 of 10, 0.01 px apart.
+  EXPECT_EQ(best_reach_gain({{1.0, 10, 0.70}, {0.75, 10, 0.69}, {0.5, 10, 0.71}, {0.35, 10, 0.70}, {0.25, 10, 0.70}}), 1.0)
+      << "a tie goes to the paper's whole step";
+  EXPECT_EQ(best_reach_gain({{0.5, 10, 1.5}, {0.75, 10, 0.4}, {1.0, 9, 0.2}}), 0.75);
+  EXPECT_EQ(best_reach_gain({{1.0, 3, 1.0}, {0.5, 3, 1.0}}), 1.0);
   EXPECT_EQ(best_reach_gain({{1.0, 0, inf}, {0.5, 0, 3.0}}), 0.5) << "a gain that never saw the hand loses";
+  EXPECT_EQ(best_reach_gain({{0.5, 0, inf}, {1.0, 0, inf}}), 1.0) << "none saw it: all tied";
   EXPECT_THROW(best_reach_gain({}), std::invalid_argument);
   ReachProtocol p;
   p.stage2_gain = 0;
@@ -74,8 +84,19 @@ TEST(ReachGain, ADampedStepApproachesWithoutTheWholeStepsOvershoot) {
   EXPECT_TRUE(std::isfinite(mean_final_px(damped)));
   EXPECT_LT(sign_flips(damped), sign_flips(whole)) << "the whole step overshoots: its differences alternate in sign";
 
-  // The choice on other targets: one row per candidate, in order.
-  const auto measured = measure_reach_gains(loop, nets.stage1, nets.stage2, protocol, {1.0, 0.5}, 2);
+  // The choice never reads a test target: given the test draw it refuses, naming itself,
+  // before the rig moves.
+  try {
+    measure_reach_gains(loop, nets.stage1, nets.stage2, reach_test_protocol(protocol), {1.0, 0.5});
+    FAIL() << "the reaching-gain selection must refuse the test targets";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("reaching-gain selection"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test draw"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(measure_reach_gains(loop, nets.stage1, nets.stage2, protocol, {1.0}), std::invalid_argument)
+      << "a training seed is no validation draw either";
+  // The choice on validation targets: one row per candidate, in order.
+  const auto measured = measure_reach_gains(loop, nets.stage1, nets.stage2, reach_validation_protocol(protocol, 2), {1.0, 0.5});
   ASSERT_EQ(measured.size(), 2u);
   EXPECT_EQ(measured[0].gain, 1.0);
   EXPECT_EQ(measured[1].gain, 0.5);

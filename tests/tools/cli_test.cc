@@ -293,6 +293,8 @@ TEST(Cli, GeometryNamesABadHoldAndReportsACheckedChoice) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(has(r.output, "this rig   head (1.00, 1.80, 1.60) m")) << r.output;
   EXPECT_TRUE(has(r.output, "renderer check #0")) << r.output;
+  EXPECT_TRUE(has(r.output, "scored on 3 validation seeds")) << r.output;
+  EXPECT_TRUE(has(r.output, "rule pick ")) << r.output;
   std::ifstream md(out / "summary.md");
   const std::string summary((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_TRUE(has(summary, "## Checked in the renderer")) << summary;

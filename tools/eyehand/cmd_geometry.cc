@@ -11,6 +11,7 @@
 #include "sim/render/renderer.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
+#include "tools/protocols/draws.h"
 #include "tools/protocols/geometry_report.h"
 #include "tools/protocols/progress.h"
 #include "tools/protocols/tracking.h"
@@ -36,7 +37,7 @@ struct GeometryArgs {
   bool force = false, quick = false, no_sweep = false;
   std::vector<double> head_x{0.2, 0.6, 1.0, 1.4, 1.8}, head_y{-1.0, -0.6, 0.2, 0.6, 1.0, 1.4, 1.8}, head_z{1.6, 2.0, 2.4};
   std::vector<std::string> hold{"arm_joint_5=0,90"};
-  int jobs = 1, check = 3, check_frames = 40;
+  int jobs = 1, check = 3, check_frames = 40, validation_seeds = 3;
   std::uint64_t seed = 2;
 };
 
@@ -133,9 +134,12 @@ int run_geometry(const GeometryArgs& a) {
   // as in the hand-eye loop; the candidates' held joints replace it again.
   const protocols::RigRoles roles = protocols::resolve_roles(*rig);
   protocols::geometry_config_from_roles(config, roles, *rig);
+  // Replicate k trains on seed + k and is scored on validation draw k of the seed: never on
+  // a test set (reproduce's stage-2 test sets are test draws, tools/protocols/draws.h).
   config.train.seed = a.seed;
-  config.test.seed = a.seed + 7919;  // as reproduce's stage-2 test set
-  config.test.origins = std::max(3, config.train.origins / 4);
+  config.validation = config.train;
+  config.validation.origins = std::max(3, config.train.origins / 4);  // as many as a test set has
+  for (int k = 0; k < a.validation_seeds; ++k) config.validation_seeds.push_back(protocols::validation_seed(a.seed, k));
   config.network.seed = a.seed + 1;
   config.sweep_options.seed = a.seed + 2;
   config.sweep = !a.no_sweep;
@@ -145,7 +149,7 @@ int run_geometry(const GeometryArgs& a) {
   if (a.jobs > 1) config.sweep_options.threads = 1;
   if (a.quick) {
     config.train.origins = 15;
-    config.test.origins = 4;
+    config.validation.origins = 4;
     config.sweep_options.grid.sigma = {0.035, 0.05, 0.075};
     config.sweep_options.grid.eta = {0.01, 0.1};
     config.sweep_options.grid.training_weight = {10.0};
@@ -162,16 +166,21 @@ int run_geometry(const GeometryArgs& a) {
   const auto results = protocols::search_geometry(model, spec, config, [&bar](long done, long) { bar->update(done); });
   bar->finish();
 
-  // The rig's own geometry, then candidates in rank order until --check of them pass
-  // the renderer's check (at most four times as many tried).
+  // The rig's own geometry, then candidates in the rule's order (the pick, the rest of the
+  // tied, the others by mean score) until --check of them pass the renderer's check (at
+  // most four times as many tried).
   std::vector<protocols::VisibilityCheck> checks;
   const auto order = protocols::rank_geometries(results);
+  const protocols::GeometryChoice choice = protocols::choose_geometry(results);
   if (a.check > 0) {
     checks.push_back(check_in_renderer(model, spec, config, results[0], 0, a.check_frames));
     int passed = 0, tried = 0;
-    for (int i : order) {
-      if (passed >= a.check || tried >= 4 * a.check || !results[i].usable()) break;
-      if (i == 0) continue;
+    for (int i : choice.preference) {
+      if (passed >= a.check || tried >= 4 * a.check) break;
+      if (i == 0) {
+        passed += checks.front().passed() ? 1 : 0;
+        continue;
+      }
       checks.push_back(check_in_renderer(model, spec, config, results[i], i, a.check_frames));
       ++tried;
       passed += checks.back().passed() ? 1 : 0;
@@ -180,18 +189,26 @@ int run_geometry(const GeometryArgs& a) {
   protocols::write_geometry_report(a.out, config, results, checks);
   auto line = [&](const char* label, int i) {
     const auto& r = results[i];
-    std::printf("%-10s %s: floor %.2f / %.2f deg, network %.2f / %.2f deg, wrong direction %.1f / %.1f %%%s%s\n", label,
-                r.candidate.label().c_str(), r.floor[0] * kDegPerRad, r.floor[1] * kDegPerRad, r.rmse[0] * kDegPerRad, r.rmse[1] * kDegPerRad,
-                100 * r.wrong_direction[0], 100 * r.wrong_direction[1], r.usable() ? "" : "; unusable: ",
-                r.problem.c_str());
+    std::printf("%-10s %s (#%d): floor %.2f / %.2f deg, network %.2f / %.2f deg, wrong direction %.1f / %.1f %%, "
+                "vs paper %.3f +- %.3f (worst seed %.3f)%s%s\n", label,
+                r.candidate.label().c_str(), i, r.floor[0] * kDegPerRad, r.floor[1] * kDegPerRad, r.rmse[0] * kDegPerRad, r.rmse[1] * kDegPerRad,
+                100 * r.wrong_direction[0], 100 * r.wrong_direction[1], protocols::paper_ratio(r), protocols::score_sd(r),
+                protocols::worst_score(r), r.usable() ? "" : "; unusable: ", r.problem.c_str());
   };
+  std::printf("scored on %d validation seeds; rule: %s\n", config.replicates(), protocols::kGeometryTieRule);
   line("this rig", 0);
   line("best", order.front());
+  if (choice.picked >= 0) {
+    std::printf("%zu tied (mean score <= %.3f):", choice.tied.size(), choice.tie_limit);
+    for (int i : choice.tied) std::printf(" #%d", i);
+    std::printf("\n");
+    line("rule pick", choice.picked);
+  }
   for (const auto& c : checks)
     std::printf("renderer check #%d: LED found in both eyes in %d of %d frames (largest error %.2f px)\n", c.index, c.seen,
                 c.frames, c.max_error_px);
-  const auto chosen = std::find_if(checks.begin(), checks.end(), [](const auto& c) { return c.index != 0 && c.passed(); });
-  if (chosen != checks.end()) line("chosen", chosen->index);
+  const int chosen = protocols::chosen_geometry(choice, checks);
+  if (chosen >= 0) line("chosen", chosen);
   std::printf("report: %s\n", (fs::path(a.out) / "summary.md").c_str());
   return 0;
 }
@@ -213,7 +230,12 @@ EYEHAND_REGISTER_COMMAND(
           ->check(integer_in(0, 100))->capture_default_str();
       app.add_option("--check-frames", a->check_frames, "frames drawn per checked candidate")
           ->check(integer_in(1, 10000))->capture_default_str();
-      app.add_option("--seed", a->seed, "seed of the origins, walks, network and sweep")->capture_default_str()->check(seed_value());
+      app.add_option("--seed", a->seed, "training seed of the first replicate (replicate k: seed + k) and the run seed the "
+                                        "validation draws derive from")->capture_default_str()->check(seed_value());
+      app.add_option("--validation-seeds", a->validation_seeds,
+                     "validation draws each candidate is scored on (one training replicate each); the choice among "
+                     "candidates within their noise follows the report's rule")
+          ->check(integer_in(1, 100))->capture_default_str();
       app.add_flag("--quick", a->quick, "15 training origins and a small sweep: seconds per candidate instead of more");
       app.add_flag("--no-sweep", a->no_sweep, "the network's default sigma, eta and C instead of the training-data sweep");
       return [a] { return run_geometry(*a); };

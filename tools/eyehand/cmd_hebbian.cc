@@ -232,7 +232,9 @@ int run_reach(const CommonOptions& o, const std::string& networks, int tests, pr
   config = protocols::with_roles(config, loop.roles());
   const auto viewer = watch(o, *rig, loop, "reach");
   std::optional<protocols::ProgressBar> b;
-  const auto trials = protocols::run_reaching(loop, stage1, stage2, config.reach, bar(b, "reaching", config.reach.tests));
+  // The reproduce run's test targets for this seed (reach_test_protocol).
+  const auto trials = protocols::run_reaching(loop, stage1, stage2, protocols::reach_test_protocol(config.reach),
+                                              bar(b, "reaching", config.reach.tests));
   b->finish();
   rig->deactivate();
   int successes = 0;

@@ -5,7 +5,9 @@
 #include "model/kinematics.h"
 #include "model/number_text.h"
 #include "model/units.h"
+#include "tools/protocols/draws.h"
 #include "tools/protocols/hebbian_experiment.h"
+#include "tools/protocols/paper_figures.h"
 #include "tools/protocols/metrics.h"
 #include "tools/protocols/trajectories.h"
 
@@ -154,7 +156,12 @@ void GeometrySearchConfig::validate() const {
   joints.validate();
   if (joints.home.empty()) throw std::invalid_argument("geometry search: joints.home is empty");
   train.validate();
-  test.validate();
+  validation.validate();
+  if (validation_seeds.empty()) throw std::invalid_argument("geometry search: no validation seeds");
+  for (int k = 0; k < replicates(); ++k) {
+    require_selection_draw(validation_seeds[k], "geometry search");
+    require_run_seed(train_protocol(k).seed, "geometry search: training seed");
+  }
   if (!(led_clearance_m >= 0)) throw std::invalid_argument("geometry search: led_clearance_m must be >= 0");
   if (!std::isfinite(table_top_m)) throw std::invalid_argument("geometry search: table_top_m is not finite");
   if (!(table_half_extent_m.array() >= 0).all() || !(post_clearance_m >= 0) || !(min_hand_distance_m >= 0))
@@ -162,6 +169,18 @@ void GeometrySearchConfig::validate() const {
   if (jobs < 1) throw std::invalid_argument("geometry search: jobs must be positive");
   network.validate();
   sweep_options.validate();
+}
+
+Stage2Protocol GeometrySearchConfig::train_protocol(int k) const {
+  Stage2Protocol p = train;
+  p.seed = train.seed + static_cast<std::uint64_t>(k);
+  return p;
+}
+
+Stage2Protocol GeometrySearchConfig::validation_protocol(int k) const {
+  Stage2Protocol p = validation;
+  p.seed = validation_seeds.at(static_cast<std::size_t>(k));
+  return p;
 }
 
 model::RobotModel place_head(const model::RobotModel& model, const std::string& head_mount,
@@ -309,7 +328,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> hand_pixels(const model::RobotModel&
 
 GeometryPoses geometry_poses(const model::RobotModel& model, const rig::StereoSpec& camera,
                              const GeometryCandidate& candidate, const GeometrySearchConfig& config, int count) {
-  const GeometrySamples g = geometry_samples(model, camera, candidate, config.test, config);
+  const GeometrySamples g = geometry_samples(model, camera, candidate, config.validation_protocol(0), config);
   GeometryPoses out{place_head(model, config.head_mount, config.optical_frame, candidate.head, g.head_yaw), {}};
   const model::Kinematics k(std::make_shared<model::RobotModel>(out.model));
   const PoseIndex p = pose_index(k, config);
@@ -339,37 +358,63 @@ GeometryResult evaluate(const model::RobotModel& model, const rig::StereoSpec& c
                         const GeometryCandidate& candidate, const GeometrySearchConfig& config) {
   GeometryResult r;
   r.candidate = candidate;
-  const GeometrySamples train = geometry_samples(model, camera, candidate, config.train, config);
-  const GeometrySamples test = geometry_samples(model, camera, candidate, config.test, config);
-  r.head_yaw = train.head_yaw;
-  r.problem = !train.problem.empty() ? train.problem : test.problem;
-  r.min_led_height_m = std::min(train.min_led_height_m, test.min_led_height_m);
-  r.max_tilt = std::max(train.max_tilt, test.max_tilt);
-  r.max_image_offset_px = std::max(train.max_image_offset_px, test.max_image_offset_px);
-  r.min_hand_distance_m = std::min(train.min_hand_distance_m, test.min_hand_distance_m);
-  if (train.samples.size() < 10 || test.samples.size() < 10) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const int n = config.replicates();
+  std::vector<GeometrySamples> train(n), validation(n);
+  r.min_led_height_m = r.min_hand_distance_m = std::numeric_limits<double>::infinity();
+  bool few = false;
+  for (int k = 0; k < n; ++k) {
+    train[k] = geometry_samples(model, camera, candidate, config.train_protocol(k), config);
+    validation[k] = geometry_samples(model, camera, candidate, config.validation_protocol(k), config);
+    for (const GeometrySamples* g : {&train[k], &validation[k]}) {
+      if (r.problem.empty()) r.problem = g->problem;
+      r.min_led_height_m = std::min(r.min_led_height_m, g->min_led_height_m);
+      r.max_tilt = std::max(r.max_tilt, g->max_tilt);
+      r.max_image_offset_px = std::max(r.max_image_offset_px, g->max_image_offset_px);
+      r.min_hand_distance_m = std::min(r.min_hand_distance_m, g->min_hand_distance_m);
+      few = few || g->samples.size() < 10;
+    }
+  }
+  r.head_yaw = train[0].head_yaw;
+  if (few) {
     if (r.problem.empty()) r.problem = "too few samples";
     return r;
   }
-  const AffineFitResidual floor = affine_fit_residual(train.samples.sensory, train.samples.motor, train.samples.group);
-  r.floor = floor.global;
-  r.floor_per_origin = floor.per_group;
+  r.floor = r.floor_per_origin = Eigen::Vector2d::Zero();
+  for (int k = 0; k < n; ++k) {
+    const AffineFitResidual floor = affine_fit_residual(train[k].samples.sensory, train[k].samples.motor, train[k].samples.group);
+    r.floor += floor.global / n;
+    r.floor_per_origin += floor.per_group / n;
+  }
   if (!r.problem.empty()) {  // no network for a geometry a real run could not use
-    r.rmse = r.wrong_direction = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    r.rmse = r.wrong_direction = Eigen::Vector2d::Constant(nan);
     return r;
   }
   const double offset = config.train.motion.max_offset;
   const auto range =
       learner::LinearScaler::from_range(Eigen::Vector2d::Constant(-offset), Eigen::Vector2d::Constant(offset));
-  const AllocationResult net = train_allocation(train.samples, config.network, learner::Allocation::histogram_equalised,
-                                                config.sweep, config.sweep_options, range);
-  const Eigen::MatrixXd predicted = net.network->predict_rows(test.samples.sensory);
-  r.rmse = rmse(predicted, test.samples.motor);
-  r.wrong_direction = wrong_direction_ratio(predicted, test.samples.motor, config.wrong_direction_threshold);
-  const learner::HebbianConfig& used = net.network->shape().config;
-  r.sigma = used.sigma;
-  r.eta = used.eta;
-  r.training_weight = used.training_weight;
+  r.rmse = r.wrong_direction = Eigen::Vector2d::Zero();
+  for (int k = 0; k < n; ++k) {
+    learner::HebbianConfig network = config.network;
+    network.seed += static_cast<std::uint64_t>(k);
+    learner::SweepOptions sweep = config.sweep_options;
+    sweep.seed += static_cast<std::uint64_t>(k);
+    const AllocationResult net = train_allocation(train[k].samples, network, learner::Allocation::histogram_equalised,
+                                                  config.sweep, sweep, range);
+    const Eigen::MatrixXd predicted = net.network->predict_rows(validation[k].samples.sensory);
+    const Eigen::Vector2d e = rmse(predicted, validation[k].samples.motor);
+    r.rmse_per_seed.push_back(e);
+    r.score_per_seed.push_back(std::max(e[0] * kDegPerRad / kPaperStage2RmseDeg[0], e[1] * kDegPerRad / kPaperStage2RmseDeg[1]));
+    r.rmse += e / n;
+    r.wrong_direction +=
+        wrong_direction_ratio(predicted, validation[k].samples.motor, config.wrong_direction_threshold) / n;
+    if (k == 0) {
+      const learner::HebbianConfig& used = net.network->shape().config;
+      r.sigma = used.sigma;
+      r.eta = used.eta;
+      r.training_weight = used.training_weight;
+    }
+  }
   return r;
 }
 

@@ -5,8 +5,12 @@
 // the workspace. For each candidate geometry this builds stage-2 samples by exact
 // kinematics and an ideal pinhole (the head fixating the hand at each origin exactly),
 // then measures the best single affine map's error (the floor any one map keeps) and the
-// paper's network trained and tested on them, and what hurts a real run: the hand below
+// paper's network trained and scored on them, and what hurts a real run: the hand below
 // the table top, the LED leaving an image, the head out of its tilt range.
+//
+// The search is a selection: it scores every candidate on validation draws only
+// (tools/protocols/draws.h), several of them, one training draw each, so that the choice
+// among candidates within the seeds' noise can follow a stated rule (geometry_report.h).
 #pragma once
 
 #include "learner/hebbian_network.h"
@@ -47,8 +51,18 @@ struct GeometryCandidate {
 struct GeometrySearchConfig {
   std::vector<GeometryCandidate> candidates;
   ExperimentJoints joints;      // which joints stage 2 moves, the home posture
-  Stage2Protocol train;         // origins, samples per origin, range, offsets, seed
-  Stage2Protocol test;          // the same with its own seed and origin count
+  // Origins, samples per origin, range, offsets; replicate k trains on train.seed + k (a
+  // training seed: below 2^62).
+  Stage2Protocol train;
+  // The samples each candidate is scored on: the same with its own origin count; replicate
+  // k draws them from validation_seeds[k] (validation.seed is not used). Every one must be a
+  // validation draw (require_selection_draw): never a test set's.
+  Stage2Protocol validation;
+  std::vector<std::uint64_t> validation_seeds;
+  // Replicate k's training protocol, network and sweep seeds (train.seed + k, ...).
+  Stage2Protocol train_protocol(int k) const;
+  Stage2Protocol validation_protocol(int k) const;
+  int replicates() const { return static_cast<int>(validation_seeds.size()); }
   // From the rig's roles (geometry_config_from_roles): the arm group's joints (the order
   // of joints.home), the fixed joint placing the head, the hand marker, the cyclopean and
   // the two eyes' optical frames.
@@ -85,11 +99,16 @@ struct GeometryResult {
   double max_image_offset_px = 0;  // farthest the hand got from an image centre
   Eigen::Vector2d floor{0, 0};     // RMSE (rad) of the best single affine map, training samples
   Eigen::Vector2d floor_per_origin{0, 0};  // the same with one map per origin
-  // The paper's HE network on the test samples (rad), and the fraction of them with the
-  // wrong direction; NaN for an unusable candidate, which is not trained.
+  // The paper's HE network on the validation samples (rad), and the fraction of them with
+  // the wrong direction: means over the replicates; NaN for an unusable candidate, which is
+  // not trained.
   Eigen::Vector2d rmse{0, 0};
   Eigen::Vector2d wrong_direction{0, 0};
-  double sigma = 0, eta = 0, training_weight = 0;  // the network's (swept) parameters
+  // Per replicate (one per validation seed): the RMSE (rad) and the score, the larger of
+  // the two joints' RMSE over the paper's (geometry_report.h: paper_ratio is their mean).
+  std::vector<Eigen::Vector2d> rmse_per_seed;
+  std::vector<double> score_per_seed;
+  double sigma = 0, eta = 0, training_weight = 0;  // the network's (swept) parameters, replicate 0
   bool usable() const { return problem.empty(); }
 };
 
@@ -137,8 +156,8 @@ struct GeometryPose {
   Eigen::Vector2d left{0, 0}, right{0, 0};
 };
 
-// The placed model, and `count` poses spread over the test protocol's samples (each a
-// test origin or an offset from it).
+// The placed model, and `count` poses spread over the first validation draw's samples
+// (each an origin or an offset from it).
 struct GeometryPoses {
   model::RobotModel model;
   std::vector<GeometryPose> poses;

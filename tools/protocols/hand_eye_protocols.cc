@@ -1,4 +1,5 @@
 #include "tools/protocols/hand_eye_protocols.h"
+#include "tools/protocols/draws.h"
 #include "tools/protocols/require.h"
 
 #include <cmath>
@@ -105,7 +106,7 @@ SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol,
   protocol.validate();
   loop.search_target(false);  // the hand LED only
   SampleSet samples = stage1_samples(protocol.test_poses);
-  std::mt19937_64 rng(protocol.seed ^ 0x5eed5eed5eedULL);
+  std::mt19937_64 rng(test_seed(protocol.seed, TestDraw::stage1_poses));  // a test draw (draws.h)
   loop.follow(vision::Led::kRed);
   for (int k = 0; k < protocol.test_poses; ++k) {
     const Eigen::Vector2d q = uniform_in_box(protocol.motion.lower, protocol.motion.upper, rng);

@@ -34,7 +34,8 @@ struct Stage1Protocol {
 // vergence.
 SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {},
                                   SampleSet* as_read = nullptr);
-// Stage-1 evaluation: random static poses in the motion's range, each fixated.
+// Stage-1 evaluation: random static poses in the motion's range, each fixated, drawn from
+// test_seed(protocol.seed, TestDraw::stage1_poses): the test draw of the run seed (draws.h).
 SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {});
 
 struct Stage2Protocol {

@@ -1,5 +1,6 @@
 #include "tools/protocols/hebbian_experiment.h"
 
+#include "tools/protocols/draws.h"
 #include "tools/protocols/hebbian_report.h"
 #include "tools/protocols/metrics.h"
 #include "tools/protocols/paper_figures.h"
@@ -8,6 +9,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -207,7 +209,18 @@ nlohmann::json metrics_of(const HebbianExperimentResult& r, const HebbianExperim
                         {"mean_final_px", std::isfinite(g.mean_final_px) ? nlohmann::json(g.mean_final_px) : nlohmann::json()}});
     m["reach_damped"]["gain_choice"] = choice;
     m["reach_damped"]["gain_choice_trials"] = config.reach_gain_trials;
+    m["reach_damped"]["gain_tie_px"] = kReachGainTiePx;
   }
+  // Which seed every draw came from, by role (tools/protocols/draws.h): the test sets are
+  // test draws, the gain's choice a validation draw; as JSON strings, being 64-bit.
+  auto& draws = m["draws"];
+  draws["training"] = {{"stage1", std::to_string(config.stage1.seed)}, {"stage2", std::to_string(config.stage2.seed)}};
+  draws["test"] = {{"stage1_poses", std::to_string(test_seed(config.stage1.seed, TestDraw::stage1_poses))},
+                   {"stage2", std::to_string(stage2_test_protocol(config).seed)},
+                   {"stage2_paper", std::to_string(stage2_paper_test_protocol(config).seed)},
+                   {"reach_targets", std::to_string(reach_test_protocol(config.reach).seed)}};
+  if (!r.reach_gains.empty())
+    draws["validation"] = {{"reach_gain", std::to_string(reach_validation_protocol(config.reach, config.reach_gain_trials).seed)}};
   m["timing"]["wall_s"] = r.wall_s;
   m["timing"]["control_ticks"] = r.control_ticks;
   m["timing"]["region_frames"] = r.region_frames;
@@ -257,6 +270,9 @@ void HebbianExperimentConfig::validate() const {
   for (double g : reach_gains)
     if (!(g > 0 && g <= 1)) throw std::invalid_argument("reach_gains: " + std::to_string(g) + " is not in (0, 1]");
   if (!reach_gains.empty() && reach_gain_trials < 1) throw std::invalid_argument("reach_gain_trials must be positive");
+  require_run_seed(stage1.seed, "stage1.seed");
+  require_run_seed(stage2.seed, "stage2.seed");
+  require_run_seed(reach.seed, "reach.seed");
   if (stage2_paper_origins < 0) throw std::invalid_argument("stage2_paper_origins must not be negative");
   if (stage2_conditioned_neurons != 0 && (stage2_conditioned_neurons < 2 || stage2_conditioned_neurons > 40))
     throw std::invalid_argument("stage2_conditioned_neurons: " + std::to_string(stage2_conditioned_neurons) +
@@ -304,8 +320,29 @@ learner::LinearScaler stage2_motor_range(const HebbianExperimentConfig& config) 
 Stage2Protocol stage2_test_protocol(const HebbianExperimentConfig& config) {
   Stage2Protocol test = config.stage2;
   test.origins = std::max(3, config.stage2.origins / 4);
-  test.seed = config.stage2.seed + 7919;
+  test.seed = test_seed(config.stage2.seed, TestDraw::stage2);
   return test;
+}
+
+Stage2Protocol stage2_paper_test_protocol(const HebbianExperimentConfig& config) {
+  Stage2Protocol paper = config.stage2;
+  paper.origins = config.stage2_paper_origins;
+  paper.samples_per_origin = 200;
+  paper.seed = test_seed(config.stage2.seed, TestDraw::stage2_paper);
+  return paper;
+}
+
+ReachProtocol reach_test_protocol(const ReachProtocol& reach) {
+  ReachProtocol test = reach;
+  test.seed = test_seed(reach.seed, TestDraw::reach_targets);
+  return test;
+}
+
+ReachProtocol reach_validation_protocol(const ReachProtocol& reach, int trials) {
+  ReachProtocol validation = reach;
+  validation.tests = trials;
+  validation.seed = validation_seed(reach.seed, 0);
+  return validation;
 }
 
 void fit_and_evaluate(StageResult& stage, const learner::HebbianConfig& base, bool sweep,
@@ -358,12 +395,11 @@ SampleSet with_origin_posture(const SampleSet& samples) {
 }
 
 std::vector<ReachGainTrial> measure_reach_gains(HandEyeLoop& loop, const learner::HebbianNetwork& stage1,
-                                                const learner::HebbianNetwork& stage2, ReachProtocol protocol,
-                                                const std::vector<double>& gains, int trials) {
-  if (gains.empty()) throw std::invalid_argument("measure_reach_gains: no candidate gains");
-  if (trials < 1) throw std::invalid_argument("measure_reach_gains: trials must be positive");
-  protocol.tests = trials;
-  protocol.seed = protocol.seed + 104729;  // training-side targets: never the test's draw
+                                                const learner::HebbianNetwork& stage2, const ReachProtocol& given,
+                                                const std::vector<double>& gains) {
+  require_selection_draw(given.seed, "reaching-gain selection");
+  if (gains.empty()) throw std::invalid_argument("reaching-gain selection: no candidate gains");
+  ReachProtocol protocol = given;
   std::vector<ReachGainTrial> out;
   for (double gain : gains) {
     protocol.stage2_gain = gain;
@@ -386,10 +422,18 @@ std::vector<ReachGainTrial> measure_reach_gains(HandEyeLoop& loop, const learner
 
 double best_reach_gain(const std::vector<ReachGainTrial>& measured) {
   if (measured.empty()) throw std::invalid_argument("best_reach_gain: nothing measured");
-  const ReachGainTrial* best = &measured.front();
+  int most = measured.front().successes;
+  for (const ReachGainTrial& g : measured) most = std::max(most, g.successes);
+  double smallest = std::numeric_limits<double>::infinity();
   for (const ReachGainTrial& g : measured)
-    if (g.successes > best->successes || (g.successes == best->successes && g.mean_final_px < best->mean_final_px))
-      best = &g;
+    if (g.successes == most) smallest = std::min(smallest, g.mean_final_px);
+  const ReachGainTrial* best = nullptr;
+  for (const ReachGainTrial& g : measured) {
+    if (g.successes != most) continue;
+    // Tied: within kReachGainTiePx of the smallest (every one, when none saw the hand).
+    const bool tied = std::isinf(smallest) || g.mean_final_px <= smallest + kReachGainTiePx;
+    if (tied && (!best || g.gain > best->gain)) best = &g;
+  }
   return best->gain;
 }
 
@@ -466,17 +510,18 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
   {
     std::optional<ProgressBar> bar;
     if (bars) bar.emplace("reaching", config.reach.tests);
-    result.reach = run_reaching(loop, *result.stage1.he.network, *result.stage2.he.network, config.reach,
-                                bar_for(bar ? &*bar : nullptr));
+    result.reach = run_reaching(loop, *result.stage1.he.network, *result.stage2.he.network,
+                                reach_test_protocol(config.reach), bar_for(bar ? &*bar : nullptr));
   }
   phase_done("reach");
 
   // Ours: the damped step, its gain chosen on other targets than the test's.
   if (!config.reach_gains.empty()) {
-    result.reach_gains = measure_reach_gains(loop, *result.stage1.he.network, *result.stage2.he.network, config.reach,
-                                             config.reach_gains, config.reach_gain_trials);
+    result.reach_gains = measure_reach_gains(loop, *result.stage1.he.network, *result.stage2.he.network,
+                                             reach_validation_protocol(config.reach, config.reach_gain_trials),
+                                             config.reach_gains);
     result.reach_gain = best_reach_gain(result.reach_gains);
-    ReachProtocol damped = config.reach;
+    ReachProtocol damped = reach_test_protocol(config.reach);
     damped.stage2_gain = result.reach_gain;
     std::optional<ProgressBar> bar;
     if (bars) bar.emplace("reaching, damped step", config.reach.tests);
@@ -487,10 +532,7 @@ HebbianExperimentResult run_hebbian_experiment(rig::Rig& rig, const HebbianExper
 
   // After the reaching runs, so that they start from where they always did.
   if (config.stage2_paper_origins > 0) {
-    Stage2Protocol paper = config.stage2;
-    paper.origins = config.stage2_paper_origins;
-    paper.samples_per_origin = 200;
-    paper.seed = config.stage2.seed + 104729;
+    const Stage2Protocol paper = stage2_paper_test_protocol(config);
     result.stage2_paper_test = with_progress(bars, "stage 2: the paper's test", static_cast<long>(paper.origins) * 200,
                                              [&](const Progress& p) { return collect_stage2(loop, paper, p); });
     result.stage2_paper_origins = per_origin(

@@ -18,10 +18,12 @@ struct HebbianExperimentConfig {
   HandEyeConfig hand_eye;
   Stage1Protocol stage1;
   Stage2Protocol stage2;
-  ReachProtocol reach;  // the test targets, with the paper's whole step (stage2_gain 1)
+  // The reaching protocol, with the paper's whole step (stage2_gain 1); its seed is the run
+  // seed the test targets are derived from (reach_test_protocol).
+  ReachProtocol reach;
   // Ours beside it: reaching again with a damped stage-2 step, the gain chosen from these
-  // candidates by reaching `reach_gain_trials` targets drawn apart from the test targets
-  // (another seed): most successes, then the smallest final pixel differences. Empty: no
+  // candidates by reaching `reach_gain_trials` targets of a validation draw
+  // (reach_validation_protocol: never a test target), by best_reach_gain's rule. Empty: no
   // damped run.
   std::vector<double> reach_gains{1.0, 0.75, 0.5, 0.35, 0.25};
   // Stage 2 tested as the paper does: this many random origins, 200 frames each. 0: not run.
@@ -31,6 +33,9 @@ struct HebbianExperimentConfig {
   // along each posture dimension (N along the pixel differences); histogram-equalised, the
   // same sweep, samples and test. 0: not trained. 2: the lowest cross-validated sweep score on
   // the training samples among 2 and 3, on 9 of 10 seeds (docs/experiments.md, "Reproducing the papers").
+  // That choice reads training samples only: the sweep's folds split result.stage2.train
+  // (train_allocation passes nothing else to sweep_hebbian), and neither the test set nor
+  // the paper-protocol origins enter it; its score is the sweep's, not a test RMSE.
   int stage2_conditioned_neurons = 2;
   // HE against uniform: a paired bootstrap of the RMSE difference on each stage's test
   // samples (stage 2: whole origins resampled), this many resamples from this seed.
@@ -116,16 +121,32 @@ HebbianExperimentConfig with_roles(HebbianExperimentConfig config, const RigRole
 // Motor scalers: stage 1 maps the joint range of its motion, stage 2 the +-max_offset range.
 learner::LinearScaler stage1_motor_range(const HebbianExperimentConfig& config);
 learner::LinearScaler stage2_motor_range(const HebbianExperimentConfig& config);
-// Stage 2 is tested at other origins than it was trained at: a quarter as many (at least 3).
+// Every test set of a run is a test draw of its run seed (draws.h), each its own stream:
+// stage 2 is tested at other origins than it was trained at, a quarter as many (at least 3),
+// from test_seed(stage2.seed, TestDraw::stage2).
 Stage2Protocol stage2_test_protocol(const HebbianExperimentConfig& config);
+// The paper's stage-2 test: stage2_paper_origins origins of 200 frames, from
+// test_seed(stage2.seed, TestDraw::stage2_paper).
+Stage2Protocol stage2_paper_test_protocol(const HebbianExperimentConfig& config);
+// The reaching test targets: `reach` with its seed replaced by test_seed(seed, reach_targets).
+ReachProtocol reach_test_protocol(const ReachProtocol& reach);
+// The damped step's selection targets: `reach` with `trials` targets from validation_seed(seed, 0).
+ReachProtocol reach_validation_protocol(const ReachProtocol& reach, int trials);
 
-// Picks the damped step's gain: reaches `trials` targets of `protocol` drawn with another
-// seed than the test's for every candidate gain; the most successes win, ties to the smallest
-// mean final pixel differences (a gain whose trials all lost the hand scores infinity).
-// Throws std::invalid_argument for no candidates or trials < 1.
+// Measures the damped step's candidate gains: reaches every target of `protocol` (its seed is
+// the draw: reach_validation_protocol) with each gain. Throws std::invalid_argument naming
+// "reaching-gain selection" when protocol.seed is not a validation draw (before the rig
+// moves), and for no candidates.
 std::vector<ReachGainTrial> measure_reach_gains(HandEyeLoop& loop, const learner::HebbianNetwork& stage1,
-                                                const learner::HebbianNetwork& stage2, ReachProtocol protocol,
-                                                const std::vector<double>& gains, int trials);
+                                                const learner::HebbianNetwork& stage2, const ReachProtocol& protocol,
+                                                const std::vector<double>& gains);
+// Within this of the smallest mean final pixel difference (px), gains count as tied: below a
+// pixel, ten targets' means differ by the detector's noise, not by the step.
+inline constexpr double kReachGainTiePx = 1.0;
+// The rule: the most successes; among those, every gain whose mean final pixel difference is
+// within kReachGainTiePx of the smallest is tied, and the tie goes to the largest gain, the
+// step nearest the paper's whole step (1.0 when it is tied). A gain whose trials all lost the
+// hand scores infinity.
 double best_reach_gain(const std::vector<ReachGainTrial>& measured);
 
 // Runs everything on an active rig and writes, under `out`: the samples (CSV, raw and

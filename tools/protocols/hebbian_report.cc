@@ -379,8 +379,10 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
          "overestimates the change, the whole step overshoots and the pixel differences alternate in sign. Ours commands a "
          "fraction (the gain) of the predicted change. The gain was chosen on "
       << m["reach_damped"]["gain_choice_trials"]
-      << " targets drawn apart from the test targets (another seed): most successes, then the smallest mean final "
-         "pixel difference. The test targets were reached with it only afterwards.\n\n";
+      << " targets of a validation draw, never a test target (tools/protocols/draws.h): most successes; among those, "
+         "gains within " << fmt(kReachGainTiePx, 1) << " px of the smallest mean final pixel difference are tied, and the "
+         "tie goes to the largest gain, the step nearest the paper's whole step. The test targets were reached with it "
+         "only afterwards.\n\n";
     o << "| gain | successes | mean final pixel difference (px) |\n|---|---|---|\n";
     for (const auto& g : m["reach_damped"]["gain_choice"])
       o << "| " << fmt(g["gain"].get<double>(), 2) << " | " << g["successes"] << " | "
