@@ -278,10 +278,12 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
         note("the hand LED leaves an image");
     }
   };
-  // The same draws as collect_stage2: origins uniform in the box, the bounded random walk.
-  std::mt19937_64 rng(protocol.seed);
+  // collect_stage2's draws (Stage2Draws): the origins, and each origin's walk (the even walk
+  // by default) around it. With exact kinematics the arm is where it is commanded, so the
+  // even walk's drawn start needs no unsampled move: the head keeps the origin's fixation.
+  Stage2Draws draws(protocol);
   for (int o = 0; o < protocol.origins; ++o) {
-    const Eigen::Vector2d q0 = uniform_in_box(protocol.lower, protocol.upper, rng);
+    const Eigen::Vector2d q0 = draws.next_origin();
     Eigen::VectorXd q = home;
     q[p.joint0] = q0[0];
     q[p.joint1] = q0[1];
@@ -294,7 +296,7 @@ GeometrySamples geometry_samples(const model::RobotModel& model, const rig::Ster
     out.max_tilt = std::max(out.max_tilt, std::abs(q[p.tilt]));
     const EyePixels origin = eye_pixels_at(k, p, camera, q);
     check(origin);
-    Stage2Motion motion(protocol.motion, q0, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
+    Stage2Motion motion = draws.walk(o, q0);
     for (int t = 0; t < protocol.samples_per_origin; ++t) {
       const Eigen::Vector2d qt = motion.next();
       q[p.joint0] = qt[0];

@@ -125,16 +125,16 @@ SampleSet collect_stage2(HandEyeLoop& loop, const Stage2Protocol& protocol, cons
   samples.sensory_names = {"dy_px", "dx_left_px", "dx_right_px"};
   samples.motor_names = {"djoint0_rad", "djoint1_rad"};
   samples.reserve(protocol.origins * protocol.samples_per_origin);
-  std::mt19937_64 rng(protocol.seed);
+  Stage2Draws draws(protocol);
   const long total = static_cast<long>(protocol.origins) * protocol.samples_per_origin;
   for (int o = 0; o < protocol.origins; ++o) {
-    const Eigen::Vector2d q0 = uniform_in_box(protocol.lower, protocol.upper, rng);
+    const Eigen::Vector2d q0 = draws.next_origin();
     loop.follow(vision::Led::kRed);
     const TickView origin = settle_at(loop, q0, protocol.settle_ticks, true);
     loop.follow(std::nullopt);  // the head stays still from here on
     samples.origins.push_back(origin.arm);
     if (!origin.red.seen_by_both()) continue;
-    Stage2Motion motion(protocol.motion, origin.arm, protocol.lower, protocol.upper, protocol.seed + 1000 + o);
+    Stage2Motion motion = draws.walk(o, origin.arm);
     // The even walk starts at a drawn change: the arm goes there first, unsampled, so
     // that no sample is taken on the way.
     if (protocol.motion.walk == Stage2Walk::kEvenChanges)

@@ -49,6 +49,24 @@ struct Stage2Protocol {
   void validate() const;
 };
 
+// The draws of a stage-2 protocol, one place for every user (collect_stage2, the geometry
+// search): the origins in order from protocol.seed, uniform in [lower, upper], and origin
+// o's walk (protocol.motion, seed protocol.seed + 1000 + o) around where the arm stands
+// there (the measured origin on a rig, the drawn one by exact kinematics).
+class Stage2Draws {
+ public:
+  explicit Stage2Draws(const Stage2Protocol& protocol) : protocol_(protocol), rng_(protocol.seed) {}
+  Eigen::Vector2d next_origin() { return uniform_in_box(protocol_.lower, protocol_.upper, rng_); }
+  Stage2Motion walk(int origin_index, const Eigen::Vector2d& at) const {
+    return Stage2Motion(protocol_.motion, at, protocol_.lower, protocol_.upper,
+                        protocol_.seed + 1000 + static_cast<std::uint64_t>(origin_index));
+  }
+
+ private:
+  Stage2Protocol protocol_;
+  std::mt19937_64 rng_;
+};
+
 // Stage-2 samples: at each random origin the head fixates the hand and then stays still;
 // the arm wanders within +-6 deg. Sensory = (dy, dx_left, dx_right) px of the hand from
 // its origin image position (dy: mean of both eyes), motor = joint change from the origin
