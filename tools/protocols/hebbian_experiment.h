@@ -100,7 +100,7 @@ struct HebbianExperimentResult {
   AllocationResult stage1_as_read_he;
   std::vector<Stage2OriginResult> stage2_origins;  // HE, the all-range test set's origins
   AllocationResult stage2_conditioned_he;          // ours: stage 2 seeing the origin's arm posture
-  // The paper's protocol: a few random origins with 200 frames each (another seed), HE.
+  // The paper's protocol: a few random origins with 200 frames each (its own test draw), HE.
   SampleSet stage2_paper_test;
   std::vector<Stage2OriginResult> stage2_paper_origins;
   std::vector<ReachTrial> reach;          // the paper's whole step, test targets
