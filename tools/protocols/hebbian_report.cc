@@ -224,6 +224,14 @@ void reach_figure(const std::vector<ReachTrial>& trials, const std::string& titl
     }
   }
   for (auto& s : norms.series) s.title = "";
+  if (!first_done) {
+    // No test had the hand in view (every target lost, say): gnuplot cannot autoscale
+    // nothing, so the panels get fixed ranges and say why they are empty.
+    for (Panel* p : {&norms, &first}) {
+      p->series = {{"no test saw the hand", {}, {}, "lines"}};
+      p->xmin = 0, p->xmax = 1, p->ymin = 0, p->ymax = 1;
+    }
+  }
   f.panels = {norms, first};
   save_png(f, png);
 }
