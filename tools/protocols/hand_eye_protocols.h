@@ -34,7 +34,8 @@ struct Stage1Protocol {
 // vergence.
 SampleSet collect_stage1_training(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {},
                                   SampleSet* as_read = nullptr);
-// Stage-1 evaluation: random static poses in the motion's range, each fixated.
+// Stage-1 evaluation: random static poses in the motion's range, each fixated, drawn from
+// test_seed(protocol.seed, TestDraw::stage1_poses): the test draw of the run seed (draws.h).
 SampleSet collect_stage1_test(HandEyeLoop& loop, const Stage1Protocol& protocol, const Progress& progress = {});
 
 struct Stage2Protocol {
@@ -46,6 +47,24 @@ struct Stage2Protocol {
   Eigen::Vector2d upper{30.0 * M_PI / 180.0, 95.0 * M_PI / 180.0};
   std::uint64_t seed = 2;
   void validate() const;
+};
+
+// The draws of a stage-2 protocol, one place for every user (collect_stage2, the geometry
+// search): the origins in order from protocol.seed, uniform in [lower, upper], and origin
+// o's walk (protocol.motion, seed protocol.seed + 1000 + o) around where the arm stands
+// there (the measured origin on a rig, the drawn one by exact kinematics).
+class Stage2Draws {
+ public:
+  explicit Stage2Draws(const Stage2Protocol& protocol) : protocol_(protocol), rng_(protocol.seed) {}
+  Eigen::Vector2d next_origin() { return uniform_in_box(protocol_.lower, protocol_.upper, rng_); }
+  Stage2Motion walk(int origin_index, const Eigen::Vector2d& at) const {
+    return Stage2Motion(protocol_.motion, at, protocol_.lower, protocol_.upper,
+                        protocol_.seed + 1000 + static_cast<std::uint64_t>(origin_index));
+  }
+
+ private:
+  Stage2Protocol protocol_;
+  std::mt19937_64 rng_;
 };
 
 // Stage-2 samples: at each random origin the head fixates the hand and then stays still;

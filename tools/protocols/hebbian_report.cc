@@ -225,6 +225,14 @@ void reach_figure(const std::vector<ReachTrial>& trials, const std::string& titl
     }
   }
   for (auto& s : norms.series) s.title = "";
+  if (!first_done) {
+    // No test had the hand in view (every target lost, say): gnuplot cannot autoscale
+    // nothing, so the panels get fixed ranges and say why they are empty.
+    for (Panel* p : {&norms, &first}) {
+      p->series = {{"no test saw the hand", {}, {}, "lines"}};
+      p->xmin = 0, p->xmax = 1, p->ymin = 0, p->ymax = 1;
+    }
+  }
   f.panels = {norms, first};
   save_png(f, png);
 }
@@ -481,8 +489,10 @@ std::string report_text(const HebbianExperimentResult& r, const HebbianExperimen
          "overestimates the change, the whole step overshoots and the pixel differences alternate in sign. Ours commands a "
          "fraction (the gain) of the predicted change. The gain was chosen on "
       << m["reach_damped"]["gain_choice_trials"]
-      << " targets drawn apart from the test targets (another seed): most successes, then the smallest mean final "
-         "pixel difference. The test targets were reached with it only afterwards.\n\n";
+      << " targets of a validation draw, never a test target (tools/protocols/draws.h): most successes; among those, "
+         "gains within " << fmt(kReachGainTiePx, 1) << " px of the smallest mean final pixel difference are tied, and the "
+         "tie goes to the largest gain, the step nearest the paper's whole step. The test targets were reached with it "
+         "only afterwards.\n\n";
     o << "| gain | successes | mean final pixel difference (px) |\n|---|---|---|\n";
     for (const auto& g : m["reach_damped"]["gain_choice"])
       o << "| " << fmt(g["gain"].get<double>(), 2) << " | " << g["successes"] << " | "
