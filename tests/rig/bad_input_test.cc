@@ -116,6 +116,13 @@ TEST(BadInput, ACalibrationNested100000LevelsDeepIsRefusedNotACrash) {
   write(huge, "%YAML:1.0\n---\nM1: !!opencv-matrix\n   rows: 3\n   cols: q\n   dt: d\n   data: [ 1. ]\n");
   const std::string garbled = error_of([&] { camera::read_opencv_stereo_calibration(huge, {640, 480}); });
   EXPECT_NE(garbled.find(huge.string() + ": M1: cols must be an integer in [0, 64]"), std::string::npos) << garbled;
+  // Found by fuzz_calibration: a NUL inside a key made FileStorage::open throw
+  // std::length_error (a negative string length), which escaped as no error of ours.
+  const fs::path nul = tmp.path() / "nul.yml";
+  write(nul, std::string("%YAML:1.0\n---\nimage_width: 160\nimage_\0\0\0\0\0\0\x04[120\n", 49));
+  const std::string nul_why = error_of([&] { camera::read_opencv_stereo_calibration(nul, {640, 480}); });
+  EXPECT_EQ(nul_why.rfind(nul.string() + ": ", 0), 0u) << nul_why;
+  EXPECT_NE(nul_why.find("byte 37 is NUL: a calibration file is text"), std::string::npos) << nul_why;
   const fs::path fifo = tmp.path() / "cal.yml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_NE(error_of([&] { camera::read_opencv_stereo_calibration(fifo, {640, 480}); }).find("named pipe"), std::string::npos);

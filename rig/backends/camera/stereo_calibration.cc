@@ -36,6 +36,10 @@ std::string check_calibration_text(const fs::path& file) {
   if (file.extension() == ".gz") fail(file, "", "a compressed calibration file cannot be checked before it is parsed: unpack it");
   const std::string text = model::read_input_file(file, model::InputKind::kCalibration);
   model::check_nesting_depth(text, file.string(), kMaxCalibrationNesting);
+  // FileStorage's YAML reader takes a NUL inside a key for the key's end and then asks
+  // std::string for a negative length (std::length_error out of FileStorage::open).
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    fail(file, "", "byte " + std::to_string(nul) + " is NUL: a calibration file is text");
   return text;
 }
 
@@ -237,7 +241,7 @@ cv::FileStorage open_storage(const fs::path& file) {
   cv::FileStorage fsr;
   try {
     fsr.open(file.string(), cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, and what OpenCV's parsers let escape
     fail(file, "", std::string("not an OpenCV FileStorage file (YAML or XML): ") + e.what());
   }
   if (!fsr.isOpened()) fail(file, "", "not an OpenCV FileStorage file (YAML or XML)");
