@@ -104,7 +104,8 @@ void save_png(const Figure& figure, const fs::path& png) {
            << " font \"sans,9\"\n";
     script << "set output " << quoted(staged.string()) << "\n";
     // Plain text: names like dx_left must not turn into subscripts.
-    script << "set termoption noenhanced\nset grid\nset key top left box opaque\n";
+    // The key sits below each panel, outside the data: inside, an opaque box hid points.
+    script << "set termoption noenhanced\nset grid\nset key below box\n";
     const int columns = std::max(1, figure.columns);
     const int rows = (static_cast<int>(figure.panels.size()) + columns - 1) / columns;
     script << "set multiplot layout " << std::max(rows, 1) << "," << columns << " title "
