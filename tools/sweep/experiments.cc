@@ -27,6 +27,13 @@ void add_per_joint(std::vector<KeyMetric>& list, const std::string& name, const 
     list.push_back({name + "_j" + std::to_string(j) + suffix, pointer + "/" + std::to_string(j), unit, paper[j]});
 }
 
+// The same for metrics of ours, which the paper has no number for.
+void add_per_joint(std::vector<KeyMetric>& list, const std::string& name, const std::string& suffix,
+                   const std::string& pointer, const std::string& unit) {
+  for (int j = 0; j < 2; ++j)
+    list.push_back({name + "_j" + std::to_string(j) + suffix, pointer + "/" + std::to_string(j), unit, std::nullopt});
+}
+
 // Stage 1 and stage 2 of the first paper, with its numbers (SPEC.md section 4).
 std::vector<KeyMetric> stage_metrics() {
   std::vector<KeyMetric> m;
@@ -68,25 +75,18 @@ std::vector<ExperimentSpec> make_experiments() {
     add_per_joint(e.key_metrics, "stage2_he_train_wrong", "", "/stage2/he/on_training/wrong_direction", "fraction",
                   kPaperStage2WrongDirection);
     // Ours beside the paper's stage 2: the network that also sees the origin's arm posture.
-    e.key_metrics.push_back({"stage2_he_conditioned_j0_deg", "/stage2/he_conditioned/rmse_deg/0", "deg", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_conditioned_j1_deg", "/stage2/he_conditioned/rmse_deg/1", "deg", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_conditioned_wrong_j0", "/stage2/he_conditioned/wrong_direction/0", "fraction", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_conditioned_wrong_j1", "/stage2/he_conditioned/wrong_direction/1", "fraction", std::nullopt});
+    add_per_joint(e.key_metrics, "stage2_he_conditioned", "_deg", "/stage2/he_conditioned/rmse_deg", "deg");
+    add_per_joint(e.key_metrics, "stage2_he_conditioned_wrong", "", "/stage2/he_conditioned/wrong_direction", "fraction");
     e.key_metrics.push_back({"stage2_he_conditioned_cv", "/stage2/he_conditioned/sweep_score", "normalised", std::nullopt});
     // How stage 2's changes spread and the shape of its errors (the wrong-direction readings).
-    e.key_metrics.push_back({"stage2_change_median_j0_deg", "/stage2/changes/median_abs_deg/0", "deg", std::nullopt});
-    e.key_metrics.push_back({"stage2_change_median_j1_deg", "/stage2/changes/median_abs_deg/1", "deg", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_kurtosis_j0", "/stage2/he/error_tails/kurtosis/0", "1", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_kurtosis_j1", "/stage2/he/error_tails/kurtosis/1", "1", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_beyond_3rmse_j0", "/stage2/he/error_tails/beyond_3_rmse/0", "fraction", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_beyond_3rmse_j1", "/stage2/he/error_tails/beyond_3_rmse/1", "fraction", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_train_kurtosis_j0", "/stage2/he/on_training/error_tails/kurtosis/0", "1", std::nullopt});
-    e.key_metrics.push_back({"stage2_he_train_kurtosis_j1", "/stage2/he/on_training/error_tails/kurtosis/1", "1", std::nullopt});
+    add_per_joint(e.key_metrics, "stage2_change_median", "_deg", "/stage2/changes/median_abs_deg", "deg");
+    add_per_joint(e.key_metrics, "stage2_he_kurtosis", "", "/stage2/he/error_tails/kurtosis", "1");
+    add_per_joint(e.key_metrics, "stage2_he_beyond_3rmse", "", "/stage2/he/error_tails/beyond_3_rmse", "fraction");
+    add_per_joint(e.key_metrics, "stage2_he_train_kurtosis", "", "/stage2/he/on_training/error_tails/kurtosis", "1");
     add_per_joint(e.key_metrics, "stage2_uniform_train_wrong", "", "/stage2/uniform/on_training/wrong_direction", "fraction",
                   kPaperStage2UniformWrongDirection);
     // Ours beside the paper's loop: reaching with the damped stage-2 step.
-    e.key_metrics.push_back({"reach_damped_j0_deg", "/reach_damped/joint_error_deg/0", "deg", std::nullopt});
-    e.key_metrics.push_back({"reach_damped_j1_deg", "/reach_damped/joint_error_deg/1", "deg", std::nullopt});
+    add_per_joint(e.key_metrics, "reach_damped", "_deg", "/reach_damped/joint_error_deg", "deg");
     e.key_metrics.push_back({"reach_damped_success_rate", "/reach_damped/success_rate", "fraction", std::nullopt});
     list.push_back(e);
   }
