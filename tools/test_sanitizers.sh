@@ -17,12 +17,13 @@ flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 # The fuzz targets are instrumented in the Release tree already, benchmarks measure nothing
 # under instrumentation, and the Python module's tests cannot run here (below): all three
 # stay out of this tree.
-# The Release tree's unity batches (8 sources). A whole target as one batch
-# (-DCMAKE_UNITY_BUILD_BATCH_SIZE=0) would catch file-local namesakes in one target, but
-# the tree does not yet compile that way (tests/rig's file-local helpers collide).
+# A whole target as one unity batch (-DCMAKE_UNITY_BUILD_BATCH_SIZE=0), not the Release
+# tree's batches of 8: two file-local namesakes anywhere in one target (the same static
+# helper in two of a folder's files) then fail this build, where the Release tree would
+# compile them only while they happen to fall in different batches.
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DEYEHAND_FUZZ=OFF -DEYEHAND_BENCHMARKS=OFF -DEYEHAND_PYTHON=OFF \
+    -DEYEHAND_FUZZ=OFF -DEYEHAND_BENCHMARKS=OFF -DEYEHAND_PYTHON=OFF -DCMAKE_UNITY_BUILD_BATCH_SIZE=0 \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
