@@ -123,6 +123,13 @@ TEST(BadInput, ACalibrationNested100000LevelsDeepIsRefusedNotACrash) {
   const std::string nul_why = error_of([&] { camera::read_opencv_stereo_calibration(nul, {640, 480}); });
   EXPECT_EQ(nul_why.rfind(nul.string() + ": ", 0), 0u) << nul_why;
   EXPECT_NE(nul_why.find("byte 37 is NUL: a calibration file is text"), std::string::npos) << nul_why;
+  // Found by fuzz_calibration: "---" glued to text, then a document holding a sequence,
+  // kept FileStorage::open busy for half an hour.
+  const fs::path glued = tmp.path() / "glued.yml";
+  write(glued, "%YAML:1.0\n---JL:2\n---\n- x");
+  const std::string glued_why = error_of([&] { camera::read_opencv_stereo_calibration(glued, {640, 480}); });
+  EXPECT_NE(glued_why.find(glued.string() + ": line 2: a document marker \"---\" must stand alone"), std::string::npos)
+      << glued_why;
   const fs::path fifo = tmp.path() / "cal.yml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_NE(error_of([&] { camera::read_opencv_stereo_calibration(fifo, {640, 480}); }).find("named pipe"), std::string::npos);

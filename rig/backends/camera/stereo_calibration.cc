@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace eyehand::rig::camera {
 namespace {
@@ -40,6 +41,16 @@ std::string check_calibration_text(const fs::path& file) {
   // std::string for a negative length (std::length_error out of FileStorage::open).
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
     fail(file, "", "byte " + std::to_string(nul) + " is NUL: a calibration file is text");
+  // FileStorage's YAML reader takes "---" glued to text ("---JL:2") for a document start
+  // and, when a later document holds a sequence, never returns (found by fuzz_calibration).
+  // In YAML a document marker stands alone or before a space, so such a line is refused.
+  std::size_t line = 1;
+  for (std::size_t at = 0; at < text.size(); at = text.find('\n', at) + 1, ++line) {
+    if (text.compare(at, 3, "---") == 0 && at + 3 < text.size() &&
+        std::string_view(" \t\r\n").find(text[at + 3]) == std::string_view::npos)
+      fail(file, "", "line " + std::to_string(line) + ": a document marker \"---\" must stand alone or before a space");
+    if (text.find('\n', at) == std::string::npos) break;
+  }
   return text;
 }
 
