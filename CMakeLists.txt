@@ -102,6 +102,7 @@ set(EYEHAND_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 set(EYEHAND_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 include(cmake/rig_plugin.cmake)  # eyehand_rig_plugin(): how every backend plugin is built
 
+add_subdirectory(model/core) # floor 0: standard library and Eigen only
 add_subdirectory(learner)   # Eigen only
 add_subdirectory(vision)    # OpenCV + Eigen
 add_subdirectory(model)     # robot model, URDF (urdfdom), meshes (assimp), kinematics (Eigen)

@@ -21,7 +21,7 @@ set(EYEHAND_INSTALL_PLUGINDIR lib)
 
 set(EYEHAND_SHARED_TARGETS
   eyehand_model eyehand_sim eyehand_render eyehand_vision eyehand_learner eyehand_rig eyehand_protocols eyehand_contract)
-set(EYEHAND_STATIC_TARGETS eyehand_rig_api eyehand_rig_mock)
+set(EYEHAND_STATIC_TARGETS eyehand_core eyehand_rig_api eyehand_rig_mock)
 set(EYEHAND_OBJECT_TARGETS eyehand_sim_backend)
 
 foreach(target ${EYEHAND_SHARED_TARGETS} ${EYEHAND_STATIC_TARGETS} ${EYEHAND_OBJECT_TARGETS})

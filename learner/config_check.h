@@ -3,7 +3,8 @@
 // the field, the rule and the value (written with to_chars: the same in every locale).
 #pragma once
 
-#include <charconv>
+#include "model/core/number_text.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -15,9 +16,7 @@ class ConfigCheck {
   explicit ConfigCheck(std::string config) : config_(std::move(config)) {}
 
   [[noreturn]] void fail(const std::string& field, double value, const std::string& rule) const {
-    char buf[32];
-    const std::string text(buf, std::to_chars(buf, buf + sizeof buf, value).ptr);
-    throw std::invalid_argument(config_ + "." + field + " " + rule + ", got " + text);
+    throw std::invalid_argument(config_ + "." + field + " " + rule + ", got " + exact_number(value));
   }
   void at_least(const std::string& field, long long value, long long min) const {
     if (value < min) fail(field, static_cast<double>(value), "must be >= " + std::to_string(min));
@@ -35,8 +34,7 @@ class ConfigCheck {
   // The input range the learner scales its inputs from: finite, lo below hi.
   void input_range(double lo, double hi) const {
     if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) {
-      char buf[32];
-      fail("input_lo", lo, "must be below input_hi (" + std::string(buf, std::to_chars(buf, buf + sizeof buf, hi).ptr) + ")");
+      fail("input_lo", lo, "must be below input_hi (" + exact_number(hi) + ")");
     }
   }
   // A nested config's own validate(), its message prefixed with this field.

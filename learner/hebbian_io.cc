@@ -1,4 +1,7 @@
 #include "learner/hebbian_io.h"
+#include "model/core/number_text.h"
+
+#include "model/core/atomic_file.h"
 
 #include <bit>
 #include <cerrno>
@@ -26,13 +29,9 @@ constexpr const char* kLayout = "sensory_major_f64le";
 constexpr const char* kTrailerPrefix = "\nchecksum fnv1a64 ";
 constexpr std::size_t kTrailerSize = 18 + 16 + 1;
 
-// The learner stands on nothing but Eigen and the standard library, so it writes and reads
-// numbers with std::to_chars / from_chars itself: they ignore the C and C++ locales, and a
-// host that chose de_DE.UTF-8 still writes "0.5", which any host reads back exactly.
-std::string num(double v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
+// Numbers go through model/core/number_text.h (to_chars / from_chars): they ignore the C
+// and C++ locales, and a host that chose de_DE.UTF-8 still writes "0.5", which any host
+// reads back exactly.
 
 // A stream for the header's integers and keys: the classic locale, not the global one.
 std::ostringstream classic_stream() {
@@ -45,7 +44,7 @@ std::string join(const std::vector<double>& v) {
   std::string out;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (i) out += ' ';
-    out += num(v[i]);
+    out += exact_number(v[i]);
   }
   return out;
 }
@@ -56,25 +55,6 @@ std::string hex64(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
-}
-
-void write_atomically(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  // On every failure the temporary goes too: a full disk leaves no NAME.tmp behind.
-  const auto fail = [&](const std::string& what) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(what);
-  };
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp + ": cannot open for writing: " + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) fail(tmp + ": write failed");
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) fail(path + ": cannot rename " + tmp + " into place: " + ec.message());
 }
 
 // The parsed header: each key's whitespace-separated tokens.
@@ -167,9 +147,9 @@ void save_hebbian(const HebbianNetwork& network, const std::string& path) {
   std::ostringstream h = classic_stream();
   h << kHebbianFormat << '\n';
   h << "neurons_per_dim " << c.neurons_per_dim << '\n'
-    << "sigma " << num(c.sigma) << '\n'
-    << "eta " << num(c.eta) << '\n'
-    << "training_weight " << num(c.training_weight) << '\n'
+    << "sigma " << exact_number(c.sigma) << '\n'
+    << "eta " << exact_number(c.eta) << '\n'
+    << "training_weight " << exact_number(c.training_weight) << '\n'
     << "sensory_allocation " << to_string(c.sensory_allocation) << '\n'
     << "motor_allocation " << to_string(c.motor_allocation) << '\n'
     << "seed " << c.seed << '\n'
@@ -177,7 +157,7 @@ void save_hebbian(const HebbianNetwork& network, const std::string& path) {
     << "sigma_follows_spacing " << (c.sigma_follows_spacing ? 1 : 0) << '\n'
     << "readout " << to_string(c.readout) << '\n'
     << "local_peak_radius " << c.local_peak_radius << '\n'
-    << "activity_cutoff " << num(c.activity_cutoff) << '\n';
+    << "activity_cutoff " << exact_number(c.activity_cutoff) << '\n';
   // Only when set, so that every network with N along each dimension keeps its bytes.
   if (!c.sensory_neurons.empty()) {
     h << "sensory_neurons";
@@ -197,7 +177,7 @@ void save_hebbian(const HebbianNetwork& network, const std::string& path) {
   for (const auto& [name, s] : {std::pair{"sensory", &shape.sensory_scaler}, std::pair{"motor", &shape.motor_scaler}})
     h << name << "_scaler_in_min " << join(to_std(s->in_min())) << '\n'
       << name << "_scaler_in_max " << join(to_std(s->in_max())) << '\n'
-      << name << "_scaler_out " << num(s->out_lo()) << ' ' << num(s->out_hi()) << '\n';
+      << name << "_scaler_out " << exact_number(s->out_lo()) << ' ' << exact_number(s->out_hi()) << '\n';
   const HebbianWeights& w = network.weights();
   h << "weights_rows " << w.rows() << '\n' << "weights_cols " << w.cols() << '\n' << "weights_layout " << kLayout << '\n';
   h << "end_header\n";
@@ -210,7 +190,7 @@ void save_hebbian(const HebbianNetwork& network, const std::string& path) {
   append(w.scale());
   const std::uint64_t sum = fnv1a64(bytes.data(), bytes.size());
   bytes += kTrailerPrefix + hex64(sum) + "\n";
-  write_atomically(path, bytes);
+  write_file_atomic(path, bytes);
 }
 
 HebbianNetwork load_hebbian(const std::string& path) {
@@ -352,12 +332,12 @@ void write_training_samples_csv(const std::string& path, const NetworkShape& sha
     bool first = true;
     for (const Eigen::MatrixXd* m : {&sensory_raw, &s01, &motor_raw, &m01})
       for (Eigen::Index d = 0; d < m->cols(); ++d) {
-        out << (first ? "" : ",") << num((*m)(r, d));
+        out << (first ? "" : ",") << exact_number((*m)(r, d));
         first = false;
       }
     out << '\n';
   }
-  write_atomically(path, out.str());
+  write_file_atomic(path, out.str());
 }
 
 }  // namespace eyehand::learner

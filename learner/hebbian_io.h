@@ -18,7 +18,7 @@
 //            the trailer.
 #pragma once
 
-#include "learner/fnv1a.h"
+#include "model/core/fnv1a.h"
 #include "learner/hebbian_network.h"
 
 #include <Eigen/Core>
@@ -44,7 +44,7 @@ HebbianNetwork load_hebbian(const std::string& path);
 // The same from the file's bytes; `source` (a file name) starts every error message.
 HebbianNetwork parse_hebbian(std::string_view bytes, const std::string& source);
 
-// FNV-1a 64-bit hash of bytes (learner/fnv1a.h): the checksum of the file's trailer.
+// FNV-1a 64-bit hash of bytes (model/core/fnv1a.h): the checksum of the file's trailer.
 using eyehand::fnv1a64;
 
 // The samples a network learned from, as CSV with a header row: for each sample (in training

@@ -1,7 +1,7 @@
 #include "learner/hebbian_sweep.h"
 
-#include "learner/parallel_for.h"
-#include "learner/thread_budget.h"
+#include "model/core/parallel_for.h"
+#include "model/core/thread_budget.h"
 
 #include <algorithm>
 #include <cmath>
@@ -125,7 +125,7 @@ SweepResult sweep_hebbian(const HebbianConfig& base, const Eigen::MatrixXd& sens
   };
 
   // Workers take the next grid point in turn; the first failure (in grid order) is rethrown.
-  // A worker of a sweep runs on its share of the cores (learner/thread_budget.h).
+  // A worker of a sweep runs on its share of the cores (model/core/thread_budget.h).
   const int budget = options.threads > 0 ? options.threads : thread_budget();
   parallel_for(rows.size(), static_cast<std::size_t>(budget), [&](std::size_t i) { score(rows[i]); });
 

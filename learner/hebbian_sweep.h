@@ -32,7 +32,7 @@ struct SweepOptions {
   int folds = 3;
   int block_length = 100;
   std::uint64_t seed = 1;
-  // Grid points are trained on this many threads (0: learner::thread_budget(), the
+  // Grid points are trained on this many threads (0: eyehand::thread_budget(), the
   // hardware threads or EYEHAND_THREADS). The result is the same for any number.
   int threads = 0;
   void validate() const;  // throws std::invalid_argument naming the bad field

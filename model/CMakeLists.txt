@@ -16,7 +16,7 @@ add_library(eyehand_model
 add_library(eyehand::model ALIAS eyehand_model)
 target_include_directories(eyehand_model PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_model
-  PUBLIC Eigen3::Eigen
+  PUBLIC eyehand::core Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model assimp::assimp tinyxml2::tinyxml2 eyehand::warnings)
 # urdfdom reports why it rejects a file through console_bridge; capture it for our message.
 find_library(EYEHAND_CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)

@@ -12,7 +12,7 @@ target_include_directories(eyehand_rig_api PUBLIC ${EYEHAND_SOURCE_DIR} ${EYEHAN
 
 include(${EYEHAND_SOURCE_DIR}/cmake/rig_fingerprint.cmake)
 eyehand_rig_fingerprint_header(${EYEHAND_GENERATED_DIR})
-target_link_libraries(eyehand_rig_api PUBLIC yaml-cpp opencv_core Eigen3::Eigen PRIVATE eyehand::warnings)
+target_link_libraries(eyehand_rig_api PUBLIC eyehand::core yaml-cpp opencv_core Eigen3::Eigen PRIVATE eyehand::warnings)
 set_target_properties(eyehand_rig_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The mock backend, linked into eyehand_rig and into the mock plugin.
@@ -31,7 +31,7 @@ add_subdirectory(emulators)
 add_subdirectory(bringup)
 
 add_library(eyehand_rig
-  rig.cc rig_stop.cc rig_config.cc experiment_roles.cc scene_config.cc backend_contexts.cc step_limit.cc backend_thread.cc bounded_components.cc rig_time.cc load.cc backend_registry.cc plugin_loader.cc plugin_elf.cc recording.cc atomic_file.cc output_folder.cc
+  rig.cc rig_stop.cc rig_config.cc experiment_roles.cc scene_config.cc backend_contexts.cc step_limit.cc backend_thread.cc bounded_components.cc rig_time.cc load.cc backend_registry.cc plugin_loader.cc plugin_elf.cc recording.cc png_file.cc output_folder.cc
   backends/replay/replay_backend.cc)
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})

@@ -3,6 +3,7 @@
 // rig/stereo_camera.h; a rig may have any number of these beside it.
 #pragma once
 
+#include "model/core/pinhole.h"
 #include "rig/lifecycle.h"
 #include "rig/stamp.h"
 #include "rig/status.h"
@@ -13,15 +14,6 @@
 
 namespace eyehand::rig {
 
-// Largest image side accepted anywhere (px): 16384 keeps a stereo pair's 2 * width
-// and width * height * 4 bytes far inside int.
-inline constexpr int kMaxImageSide = 16384;
-
-// Throws std::invalid_argument "<what>: <field> = <value> is not valid" for intrinsics no
-// camera has: a side of 0 or above kMaxImageSide, a focal length that is not positive,
-// a principal point outside the image.
-void validate_pinhole(const char* what, int width, int height, double fx, double fy, double cx, double cy);
-
 // "" when `image` is 8-bit BGR of width x height, else what a camera read says of it:
 // "<what>: the backend delivered <an eye's / an> image of W x H px with C channel(s) of B
 // bit, the spec says ...". A frame of another size would be read past its end by every
@@ -29,17 +21,8 @@ void validate_pinhole(const char* what, int width, int height, double fx, double
 std::string check_camera_image(const cv::Mat& image, int width, int height, const std::string& what,
                                const std::string& which = "an");
 
-// Pinhole intrinsics (px; (0,0) is the centre of the top-left pixel).
-struct CameraSpec {
-  int width = 640;
-  int height = 480;
-  double fx = 686.2;
-  double fy = 686.2;
-  double cx = 319.5;
-  double cy = 239.5;
-  // Throws std::invalid_argument naming the field and value.
-  void validate() const;
-};
+// A camera's intrinsics: the one pinhole type (model/core/pinhole.h).
+using CameraSpec = PinholeIntrinsics;
 
 struct CameraFrame {
   cv::Mat image;      // CV_8UC3, BGR, height x width

@@ -1,4 +1,5 @@
 #include "rig/params.h"
+#include "model/core/number_text.h"
 
 #include "model/input_file.h"
 
@@ -24,11 +25,7 @@ std::string describe(const YAML::Node& value) {
     default: return "an undefined value";
   }
 }
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string number_text(double v) { return exact_number(v); }
 }  // namespace detail
 
 Params::Params(YAML::Node node, std::string file, std::string path, std::filesystem::path base_dir)

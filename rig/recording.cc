@@ -1,7 +1,7 @@
 #include "rig/recording.h"
 
-#include "model/number_text.h"
-#include "rig/atomic_file.h"
+#include "model/core/number_text.h"
+#include "model/core/atomic_file.h"
 #include "rig/rig_config.h"
 
 #include "model/input_file.h"
@@ -310,7 +310,7 @@ void Recorder::write_manifest(bool complete) {
   if (layout_.stereo) {
     const StereoSpec& s = *layout_.stereo;
     m["stereo"] = {{"name", layout_.camera}, {"width", s.width}, {"height", s.height}, {"fx", s.fx}, {"fy", s.fy},
-                   {"cx", s.cx}, {"cy", s.cy}, {"baseline", s.baseline}};
+                   {"cx", s.cx}, {"cy", s.cy}, {"baseline", s.baseline_m}};
   }
   m["backend_info"] = ordered_json::parse(layout_.backend_info_json, nullptr, false);
   if (m["backend_info"].is_discarded()) m["backend_info"] = ordered_json::object();
@@ -442,7 +442,7 @@ RecordingLayout parse_recording_manifest(const std::string& json, const std::str
       spec.fy = s.at("fy").get<double>();
       spec.cx = s.at("cx").get<double>();
       spec.cy = s.at("cy").get<double>();
-      spec.baseline = s.at("baseline").get<double>();
+      spec.baseline_m = s.at("baseline").get<double>();
       spec.validate();
       layout.stereo = spec;
       layout.camera = s.at("name").get<std::string>();

@@ -1,7 +1,7 @@
 // Seeds: every random draw in a backend derives from the rig's seed.
 #pragma once
 
-#include "learner/fnv1a.h"
+#include "model/core/fnv1a.h"
 
 #include <cstdint>
 #include <string>
@@ -12,7 +12,7 @@ namespace eyehand::rig {
 // reproducible streams per component, per tick, per purpose.
 std::uint64_t derive_seed(std::uint64_t seed, const std::string& name);
 
-// FNV-1a, 64 bit (learner/fnv1a.h), e.g. the hash dump manifests carry.
+// FNV-1a, 64 bit (model/core/fnv1a.h), e.g. the hash dump manifests carry.
 using eyehand::fnv1a64;
 
 // The offset basis derived seeds and sweep point ids start from. It is not FNV's

@@ -14,19 +14,9 @@
 
 namespace eyehand::rig {
 
-// Pinhole intrinsics shared by both eyes (rectified, parallel cameras).
-struct StereoSpec {
-  int width = 640;         // pixels
-  int height = 480;        // pixels
-  double fx = 686.2;       // focal length, pixels
-  double fy = 686.2;
-  double cx = 319.5;       // principal point, pixels (0,0 = centre of the top-left pixel)
-  double cy = 239.5;
-  double baseline = 0.12;  // distance between the optical centres, m (right eye at +x of the left)
-  CameraSpec eye() const { return {width, height, fx, fy, cx, cy}; }  // either eye's intrinsics
-  // Throws std::invalid_argument naming the field and value.
-  void validate() const;
-};
+// Both eyes' intrinsics and the baseline (rectified, parallel cameras): the one pinhole
+// stereo type (model/core/pinhole.h), which vision computes with too.
+using StereoSpec = StereoIntrinsics;
 
 struct StereoFrame {
   cv::Mat left;   // CV_8UC3, BGR, height x width
@@ -79,10 +69,5 @@ class StereoCamera : public Component {
   StereoSpec spec_;
   cv::Rect requested_left_, requested_right_;
 };
-
-inline void StereoSpec::validate() const {
-  validate_pinhole("stereo spec", width, height, fx, fy, cx, cy);
-  if (!(baseline > 0)) throw std::invalid_argument("stereo spec: baseline = " + std::to_string(baseline) + " is not valid");
-}
 
 }  // namespace eyehand::rig

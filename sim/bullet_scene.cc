@@ -1,6 +1,6 @@
 #include "sim/bullet_scene.h"
 
-#include "model/field_check.h"
+#include "model/core/field_check.h"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>

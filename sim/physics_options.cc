@@ -1,5 +1,5 @@
 #include "sim/physics_options.h"
-#include "model/field_check.h"
+#include "model/core/field_check.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,5 +1,5 @@
 #include "sim/position_servo.h"
-#include "model/field_check.h"
+#include "model/core/field_check.h"
 
 #include <Eigen/Cholesky>
 

@@ -1,5 +1,7 @@
 #include "vision/chessboard_calibration.h"
 
+#include "model/core/atomic_file.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -205,9 +207,8 @@ StereoCalibrationResult calibrate_stereo(const std::vector<ImagePair>& pairs, co
 }
 
 void write_stereo_calibration(const StereoCalibrationResult& r, const fs::path& file) {
-  // Composed in memory (FileStorage reports no write error), written beside, checked, then
-  // renamed: an interrupted or failed write never leaves a partial file under the name.
-  // Below rig/, this cannot call rig/atomic_file.h's writer yet (it has no fsync).
+  // Composed in memory (FileStorage reports no write error), then published whole: an
+  // interrupted or failed write never leaves a partial file under the name.
   cv::FileStorage yml(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   yml << "image_width" << r.image_size.width << "image_height" << r.image_size.height;
   yml << "distortion_model" << lens_model_file_name(r.model);
@@ -217,16 +218,11 @@ void write_stereo_calibration(const StereoCalibrationResult& r, const fs::path& 
   yml << "R1" << r.R1 << "R2" << r.R2 << "P1" << r.P1 << "P2" << r.P2 << "Q" << r.Q;
   yml << "rms" << r.rms_px;
   const std::string text = yml.releaseAndGetString();
-  const fs::path partial = file.string() + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error(file.string() + ": cannot write the calibration");
+  try {
+    write_file_atomic(file, text);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(file.string() + ": cannot write the calibration: " + e.what());
   }
-  std::error_code ec;
-  fs::rename(partial, file, ec);
-  if (ec) throw std::runtime_error(file.string() + ": cannot write the calibration: " + ec.message());
 }
 
 cv::Mat rectified_pair_with_epipolar_lines(const StereoCalibrationResult& r, const ImagePair& pair, int spacing) {

@@ -1,5 +1,5 @@
 #include "vision/fixation.h"
-#include "model/field_check.h"
+#include "model/core/field_check.h"
 
 #include <algorithm>
 #include <cmath>

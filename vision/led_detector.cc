@@ -1,5 +1,5 @@
 #include "vision/led_detector.h"
-#include "model/field_check.h"
+#include "model/core/field_check.h"
 
 #include <opencv2/imgproc.hpp>
 

@@ -1,5 +1,5 @@
 #include "vision/stereo_geometry.h"
-#include "model/field_check.h"
+#include "model/core/field_check.h"
 
 #include <cmath>
 #include <numbers>
@@ -7,44 +7,6 @@
 #include <string>
 
 namespace eyehand::vision {
-void StereoGeometry::validate() const {
-  const FieldCheck require("StereoGeometry");
-  require(std::isfinite(fx) && fx > 0.0, "fx", fx, "must be a positive finite focal length in px");
-  require(std::isfinite(fy) && fy > 0.0, "fy", fy, "must be a positive finite focal length in px");
-  require(std::isfinite(cx), "cx", cx, "must be finite");
-  require(std::isfinite(cy), "cy", cy, "must be finite");
-  require(std::isfinite(baseline_m) && baseline_m > 0.0, "baseline_m", baseline_m,
-          "must be a positive finite baseline in m");
-}
-
-StereoGeometry StereoGeometry::from_field_of_view(int width_px, int height_px, double hfov_rad,
-                                              double baseline_m) {
-  if (width_px <= 0 || height_px <= 0) {
-    throw std::invalid_argument("StereoGeometry: image size " + std::to_string(width_px) + "x" +
-                                std::to_string(height_px) + " must be positive");
-  }
-  if (!(hfov_rad > 0.0 && hfov_rad < std::numbers::pi)) {
-    throw std::invalid_argument("StereoGeometry: hfov_rad = " + std::to_string(hfov_rad) +
-                                " must be in (0, pi)");
-  }
-  StereoGeometry camera;
-  camera.fx = 0.5 * width_px / std::tan(0.5 * hfov_rad);
-  camera.fy = camera.fx;  // square pixels
-  camera.cx = 0.5 * (width_px - 1);
-  camera.cy = 0.5 * (height_px - 1);
-  camera.baseline_m = baseline_m;
-  camera.validate();
-  return camera;
-}
-
-Eigen::Vector2d StereoGeometry::to_centered(const Eigen::Vector2d& pixel) const {
-  return {pixel.x() - cx, pixel.y() - cy};
-}
-
-Eigen::Vector2d StereoGeometry::to_pixel(const Eigen::Vector2d& centered) const {
-  return {centered.x() + cx, centered.y() + cy};
-}
-
 const char* to_string(TriangulationStatus status) {
   switch (status) {
     case TriangulationStatus::kOk: return "ok";

@@ -6,39 +6,18 @@
 // midway between the two optical centres, x right, y down, z forward (metres).
 #pragma once
 
+#include "model/core/pinhole.h"
+
 #include <Eigen/Core>
 
 #include <limits>
 
 namespace eyehand::vision {
 
-// Intrinsics shared by both (rectified, parallel) cameras and their baseline: the
-// geometry vision computes with (rig::StereoCamera is the device that gives the images).
-struct StereoGeometry {
-  // Focal lengths (px), horizontal and vertical: 640 px over a 50 deg horizontal field,
-  // square pixels. A real camera's differ (its calibration says by how much): x
-  // positions scale with fx, y positions with fy.
-  double fx = 686.2;
-  double fy = 686.2;
-  double cx = 319.5;        // principal point (px), default (w - 1) / 2 for w = 640
-  double cy = 239.5;        // principal point (px), default (h - 1) / 2 for h = 480
-  double baseline_m = 0.12; // distance between the optical centres (m)
-
-  // Throws std::invalid_argument naming the field when fx, fy or baseline_m is not a
-  // positive finite number, or cx / cy is not finite.
-  void validate() const;
-
-  // Camera for a w x h image with the given horizontal field of view (rad), principal
-  // point at the image centre. Throws std::invalid_argument on non-positive sizes or a
-  // field of view outside (0, pi).
-  static StereoGeometry from_field_of_view(int width_px, int height_px, double hfov_rad,
-                                         double baseline_m = 0.12);
-
-  // Pixel (u, v) -> centre-relative (x, y), both in px.
-  Eigen::Vector2d to_centered(const Eigen::Vector2d& pixel) const;
-  // Centre-relative (x, y) -> pixel (u, v), both in px.
-  Eigen::Vector2d to_pixel(const Eigen::Vector2d& centered) const;
-};
+// Intrinsics shared by both (rectified, parallel) cameras and their baseline: the one
+// pinhole stereo type (model/core/pinhole.h), the rig's StereoSpec too, so the camera a
+// rig reports is the geometry vision computes with.
+using StereoGeometry = StereoIntrinsics;
 
 enum class TriangulationStatus {
   kOk,

@@ -17,39 +17,11 @@ namespace {
 }  // namespace
 
 void PinholeCamera::validate() const {
-  if (width <= 0) reject_camera("width", width, "must be positive (pixels)");
-  if (height <= 0) reject_camera("height", height, "must be positive (pixels)");
-  if (!std::isfinite(fx) || fx <= 0) reject_camera("fx", fx, "must be positive and finite (pixels)");
-  if (!std::isfinite(fy) || fy <= 0) reject_camera("fy", fy, "must be positive and finite (pixels)");
-  // Principal point inside the image: within the outer edges of the edge pixels.
-  if (!std::isfinite(cx) || cx < -0.5 || cx > width - 0.5) {
-    reject_camera("cx", cx, "must be inside the image [-0.5, width - 0.5] (pixels)");
-  }
-  if (!std::isfinite(cy) || cy < -0.5 || cy > height - 0.5) {
-    reject_camera("cy", cy, "must be inside the image [-0.5, height - 0.5] (pixels)");
-  }
+  PinholeIntrinsics::validate("PinholeCamera");
   if (!std::isfinite(near_m) || near_m <= 0) reject_camera("near_m", near_m, "must be positive (m)");
   if (!std::isfinite(far_m) || far_m <= near_m) {
     reject_camera("far_m", far_m, "must be finite and greater than near_m = " + std::to_string(near_m));
   }
-}
-
-PinholeCamera PinholeCamera::from_hfov(int width, int height, double hfov_rad) {
-  if (!(hfov_rad > 0 && hfov_rad < M_PI)) reject_camera("hfov", hfov_rad, "must be in (0, pi) (rad)");
-  PinholeCamera cam;
-  cam.width = width;
-  cam.height = height;
-  cam.fx = cam.fy = 0.5 * width / std::tan(0.5 * hfov_rad);
-  cam.cx = 0.5 * (width - 1);
-  cam.cy = 0.5 * (height - 1);
-  cam.validate();
-  return cam;
-}
-
-Eigen::Matrix3d PinholeCamera::intrinsic_matrix() const {
-  Eigen::Matrix3d k;
-  k << fx, 0, cx, 0, fy, cy, 0, 0, 1;
-  return k;
 }
 
 std::optional<Eigen::Vector2d> project(const PinholeCamera& camera,

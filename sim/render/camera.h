@@ -6,6 +6,8 @@
 // world_T_optical with the optical-frame convention: z forward, x right, y down.
 #pragma once
 
+#include "model/core/pinhole.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -13,24 +15,24 @@
 
 namespace eyehand::render {
 
-struct PinholeCamera {
-  int width = 640;   // pixels
-  int height = 480;  // pixels
-  double fx = 0.0, fy = 0.0;  // focal lengths (pixels)
-  double cx = 0.0, cy = 0.0;  // principal point (pixels, convention above)
-  double near_m = 0.05;       // clip planes along the optical axis (m)
+// The one pinhole type (model/core/pinhole.h) with the clip planes a renderer needs.
+struct PinholeCamera : PinholeIntrinsics {
+  double near_m = 0.05;  // clip planes along the optical axis (m)
   double far_m = 10.0;
 
-  // Throws std::invalid_argument naming the field and its value: non-positive size,
-  // non-positive or non-finite focal length, principal point outside the image,
-  // not 0 < near_m < far_m.
+  PinholeCamera() = default;
+  explicit PinholeCamera(const PinholeIntrinsics& intrinsics, double near = 0.05, double far = 10.0)
+      : PinholeIntrinsics(intrinsics), near_m(near), far_m(far) {}
+
+  // Throws std::invalid_argument naming the field and its value: the intrinsics'
+  // rules (PinholeIntrinsics::validate), and not 0 < near_m < far_m.
   void validate() const;
 
   // A camera with square pixels, the given horizontal field of view (radians, in
   // (0, pi)) and the principal point at the image centre. Throws std::invalid_argument.
-  static PinholeCamera from_hfov(int width, int height, double hfov_rad);
-
-  Eigen::Matrix3d intrinsic_matrix() const;  // K: [fx 0 cx; 0 fy cy; 0 0 1]
+  static PinholeCamera from_hfov(int width, int height, double hfov_rad) {
+    return PinholeCamera(PinholeIntrinsics::from_hfov(width, height, hfov_rad));
+  }
 };
 
 // Where world point `p_world` lands: u = fx X/Z + cx, v = fy Y/Z + cy, with (X, Y, Z)

@@ -66,11 +66,14 @@ function(eyehand_fuzz_library name)
   target_link_libraries(${name} PUBLIC ${ARG_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
 endfunction()
 
+# Floor 0: the atomic writer and the pinhole intrinsics (model/core).
+eyehand_fuzz_library(eyehand_fuzz_core SOURCES model/core/atomic_file.cc model/core/pinhole.cc LIBS Eigen3::Eigen)
+
 # The saved-network loader and what it needs from eyehand::learner (Eigen and SLEEF only).
 eyehand_fuzz_library(eyehand_fuzz_learner
   SOURCES learner/hebbian_io.cc learner/hebbian_network.cc learner/invariant.cc learner/linear_scaler.cc
           learner/neuron_allocation.cc learner/population_code.cc learner/portable_math.cc
-  LIBS Eigen3::Eigen PRIVATE_LIBS PkgConfig::SLEEF OPTIONS -ffp-contract=off)
+  LIBS eyehand_fuzz_core Eigen3::Eigen PRIVATE_LIBS PkgConfig::SLEEF OPTIONS -ffp-contract=off)
 
 # The robot model: URDF checks, urdfdom, conversion, kinematics (meshes are never read: the
 # URDF target resolves mesh paths only).
@@ -90,7 +93,7 @@ eyehand_fuzz_library(eyehand_fuzz_dynamixel_protocol SOURCES rig/backends/dynami
 eyehand_fuzz_library(eyehand_fuzz_rig
   SOURCES model/input_file.cc rig/status.cc rig/stamp.cc rig/seed.cc rig/lifecycle.cc rig/joint_group.cc rig/camera.cc rig/params.cc
           rig/backend.cc rig/observation.cc rig/rig_config.cc rig/experiment_roles.cc rig/scene_config.cc rig/backend_contexts.cc rig/backend_registry.cc rig/plugin_loader.cc rig/plugin_elf.cc
-          rig/recording.cc rig/atomic_file.cc rig/backends/replay/replay_backend.cc
+          rig/recording.cc rig/backends/replay/replay_backend.cc
           rig/backends/mock/mock_backend.cc rig/backends/mock/mock_joint_group.cc
           rig/backends/mock/mock_stereo_camera.cc rig/backends/mock/mock_world.cc
           rig/backends/ptu/ptu_session.cc rig/backends/ptu/ptu_backend.cc
@@ -99,7 +102,7 @@ eyehand_fuzz_library(eyehand_fuzz_rig
           rig/backends/camera/capture_stream.cc rig/backends/camera/camera_streams.cc rig/backends/camera/opencv_stereo_camera.cc
           rig/backends/camera/opencv_mono_camera.cc rig/backends/camera/opencv_camera_backend.cc
           rig/serial/serial_port.cc
-  LIBS eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol yaml-cpp opencv_core opencv_imgproc opencv_videoio
+  LIBS eyehand_fuzz_core eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol yaml-cpp opencv_core opencv_imgproc opencv_videoio
        opencv_calib3d Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS})
 eyehand_rig_state_yaml_cpp(eyehand_fuzz_rig)  # plugin_loader.cc states the program's fingerprint
@@ -109,14 +112,14 @@ target_compile_definitions(eyehand_fuzz_rig PRIVATE ASIO_STANDALONE ASIO_NO_DEPR
 eyehand_fuzz_library(eyehand_fuzz_sweep SOURCES tools/sweep/plan.cc tools/sweep/experiments.cc rig/params.cc model/input_file.cc
   LIBS yaml-cpp Eigen3::Eigen)
 # The sweep folder's own files: sweep.json and each point's status.json.
-eyehand_fuzz_library(eyehand_fuzz_sweep_files SOURCES tools/sweep/points.cc tools/sweep/point_run.cc rig/atomic_file.cc rig/seed.cc
-  LIBS eyehand_fuzz_sweep nlohmann_json::nlohmann_json opencv_core PRIVATE_LIBS opencv_imgcodecs)
+eyehand_fuzz_library(eyehand_fuzz_sweep_files SOURCES tools/sweep/points.cc tools/sweep/point_run.cc rig/seed.cc
+  LIBS eyehand_fuzz_core eyehand_fuzz_sweep nlohmann_json::nlohmann_json opencv_core PRIVATE_LIBS opencv_imgcodecs)
 
 # The protocols' readers of folders a later command takes: completion manifests and
 # pointing data sets (the table alone, not the experiment).
 eyehand_fuzz_library(eyehand_fuzz_protocols
-  SOURCES model/input_file.cc tools/protocols/completion.cc tools/protocols/pointing_table.cc rig/atomic_file.cc
-  LIBS nlohmann_json::nlohmann_json opencv_core Eigen3::Eigen PRIVATE_LIBS opencv_imgcodecs)
+  SOURCES model/input_file.cc tools/protocols/completion.cc tools/protocols/pointing_table.cc
+  LIBS eyehand_fuzz_core nlohmann_json::nlohmann_json opencv_core Eigen3::Eigen PRIVATE_LIBS opencv_imgcodecs)
 
 # The emulated PTU and Dynamixel chain, their command parsers driven without a terminal.
 eyehand_fuzz_library(eyehand_fuzz_emulators

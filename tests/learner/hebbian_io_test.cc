@@ -1,5 +1,7 @@
 #include "learner/hebbian_io.h"
 
+#include "model/core/atomic_file.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +66,7 @@ TEST(HebbianIo, SaveThenLoadGivesBitIdenticalPredictions) {
     const HebbianNetwork net = trained(c);
     const std::string path = temp_path("roundtrip.ehb");
     save_hebbian(net, path);
-    EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+    EXPECT_FALSE(std::filesystem::exists(partial_path(path)));
     const HebbianNetwork back = load_hebbian(path);
     EXPECT_EQ(back.weights().unscaled(), net.weights().unscaled());
     EXPECT_EQ(back.weights().scale(), net.weights().scale());
@@ -284,7 +286,7 @@ TEST(HebbianIo, AFailedSaveLeavesNoTemporaryBehind) {
   const std::filesystem::path dir = temp_path("taken.ehn");
   std::filesystem::create_directories(dir / "inside");
   EXPECT_THROW(save_hebbian(net, dir.string()), std::runtime_error);
-  EXPECT_FALSE(std::filesystem::exists(dir.string() + ".tmp")) << "the temporary was left behind";
+  EXPECT_FALSE(std::filesystem::exists(partial_path(dir))) << "the temporary was left behind";
   std::filesystem::remove_all(dir);
 }
 

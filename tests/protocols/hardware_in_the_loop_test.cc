@@ -5,7 +5,7 @@
 // fixated while the plugin's arm runs the stage-1 motion.
 #include "model/kinematics.h"
 #include "model/robot_model.h"
-#include "model/units.h"
+#include "model/core/units.h"
 #include "rig/rig.h"
 #include "rig/rig_config.h"
 #include "tests/assets.h"

@@ -5,7 +5,7 @@
 #include "tools/protocols/hand_eye_protocols.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/metrics.h"
-#include "model/units.h"
+#include "model/core/units.h"
 #include "tests/assets.h"
 
 #include <gtest/gtest.h>

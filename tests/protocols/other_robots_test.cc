@@ -5,7 +5,6 @@
 // (the simulator's ground truth) puts it, and vision's triangulation recovers that position.
 #include "model/kinematics.h"
 #include "rig/load.h"
-#include "tools/protocols/camera_geometry.h"
 #include "vision/led_detector.h"
 #include "vision/stereo_geometry.h"
 
@@ -53,7 +52,7 @@ void expect_marker_seen(const std::string& rig_file, const std::string& marker, 
   EXPECT_LT((left.pixel - pinhole(spec, left_eye, p)).norm(), 0.5) << left.pixel.transpose();
   EXPECT_LT((right.pixel - pinhole(spec, right_eye, p)).norm(), 0.5) << right.pixel.transpose();
   // The pair is parallel with the spec's baseline: triangulation finds the marker.
-  const vision::StereoPoint point = vision::triangulate(stereo_geometry(spec), left.pixel, right.pixel);
+  const vision::StereoPoint point = vision::triangulate(spec, left.pixel, right.pixel);
   ASSERT_TRUE(point.valid()) << vision::to_string(point.status);
   centre = left_eye;
   centre.translation() = (left_eye.translation() + right_eye.translation()) / 2;
@@ -62,7 +61,7 @@ void expect_marker_seen(const std::string& rig_file, const std::string& marker, 
   EXPECT_LT(truth_in_centre.z(), depth_hi);
   EXPECT_LT((point.position_m - truth_in_centre).norm(), 0.02 * truth_in_centre.z())
       << point.position_m.transpose() << " vs " << truth_in_centre.transpose();
-  EXPECT_NEAR(spec.baseline, (left_eye.translation() - right_eye.translation()).norm(), 1e-9);
+  EXPECT_NEAR(spec.baseline_m, (left_eye.translation() - right_eye.translation()).norm(), 1e-9);
   rig->cleanup();
 }
 

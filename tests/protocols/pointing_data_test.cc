@@ -6,7 +6,6 @@
 #include "tools/protocols/pointing_experiment.h"
 #include "tests/assets.h"
 #include "tests/protocols/shipped_robot.h"
-#include "tools/protocols/camera_geometry.h"
 #include "vision/stereo_geometry.h"
 
 #include <gtest/gtest.h>
@@ -129,7 +128,7 @@ TEST_F(PointingDataTest, DetectionNoiseIsSharedWithTheTeacherOrDrawnApart) {
   const double rms = std::sqrt(noise.square().mean());
   EXPECT_GT(rms, 0.7);
   EXPECT_LT(rms, 1.3);
-  const vision::StereoGeometry geometry = stereo_geometry(spec);
+  const vision::StereoGeometry& geometry = spec;
   double own_apart = 0;
   for (int i = 0; i < shared.size(); ++i) {
     const Eigen::RowVectorXd px = shared.pixels.row(i);

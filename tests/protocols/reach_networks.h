@@ -3,7 +3,7 @@
 #pragma once
 
 #include "learner/hebbian_network.h"
-#include "model/units.h"
+#include "model/core/units.h"
 #include "tools/protocols/hand_eye_protocols.h"
 
 namespace eyehand::test {

@@ -5,7 +5,7 @@
 #include "rig/load.h"
 #include "tools/protocols/hand_eye_protocols.h"
 #include "tools/protocols/hebbian_experiment.h"
-#include "model/units.h"
+#include "model/core/units.h"
 #include "tests/assets.h"
 #include "tests/protocols/reach_networks.h"
 

@@ -7,7 +7,7 @@
 // resident memory grew by 1 MB or more or any handle count grew. Not a ctest: it runs
 // for tens of minutes.
 // Usage: bench_soak [--seconds S] [--out DIR]   (S >= 120, default 3600; DIR default soak)
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 #include "rig/load.h"
 #include "sim/render/render_info.h"
 #include "tools/protocols/hand_eye_loop.h"
@@ -154,7 +154,7 @@ void write_csv(const fs::path& file, const std::vector<Sample>& samples) {
   o << "sim_s,wall_s,rss_mb,fds,gl_objects,egl_objects,seen_fraction\n";
   for (const auto& s : samples)
     o << s.sim_s << ',' << s.wall_s << ',' << s.rss_mb << ',' << s.fds << ',' << s.gl_objects << ',' << s.egl_objects << ',' << s.seen << '\n';
-  rig::write_file_atomic(file, o.str());
+  eyehand::write_file_atomic(file, o.str());
 }
 
 void draw(const fs::path& png, const std::vector<Sample>& samples, double warm_rss) {

@@ -10,7 +10,7 @@
 #include "tools/protocols/hand_eye_loop.h"
 #include "tools/protocols/tracking.h"
 #include "tools/protocols/trajectories.h"
-#include "model/units.h"
+#include "model/core/units.h"
 #include "tests/assets.h"
 #include "tests/temp_dir.h"
 

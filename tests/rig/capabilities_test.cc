@@ -178,8 +178,8 @@ TEST_P(StereoCameraContract, SpecIsValidWithBaseline) {
   ASSERT_TRUE(rig_->has_stereo()) << "a camera case must declare a stereo camera";
   const StereoSpec& spec = rig_->stereo().spec();
   EXPECT_NO_THROW(spec.validate());
-  EXPECT_GT(spec.baseline, 0.05);
-  EXPECT_LT(spec.baseline, 0.5);
+  EXPECT_GT(spec.baseline_m, 0.05);
+  EXPECT_LT(spec.baseline_m, 0.5);
 }
 
 TEST_P(StereoCameraContract, FramesHaveTheSpecSizeAndOneStampWithTheJoints) {

@@ -132,7 +132,7 @@ TEST(RigConfig, SeedDerivationIsStableAndSeparatesNames) {
 }
 
 // Every random stream and every sweep point id depends on the seed hash's offset basis, so
-// moving FNV-1a into learner/fnv1a.h must not change it: these values are those of the
+// moving FNV-1a into model/core/fnv1a.h must not change it: these values are those of the
 // earlier implementation, computed outside it (SplitMix64 of seed ^ FNV-1a from basis
 // 1469598103934665603).
 TEST(RigConfig, DerivedSeedsAreThoseOfEarlierReleases) {
@@ -160,7 +160,7 @@ TEST(RigConfig, BareUrdfIsASimulatedRigWithDefaults) {
   EXPECT_EQ(rig->head().spec().names(), (std::vector<std::string>{"head_pan_joint", "head_tilt_joint"}));
   EXPECT_EQ(rig->stereo().spec().width, 640);
   EXPECT_DOUBLE_EQ(rig->stereo().spec().fx, 686.2);
-  EXPECT_NEAR(rig->stereo().spec().baseline, 0.12, 1e-6);
+  EXPECT_NEAR(rig->stereo().spec().baseline_m, 0.12, 1e-6);
   ASSERT_NE(rig->clock(), nullptr);
   ASSERT_NE(rig->target_placer(), nullptr);
   ASSERT_NE(rig->ground_truth(), nullptr);

@@ -100,7 +100,7 @@ TEST(ForeignRobot, TheAutomaticPairSeesTheWholeRobot) {
   ASSERT_TRUE(rig.observe(obs));
   ASSERT_TRUE(obs.has_frame);
   GroundTruth* truth = rig.ground_truth();
-  const render::PinholeCamera camera = simb::pinhole_camera(rig.stereo().spec());
+  const render::PinholeCamera camera(rig.stereo().spec());
   const render::RenderOptions defaults;
   const cv::Vec3b background(static_cast<unsigned char>(std::lround(255 * defaults.background_rgb.z())),
                              static_cast<unsigned char>(std::lround(255 * defaults.background_rgb.y())),
@@ -257,7 +257,7 @@ TEST(ForeignRobot, AWorldMountedPairSeesAPointOnItsAxisAtTheDisparityOfItsBaseli
   ASSERT_TRUE(truth->link_pose(truth->right_camera_frame(), right));
   EXPECT_LT((left.translation() - Eigen::Vector3d(0.95, -1.2, 0.9)).norm(), 1e-9);  // looking along +y, right is +x
   EXPECT_LT((right.translation() - Eigen::Vector3d(1.05, -1.2, 0.9)).norm(), 1e-9);
-  EXPECT_NEAR(rig.stereo().spec().baseline, 0.1, 1e-12);
+  EXPECT_NEAR(rig.stereo().spec().baseline_m, 0.1, 1e-12);
   rig.cleanup();
 }
 

@@ -176,7 +176,7 @@ TEST(OpenCvCamera, AnOpenCvCalibrationRectifiesWhereTheDistortionModelSays) {
   EXPECT_DOUBLE_EQ(spec.fy, c.f_rect);
   EXPECT_DOUBLE_EQ(spec.cx, c.cx_rect);
   EXPECT_DOUBLE_EQ(spec.cy, c.cy_rect);
-  EXPECT_NEAR(spec.baseline, c.baseline, 1e-12);
+  EXPECT_NEAR(spec.baseline_m, c.baseline, 1e-12);
   EXPECT_EQ(spec.width, kW);
   for (int i = 0; i < 5; ++i) {
     ASSERT_TRUE(rig.step());
@@ -228,7 +228,7 @@ TEST(OpenCvCamera, AFisheyeCalibrationRectifiesWhereTheEquidistantModelSays) {
   Rig rig(load(tmp.path(), "api: images, left: raw/l%d.png, right: raw/r%d.png, calibration: fisheye.yml"));
   rig.activate();
   EXPECT_DOUBLE_EQ(rig.stereo().spec().fx, f_rect);
-  EXPECT_NEAR(rig.stereo().spec().baseline, baseline, 1e-12);
+  EXPECT_NEAR(rig.stereo().spec().baseline_m, baseline, 1e-12);
   for (int i = 0; i < 5; ++i) {
     ASSERT_TRUE(rig.step());
     Observation obs;
@@ -265,7 +265,7 @@ TEST(OpenCvCamera, RosCameraInfoFilesGiveTheRectifiedPinholeAndBaseline) {
   EXPECT_DOUBLE_EQ(spec.fy, 147);
   EXPECT_DOUBLE_EQ(spec.cx, 80.5);
   EXPECT_DOUBLE_EQ(spec.cy, 60.5);
-  EXPECT_NEAR(spec.baseline, 0.07, 1e-12);
+  EXPECT_NEAR(spec.baseline_m, 0.07, 1e-12);
   rig.cleanup();
 }
 

@@ -1,8 +1,9 @@
 // Output files appear whole or not at all, and an output folder is never reused
-// silently (rig/atomic_file.h, rig/output_folder.h).
+// silently (model/core/atomic_file.h, rig/output_folder.h).
 #include "tests/rig/rig_test_support.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
+#include "rig/png_file.h"
 #include "rig/output_folder.h"
 
 #include <opencv2/imgcodecs.hpp>

@@ -3,7 +3,7 @@
 #include "sim/physics_world.h"
 #include "sim/position_servo.h"
 #include "tests/sim/stepped_goal.h"
-#include "model/units.h"
+#include "model/core/units.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // process with the thread budget in its environment and sees it die without answering.
 // The worker's process is /bin/sh speaking the same protocol, so what it reports comes
 // from outside this code.
-#include "learner/thread_budget.h"
+#include "model/core/thread_budget.h"
 #include "tools/sweep/worker.h"
 
 #include <gtest/gtest.h>
@@ -61,15 +61,15 @@ class SweepWorker : public ::testing::Test {
 TEST(ThreadBudget, EyehandThreadsSetsItAndAnythingButAPositiveCountIsIgnored) {
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   {
-    EnvVar env(learner::kThreadBudgetVariable, "3");
-    EXPECT_EQ(learner::thread_budget(), 3);
+    EnvVar env(eyehand::kThreadBudgetVariable, "3");
+    EXPECT_EQ(eyehand::thread_budget(), 3);
   }
   for (const char* ignored : {"0", "-2", "two", "3x", ""}) {
-    EnvVar env(learner::kThreadBudgetVariable, ignored);
-    EXPECT_EQ(learner::thread_budget(), hardware) << "'" << ignored << "'";
+    EnvVar env(eyehand::kThreadBudgetVariable, ignored);
+    EXPECT_EQ(eyehand::thread_budget(), hardware) << "'" << ignored << "'";
   }
-  EnvVar env(learner::kThreadBudgetVariable, nullptr);
-  EXPECT_EQ(learner::thread_budget(), hardware);
+  EnvVar env(eyehand::kThreadBudgetVariable, nullptr);
+  EXPECT_EQ(eyehand::thread_budget(), hardware);
   EXPECT_EQ(threads_per_worker(1), hardware);
   EXPECT_EQ(threads_per_worker(hardware), 1);
   EXPECT_EQ(threads_per_worker(hardware * 4), 1) << "never below one thread";

@@ -134,7 +134,7 @@ inline std::vector<std::chrono::milliseconds> kill_moments(std::uint64_t seed, i
   return out;
 }
 
-// A file still being written under its temporary name (rig/atomic_file.h's ".NAME.partial",
+// A file still being written under its temporary name (model/core/atomic_file.h's ".NAME.partial",
 // the network writer's "NAME.tmp"): no reader ever opens it.
 inline bool is_temporary(const std::filesystem::path& file) {
   const std::string name = file.filename().string();

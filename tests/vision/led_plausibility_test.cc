@@ -52,7 +52,8 @@ TEST(NotAMarker, AWholeLedAtItsDepthPassesAtEverySize) {
   }
   // A small camera (the 320 x 240 rig): the LED is 1.4 px in radius, its blurred blob many
   // times the disc's area.
-  const StereoGeometry small{.fx = 343.1, .fy = 343.1, .cx = 159.5, .cy = 119.5, .baseline_m = 0.12};
+  StereoGeometry small;  // a 320 x 240 image of the same field
+  small.width = 320, small.height = 240, small.fx = small.fy = 343.1, small.cx = 159.5, small.cy = 119.5;
   bool flagged = true;
   const double d = small.fx * small.baseline_m / 1.5;
   const Pair pair{frame_with({Disk{{small.cx + d / 2, 200.0}, small.fx * 0.006 / 1.5}}, 3, 320, 240),

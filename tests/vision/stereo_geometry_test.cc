@@ -25,7 +25,7 @@ Projection project(const StereoGeometry& cam, const Eigen::Vector3d& p) {
 TEST(StereoGeometry, DefaultsAreValidAndMatchTheBumblebee) {
   const StereoGeometry cam;
   EXPECT_NO_THROW(cam.validate());
-  const StereoGeometry fov = StereoGeometry::from_field_of_view(640, 480, 50.0 * std::numbers::pi / 180.0);
+  const StereoGeometry fov = StereoGeometry::from_hfov(640, 480, 50.0 * std::numbers::pi / 180.0);
   EXPECT_NEAR(fov.fx, cam.fx, 0.05);
   EXPECT_EQ(fov.fy, fov.fx);
   EXPECT_DOUBLE_EQ(fov.cx, cam.cx);
@@ -51,8 +51,8 @@ TEST(StereoGeometry, BadFieldsThrowNamingTheField) {
   cam = {};
   cam.cx = std::nan("");
   EXPECT_THROW(cam.validate(), std::invalid_argument);
-  EXPECT_THROW(StereoGeometry::from_field_of_view(0, 480, 0.8), std::invalid_argument);
-  EXPECT_THROW(StereoGeometry::from_field_of_view(640, 480, 4.0), std::invalid_argument);
+  EXPECT_THROW(StereoGeometry::from_hfov(0, 480, 0.8), std::invalid_argument);
+  EXPECT_THROW(StereoGeometry::from_hfov(640, 480, 4.0), std::invalid_argument);
 }
 
 TEST(StereoGeometry, CentredCoordinates) {

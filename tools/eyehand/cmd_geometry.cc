@@ -4,7 +4,7 @@
 // simulator's renderer to check that the hand LED is seen, unoccluded, in both eyes.
 #include "model/home_posture.h"
 #include "model/kinematics.h"
-#include "model/units.h"
+#include "model/core/units.h"
 #include "rig/backends/sim/camera_mount.h"
 #include "rig/load.h"
 #include "rig/output_folder.h"
@@ -102,7 +102,7 @@ protocols::VisibilityCheck check_in_renderer(const model::RobotModel& model, con
   auto placed = std::make_shared<model::RobotModel>(g.model);
   const model::Kinematics k(placed);
   render::Renderer renderer(*placed);
-  const render::PinholeCamera camera = rig::simb::pinhole_camera(spec);
+  const render::PinholeCamera camera(spec);
   const vision::LedDetector detector(protocols::experiment_hand_eye_config().detector);
   const int left = placed->link_index(config.left_frame), right = placed->link_index(config.right_frame);
   protocols::VisibilityCheck check;

@@ -4,7 +4,7 @@
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 #include "tools/protocols/he_study.h"
-#include "model/units.h"
+#include "model/core/units.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -10,7 +10,7 @@
 #include "tools/protocols/hebbian_report.h"
 #include "tools/protocols/progress.h"
 #include "tools/serve/watch_observer.h"
-#include "model/units.h"
+#include "model/core/units.h"
 
 #include <map>
 #include <cmath>

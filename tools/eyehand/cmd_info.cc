@@ -92,7 +92,7 @@ nlohmann::json cameras_json(const rig::RigConfig& config, const std::shared_ptr<
     cam["fy"] = spec.fy;
     cam["cx"] = spec.cx;
     cam["cy"] = spec.cy;
-    if (stereo) cam["baseline_m"] = rig.stereo().spec().baseline;
+    if (stereo) cam["baseline_m"] = rig.stereo().spec().baseline_m;
     if (!info.is_object() || !info.contains(backend)) continue;
     const auto& b = info[backend];
     if (stereo && b.contains("camera")) cam.update(b["camera"]);

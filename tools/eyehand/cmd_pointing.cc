@@ -1,11 +1,11 @@
 // The second paper's experiment, pointing without depth: eyehand pointing collect / reproduce.
-#include "model/number_text.h"
+#include "model/core/number_text.h"
 #include "rig/load.h"
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 #include "tools/eyehand/stop_on_signal.h"
-#include "model/number_text.h"
+#include "model/core/number_text.h"
 #include "tools/protocols/experiment_roles.h"
 #include "tools/protocols/pointing_data.h"
 #include "tools/protocols/pointing_experiment.h"

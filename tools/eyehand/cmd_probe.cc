@@ -102,7 +102,7 @@ void print_rig(Rig& rig, const std::string& rig_arg) {
   }
   if (rig.has_stereo()) {
     const StereoSpec& sp = rig.stereo().spec();
-    std::cout << "stereo " << rig.stereo().name() << ": " << sp.width << "x" << sp.height << ", fx " << sp.fx << " px, baseline " << sp.baseline
+    std::cout << "stereo " << rig.stereo().name() << ": " << sp.width << "x" << sp.height << ", fx " << sp.fx << " px, baseline " << sp.baseline_m
               << " m\n";
   }
 }

@@ -10,7 +10,7 @@
 #include "rig/load.h"
 #include "rig/rig_config.h"
 #include "model/robot_model.h"
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
@@ -64,7 +64,7 @@ int run_sim(const std::string& rig, double seconds, const std::string& out_dir, 
   const auto waves = script(model, seed);
   const auto movable = model.movable_joints();
 
-  eyehand::rig::AtomicFileStream csv(fs::path(out_dir) / "joint_states.csv");
+  eyehand::AtomicFileStream csv(fs::path(out_dir) / "joint_states.csv");
   csv << "stamp";
   for (const char* what : {"position", "velocity", "effort"}) {
     for (int j : movable) csv << "," << model.joints[j].name << "." << what;

@@ -1,6 +1,7 @@
 // eyehand track: the head following the moving hand (stage-1 training motion), with
 // stereo frames showing the detections, the error series as CSV and a plot.
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
+#include "rig/png_file.h"
 #include "rig/load.h"
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"

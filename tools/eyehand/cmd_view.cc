@@ -14,7 +14,8 @@
 #include "tools/eyehand/command.h"
 #include "tools/eyehand/stop_on_signal.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
+#include "rig/png_file.h"
 #include "rig/backends/sim/camera_mount.h"
 #include "rig/backends/sim/scene_view.h"
 #include "rig/load.h"
@@ -24,7 +25,7 @@
 #include "tools/protocols/child_process.h"
 #include "tools/protocols/dump.h"
 #include "model/home_posture.h"
-#include "model/number_text.h"
+#include "model/core/number_text.h"
 #include "model/robot_model.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -117,10 +118,9 @@ struct ViewEye {
 };
 
 std::vector<ViewEye> view_eyes(eyehand::rig::Rig& rig, const eyehand::rig::GroundTruth& truth) {
-  using eyehand::rig::simb::pinhole_camera;
   std::vector<ViewEye> eyes;
   if (rig.has_stereo()) {
-    const PinholeCamera eye = pinhole_camera(rig.stereo().spec());
+    const PinholeCamera eye(rig.stereo().spec());
     eyes.push_back({"left eye", "", 0, eye, truth.left_camera_frame(), cv::Scalar(60, 220, 60), "green"});
     eyes.push_back({"right eye", "", 1, eye, truth.right_camera_frame(), cv::Scalar(220, 80, 220), "magenta"});
   }
@@ -131,7 +131,7 @@ std::vector<ViewEye> view_eyes(eyehand::rig::Rig& rig, const eyehand::rig::Groun
     const std::string frame = truth.camera_frame(name);
     if (frame.empty()) throw std::runtime_error("view: the simulator knows no optical frame of camera '" + name + "'");
     const auto& [colour, colour_name] = colours[std::min<std::size_t>(monos++, 2)];
-    eyes.push_back({name, name, -1, pinhole_camera(rig.camera(name).spec()), frame, colour, colour_name});
+    eyes.push_back({name, name, -1, PinholeCamera(rig.camera(name).spec()), frame, colour, colour_name});
   }
   if (eyes.empty()) throw std::runtime_error("view: rig '" + rig.config().name + "' has no camera (a stereo camera or kind: camera)");
   return eyes;
@@ -298,7 +298,7 @@ int run_view(const ViewArgs& a) {
 
   if (video.isOpened()) {
     video.release();
-    fs::rename(mp4_partial, mp4);
+    eyehand::publish_file(mp4_partial, mp4);  // fsync, rename, fsync of the folder
     std::cout << "wrote " << mp4.string() << "\n";
   }
   return 0;

@@ -1,6 +1,7 @@
 #include "tools/protocols/calibration_report.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
+#include "rig/png_file.h"
 #include "tools/protocols/plot.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -25,7 +26,7 @@ std::string matrix_row(const cv::Mat& m, int r) {
 }
 
 void write_report(const vision::StereoCalibrationResult& r, const vision::ChessboardSpec& board, const fs::path& out) {
-  rig::AtomicFileStream md(out / "report.md");
+  eyehand::AtomicFileStream md(out / "report.md");
   char line[256];
   md << "# Stereo calibration\n\n";
   std::snprintf(line, sizeof line, "Board: %dx%d inner corners, %.4g m squares. Images %dx%d px.\n\n",

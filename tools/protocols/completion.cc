@@ -1,7 +1,7 @@
 #include "tools/protocols/completion.h"
 
 #include "model/input_file.h"
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr const char* kManifest = "manifest.json";
 
-// Files still being written: rig::write_file_atomic's ".NAME.partial" and the network
+// Files still being written: eyehand::write_file_atomic's ".NAME.partial" and the network
 // writer's "NAME.tmp".
 bool is_temporary(const fs::path& file) {
   const std::string name = file.filename().string();
@@ -38,7 +38,7 @@ void write_completion_manifest(const fs::path& dir, const std::string& command) 
   m["files"] = nlohmann::ordered_json::array();
   for (const auto& [path, bytes] : files) m["files"].push_back({{"path", path}, {"bytes", bytes}});
   m["complete"] = true;  // last: written after every file it lists is in place
-  rig::write_file_atomic(dir / kManifest, m.dump(2) + "\n");
+  eyehand::write_file_atomic(dir / kManifest, m.dump(2) + "\n");
 }
 
 std::vector<CompletedFile> parse_completion_manifest(const std::string& text, const std::string& label) {

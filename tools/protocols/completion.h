@@ -13,7 +13,7 @@ namespace eyehand::protocols {
 
 // Writes DIR/manifest.json: {"command": COMMAND, "files": [{"path", "bytes"}...],
 // "complete": true}, listing every regular file under DIR except temporary ones
-// (rig::partial_path names). Throws std::runtime_error naming the file on I/O errors.
+// (eyehand::partial_path names). Throws std::runtime_error naming the file on I/O errors.
 void write_completion_manifest(const std::filesystem::path& dir, const std::string& command);
 
 // A file a completion manifest lists: its path inside the folder and its size.

@@ -1,7 +1,7 @@
 #include "tools/protocols/dump.h"
 
-#include "model/number_text.h"
-#include "rig/atomic_file.h"
+#include "model/core/number_text.h"
+#include "model/core/atomic_file.h"
 #include "rig/rig.h"
 #include "rig/seed.h"
 #include "tools/protocols/tracking.h"
@@ -206,7 +206,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
     const StereoSpec& spec = rig.stereo().spec();
     m["image"] = {{"width", spec.width}, {"height", spec.height}, {"type", "png, 8-bit BGR"}};
     m["intrinsics"] = {{"fx", spec.fx}, {"fy", spec.fy}, {"cx", spec.cx}, {"cy", spec.cy}};
-    m["baseline_m"] = spec.baseline;
+    m["baseline_m"] = spec.baseline_m;
   }
   nlohmann::ordered_json cameras = nlohmann::ordered_json::object();  // cameras/NAME/
   for (const auto& name : monos) {

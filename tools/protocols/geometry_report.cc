@@ -1,7 +1,7 @@
 #include "tools/protocols/geometry_report.h"
 
-#include "model/number_text.h"
-#include "model/units.h"
+#include "model/core/number_text.h"
+#include "model/core/units.h"
 #include "tools/protocols/hebbian_samples.h"
 #include "tools/protocols/plot.h"
 

@@ -1,10 +1,10 @@
 #include "tools/protocols/geometry_search.h"
 
-#include "learner/parallel_for.h"
+#include "model/core/parallel_for.h"
 #include "model/home_posture.h"
 #include "model/kinematics.h"
-#include "model/number_text.h"
-#include "model/units.h"
+#include "model/core/number_text.h"
+#include "model/core/units.h"
 #include "tools/protocols/draws.h"
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/paper_figures.h"

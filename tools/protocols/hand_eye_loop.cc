@@ -1,5 +1,4 @@
 #include "tools/protocols/hand_eye_loop.h"
-#include "tools/protocols/camera_geometry.h"
 
 #include "model/robot_model.h"
 
@@ -119,7 +118,7 @@ HandEyeLoop::HandEyeLoop(rig::Rig& rig, const HandEyeConfig& config)
   arm_upper_ = {arm.joints[joint0_].upper, arm.joints[joint1_].upper};
 
   const rig::StereoSpec& spec = rig_.stereo().spec();
-  geometry_ = protocols::stereo_geometry(spec);
+  geometry_ = spec;  // the rig's spec is vision's geometry (model/core/pinhole.h), validated by the camera
 
   // Start from where the joints are: nothing jumps.
   const auto& arm_now = arm_group().last_command();

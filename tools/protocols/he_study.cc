@@ -2,7 +2,7 @@
 
 #include "tools/protocols/hebbian_experiment.h"
 #include "tools/protocols/progress.h"
-#include "model/units.h"
+#include "model/core/units.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,7 +1,7 @@
 // The he-study's report.md, metrics.json and figure (he_study.h).
 #include "tools/protocols/he_study.h"
 #include "tools/protocols/plot.h"
-#include "model/units.h"
+#include "model/core/units.h"
 
 #include <cstdio>
 #include <limits>

@@ -5,7 +5,7 @@
 #include "tools/protocols/metrics.h"
 #include "tools/protocols/paper_figures.h"
 #include "tools/protocols/progress.h"
-#include "model/units.h"
+#include "model/core/units.h"
 
 #include <sys/resource.h>
 

@@ -6,7 +6,7 @@
 #include "tools/protocols/paper_figures.h"
 #include "tools/protocols/plot.h"
 #include "tools/protocols/verdicts.h"
-#include "model/units.h"
+#include "model/core/units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "tools/protocols/hebbian_samples.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 
 #include <charconv>
 #include <cmath>
@@ -40,7 +40,7 @@ void SampleSet::shrink() {
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  rig::write_file_atomic(file, text);
+  eyehand::write_file_atomic(file, text);
 }
 
 void write_samples_csv(const std::filesystem::path& file, const SampleSet& samples,

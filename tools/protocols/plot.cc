@@ -1,6 +1,6 @@
 #include "tools/protocols/plot.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 #include "tools/protocols/child_process.h"
 
 #include <unistd.h>
@@ -122,7 +122,7 @@ void save_png(const Figure& figure, const fs::path& png) {
                              (!gnuplot.started ? " (gnuplot is not installed: see tools/deps.txt)" : "") + ": " +
                              gnuplot.output);
   if (png.has_parent_path()) fs::create_directories(png.parent_path());
-  rig::copy_file_atomic(staged, png);  // the staging folder may be on another file system
+  eyehand::copy_file_atomic(staged, png);  // the staging folder may be on another file system
 }
 
 Series histogram_series(const std::string& title, const std::vector<double>& values, int bins,

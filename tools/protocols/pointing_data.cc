@@ -1,6 +1,5 @@
 #include "tools/protocols/pointing_data.h"
-#include "model/number_text.h"
-#include "tools/protocols/camera_geometry.h"
+#include "model/core/number_text.h"
 #include "tools/protocols/require.h"
 
 #include "learner/regressor.h"
@@ -221,8 +220,8 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
     check_status(truth->link_pose(truth->right_camera_frame(), right_pose), "right camera pose");
   } else {
     const Eigen::Isometry3d cyclopean = camera_pose_at(measured_head());
-    left_pose = cyclopean * Eigen::Translation3d(-spec.baseline / 2, 0, 0);
-    right_pose = cyclopean * Eigen::Translation3d(spec.baseline / 2, 0, 0);
+    left_pose = cyclopean * Eigen::Translation3d(-spec.baseline_m / 2, 0, 0);
+    right_pose = cyclopean * Eigen::Translation3d(spec.baseline_m / 2, 0, 0);
   }
   double margin = 1e9;
   for (const Eigen::Vector3d& corner : config.cube.corners()) {
@@ -244,7 +243,7 @@ PointingDataset collect_pointing_data(rig::Rig& rig, const PointingTeacher& teac
   PointingDataset data;
   data.resize(config.samples);
   vision::LedDetector detector(config.hand_eye.detector);
-  const vision::StereoGeometry geometry = stereo_geometry(spec);
+  const vision::StereoGeometry& geometry = spec;
   std::mt19937_64 rng(config.seed);
   // Generators of their own, so that the balls and the split do not depend on the noise,
   // nor the recorded pixels on whether the teacher detects apart.

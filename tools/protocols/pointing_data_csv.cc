@@ -1,6 +1,6 @@
 // samples.csv and manifest.json of a pointing data set: the columns, the writer and the
 // reader (tools/protocols/pointing_data.h).
-#include "model/number_text.h"
+#include "model/core/number_text.h"
 #include "tools/protocols/pointing_data.h"
 
 #include "tools/protocols/hebbian_samples.h"  // write_file_atomically

@@ -1,6 +1,6 @@
 #include "tools/protocols/pointing_report.h"
 
-#include "model/number_text.h"
+#include "model/core/number_text.h"
 #include "tools/protocols/hebbian_samples.h"
 #include "tools/protocols/paper_figures.h"
 #include "tools/protocols/plot.h"

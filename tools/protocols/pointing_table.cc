@@ -1,7 +1,7 @@
 // samples.csv of a pointing data set as a table (tools/protocols/pointing_table.h).
 #include "tools/protocols/pointing_table.h"
 
-#include "model/number_text.h"
+#include "model/core/number_text.h"
 #include "tools/protocols/pointing_teacher.h"  // kPointingArmJoints
 
 #include "model/input_file.h"

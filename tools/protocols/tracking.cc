@@ -1,7 +1,7 @@
 #include "tools/protocols/tracking.h"
 #include "tools/protocols/require.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 #include "tools/protocols/plot.h"
 #include "vision/overlay.h"
 
@@ -123,7 +123,7 @@ TrackingRun run_tracking(HandEyeLoop& loop, const TrackingConfig& given, const T
 }
 
 void write_tracking_csv(const TrackingRun& run, const std::filesystem::path& csv) {
-  rig::AtomicFileStream file(csv);
+  eyehand::AtomicFileStream file(csv);
   std::ostream& out = file.stream();
   out << "tick,stamp_s,error_px,seen_left,seen_right,status_ok,pan_deg,tilt_deg,joint0_deg,joint1_deg\n";
   out.precision(9);

@@ -1,6 +1,6 @@
 #include "tools/protocols/verdicts.h"
 
-#include "model/number_text.h"
+#include "model/core/number_text.h"
 #include "tools/protocols/paper_figures.h"
 
 namespace eyehand::protocols {

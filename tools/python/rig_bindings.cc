@@ -6,7 +6,6 @@
 #include "sim/render/camera.h"
 #include "tools/python/bindings.h"
 #include "tools/python/image_array.h"
-#include "tools/protocols/camera_geometry.h"
 #include "vision/stereo_geometry.h"
 
 #include <pybind11/eigen.h>
@@ -106,7 +105,7 @@ void bind_rig(py::module_& m) {
       .def(
           "stereo_camera",
           [](rig::Rig& r) {
-            return protocols::stereo_geometry(r.stereo().spec());
+            return r.stereo().spec();
           },
           "The stereo camera's intrinsics for eyehand.triangulate / fixation_step")
       .def(

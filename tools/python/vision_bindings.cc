@@ -23,8 +23,10 @@ vision::Led led_from_name(const std::string& name) {
 
 void bind_vision(py::module_& m) {
   py::class_<vision::StereoGeometry>(m, "StereoCamera", "Parallel stereo intrinsics (px) and baseline (m)")
-      .def(py::init([](double fx, std::optional<double> fy, double cx, double cy, double baseline_m) {
+      .def(py::init([](double fx, std::optional<double> fy, double cx, double cy, double baseline_m, int width, int height) {
              vision::StereoGeometry c;
+             c.width = width;
+             c.height = height;
              c.fx = fx;
              c.fy = fy.value_or(fx);  // square pixels unless told
              c.cx = cx;
@@ -33,8 +35,10 @@ void bind_vision(py::module_& m) {
              c.validate();
              return c;
            }),
-           py::arg("fx") = 686.2, py::arg("fy") = std::nullopt, py::arg("cx") = 319.5, py::arg("cy") = 239.5,
-           py::arg("baseline_m") = 0.12)
+           py::arg("fx") = kDefaultFocalPx, py::arg("fy") = std::nullopt, py::arg("cx") = 319.5, py::arg("cy") = 239.5,
+           py::arg("baseline_m") = 0.12, py::arg("width") = 640, py::arg("height") = 480)
+      .def_readonly("width", &vision::StereoGeometry::width)
+      .def_readonly("height", &vision::StereoGeometry::height)
       .def_readonly("fx", &vision::StereoGeometry::fx)
       .def_readonly("fy", &vision::StereoGeometry::fy)
       .def_readonly("cx", &vision::StereoGeometry::cx)

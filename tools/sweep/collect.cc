@@ -1,6 +1,6 @@
 #include "tools/sweep/collect.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 #include "tools/protocols/plot.h"
 
 #include <nlohmann/json.hpp>
@@ -277,7 +277,7 @@ void write_index(const fs::path& dir, const SweepRecords& r) {
     }
     o << "," << (p.status ? csv_field(p.status->error) : "") << "\n";
   }
-  rig::write_file_atomic(dir / "index.csv", o.str());
+  eyehand::write_file_atomic(dir / "index.csv", o.str());
 }
 
 void write_summary(const fs::path& dir, const SweepRecords& r) {
@@ -352,7 +352,7 @@ void write_summary(const fs::path& dir, const SweepRecords& r) {
         o << "- `" << p.point.id << "` (" << group_of(p.point, true) << ", seed " << p.point.seed << "): " << p.status->error << "\n";
     o << "\n";
   }
-  rig::write_file_atomic(dir / "summary.md", o.str());
+  eyehand::write_file_atomic(dir / "summary.md", o.str());
 }
 
 }  // namespace eyehand::sweep

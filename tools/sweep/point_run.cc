@@ -1,7 +1,7 @@
 #include "tools/sweep/point_run.h"
 
 #include "model/input_file.h"
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
@@ -92,7 +92,7 @@ void write_status(const fs::path& folder, const PointStatus& s) {
   j["error"] = s.error;
   j["wall_s"] = s.wall_s;
   j["host"] = s.host;
-  rig::write_file_atomic(folder / "status.json", j.dump(2) + "\n");
+  eyehand::write_file_atomic(folder / "status.json", j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -173,7 +173,7 @@ std::unique_ptr<PointRun> PointRun::start(const fs::path& dir, const ExperimentS
   std::vector<std::string> recorded = run->argv_;  // the file's path, not /proc/self/exe
   std::error_code ec;
   if (program == "/proc/self/exe") recorded[0] = fs::read_symlink(program, ec).string();
-  rig::write_file_atomic(run->partial_ / "config.yaml", config_yaml(experiment, point, recorded));
+  eyehand::write_file_atomic(run->partial_ / "config.yaml", config_yaml(experiment, point, recorded));
   const fs::path log = run->log();
   const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log_fd < 0) throw std::runtime_error(os_error("cannot create", log));
@@ -206,11 +206,11 @@ PointStatus PointRun::finish(int exit_status, int signal) {
                                      : "exit status " + std::to_string(s.exit_status);
     s.error = how + ": " + log_tail(partial_ / "log.txt", 3);
   }
-  rig::write_file_atomic(partial_ / "metrics.json", metrics.dump(2) + "\n");
+  eyehand::write_file_atomic(partial_ / "metrics.json", metrics.dump(2) + "\n");
   write_status(partial_, s);
   // A stale complete folder (a failed point being retried) gives way to the new one.
   fs::remove_all(final_);
-  rig::publish_folder(partial_, final_);  // synced: a done point survives a power loss as done
+  eyehand::publish_folder(partial_, final_);  // synced: a done point survives a power loss as done
   ::close(lock_fd_);
   lock_fd_ = -1;
   return s;

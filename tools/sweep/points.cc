@@ -1,7 +1,7 @@
 #include "tools/sweep/points.h"
 
 #include "model/input_file.h"
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 #include "rig/seed.h"
 
 #include <nlohmann/json.hpp>
@@ -132,7 +132,7 @@ void write_manifest(const fs::path& dir, const SweepManifest& m) {
     for (const auto& [k, v] : p.settings) settings[k] = {{"type", type_key(v.type)}, {"value", v.text}};
     j["points"].push_back({{"id", p.id}, {"seed", p.seed}, {"rig", p.rig}, {"settings", settings}});
   }
-  rig::write_file_atomic(dir / "sweep.json", j.dump(2) + "\n");
+  eyehand::write_file_atomic(dir / "sweep.json", j.dump(2) + "\n");
 }
 
 SweepManifest read_manifest(const fs::path& dir) {

@@ -1,6 +1,6 @@
 #include "tools/sweep/slurm.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 #include "tools/protocols/child_process.h"
 #include "tools/sweep/point_run.h"
 
@@ -108,7 +108,7 @@ std::string sbatch_script(const fs::path& dir, const fs::path& program, const Sw
 std::string submit(const fs::path& dir, const std::string& script) {
   fs::create_directories(dir / "slurm");
   const fs::path file = dir / "slurm" / "sweep.sbatch";
-  rig::write_file_atomic(file, script);
+  eyehand::write_file_atomic(file, script);
   const protocols::ChildResult c = protocols::run_program({"sbatch", "--parsable", file.string()});
   std::string out = c.output;
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
@@ -118,7 +118,7 @@ std::string submit(const fs::path& dir, const std::string& script) {
   const std::string id = last.substr(0, last.find(';'));
   if (id.empty() || !std::all_of(id.begin(), id.end(), ::isdigit))
     throw std::runtime_error("sbatch " + file.string() + " printed no job id: " + out);
-  rig::write_file_atomic(dir / "slurm" / (id + ".job"), script);
+  eyehand::write_file_atomic(dir / "slurm" / (id + ".job"), script);
   return id;
 }
 

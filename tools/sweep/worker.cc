@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -172,7 +173,14 @@ std::optional<int> Worker::read_reply(int* wait_status) {
     if (newline != std::string::npos) {
       const std::string line = pending_.substr(0, newline);
       pending_.erase(0, newline + 1);
-      return std::atoi(line.c_str());
+      // The worker writes its point's exit code and a newline; anything else is a fault of
+      // ours, named rather than read as 0 (a success) the way atoi would.
+      int code = 0;
+      const auto r = std::from_chars(line.data(), line.data() + line.size(), code);
+      if (r.ec != std::errc{} || r.ptr != line.data() + line.size() || line.empty()) {
+        throw std::runtime_error("sweep worker " + std::to_string(pid_) + " replied '" + line + "', not a point's exit code");
+      }
+      return code;
     }
     const ssize_t n = ::read(reply_fd_, chunk, sizeof chunk);
     if (n < 0 && errno == EINTR) continue;

@@ -1,7 +1,8 @@
 #include "tools/twin/digital_twin.h"
 
 #include "model/robot_model.h"
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
+#include "rig/png_file.h"
 #include "rig/backends/common/device_joints.h"
 #include "rig/backends/common/tick_pacer.h"
 #include "rig/backends/dynamixel/dynamixel_protocol.h"
@@ -210,12 +211,12 @@ void DigitalTwin::calibrate_camera(const fs::path& dir) {
     exact.D1 = cv::Mat::zeros(1, 5, CV_64F);
     exact.D2 = exact.D1.clone();
     exact.R = cv::Mat::eye(3, 3, CV_64F);
-    exact.T = (cv::Mat_<double>(3, 1) << -spec.baseline, 0, 0);
+    exact.T = (cv::Mat_<double>(3, 1) << -spec.baseline_m, 0, 0);
     exact.R1 = exact.R.clone();
     exact.R2 = exact.R.clone();
     exact.P1 = (cv::Mat_<double>(3, 4) << spec.fx, 0, spec.cx, 0, 0, spec.fy, spec.cy, 0, 0, 0, 1, 0);
     exact.P2 = exact.P1.clone();
-    exact.P2.at<double>(0, 3) = -spec.fx * spec.baseline;
+    exact.P2.at<double>(0, 3) = -spec.fx * spec.baseline_m;
     vision::write_stereo_calibration(exact, dir / "stereo.yml");
     return;
   }
@@ -227,11 +228,9 @@ void DigitalTwin::calibrate_camera(const fs::path& dir) {
   ro.ambient = 0.6;
   const render::CalibrationBoard board;
   render::Renderer renderer(render::calibration_board_model(board, dir / "board"), ro);
-  render::PinholeCamera camera;
-  camera.width = spec.width, camera.height = spec.height;
-  camera.fx = spec.fx, camera.fy = spec.fy, camera.cx = spec.cx, camera.cy = spec.cy;
+  const render::PinholeCamera camera(spec);
   std::vector<vision::ImagePair> pairs;
-  const auto views = render::render_calibration_views(renderer, board, camera, spec.baseline, 20, rig_->config().seed);
+  const auto views = render::render_calibration_views(renderer, board, camera, spec.baseline_m, 20, rig_->config().seed);
   for (const char* eye : {"left", "right"}) fs::create_directories(dir / "pairs" / eye);
   for (const auto& v : views) {
     char name[32];

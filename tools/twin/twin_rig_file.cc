@@ -1,6 +1,6 @@
 #include "tools/twin/twin_rig_file.h"
 
-#include "rig/atomic_file.h"
+#include "model/core/atomic_file.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -91,7 +91,7 @@ void write_twin_rig_file(const TwinRigFile& t, const fs::path& file) {
   out.SetDoublePrecision(10);
   out << root;
   if (!out.good()) throw std::runtime_error(file.string() + ": " + out.GetLastError());
-  rig::write_file_atomic(file, "# Written by eyehand twin: " + (c.source.empty() ? std::string("a simulated rig") : c.source) +
+  eyehand::write_file_atomic(file, "# Written by eyehand twin: " + (c.source.empty() ? std::string("a simulated rig") : c.source) +
                                    " served through the PTU, Dynamixel and camera protocols.\n" + out.c_str() + "\n");
 }
 

@@ -1,4 +1,5 @@
 #include "rig/backends/camera/capture_stream.h"
+#include "model/core/number_text.h"
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -59,12 +60,6 @@ class ScopedFfmpegOptions {
   std::optional<std::string> old_;
 };
 
-std::string number(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.6g", v);
-  return s;
-}
-
 std::string fourcc_text(double code) {
   const auto c = static_cast<std::uint32_t>(code);
   std::string s;
@@ -95,7 +90,7 @@ void apply_controls(cv::VideoCapture& c, const CaptureSettings& s, const std::st
     }
   };
   auto kept = [&](const char* key, double got, bool ok, const std::string& asked) {
-    if (!ok) p.fail(key, where + " was asked for " + asked + " and gives " + number(got) + "; ask for a value the device offers");
+    if (!ok) p.fail(key, where + " was asked for " + asked + " and gives " + exact_number(got) + "; ask for a value the device offers");
   };
   if (!s.fourcc.empty()) {
     const int code = cv::VideoWriter::fourcc(s.fourcc[0], s.fourcc[1], s.fourcc[2], s.fourcc[3]);
@@ -107,9 +102,9 @@ void apply_controls(cv::VideoCapture& c, const CaptureSettings& s, const std::st
     }
   }
   if (s.fps) {
-    set("fps", cv::CAP_PROP_FPS, *s.fps, number(*s.fps) + " frames per second");
+    set("fps", cv::CAP_PROP_FPS, *s.fps, exact_number(*s.fps) + " frames per second");
     const double got = c.get(cv::CAP_PROP_FPS);
-    kept("fps", got, std::abs(got - *s.fps) <= 0.01 * *s.fps + 0.01, number(*s.fps) + " frames per second");
+    kept("fps", got, std::abs(got - *s.fps) <= 0.01 * *s.fps + 0.01, exact_number(*s.fps) + " frames per second");
   }
   if (s.buffer_size) {
     set("buffer_size", cv::CAP_PROP_BUFFERSIZE, *s.buffer_size, std::to_string(*s.buffer_size) + " buffers");
@@ -126,15 +121,15 @@ void apply_controls(cv::VideoCapture& c, const CaptureSettings& s, const std::st
     } else {
       const double units = std::round(*s.exposure_s / kV4l2ExposureUnit_s);
       set("exposure", cv::CAP_PROP_AUTO_EXPOSURE, kV4l2ExposureManual, "manual exposure");
-      set("exposure", cv::CAP_PROP_EXPOSURE, units, "an exposure of " + number(*s.exposure_s) + " s");
+      set("exposure", cv::CAP_PROP_EXPOSURE, units, "an exposure of " + exact_number(*s.exposure_s) + " s");
       const double got = c.get(cv::CAP_PROP_EXPOSURE);
-      kept("exposure", got * kV4l2ExposureUnit_s, std::abs(got - units) <= 1, number(*s.exposure_s) + " s");
+      kept("exposure", got * kV4l2ExposureUnit_s, std::abs(got - units) <= 1, exact_number(*s.exposure_s) + " s");
     }
   }
   if (s.gain) {
-    set("gain", cv::CAP_PROP_GAIN, *s.gain, "a gain of " + number(*s.gain));
+    set("gain", cv::CAP_PROP_GAIN, *s.gain, "a gain of " + exact_number(*s.gain));
     const double got = c.get(cv::CAP_PROP_GAIN);
-    kept("gain", got, std::abs(got - *s.gain) <= 0.5, "a gain of " + number(*s.gain));
+    kept("gain", got, std::abs(got - *s.gain) <= 0.5, "a gain of " + exact_number(*s.gain));
   }
 }
 

@@ -77,7 +77,7 @@ class OpenCvStereoCamera final : public StereoCamera, public GrabbingCamera {
       spec_.fy = p.get<double>("fy", spec_.fx);
       spec_.cx = p.get<double>("cx", 0.5 * (width - 1));
       spec_.cy = p.get<double>("cy", 0.5 * (height - 1));
-      spec_.baseline = p.require<double>("baseline");
+      spec_.baseline_m = p.require<double>("baseline");
     }
     p.finish();
     try {

@@ -1,4 +1,5 @@
 #include "rig/backends/camera/stereo_calibration.h"
+#include "model/core/number_text.h"
 
 #include <opencv2/calib3d.hpp>
 #include <yaml-cpp/yaml.h>
@@ -25,11 +26,6 @@ constexpr double kRelativeTolerance = 1e-4;
   throw std::runtime_error(file.string() + (key.empty() ? "" : ": " + key) + ": " + problem);
 }
 
-std::string num(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.9g", v);
-  return s;
-}
 
 // FileStorage's YAML reader never returns when a top-level sequence follows another
 // document's end: after "---" standing alone or glued to text ("---JL:2", which it takes
@@ -185,35 +181,35 @@ bool near(double a, double b, double scale) { return std::abs(a - b) <= kRelativ
 // A camera matrix [fx s cx; 0 fy cy; 0 0 1] of an image of `size`.
 void check_intrinsics(const cv::Mat& K, cv::Size size, const fs::path& file, const std::string& key) {
   const double fx = K.at<double>(0, 0), fy = K.at<double>(1, 1), cx = K.at<double>(0, 2), cy = K.at<double>(1, 2);
-  if (!(fx > 0)) fail(file, key, "fx (row 0, column 0) = " + num(fx) + ": a focal length must be positive");
-  if (!(fy > 0)) fail(file, key, "fy (row 1, column 1) = " + num(fy) + ": a focal length must be positive");
+  if (!(fx > 0)) fail(file, key, "fx (row 0, column 0) = " + exact_number(fx) + ": a focal length must be positive");
+  if (!(fy > 0)) fail(file, key, "fy (row 1, column 1) = " + exact_number(fy) + ": a focal length must be positive");
   if (K.at<double>(1, 0) != 0 || K.at<double>(2, 0) != 0 || K.at<double>(2, 1) != 0 || K.at<double>(2, 2) != 1) {
-    fail(file, key, "expected [fx s cx; 0 fy cy; 0 0 1], got a lower row of [" + num(K.at<double>(1, 0)) + "; " +
-                        num(K.at<double>(2, 0)) + " " + num(K.at<double>(2, 1)) + " " + num(K.at<double>(2, 2)) + "]");
+    fail(file, key, "expected [fx s cx; 0 fy cy; 0 0 1], got a lower row of [" + exact_number(K.at<double>(1, 0)) + "; " +
+                        exact_number(K.at<double>(2, 0)) + " " + exact_number(K.at<double>(2, 1)) + " " + exact_number(K.at<double>(2, 2)) + "]");
   }
   if (!(cx >= -0.5 && cx <= size.width - 0.5)) {
-    fail(file, key, "cx = " + num(cx) + " px lies outside the " + std::to_string(size.width) + " px wide image");
+    fail(file, key, "cx = " + exact_number(cx) + " px lies outside the " + std::to_string(size.width) + " px wide image");
   }
   if (!(cy >= -0.5 && cy <= size.height - 0.5)) {
-    fail(file, key, "cy = " + num(cy) + " px lies outside the " + std::to_string(size.height) + " px high image");
+    fail(file, key, "cy = " + exact_number(cy) + " px lies outside the " + std::to_string(size.height) + " px high image");
   }
 }
 
 void check_rotation(const cv::Mat& R, const fs::path& file, const std::string& key) {
   const double off = cv::norm(R.t() * R - cv::Mat::eye(3, 3, CV_64F), cv::NORM_INF);
   if (!(off <= kRotationTolerance)) {
-    fail(file, key, "not a rotation: R^T R differs from the identity by up to " + num(off));
+    fail(file, key, "not a rotation: R^T R differs from the identity by up to " + exact_number(off));
   }
   const double det = cv::determinant(R);
-  if (!(det > 0)) fail(file, key, "not a rotation: its determinant is " + num(det) + " (a reflection), not +1");
+  if (!(det > 0)) fail(file, key, "not a rotation: its determinant is " + exact_number(det) + " (a reflection), not +1");
 }
 
 // A rectified projection [f 0 cx tx; 0 f' cy 0; 0 0 1 0] of an image of `size`.
 void check_projection(const cv::Mat& P, cv::Size size, const fs::path& file, const std::string& key) {
   check_intrinsics(P.colRange(0, 3), size, file, key);
-  if (P.at<double>(0, 1) != 0) fail(file, key, "skew (row 0, column 1) = " + num(P.at<double>(0, 1)) + ": a rectified projection has none");
+  if (P.at<double>(0, 1) != 0) fail(file, key, "skew (row 0, column 1) = " + exact_number(P.at<double>(0, 1)) + ": a rectified projection has none");
   if (P.at<double>(1, 3) != 0 || P.at<double>(2, 3) != 0) {
-    fail(file, key, "P[1][3] = " + num(P.at<double>(1, 3)) + ", P[2][3] = " + num(P.at<double>(2, 3)) +
+    fail(file, key, "P[1][3] = " + exact_number(P.at<double>(1, 3)) + ", P[2][3] = " + exact_number(P.at<double>(2, 3)) +
                         ": only a horizontal pair (both 0) is supported");
   }
 }
@@ -224,7 +220,7 @@ void check_rectified_pair(const StereoCalibration& c, const fs::path& left_file,
   check_projection(c.P1, c.image_size, left_file, p1_key);
   check_projection(c.P2, c.image_size, right_file, p2_key);
   if (c.P1.at<double>(0, 3) != 0) {
-    fail(left_file, p1_key, "P[0][3] = " + num(c.P1.at<double>(0, 3)) + ": the left eye's rectified camera must be at the origin (0)");
+    fail(left_file, p1_key, "P[0][3] = " + exact_number(c.P1.at<double>(0, 3)) + ": the left eye's rectified camera must be at the origin (0)");
   }
   const double f = c.P1.at<double>(0, 0);
   const char* names[] = {"fx", "fy", "cx", "cy"};
@@ -232,13 +228,13 @@ void check_rectified_pair(const StereoCalibration& c, const fs::path& left_file,
   for (int i = 0; i < 4; ++i) {
     const double a = c.P1.at<double>(rows[i], cols[i]), b = c.P2.at<double>(rows[i], cols[i]);
     if (!near(a, b, f)) {
-      fail(right_file, p2_key, std::string(names[i]) + " = " + num(b) + " differs from the left's " + num(a) +
+      fail(right_file, p2_key, std::string(names[i]) + " = " + exact_number(b) + " differs from the left's " + exact_number(a) +
                                    ": a rectified pair shares one pinhole (rectify with CALIB_ZERO_DISPARITY)");
     }
   }
   const double b = -c.P2.at<double>(0, 3) / c.P2.at<double>(0, 0);
   if (!(b > 0 && std::isfinite(b))) {
-    fail(right_file, p2_key, "P[0][3] = " + num(c.P2.at<double>(0, 3)) + " gives a baseline of " + num(b) +
+    fail(right_file, p2_key, "P[0][3] = " + exact_number(c.P2.at<double>(0, 3)) + " gives a baseline of " + exact_number(b) +
                                  " m; the right camera's must be -fx B with B > 0");
   }
 }
@@ -398,7 +394,7 @@ StereoSpec StereoCalibration::rectified() const {
   s.fy = P1.at<double>(1, 1);
   s.cx = P1.at<double>(0, 2);
   s.cy = P1.at<double>(1, 2);
-  s.baseline = -P2.at<double>(0, 3) / P2.at<double>(0, 0);
+  s.baseline_m = -P2.at<double>(0, 3) / P2.at<double>(0, 0);
   s.validate();
   return s;
 }
@@ -432,7 +428,7 @@ StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size 
   check_rotation(c.R2, file, "R2");
   const double mismatch = cv::norm(c.R2 * R - c.R1, cv::NORM_INF);
   if (!(mismatch <= 10 * kRotationTolerance)) {
-    fail(file, "R2", "R2 R differs from R1 by up to " + num(mismatch) +
+    fail(file, "R2", "R2 R differs from R1 by up to " + exact_number(mismatch) +
                          ": the two eyes would not be rectified to one orientation (R1, R2 and R are not from one stereoRectify)");
   }
   c.P1 = mat("P1", 3, 4);
@@ -440,7 +436,7 @@ StereoCalibration read_opencv_stereo_calibration(const fs::path& file, cv::Size 
   check_rectified_pair(c, file, "P1", file, "P2");
   const double b = -c.P2.at<double>(0, 3) / c.P2.at<double>(0, 0), t = cv::norm(T);
   if (!near(b, t, t)) {
-    fail(file, "P2", "P[0][3] / fx gives a baseline of " + num(b) + " m, T one of |T| = " + num(t) +
+    fail(file, "P2", "P[0][3] / fx gives a baseline of " + exact_number(b) + " m, T one of |T| = " + exact_number(t) +
                          " m: P2 and T are not from one calibration");
   }
   return c;

@@ -19,7 +19,7 @@ MockStereoCamera::MockStereoCamera(const ComponentContext& ctx, const MockWorld&
   spec_.fy = p.get<double>("fy", spec_.fy);
   spec_.cx = p.get<double>("cx", (spec_.width - 1) / 2.0);
   spec_.cy = p.get<double>("cy", (spec_.height - 1) / 2.0);
-  spec_.baseline = world.options.baseline;
+  spec_.baseline_m = world.options.baseline;
   led_radius_ = p.get<double>("led_radius", led_radius_);
   if (!(led_radius_ > 0)) p.fail("led_radius", "must be > 0 m");
   try {

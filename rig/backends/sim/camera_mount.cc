@@ -150,31 +150,6 @@ MonoMount MonoMount::read(const std::string& component, const Params& p, const m
   return m;
 }
 
-render::PinholeCamera pinhole_camera(const StereoSpec& spec) { return pinhole_camera(spec.eye()); }
-
-render::PinholeCamera pinhole_camera(const CameraSpec& spec) {
-  render::PinholeCamera eye;
-  eye.width = spec.width;
-  eye.height = spec.height;
-  eye.fx = spec.fx;
-  eye.fy = spec.fy;
-  eye.cx = spec.cx;
-  eye.cy = spec.cy;
-  return eye;
-}
-
-StereoSpec stereo_spec(const render::PinholeCamera& eye, double baseline) {
-  StereoSpec spec;
-  spec.width = eye.width;
-  spec.height = eye.height;
-  spec.fx = eye.fx;
-  spec.fy = eye.fy;
-  spec.cx = eye.cx;
-  spec.cy = eye.cy;
-  spec.baseline = baseline;
-  return spec;
-}
-
 double StereoMount::baseline(const std::vector<Eigen::Isometry3d>& link_poses) const {
   if (baseline_ > 0) return baseline_;
   return (world_T_left(link_poses).inverse() * world_T_right(link_poses)).translation().norm();

@@ -81,10 +81,4 @@ class MonoMount {
   std::string name_;
 };
 
-// The rig's camera spec as the renderer's pinhole camera and back (one eye; the
-// baseline is the mount's).
-render::PinholeCamera pinhole_camera(const StereoSpec& spec);
-render::PinholeCamera pinhole_camera(const CameraSpec& spec);
-StereoSpec stereo_spec(const render::PinholeCamera& eye, double baseline);
-
 }  // namespace eyehand::rig::simb

@@ -11,7 +11,7 @@
 #include "rig/backends/sim/sim_components.h"
 
 #include "sim/render/render_info.h"
-#include "model/units.h"
+#include "model/core/units.h"
 
 #include <nlohmann/json.hpp>
 

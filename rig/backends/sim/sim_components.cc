@@ -70,7 +70,7 @@ render::PinholeCamera read_pinhole(const Params& p) {
   render::PinholeCamera camera;
   camera.width = p.get_in<int>("width", 640, 1, kMaxImageSide, "px");
   camera.height = p.get_in<int>("height", 480, 1, kMaxImageSide, "px");
-  const double f_default = 686.2 * camera.width / 640.0;
+  const double f_default = kDefaultFocalPx * camera.width / 640.0;
   camera.fx = p.get<double>("fx", f_default);
   camera.fy = p.get<double>("fy", f_default);
   camera.cx = p.get<double>("cx", (camera.width - 1) / 2.0);
@@ -165,11 +165,11 @@ SimStereoCamera::SimStereoCamera(const ComponentContext& ctx, SimShared& shared)
   const Params& p = ctx.params;
   shared.camera = StereoMount::read(ctx.name, p, shared.model(), shared.link_poses());
   camera_ = read_pinhole(p);
-  spec_ = stereo_spec(camera_, spec_.baseline);
+  spec_ = StereoSpec{camera_, spec_.baseline_m};  // the renderer's eye is the spec's (one pinhole type)
 }
 
 void SimStereoCamera::do_configure() {
-  spec_.baseline = mount().baseline(shared_.link_poses());
+  spec_.baseline_m = mount().baseline(shared_.link_poses());
   set_spec(spec_);  // throws for a zero baseline
   // Refused here, naming the key: a pair beyond the GL limit would render nothing and a
   // dump of it would hold no frame.

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <thread>
 
-namespace eyehand::learner {
+namespace eyehand {
 
 inline constexpr const char* kThreadBudgetVariable = "EYEHAND_THREADS";
 
@@ -21,4 +21,4 @@ inline int thread_budget() {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-}  // namespace eyehand::learner
+}  // namespace eyehand

@@ -1,7 +1,6 @@
 // FNV-1a, 64 bit: the one implementation behind the saved-network checksum (learner), derived
 // seeds and sweep point ids (rig, tools/sweep) and the rig-file hash of dump manifests.
-// Header-only and dependency-free: it lives with the learner, the lowest library that needs it,
-// and rig/ includes it without linking the learner.
+// Header-only and dependency-free, on floor 0 (model/core) with everything every layer shares.
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,4 @@
-#include "rig/atomic_file.h"
-
-#include <opencv2/imgcodecs.hpp>
+#include "model/core/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,9 +9,8 @@
 #include <locale>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
-namespace eyehand::rig {
+namespace eyehand {
 
 namespace {
 [[noreturn]] void fail(const std::filesystem::path& file, const char* what) {
@@ -36,6 +33,13 @@ void sync_path(const std::filesystem::path& path, int flags, Sync sync, const ch
   ::close(fd);
 }
 
+// A failure while `file` is written under its temporary name: both named, the one the
+// caller asked for first.
+[[noreturn]] void fail_through(const std::filesystem::path& file, const std::filesystem::path& tmp, const char* what) {
+  throw std::runtime_error("cannot write '" + file.string() + "' (through '" + tmp.string() + "'): " + what + ": " +
+                           std::strerror(errno));
+}
+
 void sync_folder(const std::filesystem::path& folder) { sync_path(folder, O_DIRECTORY, ::fsync, "fsync of the folder"); }
 }  // namespace
 
@@ -46,38 +50,34 @@ std::filesystem::path partial_path(const std::filesystem::path& file) {
 void write_file_atomic(const std::filesystem::path& file, const void* data, std::size_t size, Durability d) {
   const std::filesystem::path tmp = partial_path(file);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail(tmp, "open");
+  if (fd < 0) fail_through(file, tmp, "open");
+  // On every failure the temporary goes too: a full disk leaves no .NAME.partial behind.
+  const auto give_up = [&](const char* what, bool open) {
+    const int saved = errno;
+    if (open) ::close(fd);
+    ::unlink(tmp.c_str());
+    errno = saved;
+    fail_through(file, tmp, what);
+  };
   const char* p = static_cast<const char*>(data);
   std::size_t left = size;
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      ::close(fd);
-      fail(tmp, "write");
+      give_up("write", true);
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (d == Durability::kNow && ::fsync(fd) != 0) {
-    const int saved = errno;
-    ::close(fd);
-    errno = saved;
-    fail(tmp, "fsync");
-  }
-  if (::close(fd) != 0) fail(tmp, "close");
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) fail(file, "rename");
+  if (d == Durability::kNow && ::fsync(fd) != 0) give_up("fsync", true);
+  if (::close(fd) != 0) give_up("close", false);
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) give_up("rename", false);
   if (d == Durability::kNow) sync_folder(file.parent_path());
 }
 
 void write_file_atomic(const std::filesystem::path& file, std::string_view bytes, Durability d) {
   write_file_atomic(file, bytes.data(), bytes.size(), d);
-}
-
-void write_png_atomic(const std::filesystem::path& file, const cv::Mat& image, Durability d) {
-  std::vector<unsigned char> png;
-  if (image.empty() || !cv::imencode(".png", image, png)) throw std::runtime_error("cannot encode '" + file.string() + "' as PNG");
-  write_file_atomic(file, png.data(), png.size(), d);
 }
 
 void publish_file(const std::filesystem::path& partial, const std::filesystem::path& file) {
@@ -104,7 +104,7 @@ void copy_file_atomic(const std::filesystem::path& source, const std::filesystem
 
 AtomicFileStream::AtomicFileStream(std::filesystem::path file)
     : file_(std::move(file)), partial_(partial_path(file_)), out_(partial_, std::ios::binary | std::ios::trunc) {
-  if (!out_) throw std::runtime_error("cannot write '" + partial_.string() + "': " + std::strerror(errno));
+  if (!out_) fail_through(file_, partial_, "open");
   // A file's numbers do not depend on the locale a host program set globally ("1.000").
   out_.imbue(std::locale::classic());
 }
@@ -126,4 +126,4 @@ void AtomicFileStream::commit() {
   committed_ = true;
 }
 
-}  // namespace eyehand::rig
+}  // namespace eyehand

@@ -4,17 +4,15 @@
 // of write-then-rename: every output file of every command goes through here.
 // The file is fsynced before the rename and its folder after it: without that, a power
 // loss can leave the new name pointing at an empty file (ext4's delayed allocation).
-// learner/hebbian_io.cc and vision/chessboard_calibration.cc sit below rig/ and cannot
-// call this yet; they wait for the floor-0 library this moves to.
+// Standard library only (floor 0): the learner's saved networks, the vision's calibrations
+// and the rig's recordings all publish through it. rig/png_file.h adds images.
 #pragma once
-
-#include <opencv2/core.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <string_view>
 
-namespace eyehand::rig {
+namespace eyehand {
 
 // The temporary name of `file` while it is written: ".NAME.partial" beside it.
 std::filesystem::path partial_path(const std::filesystem::path& file);
@@ -27,8 +25,6 @@ enum class Durability { kNow, kLater };
 // Throws std::runtime_error naming the file and the OS error.
 void write_file_atomic(const std::filesystem::path& file, std::string_view bytes, Durability d = Durability::kNow);
 void write_file_atomic(const std::filesystem::path& file, const void* data, std::size_t size, Durability d = Durability::kNow);
-// An image encoded as PNG (lossless) and published as `file`.
-void write_png_atomic(const std::filesystem::path& file, const cv::Mat& image, Durability d = Durability::kNow);
 // Publishes a closed temporary file (written by the caller) as `file`: fsync, rename,
 // fsync of the folder. Throws std::runtime_error naming the file and the OS error.
 void publish_file(const std::filesystem::path& partial, const std::filesystem::path& file);
@@ -66,4 +62,4 @@ class AtomicFileStream {
   bool committed_ = false;
 };
 
-}  // namespace eyehand::rig
+}  // namespace eyehand

@@ -1,7 +1,7 @@
 // The one small thread pool: body(i) for every i in [0, count) on up to `workers` threads
 // (the calling thread is one of them), each taking the next index in turn. Standard
 // library only, header-only: the learner's sweep and the protocols' geometry search share it
-// (it belongs to the floor-0 library when there is one).
+// (floor 0, model/core).
 //
 // After a failure no new index starts; the indices already started finish, and the failure
 // of the lowest index is rethrown. Indices are taken in increasing order, so every index
