@@ -16,7 +16,6 @@
 
 #include "model/core/atomic_file.h"
 #include "rig/png_file.h"
-#include "rig/backends/sim/camera_mount.h"
 #include "rig/backends/sim/scene_view.h"
 #include "rig/load.h"
 #include "rig/seed.h"
