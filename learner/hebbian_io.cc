@@ -1,7 +1,9 @@
 #include "learner/hebbian_io.h"
-#include "model/core/number_text.h"
 
 #include "model/core/atomic_file.h"
+// Numbers as text through to_chars / from_chars: they ignore the C and C++ locales, and a
+// host that chose de_DE.UTF-8 still writes "0.5", which any host reads back exactly.
+#include "model/core/number_text.h"
 
 #include <bit>
 #include <cerrno>
@@ -28,10 +30,6 @@ namespace {
 constexpr const char* kLayout = "sensory_major_f64le";
 constexpr const char* kTrailerPrefix = "\nchecksum fnv1a64 ";
 constexpr std::size_t kTrailerSize = 18 + 16 + 1;
-
-// Numbers go through model/core/number_text.h (to_chars / from_chars): they ignore the C
-// and C++ locales, and a host that chose de_DE.UTF-8 still writes "0.5", which any host
-// reads back exactly.
 
 // A stream for the header's integers and keys: the classic locale, not the global one.
 std::ostringstream classic_stream() {

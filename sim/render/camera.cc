@@ -1,27 +1,19 @@
 #include "sim/render/camera.h"
 
+#include "model/core/field_check.h"
+
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace eyehand::render {
-namespace {
-
-[[noreturn]] void reject_camera(const std::string& field, double value, const std::string& rule) {
-  std::ostringstream msg;
-  msg << "PinholeCamera." << field << " = " << value << ": " << rule;
-  throw std::invalid_argument(msg.str());
-}
-
-}  // namespace
 
 void PinholeCamera::validate() const {
   PinholeIntrinsics::validate("PinholeCamera");
-  if (!std::isfinite(near_m) || near_m <= 0) reject_camera("near_m", near_m, "must be positive (m)");
-  if (!std::isfinite(far_m) || far_m <= near_m) {
-    reject_camera("far_m", far_m, "must be finite and greater than near_m = " + std::to_string(near_m));
-  }
+  const FieldCheck require("PinholeCamera");
+  require(std::isfinite(near_m) && near_m > 0, "near_m", near_m, "must be positive (m)");
+  require(std::isfinite(far_m) && far_m > near_m, "far_m", far_m,
+          "must be finite and greater than near_m = " + std::to_string(near_m));
 }
 
 std::optional<Eigen::Vector2d> project(const PinholeCamera& camera,
