@@ -101,8 +101,10 @@ set(EYEHAND_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 # Headers generated at configure time (rig/build_fingerprint.h), installed with the rest.
 set(EYEHAND_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 include(cmake/rig_plugin.cmake)  # eyehand_rig_plugin(): how every backend plugin is built
+include(cmake/eyehand_module.cmake)  # eyehand_add_module(): code loaded on first use
 
 add_subdirectory(model/core) # floor 0: standard library and Eigen only
+add_subdirectory(model/image_files)  # PNG/JPEG through OpenCV's codecs, loaded on first use
 add_subdirectory(learner)   # Eigen only
 add_subdirectory(vision)    # OpenCV + Eigen
 add_subdirectory(model)     # robot model, URDF (urdfdom), meshes (assimp), kinematics (Eigen)

@@ -20,7 +20,7 @@ set(EYEHAND_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/eyehand)
 set(EYEHAND_INSTALL_PLUGINDIR lib)
 
 set(EYEHAND_SHARED_TARGETS
-  eyehand_model eyehand_sim eyehand_render eyehand_vision eyehand_learner eyehand_rig eyehand_protocols eyehand_contract)
+  eyehand_image_files eyehand_model eyehand_sim eyehand_render eyehand_vision eyehand_learner eyehand_rig eyehand_protocols eyehand_contract)
 set(EYEHAND_STATIC_TARGETS eyehand_core eyehand_rig_api eyehand_rig_mock)
 set(EYEHAND_OBJECT_TARGETS eyehand_sim_backend)
 

@@ -31,13 +31,14 @@ add_subdirectory(emulators)
 add_subdirectory(bringup)
 
 add_library(eyehand_rig
-  rig.cc rig_stop.cc rig_config.cc experiment_roles.cc scene_config.cc backend_contexts.cc step_limit.cc backend_thread.cc bounded_components.cc rig_time.cc load.cc backend_registry.cc plugin_loader.cc plugin_elf.cc recording.cc png_file.cc output_folder.cc
-  backends/replay/replay_backend.cc)
+  rig.cc rig_stop.cc rig_config.cc experiment_roles.cc scene_config.cc backend_contexts.cc step_limit.cc backend_thread.cc bounded_components.cc rig_time.cc load.cc backend_registry.cc plugin_loader.cc plugin_elf.cc recording.cc output_folder.cc
+  backends/replay/replay_backend.cc backends/camera/camera_module_loader.cc)
 add_library(eyehand::rig ALIAS eyehand_rig)
 target_include_directories(eyehand_rig PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_rig
   PUBLIC eyehand_rig_api eyehand_rig_mock eyehand::model
-  PRIVATE eyehand_rig_ptu eyehand_rig_dynamixel eyehand_rig_camera nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS} eyehand::warnings)
+  PRIVATE eyehand_rig_ptu eyehand_rig_dynamixel eyehand::image_files nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} eyehand::warnings)
+add_dependencies(eyehand_rig eyehand_opencv_camera)  # loaded by camera_module_loader.cc
 target_compile_definitions(eyehand_rig PRIVATE EYEHAND_RIG_VERSION="${PROJECT_VERSION}")
 eyehand_rig_state_yaml_cpp(eyehand_rig)  # the program's side of the plugin fingerprint (plugin_loader.cc)
 

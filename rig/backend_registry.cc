@@ -3,7 +3,7 @@
 #include "rig/plugin_api.h"
 
 #include "rig/backends/dynamixel/dynamixel_backend.h"
-#include "rig/backends/camera/opencv_camera_backend.h"
+#include "rig/backends/camera/camera_module.h"
 #include "rig/backends/mock/mock_backend.h"
 #include "rig/backends/ptu/ptu_backend.h"
 #include "rig/backends/replay/replay_backend.h"
@@ -40,7 +40,7 @@ std::vector<BackendEntry> BackendRegistry::builtins() {
                  [](const BackendContext& c) { return make_dynamixel_backend(c); }, nullptr});
   out.push_back({"opencv", "a stereo camera through OpenCV VideoCapture (devices, video files, image sequences), "
                  "calibrated and rectified", "built-in",
-                 [](const BackendContext& c) { return make_opencv_camera_backend(c); }, nullptr});
+                 [](const BackendContext& c) { return opencv_camera_module().make_backend(c); }, nullptr});
   for (const BackendEntry& e : linked_backends()) out.push_back(e);
   return out;
 }

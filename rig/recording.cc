@@ -2,12 +2,12 @@
 
 #include "model/core/number_text.h"
 #include "model/core/atomic_file.h"
+#include "model/image_files/image_files.h"
 #include "rig/rig_config.h"
 
 #include "model/input_file.h"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <charconv>
 #include <cinttypes>
@@ -237,7 +237,7 @@ void Recorder::record(const Observation& obs) {
     if (has_pixels) {
       std::vector<unsigned char> png;
       for (const auto& [sub, img] : {std::pair{"left", &obs.frame.left}, std::pair{"right", &obs.frame.right}}) {
-        if (!cv::imencode(".png", *img, png)) throw std::runtime_error("cannot encode a PNG for '" + dir_.string() + "'");
+        if (!encode_image(".png", *img, png)) throw std::runtime_error("cannot encode a PNG for '" + dir_.string() + "'");
         // Synced all at once by finish(), before the manifest says the recording is complete.
         write_file_atomic(dir_ / sub / frame_name(index), png.data(), png.size(), Durability::kLater);
       }
@@ -573,8 +573,8 @@ void RecordingReader::load_frame(std::uint64_t index, StereoFrame& frame) const 
   const auto right = dir_ / "right" / frame_name(index);
   // Checked first: imread would block on a FIFO and read a device whole.
   for (const auto* file : {&left, &right}) model::check_input_file(*file, model::InputKind::kImage);
-  frame.left = cv::imread(left.string(), cv::IMREAD_COLOR);
-  frame.right = cv::imread(right.string(), cv::IMREAD_COLOR);
+  frame.left = read_image(left, cv::IMREAD_COLOR);
+  frame.right = read_image(right, cv::IMREAD_COLOR);
   if (frame.left.empty()) throw std::runtime_error("recording: cannot read '" + left.string() + "'");
   if (frame.right.empty()) throw std::runtime_error("recording: cannot read '" + right.string() + "'");
 }

@@ -5,7 +5,7 @@
 // The file is fsynced before the rename and its folder after it: without that, a power
 // loss can leave the new name pointing at an empty file (ext4's delayed allocation).
 // Standard library only (floor 0): the learner's saved networks, the vision's calibrations
-// and the rig's recordings all publish through it. rig/png_file.h adds images.
+// and the rig's recordings all publish through it. model/image_files adds images.
 #pragma once
 
 #include <filesystem>

@@ -18,5 +18,5 @@ add_library(eyehand::render ALIAS eyehand_render)
 target_include_directories(eyehand_render PUBLIC ${EYEHAND_SOURCE_DIR})
 target_include_directories(eyehand_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(eyehand_render
-  PUBLIC eyehand::model Eigen3::Eigen ${OpenCV_LIBS} nlohmann_json::nlohmann_json
-  PRIVATE OpenGL::OpenGL OpenGL::EGL eyehand::warnings)
+  PUBLIC eyehand::model Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json
+  PRIVATE eyehand::image_files OpenGL::OpenGL OpenGL::EGL eyehand::warnings)

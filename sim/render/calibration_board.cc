@@ -1,6 +1,6 @@
 #include "sim/render/calibration_board.h"
 
-#include <opencv2/imgcodecs.hpp>
+#include "model/image_files/image_files.h"
 
 #include <Eigen/Geometry>
 
@@ -52,7 +52,7 @@ model::RobotModel calibration_board_model(const CalibrationBoard& b, const fs::p
   }
   // Texture row 0 is the image top, v = 1; board y grows downward in the image like
   // OpenCV's corner rows, so v = 1 - y.
-  if (!cv::imwrite((dir / "board.png").string(), texture)) throw std::runtime_error("cannot write " + (dir / "board.png").string());
+  write_png_atomic(dir / "board.png", texture);
   const double s = b.square_m, x0 = -2 * s, y0 = -2 * s;  // the margin and the first square
   const double x1 = x0 + nx * s, y1 = y0 + ny * s;
   write_text(dir / "board.mtl", "newmtl board\nKd 1 1 1\nmap_Kd board.png\n");

@@ -1,5 +1,6 @@
 #include "sim/render/renderer.h"
 
+#include "model/image_files/image_files.h"
 #include "sim/render/egl_context.h"
 #include "sim/render/framebuffer.h"
 #include "sim/render/gl.h"
@@ -9,7 +10,6 @@
 #include "sim/render/shader_program.h"
 #include "sim/render/tessellate.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -41,7 +41,7 @@ struct ObjectPose {
 // expect. OpenCV's first row is the image's top, OpenGL's texture row 0 is v = 0, the
 // bottom: flipped on upload. Throws std::runtime_error naming the file.
 GlTexture load_texture(const std::filesystem::path& image) {
-  cv::Mat bgr = cv::imread(image.string(), cv::IMREAD_COLOR);
+  cv::Mat bgr = eyehand::read_image(image, cv::IMREAD_COLOR);
   if (bgr.empty()) throw std::runtime_error(image.string() + ": cannot read the texture image");
   cv::flip(bgr, bgr, 0);
   GlTexture texture = make_texture();

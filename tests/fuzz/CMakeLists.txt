@@ -66,8 +66,14 @@ function(eyehand_fuzz_library name)
   target_link_libraries(${name} PUBLIC ${ARG_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
 endfunction()
 
-# Floor 0: the atomic writer and the pinhole intrinsics (model/core).
-eyehand_fuzz_library(eyehand_fuzz_core SOURCES model/core/atomic_file.cc model/core/pinhole.cc LIBS Eigen3::Eigen)
+# Floor 0: the atomic writer, the module loader and the pinhole intrinsics (model/core).
+eyehand_fuzz_library(eyehand_fuzz_core SOURCES model/core/atomic_file.cc model/core/module_library.cc model/core/pinhole.cc
+  LIBS Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_compile_definitions(eyehand_fuzz_core PRIVATE EYEHAND_INSTALL_MODULE_DIR="/nonexistent")
+# Image files with their codecs linked in (EYEHAND_LINKED_MODULES: the loaders call the
+# modules' entries directly, so the fuzzed readers decode through instrumented callers).
+eyehand_fuzz_library(eyehand_fuzz_image_files SOURCES model/image_files/image_files.cc model/image_files/image_codecs_module.cc
+  LIBS eyehand_fuzz_core opencv_core opencv_imgcodecs OPTIONS -DEYEHAND_LINKED_MODULES)
 
 # The saved-network loader and what it needs from eyehand::learner (Eigen and SLEEF only).
 eyehand_fuzz_library(eyehand_fuzz_learner
@@ -101,10 +107,12 @@ eyehand_fuzz_library(eyehand_fuzz_rig
           rig/backends/camera/stereo_calibration.cc rig/backends/camera/frame_stamps.cc rig/backends/camera/frame_timing.cc
           rig/backends/camera/capture_stream.cc rig/backends/camera/camera_streams.cc rig/backends/camera/opencv_stereo_camera.cc
           rig/backends/camera/opencv_mono_camera.cc rig/backends/camera/opencv_camera_backend.cc
+          rig/backends/camera/camera_module.cc rig/backends/camera/camera_module_loader.cc
           rig/serial/serial_port.cc
-  LIBS eyehand_fuzz_core eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol yaml-cpp opencv_core opencv_imgproc opencv_videoio
-       opencv_calib3d Eigen3::Eigen Threads::Threads
-  PRIVATE_LIBS nlohmann_json::nlohmann_json opencv_imgcodecs ${CMAKE_DL_LIBS})
+  LIBS eyehand_fuzz_core eyehand_fuzz_image_files eyehand_fuzz_ptu_protocol eyehand_fuzz_dynamixel_protocol yaml-cpp opencv_core
+       opencv_imgproc opencv_videoio opencv_calib3d Eigen3::Eigen Threads::Threads
+  PRIVATE_LIBS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+  OPTIONS -DEYEHAND_LINKED_MODULES)
 eyehand_rig_state_yaml_cpp(eyehand_fuzz_rig)  # plugin_loader.cc states the program's fingerprint
 target_compile_definitions(eyehand_fuzz_rig PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 

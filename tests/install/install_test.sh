@@ -86,4 +86,10 @@ mv "$prefix" "$scratch/moved"
 sed -i 's/"pedestal"/"pedestal_installed"/g' "$scratch/moved/share/eyehand/assets/urdf/eyehand_rig.urdf"
 "$scratch/moved/bin/eyehand" info --json > "$scratch/info.json"
 grep -q '"pedestal_installed"' "$scratch/info.json" || { echo "the installed program did not read its installed assets"; exit 1; }
+# The moved tree's image codecs module (LIBDIR/eyehand, loaded on first use) writes its frames.
+LD_DEBUG=files "$scratch/moved/bin/eyehand" dump --frames 1 --out "$scratch/dump" 2> "$scratch/dump_loader.log" > /dev/null ||
+  { tail -20 "$scratch/dump_loader.log"; echo "the moved program cannot dump"; exit 1; }
+grep -q "file=$scratch/moved/lib[^ ]*/eyehand/libeyehand_image_codecs.so" "$scratch/dump_loader.log" ||
+  { grep "image_codecs" "$scratch/dump_loader.log"; echo "the image codecs module was not loaded from the moved tree"; exit 1; }
+test -s "$scratch/dump/left/000000.png" || { echo "the moved program wrote no frame"; exit 1; }
 echo "install test passed"

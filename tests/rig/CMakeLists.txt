@@ -80,7 +80,7 @@ target_include_directories(rig_tests PRIVATE ${EYEHAND_SOURCE_DIR})
 # A process of its own: it lowers the file size limit (RLIMIT_FSIZE) to fail the recorder's writes.
 eyehand_add_test(rig_write_error_tests SOURCES recording_write_errors_test.cc LIBS eyehand::rig LABELS rig)
 target_include_directories(rig_write_error_tests PRIVATE ${EYEHAND_SOURCE_DIR})
-target_link_libraries(rig_tests PRIVATE eyehand_rig_camera opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
+target_link_libraries(rig_tests PRIVATE eyehand_rig_camera eyehand::image_files opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
 target_compile_definitions(rig_tests PRIVATE
   EYEHAND_PLUGIN_DIR="$<TARGET_FILE_DIR:eyehand_mock_plugin>"
   EYEHAND_BAD_PLUGIN_DIR="${EYEHAND_BAD_PLUGIN_DIR}"

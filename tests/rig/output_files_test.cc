@@ -3,7 +3,7 @@
 #include "tests/rig/rig_test_support.h"
 
 #include "model/core/atomic_file.h"
-#include "rig/png_file.h"
+#include "model/image_files/image_files.h"
 #include "rig/output_folder.h"
 
 #include <opencv2/imgcodecs.hpp>

@@ -1,5 +1,5 @@
 # The eyehand program as a user runs it: arguments in, exit code and messages out.
-eyehand_add_test(tools_cli_test SOURCES cli_test.cc bad_input_cli_test.cc calibrate_cli_test.cc
+eyehand_add_test(tools_cli_test SOURCES cli_test.cc bad_input_cli_test.cc calibrate_cli_test.cc program_start_test.cc
                  LIBS eyehand::rig nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs LABELS tools)
 target_compile_definitions(tools_cli_test PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
 add_dependencies(tools_cli_test eyehand)

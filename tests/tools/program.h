@@ -24,10 +24,11 @@ inline std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-// Runs `eyehand ARGS` (ARGS as a shell would split them); stdout and stderr together.
-inline Result run(const std::string& args) {
+// Runs `ASSIGNMENTS eyehand ARGS` (as a shell would split them: "NAME=value ..." sets the
+// program's environment); stdout and stderr together.
+inline Result run_with_environment(const std::string& assignments, const std::string& args) {
   Result r;
-  const std::string command = quoted(EYEHAND_PROGRAM) + " " + args + " 2>&1";
+  const std::string command = assignments + " " + quoted(EYEHAND_PROGRAM) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
   char buf[4096];
@@ -36,5 +37,8 @@ inline Result run(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+// Runs `eyehand ARGS` (ARGS as a shell would split them); stdout and stderr together.
+inline Result run(const std::string& args) { return run_with_environment("", args); }
 
 }  // namespace eyehand::testing

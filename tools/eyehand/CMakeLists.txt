@@ -9,4 +9,4 @@ target_compile_definitions(eyehand PRIVATE
 # the rig, whose sim backend is linked in here.
 target_link_libraries(eyehand PRIVATE
   eyehand::sweep eyehand::serve eyehand::protocols eyehand::contract eyehand::sim_backend eyehand::sim eyehand::render eyehand::rig_emulators eyehand::twin eyehand::rig_bringup
-  CLI11::CLI11 nlohmann_json::nlohmann_json opencv_videoio eyehand::warnings)
+  CLI11::CLI11 nlohmann_json::nlohmann_json eyehand::image_files eyehand::warnings)

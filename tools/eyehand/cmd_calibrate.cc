@@ -8,11 +8,10 @@
 #include "tools/eyehand/cli_ranges.h"
 #include "tools/eyehand/command.h"
 
+#include "model/image_files/image_files.h"
 #include "rig/output_folder.h"
 #include "tools/protocols/calibration_report.h"
 #include "vision/chessboard_calibration.h"
-
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -104,9 +103,9 @@ std::vector<vision::ImagePair> read_pairs(const fs::path& dir) {
     }
     vision::ImagePair p;
     p.name = path.filename().string();
-    p.left = cv::imread(path.string(), cv::IMREAD_COLOR);
+    p.left = eyehand::read_image(path, cv::IMREAD_COLOR);
     if (p.left.empty()) throw std::runtime_error(path.string() + ": not an image OpenCV can read");
-    p.right = cv::imread(other->second.string(), cv::IMREAD_COLOR);
+    p.right = eyehand::read_image(other->second, cv::IMREAD_COLOR);
     if (p.right.empty()) throw std::runtime_error(other->second.string() + ": not an image OpenCV can read");
     pairs.push_back(std::move(p));
   }

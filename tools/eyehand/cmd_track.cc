@@ -1,7 +1,7 @@
 // eyehand track: the head following the moving hand (stage-1 training motion), with
 // stereo frames showing the detections, the error series as CSV and a plot.
 #include "model/core/atomic_file.h"
-#include "rig/png_file.h"
+#include "model/image_files/image_files.h"
 #include "rig/load.h"
 #include "rig/output_folder.h"
 #include "tools/eyehand/cli_ranges.h"
@@ -10,7 +10,6 @@
 #include "tools/protocols/progress.h"
 #include "tools/protocols/tracking.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -63,7 +62,7 @@ int run_track(const TrackOptions& o) {
     if (sample.tick % o.every != 0 || !observation.has_frame) return;
     const cv::Mat pair = protocols::stereo_overlay(observation.frame, view, loop.stereo_geometry());
     const fs::path file = frames / frame_name(sample.tick);
-    rig::write_png_atomic(file, pair);
+    write_png_atomic(file, pair);
     ++written;
   };
   protocols::ProgressBar bar("tracking", o.ticks);

@@ -2,7 +2,8 @@
 // third-person view of the whole rig with the cameras' frusta and the LEDs, above the
 // cameras' images (both eyes of the stereo pair, every mono camera), one PNG per written
 // frame and the same frames as an H.264 MP4 (OpenCV's FFmpeg backend: libavcodec, which
-// OpenCV's video module already links, so no ffmpeg program and no shell).
+// OpenCV's video module already links, so no ffmpeg program and no shell; the video module
+// is loaded with the OpenCV camera module, rig/backends/camera/camera_module.h).
 //
 // The rig is opened as every command opens it (rig/load.h: a rig file, a bare URDF or a
 // recording of a simulated run is not enough: the viewer needs the simulator's ground
@@ -15,7 +16,8 @@
 #include "tools/eyehand/stop_on_signal.h"
 
 #include "model/core/atomic_file.h"
-#include "rig/png_file.h"
+#include "model/image_files/image_files.h"
+#include "rig/backends/camera/camera_module.h"
 #include "rig/backends/sim/scene_view.h"
 #include "rig/load.h"
 #include "rig/seed.h"
@@ -27,9 +29,7 @@
 #include "model/core/number_text.h"
 #include "model/robot_model.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <unistd.h>
 
@@ -224,7 +224,7 @@ int run_view(const ViewArgs& a) {
   // Written under a temporary name (with the extension FFmpeg picks the container by)
   // and renamed once complete, as every output is.
   const fs::path mp4 = fs::path(a.out) / "view.mp4", mp4_partial = fs::path(a.out) / "view.partial.mp4";
-  cv::VideoWriter video;
+  std::unique_ptr<rig::VideoFileWriter> video;
   for (int tick_index = 0; tick_index < total_ticks; ++tick_index) {
     const double t = static_cast<double>(rig.tick()) * tick;
     protocols::write_scripted_motion(rig, rig.tick(), home);
@@ -277,26 +277,27 @@ int run_view(const ViewArgs& a) {
     cv::vconcat(top, bottom, frame);
     char name[32];
     std::snprintf(name, sizeof name, "view_%06d.png", written);
-    eyehand::rig::write_png_atomic(fs::path(a.out) / name, frame);
+    eyehand::write_png_atomic(fs::path(a.out) / name, frame);
     ++written;
     // H.264 in 4:2:0 wants even sides: an odd last row or column is left out of the video.
     const cv::Mat even = frame(cv::Rect(0, 0, frame.cols & ~1, frame.rows & ~1));
     if (written == 1) {
       const double fps = 1.0 / (tick * a.every);
-      if (!video.open(mp4_partial.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, even.size())) {
+      video = rig::opencv_camera_module().open_h264_mp4(mp4_partial.string(), fps, even.size());
+      if (!video) {
         std::cerr << "warning: view: OpenCV's FFmpeg backend cannot write H.264 here (" << mp4.string()
                   << " is not written); the PNG frames are complete\n";
       }
     }
-    if (video.isOpened()) video.write(even);
+    if (video) video->write(even);
     if (isatty(2)) std::fprintf(stderr, "\rview: frame %d / %d", written, a.frames);
   }
   if (isatty(2)) std::fprintf(stderr, "\n");
   rig.cleanup();
   std::cout << "wrote " << written << " frames to " << a.out << "/view_NNNNNN.png\n";
 
-  if (video.isOpened()) {
-    video.release();
+  if (video) {
+    video->close();
     eyehand::publish_file(mp4_partial, mp4);  // fsync, rename, fsync of the folder
     std::cout << "wrote " << mp4.string() << "\n";
   }

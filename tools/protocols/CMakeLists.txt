@@ -7,4 +7,4 @@ add_library(eyehand::protocols ALIAS eyehand_protocols)
 target_include_directories(eyehand_protocols PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_protocols
   PUBLIC eyehand::learner eyehand::vision eyehand::rig eyehand::model Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE opencv_imgcodecs eyehand::warnings)
+  PRIVATE eyehand::image_files eyehand::warnings)

@@ -1,10 +1,9 @@
 #include "tools/protocols/calibration_report.h"
 
 #include "model/core/atomic_file.h"
-#include "rig/png_file.h"
+#include "model/image_files/image_files.h"
 #include "tools/protocols/plot.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -71,7 +70,7 @@ vision::StereoCalibrationResult calibrate_and_report(const std::vector<vision::I
   const vision::StereoCalibrationResult r = vision::calibrate_stereo(pairs, board, 6, model);
   vision::write_stereo_calibration(r, dir / "stereo.yml");
   const auto first = std::find_if(pairs.begin(), pairs.end(), [&](const vision::ImagePair& p) { return p.name == r.used.front(); });
-  rig::write_png_atomic(dir / "rectified.png", vision::rectified_pair_with_epipolar_lines(r, *first));
+  write_png_atomic(dir / "rectified.png", vision::rectified_pair_with_epipolar_lines(r, *first));
   Series bars{"RMS reprojection error", {}, r.per_view_px, "boxes", "#3070b0"};
   for (std::size_t i = 0; i < r.per_view_px.size(); ++i) bars.x.push_back(static_cast<double>(i));
   Panel panel{"error per pair (" + std::to_string(r.used.size()) + " pairs)", "pair", "px", {bars}};

@@ -2,13 +2,13 @@
 
 #include "model/core/number_text.h"
 #include "model/core/atomic_file.h"
+#include "model/image_files/image_files.h"
 #include "rig/rig.h"
 #include "rig/seed.h"
 #include "tools/protocols/tracking.h"
 #include "vision/fixation.h"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
 #include <cinttypes>
@@ -111,7 +111,7 @@ DumpSummary run_dump(Rig& rig, const DumpOptions& options) {
   if (ec) throw std::runtime_error("dump: cannot create '" + out.string() + "': " + ec.message());
   auto write_png = [](const std::filesystem::path& file, const cv::Mat& image) {
     std::vector<unsigned char> png;
-    if (!cv::imencode(".png", image, png)) throw std::runtime_error("dump: cannot encode a PNG");
+    if (!eyehand::encode_image(".png", image, png)) throw std::runtime_error("dump: cannot encode a PNG");
     write_file_atomic(file, png.data(), png.size(), Durability::kLater);  // synced before the manifest
   };
 

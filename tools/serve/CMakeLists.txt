@@ -11,6 +11,6 @@ add_library(eyehand_serve STATIC
 add_library(eyehand::serve ALIAS eyehand_serve)
 target_include_directories(eyehand_serve PUBLIC ${EYEHAND_SOURCE_DIR})
 target_link_libraries(eyehand_serve
-  PUBLIC eyehand::rig eyehand::model eyehand::vision eyehand::protocols ${OpenCV_LIBS} Threads::Threads
-  PRIVATE PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json opencv_imgcodecs eyehand::warnings)
+  PUBLIC eyehand::rig eyehand::model eyehand::vision eyehand::protocols opencv_core opencv_imgproc Threads::Threads
+  PRIVATE PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json eyehand::image_files eyehand::warnings)
 target_compile_definitions(eyehand_serve PRIVATE EYEHAND_SERVE_PAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/page")

@@ -1,6 +1,6 @@
 #include "tools/serve/live_feed.h"
 
-#include <opencv2/imgcodecs.hpp>
+#include "model/image_files/image_files.h"
 
 #include <stdexcept>
 #include <vector>
@@ -12,7 +12,7 @@ const std::string& FeedImage::jpeg() const {
     std::vector<unsigned char> bytes;
     // Quality 85: a 640 x 480 frame in ~30 kB, small enough for 25 frames/s per eye over an
     // SSH tunnel, with LEDs still sharp.
-    if (!cv::imencode(".jpg", bgr_, bytes, {cv::IMWRITE_JPEG_QUALITY, 85})) {
+    if (!eyehand::encode_image(".jpg", bgr_, bytes, {cv::IMWRITE_JPEG_QUALITY, 85})) {
       throw std::runtime_error("viewer: OpenCV could not encode a " + std::to_string(bgr_.cols) + " x " +
                                std::to_string(bgr_.rows) + " image as JPEG");
     }

@@ -2,7 +2,7 @@
 
 #include "model/robot_model.h"
 #include "model/core/atomic_file.h"
-#include "rig/png_file.h"
+#include "model/image_files/image_files.h"
 #include "rig/backends/common/device_joints.h"
 #include "rig/backends/common/tick_pacer.h"
 #include "rig/backends/dynamixel/dynamixel_protocol.h"
@@ -15,7 +15,6 @@
 #include "tools/protocols/calibration_report.h"
 #include "tools/twin/twin_rig_file.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -235,8 +234,8 @@ void DigitalTwin::calibrate_camera(const fs::path& dir) {
   for (const auto& v : views) {
     char name[32];
     std::snprintf(name, sizeof name, "%06zu.png", pairs.size());
-    rig::write_png_atomic(dir / "pairs" / "left" / name, v.left);
-    rig::write_png_atomic(dir / "pairs" / "right" / name, v.right);
+    write_png_atomic(dir / "pairs" / "left" / name, v.left);
+    write_png_atomic(dir / "pairs" / "right" / name, v.right);
     pairs.push_back({name, v.left, v.right});
   }
   const vision::ChessboardSpec spec_board{{board.squares_x - 1, board.squares_y - 1}, board.square_m};

@@ -1,6 +1,6 @@
 #include "tools/twin/frame_stream.h"
 
-#include <opencv2/imgcodecs.hpp>
+#include "model/image_files/image_files.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -166,9 +166,9 @@ void FrameStreamServer::serve_one_reader(int fd) {
       mailbox_.reset();
     }
     if (options_.format == StreamFormat::kMjpeg) {
-      cv::imencode(".jpg", frame.image, bytes, {cv::IMWRITE_JPEG_QUALITY, options_.jpeg_quality});
+      eyehand::encode_image(".jpg", frame.image, bytes, {cv::IMWRITE_JPEG_QUALITY, options_.jpeg_quality});
     } else {
-      cv::imencode(".bmp", frame.image, bytes);
+      eyehand::encode_image(".bmp", frame.image, bytes);
     }
     if (!ahead.empty() && (bytes.size() < ahead.size() || !std::equal(ahead.begin(), ahead.end(), bytes.begin()))) {
       fail("camera stream " + socket_.string() + ": a frame's header differs from the one sent ahead of it");

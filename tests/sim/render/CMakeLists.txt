@@ -2,7 +2,7 @@
 eyehand_add_test(render_tests
   SOURCES camera_test.cc renderer_test.cc scene_geometry_test.cc led_centroid_test.cc determinism_test.cc
           texture_test.cc chessboard_calibration_test.cc render_device_test.cc
-  LIBS eyehand::render eyehand::vision LABELS render)
+  LIBS eyehand::render eyehand::vision opencv_imgcodecs LABELS render)
 
 # The calibration test runs `eyehand calibrate` on the pairs it renders.
 target_compile_definitions(render_tests PRIVATE EYEHAND_PROGRAM="$<TARGET_FILE:eyehand>")
