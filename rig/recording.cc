@@ -341,8 +341,6 @@ std::string read_text(const std::filesystem::path& file, model::InputKind kind, 
   return model::read_input_file(file, kind);
 }
 
-
-
 // Walks the data rows of a recording CSV (`extra` columns after the seven stamp columns),
 // checking each and handing it to `on_row`; errors name `label` and the line. The header
 // must be `header` when that is given: columns are read by position, so a file of

@@ -10,7 +10,6 @@
 #include "tools/protocols/progress.h"
 #include "tools/protocols/tracking.h"
 
-
 #include <cstdio>
 #include <filesystem>
 #include <optional>

@@ -4,7 +4,6 @@
 #include "model/image_files/image_files.h"
 #include "tools/protocols/plot.h"
 
-
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>

@@ -15,7 +15,6 @@
 #include "tools/protocols/calibration_report.h"
 #include "tools/twin/twin_rig_file.h"
 
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
