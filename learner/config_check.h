@@ -1,8 +1,10 @@
 // The checks every learner config makes of its fields, in one place: a failure throws
-// std::invalid_argument "ElmConfig.hidden_neurons must be >= 1, got 0", naming the struct,
-// the field, the rule and the value (written with to_chars: the same in every locale).
+// std::invalid_argument "ElmConfig.hidden_neurons = 0: must be >= 1", naming the struct,
+// the field, the value and the rule in FieldCheck's form (model/core/field_check.h), the
+// one every library's validate() gives.
 #pragma once
 
+#include "model/core/field_check.h"
 #include "model/core/number_text.h"
 
 #include <cmath>
@@ -13,10 +15,10 @@ namespace eyehand::learner {
 
 class ConfigCheck {
  public:
-  explicit ConfigCheck(std::string config) : config_(std::move(config)) {}
+  explicit ConfigCheck(std::string config) : config_(config), field_check_(std::move(config)) {}
 
   [[noreturn]] void fail(const std::string& field, double value, const std::string& rule) const {
-    throw std::invalid_argument(config_ + "." + field + " " + rule + ", got " + exact_number(value));
+    field_check_.fail(field, value, rule);
   }
   void at_least(const std::string& field, long long value, long long min) const {
     if (value < min) fail(field, static_cast<double>(value), "must be >= " + std::to_string(min));
@@ -49,6 +51,7 @@ class ConfigCheck {
 
  private:
   std::string config_;
+  FieldCheck field_check_;
 };
 
 }  // namespace eyehand::learner

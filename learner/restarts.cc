@@ -1,5 +1,7 @@
 #include "learner/restarts.h"
 
+#include "learner/config_check.h"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -7,10 +9,7 @@
 
 namespace eyehand::learner {
 
-void RestartConfig::validate() const {
-  if (restarts < 1)
-    throw std::invalid_argument("RestartConfig.restarts must be >= 1, got " + std::to_string(restarts));
-}
+void RestartConfig::validate() const { ConfigCheck("RestartConfig").at_least("restarts", restarts, 1); }
 
 std::uint64_t restart_seed(std::uint64_t base_seed, int index) {
   std::uint64_t z = base_seed + 0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(index) + 1);

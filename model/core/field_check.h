@@ -22,7 +22,10 @@ class FieldCheck {
   explicit FieldCheck(std::string owner) : owner_(std::move(owner)) {}
 
   void operator()(bool ok, std::string_view field, double value, std::string_view rule) const {
-    if (ok) return;
+    if (!ok) fail(field, value, rule);
+  }
+  // The rule broken, unconditionally (for checks that decide by themselves).
+  [[noreturn]] void fail(std::string_view field, double value, std::string_view rule) const {
     // The value as to_chars writes it: the same text whatever locale a host program set.
     std::string m = owner_.empty() ? std::string() : owner_ + '.';
     m.append(field).append(" = ").append(exact_number(value)).append(": ").append(rule);
