@@ -2,6 +2,12 @@
 include(GoogleTest)
 set(EYEHAND_TEST_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 
+# Compile options for the test binaries' own sources, after the build type's: the
+# instrumented tree compiles them at -O0 (tools/test_sanitizers.sh), which halves their
+# compile time there (rig_tests: 61 s against 120 s at -O1), while the libraries they test,
+# where the tests spend their run time, stay at the tree's -O1.
+set(EYEHAND_TEST_CODE_OPTIONS "" CACHE STRING "compile options added to the test binaries' own sources")
+
 # eyehand_add_test(name SOURCES ... LIBS ... [LABELS ...] [PROPERTIES ...]): one GoogleTest
 # binary, discovered by ctest; PROPERTIES are set on each of its tests (TIMEOUT 60, ...).
 # The labels are set after discovery, on the test names it lists: gtest_discover_tests
@@ -11,6 +17,7 @@ function(eyehand_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock eyehand::warnings)
+  target_compile_options(${name} PRIVATE ${EYEHAND_TEST_CODE_OPTIONS})
   target_compile_definitions(${name} PRIVATE
     EYEHAND_TEST_FIXTURES="${EYEHAND_TEST_FIXTURES}"
     EYEHAND_ASSETS_DIR="${EYEHAND_ASSETS_DIR}")

@@ -14,6 +14,9 @@ flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 # report, which needs only file:line, does not use. Not -O0: it compiles the heaviest files
 # in 55-65 % of the time, but Eigen unoptimised makes the learners' tests several times
 # slower (the Slurm sweep test: over 5 min against 95 s), which costs more than it saves.
+# The test binaries' own sources are compiled at -O0 (EYEHAND_TEST_CODE_OPTIONS): they are
+# half of this tree's compile time, -O0 halves that, and the tests' run time is spent in the
+# libraries, which keep -O1.
 # The fuzz targets are instrumented in the Release tree already, benchmarks measure nothing
 # under instrumentation, and the Python module's tests cannot run here (below): all three
 # stay out of this tree.
@@ -24,6 +27,7 @@ flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DEYEHAND_FUZZ=OFF -DEYEHAND_BENCHMARKS=OFF -DEYEHAND_PYTHON=OFF -DCMAKE_UNITY_BUILD_BATCH_SIZE=0 \
+    -DEYEHAND_TEST_CODE_OPTIONS=-O0 \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
